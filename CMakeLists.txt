@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(vfcview VERSION 0.1.0 LANGUAGES C CXX)
+
+# Every library, culler and benchmark is built with the same flags: comparisons between cullers
+# are only meaningful when no variant gets a different optimisation level.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VFC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VFC_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(VFC_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm CONFIG REQUIRED)
+
+enable_testing()
+add_subdirectory(src/math)
+add_subdirectory(src/scene)
+add_subdirectory(src/cull)
+add_subdirectory(src/app)
+add_subdirectory(tests)

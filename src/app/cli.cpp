@@ -1,0 +1,67 @@
+#include "app/cli.h"
+
+#include "cull/registry.h"
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#ifndef VFC_VERSION
+#define VFC_VERSION "0.0.0"
+#endif
+
+namespace vfc {
+namespace {
+
+constexpr const char* kUsage = R"(vfcview - walkthrough viewer and view-frustum culling laboratory
+
+Usage:
+  vfcview [SCENE] [--culler NAME[:OPTIONS]]     open SCENE (default: the built-in factory)
+  vfcview --list-cullers                        one culler per line: name, then description
+  vfcview --help | --version
+
+SCENE is a .gltf/.glb path or a built-in scene name.
+Culler options (vfc-* cullers): pc (plane coherency), oct (octant test), mask (masking),
+tr (TR coherency), np (precomputed n/p indices, vfc-aabb only), or all / none,
+e.g. --culler vfc-aabb:pc,oct,np
+
+Exit codes: 0 ok, 1 a check failed, 2 bad input or usage.
+)";
+
+int usageError(const std::string& message) {
+    std::fprintf(stderr, "vfcview: %s (try --help)\n", message.c_str());
+    return 2;
+}
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
+    const std::vector<std::string_view> args(argv + 1, argv + argc);
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string_view a = args[i];
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+        if (a == "--version") {
+            std::printf("vfcview %s\n", VFC_VERSION);
+            return 0;
+        }
+        if (a == "--list-cullers") {
+            std::fputs(describeCullers().c_str(), stdout);
+            return 0;
+        }
+        if (a == "--culler") {
+            if (i + 1 >= args.size()) return usageError("--culler needs a value");
+            std::string error;
+            if (!createCuller(args[++i], error)) return usageError(error);
+            continue;
+        }
+        if (a.starts_with("-")) return usageError("unknown option '" + std::string(a) + "'");
+    }
+    std::fprintf(stderr, "vfcview: the viewer is not built yet; use --help\n");
+    return 2;
+}
+
+}  // namespace vfc

@@ -1,0 +1,27 @@
+#pragma once
+// The cullers the paper compares against (section 4), the Simple sphere variants (section 2.4),
+// and the no-op reference. All share the traversal skeleton of traversal.h.
+
+#include "cull/culler.h"
+
+#include <memory>
+
+namespace vfc {
+
+// DirectModel: 8 AABB corners to homogeneous clip space, outcodes (AND != 0 -> OUTSIDE,
+// OR == 0 -> INSIDE), never dividing by w.
+std::unique_ptr<Culler> makeClipAabbCuller();
+// Cosmo3D: sphere against the planes with early out, plus an exact distance test near the
+// frustum's edges and corners, so no sphere that misses the frustum is reported INTERSECTING.
+std::unique_ptr<Culler> makeExactSphereCuller();
+// Performer: plain sphere-plane loop in Performer's order (left, right, near, far, top, bottom).
+std::unique_ptr<Culler> makePlaneSphereCuller();
+
+enum class SimpleSphereVariant { Symmetric, Octant, NonSymmetric };
+// Section 2.4: centres in view space, where the side planes pass through the origin with one zero
+// normal component and near/far normals are (0, 0, +-1).
+std::unique_ptr<Culler> makeSimpleSphereCuller(SimpleSphereVariant v);
+// Everything visible.
+std::unique_ptr<Culler> makeNoneCuller();
+
+}  // namespace vfc

@@ -1,0 +1,123 @@
+#pragma once
+// The bounding-volume kinds the paper's culler is instantiated for. Each kind lays out its hot
+// per-node data at bind time and answers, for one plane, the range [lo, hi] of n.x over the
+// volume (without the plane offset): lo is the n-vertex value, hi the p-vertex value.
+//
+// Empty and non-finite volumes are stored as NaN: every comparison with NaN is false, so such a
+// node is never OUTSIDE and never inside a plane, i.e. always INTERSECTING (never culled).
+
+#include "cull/vfc_frame.h"
+#include "scene/cull_hierarchy.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace vfc {
+
+inline constexpr float kHotNaN = std::numeric_limits<float>::quiet_NaN();
+
+// Centre and radius of each node's bounding sphere, for the octant test.
+inline std::vector<glm::vec4> buildOctantSpheres(const CullHierarchy& h) {
+    std::vector<glm::vec4> out(h.nodeCount());
+    for (uint32_t i = 0; i < h.nodeCount(); ++i) {
+        const Sphere& s = h.sphere[i];
+        out[i] = (s.empty() || !isFinite(s)) ? glm::vec4(kHotNaN) : glm::vec4(s.center, s.radius);
+    }
+    return out;
+}
+
+struct AabbKind {
+    static constexpr const char* kName = "vfc-aabb";
+    static constexpr bool kOctantNeedsRadiusCheck = true;
+    struct Data {
+        std::vector<std::array<float, 6>> box;  // min.xyz, max.xyz
+        std::vector<glm::vec4> sphere;
+        void build(const CullHierarchy& h) {
+            box.resize(h.nodeCount());
+            for (uint32_t i = 0; i < h.nodeCount(); ++i) {
+                const Aabb& b = h.aabb[i];
+                if (b.empty() || !isFinite(b)) box[i].fill(kHotNaN);
+                else box[i] = {b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z};
+            }
+            sphere = buildOctantSpheres(h);
+        }
+    };
+    template <bool kPrecomputedNp>
+    static inline void extent(const Data& d, uint32_t i, const VfcFrame& fr, int p, float& lo, float& hi) {
+        const float* b = d.box[i].data();
+        const glm::vec3& n = fr.n[p];
+        if constexpr (kPrecomputedNp) {
+            const auto& ni = fr.nIndex[p];
+            const auto& pi = fr.pIndex[p];
+            lo = n.x * b[ni[0]] + n.y * b[ni[1]] + n.z * b[ni[2]];
+            hi = n.x * b[pi[0]] + n.y * b[pi[1]] + n.z * b[pi[2]];
+        } else {
+            // The paper's basic test: pick the n- and p-vertex from the signs of the normal.
+            const float nx = n.x >= 0 ? b[0] : b[3], px = n.x >= 0 ? b[3] : b[0];
+            const float ny = n.y >= 0 ? b[1] : b[4], py = n.y >= 0 ? b[4] : b[1];
+            const float nz = n.z >= 0 ? b[2] : b[5], pz = n.z >= 0 ? b[5] : b[2];
+            lo = n.x * nx + n.y * ny + n.z * nz;
+            hi = n.x * px + n.y * py + n.z * pz;
+        }
+    }
+    static inline glm::vec4 boundingSphere(const Data& d, uint32_t i) { return d.sphere[i]; }
+};
+
+struct ObbKind {
+    static constexpr const char* kName = "vfc-obb";
+    static constexpr bool kOctantNeedsRadiusCheck = true;
+    struct Box {
+        glm::vec3 center;
+        glm::vec3 axis[3];  // scaled by the half lengths
+    };
+    struct Data {
+        std::vector<Box> box;
+        std::vector<glm::vec4> sphere;
+        void build(const CullHierarchy& h) {
+            box.resize(h.nodeCount());
+            for (uint32_t i = 0; i < h.nodeCount(); ++i) {
+                const Obb& b = h.obb[i];
+                if (b.empty() || !isFinite(b)) {
+                    box[i] = Box{glm::vec3(kHotNaN), {glm::vec3(kHotNaN), glm::vec3(kHotNaN), glm::vec3(kHotNaN)}};
+                } else {
+                    box[i] = Box{b.center, {b.axes[0] * b.half.x, b.axes[1] * b.half.y, b.axes[2] * b.half.z}};
+                }
+            }
+            sphere = buildOctantSpheres(h);
+        }
+    };
+    template <bool>
+    static inline void extent(const Data& d, uint32_t i, const VfcFrame& fr, int p, float& lo, float& hi) {
+        const Box& b = d.box[i];
+        const glm::vec3& n = fr.n[p];
+        // Projection of the normal on the box axes (section 2.3): +9 mul, +3 add per plane.
+        const float r = std::fabs(glm::dot(n, b.axis[0])) + std::fabs(glm::dot(n, b.axis[1])) +
+                        std::fabs(glm::dot(n, b.axis[2]));
+        const float s = glm::dot(n, b.center);
+        lo = s - r;
+        hi = s + r;
+    }
+    static inline glm::vec4 boundingSphere(const Data& d, uint32_t i) { return d.sphere[i]; }
+};
+
+struct SphereKind {
+    static constexpr const char* kName = "vfc-sphere";
+    // For a sphere the three outer planes decide exactly (mirror symmetry of the frustum).
+    static constexpr bool kOctantNeedsRadiusCheck = false;
+    struct Data {
+        std::vector<glm::vec4> sphere;
+        void build(const CullHierarchy& h) { sphere = buildOctantSpheres(h); }
+    };
+    template <bool>
+    static inline void extent(const Data& d, uint32_t i, const VfcFrame& fr, int p, float& lo, float& hi) {
+        const glm::vec4& s = d.sphere[i];
+        const float c = glm::dot(fr.n[p], glm::vec3(s));
+        lo = c - s.w;
+        hi = c + s.w;
+    }
+    static inline glm::vec4 boundingSphere(const Data& d, uint32_t i) { return d.sphere[i]; }
+};
+
+}  // namespace vfc

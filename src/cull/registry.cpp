@@ -1,0 +1,76 @@
+#include "cull/registry.h"
+
+#include "cull/baseline_cullers.h"
+#include "cull/vfc_culler.h"
+#include "cull/vfc_options.h"
+
+namespace vfc {
+
+const std::vector<CullerInfo>& cullerRegistry() {
+    static const std::vector<CullerInfo> registry = {
+        {"none", "no culling: every leaf is drawn (reference)", 0, [](uint32_t) { return makeNoneCuller(); }},
+        {"clip-aabb", "baseline (DirectModel): AABB corners to clip space, outcodes", 0,
+         [](uint32_t) { return makeClipAabbCuller(); }},
+        {"exact-sphere", "baseline (Cosmo3D): sphere-plane loop plus exact edge/corner test", 0,
+         [](uint32_t) { return makeExactSphereCuller(); }},
+        {"plane-sphere", "baseline (Performer): sphere-plane loop in Performer's plane order", 0,
+         [](uint32_t) { return makePlaneSphereCuller(); }},
+        {"vfc-aabb", "Assarsson-Moller basic n/p-vertex test on AABBs", VfcCuller<AabbKind>::kAllowedOptions,
+         makeVfcAabbCuller},
+        {"vfc-obb", "Assarsson-Moller basic test on OBBs (normal projected on the box axes)",
+         VfcCuller<ObbKind>::kAllowedOptions, makeVfcObbCuller},
+        {"vfc-sphere", "Assarsson-Moller basic test on bounding spheres, world space",
+         VfcCuller<SphereKind>::kAllowedOptions, makeVfcSphereCuller},
+        {"simple-sphere", "section 2.4 Simple: view-space spheres, symmetric frustum shortcuts", 0,
+         [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Symmetric); }},
+        {"simple-sphere-octant", "section 2.4 Simple + Octant: three outer planes of the centre's octant", 0,
+         [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Octant); }},
+        {"simple-sphere-nonsym", "section 2.4 Simple + Non-symmetric: any frustum", 0,
+         [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::NonSymmetric); }},
+    };
+    return registry;
+}
+
+const CullerInfo* findCuller(std::string_view name) {
+    for (const auto& c : cullerRegistry())
+        if (c.name == name) return &c;
+    return nullptr;
+}
+
+std::unique_ptr<Culler> createCuller(std::string_view spec, std::string& error) {
+    const size_t colon = spec.find(':');
+    const std::string_view name = spec.substr(0, colon);
+    const CullerInfo* info = findCuller(name);
+    if (!info) {
+        error = "unknown culler '" + std::string(name) + "' (see --list-cullers)";
+        return nullptr;
+    }
+    uint32_t bits = 0;
+    if (colon != std::string_view::npos) {
+        std::string why;
+        const auto parsed = parseVfcOptions(spec.substr(colon + 1), info->options, why);
+        if (!parsed) {
+            error = "culler '" + std::string(name) + "': " + why;
+            return nullptr;
+        }
+        bits = *parsed;
+    }
+    return info->make(bits);
+}
+
+std::string describeCullers() {
+    std::string out;
+    for (const auto& c : cullerRegistry()) {
+        out += std::string(c.name) + "\t" + std::string(c.description);
+        if (c.options) {
+            out += " [options:";
+            for (const auto& o : kVfcOptionInfo)
+                if (c.options & o.bit) out += " " + std::string(o.key);
+            out += "]";
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+}  // namespace vfc

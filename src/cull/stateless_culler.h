@@ -1,0 +1,54 @@
+#pragma once
+// Shared base of the cullers without temporal state: the topology, the spheres or boxes they
+// read, and the counting/non-counting dispatch.
+
+#include "cull/bv_kinds.h"
+#include "cull/traversal.h"
+
+namespace vfc {
+
+template <class Data>
+class StatelessCuller : public Culler {
+public:
+    explicit StatelessCuller(std::string name) : name_(std::move(name)) {}
+    void bind(const CullHierarchy& h) override {
+        topology_.build(h);
+        data_.build(h);
+    }
+    void invalidate() override {}
+    [[nodiscard]] std::string spec() const override { return name_; }
+    void cull(const Frustum& f, VisibleSet& out, CullStats* stats) override {
+        if (stats) {
+            run<true>(f, out, stats);
+            countVisible(*topology_.hierarchy, out, *stats);
+        } else {
+            run<false>(f, out, stats);
+        }
+    }
+
+protected:
+    // Implemented by each culler as template <bool kCount> void runImpl(...), dispatched here.
+    virtual void runCounting(const Frustum& f, VisibleSet& out, CullStats* stats) = 0;
+    virtual void runFast(const Frustum& f, VisibleSet& out) = 0;
+    template <bool kCount>
+    void run(const Frustum& f, VisibleSet& out, CullStats* stats) {
+        if constexpr (kCount) runCounting(f, out, stats);
+        else runFast(f, out);
+    }
+
+    HotTopology topology_;
+    Data data_;
+
+private:
+    std::string name_;
+};
+
+// Declares runCounting/runFast in terms of a member template `template <bool kCount> void
+// runImpl(const Frustum&, VisibleSet&, CullStats*)`.
+#define VFC_STATELESS_DISPATCH                                                                          \
+    void runCounting(const Frustum& f, VisibleSet& out, CullStats* stats) override {                     \
+        runImpl<true>(f, out, stats);                                                                     \
+    }                                                                                                    \
+    void runFast(const Frustum& f, VisibleSet& out) override { runImpl<false>(f, out, nullptr); }
+
+}  // namespace vfc

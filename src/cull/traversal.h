@@ -1,0 +1,73 @@
+#pragma once
+// The hierarchical traversal every culler shares (section 1): OUTSIDE prunes the subtree, INSIDE
+// accepts it whole, INTERSECTING recurses (a leaf is drawn). One skeleton for all cullers keeps
+// comparisons honest: baselines and the paper's tests differ only in their node test.
+
+#include "cull/culler.h"
+#include "math/exact_classify.h"
+
+#include <vector>
+
+namespace vfc {
+
+// What the traversal reads per node, 12 bytes, in depth-first order.
+struct NodeTopology {
+    uint32_t subtreeEnd;
+    uint32_t leafBegin;
+    uint32_t depth;
+};
+
+struct HotTopology {
+    std::vector<NodeTopology> nodes;
+    std::vector<uint32_t> leafEnd;  // read only for INSIDE subtrees
+    const CullHierarchy* hierarchy = nullptr;
+    std::vector<uint8_t> maskStack;  // one entry per depth, for masking
+
+    void build(const CullHierarchy& h);
+};
+
+// `test(node, parentMask, childMask)` classifies node `node`; `childMask` starts as the parent's
+// mask and the test adds the planes the node is inside. kMasking enables the mask stack.
+template <bool kMasking, bool kCount, class Test>
+inline void traverseHierarchy(HotTopology& topo, Test&& test, VisibleSet& out, CullStats* stats) {
+    out.clear();
+    const uint32_t n = static_cast<uint32_t>(topo.nodes.size());
+    const NodeTopology* nodes = topo.nodes.data();
+    uint8_t* masks = topo.maskStack.data();
+    if constexpr (kMasking) masks[0] = 0;
+    uint64_t outside = 0, inside = 0, intersecting = 0;
+    uint32_t i = 0;
+    while (i < n) {
+        const NodeTopology t = nodes[i];
+        const uint8_t mask = kMasking ? masks[t.depth] : 0;
+        uint8_t childMask = mask;
+        const Classification r = test(i, mask, childMask);
+        if (r == Classification::Outside) {
+            if constexpr (kCount) ++outside;
+            i = t.subtreeEnd;
+        } else if (r == Classification::Inside) {
+            if constexpr (kCount) ++inside;
+            out.addRange(t.leafBegin, topo.leafEnd[i]);
+            i = t.subtreeEnd;
+        } else {
+            if constexpr (kCount) ++intersecting;
+            if (t.subtreeEnd == i + 1) {
+                out.addLeaf(t.leafBegin);
+            } else if constexpr (kMasking) {
+                masks[t.depth + 1] = childMask;
+            }
+            ++i;
+        }
+    }
+    if constexpr (kCount) {
+        stats->outside += outside;
+        stats->inside += inside;
+        stats->intersecting += intersecting;
+        stats->nodesVisited += outside + inside + intersecting;
+    }
+}
+
+// Fills visibleLeaves and visibleTriangles from the visible set.
+void countVisible(const CullHierarchy& h, const VisibleSet& v, CullStats& stats);
+
+}  // namespace vfc

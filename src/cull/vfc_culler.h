@@ -1,0 +1,55 @@
+#pragma once
+// The paper's culler (section 2.1): the basic intersection test with plane-coherency, octant
+// test, masking and TR coherency, each switchable at run time. Every combination of options is
+// its own instantiation of cullWith<>, picked from a table, so a disabled option costs nothing.
+
+#include "cull/bv_kinds.h"
+#include "cull/culler.h"
+#include "cull/traversal.h"
+#include "cull/vfc_options.h"
+
+#include <memory>
+
+namespace vfc {
+
+// Per-node temporal caches, separate arrays so a combination reads only what it uses.
+struct TrEntry {
+    float distance;       // OUTSIDE distance to `plane`, minus the epoch's deltaD at caching time
+    uint32_t epochPlane;  // epoch << 3 | plane
+};
+
+template <class Kind>
+class VfcCuller final : public Culler {
+public:
+    explicit VfcCuller(uint32_t options);
+    void bind(const CullHierarchy& h) override;
+    void cull(const Frustum& f, VisibleSet& out, CullStats* stats) override;
+    void invalidate() override;
+    [[nodiscard]] std::string spec() const override;
+    // Which options this kind supports (n/p indices only make sense for AABBs).
+    static constexpr uint32_t kAllowedOptions =
+        std::is_same_v<Kind, AabbKind> ? kAllVfcOptions : (kAllVfcOptions & ~kPrecomputedNp);
+    // Plane order tested when no plane is cached (default: Performer's).
+    void setBaseOrder(const std::array<uint8_t, kPlaneCount>& order) { baseOrder_ = order; }
+
+    // Internal state, public for the instantiations in vfc_culler_impl.h.
+    struct State {
+        HotTopology topology;
+        typename Kind::Data data;
+        std::vector<uint8_t> cachedPlane;  // plane-coherency: last rejecting plane, or kNoPlane
+        std::vector<TrEntry> tr;
+        VfcFrame frame;
+        TemporalCoherence motion;
+    };
+
+private:
+    uint32_t options_;
+    std::array<uint8_t, kPlaneCount> baseOrder_ = kPerformerPlaneOrder;
+    State state_;
+};
+
+std::unique_ptr<Culler> makeVfcAabbCuller(uint32_t options);
+std::unique_ptr<Culler> makeVfcObbCuller(uint32_t options);
+std::unique_ptr<Culler> makeVfcSphereCuller(uint32_t options);
+
+}  // namespace vfc

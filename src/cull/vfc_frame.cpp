@@ -1,0 +1,46 @@
+#include "cull/vfc_frame.h"
+
+namespace vfc {
+
+void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& baseOrder, VfcFrame& fr) {
+    for (int p = 0; p < kPlaneCount; ++p) {
+        fr.n[p] = f.planes[p].n;
+        fr.d[p] = f.planes[p].d;
+        fr.dOut[p] = f.planes[p].d - f.slack;
+        fr.dIn[p] = f.planes[p].d + f.slack;
+        for (int a = 0; a < 3; ++a) {
+            const bool pMax = f.pVertexMax[p][a] != 0;
+            fr.pIndex[p][a] = static_cast<uint8_t>(a + (pMax ? 3 : 0));
+            fr.nIndex[p][a] = static_cast<uint8_t>(a + (pMax ? 0 : 3));
+        }
+    }
+    for (int cached = 0; cached <= kPlaneCount; ++cached) {
+        int k = 0;
+        if (cached < kPlaneCount) fr.order[cached][k++] = static_cast<uint8_t>(cached);
+        for (uint8_t p : baseOrder)
+            if (p != cached) fr.order[cached][k++] = p;
+    }
+    fr.octantUsable = f.symmetric;
+    for (int o = 0; o < 8; ++o) {
+        // Outer planes of octant o: bit 0 = right half, bit 1 = top half, bit 2 = far half.
+        const uint8_t outer[3] = {uint8_t((o & 1) ? kRight : kLeft), uint8_t((o & 2) ? kTop : kBottom),
+                                  uint8_t((o & 4) ? kFar : kNear)};
+        for (int cached = 0; cached <= kPlaneCount; ++cached) {
+            int k = 0;
+            if (cached < kPlaneCount) fr.octantOrder[o][cached][k++] = static_cast<uint8_t>(cached);
+            for (uint8_t p : baseOrder)  // keep the base order among the outer planes
+                if (p != cached && (p == outer[0] || p == outer[1] || p == outer[2]))
+                    fr.octantOrder[o][cached][k++] = p;
+            fr.octantCount[o][cached] = static_cast<uint8_t>(k);
+        }
+    }
+    fr.center = f.center;
+    fr.rightAxis = f.rightAxis;
+    fr.upAxis = f.upAxis;
+    fr.forwardAxis = f.forwardAxis;
+    fr.midDepth = f.midDepth;
+    fr.halfDepth = f.halfDepth;
+    fr.octantRadiusSlope = f.octantRadiusSlope;
+}
+
+}  // namespace vfc

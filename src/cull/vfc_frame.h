@@ -1,0 +1,41 @@
+#pragma once
+// What the paper's culler precomputes once per frame from the frustum: plane data with the
+// rounding slack folded into the offsets, plane orders for plane-coherency, octant plane lists,
+// n/p-vertex indices, and the TR-coherency motion frame.
+
+#include "cull/temporal_coherence.h"
+#include "math/frustum.h"
+
+#include <array>
+#include <cstdint>
+
+namespace vfc {
+
+// Index 6 in the order tables means "no cached plane".
+inline constexpr uint8_t kNoPlane = 6;
+
+struct VfcFrame {
+    std::array<glm::vec3, kPlaneCount> n{};
+    std::array<float, kPlaneCount> d{};     // exact offset, rounded (for TR distances)
+    std::array<float, kPlaneCount> dOut{};  // d - slack: OUTSIDE when min(n.x) + dOut > 0
+    std::array<float, kPlaneCount> dIn{};   // d + slack: inside a plane when max(n.x) + dIn <= 0
+    // n/p-vertex indices into a box stored as {min.x, min.y, min.z, max.x, max.y, max.z}.
+    std::array<std::array<uint8_t, 3>, kPlaneCount> nIndex{}, pIndex{};
+    // order[cached] = the cached plane first, then the base order without it.
+    std::array<std::array<uint8_t, kPlaneCount>, kPlaneCount + 1> order{};
+    // Octant test: octantOrder[octant][cached] lists the planes to test (3, or 4 when the cached
+    // plane is not an outer plane of the octant), octantCount the length.
+    bool octantUsable = false;  // symmetric frustum only
+    std::array<std::array<std::array<uint8_t, 4>, kPlaneCount + 1>, 8> octantOrder{};
+    std::array<std::array<uint8_t, kPlaneCount + 1>, 8> octantCount{};
+    glm::vec3 center{0.0f}, rightAxis{0.0f}, upAxis{0.0f}, forwardAxis{0.0f};
+    float midDepth = 0.0f, halfDepth = 0.0f, octantRadiusSlope = 0.0f;
+    MotionFrame motion;
+};
+
+// Performer's recommended order (section 2.1.2): left, right, near, far, top, bottom.
+inline constexpr std::array<uint8_t, kPlaneCount> kPerformerPlaneOrder = {kLeft, kRight, kNear, kFar, kTop, kBottom};
+
+void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& baseOrder, VfcFrame& out);
+
+}  // namespace vfc

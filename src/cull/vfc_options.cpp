@@ -1,0 +1,38 @@
+#include "cull/vfc_options.h"
+
+namespace vfc {
+
+std::optional<uint32_t> parseVfcOptions(std::string_view text, uint32_t allowed, std::string& error) {
+    if (text.empty() || text == "none") return 0u;
+    if (text == "all") return allowed;
+    uint32_t bits = 0;
+    while (!text.empty()) {
+        const size_t comma = text.find(',');
+        const std::string_view key = text.substr(0, comma);
+        bool found = false;
+        for (const auto& o : kVfcOptionInfo) {
+            if (o.key == key) {
+                found = (allowed & o.bit) != 0;
+                bits |= o.bit;
+            }
+        }
+        if (!found) {
+            error = "unknown option '" + std::string(key) + "'";
+            return std::nullopt;
+        }
+        text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
+    }
+    return bits;
+}
+
+std::string formatVfcOptions(uint32_t bits) {
+    std::string out;
+    for (const auto& o : kVfcOptionInfo) {
+        if (!(bits & o.bit)) continue;
+        if (!out.empty()) out += ',';
+        out += o.key;
+    }
+    return out;
+}
+
+}  // namespace vfc

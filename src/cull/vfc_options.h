@@ -1,0 +1,40 @@
+#pragma once
+// The paper's optimizations (sections 2.1.2-2.1.5, 3.1) as independent bits. Each combination is
+// compiled as its own instantiation, so an option that is off costs nothing.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace vfc {
+
+enum VfcOption : uint32_t {
+    kPlaneCoherency = 1u << 0,  // "pc": test last frame's rejecting plane first
+    kOctant = 1u << 1,          // "oct": only the three outer planes of the centre's octant
+    kMasking = 1u << 2,         // "mask": skip planes the parent is inside
+    kTrCoherency = 1u << 3,     // "tr": reuse OUTSIDE verdicts across pure translations/rotations
+    kPrecomputedNp = 1u << 4,   // "np": n/p-vertex indices precomputed per frame (AABB only)
+};
+inline constexpr uint32_t kVfcOptionCount = 5;
+inline constexpr uint32_t kAllVfcOptions = (1u << kVfcOptionCount) - 1;
+
+struct VfcOptionInfo {
+    VfcOption bit;
+    std::string_view key;
+    std::string_view description;
+};
+inline constexpr VfcOptionInfo kVfcOptionInfo[kVfcOptionCount] = {
+    {kPlaneCoherency, "pc", "plane-coherency test (2.1.2)"},
+    {kOctant, "oct", "octant test (2.1.3), symmetric frusta only"},
+    {kMasking, "mask", "masking (2.1.4)"},
+    {kTrCoherency, "tr", "TR coherency (2.1.5)"},
+    {kPrecomputedNp, "np", "n/p-vertex indices precomputed per frame (3.1)"},
+};
+
+// "pc,oct,mask", "all", "none" or "" -> bits, restricted to `allowed`. Error text names the
+// offending option.
+[[nodiscard]] std::optional<uint32_t> parseVfcOptions(std::string_view text, uint32_t allowed, std::string& error);
+[[nodiscard]] std::string formatVfcOptions(uint32_t bits);
+
+}  // namespace vfc

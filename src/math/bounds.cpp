@@ -1,0 +1,195 @@
+#include "math/bounds.h"
+
+#include "math/symmetric_eigen.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+namespace vfc {
+namespace {
+
+bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Geometry with a non-finite vertex has no known extent: its volumes are NaN, never culled.
+bool allFinite(std::span<const glm::vec3> points) {
+    for (const glm::vec3& p : points)
+        if (!finite3(p)) return false;
+    return true;
+}
+
+// Float rounding in the constructions below is bounded by a few ulps of the largest coordinate
+// involved; growing results by this much keeps every input point inside.
+float roundingPad(float magnitude) { return 8.0f * FLT_EPSILON * (magnitude + 1e-30f); }
+
+float maxAbs(const glm::vec3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
+
+}  // namespace
+
+glm::vec3 Obb::corner(int i) const {
+    const glm::vec3 s{(i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f, (i & 4) ? 1.0f : -1.0f};
+    return center + axes[0] * (s.x * half.x) + axes[1] * (s.y * half.y) + axes[2] * (s.z * half.z);
+}
+
+bool isFinite(const Aabb& b) { return finite3(b.min) && finite3(b.max); }
+bool isFinite(const Obb& b) {
+    return finite3(b.center) && finite3(b.half) && finite3(b.axes[0]) && finite3(b.axes[1]) && finite3(b.axes[2]);
+}
+bool isFinite(const Sphere& s) { return finite3(s.center) && std::isfinite(s.radius); }
+
+Aabb aabbFromPoints(std::span<const glm::vec3> points) {
+    if (!allFinite(points)) return Aabb{glm::vec3(NAN), glm::vec3(NAN)};
+    Aabb b;
+    for (const glm::vec3& p : points) b.expand(p);
+    return b;
+}
+
+Sphere sphereFromPoints(std::span<const glm::vec3> points) {
+    if (points.empty()) return {};
+    if (!allFinite(points)) return Sphere{glm::vec3(NAN), NAN};
+    // Ritter: start from the two points farthest apart along a sweep, then grow to cover all.
+    auto farthestFrom = [&](const glm::vec3& q) {
+        size_t best = 0;
+        double bestD = -1;
+        for (size_t i = 0; i < points.size(); ++i) {
+            const glm::dvec3 d = glm::dvec3(points[i]) - glm::dvec3(q);
+            const double dd = glm::dot(d, d);
+            if (dd > bestD) bestD = dd, best = i;
+        }
+        return points[best];
+    };
+    const glm::vec3 a = farthestFrom(points[0]);
+    const glm::vec3 b = farthestFrom(a);
+    glm::dvec3 c = (glm::dvec3(a) + glm::dvec3(b)) * 0.5;
+    double r = glm::length(glm::dvec3(b) - glm::dvec3(a)) * 0.5;
+    for (const glm::vec3& p : points) {
+        const double d = glm::length(glm::dvec3(p) - c);
+        if (d > r) {
+            const double newR = (r + d) * 0.5;
+            c += (glm::dvec3(p) - c) * ((newR - r) / d);
+            r = newR;
+        }
+    }
+    // Exact final pass in double guarantees coverage despite the incremental updates.
+    double rMax = 0;
+    for (const glm::vec3& p : points) rMax = std::max(rMax, glm::length(glm::dvec3(p) - c));
+    Sphere s{glm::vec3(c), 0.0f};
+    const float magnitude = maxAbs(s.center) + static_cast<float>(rMax);
+    s.radius = static_cast<float>(rMax) + roundingPad(magnitude);
+    return s;
+}
+
+Obb obbFromPoints(std::span<const glm::vec3> points) {
+    if (points.empty()) return {};
+    if (!allFinite(points)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};
+    glm::dvec3 mean{0.0};
+    for (const glm::vec3& p : points) mean += glm::dvec3(p);
+    mean /= static_cast<double>(points.size());
+    glm::dmat3 cov{0.0};
+    for (const glm::vec3& p : points) {
+        const glm::dvec3 d = glm::dvec3(p) - mean;
+        cov += glm::outerProduct(d, d);
+    }
+    glm::dmat3 axes = symmetricEigenvectors(cov);
+    glm::dvec3 lo{DBL_MAX}, hi{-DBL_MAX};
+    for (const glm::vec3& p : points) {
+        const glm::dvec3 q = glm::transpose(axes) * glm::dvec3(p);
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+    }
+    Obb b;
+    b.axes = glm::mat3(axes);
+    b.center = glm::vec3(axes * ((lo + hi) * 0.5));
+    const glm::vec3 half = glm::vec3((hi - lo) * 0.5);
+    b.half = half + glm::vec3(roundingPad(maxAbs(b.center) + maxAbs(half)));
+    return b;
+}
+
+Obb obbFromAabb(const Aabb& b) {
+    if (b.empty()) return {};
+    return Obb{b.center(), glm::mat3(1.0f), b.extent() + glm::vec3(roundingPad(maxAbs(b.max) + maxAbs(b.min)))};
+}
+
+Sphere sphereAround(const Aabb& b) {
+    if (b.empty()) return {};
+    const glm::vec3 c = b.center();
+    const float r = glm::length(b.extent());
+    return Sphere{c, r + roundingPad(maxAbs(c) + r)};
+}
+
+Sphere sphereAround(const Obb& b) {
+    if (b.empty()) return {};
+    const float r = glm::length(b.half);
+    return Sphere{b.center, r + roundingPad(maxAbs(b.center) + r)};
+}
+
+Aabb aabbAround(const Obb& b) {
+    if (b.empty()) return {};
+    const glm::vec3 e = glm::abs(b.axes[0]) * b.half.x + glm::abs(b.axes[1]) * b.half.y +
+                        glm::abs(b.axes[2]) * b.half.z;
+    const glm::vec3 pad{roundingPad(maxAbs(b.center) + maxAbs(e))};
+    return Aabb{b.center - e - pad, b.center + e + pad};
+}
+
+Aabb aabbAround(const Sphere& s) {
+    if (s.empty()) return {};
+    const glm::vec3 pad{roundingPad(maxAbs(s.center) + s.radius)};
+    return Aabb{s.center - glm::vec3(s.radius) - pad, s.center + glm::vec3(s.radius) + pad};
+}
+
+Aabb transformAabb(const glm::mat4& m, const Aabb& b) {
+    if (b.empty()) return {};
+    const glm::vec3 c = glm::vec3(m * glm::vec4(b.center(), 1.0f));
+    const glm::vec3 e = b.extent();
+    const glm::mat3 a{m};
+    const glm::vec3 r = glm::abs(a[0]) * e.x + glm::abs(a[1]) * e.y + glm::abs(a[2]) * e.z;
+    const glm::vec3 pad{roundingPad(maxAbs(c) + maxAbs(r))};
+    return Aabb{c - r - pad, c + r + pad};
+}
+
+Sphere merge(const Sphere& a, const Sphere& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    const glm::dvec3 ca{a.center}, cb{b.center};
+    const double dist = glm::length(cb - ca);
+    if (dist + b.radius <= a.radius) return a;
+    if (dist + a.radius <= b.radius) return b;
+    const double r = (dist + a.radius + b.radius) * 0.5;
+    const glm::dvec3 c = ca + (cb - ca) * ((r - a.radius) / dist);
+    const float magnitude = maxAbs(glm::vec3(c)) + static_cast<float>(r);
+    return Sphere{glm::vec3(c), static_cast<float>(r) + roundingPad(magnitude)};
+}
+
+bool contains(const Aabb& outer, const Aabb& inner, float tolerance) {
+    if (inner.empty()) return true;
+    return glm::all(glm::lessThanEqual(outer.min - glm::vec3(tolerance), inner.min)) &&
+           glm::all(glm::greaterThanEqual(outer.max + glm::vec3(tolerance), inner.max));
+}
+
+bool contains(const Sphere& outer, const glm::vec3& p, float tolerance) {
+    return glm::length(glm::dvec3(p) - glm::dvec3(outer.center)) <= double(outer.radius) + tolerance;
+}
+
+bool contains(const Sphere& outer, const Sphere& inner, float tolerance) {
+    if (inner.empty()) return true;
+    const double d = glm::length(glm::dvec3(inner.center) - glm::dvec3(outer.center));
+    return d + inner.radius <= double(outer.radius) + tolerance;
+}
+
+bool contains(const Obb& outer, const glm::vec3& p, float tolerance) {
+    const glm::dvec3 d = glm::dvec3(p) - glm::dvec3(outer.center);
+    for (int k = 0; k < 3; ++k) {
+        if (std::fabs(glm::dot(d, glm::dvec3(outer.axes[k]))) > double(outer.half[k]) + tolerance)
+            return false;
+    }
+    return true;
+}
+
+bool contains(const Obb& outer, const Obb& inner, float tolerance) {
+    if (inner.empty()) return true;
+    for (int i = 0; i < 8; ++i)
+        if (!contains(outer, inner.corner(i), tolerance)) return false;
+    return true;
+}
+
+}  // namespace vfc

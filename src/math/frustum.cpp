@@ -1,0 +1,106 @@
+#include "math/frustum.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+namespace vfc {
+namespace {
+
+glm::dvec4 planeThrough(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& inside) {
+    glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+    double d = -glm::dot(n, a);
+    if (glm::dot(n, inside) + d > 0) n = -n, d = -d;  // outward: the inside point is negative
+    return {n, d};
+}
+
+Plane toFloat(const glm::dvec4& p) { return Plane{glm::vec3(p), static_cast<float>(p.w)}; }
+
+}  // namespace
+
+std::optional<std::string> makeFrustum(const CameraPose& poseIn, const Projection& proj, float coordinateBound,
+                                       Frustum& f) {
+    if (auto e = projectionError(proj)) return e;
+    if (auto e = poseError(poseIn)) return e;
+    CameraPose pose = poseIn;
+    pose.orientation = glm::normalize(pose.orientation);
+    f.pose = pose;
+    f.projection = proj;
+    f.exactView = pose.viewMatrix();
+
+    // Corners in view space, then world.
+    const double n = proj.nearDist, fa = proj.farDist, s = fa / n;
+    const glm::dmat4 viewToWorld = glm::inverse(f.exactView);
+    for (int i = 0; i < 8; ++i) {
+        const double x = (i & 1) ? proj.right : proj.left;
+        const double y = (i & 2) ? proj.top : proj.bottom;
+        const double k = (i & 4) ? s : 1.0;
+        f.exactCorners[i] = glm::dvec3(viewToWorld * glm::dvec4(x * k, y * k, -n * k, 1.0));
+    }
+    const auto& c = f.exactCorners;
+    glm::dvec3 inside{0.0};
+    for (const auto& p : c) inside += p * 0.125;
+    const glm::dvec3 eye = pose.position;
+    // Side planes pass through the eye (exactly, in real arithmetic) and two near corners.
+    f.exactPlanes[kLeft] = planeThrough(eye, c[0], c[2], inside);
+    f.exactPlanes[kRight] = planeThrough(eye, c[1], c[3], inside);
+    f.exactPlanes[kBottom] = planeThrough(eye, c[0], c[1], inside);
+    f.exactPlanes[kTop] = planeThrough(eye, c[2], c[3], inside);
+    const glm::dvec3 fwd = pose.forward();
+    f.exactPlanes[kNear] = glm::dvec4(-fwd, glm::dot(fwd, c[0]));
+    f.exactPlanes[kFar] = glm::dvec4(fwd, -glm::dot(fwd, c[4]));
+
+    // Rounding slack: every plane evaluation below is a handful of float operations on values
+    // bounded by M; their error is a few ulps of M. 32 ulps leaves a wide safety factor.
+    const double bound = std::max<double>(0.0, std::isfinite(coordinateBound) ? coordinateBound : 0.0);
+    const double magnitude = 2.0 * std::sqrt(3.0) * bound + glm::length(eye) + fa;
+    f.slack = static_cast<float>(32.0 * FLT_EPSILON * magnitude);
+    f.coordinateBound = static_cast<float>(bound);
+    for (int i = 0; i < kPlaneCount; ++i) {
+        f.planes[i] = toFloat(f.exactPlanes[i]);
+        f.absNormal[i] = glm::abs(f.planes[i].n);
+        for (int a = 0; a < 3; ++a) f.pVertexMax[i][a] = f.planes[i].n[a] >= 0.0f ? 1 : 0;
+        const glm::dvec3 vn = glm::dmat3(f.exactView) * glm::dvec3(f.exactPlanes[i]);
+        const double vd = f.exactPlanes[i].w + glm::dot(glm::dvec3(f.exactPlanes[i]), eye);
+        f.viewPlanes[i] = Plane{glm::vec3(vn), static_cast<float>(vd)};
+    }
+    f.view = glm::mat4(f.exactView);
+    const glm::dmat4 vp = proj.matrix() * f.exactView;
+    f.viewProjection = glm::mat4(vp);
+    // The clip-space baseline compares x, y, z against +-w; inflating w by clipGuard makes each
+    // comparison conservative by at least `slack` in world units plus its own rounding.
+    double rowLen = 0, rowNorm1 = 0;
+    for (int r = 0; r < 4; ++r) {
+        const glm::dvec3 row{vp[0][r], vp[1][r], vp[2][r]};
+        rowLen = std::max(rowLen, glm::length(row));
+        rowNorm1 = std::max(rowNorm1, std::fabs(row.x) + std::fabs(row.y) + std::fabs(row.z) + std::fabs(vp[3][r]));
+    }
+    f.clipGuard = static_cast<float>(2.0 * rowLen * f.slack + 32.0 * FLT_EPSILON * rowNorm1 * (bound + 1.0));
+
+    f.symmetric = proj.symmetric();
+    const double mid = (n + fa) * 0.5;
+    f.center = glm::vec3(eye + fwd * mid);
+    f.rightAxis = glm::vec3(pose.right());
+    f.upAxis = glm::vec3(pose.up());
+    f.forwardAxis = glm::vec3(fwd);
+    f.midDepth = static_cast<float>(mid);
+    f.halfDepth = static_cast<float>((fa - n) * 0.5);
+    double nearest = DBL_MAX;
+    for (const auto& p : f.exactPlanes) nearest = std::min(nearest, -(glm::dot(glm::dvec3(p), eye + fwd * mid) + p.w));
+    f.paperOctantRadius = static_cast<float>(nearest);
+    // tan of the half angles of a symmetric frustum; slope t / (1 + t) per axis, the smaller wins.
+    const double th = proj.right / n, tv = proj.top / n;
+    const double slope = std::min(th / (1 + th), tv / (1 + tv));
+    f.octantRadiusSlope = static_cast<float>(slope * (1.0 - 1e-5));  // shaved for rounding
+
+    auto opening = [](const glm::dvec4& a, const glm::dvec4& b) {
+        return M_PI - std::acos(std::clamp(glm::dot(glm::dvec3(a), glm::dvec3(b)), -1.0, 1.0));
+    };
+    f.horizontalOpening = opening(f.exactPlanes[kLeft], f.exactPlanes[kRight]);
+    f.verticalOpening = opening(f.exactPlanes[kBottom], f.exactPlanes[kTop]);
+    f.farCornerDistance = 0;
+    for (int i = 4; i < 8; ++i) f.farCornerDistance = std::max(f.farCornerDistance, glm::length(c[i] - eye));
+    return std::nullopt;
+}
+
+}  // namespace vfc

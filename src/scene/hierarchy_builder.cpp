@@ -1,0 +1,166 @@
+#include "scene/hierarchy_builder.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace vfc {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// A non-finite child makes its ancestors' volumes non-finite too: where its geometry is cannot be
+// known, so no ancestor may be culled either.
+void poison(Aabb& a, Obb& o, Sphere& s) {
+    a.min = a.max = glm::vec3(kNaN);
+    o.center = o.half = glm::vec3(kNaN);
+    s.center = glm::vec3(kNaN);
+    s.radius = kNaN;
+}
+
+float maxAbsCoordinate(const Aabb& b) {
+    return std::max({std::fabs(b.min.x), std::fabs(b.min.y), std::fabs(b.min.z), std::fabs(b.max.x),
+                     std::fabs(b.max.y), std::fabs(b.max.z)});
+}
+
+}  // namespace
+
+int32_t HierarchyBuilder::addGroup(int32_t parent, uint32_t payload) {
+    assert(parent < static_cast<int32_t>(nodes_.size()));
+    nodes_.push_back(Node{parent, false, 0, payload, {}, {}, {}});
+    return static_cast<int32_t>(nodes_.size() - 1);
+}
+
+int32_t HierarchyBuilder::addLeaf(int32_t parent, std::span<const glm::vec3> points, uint32_t triangles,
+                                  uint32_t payload) {
+    nodes_.push_back(Node{parent, true, triangles, payload, aabbFromPoints(points), obbFromPoints(points),
+                          sphereFromPoints(points)});
+    return static_cast<int32_t>(nodes_.size() - 1);
+}
+
+int32_t HierarchyBuilder::addLeafBox(int32_t parent, const Aabb& box, uint32_t triangles, uint32_t payload) {
+    return addLeafVolumes(parent, box, obbFromAabb(box), sphereAround(box), triangles, payload);
+}
+
+int32_t HierarchyBuilder::addLeafVolumes(int32_t parent, const Aabb& aabb, const Obb& obb, const Sphere& sphere,
+                                         uint32_t triangles, uint32_t payload) {
+    nodes_.push_back(Node{parent, true, triangles, payload, aabb, obb, sphere});
+    return static_cast<int32_t>(nodes_.size() - 1);
+}
+
+CullHierarchy HierarchyBuilder::build() const {
+    CullHierarchy h;
+    if (nodes_.empty()) return h;
+    std::vector<std::vector<int32_t>> children(nodes_.size());
+    for (size_t i = 1; i < nodes_.size(); ++i) {
+        assert(nodes_[i].parent >= 0 && nodes_[i].parent < static_cast<int32_t>(i));
+        children[nodes_[i].parent].push_back(static_cast<int32_t>(i));
+    }
+    const size_t n = nodes_.size();
+    h.subtreeEnd.resize(n);
+    h.parent.resize(n);
+    h.depth.resize(n);
+    h.aabb.resize(n);
+    h.obb.resize(n);
+    h.sphere.resize(n);
+    h.nodePayload.resize(n);
+    std::vector<uint32_t> triangles(n, 0);
+    std::vector<int32_t> order;  // depth-first position -> builder handle
+    order.reserve(n);
+    // Iterative pre-order walk (deep trees must not overflow the stack).
+    std::vector<std::pair<int32_t, int32_t>> stack{{0, -1}};  // (handle, parent position)
+    while (!stack.empty()) {
+        auto [handle, parentPos] = stack.back();
+        stack.pop_back();
+        const auto pos = static_cast<int32_t>(order.size());
+        order.push_back(handle);
+        h.parent[pos] = parentPos;
+        h.depth[pos] = parentPos < 0 ? 0 : static_cast<uint16_t>(h.depth[parentPos] + 1);
+        const auto& kids = children[handle];
+        for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.push_back({*it, pos});
+    }
+    // Subtree ends and volumes bottom-up: in pre-order, children follow their parent, so walking
+    // positions backwards sees every child before its parent.
+    for (int32_t pos = static_cast<int32_t>(n) - 1; pos >= 0; --pos) {
+        const Node& node = nodes_[order[pos]];
+        h.nodePayload[pos] = node.payload;
+        if (children[order[pos]].empty()) {
+            h.subtreeEnd[pos] = pos + 1;
+            h.aabb[pos] = node.aabb;
+            h.obb[pos] = node.obb;
+            h.sphere[pos] = node.sphere;
+            triangles[pos] = node.triangles;
+            if (!isFinite(node.aabb) || !isFinite(node.obb) || !isFinite(node.sphere)) {
+                poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
+            }
+            continue;
+        }
+        uint32_t end = pos + 1;
+        Aabb box;
+        Sphere sphere;
+        bool poisoned = false;
+        std::vector<glm::vec3> points;
+        // Children of `pos` are the nodes at pos + 1, then at each child's subtree end.
+        for (uint32_t c = pos + 1; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) {
+            end = h.subtreeEnd[c];
+            if (!isFinite(h.aabb[c]) || !isFinite(h.sphere[c]) || !isFinite(h.obb[c])) {
+                poisoned = true;
+                continue;
+            }
+            box.expand(h.aabb[c]);
+            sphere = merge(sphere, h.sphere[c]);
+            // The parent OBB must contain the child OBBs: fit it to their corners.
+            if (!h.obb[c].empty())
+                for (int k = 0; k < 8; ++k) points.push_back(h.obb[c].corner(k));
+        }
+        h.subtreeEnd[pos] = end;
+        h.aabb[pos] = box;
+        h.sphere[pos] = sphere;
+        h.obb[pos] = obbFromPoints(points);
+        // Prefer the AABB as the OBB when it is smaller: both contain the children.
+        const Obb asBox = obbFromAabb(box);
+        if (!asBox.empty() && (h.obb[pos].empty() || asBox.half.x * asBox.half.y * asBox.half.z <
+                                                         h.obb[pos].half.x * h.obb[pos].half.y * h.obb[pos].half.z))
+            h.obb[pos] = asBox;
+        if (poisoned) poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
+    }
+    // Leaf ordinals and triangle counts.
+    h.leafTriangles.clear();
+    for (uint32_t pos = 0; pos < n; ++pos)
+        if (h.subtreeEnd[pos] == pos + 1) h.leafTriangles.push_back(triangles[pos]);
+    finalizeHierarchy(h);
+    return h;
+}
+
+void finalizeHierarchy(CullHierarchy& h) {
+    const uint32_t n = h.nodeCount();
+    h.leafBegin.assign(n, 0);
+    h.leafEnd.assign(n, 0);
+    h.leafNode.clear();
+    for (uint32_t i = 0; i < n; ++i)
+        if (h.isLeaf(i)) h.leafNode.push_back(i);
+    if (h.leafTriangles.size() != h.leafNode.size()) h.leafTriangles.resize(h.leafNode.size(), 0);
+    // leafBegin of a node = number of leaves before it in depth-first order; leafEnd likewise at
+    // its subtree end.
+    std::vector<uint32_t> leavesBefore(n + 1, 0);
+    for (uint32_t i = 0; i < n; ++i) leavesBefore[i + 1] = leavesBefore[i] + (h.isLeaf(i) ? 1 : 0);
+    for (uint32_t i = 0; i < n; ++i) {
+        h.leafBegin[i] = leavesBefore[i];
+        h.leafEnd[i] = leavesBefore[h.subtreeEnd[i]];
+    }
+    h.leafTrianglePrefix.assign(h.leafNode.size() + 1, 0);
+    for (size_t l = 0; l < h.leafNode.size(); ++l) h.leafTrianglePrefix[l + 1] = h.leafTrianglePrefix[l] + h.leafTriangles[l];
+    h.maxDepth = 0;
+    h.coordinateBound = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+        h.maxDepth = std::max(h.maxDepth, h.depth[i]);
+        if (isFinite(h.aabb[i]) && !h.aabb[i].empty()) h.coordinateBound = std::max(h.coordinateBound, maxAbsCoordinate(h.aabb[i]));
+        if (isFinite(h.sphere[i]) && !h.sphere[i].empty())
+            h.coordinateBound = std::max(h.coordinateBound, maxAbsCoordinate(aabbAround(h.sphere[i])));
+        if (isFinite(h.obb[i]) && !h.obb[i].empty())
+            h.coordinateBound = std::max(h.coordinateBound, maxAbsCoordinate(aabbAround(h.obb[i])));
+    }
+}
+
+}  // namespace vfc

@@ -1,0 +1,51 @@
+#pragma once
+// Builds a CullHierarchy from a tree given in any order: leaves carry their geometry's points (or
+// a box), inner nodes get volumes that enclose their children. Used by the scene generators, the
+// glTF importer and tests.
+
+#include "scene/cull_hierarchy.h"
+
+#include <span>
+
+namespace vfc {
+
+class HierarchyBuilder {
+public:
+    static constexpr int32_t kNoParent = -1;
+
+    // An inner node (its volumes are computed from its children). Returns its handle.
+    int32_t addGroup(int32_t parent, uint32_t payload = 0);
+    // A leaf whose volumes are fitted to `points` (world space): tight AABB, PCA OBB and Ritter
+    // sphere. Empty `points` gives an empty leaf, which is never culled.
+    int32_t addLeaf(int32_t parent, std::span<const glm::vec3> points, uint32_t triangles, uint32_t payload = 0);
+    // A leaf whose geometry is exactly the box `box` (OBB = the box, sphere = circumscribed).
+    int32_t addLeafBox(int32_t parent, const Aabb& box, uint32_t triangles, uint32_t payload = 0);
+    // A leaf with explicit volumes; the caller guarantees each encloses the geometry.
+    int32_t addLeafVolumes(int32_t parent, const Aabb& aabb, const Obb& obb, const Sphere& sphere, uint32_t triangles,
+                           uint32_t payload = 0);
+
+    [[nodiscard]] size_t size() const { return nodes_.size(); }
+
+    // Lays the tree out depth-first (children in insertion order) and computes the inner volumes.
+    // Requires exactly one root (handle 0's tree); groups without children become empty leaves.
+    [[nodiscard]] CullHierarchy build() const;
+
+private:
+    struct Node {
+        int32_t parent;
+        bool leaf;
+        uint32_t triangles;
+        uint32_t payload;
+        Aabb aabb;
+        Obb obb;
+        Sphere sphere;
+    };
+    std::vector<Node> nodes_;
+};
+
+// Fills leafBegin/leafEnd, leafNode, triangle prefixes, maxDepth and coordinateBound from the
+// topology and volumes already in `h` (used by build() and by generators that write arrays
+// directly).
+void finalizeHierarchy(CullHierarchy& h);
+
+}  // namespace vfc

@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(unit)
+if(VFC_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+endif()

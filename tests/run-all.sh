@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Builds vfcview twice (optimized, and with AddressSanitizer + UBSan) and runs the whole test
+# suite in both trees. Long soaks and sweeps carry the ctest label "soak" and are left out here;
+# run them on purpose with: ctest --test-dir build -L soak
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$jobs"
+ctest --test-dir build --output-on-failure -j "$jobs" -LE soak
+
+# The sanitizer tree skips the benchmarks (timing under ASan means nothing).
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFC_SANITIZE=ON -DVFC_BUILD_BENCHMARKS=OFF
+cmake --build build-asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "soak|nosan"

@@ -1,0 +1,4 @@
+add_executable(vfc_unit_tests
+    bounds_test.cpp)
+target_link_libraries(vfc_unit_tests PRIVATE vfc_cull GTest::gtest_main)
+gtest_discover_tests(vfc_unit_tests DISCOVERY_TIMEOUT 60)
