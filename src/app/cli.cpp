@@ -1,5 +1,6 @@
 #include "app/cli.h"
 
+#include "app/subcommands.h"
 #include "cull/registry.h"
 
 #include <cstdio>
@@ -38,10 +39,17 @@ int usageError(const std::string& message) {
 
 int runCli(int argc, char** argv) {
     const std::vector<std::string_view> args(argv + 1, argv + argc);
+    if (!args.empty()) {
+        for (const Subcommand& sub : subcommands())
+            if (args[0] == sub.name) return sub.run(std::span<const std::string_view>(args).subspan(1));
+    }
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string_view a = args[i];
         if (a == "--help" || a == "-h") {
             std::fputs(kUsage, stdout);
+            if (!subcommands().empty()) std::fputs("\nSubcommands (vfcview NAME --help for each):\n", stdout);
+            for (const Subcommand& sub : subcommands())
+                std::printf("  %-16s %s\n", std::string(sub.name).c_str(), std::string(sub.summary).c_str());
             return 0;
         }
         if (a == "--version") {

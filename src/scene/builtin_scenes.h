@@ -1,0 +1,21 @@
+#pragma once
+// The built-in procedural scenes (deterministic from a seed): the paper's three factory cases and
+// a city for growth measurements. Implemented in src/scene/builtin/.
+
+#include "scene/scene.h"
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace vfc {
+
+inline constexpr std::string_view kDefaultSceneName = "factory";
+inline constexpr uint64_t kDefaultSceneSeed = 1;
+
+// "factory", "cell", "shopfloor", "city".
+[[nodiscard]] std::vector<std::string_view> builtinSceneNames();
+// Fills `out` and returns true when `name` is a built-in scene; false (out untouched) otherwise.
+bool makeBuiltinScene(std::string_view name, uint64_t seed, Scene& out);
+
+}  // namespace vfc

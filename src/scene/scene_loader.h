@@ -1,0 +1,23 @@
+#pragma once
+// One entry point for every scene source: a built-in name or a .gltf/.glb path.
+// Implemented in src/scene/gltf/ (it links both the importer and the built-in scenes).
+
+#include "scene/scene.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vfc {
+
+struct SceneLoadOptions {
+    uint64_t seed = 1;  // built-in scenes only
+};
+
+// Loads `nameOrPath` into `out`. Returns an error line naming the file and the reason on failure
+// (fatal problems); recoverable problems are appended to `warnings` and the scene loads.
+[[nodiscard]] std::optional<std::string> loadScene(std::string_view nameOrPath, const SceneLoadOptions& options,
+                                                   Scene& out, std::vector<std::string>& warnings);
+
+}  // namespace vfc
