@@ -18,13 +18,23 @@ namespace vfc {
 
 inline constexpr float kHotNaN = std::numeric_limits<float>::quiet_NaN();
 
-// Centre and radius of each node's bounding sphere, for the octant test.
-inline std::vector<glm::vec4> buildOctantSpheres(const CullHierarchy& h) {
+inline glm::vec4 hotSphere(const Sphere& s) {
+    return (s.empty() || !isFinite(s)) ? glm::vec4(kHotNaN) : glm::vec4(s.center, s.radius);
+}
+
+// The node spheres as (centre, radius).
+inline std::vector<glm::vec4> buildHotSpheres(const CullHierarchy& h) {
     std::vector<glm::vec4> out(h.nodeCount());
-    for (uint32_t i = 0; i < h.nodeCount(); ++i) {
-        const Sphere& s = h.sphere[i];
-        out[i] = (s.empty() || !isFinite(s)) ? glm::vec4(kHotNaN) : glm::vec4(s.center, s.radius);
-    }
+    for (uint32_t i = 0; i < h.nodeCount(); ++i) out[i] = hotSphere(h.sphere[i]);
+    return out;
+}
+
+// The octant test needs a sphere around the volume actually tested (the node's own sphere need
+// not contain its box): the circumscribed sphere of each node's box.
+template <class Box>
+std::vector<glm::vec4> buildCircumscribedSpheres(const std::vector<Box>& boxes) {
+    std::vector<glm::vec4> out(boxes.size());
+    for (size_t i = 0; i < boxes.size(); ++i) out[i] = hotSphere(sphereAround(boxes[i]));
     return out;
 }
 
@@ -41,7 +51,7 @@ struct AabbKind {
                 if (b.empty() || !isFinite(b)) box[i].fill(kHotNaN);
                 else box[i] = {b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z};
             }
-            sphere = buildOctantSpheres(h);
+            sphere = buildCircumscribedSpheres(h.aabb);
         }
     };
     template <bool kPrecomputedNp>
@@ -85,7 +95,7 @@ struct ObbKind {
                     box[i] = Box{b.center, {b.axes[0] * b.half.x, b.axes[1] * b.half.y, b.axes[2] * b.half.z}};
                 }
             }
-            sphere = buildOctantSpheres(h);
+            sphere = buildCircumscribedSpheres(h.obb);
         }
     };
     template <bool>
@@ -108,7 +118,7 @@ struct SphereKind {
     static constexpr bool kOctantNeedsRadiusCheck = false;
     struct Data {
         std::vector<glm::vec4> sphere;
-        void build(const CullHierarchy& h) { sphere = buildOctantSpheres(h); }
+        void build(const CullHierarchy& h) { sphere = buildHotSpheres(h); }
     };
     template <bool>
     static inline void extent(const Data& d, uint32_t i, const VfcFrame& fr, int p, float& lo, float& hi) {

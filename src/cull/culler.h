@@ -72,6 +72,9 @@ public:
     virtual void invalidate() = 0;
     // "vfc-aabb:pc,oct" style: the registry name plus the enabled options.
     [[nodiscard]] virtual std::string spec() const = 0;
+    // When `verdicts` is set, every cull with stats writes each visited node's Classification
+    // (as uint8_t) into it, kNotVisited (0xff) elsewhere. Null turns recording off.
+    virtual void recordVerdicts(std::vector<uint8_t>* verdicts) = 0;
 };
 
 // cull() with its wall time written to stats->cullMicros (when stats is given).

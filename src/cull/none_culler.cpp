@@ -14,6 +14,8 @@ public:
         if (stats) countVisible(*h_, out, *stats);
     }
     void invalidate() override {}
+    // Nothing is tested, so no node has a verdict.
+    void recordVerdicts(std::vector<uint8_t>*) override {}
     [[nodiscard]] std::string spec() const override { return "none"; }
 
 private:

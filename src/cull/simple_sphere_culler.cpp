@@ -10,10 +10,7 @@
 namespace vfc {
 namespace {
 
-struct SphereData {
-    std::vector<glm::vec4> sphere;
-    void build(const CullHierarchy& h) { sphere = buildOctantSpheres(h); }
-};
+using SphereData = SphereKind::Data;
 
 // Verdict from one plane distance; returns true when the sphere is OUTSIDE.
 struct PlaneVerdict {

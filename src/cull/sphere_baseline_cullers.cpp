@@ -8,10 +8,7 @@
 namespace vfc {
 namespace {
 
-struct SphereData {
-    std::vector<glm::vec4> sphere;
-    void build(const CullHierarchy& h) { sphere = buildOctantSpheres(h); }
-};
+using SphereData = SphereKind::Data;
 
 // Squared distance from p to segment [a, b].
 inline float segmentDistanceSq(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {

@@ -16,6 +16,7 @@ public:
         data_.build(h);
     }
     void invalidate() override {}
+    void recordVerdicts(std::vector<uint8_t>* v) override { topology_.verdicts = v; }
     [[nodiscard]] std::string spec() const override { return name_; }
     void cull(const Frustum& f, VisibleSet& out, CullStats* stats) override {
         if (stats) {

@@ -10,6 +10,9 @@
 
 namespace vfc {
 
+// Verdict entry of a node the traversal did not reach (pruned or accepted with an ancestor).
+inline constexpr uint8_t kNotVisited = 0xff;
+
 // What the traversal reads per node, 12 bytes, in depth-first order.
 struct NodeTopology {
     uint32_t subtreeEnd;
@@ -22,6 +25,9 @@ struct HotTopology {
     std::vector<uint32_t> leafEnd;  // read only for INSIDE subtrees
     const CullHierarchy* hierarchy = nullptr;
     std::vector<uint8_t> maskStack;  // one entry per depth, for masking
+    // When set, counting runs write each visited node's Classification here (others untouched):
+    // for the viewer's coloured bounding volumes and for tests.
+    std::vector<uint8_t>* verdicts = nullptr;
 
     void build(const CullHierarchy& h);
 };
@@ -36,12 +42,22 @@ inline void traverseHierarchy(HotTopology& topo, Test&& test, VisibleSet& out, C
     uint8_t* masks = topo.maskStack.data();
     if constexpr (kMasking) masks[0] = 0;
     uint64_t outside = 0, inside = 0, intersecting = 0;
+    uint8_t* verdicts = nullptr;
+    if constexpr (kCount) {
+        if (topo.verdicts) {
+            topo.verdicts->assign(n, kNotVisited);
+            verdicts = topo.verdicts->data();
+        }
+    }
     uint32_t i = 0;
     while (i < n) {
         const NodeTopology t = nodes[i];
         const uint8_t mask = kMasking ? masks[t.depth] : 0;
         uint8_t childMask = mask;
         const Classification r = test(i, mask, childMask);
+        if constexpr (kCount) {
+            if (verdicts) verdicts[i] = static_cast<uint8_t>(r);
+        }
         if (r == Classification::Outside) {
             if constexpr (kCount) ++outside;
             i = t.subtreeEnd;

@@ -26,6 +26,7 @@ public:
     void cull(const Frustum& f, VisibleSet& out, CullStats* stats) override;
     void invalidate() override;
     [[nodiscard]] std::string spec() const override;
+    void recordVerdicts(std::vector<uint8_t>* v) override { state_.topology.verdicts = v; }
     // Which options this kind supports (n/p indices only make sense for AABBs).
     static constexpr uint32_t kAllowedOptions =
         std::is_same_v<Kind, AabbKind> ? kAllVfcOptions : (kAllVfcOptions & ~kPrecomputedNp);

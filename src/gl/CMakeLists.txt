@@ -1,1 +1,60 @@
-# (empty until its first library lands)
+# OpenGL layer: contexts (GLFW window | OSMesa | EGL), the loader, shaders, the scene renderer,
+# readback and image files. GL is called only through glad's function pointers, loaded from the
+# current context's get-proc-address: libGL and libOSMesa in one binary bind direct calls to the
+# wrong library (toolchain.md), so nothing here links libGL.
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(glfw3 3.3 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# glad 2 loader for GL 4.5 core, generated at build time from Debian's python3-glad (offline:
+# --reproducible uses the packaged gl.xml). No extensions: everything we use is core.
+set(VFC_GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+add_custom_command(
+    OUTPUT ${VFC_GLAD_DIR}/src/gl.c ${VFC_GLAD_DIR}/include/glad/gl.h
+    COMMAND /usr/bin/python3 -m glad --quiet --api gl:core=4.5 --extensions= --out-path ${VFC_GLAD_DIR}
+            --reproducible c
+    COMMENT "Generating the glad GL 4.5 core loader"
+    VERBATIM)
+add_library(vfc_glad STATIC ${VFC_GLAD_DIR}/src/gl.c)
+target_include_directories(vfc_glad SYSTEM PUBLIC ${VFC_GLAD_DIR}/include)
+# Generated code: our warning flags are not its business.
+target_compile_options(vfc_glad PRIVATE -w)
+set_target_properties(vfc_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Shaders are embedded at build time, so the binary does not depend on the working directory.
+file(GLOB VFC_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+set(VFC_EMBEDDED_SHADERS ${CMAKE_BINARY_DIR}/generated/gl/embedded_shaders.inc)
+add_custom_command(
+    OUTPUT ${VFC_EMBEDDED_SHADERS}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${VFC_EMBEDDED_SHADERS} "-DFILES=${VFC_SHADER_FILES}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+    DEPENDS ${VFC_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+    COMMENT "Embedding shaders/*.glsl"
+    VERBATIM)
+
+add_library(vfc_gl STATIC
+    egl_context.cpp
+    gl_context.cpp
+    gl_loader.cpp
+    glfw_context.cpp
+    gpu_timer.cpp
+    image_file.cpp
+    osmesa_context.cpp
+    readback.cpp
+    render_target.cpp
+    renderer.cpp
+    scene_gpu.cpp
+    shader_program.cpp
+    shader_sources.cpp
+    ${VFC_EMBEDDED_SHADERS})
+target_include_directories(vfc_gl PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMAKE_BINARY_DIR}/generated)
+# libOSMesa is opened at run time (dlopen) rather than linked: GPU servers have no OSMesa, and a
+# hard dependency would stop the binary from starting there even for --backend egl. Its header
+# comes from pkg-config.
+target_include_directories(vfc_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(vfc_gl
+    PUBLIC vfc_scene vfc_cull vfc_glad
+    PRIVATE OpenGL::EGL glfw PkgConfig::STB ${CMAKE_DL_LIBS})

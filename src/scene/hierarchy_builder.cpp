@@ -118,8 +118,9 @@ CullHierarchy HierarchyBuilder::build() const {
         h.aabb[pos] = box;
         h.sphere[pos] = sphere;
         h.obb[pos] = obbFromPoints(points);
-        // Prefer the AABB as the OBB when it is smaller: both contain the children.
-        const Obb asBox = obbFromAabb(box);
+        // Prefer an axis-aligned box when it is smaller; it must hold the child OBBs, which can
+        // stick out of the child AABBs, so it is the box around their corners.
+        const Obb asBox = obbFromAabb(aabbFromPoints(points));
         if (!asBox.empty() && (h.obb[pos].empty() || asBox.half.x * asBox.half.y * asBox.half.z <
                                                          h.obb[pos].half.x * h.obb[pos].half.y * h.obb[pos].half.z))
             h.obb[pos] = asBox;

@@ -1,0 +1,45 @@
+#pragma once
+// A camera path: timed keyframes of camera-to-world poses, as recorded in the viewer, read from a
+// file, or made by a generator. The one in-memory form every path source and consumer shares.
+
+#include "math/camera_pose.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vfc {
+
+struct Keyframe {
+    double t = 0.0;             // seconds
+    CameraPose pose;            // camera-to-world, glTF convention (looks down -Z, +Y up)
+    std::optional<double> fovY;  // full vertical field of view in radians; none: keep the viewer's
+    friend bool operator==(const Keyframe&, const Keyframe&) = default;
+};
+
+struct CameraPath {
+    std::vector<Keyframe> keys;
+
+    [[nodiscard]] bool empty() const { return keys.empty(); }
+    [[nodiscard]] double startTime() const { return keys.empty() ? 0.0 : keys.front().t; }
+    [[nodiscard]] double endTime() const { return keys.empty() ? 0.0 : keys.back().t; }
+    [[nodiscard]] double duration() const { return endTime() - startTime(); }
+    friend bool operator==(const CameraPath&, const CameraPath&) = default;
+};
+
+// Why `k` cannot follow a keyframe at time `previousT` (or be the first one when previousT is
+// empty): non-finite values, a zero-length quaternion, a non-positive or non-finite fov, a time
+// that does not increase. Nothing when it is fine. The readers and the writer share these rules,
+// so that whatever is written can be read back.
+[[nodiscard]] std::optional<std::string> keyframeError(const Keyframe& k, std::optional<double> previousT);
+
+// The first problem of the whole path ("keyframe 3: time does not increase"), including "no
+// keyframes"; nothing when the path is valid.
+[[nodiscard]] std::optional<std::string> pathError(const CameraPath& path);
+
+// Unit-length orientation. Quaternions already unit to within rounding are returned bit for bit,
+// so that reading a written path gives back the same bits and poses that were bit-identical stay
+// bit-identical (TR coherency relies on both); others are normalized.
+[[nodiscard]] glm::dquat unitOrientation(const glm::dquat& q);
+
+}  // namespace vfc

@@ -1,0 +1,116 @@
+// CSV camera paths: `t,px,py,pz,qx,qy,qz,qw[,fov_y]`, fov_y in degrees.
+#include "camera/path_io.h"
+#include "camera/path_text.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+
+namespace vfc {
+namespace {
+
+constexpr std::array<std::string_view, 9> kColumns = {"t", "px", "py", "pz", "qx", "qy", "qz", "qw", "fov_y"};
+constexpr size_t kPoseColumns = 8;
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// Recognizes the header; returns the column count it announces (8 or 9), or 0.
+size_t headerColumns(std::string_view line) {
+    const auto fields = path_text::splitFields(line, ',');
+    if (fields.size() != kPoseColumns && fields.size() != kColumns.size()) return 0;
+    for (size_t i = 0; i < fields.size(); ++i)
+        if (fields[i] != kColumns[i]) return 0;
+    return fields.size();
+}
+
+std::string headerText(size_t columns) {
+    std::string s;
+    for (size_t i = 0; i < columns; ++i) (s += i ? "," : "") += kColumns[i];
+    return s;
+}
+
+// The degree value, printed with %.17g, whose conversion back to radians gives `radians` exactly
+// when one exists a few ulps around the plain conversion (otherwise the nearest, one ulp off).
+double degreesFor(double radians) {
+    const double plain = radians * kDegPerRad;
+    for (int offset : {0, 1, -1, 2, -2, 3, -3}) {
+        double candidate = plain;
+        for (int i = 0; i < std::abs(offset); ++i) candidate = std::nextafter(candidate, offset > 0 ? INFINITY : -INFINITY);
+        if (candidate * kRadPerDeg == radians) return candidate;
+    }
+    return plain;
+}
+
+void appendNumber(std::string& s, double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    s += buf;
+}
+
+}  // namespace
+
+std::optional<std::string> parseCsvPath(std::string_view text, std::string_view fileName, CameraPath& out) {
+    using path_text::located;
+    const auto lines = path_text::contentLines(text);
+    if (lines.empty()) return std::string(fileName) + ": empty camera path (no header, no keyframes)";
+    const size_t columns = headerColumns(lines[0].text);
+    if (columns == 0)
+        return located(fileName, lines[0].number,
+                       "expected the header '" + headerText(kPoseColumns) + "' (optionally ',fov_y'), got '" +
+                           std::string(lines[0].text) + "'");
+    if (lines.size() == 1) return located(fileName, lines[0].number, "camera path has a header but no keyframes");
+
+    CameraPath path;
+    path.keys.reserve(lines.size() - 1);
+    for (size_t li = 1; li < lines.size(); ++li) {
+        const path_text::Line& line = lines[li];
+        const auto fields = path_text::splitFields(line.text, ',');
+        if (fields.size() != columns)
+            return located(fileName, line.number,
+                           "expected " + std::to_string(columns) + " columns, got " + std::to_string(fields.size()));
+        std::array<double, 9> v{};
+        for (size_t c = 0; c < columns; ++c) {
+            if (c == kPoseColumns && fields[c].empty()) continue;  // this keyframe sets no fov
+            if (auto e = path_text::parseFinite(fields[c], v[c]))
+                return located(fileName, line.number, std::string(kColumns[c]) + ": " + *e);
+        }
+        Keyframe k;
+        k.t = v[0];
+        k.pose.position = {v[1], v[2], v[3]};
+        k.pose.orientation = glm::dquat(v[7], v[4], v[5], v[6]);
+        if (columns > kPoseColumns && !fields[kPoseColumns].empty()) k.fovY = v[kPoseColumns] * kRadPerDeg;
+        if (auto e = keyframeError(k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
+            return located(fileName, line.number, *e);
+        k.pose.orientation = unitOrientation(k.pose.orientation);
+        path.keys.push_back(k);
+    }
+    out = std::move(path);
+    return std::nullopt;
+}
+
+std::string formatCsvPath(const CameraPath& path) {
+    bool anyFov = false;
+    for (const Keyframe& k : path.keys) anyFov = anyFov || k.fovY.has_value();
+    std::string s = headerText(anyFov ? kColumns.size() : kPoseColumns) + "\n";
+    s.reserve(path.keys.size() * 200);
+    for (const Keyframe& k : path.keys) {
+        const glm::dvec3& p = k.pose.position;
+        const glm::dquat& q = k.pose.orientation;
+        const double v[8] = {k.t, p.x, p.y, p.z, q.x, q.y, q.z, q.w};
+        for (int i = 0; i < 8; ++i) {
+            if (i) s += ',';
+            appendNumber(s, v[i]);
+        }
+        if (anyFov) {
+            s += ',';
+            if (k.fovY) appendNumber(s, degreesFor(*k.fovY));
+        }
+        s += '\n';
+    }
+    return s;
+}
+
+}  // namespace vfc

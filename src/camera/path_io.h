@@ -1,0 +1,43 @@
+#pragma once
+// Camera path files. Errors come back as one line "FILE:LINE: reason" (or "FILE: reason"), never
+// as exceptions.
+//
+// CSV (README "Camera path format"): header `t,px,py,pz,qx,qy,qz,qw` or
+// `t,px,py,pz,qx,qy,qz,qw,fov_y`, then one keyframe per line; t in seconds, the camera-to-world
+// pose in the glTF camera convention (looks down -Z, +Y up), fov_y the full vertical field of
+// view in DEGREES (an empty fov_y cell: that keyframe does not set one).
+//
+// OSG `.path` (osgGA::AnimationPath, as osgviewer's 'z' recorder writes it): one control point
+// per line, `time px py pz qx qy qz qw`, whitespace separated. OSG records the inverse view
+// matrix, i.e. camera-to-world with the camera looking down its local -Z and +Y up, the same
+// camera convention as ours; world coordinates are taken as given (an OSG model is usually
+// Z-up, so the path fits the model it was recorded on, in whatever up axis that model uses).
+
+#include "camera/camera_path.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace vfc {
+
+// Parse the text of a file; `fileName` only appears in error messages.
+[[nodiscard]] std::optional<std::string> parseCsvPath(std::string_view text, std::string_view fileName,
+                                                      CameraPath& out);
+[[nodiscard]] std::optional<std::string> parseOsgPath(std::string_view text, std::string_view fileName,
+                                                      CameraPath& out);
+
+// CSV text that parseCsvPath reads back bit for bit (%.17g; fov_y converted through degrees is
+// exact to within one ulp of the radian value). The fov_y column is written when any keyframe
+// has one.
+[[nodiscard]] std::string formatCsvPath(const CameraPath& path);
+
+// Reads a file: `.path` (any case) as OSG, everything else as CSV.
+[[nodiscard]] std::optional<std::string> readCameraPath(const std::string& fileName, CameraPath& out);
+
+// Writes CSV through a temporary file in the same folder and a rename, so that a reader never
+// sees a half-written path. Refuses an invalid path (pathError) rather than write a file that
+// could not be read back.
+[[nodiscard]] std::optional<std::string> writeCsvPath(const CameraPath& path, const std::string& fileName);
+
+}  // namespace vfc

@@ -1,0 +1,41 @@
+// OSG animation paths (osgGA::AnimationPath::read/write): `time px py pz qx qy qz qw` per line.
+#include "camera/path_io.h"
+#include "camera/path_text.h"
+
+#include <array>
+
+namespace vfc {
+
+std::optional<std::string> parseOsgPath(std::string_view text, std::string_view fileName, CameraPath& out) {
+    using path_text::located;
+    constexpr std::array<const char*, 8> kNames = {"time", "px", "py", "pz", "qx", "qy", "qz", "qw"};
+    const auto lines = path_text::contentLines(text);
+    if (lines.empty()) return std::string(fileName) + ": empty camera path (no control points)";
+
+    CameraPath path;
+    path.keys.reserve(lines.size());
+    for (const path_text::Line& line : lines) {
+        const auto fields = path_text::splitFields(line.text, ' ');
+        if (fields.size() != kNames.size())
+            return located(fileName, line.number,
+                           "expected 8 numbers (time px py pz qx qy qz qw), got " + std::to_string(fields.size()));
+        std::array<double, 8> v{};
+        for (size_t c = 0; c < fields.size(); ++c)
+            if (auto e = path_text::parseFinite(fields[c], v[c]))
+                return located(fileName, line.number, std::string(kNames[c]) + ": " + *e);
+        Keyframe k;
+        k.t = v[0];
+        k.pose.position = {v[1], v[2], v[3]};
+        k.pose.orientation = glm::dquat(v[7], v[4], v[5], v[6]);
+        // OSG keeps control points in a map, so a repeated time silently replaces the earlier
+        // point there; here it is an error, like in CSV, so that no pose is dropped unnoticed.
+        if (auto e = keyframeError(k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
+            return located(fileName, line.number, *e);
+        k.pose.orientation = unitOrientation(k.pose.orientation);
+        path.keys.push_back(k);
+    }
+    out = std::move(path);
+    return std::nullopt;
+}
+
+}  // namespace vfc

@@ -1,0 +1,73 @@
+#include "camera/path_text.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace vfc::path_text {
+namespace {
+
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
+    while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+}  // namespace
+
+std::vector<Line> contentLines(std::string_view text) {
+    std::vector<Line> lines;
+    int number = 0;
+    while (!text.empty()) {
+        const size_t end = text.find('\n');
+        const std::string_view raw = text.substr(0, end);
+        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+        ++number;
+        const std::string_view line = trim(raw);
+        if (line.empty() || line.front() == '#') continue;
+        lines.push_back({number, line});
+    }
+    return lines;
+}
+
+std::vector<std::string_view> splitFields(std::string_view line, char separator) {
+    std::vector<std::string_view> fields;
+    if (separator == ' ') {
+        size_t i = 0;
+        while (i < line.size()) {
+            while (i < line.size() && isBlank(line[i])) ++i;
+            size_t j = i;
+            while (j < line.size() && !isBlank(line[j])) ++j;
+            if (j > i) fields.push_back(line.substr(i, j - i));
+            i = j;
+        }
+        return fields;
+    }
+    for (;;) {
+        const size_t end = line.find(separator);
+        fields.push_back(trim(line.substr(0, end)));
+        if (end == std::string_view::npos) return fields;
+        line.remove_prefix(end + 1);
+    }
+}
+
+std::optional<std::string> parseFinite(std::string_view field, double& out) {
+    // from_chars is locale-independent (a German locale must not turn "0.5" into an error) and
+    // reports exactly how much it consumed.
+    const char* first = field.data();
+    const char* last = field.data() + field.size();
+    if (first != last && *first == '+') ++first;  // written by some tools; from_chars rejects it
+    const auto [ptr, ec] = std::from_chars(first, last, out);
+    if (field.empty() || ec == std::errc::invalid_argument || ptr != last)
+        return "'" + std::string(field) + "' is not a number";
+    if (ec == std::errc::result_out_of_range || !std::isfinite(out))
+        return "'" + std::string(field) + "' is not a finite number";
+    return std::nullopt;
+}
+
+std::string located(std::string_view fileName, int line, std::string_view reason) {
+    return std::string(fileName) + ":" + std::to_string(line) + ": " + std::string(reason);
+}
+
+}  // namespace vfc::path_text

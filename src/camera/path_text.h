@@ -1,0 +1,29 @@
+#pragma once
+// Internal to the path readers: the line and number rules the CSV and OSG readers share, so that
+// both are equally strict and report problems the same way ("FILE:LINE: reason").
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vfc::path_text {
+
+struct Line {
+    int number = 0;        // 1-based, as an editor shows it
+    std::string_view text;  // without the line ending, trimmed of spaces and tabs
+};
+
+// Splits `text` into lines (LF or CRLF), dropping blank lines and lines whose first non-blank
+// character is '#'.
+[[nodiscard]] std::vector<Line> contentLines(std::string_view text);
+
+// Splits on `separator`, or on runs of spaces and tabs when it is ' '. Fields are trimmed.
+[[nodiscard]] std::vector<std::string_view> splitFields(std::string_view line, char separator);
+
+// A finite double spelled completely by `field` (no trailing characters), or the reason why not.
+[[nodiscard]] std::optional<std::string> parseFinite(std::string_view field, double& out);
+
+[[nodiscard]] std::string located(std::string_view fileName, int line, std::string_view reason);
+
+}  // namespace vfc::path_text

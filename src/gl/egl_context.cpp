@@ -1,0 +1,124 @@
+// EGL backend without a window system: the device platform (GPU servers, where there is no
+// OSMesa) or Mesa's surfaceless platform, 4.5 core, rendering into an FBO.
+#include "gl/gl_context.h"
+#include "gl/gl_loader.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <cstring>
+#include <vector>
+
+namespace vfc {
+namespace {
+
+template <typename Fn>
+Fn eglProc(const char* name) {
+    return reinterpret_cast<Fn>(eglGetProcAddress(name));
+}
+
+GlProc eglGlProc(const char* name) { return reinterpret_cast<GlProc>(eglGetProcAddress(name)); }
+
+bool hasExtension(const char* list, const char* ext) {
+    if (!list) return false;
+    const size_t n = std::strlen(ext);
+    for (const char* p = list; (p = std::strstr(p, ext)) != nullptr; p += n)
+        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
+    return false;
+}
+
+class EglContext final : public GlContext {
+public:
+    EglContext(EGLDisplay display, EGLContext context, std::string_view name)
+        : display_(display), context_(context), name_(name) {}
+    ~EglContext() override {
+        forgetGlFunctions(this);
+        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(display_, context_);
+        eglTerminate(display_);
+    }
+    std::string_view backendName() const override { return name_; }
+    bool makeCurrent() override {
+        if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) return false;
+        return loadGlFunctions(eglGlProc, this);
+    }
+
+private:
+    EGLDisplay display_;
+    EGLContext context_;
+    std::string_view name_;
+};
+
+struct DisplayChoice {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    std::string_view name;
+};
+
+// The first hardware device when `requireHardware`, else the first device of any kind, else
+// Mesa's surfaceless platform.
+DisplayChoice openDisplay(bool requireHardware, std::string& error) {
+    const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    auto getPlatformDisplay = eglProc<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
+    if (!getPlatformDisplay || !hasExtension(clientExts, "EGL_EXT_platform_base")) {
+        error = "egl: EGL_EXT_platform_base is not supported";
+        return {};
+    }
+    auto queryDevices = eglProc<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
+    auto queryDeviceString = eglProc<PFNEGLQUERYDEVICESTRINGEXTPROC>("eglQueryDeviceStringEXT");
+    EGLint count = 0;
+    if (queryDevices && hasExtension(clientExts, "EGL_EXT_platform_device") && queryDevices(0, nullptr, &count) &&
+        count > 0) {
+        std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
+        queryDevices(count, devices.data(), &count);
+        for (EGLDeviceEXT d : devices) {
+            const char* exts = queryDeviceString ? queryDeviceString(d, EGL_EXTENSIONS) : nullptr;
+            if (requireHardware && hasExtension(exts, "EGL_MESA_device_software")) continue;
+            EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, d, nullptr);
+            if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, nullptr, nullptr)) return {dpy, "egl-device"};
+        }
+    }
+    if (requireHardware) {
+        error = "egl: no hardware EGL device";
+        return {};
+    }
+    if (hasExtension(clientExts, "EGL_MESA_platform_surfaceless")) {
+        EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, nullptr, nullptr)) return {dpy, "egl-surfaceless"};
+    }
+    error = "egl: neither an EGL device nor Mesa's surfaceless platform could be initialized";
+    return {};
+}
+
+}  // namespace
+
+std::unique_ptr<GlContext> createEglContext(bool requireHardware, std::string& error) {
+    const DisplayChoice choice = openDisplay(requireHardware, error);
+    if (choice.display == EGL_NO_DISPLAY) return nullptr;
+    EGLDisplay dpy = choice.display;
+    auto fail = [&](const char* why) -> std::unique_ptr<GlContext> {
+        error = std::string("egl: ") + why;
+        eglTerminate(dpy);
+        return nullptr;
+    };
+    if (!hasExtension(eglQueryString(dpy, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context"))
+        return fail("EGL_KHR_surfaceless_context is not supported");
+    if (!eglBindAPI(EGL_OPENGL_API)) return fail("eglBindAPI(EGL_OPENGL_API) failed");
+    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint configs = 0;
+    const bool haveConfig = eglChooseConfig(dpy, configAttribs, &config, 1, &configs) && configs > 0;
+    const bool noConfig = hasExtension(eglQueryString(dpy, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
+    if (!haveConfig && !noConfig) return fail("no EGL config renders OpenGL");
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    EGLContext ctx = eglCreateContext(dpy, haveConfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttribs);
+    if (ctx == EGL_NO_CONTEXT) return fail("eglCreateContext refused a 4.5 core context");
+    auto c = std::make_unique<EglContext>(dpy, ctx, choice.name);
+    if (!c->makeCurrent()) {
+        error = "egl: the context could not be made current or lacks GL 3.3 core entry points";
+        return nullptr;
+    }
+    return c;
+}
+
+}  // namespace vfc

@@ -1,0 +1,40 @@
+#include "gl/image_file.h"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <cstring>
+
+namespace vfc {
+namespace {
+void appendBytes(void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<uint8_t>*>(context);
+    const auto* p = static_cast<const uint8_t*>(data);
+    out->insert(out->end(), p, p + size);
+}
+}  // namespace
+
+std::vector<uint8_t> encodePng(const Image& img) {
+    std::vector<uint8_t> out;
+    if (img.width <= 0 || img.height <= 0) return out;
+    if (!stbi_write_png_to_func(appendBytes, &out, img.width, img.height, 4, img.rgba.data(), img.width * 4))
+        out.clear();
+    return out;
+}
+
+std::optional<Image> readPng(const std::string& path, std::string& error) {
+    int w = 0, h = 0, channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+    if (!data) {
+        error = path + ": " + (stbi_failure_reason() ? stbi_failure_reason() : "cannot read the image");
+        return std::nullopt;
+    }
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.rgba.assign(data, data + static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
+    stbi_image_free(data);
+    return img;
+}
+
+}  // namespace vfc

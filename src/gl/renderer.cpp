@@ -1,0 +1,82 @@
+#include "gl/renderer.h"
+
+#include "gl/gl_loader.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <chrono>
+#include <limits>
+
+namespace vfc {
+
+bool Renderer::init(const Scene& scene, std::string& error) {
+    if (!program_.build("scene.vert.glsl", "scene.frag.glsl", error)) return false;
+    if (!gpu_.upload(scene, error)) return false;
+    scene_ = &scene;
+    u_ = {program_.uniform("uViewProjection"), program_.uniform("uModel"),    program_.uniform("uNormalMatrix"),
+          program_.uniform("uBaseColor"),      program_.uniform("uHasTexture"), program_.uniform("uTexture"),
+          program_.uniform("uLightDir")};
+    timer_.init(!currentGlInfo().softwareRenderer());
+    return true;
+}
+
+void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
+                    const Projection& projection, DrawCounters& counters) {
+    const auto t0 = std::chrono::steady_clock::now();
+    timer_.begin();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glClearColor(0.62f, 0.68f, 0.75f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    program_.use();
+    gpu_.bind();
+    const glm::mat4 viewProjection{projection.matrix() * pose.viewMatrix()};
+    glUniformMatrix4fv(u_.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
+    const glm::vec3 lightDir = glm::normalize(glm::vec3(0.35f, 0.85f, 0.4f));
+    glUniform3fv(u_.lightDir, 1, glm::value_ptr(lightDir));
+    glUniform1i(u_.texture, 0);
+    glActiveTexture(GL_TEXTURE0);
+
+    const Scene& scene = *scene_;
+    // State is set only when it changes between consecutive draw items.
+    uint32_t lastTransform = std::numeric_limits<uint32_t>::max();
+    uint32_t lastMaterial = std::numeric_limits<uint32_t>::max();
+    uint64_t drawCalls = 0, triangles = 0;
+    for (const LeafRange& r : visible.ranges()) {
+        for (uint32_t leaf = r.begin; leaf < r.end; ++leaf) {
+            for (uint32_t k = h.leafDrawBegin[leaf]; k < h.leafDrawBegin[leaf + 1]; ++k) {
+                const DrawItem& d = scene.drawItems[h.leafDrawItems[k]];
+                if (d.indexCount == 0) continue;
+                if (d.transform != lastTransform) {
+                    const auto& t = gpu_.transforms()[d.transform];
+                    glUniformMatrix4fv(u_.model, 1, GL_FALSE, glm::value_ptr(t.model));
+                    glUniformMatrix3fv(u_.normalMatrix, 1, GL_FALSE, glm::value_ptr(t.normal));
+                    lastTransform = d.transform;
+                }
+                if (d.material != lastMaterial) {
+                    const Material& m = scene.materials[d.material];
+                    glUniform4fv(u_.baseColor, 1, glm::value_ptr(m.baseColor));
+                    const uint32_t tex = gpu_.texture(m.texture);
+                    glUniform1i(u_.hasTexture, tex != 0);
+                    if (tex) glBindTexture(GL_TEXTURE_2D, tex);
+                    lastMaterial = d.material;
+                }
+                glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(d.indexCount), GL_UNSIGNED_INT,
+                                         reinterpret_cast<const void*>(uintptr_t{d.firstIndex} * sizeof(uint32_t)),
+                                         static_cast<GLint>(d.baseVertex));
+                ++drawCalls;
+                triangles += d.indexCount / 3;
+            }
+        }
+    }
+    glBindVertexArray(0);
+    timer_.end();
+    counters.drawCalls = drawCalls;
+    counters.triangles = triangles;
+    counters.submitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace vfc

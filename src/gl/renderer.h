@@ -1,0 +1,48 @@
+#pragma once
+// Draws a scene's visible leaves. The renderer knows scenes and visible sets, never cullers: it
+// draws the draw items of the given leaves in ascending leaf order, so culling can never change a
+// pixel (an invisible item contributes no fragments, and the order of the others is the same).
+
+#include "cull/culler.h"
+#include "gl/gpu_timer.h"
+#include "gl/scene_gpu.h"
+#include "gl/shader_program.h"
+#include "math/camera_pose.h"
+#include "scene/scene.h"
+
+#include <optional>
+#include <string>
+
+namespace vfc {
+
+struct DrawCounters {
+    uint64_t drawCalls = 0;
+    uint64_t triangles = 0;     // submitted
+    double submitMs = 0.0;      // CPU time issuing the draw calls
+};
+
+class Renderer {
+public:
+    // Builds the shaders and uploads `scene` into the current context; `scene` must outlive the
+    // renderer. False with a one-line `error`.
+    bool init(const Scene& scene, std::string& error);
+    [[nodiscard]] bool gpuTimingAvailable() const { return timer_.available(); }
+
+    // Clears the bound framebuffer and draws the leaves of `visible` (leaf ordinals of `h`, which
+    // must be one of the scene's hierarchies) as seen from `pose` through `projection`.
+    void draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
+              const Projection& projection, DrawCounters& counters);
+    // The latest GPU time (see GpuTimer::latestMs).
+    [[nodiscard]] std::optional<double> gpuMs(bool wait) { return timer_.latestMs(wait); }
+
+private:
+    const Scene* scene_ = nullptr;
+    SceneGpu gpu_;
+    ShaderProgram program_;
+    GpuTimer timer_;
+    struct Uniforms {
+        int32_t viewProjection, model, normalMatrix, baseColor, hasTexture, texture, lightDir;
+    } u_{};
+};
+
+}  // namespace vfc

@@ -1,0 +1,95 @@
+#include "gl/scene_gpu.h"
+
+#include "gl/gl_loader.h"
+
+#include <cstddef>
+
+namespace vfc {
+
+std::string validateSceneGeometry(const Scene& scene) {
+    for (size_t i = 0; i < scene.drawItems.size(); ++i) {
+        const DrawItem& d = scene.drawItems[i];
+        const std::string item = "draw item " + std::to_string(i);
+        if (uint64_t{d.firstIndex} + d.indexCount > scene.indices.size()) return item + ": index range out of bounds";
+        if (d.indexCount % 3 != 0) return item + ": index count is not a multiple of 3";
+        for (uint32_t k = d.firstIndex; k < d.firstIndex + d.indexCount; ++k)
+            if (uint64_t{d.baseVertex} + scene.indices[k] >= scene.vertices.size())
+                return item + ": vertex index out of bounds";
+        if (d.material >= scene.materials.size()) return item + ": material out of range";
+        if (d.transform >= scene.transforms.size()) return item + ": transform out of range";
+        const int32_t tex = scene.materials[d.material].texture;
+        if (tex >= 0 && static_cast<size_t>(tex) >= scene.textures.size()) return item + ": texture out of range";
+    }
+    for (const Texture& t : scene.textures)
+        if (t.rgba.size() != size_t{t.width} * t.height * 4) return "texture '" + t.name + "': pixel data has the wrong size";
+    return {};
+}
+
+SceneGpu::~SceneGpu() { destroy(); }
+
+void SceneGpu::destroy() {
+    if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    textures_.clear();
+    if (ibo_) glDeleteBuffers(1, &ibo_);
+    if (vbo_) glDeleteBuffers(1, &vbo_);
+    if (vao_) glDeleteVertexArrays(1, &vao_);
+    vao_ = vbo_ = ibo_ = 0;
+}
+
+bool SceneGpu::upload(const Scene& scene, std::string& error) {
+    error = validateSceneGeometry(scene);
+    if (!error.empty()) {
+        error = "scene '" + scene.name + "': " + error;
+        return false;
+    }
+    destroy();
+    glGenVertexArrays(1, &vao_);
+    glBindVertexArray(vao_);
+    glGenBuffers(1, &vbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.vertices.size() * sizeof(Vertex)),
+                 scene.vertices.data(), GL_STATIC_DRAW);
+    glGenBuffers(1, &ibo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.indices.size() * sizeof(uint32_t)),
+                 scene.indices.data(), GL_STATIC_DRAW);
+    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, uv)));
+    glBindVertexArray(0);
+
+    textures_.resize(scene.textures.size());
+    if (!textures_.empty()) glGenTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    for (size_t i = 0; i < scene.textures.size(); ++i) {
+        const Texture& t = scene.textures[i];
+        glBindTexture(GL_TEXTURE_2D, textures_[i]);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, static_cast<GLsizei>(t.width), static_cast<GLsizei>(t.height), 0,
+                     GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+
+    transforms_.clear();
+    transforms_.reserve(scene.transforms.size());
+    for (const glm::mat4& m : scene.transforms)
+        transforms_.push_back({m, glm::transpose(glm::inverse(glm::mat3(m)))});
+    if (glGetError() != GL_NO_ERROR) {
+        error = "scene '" + scene.name + "': uploading the geometry failed (out of GPU memory?)";
+        destroy();
+        return false;
+    }
+    return true;
+}
+
+void SceneGpu::bind() const { glBindVertexArray(vao_); }
+
+}  // namespace vfc

@@ -1,0 +1,82 @@
+#include "gl/shader_program.h"
+
+#include "gl/gl_loader.h"
+#include "gl/shader_sources.h"
+
+#include <vector>
+
+namespace vfc {
+namespace {
+
+std::string infoLog(GLuint object, bool program) {
+    GLint length = 0;
+    program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length) : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(static_cast<size_t>(length > 1 ? length : 1));
+    program ? glGetProgramInfoLog(object, length, nullptr, log.data())
+            : glGetShaderInfoLog(object, length, nullptr, log.data());
+    std::string s(log.data());
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    for (char& c : s)
+        if (c == '\n') c = ' ';  // one-line errors
+    return s;
+}
+
+GLuint compile(GLenum stage, std::string_view file, std::string& error) {
+    const std::string_view source = embeddedShader(file);
+    if (source.empty()) {
+        error = "shader " + std::string(file) + " is not embedded in this build";
+        return 0;
+    }
+    const GLuint shader = glCreateShader(stage);
+    const char* text = source.data();
+    const GLint length = static_cast<GLint>(source.size());
+    glShaderSource(shader, 1, &text, &length);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        error = "shaders/" + std::string(file) + ": " + infoLog(shader, false);
+        glDeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+}  // namespace
+
+ShaderProgram::~ShaderProgram() {
+    if (program_) glDeleteProgram(program_);
+}
+
+bool ShaderProgram::build(std::string_view vertexFile, std::string_view fragmentFile, std::string& error) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, error);
+    if (!vs) return false;
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragmentFile, error);
+    if (!fs) {
+        glDeleteShader(vs);
+        return false;
+    }
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        error = "linking shaders/" + std::string(vertexFile) + " + " + std::string(fragmentFile) + ": " +
+                infoLog(program, true);
+        glDeleteProgram(program);
+        return false;
+    }
+    if (program_) glDeleteProgram(program_);
+    program_ = program;
+    return true;
+}
+
+void ShaderProgram::use() const { glUseProgram(program_); }
+
+int32_t ShaderProgram::uniform(const char* name) const { return glGetUniformLocation(program_, name); }
+
+}  // namespace vfc

@@ -1,0 +1,191 @@
+// Temporal optimizations over long camera paths: on random hierarchies and >= 10^4 frames mixing
+// pure rotation about each axis, pure translation, combined motion, pauses, projection changes
+// and accumulated rotations past the TR bound, every culler configuration
+// - never hides a leaf that the exact reference sees (the first-order bug),
+// - returns its BV kind's basic-test visible set, or the documented relation:
+//   plane-coherency, masking, n/p indices: identical; octant test on boxes: a superset (it skips
+//   the inner planes); octant test on spheres: identical; TR coherency: a subset of the same
+//   configuration without TR (it may prove OUTSIDE what the basic test only calls intersecting),
+//   never smaller than the exact set.
+#include "cull_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+namespace vfc::test {
+namespace {
+
+CullHierarchy randomTree(Rng& rng, int leaves) {
+    HierarchyBuilder b;
+    std::vector<int32_t> groups{b.addGroup(HierarchyBuilder::kNoParent)};
+    std::vector<glm::dvec3> centers{glm::dvec3(0)};
+    std::vector<double> spans{100};
+    while (static_cast<int>(groups.size()) < leaves / 4) {  // nested clusters
+        const int parent = rng.below(static_cast<int>(groups.size()));
+        groups.push_back(b.addGroup(groups[parent]));
+        centers.push_back(centers[parent] + rng.unitVector() * spans[parent] * 0.5);
+        spans.push_back(spans[parent] * 0.4);
+    }
+    for (int i = 0; i < leaves; ++i) {
+        const int g = rng.below(static_cast<int>(groups.size()));
+        const glm::dvec3 c = centers[g] + rng.unitVector() * spans[g] * rng.uniform();
+        std::vector<glm::vec3> pts;
+        const double size = rng.logUniform(0.05, 8);
+        for (int k = 0; k < 8; ++k) pts.emplace_back(c + rng.unitVector() * size * rng.uniform());
+        b.addLeaf(groups[g], pts, 12);
+    }
+    return b.build();
+}
+
+// A camera path of `frames` steps built from segments of one kind of motion each.
+struct PathStep {
+    CameraPose pose;
+    Projection projection;
+};
+
+std::vector<PathStep> mixedPath(Rng& rng, int frames) {
+    std::vector<PathStep> path;
+    CameraPose pose;
+    pose.position = glm::dvec3(0, 0, 60);
+    Projection proj = Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, 300);
+    const glm::dvec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    while (static_cast<int>(path.size()) < frames) {
+        const int kind = rng.below(8);
+        const int length = 5 + rng.below(120);
+        const int axis = rng.below(3);
+        // Step sizes from tiny to large; "long" rotation segments exceed 180 deg - fov in total.
+        const double angle = (rng.below(2) ? 1 : -1) * (kind == 6 ? glm::radians(6.0) : rng.logUniform(1e-6, 0.05));
+        const glm::dvec3 move = rng.unitVector() * rng.logUniform(1e-5, 2.0);
+        for (int s = 0; s < length && static_cast<int>(path.size()) < frames; ++s) {
+            switch (kind) {
+                case 0: case 1: case 6:  // pure rotation about one camera axis: position untouched
+                    pose.orientation = pose.orientation * glm::angleAxis(angle, axes[axis]);
+                    break;
+                case 2: case 3:  // pure translation: orientation untouched
+                    pose.position += move;
+                    break;
+                case 4:  // combined motion
+                    pose.position += move;
+                    pose.orientation = pose.orientation * glm::angleAxis(angle, glm::normalize(glm::dvec3(1, 2, 3)));
+                    break;
+                case 5:  // pause
+                    break;
+                default:  // zoom: the projection changes, which must invalidate TR caches
+                    proj = Projection::perspective(glm::radians(rng.uniform(20, 100)), 16.0 / 9.0, 0.1, 300);
+                    break;
+            }
+            // Keep the camera near the scene so that there is something to cull.
+            if (glm::length(pose.position) > 150) pose.position *= 0.5;
+            path.push_back({pose, proj});
+        }
+    }
+    return path;
+}
+
+struct Configuration {
+    std::string spec;
+    std::unique_ptr<Culler> culler;
+    int kind;
+    uint32_t options;
+    std::string reference;  // spec whose visible set this one is compared with
+    enum class Relation { Equal, Superset, Subset, None } relation;
+    CullStats total;
+};
+
+std::vector<Configuration> configurations() {
+    std::vector<Configuration> out;
+    for (const std::string& spec : allCullerSpecs()) {
+        Configuration c{spec, mustCreate(spec), volumeKindOf(spec), 0, "", Configuration::Relation::None, {}};
+        const size_t colon = spec.find(':');
+        const std::string name = spec.substr(0, colon);
+        if (name.starts_with("vfc-")) {
+            std::string error;
+            const CullerInfo* info = findCuller(name);
+            c.options = colon == std::string::npos ? 0 : *parseVfcOptions(spec.substr(colon + 1), info->options, error);
+            if (c.options & kTrCoherency) {
+                const std::string rest = formatVfcOptions(c.options & ~kTrCoherency);
+                c.reference = rest.empty() ? name : name + ":" + rest;
+                c.relation = Configuration::Relation::Subset;
+            } else if ((c.options & kOctant) && name != "vfc-sphere") {
+                c.reference = name;
+                c.relation = Configuration::Relation::Superset;
+            } else if (c.options) {
+                c.reference = name;
+                c.relation = Configuration::Relation::Equal;
+            }
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+TEST(CullPaths, TemporalOptimizationsKeepTheirDocumentedRelation) {
+    Rng rng(7);
+    const CullHierarchy h = randomTree(rng, 300);
+    ASSERT_FALSE(h.validate()) << *h.validate();
+    const std::vector<PathStep> path = mixedPath(rng, 10000);
+    std::vector<Configuration> configs = configurations();
+    for (auto& c : configs) c.culler->bind(h);
+    std::map<std::string, std::vector<uint32_t>> visible;
+    VisibleSet set;
+    uint64_t failures = 0;
+    for (size_t frame = 0; frame < path.size(); ++frame) {
+        Frustum f;
+        ASSERT_FALSE(makeFrustum(path[frame].pose, path[frame].projection, h.coordinateBound, f));
+        // Exact visibility per leaf and kind, computed on demand.
+        std::vector<std::array<int8_t, 3>> exact(h.leafCount(), {-1, -1, -1});
+        auto exactlyVisible = [&](uint32_t leaf, int kind) {
+            int8_t& e = exact[leaf][kind];
+            // An empty leaf (a group without children) has no geometry to hide.
+            if (e < 0) e = !h.aabb[h.leafNode[leaf]].empty() && exactFor(kind, f, h, h.leafNode[leaf]) != Classification::Outside;
+            return e == 1;
+        };
+        for (auto& c : configs) {
+            CullStats stats;
+            c.culler->cull(f, set, &stats);
+            c.total += stats;
+            visible[c.spec] = set.leaves();
+            if (c.kind < 0) continue;
+            const auto& v = visible[c.spec];
+            for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
+                if (!std::binary_search(v.begin(), v.end(), leaf) && exactlyVisible(leaf, c.kind) && failures++ < 10)
+                    ADD_FAILURE() << c.spec << " hid exactly visible leaf " << leaf << " at frame " << frame;
+            }
+        }
+        for (const auto& c : configs) {
+            if (c.relation == Configuration::Relation::None) continue;
+            const auto& mine = visible[c.spec];
+            const auto& ref = visible[c.reference];
+            bool ok = true;
+            switch (c.relation) {
+                case Configuration::Relation::Equal: ok = mine == ref; break;
+                case Configuration::Relation::Superset: ok = std::includes(mine.begin(), mine.end(), ref.begin(), ref.end()); break;
+                case Configuration::Relation::Subset: ok = std::includes(ref.begin(), ref.end(), mine.begin(), mine.end()); break;
+                case Configuration::Relation::None: break;
+            }
+            if (!ok && failures++ < 10)
+                ADD_FAILURE() << c.spec << " breaks its relation to " << c.reference << " at frame " << frame << " ("
+                              << mine.size() << " vs " << ref.size() << " leaves)";
+        }
+    }
+    EXPECT_EQ(failures, 0u);
+    // Each optimization must actually engage on this path, or the test proves nothing.
+    for (const auto& c : configs) {
+        if (c.options & kPlaneCoherency) EXPECT_GT(c.total.coherencyHits, 0u) << c.spec;
+        if (c.options & kOctant) EXPECT_GT(c.total.octantUses, 0u) << c.spec;
+        if (c.options & kMasking) EXPECT_GT(c.total.maskedPlanes, 0u) << c.spec;
+        if (c.options & kTrCoherency) EXPECT_GT(c.total.trEarlyOuts, 0u) << c.spec;
+    }
+    for (const char* spec : {"vfc-aabb", "vfc-aabb:pc,tr", "vfc-aabb:pc,oct,mask,tr,np", "vfc-sphere:pc,oct"}) {
+        const auto& c = *std::find_if(configs.begin(), configs.end(), [&](const auto& x) { return x.spec == spec; });
+        std::printf("%-28s tests/frame %7.1f  pc hits %7.1f  octant %7.1f  masked %7.1f  tr outs %7.1f\n", spec,
+                    double(c.total.planeTests) / path.size(), double(c.total.coherencyHits) / path.size(),
+                    double(c.total.octantUses) / path.size(), double(c.total.maskedPlanes) / path.size(),
+                    double(c.total.trEarlyOuts) / path.size());
+    }
+}
+
+}  // namespace
+}  // namespace vfc::test

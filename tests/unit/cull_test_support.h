@@ -1,0 +1,163 @@
+#pragma once
+// Shared helpers for the culler tests: deterministic random frusta, volumes and hierarchies,
+// and the list of every culler configuration (every registry entry, every option combination).
+
+#include "cull/culler.h"
+#include "cull/registry.h"
+#include "cull/vfc_options.h"
+#include "math/exact_classify.h"
+#include "scene/hierarchy_builder.h"
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vfc::test {
+
+// splitmix64: identical sequences on every standard library.
+class Rng {
+public:
+    explicit Rng(uint64_t seed) : state_(seed) {}
+    uint64_t next() {
+        uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+    double uniform() { return double(next() >> 11) * (1.0 / 9007199254740992.0); }  // [0, 1)
+    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+    double logUniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
+    int below(int n) { return static_cast<int>(next() % static_cast<uint64_t>(n)); }
+    glm::dvec3 unitVector() {
+        for (;;) {
+            glm::dvec3 v{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
+            const double l = glm::length(v);
+            if (l > 1e-3 && l <= 1) return v / l;
+        }
+    }
+    glm::dquat rotation() {
+        const glm::dvec3 axis = unitVector();
+        return glm::angleAxis(uniform(0, 2 * M_PI), axis);
+    }
+
+private:
+    uint64_t state_;
+};
+
+// A random camera: sometimes off-axis, sometimes far from the origin, with fovs from 1 to 170
+// degrees and near/far ratios up to 1e5.
+inline Frustum randomFrustum(Rng& rng, float coordinateBound, bool farFromOrigin, bool allowAsymmetric = true) {
+    CameraPose pose;
+    const double offset = farFromOrigin ? 1e5 : 0.0;
+    pose.position = glm::dvec3(offset) + rng.unitVector() * rng.uniform(0, 100);
+    pose.orientation = rng.rotation();
+    const double nearDist = rng.logUniform(1e-3, 10);
+    const double farDist = nearDist * rng.logUniform(2, 1e5);
+    const double fov = glm::radians(rng.uniform(1, 170));
+    Projection proj = Projection::perspective(fov, rng.logUniform(0.2, 5), nearDist, farDist);
+    if (allowAsymmetric && rng.below(3) == 0) {
+        const double w = proj.right - proj.left, h = proj.top - proj.bottom;
+        const double sx = rng.uniform(-0.9, 0.9) * w, sy = rng.uniform(-0.9, 0.9) * h;
+        proj.left += sx, proj.right += sx, proj.bottom += sy, proj.top += sy;
+    }
+    Frustum f;
+    const auto err = makeFrustum(pose, proj, coordinateBound, f);
+    if (err) throw std::runtime_error(*err);
+    return f;
+}
+
+struct TestVolumes {
+    Aabb aabb;
+    Obb obb;
+    Sphere sphere;
+};
+
+// A volume placed relative to the frustum: inside, straddling a plane, near an edge or corner,
+// around the eye, tiny or huge; the three kinds independently shaped around one centre.
+inline TestVolumes randomVolumesNear(Rng& rng, const Frustum& f, bool allowHuge) {
+    const glm::dvec3 eye = f.pose.position;
+    const double depth = f.projection.farDist;
+    glm::dvec3 center;
+    switch (rng.below(5)) {
+        case 0:  // anywhere in the frustum's neighbourhood
+            center = eye + rng.unitVector() * rng.logUniform(1e-3, depth * 1.5);
+            break;
+        case 1: {  // near a frustum corner
+            const glm::dvec3 c = f.exactCorners[rng.below(8)];
+            center = c + rng.unitVector() * rng.logUniform(1e-4, depth * 0.05 + 1e-3);
+            break;
+        }
+        case 2: {  // near a point on an edge
+            static constexpr int kEdges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                                                  {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+            const auto& e = kEdges[rng.below(12)];
+            const glm::dvec3 p = glm::mix(f.exactCorners[e[0]], f.exactCorners[e[1]], rng.uniform());
+            center = p + rng.unitVector() * rng.logUniform(1e-4, depth * 0.05 + 1e-3);
+            break;
+        }
+        case 3:  // around the eye
+            center = eye + rng.unitVector() * rng.logUniform(1e-4, f.projection.nearDist * 4);
+            break;
+        default: {  // inside, somewhere between near and far
+            const glm::dvec3 a = f.exactCorners[rng.below(4)], b = f.exactCorners[4 + rng.below(4)];
+            center = glm::mix(glm::mix(a, b, rng.uniform()), (a + b) * 0.5, rng.uniform());
+            break;
+        }
+    }
+    const double size = allowHuge && rng.below(4) == 0 ? rng.logUniform(1, 1e5) : rng.logUniform(1e-4, depth * 0.3 + 1e-3);
+    const glm::vec3 c{center};
+    TestVolumes v;
+    const glm::vec3 e{float(size * rng.uniform(0.01, 1)), float(size * rng.uniform(0.01, 1)),
+                      float(size * rng.uniform(0.01, 1))};
+    v.aabb = Aabb{c - e, c + e};
+    const glm::dmat3 r = glm::mat3_cast(rng.rotation());
+    v.obb = Obb{c, glm::mat3(r), glm::vec3(float(size * rng.uniform(0.01, 1)), float(size * rng.uniform(0.01, 1)),
+                                           float(size * rng.uniform(0.01, 1)))};
+    v.sphere = Sphere{c, float(size * rng.uniform(0.01, 1))};
+    return v;
+}
+
+// Every culler configuration: the registry's cullers, and for those with options, every
+// combination of them.
+inline std::vector<std::string> allCullerSpecs() {
+    std::vector<std::string> specs;
+    for (const CullerInfo& info : cullerRegistry()) {
+        if (!info.options) {
+            specs.emplace_back(info.name);
+            continue;
+        }
+        for (uint32_t bits = 0; bits <= kAllVfcOptions; ++bits) {
+            if (bits & ~info.options) continue;
+            const std::string o = formatVfcOptions(bits);
+            specs.push_back(std::string(info.name) + (o.empty() ? "" : ":" + o));
+        }
+    }
+    return specs;
+}
+
+inline std::unique_ptr<Culler> mustCreate(const std::string& spec) {
+    std::string error;
+    auto c = createCuller(spec, error);
+    if (!c) throw std::runtime_error(error);
+    return c;
+}
+
+// Which BV kind a culler reads: 0 AABB, 1 OBB, 2 sphere, -1 none.
+inline int volumeKindOf(const std::string& spec) {
+    if (spec.starts_with("clip-aabb") || spec.starts_with("vfc-aabb")) return 0;
+    if (spec.starts_with("vfc-obb")) return 1;
+    if (spec == "none") return -1;
+    return 2;
+}
+
+inline Classification exactFor(int kind, const Frustum& f, const CullHierarchy& h, uint32_t node) {
+    switch (kind) {
+        case 0: return classifyExact(f, h.aabb[node]);
+        case 1: return classifyExact(f, h.obb[node]);
+        default: return classifyExact(f, h.sphere[node]);
+    }
+}
+
+}  // namespace vfc::test
