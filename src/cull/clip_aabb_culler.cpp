@@ -17,7 +17,7 @@ private:
     template <bool kCount>
     void runImpl(const Frustum& f, VisibleSet& out, CullStats* stats) {
         const glm::mat4& m = f.viewProjection;
-        const float guard = f.clipGuard;
+        const std::array<float, kPlaneCount> g = f.clipGuard;
         const auto& boxes = data_.box;
         uint64_t tests = 0;
         auto test = [&](uint32_t i, uint8_t, uint8_t&) -> Classification {
@@ -27,18 +27,19 @@ private:
             const glm::vec4 x0 = m[0] * b[0], x1 = m[0] * b[3];
             const glm::vec4 y0 = m[1] * b[1], y1 = m[1] * b[4];
             const glm::vec4 z0 = m[2] * b[2] + m[3], z1 = m[2] * b[5] + m[3];
-            // outAll: planes every corner is outside of (with the guard widening the frustum);
-            // anyOut: planes some corner is not safely inside of (guard narrowing it).
+            // outAll: planes every corner is outside of; anyOut: some corner is not safely inside
+            // every plane. The per-plane guards make both conservative against rounding.
             uint32_t outAll = 0x3f, anyOut = 0;
             for (int k = 0; k < 8; ++k) {
                 const glm::vec4 c = ((k & 1) ? x1 : x0) + ((k & 2) ? y1 : y0) + ((k & 4) ? z1 : z0);
-                const float wo = c.w + guard, wi = c.w - guard;
-                const uint32_t out = (c.x > wo ? 1u : 0u) | (c.x < -wo ? 2u : 0u) | (c.y > wo ? 4u : 0u) |
-                                     (c.y < -wo ? 8u : 0u) | (c.z > wo ? 16u : 0u) | (c.z < -wo ? 32u : 0u);
-                const uint32_t in = (c.x <= wi ? 1u : 0u) & (c.x >= -wi ? 1u : 0u) & (c.y <= wi ? 1u : 0u) &
-                                    (c.y >= -wi ? 1u : 0u) & (c.z <= wi ? 1u : 0u) & (c.z >= -wi ? 1u : 0u);
+                const float v[6] = {c.x - c.w, -c.x - c.w, c.y - c.w, -c.y - c.w, c.z - c.w, -c.z - c.w};
+                uint32_t out = 0, notInside = 0;
+                for (int p = 0; p < 6; ++p) {
+                    out |= (v[p] > g[p] ? 1u : 0u) << p;
+                    notInside |= !(v[p] <= -g[p]) ? 1u : 0u;
+                }
                 outAll &= out;
-                anyOut |= in ^ 1u;
+                anyOut |= notInside;
             }
             if (outAll) return Classification::Outside;
             return anyOut ? Classification::Intersecting : Classification::Inside;

@@ -67,15 +67,18 @@ std::optional<std::string> makeFrustum(const CameraPose& poseIn, const Projectio
     f.view = glm::mat4(f.exactView);
     const glm::dmat4 vp = proj.matrix() * f.exactView;
     f.viewProjection = glm::mat4(vp);
-    // The clip-space baseline compares x, y, z against +-w; inflating w by clipGuard makes each
-    // comparison conservative by at least `slack` in world units plus its own rounding.
-    double rowLen = 0, rowNorm1 = 0;
-    for (int r = 0; r < 4; ++r) {
-        const glm::dvec3 row{vp[0][r], vp[1][r], vp[2][r]};
-        rowLen = std::max(rowLen, glm::length(row));
-        rowNorm1 = std::max(rowNorm1, std::fabs(row.x) + std::fabs(row.y) + std::fabs(row.z) + std::fabs(vp[3][r]));
+    // The clip-space baseline tests x - w, -x - w, ... against 0: each is (row_k -+ row_3) . X,
+    // the plane distance scaled by that combination's normal length. The guard is the world
+    // slack at that scale plus the rounding of computing x and w themselves.
+    auto row = [&](int r) { return glm::dvec4(vp[0][r], vp[1][r], vp[2][r], vp[3][r]); };
+    const glm::dvec4 w = row(3);
+    for (int k = 0; k < kPlaneCount; ++k) {
+        const glm::dvec4 combo = (k % 2 == 0 ? row(k / 2) : -row(k / 2)) - w;
+        const double scale = glm::length(glm::dvec3(combo));
+        const glm::dvec4 absRow = glm::abs(row(k / 2)) + glm::abs(w);
+        const double magnitude1 = (absRow.x + absRow.y + absRow.z) * bound + absRow.w;
+        f.clipGuard[k] = static_cast<float>(scale * f.slack + 32.0 * FLT_EPSILON * magnitude1);
     }
-    f.clipGuard = static_cast<float>(2.0 * rowLen * f.slack + 32.0 * FLT_EPSILON * rowNorm1 * (bound + 1.0));
 
     f.symmetric = proj.symmetric();
     const double mid = (n + fa) * 0.5;

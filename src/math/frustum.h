@@ -46,7 +46,10 @@ struct Frustum {
     glm::mat4 view{1.0f};            // world -> view
     std::array<Plane, kPlaneCount> viewPlanes{};
     glm::mat4 viewProjection{1.0f};  // world -> clip, for the clip-space baseline
-    float clipGuard = 0.0f;          // added to w by the clip-space baseline; same role as slack
+    // Clip-space counterpart of `slack` per plane, in the order of the clip-space tests
+    // x - w, -x - w, y - w, -y - w, z - w, -z - w (right, left, top, bottom, far, near): each of
+    // those values is the plane distance times that plane's scale, plus its own rounding.
+    std::array<float, kPlaneCount> clipGuard{};
 
     bool symmetric = false;
     // Octant test (section 2.1.3). The frustum centre, the view axes, and the half depth.
