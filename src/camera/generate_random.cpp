@@ -129,14 +129,7 @@ private:
 CameraPath generateRandom(const PathRequest& r) {
     SplitMix64 rng(r.seed ^ 0x72616E646F6Dull);  // "random"
     const SceneFrame s = sceneFrame(r);
-    CameraPose start;
-    if (r.start) {
-        start.position = r.start->position;
-        start.orientation = orientationFromYawPitch(yawPitchOf(r.start->orientation).yaw, 0.0);
-    } else {
-        start.position = glm::dvec3(s.center.x, s.eyeY, s.center.z);
-        start.orientation = orientationFromYawPitch(rng.uniform(-std::numbers::pi, std::numbers::pi), 0.0);
-    }
+    const CameraPose start = standingStart(r, s, rng);
     return SimulatedUser(r, s, rng, start).run();
 }
 

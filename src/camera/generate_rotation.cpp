@@ -16,14 +16,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 CameraPath generateRotation(const PathRequest& r) {
     SplitMix64 rng(r.seed ^ 0x726F746174696F6Eull);  // "rotation"
     const SceneFrame s = sceneFrame(r);
-    CameraPose start;
-    if (r.start) {
-        start.position = r.start->position;
-        start.orientation = orientationFromYawPitch(yawPitchOf(r.start->orientation).yaw, 0.0);
-    } else {
-        start.position = glm::dvec3(s.center.x, s.eyeY, s.center.z);
-        start.orientation = orientationFromYawPitch(rng.uniform(-std::numbers::pi, std::numbers::pi), 0.0);
-    }
+    const CameraPose start = standingStart(r, s, rng);
 
     PathBuilder b(start, r.frames);
     const glm::dvec3 up(0, 1, 0), right(1, 0, 0), view(0, 0, 1);

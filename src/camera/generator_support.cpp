@@ -1,5 +1,7 @@
 #include "camera/generator_support.h"
 
+#include "camera/orientation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -78,6 +80,18 @@ double roomAlong(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3& lo,
 }
 
 double startBlend(double s) { return smoothstep(s / 0.3); }
+
+CameraPose standingStart(const PathRequest& r, const SceneFrame& s, SplitMix64& rng) {
+    CameraPose start;
+    if (r.start) {
+        start.position = r.start->position;
+        start.orientation = orientationFromYawPitch(yawPitchOf(r.start->orientation).yaw, 0.0);
+    } else {
+        start.position = glm::dvec3(s.center.x, s.eyeY, s.center.z);
+        start.orientation = orientationFromYawPitch(rng.uniform(-std::numbers::pi, std::numbers::pi), 0.0);
+    }
+    return start;
+}
 
 std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r, SplitMix64& rng, double verticalAmplitude) {
     const int la = s.longAxis, ca = s.crossAxis;

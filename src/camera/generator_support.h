@@ -48,6 +48,10 @@ struct SceneFrame {
 // the given viewpoint has blended onto its own route.
 [[nodiscard]] double startBlend(double s);
 
+// Where the standing kinds (rotation, random) begin: the start viewpoint's position and heading,
+// level; without one, the middle of the scene at eye height facing a random way.
+[[nodiscard]] CameraPose standingStart(const PathRequest& r, const SceneFrame& s, SplitMix64& rng);
+
 // Builds a path one frame at a time from pure motions, each eased in and out, stopping when the
 // path has its frame count (a motion cut short keeps its speed profile, so it stays smooth).
 class PathBuilder {

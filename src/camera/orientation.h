@@ -6,9 +6,14 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <numbers>
+
 namespace vfc {
 
 inline constexpr glm::dvec3 kWorldUp{0.0, 1.0, 0.0};
+// Interactive controllers stop pitch one degree short of straight up or down, where yaw about
+// world up would spin the view about its own axis.
+inline constexpr double kMaxPitch = 89.0 * std::numbers::pi / 180.0;
 
 // Roll-free orientation: angleAxis(yaw, +Y) * angleAxis(pitch, +X).
 [[nodiscard]] glm::dquat orientationFromYawPitch(double yaw, double pitch);

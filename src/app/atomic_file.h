@@ -1,0 +1,23 @@
+#pragma once
+// Writing result files so that none is ever left half-written looking complete: the bytes go to
+// a temporary file in the same folder, which is renamed over the target only once complete.
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace vfc {
+
+// Writes `bytes` to `path` atomically. Returns a one-line error naming the file on failure (and
+// leaves no temporary behind).
+[[nodiscard]] std::optional<std::string> writeFileAtomically(const std::string& path, std::span<const char> bytes);
+[[nodiscard]] inline std::optional<std::string> writeFileAtomically(const std::string& path, std::string_view text) {
+    return writeFileAtomically(path, std::span<const char>(text.data(), text.size()));
+}
+
+// Creates the folder that will hold `path` (with its parents) and checks that a file can be
+// created there, so that a run fails before its first frame rather than after its last.
+[[nodiscard]] std::optional<std::string> prepareOutputFolder(const std::string& path);
+
+}  // namespace vfc

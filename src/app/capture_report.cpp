@@ -1,0 +1,155 @@
+#include "app/capture_report.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+
+#ifndef VFC_BUILD_TYPE
+#define VFC_BUILD_TYPE "unknown"
+#endif
+#ifndef VFC_GIT_REVISION
+#define VFC_GIT_REVISION "unknown"
+#endif
+#ifndef VFC_VERSION
+#define VFC_VERSION "0.0.0"
+#endif
+
+namespace vfc {
+namespace {
+
+// The counters of CullStats, by column name: one table for the CSV header and rows.
+struct CounterColumn {
+    const char* name;
+    uint64_t CullStats::*field;
+};
+constexpr CounterColumn kCounters[] = {
+    {"nodes_visited", &CullStats::nodesVisited},   {"plane_tests", &CullStats::planeTests},
+    {"outside", &CullStats::outside},              {"inside", &CullStats::inside},
+    {"intersecting", &CullStats::intersecting},    {"visible_leaves", &CullStats::visibleLeaves},
+    {"visible_triangles", &CullStats::visibleTriangles}, {"coherency_hits", &CullStats::coherencyHits},
+    {"octant_uses", &CullStats::octantUses},       {"masked_planes", &CullStats::maskedPlanes},
+    {"tr_early_outs", &CullStats::trEarlyOuts},    {"exact_tests", &CullStats::exactTests},
+};
+
+void appendf(std::string& out, const char* fmt, auto... args) {
+    char buf[128];
+    const int n = std::snprintf(buf, sizeof buf, fmt, args...);
+    out.append(buf, static_cast<size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1)));
+}
+
+nlohmann::json toJson(const Distribution& d) {
+    return {{"mean", d.mean}, {"median", d.median}, {"p95", d.p95}, {"min", d.min}, {"max", d.max}};
+}
+
+}  // namespace
+
+Distribution distributionOf(std::vector<double> v) {
+    Distribution d;
+    if (v.empty()) return d;
+    std::sort(v.begin(), v.end());
+    double sum = 0;
+    for (double x : v) sum += x;
+    const size_t n = v.size();
+    d.mean = sum / static_cast<double>(n);
+    d.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    d.p95 = v[std::min(n - 1, static_cast<size_t>(std::ceil(0.95 * static_cast<double>(n))) - 1)];
+    d.min = v.front();
+    d.max = v.back();
+    return d;
+}
+
+std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
+    std::string out = "frame,culler,t,px,py,pz,qx,qy,qz,qw,fov_y,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,"
+                      "readback_ms,write_ms,draw_calls,triangles_submitted";
+    for (const auto& c : kCounters) (out += ',') += c.name;
+    out += '\n';
+    for (const FrameRecord& r : records) {
+        const auto& p = r.pose.position;
+        const auto& q = r.pose.orientation;
+        appendf(out, "%d,%s,%.9g,", r.frame, ctx.cullers[r.culler].c_str(), r.t);
+        appendf(out, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,", p.x, p.y, p.z, q.x, q.y, q.z, q.w);
+        appendf(out, "%.9g,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.drawMs, r.frameMs,
+                r.draw.submitMs);
+        if (r.gpuMs) appendf(out, "%.4f", *r.gpuMs);
+        appendf(out, ",%.4f,%.4f,%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs, r.draw.drawCalls, r.draw.triangles);
+        for (const auto& c : kCounters) appendf(out, ",%" PRIu64, r.cull.*c.field);
+        out += '\n';
+    }
+    return out;
+}
+
+std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
+    using nlohmann::json;
+    json context = {
+        {"vfcview_version", VFC_VERSION},
+        {"build_type", VFC_BUILD_TYPE},
+        {"git_revision", VFC_GIT_REVISION},
+        {"gl_vendor", ctx.glVendor},
+        {"gl_renderer", ctx.glRenderer},
+        {"gl_version", ctx.glVersion},
+        {"backend", ctx.backend},
+        {"gpu_timer", ctx.gpuTimer},
+        {"resolution", {{"width", ctx.width}, {"height", ctx.height}}},
+        {"projection",
+         {{"fov_y_deg", ctx.projection.fovY() * 180.0 / M_PI},
+          {"aspect", ctx.projection.aspect()},
+          {"near", ctx.projection.nearDist},
+          {"far", ctx.projection.farDist}}},
+        {"scene",
+         {{"name", ctx.sceneName},
+          {"source", ctx.sceneSource},
+          {"hash_fnv1a64", ctx.sceneHash},
+          {"triangles", ctx.sceneTriangles},
+          {"draw_items", ctx.sceneDrawItems},
+          {"hierarchy", ctx.hierarchy},
+          {"hierarchy_nodes", ctx.hierarchyNodes},
+          {"hierarchy_leaves", ctx.hierarchyLeaves}}},
+        {"camera_path", ctx.cameraPath.empty() ? json(nullptr)
+                                               : json{{"file", ctx.cameraPath}, {"hash_fnv1a64", ctx.cameraPathHash}}},
+        {"frames", ctx.frames},
+        {"warmup", ctx.warmup},
+        {"wall_s", ctx.wallSeconds},
+    };
+    if (ctx.referenceMismatches >= 0) context["reference_mismatches"] = ctx.referenceMismatches;
+    json cullers = json::object();
+    for (size_t c = 0; c < ctx.cullers.size(); ++c) {
+        std::vector<double> cullUs, frameMs, drawMs, gpuMs;
+        double leaves = 0, triangles = 0;
+        for (const FrameRecord& r : records) {
+            if (r.culler != c) continue;
+            cullUs.push_back(r.cull.cullMicros);
+            frameMs.push_back(r.frameMs);
+            drawMs.push_back(r.drawMs);
+            if (r.gpuMs) gpuMs.push_back(*r.gpuMs);
+            leaves += static_cast<double>(r.cull.visibleLeaves);
+            triangles += static_cast<double>(r.draw.triangles);
+        }
+        if (cullUs.empty()) continue;
+        const double n = static_cast<double>(cullUs.size());
+        json entry = {{"frames", cullUs.size()},
+                      {"cull_us", toJson(distributionOf(cullUs))},
+                      {"draw_ms", toJson(distributionOf(drawMs))},
+                      {"frame_ms", toJson(distributionOf(frameMs))},
+                      {"mean_visible_leaves", leaves / n},
+                      {"mean_triangles_submitted", triangles / n}};
+        entry["gpu_ms"] = gpuMs.empty() ? json("unavailable") : toJson(distributionOf(gpuMs));
+        cullers[ctx.cullers[c]] = std::move(entry);
+    }
+    return json{{"context", std::move(context)}, {"cullers", std::move(cullers)}}.dump(2) + "\n";
+}
+
+void VisibleDump::add(int frame, const std::string& culler, const CullHierarchy& h, const VisibleSet& visible) {
+    appendf(text_, "%d,%s,%" PRIu64 ",", frame, culler.c_str(), visible.leafCount());
+    bool first = true;
+    for (const LeafRange& r : visible.ranges())
+        for (uint32_t leaf = r.begin; leaf < r.end; ++leaf) {
+            appendf(text_, first ? "%u" : " %u", h.leafNode[leaf]);
+            first = false;
+        }
+    text_ += '\n';
+}
+
+}  // namespace vfc

@@ -1,0 +1,64 @@
+#pragma once
+// What a headless capture records per frame, and the files made from it: the timings CSV (one row
+// per frame and culler), the summary JSON (context + per-culler statistics) and the visible-set
+// dump.
+
+#include "cull/culler.h"
+#include "gl/renderer.h"
+#include "math/camera_pose.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vfc {
+
+struct FrameRecord {
+    int frame = 0;
+    size_t culler = 0;  // index into CaptureContext::cullers
+    double t = 0.0;     // path time (s)
+    CameraPose pose;
+    double fovY = 0.0;
+    CullStats cull;           // counters and cullMicros
+    DrawCounters draw;        // draw calls, triangles, submit time
+    double drawMs = 0.0;      // submit + waiting for the GL to finish
+    double frameMs = 0.0;     // frustum + cull + draw (what a viewer frame would cost)
+    std::optional<double> gpuMs;
+    double readbackMs = 0.0, writeMs = 0.0;
+};
+
+// Facts about the run for the summary's "context".
+struct CaptureContext {
+    std::string glVendor, glRenderer, glVersion, backend, gpuTimer;
+    int width = 0, height = 0;
+    Projection projection;  // of the first frame
+    std::string sceneName, sceneSource, sceneHash, hierarchy;
+    uint64_t sceneTriangles = 0, sceneDrawItems = 0, hierarchyNodes = 0, hierarchyLeaves = 0;
+    std::string cameraPath, cameraPathHash;  // empty: the scene's first viewpoint
+    int frames = 0, warmup = 0;
+    std::vector<std::string> cullers;
+    double wallSeconds = 0.0;
+    int referenceMismatches = -1;  // -1: no --reference
+};
+
+struct Distribution {
+    double mean = 0, median = 0, p95 = 0, min = 0, max = 0;
+};
+// Of a non-empty sample (p95: nearest rank).
+[[nodiscard]] Distribution distributionOf(std::vector<double> values);
+
+[[nodiscard]] std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records);
+[[nodiscard]] std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord>& records);
+
+// One row per frame and culler: frame,culler,visible_leaves,node_ids (space separated).
+class VisibleDump {
+public:
+    void add(int frame, const std::string& culler, const CullHierarchy& h, const VisibleSet& visible);
+    [[nodiscard]] const std::string& text() const { return text_; }
+
+private:
+    std::string text_ = "frame,culler,visible_leaves,node_ids\n";
+};
+
+}  // namespace vfc

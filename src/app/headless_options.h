@@ -1,0 +1,45 @@
+#pragma once
+// The options of `vfcview SCENE --headless ...` (viewer.md "Command line"), parsed and checked
+// before anything is rendered, so that a bad input fails at once with one line.
+
+#include "gl/gl_context.h"
+#include "scene/scene.h"
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vfc {
+
+struct HeadlessOptions {
+    std::string scene;  // name or path; empty: the built-in default
+    HeadlessBackend backend = HeadlessBackend::Auto;
+    std::string cameraPath;              // empty: the scene's first viewpoint
+    std::vector<std::string> cullers;    // specs; empty: "none"
+    HierarchyKind hierarchy = HierarchyKind::Authored;
+    std::string output;                  // template, see output_template.h
+    std::string timings, summary, dumpVisible;
+    int width = 1280, height = 720;
+    std::optional<int> frames;           // default: the path's keyframe count, or 1
+    int warmup = 2;
+    std::string reference;               // folder of baseline images
+    double referenceThreshold = 0.0;     // fraction of pixels allowed to differ
+    int referenceTolerance = 2;          // per channel, 0..255
+    double frameTimeoutSeconds = 60.0;   // watchdog
+    bool quiet = false;                  // no progress lines
+};
+
+// Parses the arguments (the whole command line after the program name, `--headless` included).
+// Null with a one-line `error` on bad usage.
+[[nodiscard]] std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_view> args,
+                                                                  std::string& error);
+
+// "--resolution" values: "WxH" with 1 <= W, H <= 16384.
+[[nodiscard]] bool parseResolution(std::string_view text, int& width, int& height);
+
+// The help text of the headless options, for --help.
+[[nodiscard]] std::string_view headlessUsage();
+
+}  // namespace vfc

@@ -1,0 +1,121 @@
+#include "math/exact_classify.h"
+#include "math/frustum.h"
+
+#include <gtest/gtest.h>
+
+namespace vfc {
+namespace {
+
+Frustum make(const CameraPose& pose, const Projection& p, float bound = 100.0f) {
+    Frustum f;
+    const auto err = makeFrustum(pose, p, bound, f);
+    EXPECT_FALSE(err) << *err;
+    return f;
+}
+
+TEST(Frustum, PlanesMatchGribbHartmannExtraction) {
+    CameraPose pose;
+    pose.position = {3, -2, 5};
+    pose.orientation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1, 2, -1)));
+    for (bool offAxis : {false, true}) {
+        Projection p = Projection::perspective(glm::radians(70.0), 1.5, 0.3, 250);
+        if (offAxis) p.left += 0.1, p.right += 0.25, p.bottom -= 0.05;
+        const Frustum f = make(pose, p);
+        const glm::dmat4 m = p.matrix() * pose.viewMatrix();
+        auto row = [&](int r) { return glm::dvec4(m[0][r], m[1][r], m[2][r], m[3][r]); };
+        // Outward planes: -(row3 + row0) is the left plane, -(row3 - row0) the right one, ...
+        const glm::dvec4 expected[6] = {-(row(3) + row(0)), -(row(3) - row(0)), -(row(3) + row(1)),
+                                        -(row(3) - row(1)), -(row(3) + row(2)), -(row(3) - row(2))};
+        for (int i = 0; i < 6; ++i) {
+            const glm::dvec4 e = expected[i] / glm::length(glm::dvec3(expected[i]));
+            for (int k = 0; k < 4; ++k) EXPECT_NEAR(f.exactPlanes[i][k], e[k], 1e-9) << "plane " << i;
+        }
+        EXPECT_EQ(f.symmetric, !offAxis);
+    }
+}
+
+TEST(Frustum, CornersLieOnTheirPlanes) {
+    const Frustum f = make({}, Projection::perspective(1.0, 2.0, 0.5, 80));
+    for (const auto& c : f.exactCorners)
+        for (const auto& p : f.exactPlanes) EXPECT_LE(glm::dot(glm::dvec3(p), c) + p.w, 1e-9);
+    EXPECT_NEAR(f.farCornerDistance, glm::length(f.exactCorners[7] - f.pose.position), 1e-9);
+}
+
+TEST(Frustum, DegenerateProjectionsAreClearErrors) {
+    Frustum f;
+    const Projection good = Projection::perspective(1.0, 1.0, 0.1, 100);
+    Projection p = good;
+    p.nearDist = 0;
+    EXPECT_EQ(*makeFrustum({}, p, 1, f), "near plane distance must be > 0");
+    p = good, p.nearDist = -1;
+    EXPECT_TRUE(makeFrustum({}, p, 1, f));
+    p = good, p.farDist = p.nearDist;
+    EXPECT_EQ(*makeFrustum({}, p, 1, f), "far plane distance must be greater than near");
+    EXPECT_TRUE(makeFrustum({}, Projection::perspective(0.0, 1.0, 0.1, 100), 1, f));  // zero fov
+    p = good, p.left = NAN;
+    EXPECT_TRUE(makeFrustum({}, p, 1, f));
+    CameraPose bad;
+    bad.orientation = glm::dquat(0, 0, 0, 0);
+    EXPECT_TRUE(makeFrustum(bad, good, 1, f));
+    bad = {}, bad.position.x = INFINITY;
+    EXPECT_TRUE(makeFrustum(bad, good, 1, f));
+}
+
+TEST(ExactClassify, KnownCases) {
+    const Frustum f = make({}, Projection::perspective(glm::radians(90.0), 1.0, 1, 100));
+    EXPECT_EQ(classifyExact(f, Aabb{{-1, -1, -11}, {1, 1, -9}}), Classification::Inside);
+    EXPECT_EQ(classifyExact(f, Aabb{{-1, -1, 1}, {1, 1, 3}}), Classification::Outside);  // behind
+    EXPECT_EQ(classifyExact(f, Aabb{{-1, -1, -101}, {1, 1, -99}}), Classification::Intersecting);
+    EXPECT_EQ(classifyExact(f, Sphere{{0, 0, -50}, 1}), Classification::Inside);
+    EXPECT_EQ(classifyExact(f, Sphere{{0, 0, -50}, 70}), Classification::Intersecting);
+    // Near the corner of the far plane: outside every plane's test radius region but close to two
+    // planes at once. The plane tests alone cannot reject it; the exact test does.
+    const glm::dvec3 corner = f.exactCorners[7];
+    const glm::dvec3 out = corner + glm::normalize(glm::dvec3(1, 1, -1)) * 3.0;
+    const Sphere s{glm::vec3(out), 2.5f};
+    EXPECT_EQ(classifyExact(f, s), Classification::Outside);
+    EXPECT_NEAR(distanceToFrustum(f, out), 3.0, 0.5);
+    // A box that straddles the eye is intersecting; so is the frustum inside a huge box.
+    EXPECT_EQ(classifyExact(f, Aabb{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}}), Classification::Outside);
+    EXPECT_EQ(classifyExact(f, Aabb{{-0.5, -0.5, -1.5}, {0.5, 0.5, 0.5}}), Classification::Intersecting);
+    EXPECT_EQ(classifyExact(f, Aabb{glm::vec3(-1e4f), glm::vec3(1e4f)}), Classification::Intersecting);
+    // Non-finite and empty volumes are never outside.
+    EXPECT_EQ(classifyExact(f, Aabb{}), Classification::Intersecting);
+    EXPECT_EQ(classifyExact(f, Sphere{glm::vec3(NAN), 1}), Classification::Intersecting);
+}
+
+// Section 2.1.3 claims that any BV whose bounding sphere has radius below d, the distance from
+// the frustum centre to its nearest plane, may be classified by its octant's three outer planes.
+// For boxes that is not true near the apex: this thin box has its centre in the left half, lies
+// inside the left, bottom and near planes, yet crosses the right plane.
+TEST(OctantTest, PaperRadiusBoundIsUnsafeForBoxes) {
+    const Frustum f = make({}, Projection::perspective(glm::radians(90.0), 1.0, 1, 100));
+    // Long axis u in the view xz plane, thin across it.
+    const glm::dvec3 u = glm::normalize(glm::dvec3(1.2, 0, 0.2));
+    const glm::dvec3 c{-0.1, -0.01, -1.21};
+    Obb box{glm::vec3(c), glm::mat3(glm::dmat3(u, glm::dvec3(0, 1, 0), glm::cross(u, glm::dvec3(0, 1, 0)))),
+            glm::vec3(1.2f, 0.005f, 0.005f)};
+    const double r = glm::length(glm::dvec3(box.half));
+    ASSERT_LT(r, f.paperOctantRadius) << "the paper's condition holds";
+    auto planeRange = [&](int p) {
+        double lo = 1e300, hi = -1e300;
+        for (int k = 0; k < 8; ++k) {
+            const double d = glm::dot(glm::dvec3(f.exactPlanes[p]), glm::dvec3(box.corner(k))) + f.exactPlanes[p].w;
+            lo = std::min(lo, d), hi = std::max(hi, d);
+        }
+        return std::pair{lo, hi};
+    };
+    // Inside the three outer planes of its octant (left, bottom, near) ...
+    EXPECT_LT(planeRange(kLeft).second, 0);
+    EXPECT_LT(planeRange(kBottom).second, 0);
+    EXPECT_LT(planeRange(kNear).second, 0);
+    // ... so the three-plane test would say INSIDE, but the box crosses the right plane.
+    EXPECT_GT(planeRange(kRight).second, 0);
+    EXPECT_EQ(classifyExact(f, box), Classification::Intersecting);
+    // Our bound refuses the octant shortcut for it.
+    const double depth = -c.z;
+    EXPECT_GT(r, f.octantRadiusSlope * depth);
+}
+
+}  // namespace
+}  // namespace vfc
