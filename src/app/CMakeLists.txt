@@ -1,8 +1,43 @@
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+
+# Configure-time facts for run summaries (a rebuild after a commit without reconfiguring keeps
+# the old revision; the summary is a record of the build, not of the checkout).
+execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE VFC_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
+if(NOT git_rc EQUAL 0 OR VFC_GIT_REVISION STREQUAL "")
+    set(VFC_GIT_REVISION "unknown")
+endif()
+
+# Headless capture: options, frame loop, result files. A library so tests can drive it with
+# scenes of their own.
+add_library(vfc_headless STATIC
+    atomic_file.cpp
+    capture_report.cpp
+    capture_run.cpp
+    frame_watchdog.cpp
+    headless_capture.cpp
+    headless_options.cpp
+    image_compare.cpp
+    output_template.cpp
+    scene_source.cpp)
+target_include_directories(vfc_headless PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_camera PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(vfc_headless PRIVATE
+    VFC_VERSION="${PROJECT_VERSION}" VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}" VFC_GIT_REVISION="${VFC_GIT_REVISION}")
+# Scene sources as far as they are built: the loader (glTF + built-ins), else built-ins only.
+if(TARGET vfc_gltf)
+    target_link_libraries(vfc_headless PRIVATE vfc_gltf)
+    target_compile_definitions(vfc_headless PRIVATE VFC_HAVE_SCENE_LOADER)
+elseif(TARGET vfc_builtin)
+    target_link_libraries(vfc_headless PRIVATE vfc_builtin)
+    target_compile_definitions(vfc_headless PRIVATE VFC_HAVE_BUILTIN_SCENES)
+endif()
+
 add_executable(vfcview
     main.cpp
     cli.cpp
     subcommands.cpp)
 # The binary sits at the top of the build tree: build/vfcview.
 set_target_properties(vfcview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(vfcview PRIVATE vfc_cull)
+target_link_libraries(vfcview PRIVATE vfc_headless vfc_cull)
 target_compile_definitions(vfcview PRIVATE VFC_VERSION="${PROJECT_VERSION}")

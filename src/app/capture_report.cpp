@@ -62,7 +62,7 @@ Distribution distributionOf(std::vector<double> v) {
 }
 
 std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
-    std::string out = "frame,culler,t,px,py,pz,qx,qy,qz,qw,fov_y,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,"
+    std::string out = "frame,culler,t,px,py,pz,qx,qy,qz,qw,fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,"
                       "readback_ms,write_ms,draw_calls,triangles_submitted";
     for (const auto& c : kCounters) (out += ',') += c.name;
     out += '\n';

@@ -1,9 +1,13 @@
 #include "app/cli.h"
 
+#include "app/headless_capture.h"
+#include "app/headless_options.h"
 #include "app/subcommands.h"
 #include "cull/registry.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,10 +47,14 @@ int runCli(int argc, char** argv) {
         for (const Subcommand& sub : subcommands())
             if (args[0] == sub.name) return sub.run(std::span<const std::string_view>(args).subspan(1));
     }
+    const auto has = [&](std::string_view flag) { return std::find(args.begin(), args.end(), flag) != args.end(); };
+    if (has("--headless") && !has("--help") && !has("-h")) return runHeadlessCommand(args);
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string_view a = args[i];
         if (a == "--help" || a == "-h") {
             std::fputs(kUsage, stdout);
+            std::fputs("\n", stdout);
+            std::fputs(std::string(headlessUsage()).c_str(), stdout);
             if (!subcommands().empty()) std::fputs("\nSubcommands (vfcview NAME --help for each):\n", stdout);
             for (const Subcommand& sub : subcommands())
                 std::printf("  %-16s %s\n", std::string(sub.name).c_str(), std::string(sub.summary).c_str());
@@ -68,7 +76,14 @@ int runCli(int argc, char** argv) {
         }
         if (a.starts_with("-")) return usageError("unknown option '" + std::string(a) + "'");
     }
-    std::fprintf(stderr, "vfcview: the viewer is not built yet; use --help\n");
+    const char* display = std::getenv("DISPLAY");
+    const bool noDisplay = display == nullptr || *display == '\0';
+    if (noDisplay && args.empty()) return runDefaultHeadless();
+    if (noDisplay) {
+        std::fprintf(stderr, "vfcview: no display found (DISPLAY is not set); use --headless to render without one\n");
+        return 2;
+    }
+    std::fprintf(stderr, "vfcview: the interactive viewer is not built yet; use --headless (see --help)\n");
     return 2;
 }
 

@@ -55,12 +55,12 @@ struct AabbKind {
         }
     };
     template <bool kPrecomputedNp>
-    static inline void extent(const Data& d, uint32_t i, const VfcFrame& fr, int p, float& lo, float& hi) {
+    static inline void extent(const Data& d, uint32_t i, const PlaneRecord& pl, float& lo, float& hi) {
         const float* b = d.box[i].data();
-        const glm::vec3& n = fr.n[p];
+        const glm::vec3& n = pl.n;
         if constexpr (kPrecomputedNp) {
-            const auto& ni = fr.nIndex[p];
-            const auto& pi = fr.pIndex[p];
+            const auto& ni = pl.nIndex;
+            const auto& pi = pl.pIndex;
             lo = n.x * b[ni[0]] + n.y * b[ni[1]] + n.z * b[ni[2]];
             hi = n.x * b[pi[0]] + n.y * b[pi[1]] + n.z * b[pi[2]];
         } else {
@@ -99,9 +99,9 @@ struct ObbKind {
         }
     };
     template <bool>
-    static inline void extent(const Data& d, uint32_t i, const VfcFrame& fr, int p, float& lo, float& hi) {
+    static inline void extent(const Data& d, uint32_t i, const PlaneRecord& pl, float& lo, float& hi) {
         const Box& b = d.box[i];
-        const glm::vec3& n = fr.n[p];
+        const glm::vec3& n = pl.n;
         // Projection of the normal on the box axes (section 2.3): +9 mul, +3 add per plane.
         const float r = std::fabs(glm::dot(n, b.axis[0])) + std::fabs(glm::dot(n, b.axis[1])) +
                         std::fabs(glm::dot(n, b.axis[2]));
@@ -121,9 +121,9 @@ struct SphereKind {
         void build(const CullHierarchy& h) { sphere = buildHotSpheres(h); }
     };
     template <bool>
-    static inline void extent(const Data& d, uint32_t i, const VfcFrame& fr, int p, float& lo, float& hi) {
+    static inline void extent(const Data& d, uint32_t i, const PlaneRecord& pl, float& lo, float& hi) {
         const glm::vec4& s = d.sphere[i];
-        const float c = glm::dot(fr.n[p], glm::vec3(s));
+        const float c = glm::dot(pl.n, glm::vec3(s));
         lo = c - s.w;
         hi = c + s.w;
     }

@@ -41,7 +41,7 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
             }
         }
         const uint8_t cached = kPc ? cachedPlane[i] : kNoPlane;
-        const uint8_t* order = fr.order[cached].data();
+        const PlaneRecord* planes = fr.ordered[cached].data();
         uint32_t count = kPlaneCount;
         if constexpr (kOct) {
             if (octant) {
@@ -55,7 +55,7 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
                                      (s.w <= fr.halfDepth && s.w <= fr.octantRadiusSlope * (fr.midDepth + z));
                 if (applies) {
                     const uint32_t o = (x >= 0 ? 1u : 0u) | (y >= 0 ? 2u : 0u) | (z > 0 ? 4u : 0u);
-                    order = fr.octantOrder[o][cached].data();
+                    planes = fr.octantOrdered[o][cached].data();
                     count = fr.octantCount[o][cached];
                     if constexpr (kCount) ++octantUses;
                 }
@@ -63,32 +63,32 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
         }
         bool straddles = false;
         for (uint32_t j = 0; j < count; ++j) {
-            const uint32_t p = order[j];
+            const PlaneRecord& pl = planes[j];
             if constexpr (kMask) {
-                if ((mask >> p) & 1u) {
+                if (mask & pl.bit) {
                     if constexpr (kCount) ++masked;
                     continue;
                 }
             }
             float lo, hi;
-            Kind::template extent<kNp>(data, i, fr, static_cast<int>(p), lo, hi);
+            Kind::template extent<kNp>(data, i, pl, lo, hi);
             if constexpr (kCount) ++planeTests;
-            if (lo + fr.dOut[p] > 0.0f) {
+            if (lo + pl.dOut > 0.0f) {
                 if constexpr (kPc) {
-                    if constexpr (kCount) coherencyHits += (j == 0 && cached == p) ? 1 : 0;
-                    cachedPlane[i] = static_cast<uint8_t>(p);
+                    if constexpr (kCount) coherencyHits += (j == 0 && cached == pl.id) ? 1 : 0;
+                    cachedPlane[i] = pl.id;
                 }
                 if constexpr (kTr) {
-                    const float shift = mode == MotionMode::Translation ? fr.motion.deltaD[p] : 0.0f;
-                    tr[i] = TrEntry{lo + fr.d[p] - shift, (epoch << 3) | p};
+                    const float shift = mode == MotionMode::Translation ? fr.motion.deltaD[pl.id] : 0.0f;
+                    tr[i] = TrEntry{lo + pl.d - shift, (epoch << 3) | pl.id};
                 }
                 return Classification::Outside;
             }
             // Written as !(<=) so that a NaN volume straddles rather than counts as inside.
-            if (!(hi + fr.dIn[p] <= 0.0f)) {
+            if (!(hi + pl.dIn <= 0.0f)) {
                 straddles = true;
             } else if constexpr (kMask) {
-                childMask = static_cast<uint8_t>(childMask | (1u << p));
+                childMask = static_cast<uint8_t>(childMask | pl.bit);
             }
         }
         return straddles ? Classification::Intersecting : Classification::Inside;

@@ -3,22 +3,27 @@
 namespace vfc {
 
 void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& baseOrder, VfcFrame& fr) {
+    std::array<PlaneRecord, kPlaneCount> rec;
     for (int p = 0; p < kPlaneCount; ++p) {
-        fr.n[p] = f.planes[p].n;
-        fr.d[p] = f.planes[p].d;
-        fr.dOut[p] = f.planes[p].d - f.slack;
-        fr.dIn[p] = f.planes[p].d + f.slack;
+        PlaneRecord& r = rec[p];
+        r.n = f.planes[p].n;
+        r.d = f.planes[p].d;
+        r.dOut = f.planes[p].d - f.slack;
+        r.dIn = f.planes[p].d + f.slack;
         for (int a = 0; a < 3; ++a) {
             const bool pMax = f.pVertexMax[p][a] != 0;
-            fr.pIndex[p][a] = static_cast<uint8_t>(a + (pMax ? 3 : 0));
-            fr.nIndex[p][a] = static_cast<uint8_t>(a + (pMax ? 0 : 3));
+            r.pIndex[a] = static_cast<uint8_t>(a + (pMax ? 3 : 0));
+            r.nIndex[a] = static_cast<uint8_t>(a + (pMax ? 0 : 3));
         }
+        r.id = static_cast<uint8_t>(p);
+        r.bit = static_cast<uint8_t>(1u << p);
+        fr.d[p] = r.d;
     }
     for (int cached = 0; cached <= kPlaneCount; ++cached) {
         int k = 0;
-        if (cached < kPlaneCount) fr.order[cached][k++] = static_cast<uint8_t>(cached);
+        if (cached < kPlaneCount) fr.ordered[cached][k++] = rec[cached];
         for (uint8_t p : baseOrder)
-            if (p != cached) fr.order[cached][k++] = p;
+            if (p != cached) fr.ordered[cached][k++] = rec[p];
     }
     fr.octantUsable = f.symmetric;
     for (int o = 0; o < 8; ++o) {
@@ -27,10 +32,10 @@ void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& b
                                   uint8_t((o & 4) ? kFar : kNear)};
         for (int cached = 0; cached <= kPlaneCount; ++cached) {
             int k = 0;
-            if (cached < kPlaneCount) fr.octantOrder[o][cached][k++] = static_cast<uint8_t>(cached);
+            if (cached < kPlaneCount) fr.octantOrdered[o][cached][k++] = rec[cached];
             for (uint8_t p : baseOrder)  // keep the base order among the outer planes
                 if (p != cached && (p == outer[0] || p == outer[1] || p == outer[2]))
-                    fr.octantOrder[o][cached][k++] = p;
+                    fr.octantOrdered[o][cached][k++] = rec[p];
             fr.octantCount[o][cached] = static_cast<uint8_t>(k);
         }
     }

@@ -14,19 +14,27 @@ namespace vfc {
 // Index 6 in the order tables means "no cached plane".
 inline constexpr uint8_t kNoPlane = 6;
 
+// One plane as the node test reads it: normal, offsets with the slack folded in, n/p-vertex
+// indices, and its index (for the caches). Laid out per test order so the loop walks memory
+// sequentially instead of indexing plane arrays through an order table.
+struct PlaneRecord {
+    glm::vec3 n;
+    float dOut;  // d - slack: OUTSIDE when min(n.x) + dOut > 0
+    float dIn;   // d + slack: inside the plane when max(n.x) + dIn <= 0
+    float d;     // d itself (TR distances)
+    uint8_t nIndex[3], pIndex[3];  // into a box stored as {min.x, min.y, min.z, max.x, max.y, max.z}
+    uint8_t id;
+    uint8_t bit;  // 1 << id
+};
+
 struct VfcFrame {
-    std::array<glm::vec3, kPlaneCount> n{};
-    std::array<float, kPlaneCount> d{};     // exact offset, rounded (for TR distances)
-    std::array<float, kPlaneCount> dOut{};  // d - slack: OUTSIDE when min(n.x) + dOut > 0
-    std::array<float, kPlaneCount> dIn{};   // d + slack: inside a plane when max(n.x) + dIn <= 0
-    // n/p-vertex indices into a box stored as {min.x, min.y, min.z, max.x, max.y, max.z}.
-    std::array<std::array<uint8_t, 3>, kPlaneCount> nIndex{}, pIndex{};
-    // order[cached] = the cached plane first, then the base order without it.
-    std::array<std::array<uint8_t, kPlaneCount>, kPlaneCount + 1> order{};
-    // Octant test: octantOrder[octant][cached] lists the planes to test (3, or 4 when the cached
+    // ordered[cached] = the cached plane first, then the base order without it.
+    std::array<std::array<PlaneRecord, kPlaneCount>, kPlaneCount + 1> ordered{};
+    std::array<float, kPlaneCount> d{};  // by plane id, for TR
+    // Octant test: octantOrdered[octant][cached] lists the planes to test (3, or 4 when the cached
     // plane is not an outer plane of the octant), octantCount the length.
     bool octantUsable = false;  // symmetric frustum only
-    std::array<std::array<std::array<uint8_t, 4>, kPlaneCount + 1>, 8> octantOrder{};
+    std::array<std::array<std::array<PlaneRecord, 4>, kPlaneCount + 1>, 8> octantOrdered{};
     std::array<std::array<uint8_t, kPlaneCount + 1>, 8> octantCount{};
     glm::vec3 center{0.0f}, rightAxis{0.0f}, upAxis{0.0f}, forwardAxis{0.0f};
     float midDepth = 0.0f, halfDepth = 0.0f, octantRadiusSlope = 0.0f;

@@ -20,6 +20,17 @@ std::string validateSceneGeometry(const Scene& scene) {
         const int32_t tex = scene.materials[d.material].texture;
         if (tex >= 0 && static_cast<size_t>(tex) >= scene.textures.size()) return item + ": texture out of range";
     }
+    for (const SceneHierarchy* h : {&scene.authored, &scene.rebuilt}) {
+        if (h->bvh.nodeCount() == 0) continue;
+        const char* which = h == &scene.authored ? "authored hierarchy" : "rebuilt hierarchy";
+        if (h->leafDrawBegin.size() != size_t{h->bvh.leafCount()} + 1 || h->leafDrawBegin.front() != 0 ||
+            h->leafDrawBegin.back() != h->leafDrawItems.size())
+            return std::string(which) + ": leafDrawBegin does not match its leaves and leafDrawItems";
+        for (size_t l = 0; l + 1 < h->leafDrawBegin.size(); ++l)
+            if (h->leafDrawBegin[l] > h->leafDrawBegin[l + 1]) return std::string(which) + ": leafDrawBegin decreases";
+        for (uint32_t item : h->leafDrawItems)
+            if (item >= scene.drawItems.size()) return std::string(which) + ": draw item out of range";
+    }
     for (const Texture& t : scene.textures)
         if (t.rgba.size() != size_t{t.width} * t.height * 4) return "texture '" + t.name + "': pixel data has the wrong size";
     return {};

@@ -173,10 +173,18 @@ TEST(CullPaths, TemporalOptimizationsKeepTheirDocumentedRelation) {
     EXPECT_EQ(failures, 0u);
     // Each optimization must actually engage on this path, or the test proves nothing.
     for (const auto& c : configs) {
-        if (c.options & kPlaneCoherency) EXPECT_GT(c.total.coherencyHits, 0u) << c.spec;
-        if (c.options & kOctant) EXPECT_GT(c.total.octantUses, 0u) << c.spec;
-        if (c.options & kMasking) EXPECT_GT(c.total.maskedPlanes, 0u) << c.spec;
-        if (c.options & kTrCoherency) EXPECT_GT(c.total.trEarlyOuts, 0u) << c.spec;
+        if (c.options & kPlaneCoherency) {
+            EXPECT_GT(c.total.coherencyHits, 0u) << c.spec;
+        }
+        if (c.options & kOctant) {
+            EXPECT_GT(c.total.octantUses, 0u) << c.spec;
+        }
+        if (c.options & kMasking) {
+            EXPECT_GT(c.total.maskedPlanes, 0u) << c.spec;
+        }
+        if (c.options & kTrCoherency) {
+            EXPECT_GT(c.total.trEarlyOuts, 0u) << c.spec;
+        }
     }
     for (const char* spec : {"vfc-aabb", "vfc-aabb:pc,tr", "vfc-aabb:pc,oct,mask,tr,np", "vfc-sphere:pc,oct"}) {
         const auto& c = *std::find_if(configs.begin(), configs.end(), [&](const auto& x) { return x.spec == spec; });

@@ -64,10 +64,11 @@ public:
     // Mesh keys carry the detail level so two kits with different detail never share geometry.
     std::string key(std::string_view name, float size = 0.0f) const;
 
-private:
     // A part whose mesh (cached under `meshKey`) is built in the frame of transform `xf`.
     void part(int32_t group, uint32_t xf, const std::string& meshKey, uint32_t material,
               const std::function<void(MeshBuilder&)>& build);
+
+private:
     SceneAssembler& a_;
     KitDetail detail_;
     Palette pal_;

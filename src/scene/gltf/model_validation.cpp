@@ -135,17 +135,13 @@ std::optional<std::string> checkNodes(const tinygltf::Model& m) {
     std::vector<uint8_t> colour(n, 0);
     for (size_t start = 0; start < n; ++start) {
         std::vector<size_t> walk;
-        size_t i = start;
-        while (colour[i] == 0) {
+        for (size_t i = start; colour[i] != 2;) {
+            if (colour[i] == 1) return "node " + to_string(i) + " is part of a node loop";
             colour[i] = 1;
             walk.push_back(i);
             if (parent[i] < 0) break;
             i = static_cast<size_t>(parent[i]);
         }
-        if (colour[i] == 1 && parent[i] >= 0 && walk.back() != i) return "node " + to_string(i) + " is part of a node loop";
-        if (colour[i] == 1 && parent[i] >= 0 && walk.size() > 0 && walk.back() == i && parent[i] >= 0 &&
-            colour[static_cast<size_t>(parent[i])] == 1)
-            return "node " + to_string(i) + " is part of a node loop";
         for (size_t w : walk) colour[w] = 2;
     }
     return std::nullopt;

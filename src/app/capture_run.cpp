@@ -1,0 +1,172 @@
+#include "app/capture_run.h"
+
+#include "app/atomic_file.h"
+#include "app/frame_watchdog.h"
+#include "app/image_compare.h"
+#include "cull/registry.h"
+#include "gl/gl_loader.h"
+#include "gl/image_file.h"
+#include "gl/readback.h"
+#include "gl/render_target.h"
+#include "gl/renderer.h"
+#include "math/frustum.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace vfc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// Shows progress about once a second on stderr (long software-GL runs must not look hung).
+class Progress {
+public:
+    Progress(int total, bool quiet) : total_(total), quiet_(quiet) {}
+    void frameDone(int done) {
+        if (quiet_) return;
+        const auto now = Clock::now();
+        if (done != total_ && now - last_ < std::chrono::seconds(1)) return;
+        last_ = now;
+        const double s = std::chrono::duration<double>(now - start_).count();
+        std::fprintf(stderr, "vfcview: frame %d/%d (%.0f%%), %.1f frames/s\n", done, total_,
+                     100.0 * done / total_, s > 0 ? done / s : 0.0);
+    }
+
+private:
+    int total_;
+    bool quiet_;
+    Clock::time_point start_ = Clock::now(), last_ = Clock::now();
+};
+
+// Compares `frame` (written to `path`) with the baseline of the same file name; on a mismatch
+// writes <stem>.diff.png next to it. True when they match.
+bool checkReference(const HeadlessOptions& o, const std::string& path, const Image& frame) {
+    namespace fs = std::filesystem;
+    const fs::path baseline = fs::path(o.reference) / fs::path(path).filename();
+    std::string error;
+    const auto expected = readPng(baseline.string(), error);
+    if (!expected) {
+        std::fprintf(stderr, "vfcview: reference mismatch: %s (baseline missing or unreadable; frame written to %s)\n",
+                     error.c_str(), path.c_str());
+        return false;
+    }
+    const ImageDiff d = compareImages(frame, *expected, o.referenceTolerance);
+    if (d.sameSize && d.fraction() <= o.referenceThreshold) return true;
+    const fs::path diffPath = fs::path(path).replace_extension(".diff.png");
+    const auto png = encodePng(diffImage(frame, *expected, o.referenceTolerance));
+    const auto writeError =
+        writeFileAtomically(diffPath.string(), std::span(reinterpret_cast<const char*>(png.data()), png.size()));
+    if (!d.sameSize)
+        std::fprintf(stderr, "vfcview: reference mismatch: %s is %dx%d, %s is %dx%d\n", path.c_str(), frame.width,
+                     frame.height, baseline.c_str(), expected->width, expected->height);
+    else
+        std::fprintf(stderr, "vfcview: reference mismatch: %s differs from %s in %.4f%% of pixels (max delta %d)%s%s\n",
+                     path.c_str(), baseline.c_str(), 100.0 * d.fraction(), d.maxChannelDelta,
+                     writeError ? "" : ", diff: ", writeError ? "" : diffPath.c_str());
+    return false;
+}
+
+}  // namespace
+
+int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<CaptureView>& views,
+               CaptureContext& ctx, CaptureResult& result) {
+    auto fail = [&](std::string why) {
+        result.error = std::move(why);
+        return 2;
+    };
+    std::string error;
+    const auto context = createHeadlessContext(o.backend, error);
+    if (!context) return fail(error);
+    const GlInfo info = currentGlInfo();
+    ctx.glVendor = info.vendor;
+    ctx.glRenderer = info.renderer;
+    ctx.glVersion = info.version;
+    ctx.backend = context->backendName();
+
+    RenderTarget target;
+    if (!target.create(o.width, o.height, error)) return fail(error);
+    Renderer renderer;
+    if (!renderer.init(scene, error)) return fail(error);
+    ctx.gpuTimer = renderer.gpuTimingAvailable() ? "GL_TIME_ELAPSED" : "unavailable (software renderer)";
+
+    const SceneHierarchy& h = scene.hierarchy(o.hierarchy);
+    std::vector<std::unique_ptr<Culler>> cullers;
+    for (const std::string& spec : o.cullers) {
+        cullers.push_back(createCuller(spec, error));
+        if (!cullers.back()) return fail(error);
+        cullers.back()->bind(h.bvh);
+    }
+    std::optional<OutputTemplate> output;
+    if (!o.output.empty() && !(output = parseOutputTemplate(o.output, error))) return fail(error);
+
+    FrameWatchdog watchdog(o.frameTimeoutSeconds);
+    VisibleSet visible;
+    Frustum frustum;
+    // Warm-up: first-use shader compiles and cold caches (OpenSceneGraph#1068) stay out of the
+    // numbers; the cullers' temporal caches are dropped afterwards so warm-up changes no count.
+    for (int w = 0; w < o.warmup && !views.empty(); ++w) {
+        watchdog.arm(-1 - w);
+        for (auto& c : cullers) {
+            if (auto e = makeFrustum(views[0].pose, views[0].projection, h.bvh.coordinateBound, frustum))
+                return fail("frame 0: " + *e);
+            target.bind();
+            c->cull(frustum, visible, nullptr);
+            DrawCounters unused;
+            renderer.draw(h, visible, views[0].pose, views[0].projection, unused);
+            glFinish();
+        }
+        watchdog.disarm();
+    }
+    for (auto& c : cullers) c->invalidate();
+
+    Progress progress(static_cast<int>(views.size()), o.quiet);
+    for (size_t f = 0; f < views.size(); ++f) {
+        const CaptureView& view = views[f];
+        const int frame = static_cast<int>(f);
+        watchdog.arm(frame);
+        for (size_t c = 0; c < cullers.size(); ++c) {
+            FrameRecord r;
+            r.frame = frame;
+            r.culler = c;
+            r.t = view.t;
+            r.pose = view.pose;
+            r.fovY = view.projection.fovY();
+            const auto t0 = Clock::now();
+            if (auto e = makeFrustum(view.pose, view.projection, h.bvh.coordinateBound, frustum))
+                return fail("frame " + std::to_string(frame) + ": " + *e);
+            timedCull(*cullers[c], frustum, visible, &r.cull);
+            const auto t1 = Clock::now();
+            target.bind();
+            renderer.draw(h, visible, view.pose, view.projection, r.draw);
+            // Software GL renders asynchronously: the frame is done when glFinish returns.
+            glFinish();
+            r.drawMs = msSince(t1);
+            r.frameMs = msSince(t0);
+            r.gpuMs = renderer.gpuMs(true);
+            if (!o.dumpVisible.empty()) result.visible.add(frame, o.cullers[c], h.bvh, visible);
+            if (output) {
+                const auto t2 = Clock::now();
+                const Image image = readPixels(target.width(), target.height());
+                r.readbackMs = msSince(t2);
+                const auto t3 = Clock::now();
+                const std::string path = expandOutputTemplate(*output, frame, o.cullers[c]);
+                const auto png = encodePng(image);
+                if (png.empty()) return fail("cannot encode " + path + " as PNG");
+                if (auto e = writeFileAtomically(path, std::span(reinterpret_cast<const char*>(png.data()), png.size())))
+                    return fail(*e);
+                r.writeMs = msSince(t3);
+                if (!o.reference.empty() && !checkReference(o, path, image)) ++result.referenceMismatches;
+            }
+            result.records.push_back(r);
+        }
+        watchdog.disarm();
+        progress.frameDone(frame + 1);
+    }
+    return result.referenceMismatches ? 1 : 0;
+}
+
+}  // namespace vfc

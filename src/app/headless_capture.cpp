@@ -1,0 +1,156 @@
+#include "app/headless_capture.h"
+
+#include "app/atomic_file.h"
+#include "app/capture_run.h"
+#include "app/fnv_hash.h"
+#include "app/output_template.h"
+#include "app/scene_source.h"
+#include "camera/path_io.h"
+#include "camera/path_sampling.h"
+#include "scene/builtin_scenes.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+namespace vfc {
+namespace {
+
+int inputError(const std::string& message) {
+    std::fprintf(stderr, "vfcview: %s\n", message.c_str());
+    return 2;
+}
+
+std::optional<std::string> fileHash(const std::string& path, std::string& hash) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "cannot read " + path;
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    hash = hashHex(fnv1a({reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()}));
+    return std::nullopt;
+}
+
+// Fixed-step views: the path sampled at evenly spaced times (one per keyframe by default), or
+// the default viewpoint repeated.
+std::vector<CaptureView> captureViews(const HeadlessOptions& o, const std::optional<CameraPath>& path,
+                                      const Viewpoint& vp) {
+    const double aspect = static_cast<double>(o.width) / o.height;
+    std::vector<CaptureView> views;
+    if (!path) {
+        views.assign(static_cast<size_t>(o.frames.value_or(1)),
+                     CaptureView{0.0, vp.pose, Projection::perspective(vp.fovY, aspect, vp.nearDist, vp.farDist)});
+        return views;
+    }
+    const CameraPath sampled = samplePath(*path, o.frames.value_or(static_cast<int>(path->keys.size())));
+    for (const Keyframe& k : sampled.keys)
+        views.push_back({k.t, k.pose, Projection::perspective(k.fovY.value_or(vp.fovY), aspect, vp.nearDist, vp.farDist)});
+    return views;
+}
+
+// Checks the output template against the run's shape and that every result folder is writable,
+// before any work is done.
+std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
+    if (!o.output.empty()) {
+        std::string error;
+        const auto t = parseOutputTemplate(o.output, error);
+        if (!t) return error;
+        if (frames > 1 && !t->hasFrame)
+            return "--output '" + o.output + "' needs a {frame} placeholder for " + std::to_string(frames) + " frames";
+        if (o.cullers.size() > 1 && !t->hasCuller)
+            return "--output '" + o.output + "' needs a {culler} placeholder for several cullers";
+        if (auto e = prepareOutputFolder(expandOutputTemplate(*t, 0, o.cullers.front()))) return e;
+    }
+    for (const std::string* file : {&o.timings, &o.summary, &o.dumpVisible})
+        if (!file->empty())
+            if (auto e = prepareOutputFolder(*file)) return e;
+    return std::nullopt;
+}
+
+}  // namespace
+
+int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
+    const auto start = std::chrono::steady_clock::now();
+    std::optional<CameraPath> path;
+    CaptureContext ctx;
+    if (!o.cameraPath.empty()) {
+        path.emplace();
+        if (auto e = readCameraPath(o.cameraPath, *path)) return inputError(*e);
+        if (auto e = fileHash(o.cameraPath, ctx.cameraPathHash)) return inputError(*e);
+        ctx.cameraPath = o.cameraPath;
+    }
+    const int frames = o.frames.value_or(path ? static_cast<int>(path->keys.size()) : 1);
+    if (auto e = checkOutputs(o, frames)) return inputError(*e);
+
+    Scene loaded;
+    if (!givenScene) {
+        std::vector<std::string> warnings;
+        if (auto e = loadCliScene(o.scene.empty() ? std::string_view(kDefaultSceneName) : o.scene, loaded, warnings))
+            return inputError(*e);
+        for (const std::string& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
+    }
+    const Scene& scene = givenScene ? *givenScene : loaded;
+    const SceneHierarchy& h = scene.hierarchy(o.hierarchy);
+    const std::vector<CaptureView> views = captureViews(o, path, defaultViewpoint(scene, o.hierarchy));
+
+    ctx.width = o.width;
+    ctx.height = o.height;
+    ctx.projection = views.front().projection;
+    ctx.sceneName = scene.name;
+    ctx.sceneSource = scene.source;
+    ctx.sceneHash = hashHex(sceneGeometryHash(scene));
+    ctx.sceneTriangles = scene.triangleCount;
+    ctx.sceneDrawItems = scene.drawItems.size();
+    ctx.hierarchy = &h == &scene.rebuilt ? "rebuilt" : "authored";
+    ctx.hierarchyNodes = h.bvh.nodeCount();
+    ctx.hierarchyLeaves = h.bvh.leafCount();
+    ctx.frames = static_cast<int>(views.size());
+    ctx.warmup = o.warmup;
+    ctx.cullers = o.cullers;
+
+    CaptureResult result;
+    const int rc = runCapture(o, scene, views, ctx, result);
+    if (rc == 2) return inputError(result.error);
+    ctx.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!o.reference.empty()) ctx.referenceMismatches = result.referenceMismatches;
+
+    if (!o.timings.empty())
+        if (auto e = writeFileAtomically(o.timings, timingsCsv(ctx, result.records))) return inputError(*e);
+    if (!o.summary.empty())
+        if (auto e = writeFileAtomically(o.summary, summaryJson(ctx, result.records))) return inputError(*e);
+    if (!o.dumpVisible.empty())
+        if (auto e = writeFileAtomically(o.dumpVisible, result.visible.text())) return inputError(*e);
+    if (!o.quiet)
+        std::fprintf(stderr, "vfcview: %d frame(s) of '%s' rendered with %s (%s) in %.2f s\n", ctx.frames,
+                     scene.name.c_str(), ctx.backend.c_str(), ctx.glRenderer.c_str(), ctx.wallSeconds);
+    if (rc == 1)
+        std::fprintf(stderr, "vfcview: %d frame(s) differ from the references in %s\n", result.referenceMismatches,
+                     o.reference.c_str());
+    return rc;
+}
+
+int runHeadlessCommand(std::span<const std::string_view> args) {
+    std::string error;
+    const auto o = parseHeadlessOptions(args, error);
+    if (!o) {
+        std::fprintf(stderr, "vfcview: %s (try --help)\n", error.c_str());
+        return 2;
+    }
+    return runHeadlessCapture(*o);
+}
+
+int runDefaultHeadless() {
+    HeadlessOptions o;
+    o.scene = kDefaultSceneName;
+    o.backend = HeadlessBackend::OsMesa;
+    o.output = "out/vfcview-default.png";
+    o.cullers = {"vfc-aabb:all"};
+    o.warmup = 0;
+    o.quiet = true;
+    const int rc = runHeadlessCapture(o);
+    if (rc == 0)
+        std::printf("vfcview: no display found; rendered a headless capture of '%s' to %s (use --headless for more)\n",
+                    std::string(kDefaultSceneName).c_str(), o.output.c_str());
+    return rc;
+}
+
+}  // namespace vfc

@@ -1,0 +1,25 @@
+#pragma once
+// Scenes for the command line: a built-in name or a .gltf/.glb path, through loadScene when the
+// glTF importer is built into this binary, else built-in scenes only.
+
+#include "camera/camera_path.h"
+#include "scene/scene.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vfc {
+
+[[nodiscard]] std::optional<std::string> loadCliScene(std::string_view nameOrPath, Scene& out,
+                                                      std::vector<std::string>& warnings);
+
+// Where to look from when no camera path is given: the scene's first viewpoint, or (a scene
+// without cameras) a view of the whole root bounding box from above one corner.
+[[nodiscard]] Viewpoint defaultViewpoint(const Scene& scene, HierarchyKind kind);
+
+// FNV-1a of the scene's vertex and index data (the summary's scene hash).
+[[nodiscard]] uint64_t sceneGeometryHash(const Scene& scene);
+
+}  // namespace vfc

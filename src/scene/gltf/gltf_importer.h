@@ -1,0 +1,45 @@
+#pragma once
+// glTF 2.0 import (.gltf with external or embedded buffers, .glb) into a Scene, for files of any
+// quality: tinygltf 2.7 parses, and our own checks (container, URIs, bounds, references, node
+// graph) stand between it and every byte we read.
+//
+// The Scene it produces:
+// - vertices/indices: each decoded primitive once (instances share it), its triangles reordered
+//   into spatially coherent chunks of at most kMaxChunkTriangles (triangle_chunks.h);
+// - drawItems: one per (node instance, primitive, chunk), transform = the node's world matrix;
+// - materials: glTF material i is Scene material i; the last one is the default material;
+// - authored: the glTF node tree of the shown scene under one synthetic root. Groups are nodes
+//   (nodePayload = glTF node index, UINT32_MAX for the root); one leaf per primitive instance
+//   (nodePayload = its first draw item), drawing all of that primitive's chunks. A node without
+//   mesh or children is an empty leaf (payload = node index, no draw items);
+// - rebuilt: a SAH BVH (bvh_builder.h) whose leaves are the chunks, one draw item each
+//   (nodePayload = the draw item, UINT32_MAX for inner nodes);
+// - viewpoints: the perspective cameras placed by nodes.
+
+#include "scene/scene.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vfc {
+
+struct GltfImportStats {
+    uint32_t nodes = 0;                // glTF nodes in the file
+    uint32_t meshes = 0;
+    uint32_t primitives = 0;           // in all meshes, drawable or not
+    uint32_t skippedPrimitives = 0;    // not triangle lists, or without POSITION
+    uint64_t uniqueTriangles = 0;      // in all decoded primitives, counted once
+    uint64_t instancedTriangles = 0;   // as drawn by the shown scene (= Scene::triangleCount)
+    uint32_t chunks = 0;               // unique chunks over all drawn primitives
+};
+
+// Imports `file` into `out` (replaced). Returns the reason the file cannot be loaded (without
+// the file name), or nothing; recoverable problems go to `warnings`. Never throws.
+[[nodiscard]] std::optional<std::string> importGltf(const std::filesystem::path& file, Scene& out,
+                                                    std::vector<std::string>& warnings,
+                                                    GltfImportStats* stats = nullptr);
+
+}  // namespace vfc

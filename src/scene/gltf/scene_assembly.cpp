@@ -1,0 +1,246 @@
+#include "scene/gltf/scene_assembly.h"
+
+#include "scene/gltf/bvh_builder.h"
+#include "scene/gltf/camera_import.h"
+#include "scene/gltf/model_validation.h"
+#include "scene/gltf/node_transform.h"
+#include "scene/gltf/triangle_chunks.h"
+#include "scene/hierarchy_builder.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vfc {
+namespace {
+
+using std::to_string;
+
+constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+constexpr size_t kMaxNodeDepth = 10000;  // CullHierarchy depths are 16-bit; real files are < 100
+
+struct UploadedPrimitive {
+    uint32_t baseVertex = 0, firstIndex = 0;
+    uint32_t material = 0;
+    std::vector<uint32_t> chunks;  // triangle boundaries, see chunkTriangles()
+};
+
+// What an authored-hierarchy builder handle stands for.
+struct AuthoredNode {
+    uint32_t gltfNode = kNone;  // groups
+    uint32_t drawBegin = 0, drawEnd = 0;
+    bool primitive = false;
+};
+
+bool finite(const glm::dmat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+class Assembler {
+public:
+    Assembler(const tinygltf::Model& model, std::vector<DecodedMesh>& meshes, uint32_t defaultMaterial, Scene& out,
+              std::vector<std::string>& warnings, GltfImportStats& stats)
+        : model_(model), meshes_(meshes), defaultMaterial_(defaultMaterial), out_(out), warnings_(warnings),
+          stats_(stats), uploaded_(meshes.size()), isUploaded_(meshes.size(), false) {}
+
+    std::optional<std::string> run() {
+        for (size_t c = 0; c < model_.cameras.size(); ++c) {
+            const auto why = unusableCamera(model_.cameras[c], static_cast<int>(c));
+            if (why) warnings_.push_back(*why);
+            cameraUsable_.push_back(!why);
+        }
+        authored_.addGroup(HierarchyBuilder::kNoParent, 0);  // payload: authoredNodes_[0]
+        authoredNodes_.push_back(AuthoredNode{});
+        if (auto err = placeNodes(shownRoots())) return err;
+        for (const auto& d : out_.drawItems) out_.triangleCount += d.indexCount / 3;
+        if (out_.triangleCount == 0) warnings_.push_back("the shown scene has no triangles to draw");
+        stats_.instancedTriangles = out_.triangleCount;
+        finishAuthored();
+        finishRebuilt();
+        return std::nullopt;
+    }
+
+private:
+    // The root nodes of the default scene (or scene 0; or every parentless node when the file
+    // has no scenes at all).
+    std::vector<int> shownRoots() {
+        const auto parents = nodeParents(model_);
+        std::vector<int> roots;
+        if (model_.scenes.empty()) {
+            for (size_t i = 0; i < parents.size(); ++i)
+                if (parents[i] < 0) roots.push_back(static_cast<int>(i));
+            if (!roots.empty()) warnings_.push_back("the file has no scenes; every root node is shown");
+            return roots;
+        }
+        const int s = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+        for (int n : model_.scenes[static_cast<size_t>(s)].nodes) {
+            if (parents[static_cast<size_t>(n)] >= 0) {
+                warnings_.push_back("scene " + to_string(s) + " lists node " + to_string(n) +
+                                    ", which is not a root node (its parent is node " +
+                                    to_string(parents[static_cast<size_t>(n)]) + "); ignored");
+            } else if (std::find(roots.begin(), roots.end(), n) != roots.end()) {
+                warnings_.push_back("scene " + to_string(s) + " lists node " + to_string(n) + " twice");
+            } else {
+                roots.push_back(n);
+            }
+        }
+        return roots;
+    }
+
+    std::optional<std::string> placeNodes(const std::vector<int>& roots) {
+        struct Visit {
+            int node;
+            int32_t parentHandle;
+            glm::dmat4 parentWorld;
+            size_t depth;
+        };
+        std::vector<Visit> stack;
+        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, 0, glm::dmat4(1.0), 1});
+        while (!stack.empty()) {
+            const Visit v = stack.back();
+            stack.pop_back();
+            const auto& node = model_.nodes[static_cast<size_t>(v.node)];
+            const std::string name = "node " + to_string(v.node);
+            if (v.depth > kMaxNodeDepth) return name + ": the node hierarchy is deeper than " + to_string(kMaxNodeDepth);
+            const glm::dmat4 world = v.parentWorld * nodeLocalMatrix(node, v.node, warnings_);
+            if (!finite(world)) return name + ": world transform is not finite";
+            const int32_t group = addAuthored(v.parentHandle, AuthoredNode{static_cast<uint32_t>(v.node)});
+            if (node.camera >= 0 && cameraUsable_[static_cast<size_t>(node.camera)]) {
+                const auto& cam = model_.cameras[static_cast<size_t>(node.camera)];
+                if (auto vp = cameraViewpoint(cam, node.camera, world))
+                    out_.viewpoints.push_back(*vp);
+                else
+                    warnings_.push_back(name + ": camera transform has no orientation; camera skipped");
+            }
+            if (node.mesh >= 0)
+                if (auto err = placeMesh(node.mesh, world, group)) return name + ": " + *err;
+            for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
+                stack.push_back({*it, group, world, v.depth + 1});
+        }
+        return std::nullopt;
+    }
+
+    int32_t addAuthored(int32_t parent, const AuthoredNode& n) {
+        const auto handle = static_cast<uint32_t>(authoredNodes_.size());
+        authoredNodes_.push_back(n);
+        return authored_.addGroup(parent, handle);
+    }
+
+    // Uploads a mesh's primitives on its first instance; later instances share the buffers.
+    std::optional<std::string> upload(int mesh) {
+        if (isUploaded_[static_cast<size_t>(mesh)]) return std::nullopt;
+        isUploaded_[static_cast<size_t>(mesh)] = true;
+        for (auto& p : meshes_[static_cast<size_t>(mesh)].primitives) {
+            if (p.indices.empty()) continue;
+            if (out_.vertices.size() + p.vertices.size() > kNone || out_.indices.size() + p.indices.size() > kNone)
+                return std::string("the scene has more than 2^32 vertices or indices");
+            UploadedPrimitive u;
+            u.chunks = chunkTriangles(p.vertices, p.indices);
+            u.baseVertex = static_cast<uint32_t>(out_.vertices.size());
+            u.firstIndex = static_cast<uint32_t>(out_.indices.size());
+            u.material = p.material >= 0 ? static_cast<uint32_t>(p.material) : defaultMaterial_;
+            out_.vertices.insert(out_.vertices.end(), p.vertices.begin(), p.vertices.end());
+            out_.indices.insert(out_.indices.end(), p.indices.begin(), p.indices.end());
+            stats_.chunks += static_cast<uint32_t>(u.chunks.size() - 1);
+            p = DecodedPrimitive{};  // the Scene holds the data now
+            uploaded_[static_cast<size_t>(mesh)].push_back(std::move(u));
+        }
+        return std::nullopt;
+    }
+
+    std::optional<std::string> placeMesh(int mesh, const glm::dmat4& world, int32_t group) {
+        if (auto err = upload(mesh)) return err;
+        const auto transform = static_cast<uint32_t>(out_.transforms.size());
+        const glm::mat4 m(world);
+        out_.transforms.push_back(m);
+        std::vector<glm::vec3> primitivePoints, chunkPoints;
+        for (const auto& u : uploaded_[static_cast<size_t>(mesh)]) {
+            AuthoredNode leaf;
+            leaf.primitive = true;
+            leaf.drawBegin = static_cast<uint32_t>(out_.drawItems.size());
+            primitivePoints.clear();
+            for (size_t c = 0; c + 1 < u.chunks.size(); ++c) {
+                DrawItem d;
+                d.firstIndex = u.firstIndex + 3 * u.chunks[c];
+                d.indexCount = 3 * (u.chunks[c + 1] - u.chunks[c]);
+                d.baseVertex = u.baseVertex;
+                d.material = u.material;
+                d.transform = transform;
+                // Volumes from the transformed corners, in float like the renderer.
+                chunkPoints.clear();
+                for (uint32_t i = d.firstIndex; i < d.firstIndex + d.indexCount; ++i)
+                    chunkPoints.push_back(glm::vec3(m * glm::vec4(out_.vertices[d.baseVertex + out_.indices[i]].position, 1.0f)));
+                if (!std::all_of(chunkPoints.begin(), chunkPoints.end(), [](const glm::vec3& p) {
+                        return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+                    }))
+                    return std::string("transformed positions overflow the float range");
+                BvhItem item{aabbFromPoints(chunkPoints), obbFromPoints(chunkPoints), sphereFromPoints(chunkPoints),
+                             d.indexCount / 3, static_cast<uint32_t>(out_.drawItems.size())};
+                chunkItems_.push_back(item);
+                primitivePoints.insert(primitivePoints.end(), chunkPoints.begin(), chunkPoints.end());
+                out_.drawItems.push_back(d);
+            }
+            leaf.drawEnd = static_cast<uint32_t>(out_.drawItems.size());
+            const auto handle = static_cast<uint32_t>(authoredNodes_.size());
+            authoredNodes_.push_back(leaf);
+            authored_.addLeaf(group, primitivePoints, static_cast<uint32_t>(primitivePoints.size() / 3), handle);
+        }
+        return std::nullopt;
+    }
+
+    void finishAuthored() {
+        SceneHierarchy& h = out_.authored;
+        h.bvh = authored_.build();
+        h.leafDrawBegin.assign(1, 0);
+        h.leafDrawItems.clear();
+        for (uint32_t l = 0; l < h.bvh.leafCount(); ++l) {
+            const AuthoredNode& n = authoredNodes_[h.bvh.nodePayload[h.bvh.leafNode[l]]];
+            for (uint32_t d = n.drawBegin; d < n.drawEnd; ++d) h.leafDrawItems.push_back(d);
+            h.leafDrawBegin.push_back(static_cast<uint32_t>(h.leafDrawItems.size()));
+        }
+        for (auto& payload : h.bvh.nodePayload) {
+            const AuthoredNode& n = authoredNodes_[payload];
+            payload = n.primitive ? n.drawBegin : n.gltfNode;
+        }
+    }
+
+    void finishRebuilt() {
+        SceneHierarchy& h = out_.rebuilt;
+        h.bvh = buildItemBvh(chunkItems_);
+        h.leafDrawBegin.assign(1, 0);
+        h.leafDrawItems.clear();
+        for (uint32_t l = 0; l < h.bvh.leafCount(); ++l) {
+            const uint32_t item = h.bvh.nodePayload[h.bvh.leafNode[l]];
+            if (item != kNone) h.leafDrawItems.push_back(item);
+            h.leafDrawBegin.push_back(static_cast<uint32_t>(h.leafDrawItems.size()));
+        }
+    }
+
+    const tinygltf::Model& model_;
+    std::vector<DecodedMesh>& meshes_;
+    uint32_t defaultMaterial_;
+    Scene& out_;
+    std::vector<std::string>& warnings_;
+    GltfImportStats& stats_;
+    std::vector<std::vector<UploadedPrimitive>> uploaded_;
+    std::vector<bool> isUploaded_;
+    std::vector<bool> cameraUsable_;
+    HierarchyBuilder authored_;
+    std::vector<AuthoredNode> authoredNodes_;  // indexed by the builder payload
+    std::vector<BvhItem> chunkItems_;
+};
+
+}  // namespace
+
+std::optional<std::string> assembleScene(const tinygltf::Model& model, std::vector<DecodedMesh>& meshes,
+                                         uint32_t defaultMaterial, Scene& out, std::vector<std::string>& warnings,
+                                         GltfImportStats& stats) {
+    return Assembler(model, meshes, defaultMaterial, out, warnings, stats).run();
+}
+
+}  // namespace vfc
