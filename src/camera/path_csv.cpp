@@ -32,22 +32,29 @@ std::string headerText(size_t columns) {
     return s;
 }
 
-// The degree value, printed with %.17g, whose conversion back to radians gives `radians` exactly
-// when one exists a few ulps around the plain conversion (otherwise the nearest, one ulp off).
-double degreesFor(double radians) {
-    const double plain = radians * kDegPerRad;
-    for (int offset : {0, 1, -1, 2, -2, 3, -3}) {
-        double candidate = plain;
-        for (int i = 0; i < std::abs(offset); ++i) candidate = std::nextafter(candidate, offset > 0 ? INFINITY : -INFINITY);
-        if (candidate * kRadPerDeg == radians) return candidate;
-    }
-    return plain;
+std::string formatNumber(double v, int precision = 17) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    return buf;
 }
 
-void appendNumber(std::string& s, double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    s += buf;
+// fov_y is stored in radians and written in degrees. The written text is the shortest spelling
+// (60, not 59.999999999999993) that reads back to the same radians bit for bit when there is one
+// within a few ulps of the plain conversion; otherwise the nearest, one ulp off.
+std::string degreesText(double radians) {
+    const auto readsBack = [&](const std::string& text) {
+        double d = 0;
+        return !path_text::parseFinite(text, d) && d * kRadPerDeg == radians;
+    };
+    const double plain = radians * kDegPerRad;
+    for (int precision = 15; precision <= 17; ++precision)
+        if (std::string text = formatNumber(plain, precision); readsBack(text)) return text;
+    for (int offset : {1, -1, 2, -2, 3, -3}) {
+        double candidate = plain;
+        for (int i = 0; i < std::abs(offset); ++i) candidate = std::nextafter(candidate, offset > 0 ? INFINITY : -INFINITY);
+        if (std::string text = formatNumber(candidate); readsBack(text)) return text;
+    }
+    return formatNumber(plain);
 }
 
 }  // namespace
@@ -102,11 +109,11 @@ std::string formatCsvPath(const CameraPath& path) {
         const double v[8] = {k.t, p.x, p.y, p.z, q.x, q.y, q.z, q.w};
         for (int i = 0; i < 8; ++i) {
             if (i) s += ',';
-            appendNumber(s, v[i]);
+            s += formatNumber(v[i]);
         }
         if (anyFov) {
             s += ',';
-            if (k.fovY) appendNumber(s, degreesFor(*k.fovY));
+            if (k.fovY) s += degreesText(*k.fovY);
         }
         s += '\n';
     }

@@ -4,6 +4,7 @@ add_library(vfc_cull STATIC
     culler.cpp
     none_culler.cpp
     registry.cpp
+    simd_aabb_culler.cpp
     simple_sphere_culler.cpp
     sphere_baseline_cullers.cpp
     temporal_coherence.cpp

@@ -21,6 +21,8 @@ enum class SimpleSphereVariant { Symmetric, Octant, NonSymmetric };
 // Section 2.4: centres in view space, where the side planes pass through the origin with one zero
 // normal component and near/far normals are (0, 0, +-1).
 std::unique_ptr<Culler> makeSimpleSphereCuller(SimpleSphereVariant v);
+// Beyond the paper: the centre/extent AABB test against all six planes at once in SIMD lanes.
+std::unique_ptr<Culler> makeSimdAabbCuller();
 // Everything visible.
 std::unique_ptr<Culler> makeNoneCuller();
 

@@ -21,6 +21,8 @@ const std::vector<CullerInfo>& cullerRegistry() {
          VfcCuller<ObbKind>::kAllowedOptions, makeVfcObbCuller},
         {"vfc-sphere", "Assarsson-Moller basic test on bounding spheres, world space",
          VfcCuller<SphereKind>::kAllowedOptions, makeVfcSphereCuller},
+        {"simd-aabb", "beyond the paper: centre/extent AABB test, all six planes at once in SIMD lanes", 0,
+         [](uint32_t) { return makeSimdAabbCuller(); }},
         {"simple-sphere", "section 2.4 Simple: view-space spheres, symmetric frustum shortcuts", 0,
          [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Symmetric); }},
         {"simple-sphere-octant", "section 2.4 Simple + Octant: three outer planes of the centre's octant", 0,

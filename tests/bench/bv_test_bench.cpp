@@ -51,7 +51,7 @@ void perVolume(benchmark::State& state, const std::string& spec) {
 }
 
 const int kRegistered = [] {
-    for (const char* spec : {"clip-aabb", "vfc-aabb", "vfc-aabb:np", "vfc-aabb:oct,np", "vfc-obb", "vfc-sphere",
+    for (const char* spec : {"clip-aabb", "vfc-aabb", "vfc-aabb:np", "vfc-aabb:oct,np", "simd-aabb", "vfc-obb", "vfc-sphere",
                              "exact-sphere", "plane-sphere", "simple-sphere", "simple-sphere-octant",
                              "simple-sphere-nonsym"})
         benchmark::RegisterBenchmark((std::string("BvTest/") + spec).c_str(), perVolume, std::string(spec));

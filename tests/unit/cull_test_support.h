@@ -146,7 +146,7 @@ inline std::unique_ptr<Culler> mustCreate(const std::string& spec) {
 
 // Which BV kind a culler reads: 0 AABB, 1 OBB, 2 sphere, -1 none.
 inline int volumeKindOf(const std::string& spec) {
-    if (spec.starts_with("clip-aabb") || spec.starts_with("vfc-aabb")) return 0;
+    if (spec.starts_with("clip-aabb") || spec.starts_with("vfc-aabb") || spec == "simd-aabb") return 0;
     if (spec.starts_with("vfc-obb")) return 1;
     if (spec == "none") return -1;
     return 2;

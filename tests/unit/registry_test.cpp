@@ -9,7 +9,7 @@ namespace {
 
 TEST(Registry, EveryConfigurationIsCreatableAndNamesItself) {
     const auto specs = test::allCullerSpecs();
-    EXPECT_EQ(specs.size(), 7u + 32u + 16u + 16u);
+    EXPECT_EQ(specs.size(), 8u + 32u + 16u + 16u);
     for (const auto& spec : specs) {
         std::string error;
         auto c = createCuller(spec, error);

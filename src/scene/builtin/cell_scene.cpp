@@ -39,7 +39,7 @@ void addFixture(FactoryKit& kit, int32_t parent, const glm::mat4& place, int cla
 
 void makeCellScene(uint64_t seed, Scene& out) {
     SceneAssembler a;
-    FactoryKit kit(a, KitDetail{72, 24, 180, 72, true});
+    FactoryKit kit(a, KitDetail{90, 30, 210, 96, true});
     Rng rng(seed);
     const int32_t root = SceneAssembler::kRoot;
 

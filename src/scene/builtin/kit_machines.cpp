@@ -125,7 +125,7 @@ int32_t FactoryKit::cabinet(int32_t parent, const glm::mat4& place) {
 
 int32_t FactoryKit::fence(int32_t parent, const glm::mat4& place, int panels) {
     const int32_t g = a_.group(parent);
-    const int bars = detail_.extraParts ? 16 : 6;
+    const int bars = detail_.extraParts ? 16 : 4;
     for (int i = 0; i < panels; ++i) {
         const uint32_t xf = a_.transform(place * translation({2.0f * static_cast<float>(i), 0, 0}));
         part(g, xf, key("fence-panel", static_cast<float>(bars)), pal_.fence, [&](MeshBuilder& b) {

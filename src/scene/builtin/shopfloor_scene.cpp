@@ -7,17 +7,17 @@ namespace vfc {
 
 void makeShopfloorScene(uint64_t seed, Scene& out) {
     HallPlan plan;
-    plan.zoneLength = 24.0f;
-    plan.width = 48.0f;
+    plan.zoneLength = 32.0f;
+    plan.width = 64.0f;
     plan.height = 9.0f;
-    plan.bay = 6.0f;
+    plan.bay = 8.0f;
     plan.lineSpacing = 9.0f;
     plan.detail = KitDetail{8, 4, 12, 8, false};
     plan.zones = {
-        {LineKind::Storage, 2, 4},
-        {LineKind::Machining, 4, 4},
-        {LineKind::Welding, 2, 3},
-        {LineKind::Assembly, 4, 3},
+        {LineKind::Storage, 4, 5},
+        {LineKind::Machining, 6, 6},
+        {LineKind::Welding, 2, 2},
+        {LineKind::Assembly, 2, 3},
     };
     buildHall("shopfloor", plan, seed, out);
 }

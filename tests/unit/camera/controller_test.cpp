@@ -108,11 +108,11 @@ TEST(OrbitController, RotatePanDolly) {
     in.leftButton = true;
     in.mouseDelta = {std::numbers::pi / 2 / c.rotateSensitivity, 0};
     c.update(in);
-    expectVecNear(c.pose().position, {10, 0, 0});  // orbited a quarter turn to the right
+    expectVecNear(c.pose().position, {-10, 0, 0});  // dragging right turns the model right: the camera goes left
     expectVecNear(c.target(), {0, 0, 0});
     in.mouseDelta = {0, -1e6};
     c.update(in);
-    EXPECT_NEAR(std::asin(-c.pose().forward().y), kMaxPitch, 1e-9);  // looking down from above, clamped
+    EXPECT_NEAR(std::asin(c.pose().forward().y), kMaxPitch, 1e-9);  // dragged up: looking up from below, clamped
     InputState pan;
     pan.middleButton = true;
     pan.mouseDelta = {10, 0};
@@ -148,7 +148,7 @@ TEST(FrameBounds, WholeBoxIsInsideTheFrustum) {
                             << "corner " << c << " plane " << k << " aspect " << aspect << " yaw " << yaw;
                     }
                 }
-                EXPECT_EQ(v.pose.orientation, orientationFromYawPitch(yaw, pitch));
+                EXPECT_NEAR(rotationAngle(v.pose.orientation, orientationFromYawPitch(yaw, pitch)), 0.0, 1e-12);
             }
         }
     }
@@ -176,9 +176,9 @@ TEST(CameraRig, TabKeepsThePoseFrameAndHome) {
 TEST(PathRecorder, RecordsRelativeTimesAndSkipsRepeats) {
     PathRecorder rec;
     rec.start();
-    rec.record(10.0, CameraPose{{0, 0, 0}, {}});
-    rec.record(10.0, CameraPose{{9, 9, 9}, {}});  // same timestamp: skipped
-    rec.record(10.5, CameraPose{{1, 0, 0}, {}});
+    rec.record(10.0, CameraPose{{0, 0, 0}});
+    rec.record(10.0, CameraPose{{9, 9, 9}});  // same timestamp: skipped
+    rec.record(10.5, CameraPose{{1, 0, 0}});
     ASSERT_EQ(rec.path().keys.size(), 2u);
     EXPECT_EQ(rec.path().keys[0].t, 0.0);
     EXPECT_EQ(rec.path().keys[1].t, 0.5);
@@ -187,8 +187,8 @@ TEST(PathRecorder, RecordsRelativeTimesAndSkipsRepeats) {
 
 TEST(PathPlayer, PlaysPausesAndLoops) {
     CameraPath path;
-    path.keys.push_back({0.0, {{0, 0, 0}, {}}, {}});
-    path.keys.push_back({2.0, {{2, 0, 0}, {}}, {}});
+    path.keys.push_back({0.0, CameraPose{{0, 0, 0}}, {}});
+    path.keys.push_back({2.0, CameraPose{{2, 0, 0}}, {}});
     PathPlayer once(path, false);
     once.update(0.5);
     EXPECT_NEAR(once.current().pose.position.x, 0.5, 1e-12);

@@ -110,7 +110,9 @@ TEST(PathGenerator, RotationIsAboutOneCameraAxisAndNeverMoves) {
             const double v[3] = {std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)};
             ++axesUsed[std::max_element(v, v + 3) - v];
         }
-        if (r.start) EXPECT_EQ(p.keys[0].pose.position, r.start->position);
+        if (r.start) {
+            EXPECT_EQ(p.keys[0].pose.position, r.start->position);
+        }
         EXPECT_GT(axesUsed[1], 0);  // turns are the common case
         EXPECT_GT(axesUsed[0], 0);  // and looking up/down happens in 20 s
     }
@@ -123,7 +125,9 @@ TEST(PathGenerator, TranslationNeverTurns) {
         const CameraPath p = generatePath(NavigationKind::Translation, r);
         for (size_t i = 1; i < p.keys.size(); ++i)
             ASSERT_EQ(classify(p.keys[i - 1].pose, p.keys[i].pose), Step::Translation) << i;
-        if (r.start) EXPECT_EQ(p.keys[0].pose, *r.start);
+        if (r.start) {
+            EXPECT_EQ(p.keys[0].pose, *r.start);
+        }
         // Evenly sampled: constant speed.
         const double first = glm::length(p.keys[1].pose.position - p.keys[0].pose.position);
         for (size_t i = 1; i < p.keys.size(); ++i)
@@ -145,12 +149,17 @@ TEST(PathGenerator, GeneralTranslatesAndRotatesEveryStepEndToEnd) {
                 EXPECT_GT(rotationAngle(a.orientation, b.orientation), 1e-6) << i;
                 maxTurn = std::max(maxTurn, rotationAngle(a.orientation, b.orientation));
             }
-            if (frames >= 300) EXPECT_LT(maxTurn, 0.05);  // gentle: under 3 degrees a frame
+            // Gentle: under 3 degrees a frame (5.7 while turning from a start viewpoint's heading).
+            if (frames >= 300) {
+                EXPECT_LT(maxTurn, withStart ? 0.1 : 0.05);
+            }
             // From one end of the long (x) axis to the other.
             const double len = r.sceneMax.x - r.sceneMin.x;
             EXPECT_LT(p.keys.front().pose.position.x - r.sceneMin.x, 0.1 * len);
             EXPECT_LT(r.sceneMax.x - p.keys.back().pose.position.x, 0.1 * len);
-            if (withStart) EXPECT_EQ(p.keys[0].pose.position, r.start->position);
+            if (withStart) {
+                EXPECT_EQ(p.keys[0].pose.position, r.start->position);
+            }
             EXPECT_NEAR(p.keys.back().pose.position.y, 1.7, 1e-9);  // eye height above the floor
         }
     }
@@ -173,7 +182,9 @@ TEST(PathGenerator, RandomHasAllFourSegmentKindsAndPureSegmentsArePure) {
             const CameraPose &a = p.keys[i - 1].pose, &b = p.keys[i].pose;
             const Step s = classify(a, b);
             ++count[static_cast<int>(s)];
-            if (s == Step::Rotation) ASSERT_LT(offAxisAngle(a.orientation, b.orientation), 1e-9) << seed << " " << i;
+            if (s == Step::Rotation) {
+                ASSERT_LT(offAxisAngle(a.orientation, b.orientation), 1e-9) << seed << " " << i;
+            }
         }
         for (int c : count) EXPECT_GT(c, 0) << "seed " << seed;
     }

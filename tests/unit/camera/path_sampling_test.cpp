@@ -71,8 +71,12 @@ TEST(PathSampling, PureSpansStayPure) {
     path.keys.push_back({2.0, {{4, 5, 6}, q * glm::angleAxis(0.8, glm::dvec3(0, 1, 0))}, {}});  // rotation
     const CameraPath s = samplePath(path, 37);
     for (const Keyframe& k : s.keys) {
-        if (k.t <= 1.0) EXPECT_EQ(k.pose.orientation, q);
-        if (k.t >= 1.0) EXPECT_EQ(k.pose.position, glm::dvec3(4, 5, 6));
+        if (k.t <= 1.0) {
+            EXPECT_EQ(k.pose.orientation, q);
+        }
+        if (k.t >= 1.0) {
+            EXPECT_EQ(k.pose.position, glm::dvec3(4, 5, 6));
+        }
         if (k.t > 1.0 && k.t < 2.0) {
             // The interpolated relative rotation is still about the camera's y axis.
             const glm::dquat rel = glm::conjugate(q) * k.pose.orientation;
