@@ -8,10 +8,15 @@ if(NOT git_rc EQUAL 0 OR VFC_GIT_REVISION STREQUAL "")
     set(VFC_GIT_REVISION "unknown")
 endif()
 
+# Atomic result-file writing, shared by every command that writes files.
+add_library(vfc_atomic_file STATIC atomic_file.cpp)
+target_include_directories(vfc_atomic_file PUBLIC ${PROJECT_SOURCE_DIR}/src)
+
+add_subdirectory(bench)
+
 # Headless capture: options, frame loop, result files. A library so tests can drive it with
 # scenes of their own.
 add_library(vfc_headless STATIC
-    atomic_file.cpp
     capture_report.cpp
     capture_run.cpp
     frame_watchdog.cpp
@@ -21,7 +26,7 @@ add_library(vfc_headless STATIC
     output_template.cpp
     scene_source.cpp)
 target_include_directories(vfc_headless PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_camera PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_camera vfc_atomic_file PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(vfc_headless PRIVATE
     VFC_VERSION="${PROJECT_VERSION}" VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}" VFC_GIT_REVISION="${VFC_GIT_REVISION}")
 # Scene sources as far as they are built: the loader (glTF + built-ins), else built-ins only.
@@ -33,11 +38,27 @@ elseif(TARGET vfc_builtin)
     target_compile_definitions(vfc_headless PRIVATE VFC_HAVE_BUILTIN_SCENES)
 endif()
 
+# The export subcommands (export-bounds, export-gltf). No GL: a library so tests call them.
+add_library(vfc_export STATIC
+    bounds_export.cpp
+    cmd_export_bounds.cpp
+    cmd_export_gltf.cpp
+    export_command.cpp
+    glb_export.cpp
+    json_writer.cpp)
+target_include_directories(vfc_export PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vfc_export PUBLIC vfc_scene vfc_atomic_file PRIVATE vfc_builtin)
+if(TARGET vfc_gltf)
+    target_link_libraries(vfc_export PRIVATE vfc_gltf)
+    target_compile_definitions(vfc_export PRIVATE VFC_HAVE_SCENE_LOADER)
+endif()
+
 add_executable(vfcview
     main.cpp
     cli.cpp
+    cmd_gen_path.cpp
     subcommands.cpp)
 # The binary sits at the top of the build tree: build/vfcview.
 set_target_properties(vfcview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(vfcview PRIVATE vfc_headless vfc_cull)
+target_link_libraries(vfcview PRIVATE vfc_headless vfc_cull vfc_export vfc_camera vfc_bench_cmd)
 target_compile_definitions(vfcview PRIVATE VFC_VERSION="${PROJECT_VERSION}")

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 std::string tempNameFor(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
 }  // namespace
 
-std::optional<std::string> writeFileAtomically(const std::string& path, std::span<const char> bytes) {
+std::optional<std::string> writeFileAtomically(const std::string& path, std::string_view bytes) {
     const std::string temp = tempNameFor(path);
     std::FILE* f = std::fopen(temp.c_str(), "wb");
     if (!f) return "cannot write " + path + ": " + std::strerror(errno);

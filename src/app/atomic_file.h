@@ -3,7 +3,6 @@
 // a temporary file in the same folder, which is renamed over the target only once complete.
 
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 
@@ -11,10 +10,7 @@ namespace vfc {
 
 // Writes `bytes` to `path` atomically. Returns a one-line error naming the file on failure (and
 // leaves no temporary behind).
-[[nodiscard]] std::optional<std::string> writeFileAtomically(const std::string& path, std::span<const char> bytes);
-[[nodiscard]] inline std::optional<std::string> writeFileAtomically(const std::string& path, std::string_view text) {
-    return writeFileAtomically(path, std::span<const char>(text.data(), text.size()));
-}
+[[nodiscard]] std::optional<std::string> writeFileAtomically(const std::string& path, std::string_view bytes);
 
 // Creates the folder that will hold `path` (with its parents) and checks that a file can be
 // created there, so that a run fails before its first frame rather than after its last.

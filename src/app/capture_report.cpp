@@ -35,9 +35,25 @@ constexpr CounterColumn kCounters[] = {
 };
 
 void appendf(std::string& out, const char* fmt, auto... args) {
-    char buf[128];
+    char buf[256];
     const int n = std::snprintf(buf, sizeof buf, fmt, args...);
-    out.append(buf, static_cast<size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1)));
+    if (n < 0) return;
+    if (static_cast<size_t>(n) < sizeof buf) {
+        out.append(buf, static_cast<size_t>(n));
+        return;
+    }
+    const size_t at = out.size();
+    out.resize(at + static_cast<size_t>(n) + 1);
+    std::snprintf(out.data() + at, static_cast<size_t>(n) + 1, fmt, args...);
+    out.resize(at + static_cast<size_t>(n));
+}
+
+// RFC 4180: culler specs like "vfc-obb:pc,mask" hold commas.
+std::string csvField(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string out = "\"";
+    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
 }
 
 nlohmann::json toJson(const Distribution& d) {
@@ -69,7 +85,7 @@ std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>
     for (const FrameRecord& r : records) {
         const auto& p = r.pose.position;
         const auto& q = r.pose.orientation;
-        appendf(out, "%d,%s,%.9g,", r.frame, ctx.cullers[r.culler].c_str(), r.t);
+        appendf(out, "%d,%s,%.9g,", r.frame, csvField(ctx.cullers[r.culler]).c_str(), r.t);
         appendf(out, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,", p.x, p.y, p.z, q.x, q.y, q.z, q.w);
         appendf(out, "%.9g,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.drawMs, r.frameMs,
                 r.draw.submitMs);
@@ -142,7 +158,7 @@ std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord
 }
 
 void VisibleDump::add(int frame, const std::string& culler, const CullHierarchy& h, const VisibleSet& visible) {
-    appendf(text_, "%d,%s,%" PRIu64 ",", frame, culler.c_str(), visible.leafCount());
+    appendf(text_, "%d,%s,%" PRIu64 ",", frame, csvField(culler).c_str(), visible.leafCount());
     bool first = true;
     for (const LeafRange& r : visible.ranges())
         for (uint32_t leaf = r.begin; leaf < r.end; ++leaf) {

@@ -59,7 +59,7 @@ bool checkReference(const HeadlessOptions& o, const std::string& path, const Ima
     const fs::path diffPath = fs::path(path).replace_extension(".diff.png");
     const auto png = encodePng(diffImage(frame, *expected, o.referenceTolerance));
     const auto writeError =
-        writeFileAtomically(diffPath.string(), std::span(reinterpret_cast<const char*>(png.data()), png.size()));
+        writeFileAtomically(diffPath.string(), std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     if (!d.sameSize)
         std::fprintf(stderr, "vfcview: reference mismatch: %s is %dx%d, %s is %dx%d\n", path.c_str(), frame.width,
                      frame.height, baseline.c_str(), expected->width, expected->height);
@@ -156,7 +156,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 const std::string path = expandOutputTemplate(*output, frame, o.cullers[c]);
                 const auto png = encodePng(image);
                 if (png.empty()) return fail("cannot encode " + path + " as PNG");
-                if (auto e = writeFileAtomically(path, std::span(reinterpret_cast<const char*>(png.data()), png.size())))
+                if (auto e = writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size())))
                     return fail(*e);
                 r.writeMs = msSince(t3);
                 if (!o.reference.empty() && !checkReference(o, path, image)) ++result.referenceMismatches;

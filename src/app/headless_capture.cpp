@@ -50,6 +50,7 @@ std::vector<CaptureView> captureViews(const HeadlessOptions& o, const std::optio
 // Checks the output template against the run's shape and that every result folder is writable,
 // before any work is done.
 std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
+    if (o.cullers.empty()) return "no culler given";
     if (!o.output.empty()) {
         std::string error;
         const auto t = parseOutputTemplate(o.output, error);

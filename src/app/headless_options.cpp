@@ -55,6 +55,7 @@ std::string_view headlessUsage() {
 
 std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_view> args, std::string& error) {
     HeadlessOptions o;
+    bool cullerGiven = false;
     auto fail = [&](std::string why) -> std::optional<HeadlessOptions> {
         error = std::move(why);
         return std::nullopt;
@@ -88,6 +89,8 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
         } else if (a == "--culler") {
             std::string why;
             if (!createCuller(v, why)) return fail(why);
+            if (!cullerGiven) o.cullers.clear();
+            cullerGiven = true;
             o.cullers.emplace_back(v);
         } else if (a == "--hierarchy") {
             if (v != "authored" && v != "rebuilt") return fail("--hierarchy must be authored or rebuilt");
@@ -126,7 +129,6 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
             return fail("unknown option '" + std::string(a) + "' for --headless");
         }
     }
-    if (o.cullers.empty()) o.cullers.emplace_back("none");
     if (!o.reference.empty() && o.output.empty()) return fail("--reference needs --output (the frames to compare)");
     return o;
 }

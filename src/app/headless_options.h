@@ -17,7 +17,7 @@ struct HeadlessOptions {
     std::string scene;  // name or path; empty: the built-in default
     HeadlessBackend backend = HeadlessBackend::Auto;
     std::string cameraPath;              // empty: the scene's first viewpoint
-    std::vector<std::string> cullers;    // specs; empty: "none"
+    std::vector<std::string> cullers{"none"};  // specs, each frame is rendered with every one
     HierarchyKind hierarchy = HierarchyKind::Authored;
     std::string output;                  // template, see output_template.h
     std::string timings, summary, dumpVisible;

@@ -8,7 +8,8 @@ namespace vfc {
 std::optional<std::string> keyframeError(const Keyframe& k, std::optional<double> previousT) {
     if (!std::isfinite(k.t)) return "time is not finite";
     const glm::dvec3& p = k.pose.position;
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return "position is not finite";
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        return "position is not finite";
     const glm::dquat& q = k.pose.orientation;
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w))
         return "quaternion is not finite";
@@ -24,7 +25,8 @@ std::optional<std::string> pathError(const CameraPath& path) {
     if (path.keys.empty()) return "no keyframes";
     std::optional<double> previousT;
     for (size_t i = 0; i < path.keys.size(); ++i) {
-        if (auto e = keyframeError(path.keys[i], previousT)) return "keyframe " + std::to_string(i) + ": " + *e;
+        if (auto e = keyframeError(path.keys[i], previousT))
+            return "keyframe " + std::to_string(i) + ": " + *e;
         previousT = path.keys[i].t;
     }
     return std::nullopt;

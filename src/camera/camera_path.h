@@ -2,17 +2,17 @@
 // A camera path: timed keyframes of camera-to-world poses, as recorded in the viewer, read from a
 // file, or made by a generator. The one in-memory form every path source and consumer shares.
 
-#include "math/camera_pose.h"
-
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "math/camera_pose.h"
+
 namespace vfc {
 
 struct Keyframe {
-    double t = 0.0;             // seconds
-    CameraPose pose;            // camera-to-world, glTF convention (looks down -Z, +Y up)
+    double t = 0.0;              // seconds
+    CameraPose pose;             // camera-to-world, glTF convention (looks down -Z, +Y up)
     std::optional<double> fovY;  // full vertical field of view in radians; none: keep the viewer's
     friend bool operator==(const Keyframe&, const Keyframe&) = default;
 };
@@ -31,7 +31,8 @@ struct CameraPath {
 // empty): non-finite values, a zero-length quaternion, a non-positive or non-finite fov, a time
 // that does not increase. Nothing when it is fine. The readers and the writer share these rules,
 // so that whatever is written can be read back.
-[[nodiscard]] std::optional<std::string> keyframeError(const Keyframe& k, std::optional<double> previousT);
+[[nodiscard]] std::optional<std::string> keyframeError(const Keyframe& k,
+                                                       std::optional<double> previousT);
 
 // The first problem of the whole path ("keyframe 3: time does not increase"), including "no
 // keyframes"; nothing when the path is valid.

@@ -14,17 +14,22 @@ class CameraRig {
 public:
     void update(const InputState& in);
 
-    [[nodiscard]] CameraPose pose() const { return mode_ == NavigationMode::Fly ? fly_.pose() : orbit_.pose(); }
+    [[nodiscard]] CameraPose pose() const {
+        return mode_ == NavigationMode::Fly ? fly_.pose() : orbit_.pose();
+    }
     void setPose(const CameraPose& p);
 
     [[nodiscard]] NavigationMode mode() const { return mode_; }
     void setMode(NavigationMode m);
-    void toggleMode() { setMode(mode_ == NavigationMode::Fly ? NavigationMode::Orbit : NavigationMode::Fly); }
+    void toggleMode() {
+        setMode(mode_ == NavigationMode::Fly ? NavigationMode::Orbit : NavigationMode::Fly);
+    }
 
     // Frames the box keeping the current view direction; the orbit target becomes its centre and
     // the fly speed scales with its size (crossing it in about ten seconds). Returns the
     // suggested near/far planes.
-    FramedView frame(const glm::dvec3& boxMin, const glm::dvec3& boxMax, double fovY, double aspect);
+    FramedView frame(const glm::dvec3& boxMin, const glm::dvec3& boxMax, double fovY,
+                     double aspect);
 
     void setHome(const CameraPose& p) { home_ = p; }
     void reset() { setPose(home_); }

@@ -1,9 +1,9 @@
 #include "camera/fly_controller.h"
 
-#include "camera/orientation.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "camera/orientation.h"
 
 namespace vfc {
 namespace {
@@ -21,9 +21,11 @@ void FlyController::update(const InputState& in) {
     if (in.wheel != 0.0) setSpeed(speed_ * std::pow(kWheelFactor, in.wheel));
 
     const CameraPose p = pose();
-    const auto axis = [](bool plus, bool minus) { return (plus ? 1.0 : 0.0) - (minus ? 1.0 : 0.0); };
-    const glm::dvec3 move = p.forward() * axis(in.forward, in.back) + p.right() * axis(in.right, in.left) +
-                            kWorldUp * axis(in.up, in.down);
+    const auto axis = [](bool plus, bool minus) {
+        return (plus ? 1.0 : 0.0) - (minus ? 1.0 : 0.0);
+    };
+    const glm::dvec3 move = p.forward() * axis(in.forward, in.back) +
+                            p.right() * axis(in.right, in.left) + kWorldUp * axis(in.up, in.down);
     const double len = glm::length(move);
     if (len == 0.0 || in.dt <= 0.0) return;
     double factor = 1.0;
@@ -33,7 +35,9 @@ void FlyController::update(const InputState& in) {
     position_ += move / len * (speed_ * factor * in.dt);
 }
 
-CameraPose FlyController::pose() const { return CameraPose{position_, orientationFromYawPitch(yaw_, pitch_)}; }
+CameraPose FlyController::pose() const {
+    return CameraPose{position_, orientationFromYawPitch(yaw_, pitch_)};
+}
 
 void FlyController::setPose(const CameraPose& p) {
     position_ = p.position;
@@ -42,6 +46,8 @@ void FlyController::setPose(const CameraPose& p) {
     pitch_ = std::clamp(yp.pitch, -kMaxPitch, kMaxPitch);
 }
 
-void FlyController::setSpeed(double unitsPerSecond) { speed_ = std::clamp(unitsPerSecond, kMinSpeed, kMaxSpeed); }
+void FlyController::setSpeed(double unitsPerSecond) {
+    speed_ = std::clamp(unitsPerSecond, kMinSpeed, kMaxSpeed);
+}
 
 }  // namespace vfc

@@ -5,8 +5,8 @@
 
 namespace vfc {
 
-FramedView frameBounds(const glm::dvec3& boxMin, const glm::dvec3& boxMax, const glm::dquat& orientation,
-                       double fovY, double aspect) {
+FramedView frameBounds(const glm::dvec3& boxMin, const glm::dvec3& boxMax,
+                       const glm::dquat& orientation, double fovY, double aspect) {
     const glm::dvec3 center = 0.5 * (boxMin + boxMax);
     const double radius = std::max(0.5 * glm::length(boxMax - boxMin), 1e-3);
     // The sphere touches the narrower pair of side planes at distance radius / sin(half angle).

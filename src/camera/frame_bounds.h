@@ -15,7 +15,7 @@ struct FramedView {
 // box's bounding sphere lies inside the symmetric frustum of `fovY` (radians, full vertical) and
 // `aspect` (width / height), with a small margin; nearDist/farDist bracket the sphere. A box of
 // zero size is framed as a small sphere around it.
-[[nodiscard]] FramedView frameBounds(const glm::dvec3& boxMin, const glm::dvec3& boxMax, const glm::dquat& orientation,
-                                     double fovY, double aspect);
+[[nodiscard]] FramedView frameBounds(const glm::dvec3& boxMin, const glm::dvec3& boxMax,
+                                     const glm::dquat& orientation, double fovY, double aspect);
 
 }  // namespace vfc

@@ -1,10 +1,10 @@
 // `general` navigation: walk the route through the scene while looking around, so that every
 // step both translates and rotates (no TR coherency possible; the paper's common case).
-#include "camera/generator_support.h"
-#include "camera/orientation.h"
-
 #include <cmath>
 #include <numbers>
+
+#include "camera/generator_support.h"
+#include "camera/orientation.h"
 
 namespace vfc::gen {
 namespace {
@@ -40,7 +40,9 @@ CameraPath generateGeneral(const PathRequest& r) {
     const double yawAmp = rng.uniform(15, 30) * kDeg, pitchAmp = rng.uniform(5, 10) * kDeg;
     const double phase = rng.uniform(0, 2 * std::numbers::pi);
     const double basePitch = -4 * kDeg;  // eyes slightly down, as when walking
-    const auto lookYaw = [&](double u) { return yawAmp * std::sin(2 * std::numbers::pi * cycles * u + phase); };
+    const auto lookYaw = [&](double u) {
+        return yawAmp * std::sin(2 * std::numbers::pi * cycles * u + phase);
+    };
     const auto lookPitch = [&](double u) {
         return basePitch + pitchAmp * std::cos(2 * std::numbers::pi * cycles * u + phase);
     };

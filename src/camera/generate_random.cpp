@@ -1,12 +1,12 @@
 // `random` navigation: a simulated user. Segments of pure rotation, pure translation, combined
 // motion and pauses, drawn from a shuffled bag of the four (so every four segments contain each
 // kind once), each with its own speed and length; the user stays inside the scene.
-#include "camera/generator_support.h"
-#include "camera/orientation.h"
-
 #include <algorithm>
 #include <array>
 #include <numbers>
+
+#include "camera/generator_support.h"
+#include "camera/orientation.h"
 
 namespace vfc::gen {
 namespace {
@@ -17,18 +17,30 @@ enum class Segment : uint8_t { Rotation, Translation, Combined, Pause };
 
 class SimulatedUser {
 public:
-    SimulatedUser(const PathRequest& r, const SceneFrame& s, SplitMix64& rng, const CameraPose& start)
-        : scene_(s), rng_(rng), builder_(start, r.frames), yaw_(yawPitchOf(start.orientation).yaw),
+    SimulatedUser(const PathRequest& r, const SceneFrame& s, SplitMix64& rng,
+                  const CameraPose& start)
+        : scene_(s),
+          rng_(rng),
+          builder_(start, r.frames),
+          yaw_(yawPitchOf(start.orientation).yaw),
           walkSpeed_(0.01 * s.length) {}
 
     CameraPath run() {
         while (!builder_.full()) {
             if (bagLeft_ == 0) refillBag();
             switch (bag_[--bagLeft_]) {
-                case Segment::Rotation: rotate(); break;
-                case Segment::Translation: translate(); break;
-                case Segment::Combined: walkAndTurn(); break;
-                case Segment::Pause: builder_.pause(static_cast<int>(rng_.uniform(0.5, 2.0) / kGeneratedFrameTime)); break;
+                case Segment::Rotation:
+                    rotate();
+                    break;
+                case Segment::Translation:
+                    translate();
+                    break;
+                case Segment::Combined:
+                    walkAndTurn();
+                    break;
+                case Segment::Pause:
+                    builder_.pause(static_cast<int>(rng_.uniform(0.5, 2.0) / kGeneratedFrameTime));
+                    break;
             }
         }
         return builder_.take();
@@ -37,7 +49,8 @@ public:
 private:
     void refillBag() {
         bag_ = {Segment::Rotation, Segment::Translation, Segment::Combined, Segment::Pause};
-        for (uint32_t i = 3; i > 0; --i) std::swap(bag_[i], bag_[rng_.below(i + 1)]);  // Fisher-Yates
+        for (uint32_t i = 3; i > 0; --i)
+            std::swap(bag_[i], bag_[rng_.below(i + 1)]);  // Fisher-Yates
         bagLeft_ = 4;
     }
 
@@ -63,11 +76,11 @@ private:
     // or looks up or down and back.
     void rotate() {
         if (rng_.chance(0.7)) {
-            const double angle = rng_.sign() * rng_.uniform(20, 120) * kDeg;
+            const double angle = rng_.signedUniform(20, 120) * kDeg;
             builder_.rotateLocal(glm::dvec3(0, 1, 0), angle, rng_.uniform(30, 120) * kDeg);
             yaw_ += angle;
         } else {
-            const double a = rng_.sign() * rng_.uniform(10, 30) * kDeg;
+            const double a = rng_.signedUniform(10, 30) * kDeg;
             builder_.rotateLocal(glm::dvec3(1, 0, 0), a, rng_.uniform(20, 80) * kDeg);
             builder_.rotateLocal(glm::dvec3(1, 0, 0), -a, rng_.uniform(20, 80) * kDeg);
         }
@@ -78,11 +91,12 @@ private:
         const double speed = walkSpeed_ * rng_.uniform(0.4, 2.5);
         const double wanted = speed * rng_.uniform(1.0, 3.0);
         const double pick = rng_.uniform();
-        const glm::dvec3 preferred = pick < 0.5    ? glm::dvec3(0, 0, -1)
-                                     : pick < 0.6  ? glm::dvec3(0, 0, 1)
-                                     : pick < 0.75 ? glm::dvec3(-1, 0, 0)
-                                     : pick < 0.9  ? glm::dvec3(1, 0, 0)
-                                     : rng_.chance(0.5) ? glm::dvec3(0, 1, 0) : glm::dvec3(0, -1, 0);
+        const glm::dvec3 preferred = pick < 0.5         ? glm::dvec3(0, 0, -1)
+                                     : pick < 0.6       ? glm::dvec3(0, 0, 1)
+                                     : pick < 0.75      ? glm::dvec3(-1, 0, 0)
+                                     : pick < 0.9       ? glm::dvec3(1, 0, 0)
+                                     : rng_.chance(0.5) ? glm::dvec3(0, 1, 0)
+                                                        : glm::dvec3(0, -1, 0);
         const glm::dvec3 local = roomiest(preferred, wanted, false);
         const double distance = std::min(wanted, 0.9 * room(local));
         // Too little room anywhere (a tiny box): stand still rather than creep by rounding noise.
@@ -102,15 +116,18 @@ private:
         const CameraPose& p = builder_.pose();
         const glm::dvec3 toCenter = scene_.center - p.position;
         const glm::dvec3 moving = p.orientation * local;
-        const double side = moving.z * toCenter.x - moving.x * toCenter.z;  // > 0: centre is to the left
-        const double turn = (side >= 0 ? 1.0 : -1.0) * rng_.uniform(15, 60) * kDeg * frames * kGeneratedFrameTime;
+        const double side =
+            moving.z * toCenter.x - moving.x * toCenter.z;  // > 0: centre is to the left
+        const double turn =
+            (side >= 0 ? 1.0 : -1.0) * rng_.uniform(15, 60) * kDeg * frames * kGeneratedFrameTime;
         const std::vector<double> moves = easedSteps(distance, frames);
         const std::vector<double> turns = easedSteps(turn, frames);
         for (size_t k = 0; k < moves.size() && !builder_.full(); ++k) {
             CameraPose next = builder_.pose();
             yaw_ += turns[k];
             next.orientation = orientationFromYawPitch(yaw_, 0.0);
-            next.position = glm::clamp(next.position + next.orientation * local * moves[k], scene_.min, scene_.max);
+            next.position = glm::clamp(next.position + next.orientation * local * moves[k],
+                                       scene_.min, scene_.max);
             builder_.push(next);
         }
     }

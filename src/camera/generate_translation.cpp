@@ -1,10 +1,10 @@
 // `translation` navigation: slide along the route through the scene with a fixed orientation,
 // so that every step is a pure translation (TR coherency's translation case).
+#include <numbers>
+
 #include "camera/camera_path.h"
 #include "camera/generator_support.h"
 #include "camera/orientation.h"
-
-#include <numbers>
 
 namespace vfc::gen {
 
@@ -21,13 +21,15 @@ CameraPath generateTranslation(const PathRequest& r) {
     } else {
         // Look roughly along the route, a little to one side and down, so that the motion has a
         // forward, a sideways and a vertical component in camera space.
-        const double yaw = yawTowards(route.back() - route.front()) + rng.uniform(-20, 20) * std::numbers::pi / 180;
+        const double yaw = yawTowards(route.back() - route.front()) +
+                           rng.uniform(-20, 20) * std::numbers::pi / 180;
         orientation = orientationFromYawPitch(yaw, rng.uniform(-10, 0) * std::numbers::pi / 180);
     }
 
     CameraPath path;
     path.keys.reserve(route.size());
-    for (size_t i = 0; i < route.size(); ++i) path.keys.push_back(frameAt(i, CameraPose{route[i], orientation}));
+    for (size_t i = 0; i < route.size(); ++i)
+        path.keys.push_back(frameAt(i, CameraPose{route[i], orientation}));
     return path;
 }
 

@@ -1,10 +1,10 @@
 #include "camera/generator_support.h"
 
-#include "camera/orientation.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "camera/orientation.h"
 
 namespace vfc::gen {
 namespace {
@@ -20,12 +20,16 @@ SceneFrame sceneFrame(const PathRequest& r) {
     SceneFrame s;
     s.min = r.sceneMin;
     s.max = r.sceneMax;
-    // A degenerate box (a single model at a point, a flat floor) still needs room to move in: give
-    // every axis at least a tenth of the largest extent, and at least one unit.
+    // A degenerate box (a single model at a point, a flat floor) still needs room to move in:
+    // every axis gets at least a hundredth of the largest extent, and at least one unit. Height
+    // grows upward only: the bottom of the box is the floor.
     const glm::dvec3 extent = s.max - s.min;
-    const double minExtent = std::max(1.0, 0.1 * std::max({extent.x, extent.y, extent.z}));
+    const double minExtent = std::max(1.0, 0.01 * std::max({extent.x, extent.y, extent.z}));
     for (int a = 0; a < 3; ++a) {
-        if (extent[a] < minExtent) {
+        if (extent[a] >= minExtent) continue;
+        if (a == 1) {
+            s.max.y = s.min.y + minExtent;
+        } else {
             const double mid = 0.5 * (s.min[a] + s.max[a]);
             s.min[a] = mid - 0.5 * minExtent;
             s.max[a] = mid + 0.5 * minExtent;
@@ -61,25 +65,33 @@ std::vector<double> easedSteps(double total, int steps) {
     std::vector<double> out(static_cast<size_t>(std::max(steps, 1)));
     const double n = static_cast<double>(out.size());
     for (size_t k = 0; k < out.size(); ++k)
-        out[k] = total * (smoothstep(static_cast<double>(k + 1) / n) - smoothstep(static_cast<double>(k) / n));
+        out[k] = total * (smoothstep(static_cast<double>(k + 1) / n) -
+                          smoothstep(static_cast<double>(k) / n));
     return out;
 }
 
 int framesFor(double amount, double rate) {
-    return std::max(3, static_cast<int>(std::lround(std::fabs(amount) / (rate * kGeneratedFrameTime))));
+    return std::max(
+        3, static_cast<int>(std::lround(std::fabs(amount) / (rate * kGeneratedFrameTime))));
 }
 
-double roomAlong(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi) {
+double roomAlong(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3& lo,
+                 const glm::dvec3& hi) {
     double tExit = INFINITY;
     for (int a = 0; a < 3; ++a) {
-        if (d[a] > 1e-12) tExit = std::min(tExit, (hi[a] - p[a]) / d[a]);
-        else if (d[a] < -1e-12) tExit = std::min(tExit, (lo[a] - p[a]) / d[a]);
-        else if (p[a] < lo[a] || p[a] > hi[a]) return 0.0;  // moving parallel to a slab it is outside of
+        if (d[a] > 1e-12)
+            tExit = std::min(tExit, (hi[a] - p[a]) / d[a]);
+        else if (d[a] < -1e-12)
+            tExit = std::min(tExit, (lo[a] - p[a]) / d[a]);
+        else if (p[a] < lo[a] || p[a] > hi[a])
+            return 0.0;  // moving parallel to a slab it is outside of
     }
     return std::max(0.0, tExit);
 }
 
-double startBlend(double s) { return smoothstep(s / 0.3); }
+double startBlend(double s) {
+    return smoothstep(s / 0.3);
+}
 
 CameraPose standingStart(const PathRequest& r, const SceneFrame& s, SplitMix64& rng) {
     CameraPose start;
@@ -88,12 +100,14 @@ CameraPose standingStart(const PathRequest& r, const SceneFrame& s, SplitMix64& 
         start.orientation = orientationFromYawPitch(yawPitchOf(r.start->orientation).yaw, 0.0);
     } else {
         start.position = glm::dvec3(s.center.x, s.eyeY, s.center.z);
-        start.orientation = orientationFromYawPitch(rng.uniform(-std::numbers::pi, std::numbers::pi), 0.0);
+        start.orientation =
+            orientationFromYawPitch(rng.uniform(-std::numbers::pi, std::numbers::pi), 0.0);
     }
     return start;
 }
 
-std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r, SplitMix64& rng, double verticalAmplitude) {
+std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r, SplitMix64& rng,
+                                  double verticalAmplitude) {
     const int la = s.longAxis, ca = s.crossAxis;
     const double endLo = s.min[la] + 0.05 * s.length, endHi = s.max[la] - 0.05 * s.length;
     glm::dvec3 begin = s.center;
@@ -101,10 +115,12 @@ std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r, Spl
     begin[la] = endLo;
     if (r.start) begin = r.start->position;
     // Go to the end of the long axis farther from the start.
-    const double endLong = std::fabs(endHi - begin[la]) >= std::fabs(endLo - begin[la]) ? endHi : endLo;
+    const double endLong =
+        std::fabs(endHi - begin[la]) >= std::fabs(endLo - begin[la]) ? endHi : endLo;
 
     const double f1 = rng.uniform(0.8, 1.8), f2 = rng.uniform(2.2, 3.5), fy = rng.uniform(1.0, 3.0);
-    const double p1 = rng.uniform(0, 2 * std::numbers::pi), p2 = rng.uniform(0, 2 * std::numbers::pi);
+    const double p1 = rng.uniform(0, 2 * std::numbers::pi),
+                 p2 = rng.uniform(0, 2 * std::numbers::pi);
     const double py = rng.uniform(0, 2 * std::numbers::pi);
     const double weave = 0.3 * 0.5 * s.width;
     const double twoPi = 2 * std::numbers::pi;
@@ -116,7 +132,8 @@ std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r, Spl
         const double envelope = std::sin(std::numbers::pi * u);  // no weave at either end
         p[la] = begin[la] + (endLong - begin[la]) * u;
         p[ca] = begin[ca] + (s.center[ca] - begin[ca]) * b +
-                weave * envelope * (0.65 * std::sin(twoPi * f1 * u + p1) + 0.35 * std::sin(twoPi * f2 * u + p2));
+                weave * envelope *
+                    (0.65 * std::sin(twoPi * f1 * u + p1) + 0.35 * std::sin(twoPi * f2 * u + p2));
         p.y = begin.y + (s.eyeY - begin.y) * b +
               verticalAmplitude * (s.eyeY - s.min.y) * envelope * std::sin(twoPi * fy * u + py);
         return p;
@@ -132,11 +149,14 @@ std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r, Spl
     std::vector<glm::dvec3> out(frames);
     size_t seg = 0;
     for (size_t i = 0; i < frames; ++i) {
-        const double target = along.back() * static_cast<double>(i) / static_cast<double>(frames - 1);
+        const double target =
+            along.back() * static_cast<double>(i) / static_cast<double>(frames - 1);
         while (seg + 1 < dense && along[seg + 1] < target) ++seg;
         const double len = along[seg + 1] - along[seg];
         const double u = len > 0 ? std::clamp((target - along[seg]) / len, 0.0, 1.0) : 0.0;
-        out[i] = i == 0 ? begin : i + 1 == frames ? curve[dense] : curve[seg] + (curve[seg + 1] - curve[seg]) * u;
+        out[i] = i == 0            ? begin
+                 : i + 1 == frames ? curve[dense]
+                                   : curve[seg] + (curve[seg + 1] - curve[seg]) * u;
     }
     return out;
 }
@@ -145,7 +165,8 @@ std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r, Spl
 
 namespace vfc::gen {
 
-PathBuilder::PathBuilder(const CameraPose& start, int frames) : frames_(static_cast<size_t>(frames)), pose_(start) {
+PathBuilder::PathBuilder(const CameraPose& start, int frames)
+    : frames_(static_cast<size_t>(frames)), pose_(start) {
     path_.keys.reserve(frames_);
     path_.keys.push_back(frameAt(0, pose_));
 }

@@ -1,11 +1,11 @@
 #pragma once
 // Internal to the path generators: the scene measurements, speed profiles and route they share.
 
+#include <vector>
+
 #include "camera/camera_path.h"
 #include "camera/path_generator.h"
 #include "camera/rng.h"
-
-#include <vector>
 
 namespace vfc::gen {
 
@@ -34,15 +34,17 @@ struct SceneFrame {
 // Frames a motion of `amount` at `rate` per second takes (at least 3, so it can ease in and out).
 [[nodiscard]] int framesFor(double amount, double rate);
 
-// How far one can go from p along unit direction d and stay inside [lo, hi] (0 when leaving at once).
-[[nodiscard]] double roomAlong(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi);
+// How far one can go from p along unit direction d and stay inside [lo, hi] (0 when leaving at
+// once).
+[[nodiscard]] double roomAlong(const glm::dvec3& p, const glm::dvec3& d, const glm::dvec3& lo,
+                               const glm::dvec3& hi);
 
 // The walking route of the general and translation paths: `frames` positions, evenly spaced by
 // arc length, from one end of the long axis to the other at eye height with a gentle weave
 // (and, when verticalAmplitude > 0, a bob of that fraction of the eye height). Starts exactly at
 // the request's start position when there is one and blends onto the route.
-[[nodiscard]] std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r, SplitMix64& rng,
-                                                double verticalAmplitude);
+[[nodiscard]] std::vector<glm::dvec3> walkRoute(const SceneFrame& s, const PathRequest& r,
+                                                SplitMix64& rng, double verticalAmplitude);
 
 // The weight, rising smoothly from 0 at s = 0 to 1 at s = 0.3, with which a path that started at
 // the given viewpoint has blended onto its own route.

@@ -1,9 +1,9 @@
 #include "camera/orbit_controller.h"
 
-#include "camera/orientation.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "camera/orientation.h"
 
 namespace vfc {
 namespace {
@@ -18,12 +18,14 @@ void OrbitController::update(const InputState& in) {
     if (pan) {
         const CameraPose p = pose();
         // Dragging moves the scene with the mouse, so the target moves the other way.
-        target_ += (-p.right() * in.mouseDelta.x + p.up() * in.mouseDelta.y) * (panSensitivity * distance_);
+        target_ += (-p.right() * in.mouseDelta.x + p.up() * in.mouseDelta.y) *
+                   (panSensitivity * distance_);
     } else if (in.leftButton) {
         yaw_ -= in.mouseDelta.x * rotateSensitivity;
         pitch_ = std::clamp(pitch_ - in.mouseDelta.y * rotateSensitivity, -kMaxPitch, kMaxPitch);
     }
-    if (in.wheel != 0.0) distance_ = std::max(kMinDistance, distance_ * std::pow(kDollyFactor, in.wheel));
+    if (in.wheel != 0.0)
+        distance_ = std::max(kMinDistance, distance_ * std::pow(kDollyFactor, in.wheel));
 }
 
 CameraPose OrbitController::pose() const {

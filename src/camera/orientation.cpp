@@ -6,10 +6,13 @@
 namespace vfc {
 
 glm::dquat orientationFromYawPitch(double yaw, double pitch) {
-    return glm::normalize(glm::angleAxis(yaw, kWorldUp) * glm::angleAxis(pitch, glm::dvec3(1, 0, 0)));
+    return glm::normalize(glm::angleAxis(yaw, kWorldUp) *
+                          glm::angleAxis(pitch, glm::dvec3(1, 0, 0)));
 }
 
-double yawTowards(const glm::dvec3& d) { return std::atan2(-d.x, -d.z); }
+double yawTowards(const glm::dvec3& d) {
+    return std::atan2(-d.x, -d.z);
+}
 
 YawPitch yawPitchOf(const glm::dquat& q) {
     const glm::dvec3 f = q * glm::dvec3(0, 0, -1);

@@ -1,17 +1,18 @@
 // CSV camera paths: `t,px,py,pz,qx,qy,qz,qw[,fov_y]`, fov_y in degrees.
-#include "camera/path_io.h"
-#include "camera/path_text.h"
-
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
 
+#include "camera/path_io.h"
+#include "camera/path_text.h"
+
 namespace vfc {
 namespace {
 
-constexpr std::array<std::string_view, 9> kColumns = {"t", "px", "py", "pz", "qx", "qy", "qz", "qw", "fov_y"};
+constexpr std::array<std::string_view, 9> kColumns = {"t",  "px", "py", "pz",   "qx",
+                                                      "qy", "qz", "qw", "fov_y"};
 constexpr size_t kPoseColumns = 8;
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
@@ -51,7 +52,8 @@ std::string degreesText(double radians) {
         if (std::string text = formatNumber(plain, precision); readsBack(text)) return text;
     for (int offset : {1, -1, 2, -2, 3, -3}) {
         double candidate = plain;
-        for (int i = 0; i < std::abs(offset); ++i) candidate = std::nextafter(candidate, offset > 0 ? INFINITY : -INFINITY);
+        for (int i = 0; i < std::abs(offset); ++i)
+            candidate = std::nextafter(candidate, offset > 0 ? INFINITY : -INFINITY);
         if (std::string text = formatNumber(candidate); readsBack(text)) return text;
     }
     return formatNumber(plain);
@@ -59,16 +61,19 @@ std::string degreesText(double radians) {
 
 }  // namespace
 
-std::optional<std::string> parseCsvPath(std::string_view text, std::string_view fileName, CameraPath& out) {
+std::optional<std::string> parseCsvPath(std::string_view text, std::string_view fileName,
+                                        CameraPath& out) {
     using path_text::located;
     const auto lines = path_text::contentLines(text);
-    if (lines.empty()) return std::string(fileName) + ": empty camera path (no header, no keyframes)";
+    if (lines.empty())
+        return std::string(fileName) + ": empty camera path (no header, no keyframes)";
     const size_t columns = headerColumns(lines[0].text);
     if (columns == 0)
         return located(fileName, lines[0].number,
-                       "expected the header '" + headerText(kPoseColumns) + "' (optionally ',fov_y'), got '" +
-                           std::string(lines[0].text) + "'");
-    if (lines.size() == 1) return located(fileName, lines[0].number, "camera path has a header but no keyframes");
+                       "expected the header '" + headerText(kPoseColumns) +
+                           "' (optionally ',fov_y'), got '" + std::string(lines[0].text) + "'");
+    if (lines.size() == 1)
+        return located(fileName, lines[0].number, "camera path has a header but no keyframes");
 
     CameraPath path;
     path.keys.reserve(lines.size() - 1);
@@ -77,7 +82,8 @@ std::optional<std::string> parseCsvPath(std::string_view text, std::string_view 
         const auto fields = path_text::splitFields(line.text, ',');
         if (fields.size() != columns)
             return located(fileName, line.number,
-                           "expected " + std::to_string(columns) + " columns, got " + std::to_string(fields.size()));
+                           "expected " + std::to_string(columns) + " columns, got " +
+                               std::to_string(fields.size()));
         std::array<double, 9> v{};
         for (size_t c = 0; c < columns; ++c) {
             if (c == kPoseColumns && fields[c].empty()) continue;  // this keyframe sets no fov
@@ -88,8 +94,10 @@ std::optional<std::string> parseCsvPath(std::string_view text, std::string_view 
         k.t = v[0];
         k.pose.position = {v[1], v[2], v[3]};
         k.pose.orientation = glm::dquat(v[7], v[4], v[5], v[6]);
-        if (columns > kPoseColumns && !fields[kPoseColumns].empty()) k.fovY = v[kPoseColumns] * kRadPerDeg;
-        if (auto e = keyframeError(k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
+        if (columns > kPoseColumns && !fields[kPoseColumns].empty())
+            k.fovY = v[kPoseColumns] * kRadPerDeg;
+        if (auto e = keyframeError(
+                k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
             return located(fileName, line.number, *e);
         k.pose.orientation = unitOrientation(k.pose.orientation);
         path.keys.push_back(k);

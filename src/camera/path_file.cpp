@@ -1,13 +1,12 @@
-// Reading and writing camera path files (format dispatch, whole-file I/O, atomic replace).
-#include "camera/path_io.h"
-
+// Reading camera path files: whole-file I/O and the choice of format.
 #include <cctype>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "camera/path_io.h"
 
 namespace vfc {
 namespace {
@@ -22,7 +21,8 @@ bool hasOsgExtension(const std::string& fileName) {
 
 std::optional<std::string> readCameraPath(const std::string& fileName, CameraPath& out) {
     std::error_code ec;
-    if (std::filesystem::is_directory(fileName, ec)) return fileName + ": is a folder, not a camera path";
+    if (std::filesystem::is_directory(fileName, ec))
+        return fileName + ": is a folder, not a camera path";
     std::ifstream in(fileName, std::ios::binary);
     if (!in) return fileName + ": cannot open camera path (" + std::strerror(errno) + ")";
     std::ostringstream text;
@@ -30,28 +30,6 @@ std::optional<std::string> readCameraPath(const std::string& fileName, CameraPat
     if (in.bad()) return fileName + ": read error";
     return hasOsgExtension(fileName) ? parseOsgPath(text.str(), fileName, out)
                                      : parseCsvPath(text.str(), fileName, out);
-}
-
-std::optional<std::string> writeCsvPath(const CameraPath& path, const std::string& fileName) {
-    if (auto e = pathError(path)) return fileName + ": refusing to write an invalid camera path (" + *e + ")";
-    const std::string text = formatCsvPath(path);
-    // Same folder as the target, so that the rename cannot cross file systems.
-    const std::string temp = fileName + ".tmp";
-    std::FILE* f = std::fopen(temp.c_str(), "wb");
-    if (!f) return fileName + ": cannot write (" + std::strerror(errno) + ")";
-    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    const int writeErrno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (!written || !closed) {
-        std::remove(temp.c_str());
-        return fileName + ": write failed (" + std::strerror(written ? errno : writeErrno) + ")";
-    }
-    if (std::rename(temp.c_str(), fileName.c_str()) != 0) {
-        const int renameErrno = errno;
-        std::remove(temp.c_str());
-        return fileName + ": cannot replace (" + std::strerror(renameErrno) + ")";
-    }
-    return std::nullopt;
 }
 
 }  // namespace vfc

@@ -1,11 +1,11 @@
 // Navigation kinds by name, request validation, and dispatch to the per-kind generators.
 #include "camera/path_generator.h"
 
-#include "camera/generator_support.h"
-
 #include <array>
 #include <cmath>
 #include <utility>
+
+#include "camera/generator_support.h"
 
 namespace vfc {
 namespace {
@@ -17,7 +17,9 @@ constexpr std::array<std::pair<std::string_view, NavigationKind>, 4> kKinds = {{
     {"translation", NavigationKind::Translation},
 }};
 
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::dvec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace
 
@@ -35,7 +37,8 @@ std::string_view navigationKindName(NavigationKind kind) {
 
 std::optional<std::string> pathRequestError(const PathRequest& r) {
     if (!finite(r.sceneMin) || !finite(r.sceneMax)) return "scene bounds are not finite";
-    if (!(r.sceneMin.x <= r.sceneMax.x && r.sceneMin.y <= r.sceneMax.y && r.sceneMin.z <= r.sceneMax.z))
+    if (!(r.sceneMin.x <= r.sceneMax.x && r.sceneMin.y <= r.sceneMax.y &&
+          r.sceneMin.z <= r.sceneMax.z))
         return "scene bounds are empty (min > max)";
     if (r.frames < 2) return "a path needs at least 2 frames";
     if (r.start) {
@@ -46,10 +49,14 @@ std::optional<std::string> pathRequestError(const PathRequest& r) {
 
 CameraPath generatePath(NavigationKind kind, const PathRequest& r) {
     switch (kind) {
-        case NavigationKind::General: return gen::generateGeneral(r);
-        case NavigationKind::Random: return gen::generateRandom(r);
-        case NavigationKind::Rotation: return gen::generateRotation(r);
-        case NavigationKind::Translation: return gen::generateTranslation(r);
+        case NavigationKind::General:
+            return gen::generateGeneral(r);
+        case NavigationKind::Random:
+            return gen::generateRandom(r);
+        case NavigationKind::Rotation:
+            return gen::generateRotation(r);
+        case NavigationKind::Translation:
+            return gen::generateTranslation(r);
     }
     return {};
 }

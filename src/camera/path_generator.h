@@ -15,12 +15,13 @@
 //   bit for bit.
 // Pure steps are what TR coherency (section 2.1.5) exploits; see cull/temporal_coherence.h.
 
-#include "math/camera_pose.h"
-#include "camera/camera_path.h"
-
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
+
+#include "camera/camera_path.h"
+#include "math/camera_pose.h"
 
 namespace vfc {
 
@@ -34,7 +35,7 @@ inline constexpr double kGeneratedFrameTime = 1.0 / 30.0;
 
 struct PathRequest {
     glm::dvec3 sceneMin{0.0}, sceneMax{0.0};  // the scene's world AABB (finite, min <= max)
-    int frames = 300;                          // >= 2
+    int frames = 300;                         // >= 2
     uint64_t seed = 1;
     // Where the path starts (e.g. the scene's first viewpoint). General and translation paths
     // then begin exactly here and blend onto their route; rotation and random paths stand here

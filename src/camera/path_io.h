@@ -13,31 +13,28 @@
 // camera convention as ours; world coordinates are taken as given (an OSG model is usually
 // Z-up, so the path fits the model it was recorded on, in whatever up axis that model uses).
 
-#include "camera/camera_path.h"
-
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "camera/camera_path.h"
+
 namespace vfc {
 
 // Parse the text of a file; `fileName` only appears in error messages.
-[[nodiscard]] std::optional<std::string> parseCsvPath(std::string_view text, std::string_view fileName,
-                                                      CameraPath& out);
-[[nodiscard]] std::optional<std::string> parseOsgPath(std::string_view text, std::string_view fileName,
-                                                      CameraPath& out);
+[[nodiscard]] std::optional<std::string> parseCsvPath(std::string_view text,
+                                                      std::string_view fileName, CameraPath& out);
+[[nodiscard]] std::optional<std::string> parseOsgPath(std::string_view text,
+                                                      std::string_view fileName, CameraPath& out);
 
-// CSV text that parseCsvPath reads back bit for bit (%.17g; fov_y converted through degrees is
-// exact to within one ulp of the radian value). The fov_y column is written when any keyframe
-// has one.
+// CSV text that parseCsvPath reads back bit for bit (%.17g; fov_y, written in degrees, as the
+// shortest text that converts back to the same radians, else to within one ulp). The fov_y
+// column is written when any keyframe has one. Check pathError first: an invalid path would not
+// read back. (Files are written by the app with writeFileAtomically, app/atomic_file.h.)
 [[nodiscard]] std::string formatCsvPath(const CameraPath& path);
 
 // Reads a file: `.path` (any case) as OSG, everything else as CSV.
-[[nodiscard]] std::optional<std::string> readCameraPath(const std::string& fileName, CameraPath& out);
-
-// Writes CSV through a temporary file in the same folder and a rename, so that a reader never
-// sees a half-written path. Refuses an invalid path (pathError) rather than write a file that
-// could not be read back.
-[[nodiscard]] std::optional<std::string> writeCsvPath(const CameraPath& path, const std::string& fileName);
+[[nodiscard]] std::optional<std::string> readCameraPath(const std::string& fileName,
+                                                        CameraPath& out);
 
 }  // namespace vfc

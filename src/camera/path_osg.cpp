@@ -1,14 +1,16 @@
 // OSG animation paths (osgGA::AnimationPath::read/write): `time px py pz qx qy qz qw` per line.
+#include <array>
+
 #include "camera/path_io.h"
 #include "camera/path_text.h"
 
-#include <array>
-
 namespace vfc {
 
-std::optional<std::string> parseOsgPath(std::string_view text, std::string_view fileName, CameraPath& out) {
+std::optional<std::string> parseOsgPath(std::string_view text, std::string_view fileName,
+                                        CameraPath& out) {
     using path_text::located;
-    constexpr std::array<const char*, 8> kNames = {"time", "px", "py", "pz", "qx", "qy", "qz", "qw"};
+    constexpr std::array<const char*, 8> kNames = {"time", "px", "py", "pz",
+                                                   "qx",   "qy", "qz", "qw"};
     const auto lines = path_text::contentLines(text);
     if (lines.empty()) return std::string(fileName) + ": empty camera path (no control points)";
 
@@ -18,7 +20,8 @@ std::optional<std::string> parseOsgPath(std::string_view text, std::string_view 
         const auto fields = path_text::splitFields(line.text, ' ');
         if (fields.size() != kNames.size())
             return located(fileName, line.number,
-                           "expected 8 numbers (time px py pz qx qy qz qw), got " + std::to_string(fields.size()));
+                           "expected 8 numbers (time px py pz qx qy qz qw), got " +
+                               std::to_string(fields.size()));
         std::array<double, 8> v{};
         for (size_t c = 0; c < fields.size(); ++c)
             if (auto e = path_text::parseFinite(fields[c], v[c]))
@@ -29,7 +32,8 @@ std::optional<std::string> parseOsgPath(std::string_view text, std::string_view 
         k.pose.orientation = glm::dquat(v[7], v[4], v[5], v[6]);
         // OSG keeps control points in a map, so a repeated time silently replaces the earlier
         // point there; here it is an error, like in CSV, so that no pose is dropped unnoticed.
-        if (auto e = keyframeError(k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
+        if (auto e = keyframeError(
+                k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
             return located(fileName, line.number, *e);
         k.pose.orientation = unitOrientation(k.pose.orientation);
         path.keys.push_back(k);

@@ -1,8 +1,8 @@
 #include "camera/path_recorder.h"
 
-#include "camera/path_sampling.h"
-
 #include <cmath>
+
+#include "camera/path_sampling.h"
 
 namespace vfc {
 

@@ -6,7 +6,21 @@
 namespace vfc::path_text {
 namespace {
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\r';
+}
+
+// "'field' what", built by appending: GCC 12 warns falsely (-Wrestrict) about the same built by
+// operator+ chains at -O2.
+std::string quotedReason(std::string_view field, std::string_view what) {
+    std::string s;
+    s.reserve(field.size() + what.size() + 3);
+    s += '\'';
+    s.append(field);
+    s += "' ";
+    s.append(what);
+    return s;
+}
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
@@ -60,9 +74,9 @@ std::optional<std::string> parseFinite(std::string_view field, double& out) {
     if (first != last && *first == '+') ++first;  // written by some tools; from_chars rejects it
     const auto [ptr, ec] = std::from_chars(first, last, out);
     if (field.empty() || ec == std::errc::invalid_argument || ptr != last)
-        return "'" + std::string(field) + "' is not a number";
+        return quotedReason(field, "is not a number");
     if (ec == std::errc::result_out_of_range || !std::isfinite(out))
-        return "'" + std::string(field) + "' is not a finite number";
+        return quotedReason(field, "is not a finite number");
     return std::nullopt;
 }
 

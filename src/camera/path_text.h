@@ -10,7 +10,7 @@
 namespace vfc::path_text {
 
 struct Line {
-    int number = 0;        // 1-based, as an editor shows it
+    int number = 0;         // 1-based, as an editor shows it
     std::string_view text;  // without the line ending, trimmed of spaces and tabs
 };
 

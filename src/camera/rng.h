@@ -23,7 +23,13 @@ public:
     // Integer in [0, n), n > 0 (the multiply-shift bias is below 2^-32 for the small n used here).
     uint32_t below(uint32_t n) { return static_cast<uint32_t>(((next() >> 32) * n) >> 32); }
     bool chance(double p) { return uniform() < p; }
-    double sign() { return (next() >> 63) ? 1.0 : -1.0; }
+    // A magnitude in [lo, hi) with a random sign. (One call, because the order in which the
+    // operands of `rng.sign() * rng.uniform()` are evaluated is unspecified and differs between
+    // compilers; every draw here is its own statement for the same reason.)
+    double signedUniform(double lo, double hi) {
+        const double s = (next() >> 63) ? 1.0 : -1.0;
+        return s * uniform(lo, hi);
+    }
 
 private:
     uint64_t state_;

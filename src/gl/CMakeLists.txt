@@ -7,7 +7,6 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(glfw3 3.3 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # glad 2 loader for GL 4.5 core, generated at build time from Debian's python3-glad (offline:
 # --reproducible uses the packaged gl.xml). No extensions: everything we use is core.
@@ -57,4 +56,7 @@ target_include_directories(vfc_gl PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMA
 target_include_directories(vfc_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(vfc_gl
     PUBLIC vfc_scene vfc_cull vfc_glad
-    PRIVATE OpenGL::EGL glfw PkgConfig::STB ${CMAKE_DL_LIBS})
+    PRIVATE OpenGL::EGL glfw ${CMAKE_DL_LIBS}
+    # stb_image / stb_image_write: their implementations live in vfc_tinygltf's one TU
+    # (third_party/tinygltf_impl.cpp), so they are defined exactly once in the binary.
+    vfc_tinygltf)

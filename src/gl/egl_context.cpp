@@ -6,6 +6,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -54,8 +55,8 @@ struct DisplayChoice {
     std::string_view name;
 };
 
-// The first hardware device when `requireHardware`, else the first device of any kind, else
-// Mesa's surfaceless platform.
+// A hardware device first (GPU servers), then, unless `requireHardware`, Mesa's surfaceless
+// platform, then any remaining (software) device.
 DisplayChoice openDisplay(bool requireHardware, std::string& error) {
     const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto getPlatformDisplay = eglProc<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
@@ -65,18 +66,26 @@ DisplayChoice openDisplay(bool requireHardware, std::string& error) {
     }
     auto queryDevices = eglProc<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
     auto queryDeviceString = eglProc<PFNEGLQUERYDEVICESTRINGEXTPROC>("eglQueryDeviceStringEXT");
+    std::vector<EGLDeviceEXT> hardware, software;
     EGLint count = 0;
     if (queryDevices && hasExtension(clientExts, "EGL_EXT_platform_device") && queryDevices(0, nullptr, &count) &&
         count > 0) {
         std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
         queryDevices(count, devices.data(), &count);
+        devices.resize(static_cast<size_t>(std::max<EGLint>(count, 0)));
         for (EGLDeviceEXT d : devices) {
             const char* exts = queryDeviceString ? queryDeviceString(d, EGL_EXTENSIONS) : nullptr;
-            if (requireHardware && hasExtension(exts, "EGL_MESA_device_software")) continue;
-            EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, d, nullptr);
-            if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, nullptr, nullptr)) return {dpy, "egl-device"};
+            (hasExtension(exts, "EGL_MESA_device_software") ? software : hardware).push_back(d);
         }
     }
+    auto tryDevices = [&](const std::vector<EGLDeviceEXT>& list) -> EGLDisplay {
+        for (EGLDeviceEXT d : list) {
+            EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, d, nullptr);
+            if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, nullptr, nullptr)) return dpy;
+        }
+        return EGL_NO_DISPLAY;
+    };
+    if (EGLDisplay dpy = tryDevices(hardware); dpy != EGL_NO_DISPLAY) return {dpy, "egl-device"};
     if (requireHardware) {
         error = "egl: no hardware EGL device";
         return {};
@@ -85,6 +94,7 @@ DisplayChoice openDisplay(bool requireHardware, std::string& error) {
         EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         if (dpy != EGL_NO_DISPLAY && eglInitialize(dpy, nullptr, nullptr)) return {dpy, "egl-surfaceless"};
     }
+    if (EGLDisplay dpy = tryDevices(software); dpy != EGL_NO_DISPLAY) return {dpy, "egl-device-software"};
     error = "egl: neither an EGL device nor Mesa's surfaceless platform could be initialized";
     return {};
 }

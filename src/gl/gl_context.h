@@ -14,7 +14,7 @@ namespace vfc {
 class GlContext {
 public:
     virtual ~GlContext() = default;
-    // "osmesa", "egl-surfaceless", "egl-device" or "glfw".
+    // "osmesa", "egl-device" (a GPU), "egl-surfaceless", "egl-device-software" or "glfw".
     [[nodiscard]] virtual std::string_view backendName() const = 0;
     // Makes the context current on this thread and points the loader at it. False when the
     // platform refuses.

@@ -1,6 +1,6 @@
 #pragma once
-// PNG encoding and decoding (stb_image / stb_image_write from Debian's libstb, which ships their
-// implementations; no TU here defines STB_*_IMPLEMENTATION).
+// PNG encoding and decoding (Debian's stb_image / stb_image_write; their implementations are
+// compiled once, in third_party/tinygltf_impl.cpp).
 
 #include "gl/readback.h"
 

@@ -1,1 +1,56 @@
-# (empty until its first test lands)
+# Headless image tests (OSMesa / EGL on Mesa llvmpipe): ctest label "gl". Small frames, few of
+# them, so the whole set stays quick on a 2-core VM.
+add_executable(vfc_render_tests
+    capture_test.cpp
+    context_render_test.cpp
+    render_helpers.cpp
+    test_scene.cpp)
+target_link_libraries(vfc_render_tests PRIVATE vfc_headless vfc_gl vfc_scene GTest::gtest_main)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+target_link_libraries(vfc_render_tests PRIVATE nlohmann_json::nlohmann_json)
+gtest_discover_tests(vfc_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl TIMEOUT 300)
+
+# The command line: bad inputs exit 2 with one line on stderr, before any frame is rendered.
+set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${cli_dir})
+file(WRITE ${cli_dir}/not-a-folder "x")
+file(WRITE ${cli_dir}/malformed.csv "t,px,py,pz,qx,qy,qz,qw\n0,1,2,3\n")
+function(vfc_cli_test name rc stderr_regex)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} -DVFCVIEW=$<TARGET_FILE:vfcview> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
+                     "-DEXPECT_STDERR=${stderr_regex}" -DWORKDIR=${cli_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 120)
+endfunction()
+vfc_cli_test(cli_headless_bad_resolution 2 "^vfcview: bad resolution '12x' "
+             factory --headless --resolution 12x)
+vfc_cli_test(cli_headless_zero_resolution 2 "^vfcview: bad resolution '0x10' "
+             factory --headless --resolution 0x10)
+vfc_cli_test(cli_headless_unknown_culler 2 "^vfcview: unknown culler 'nope'"
+             factory --headless --culler nope)
+vfc_cli_test(cli_headless_unknown_culler_option 2 "^vfcview: culler 'vfc-aabb': .*zz"
+             factory --headless --culler vfc-aabb:zz)
+vfc_cli_test(cli_headless_unknown_backend 2 "^vfcview: unknown backend 'vulkan'"
+             factory --headless --backend vulkan)
+vfc_cli_test(cli_headless_missing_path 2 "^vfcview: .*no-such-path\\.csv"
+             factory --headless --camera-path no-such-path.csv)
+vfc_cli_test(cli_headless_malformed_path 2 "^vfcview: .*malformed\\.csv:2"
+             factory --headless --camera-path malformed.csv)
+vfc_cli_test(cli_headless_unwritable_output 2 "^vfcview: cannot .*not-a-folder"
+             factory --headless --output not-a-folder/{frame}.png)
+vfc_cli_test(cli_headless_unwritable_timings 2 "^vfcview: cannot .*not-a-folder"
+             factory --headless --timings not-a-folder/t.csv)
+vfc_cli_test(cli_headless_hud_not_yet 2 "^vfcview: --hud .*not available yet"
+             factory --headless --hud)
+
+# With the built-in scenes (factory_cullers_agree.sh says what it checks).
+if(TARGET vfc_builtin)
+    add_test(NAME cli_headless_factory_cullers_agree
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/factory_cullers_agree.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(cli_headless_factory_cullers_agree PROPERTIES LABELS gl TIMEOUT 300)
+    # No arguments and no display: a headless capture of the default scene that says so.
+    add_test(NAME cli_no_display_default_capture
+             COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND} -DVFCVIEW=$<TARGET_FILE:vfcview>
+                     -DEXPECT_RC=0 "-DEXPECT_STDOUT=no display found; rendered a headless capture of 'factory' to out/vfcview-default.png"
+                     -DWORKDIR=${cli_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake)
+    set_tests_properties(cli_no_display_default_capture PROPERTIES LABELS gl TIMEOUT 120)
+endif()

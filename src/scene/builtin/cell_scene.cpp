@@ -48,7 +48,7 @@ void makeCellScene(uint64_t seed, Scene& out) {
     {
         const uint32_t xf = a.transform(glm::mat4(1.0f));
         kit.part(enclosure, xf, kit.key("cell-floor"), kit.palette().concrete,
-                 [&](MeshBuilder& b) { b.box(translation({kLength / 2, -0.1f, 0}), {kLength + 4, 0.2f, kWidth + 4}); });
+                 [&](MeshBuilder& b) { b.box(translation({kLength / 2, -0.1f, 0}), {kLength + 1, 0.2f, kWidth + 1}); });
         kit.part(enclosure, xf, kit.key("cell-markings"), kit.palette().marking, [&](MeshBuilder& b) {
             for (float z : {-kWidth / 2 + 0.5f, kWidth / 2 - 0.5f}) b.box(translation({kLength / 2, 0.005f, z}), {kLength - 1, 0.01f, 0.1f});
         });

@@ -1,6 +1,6 @@
 #include "scene/builtin/factory_kit.h"
 
-#include <cstdio>
+#include <cstring>
 
 namespace vfc {
 
@@ -37,10 +37,12 @@ FactoryKit::FactoryKit(SceneAssembler& a, const KitDetail& detail) : a_(a), deta
 }
 
 std::string FactoryKit::key(std::string_view name, float size) const {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%.*s@%.3f/%d/%d/%d", static_cast<int>(name.size()), name.data(), size,
-                  detail_.round, detail_.sphereRings, detail_.carStations * 1000 + detail_.carRing);
-    return buf;
+    // Exact bits of `size`, so two sizes never share a key through rounding.
+    uint32_t bits = 0;
+    std::memcpy(&bits, &size, sizeof bits);
+    return std::string(name) + "@" + std::to_string(bits) + "/" + std::to_string(detail_.round) + "/" +
+           std::to_string(detail_.sphereRings) + "/" + std::to_string(detail_.carStations) + "x" +
+           std::to_string(detail_.carRing) + (detail_.extraParts ? "+" : "");
 }
 
 void FactoryKit::part(int32_t group, uint32_t xf, const std::string& meshKey, uint32_t material,

@@ -34,7 +34,7 @@ std::optional<std::string> ConfinedFileSystem::refusal(const std::string& path) 
     const std::string prefix = base_ == "/" ? base_ : base_ + "/";
     if (path.compare(0, prefix.size(), prefix) != 0) return "'" + path + "' is outside the model's folder";
     const std::string uri = path.substr(prefix.size());
-    if (uri.empty()) return "empty URI";
+    if (uri.empty()) return "a buffer or image has an empty or missing URI";
     // A relative reference's first segment has no ':' (RFC 3986 4.2), so a ':' there means a
     // scheme (http:, file:, a malformed data: URI) that we do not fetch.
     const auto slash = uri.find('/');
@@ -52,12 +52,20 @@ std::optional<std::string> ConfinedFileSystem::refusal(const std::string& path) 
     return std::nullopt;
 }
 
+bool ConfinedFileSystem::isUnderBase(const std::string& path) const {
+    const std::string prefix = base_ == "/" ? base_ : base_ + "/";
+    return path.compare(0, prefix.size(), prefix) == 0;
+}
+
 void ConfinedFileSystem::remember(const std::string& reason) {
     if (std::find(refusals_.begin(), refusals_.end(), reason) == refusals_.end()) refusals_.push_back(reason);
 }
 
 bool ConfinedFileSystem::fileExists(const std::string& path, void* self) {
     auto* me = static_cast<ConfinedFileSystem*>(self);
+    // tinygltf also looks for every URI relative to the working directory ("./URI"); we never
+    // allow that, and the reason worth reporting is the one for the model's folder.
+    if (!me->isUnderBase(path)) return false;
     if (auto why = me->refusal(path)) {
         me->remember(*why);
         return false;

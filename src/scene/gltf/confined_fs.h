@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ private:
 
     // Why `path` (as tinygltf joined it) may not be read, or nothing.
     [[nodiscard]] std::optional<std::string> refusal(const std::string& path) const;
+    [[nodiscard]] bool isUnderBase(const std::string& path) const;
     void remember(const std::string& reason);
 
     std::filesystem::path root_;  // canonical

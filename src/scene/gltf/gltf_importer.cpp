@@ -74,6 +74,8 @@ std::optional<std::string> parse(std::span<const uint8_t> bytes, bool binary, Co
     for (const auto& line : lines(warn))
         if (!aboutFiles(line)) warnings.push_back(line);
     if (!ok) {
+        std::vector<std::string> ignored;
+        if (auto err = checkRequirements(model, ignored)) return err;
         // A failed external file is the cause when tinygltf's message is about one.
         for (const auto& line : errLines)
             if (aboutFiles(line) && !files.refusals().empty()) return files.refusals().back();

@@ -185,9 +185,13 @@ const std::vector<std::string>& supportedRequiredExtensions() {
     return kSupported;
 }
 
-std::optional<std::string> validateModel(const tinygltf::Model& m, std::vector<std::string>& warnings) {
+std::optional<std::string> checkRequirements(const tinygltf::Model& m, std::vector<std::string>& warnings) {
     if (auto err = checkAsset(m)) return err;
-    if (auto err = checkExtensions(m, warnings)) return err;
+    return checkExtensions(m, warnings);
+}
+
+std::optional<std::string> validateModel(const tinygltf::Model& m, std::vector<std::string>& warnings) {
+    if (auto err = checkRequirements(m, warnings)) return err;
     if (auto err = checkBufferViews(m)) return err;
     if (auto err = checkAccessors(m, warnings)) return err;
     if (auto err = checkNodes(m)) return err;

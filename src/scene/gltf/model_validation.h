@@ -20,6 +20,12 @@ namespace vfc {
 // change the geometry that culling works on.
 [[nodiscard]] const std::vector<std::string>& supportedRequiredExtensions();
 
+// The asset version and extensionsRequired alone. tinygltf parses both before anything else, so
+// this also explains a load that tinygltf itself failed (e.g. Draco-compressed accessors
+// without bufferViews): "requires KHR_draco_mesh_compression" is the reason to report.
+[[nodiscard]] std::optional<std::string> checkRequirements(const tinygltf::Model& model,
+                                                           std::vector<std::string>& warnings);
+
 [[nodiscard]] std::optional<std::string> validateModel(const tinygltf::Model& model,
                                                        std::vector<std::string>& warnings);
 

@@ -1,12 +1,12 @@
-#include "camera/camera_rig.h"
-#include "camera/orientation.h"
-#include "camera/path_recorder.h"
-#include "math/frustum.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "camera/camera_rig.h"
+#include "camera/orientation.h"
+#include "camera/path_recorder.h"
+#include "math/frustum.h"
 
 namespace vfc {
 namespace {
@@ -33,7 +33,8 @@ TEST(FlyController, WasdMovesAlongTheViewDirection) {
     in.dt = 0.5;
     in.forward = true;
     c.update(in);
-    expectVecNear(c.pose().position, before.position + before.forward() * 1.0);  // 2 units/s * 0.5 s
+    expectVecNear(c.pose().position,
+                  before.position + before.forward() * 1.0);  // 2 units/s * 0.5 s
     in.forward = false;
     in.right = true;
     const glm::dvec3 p = c.pose().position;
@@ -44,7 +45,7 @@ TEST(FlyController, WasdMovesAlongTheViewDirection) {
     const glm::dvec3 q = c.pose().position;
     c.update(in);
     expectVecNear(c.pose().position, q + glm::dvec3(0, 1, 0));  // E: world up, not camera up
-    EXPECT_EQ(c.pose().orientation, before.orientation);  // moving never turns
+    EXPECT_EQ(c.pose().orientation, before.orientation);        // moving never turns
 }
 
 TEST(FlyController, SpeedModifiersAndWheel) {
@@ -88,12 +89,12 @@ TEST(FlyController, LookNeedsRightButtonAndPitchIsClamped) {
     c.update(in);
     EXPECT_LT(c.pose().forward().x, 0.0 + 1.0);  // turned
     EXPECT_GT(c.pose().forward().x, 0.0);        // mouse right turns right (+x from -z)
-    in.mouseDelta = {0, -1e6};  // far past straight up
+    in.mouseDelta = {0, -1e6};                   // far past straight up
     c.update(in);
     const CameraPose p = c.pose();
     EXPECT_NEAR(std::asin(p.forward().y), kMaxPitch, 1e-9);
-    EXPECT_GT(p.up().y, 0.0);                      // never flipped over
-    EXPECT_NEAR(p.right().y, 0.0, 1e-12);          // no roll
+    EXPECT_GT(p.up().y, 0.0);              // never flipped over
+    EXPECT_NEAR(p.right().y, 0.0, 1e-12);  // no roll
     EXPECT_NEAR(glm::length(p.orientation), 1.0, 1e-15);
     in.mouseDelta = {0, 2e6};
     c.update(in);
@@ -108,11 +109,13 @@ TEST(OrbitController, RotatePanDolly) {
     in.leftButton = true;
     in.mouseDelta = {std::numbers::pi / 2 / c.rotateSensitivity, 0};
     c.update(in);
-    expectVecNear(c.pose().position, {-10, 0, 0});  // dragging right turns the model right: the camera goes left
+    expectVecNear(c.pose().position,
+                  {-10, 0, 0});  // dragging right turns the model right: the camera goes left
     expectVecNear(c.target(), {0, 0, 0});
     in.mouseDelta = {0, -1e6};
     c.update(in);
-    EXPECT_NEAR(std::asin(c.pose().forward().y), kMaxPitch, 1e-9);  // dragged up: looking up from below, clamped
+    EXPECT_NEAR(std::asin(c.pose().forward().y), kMaxPitch,
+                1e-9);  // dragged up: looking up from below, clamped
     InputState pan;
     pan.middleButton = true;
     pan.mouseDelta = {10, 0};
@@ -136,19 +139,25 @@ TEST(FrameBounds, WholeBoxIsInsideTheFrustum) {
         for (double yaw : {0.0, 0.8, 2.5}) {
             for (double pitch : {-1.2, 0.0, 0.6}) {
                 const double fovY = 50 * kDeg;
-                const FramedView v = frameBounds(lo, hi, orientationFromYawPitch(yaw, pitch), fovY, aspect);
+                const FramedView v =
+                    frameBounds(lo, hi, orientationFromYawPitch(yaw, pitch), fovY, aspect);
                 Frustum f;
-                ASSERT_EQ(makeFrustum(v.pose, Projection::perspective(fovY, aspect, v.nearDist, v.farDist), 200.0f, f),
+                ASSERT_EQ(makeFrustum(v.pose,
+                                      Projection::perspective(fovY, aspect, v.nearDist, v.farDist),
+                                      200.0f, f),
                           std::nullopt);
                 for (int c = 0; c < 8; ++c) {
-                    const glm::dvec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+                    const glm::dvec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y,
+                                            (c & 4) ? hi.z : lo.z);
                     for (int k = 0; k < kPlaneCount; ++k) {
                         const glm::dvec4& pl = f.exactPlanes[k];
                         EXPECT_LT(glm::dot(glm::dvec3(pl), corner) + pl.w, 0.0)
-                            << "corner " << c << " plane " << k << " aspect " << aspect << " yaw " << yaw;
+                            << "corner " << c << " plane " << k << " aspect " << aspect << " yaw "
+                            << yaw;
                     }
                 }
-                EXPECT_NEAR(rotationAngle(v.pose.orientation, orientationFromYawPitch(yaw, pitch)), 0.0, 1e-12);
+                EXPECT_NEAR(rotationAngle(v.pose.orientation, orientationFromYawPitch(yaw, pitch)),
+                            0.0, 1e-12);
             }
         }
     }

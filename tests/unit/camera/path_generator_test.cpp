@@ -1,12 +1,13 @@
-#include "camera/orientation.h"
 #include "camera/path_generator.h"
-#include "camera/path_io.h"
-#include "camera/path_sampling.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "camera/orientation.h"
+#include "camera/path_io.h"
+#include "camera/path_sampling.h"
 
 namespace vfc {
 namespace {
@@ -21,14 +22,17 @@ PathRequest hall(int frames = 300, uint64_t seed = 1) {
     return r;
 }
 
-constexpr NavigationKind kAllKinds[] = {NavigationKind::General, NavigationKind::Random, NavigationKind::Rotation,
-                                        NavigationKind::Translation};
+constexpr NavigationKind kAllKinds[] = {NavigationKind::General, NavigationKind::Random,
+                                        NavigationKind::Rotation, NavigationKind::Translation};
 
 enum class Step { Pause, Rotation, Translation, Combined };
 
 Step classify(const CameraPose& a, const CameraPose& b) {
     const bool moved = a.position != b.position, turned = a.orientation != b.orientation;
-    return moved && turned ? Step::Combined : moved ? Step::Translation : turned ? Step::Rotation : Step::Pause;
+    return moved && turned ? Step::Combined
+           : moved         ? Step::Translation
+           : turned        ? Step::Rotation
+                           : Step::Pause;
 }
 
 // Angle of the part of the step a^-1 b that is not about its dominant camera axis (the quantity
@@ -43,7 +47,8 @@ double offAxisAngle(const glm::dquat& a, const glm::dquat& b) {
 }
 
 bool insideBounds(const glm::dvec3& p, const PathRequest& r) {
-    return glm::all(glm::greaterThanEqual(p, r.sceneMin)) && glm::all(glm::lessThanEqual(p, r.sceneMax));
+    return glm::all(glm::greaterThanEqual(p, r.sceneMin)) &&
+           glm::all(glm::lessThanEqual(p, r.sceneMax));
 }
 
 TEST(PathGenerator, KindNames) {
@@ -79,7 +84,8 @@ TEST(PathGenerator, EveryKindIsValidEvenlyTimedAndDeterministic) {
             EXPECT_EQ(generatePath(k, hall(frames, 7)), a);  // same seed, same bits
             // Fixed-step sampling of a generated path gives it back unchanged.
             EXPECT_EQ(samplePath(a, frames).keys.size(), a.keys.size());
-            for (size_t i = 0; i < a.keys.size(); ++i) EXPECT_EQ(samplePath(a, frames).keys[i].pose, a.keys[i].pose);
+            for (size_t i = 0; i < a.keys.size(); ++i)
+                EXPECT_EQ(samplePath(a, frames).keys[i].pose, a.keys[i].pose);
         }
         EXPECT_NE(generatePath(k, hall(300, 7)), generatePath(k, hall(300, 8)));
     }
@@ -131,7 +137,8 @@ TEST(PathGenerator, TranslationNeverTurns) {
         // Evenly sampled: constant speed.
         const double first = glm::length(p.keys[1].pose.position - p.keys[0].pose.position);
         for (size_t i = 1; i < p.keys.size(); ++i)
-            EXPECT_NEAR(glm::length(p.keys[i].pose.position - p.keys[i - 1].pose.position), first, 0.02 * first);
+            EXPECT_NEAR(glm::length(p.keys[i].pose.position - p.keys[i - 1].pose.position), first,
+                        0.02 * first);
     }
 }
 
@@ -172,6 +179,19 @@ TEST(PathGenerator, GeneralFollowsTheLongAxisWhenItIsZ) {
     const CameraPath p = generatePath(NavigationKind::General, r);
     EXPECT_LT(p.keys.front().pose.position.z, -90);
     EXPECT_GT(p.keys.back().pose.position.z, 20);
+}
+
+TEST(PathGenerator, LowWideHallKeepsItsFloorAndEyeHeight) {
+    PathRequest r = hall();
+    r.sceneMin = {-0.2, -0.2, -40.2};  // the built-in factory: 240 m long, 12.5 m high
+    r.sceneMax = {240.2, 12.3, 40.2};
+    for (NavigationKind k : kAllKinds) {
+        const CameraPath p = generatePath(k, r);
+        for (const Keyframe& key : p.keys) {
+            EXPECT_GT(key.pose.position.y, r.sceneMin.y + 0.5) << navigationKindName(k);
+            EXPECT_LT(key.pose.position.y, r.sceneMin.y + 3.0) << navigationKindName(k);
+        }
+    }
 }
 
 TEST(PathGenerator, RandomHasAllFourSegmentKindsAndPureSegmentsArePure) {

@@ -11,20 +11,28 @@
 namespace vfc {
 namespace {
 
-bool bitEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool bitEqual(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expectBitEqual(const Keyframe& a, const Keyframe& b) {
     EXPECT_TRUE(bitEqual(a.t, b.t));
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(bitEqual(a.pose.position[i], b.pose.position[i])) << i;
-    for (int i = 0; i < 4; ++i) EXPECT_TRUE(bitEqual(a.pose.orientation[i], b.pose.orientation[i])) << i;
+    for (int i = 0; i < 4; ++i)
+        EXPECT_TRUE(bitEqual(a.pose.orientation[i], b.pose.orientation[i])) << i;
 }
 
 CameraPath awkwardPath() {
     CameraPath p;
     // Values that need all 17 digits, tiny and huge magnitudes, negative zero.
-    p.keys.push_back({0.0, {{0.1, -0.0, 1e-300}, glm::normalize(glm::dquat(0.3, 0.1, -0.7, 1.0 / 3.0))}, {}});
-    p.keys.push_back({1.0 / 3.0, {{123456789.123456789, 2.0 / 3.0, -5e-324}, glm::dquat(1, 0, 0, 0)}, {}});
-    p.keys.push_back({std::nextafter(1.0 / 3.0, 1.0), {{std::numbers::pi, 1e300, -1.0}, glm::normalize(glm::dquat(-0.5, 0.5, 0.5, -0.5))}, {}});
+    p.keys.push_back(
+        {0.0, {{0.1, -0.0, 1e-300}, glm::normalize(glm::dquat(0.3, 0.1, -0.7, 1.0 / 3.0))}, {}});
+    p.keys.push_back(
+        {1.0 / 3.0, {{123456789.123456789, 2.0 / 3.0, -5e-324}, glm::dquat(1, 0, 0, 0)}, {}});
+    p.keys.push_back(
+        {std::nextafter(1.0 / 3.0, 1.0),
+         {{std::numbers::pi, 1e300, -1.0}, glm::normalize(glm::dquat(-0.5, 0.5, 0.5, -0.5))},
+         {}});
     return p;
 }
 
@@ -93,8 +101,10 @@ TEST(PathCsv, MalformedInputNamesFileLineAndReason) {
         {"t,px,py,pz,qx,qy,qz,qw\n0,0,0,inf,0,0,0,1\n", "p.csv:2:", "finite"},
         {"t,px,py,pz,qx,qy,qz,qw\n0,0,0,nan,0,0,0,1\n", "p.csv:2:", "finite"},
         {"t,px,py,pz,qx,qy,qz,qw\n0,0,0,1e999,0,0,0,1\n", "p.csv:2:", "finite"},
-        {"t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,1\n# c\n1,0,0,0,0,0,0,0\n", "p.csv:4:", "zero length"},
-        {"t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,1\n1,0,0,0,0,0,0,1\n1,0,0,0,0,0,0,1\n", "p.csv:4:", "increase"},
+        {"t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,1\n# c\n1,0,0,0,0,0,0,0\n",
+         "p.csv:4:", "zero length"},
+        {"t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,1\n1,0,0,0,0,0,0,1\n1,0,0,0,0,0,0,1\n",
+         "p.csv:4:", "increase"},
         {"t,px,py,pz,qx,qy,qz,qw\n2,0,0,0,0,0,0,1\n1,0,0,0,0,0,0,1\n", "p.csv:3:", "increase"},
         {"t,px,py,pz,qx,qy,qz,qw,fov_y\n0,0,0,0,0,0,0,1,200\n", "p.csv:2:", "fov_y"},
         {"t,px,py,pz,qx,qy,qz,qw,fov_y\n0,0,0,0,0,0,0,1,-5\n", "p.csv:2:", "fov_y"},
@@ -147,7 +157,8 @@ class PathFiles : public ::testing::Test {
 protected:
     void SetUp() override {
         dir_ = std::filesystem::temp_directory_path() /
-               ("vfc_camera_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("vfc_camera_test_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         std::filesystem::remove_all(dir_);
         std::filesystem::create_directories(dir_);
     }
@@ -155,13 +166,12 @@ protected:
     std::filesystem::path dir_;
 };
 
-TEST_F(PathFiles, WriteThenReadAndDispatchByExtension) {
+TEST_F(PathFiles, ReadDispatchesByExtension) {
     const std::string csv = (dir_ / "p.csv").string();
-    ASSERT_EQ(writeCsvPath(awkwardPath(), csv), std::nullopt);
-    EXPECT_FALSE(std::filesystem::exists(csv + ".tmp"));
+    std::ofstream(csv, std::ios::binary) << formatCsvPath(awkwardPath());
     CameraPath back;
     ASSERT_EQ(readCameraPath(csv, back), std::nullopt);
-    EXPECT_EQ(back.keys.size(), 3u);
+    EXPECT_EQ(back, awkwardPath());
 
     const std::string osg = (dir_ / "p.PATH").string();
     std::ofstream(osg) << "0 1 2 3 0 0 0 1\n1 1 2 4 0 0 0 1\n";
@@ -175,12 +185,14 @@ TEST_F(PathFiles, ErrorsNameTheFile) {
     auto e = readCameraPath(missing, p);
     ASSERT_TRUE(e);
     EXPECT_EQ(e->rfind(missing, 0), 0u);
-    e = writeCsvPath(awkwardPath(), (dir_ / "no" / "such" / "dir.csv").string());
+    e = readCameraPath(dir_.string(), p);
     ASSERT_TRUE(e);
-    EXPECT_NE(e->find("dir.csv"), std::string::npos);
-    e = writeCsvPath(CameraPath{}, (dir_ / "empty.csv").string());
+    EXPECT_NE(e->find("folder"), std::string::npos);
+    const std::string bad = (dir_ / "bad.csv").string();
+    std::ofstream(bad) << "t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,0,0,0,1\n1,2\n";
+    e = readCameraPath(bad, p);
     ASSERT_TRUE(e);
-    EXPECT_FALSE(std::filesystem::exists(dir_ / "empty.csv"));
+    EXPECT_EQ(e->rfind(bad + ":3:", 0), 0u) << *e;
 }
 
 }  // namespace

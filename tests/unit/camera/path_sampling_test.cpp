@@ -1,10 +1,11 @@
-#include "camera/orientation.h"
 #include "camera/path_sampling.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "camera/orientation.h"
 
 namespace vfc {
 namespace {
@@ -26,7 +27,8 @@ TEST(PathSampling, EvenlySpacedAndHitsEndpoints) {
         EXPECT_EQ(s.keys.back().pose, path.keys.back().pose);
         EXPECT_EQ(s.keys.front().t, 0.0);
         EXPECT_EQ(s.keys.back().t, 2.0);
-        for (size_t i = 1; i < s.keys.size(); ++i) EXPECT_NEAR(s.keys[i].t - s.keys[i - 1].t, 0.1, 1e-12);
+        for (size_t i = 1; i < s.keys.size(); ++i)
+            EXPECT_NEAR(s.keys[i].t - s.keys[i - 1].t, 0.1, 1e-12);
     }
 }
 
@@ -45,7 +47,8 @@ TEST(PathSampling, LinearInterpolationAndSlerp) {
 
 TEST(PathSampling, CatmullRomPassesThroughKeysAndKeepsStillSpansStill) {
     CameraPath path = unevenPath();
-    path.keys.push_back({3.0, {{9, 0, 0}, orientationFromYawPitch(2.5, -0.2)}, {}});  // turn in place
+    path.keys.push_back(
+        {3.0, {{9, 0, 0}, orientationFromYawPitch(2.5, -0.2)}, {}});  // turn in place
     EXPECT_EQ(samplePathAt(path, 0.3, PositionInterpolation::CatmullRom).pose, path.keys[1].pose);
     const Keyframe k = samplePathAt(path, 2.5, PositionInterpolation::CatmullRom);
     EXPECT_EQ(k.pose.position, path.keys[2].pose.position);  // bit-identical, not just close
@@ -54,12 +57,16 @@ TEST(PathSampling, CatmullRomPassesThroughKeysAndKeepsStillSpansStill) {
 TEST(PathSampling, SamplingAtOwnKeyTimesReturnsKeysExactly) {
     CameraPath path;
     for (int i = 0; i < 300; ++i)
-        path.keys.push_back({i / 30.0, {{i * 0.1, std::sin(i * 0.1), 0}, orientationFromYawPitch(i * 0.01, 0)}, {}});
+        path.keys.push_back(
+            {i / 30.0,
+             {{i * 0.1, std::sin(i * 0.1), 0}, orientationFromYawPitch(i * 0.01, 0)},
+             {}});
     const CameraPath s = samplePath(path, 300);
     for (size_t i = 0; i < path.keys.size(); ++i) EXPECT_EQ(s.keys[i].pose, path.keys[i].pose) << i;
     const CameraPath byStep = samplePathByStep(path, 1.0 / 30.0);
     ASSERT_EQ(byStep.keys.size(), 300u);
-    for (size_t i = 0; i < path.keys.size(); ++i) EXPECT_EQ(byStep.keys[i].pose, path.keys[i].pose) << i;
+    for (size_t i = 0; i < path.keys.size(); ++i)
+        EXPECT_EQ(byStep.keys[i].pose, path.keys[i].pose) << i;
 }
 
 TEST(PathSampling, PureSpansStayPure) {
@@ -67,8 +74,9 @@ TEST(PathSampling, PureSpansStayPure) {
     const glm::dquat q = orientationFromYawPitch(0.3, 0.2);
     const glm::dvec3 p(1.25, 2.5, -3.75);
     path.keys.push_back({0.0, {p, q}, {}});
-    path.keys.push_back({1.0, {{4, 5, 6}, q}, {}});                               // translation
-    path.keys.push_back({2.0, {{4, 5, 6}, q * glm::angleAxis(0.8, glm::dvec3(0, 1, 0))}, {}});  // rotation
+    path.keys.push_back({1.0, {{4, 5, 6}, q}, {}});  // translation
+    path.keys.push_back(
+        {2.0, {{4, 5, 6}, q * glm::angleAxis(0.8, glm::dvec3(0, 1, 0))}, {}});  // rotation
     const CameraPath s = samplePath(path, 37);
     for (const Keyframe& k : s.keys) {
         if (k.t <= 1.0) {
@@ -108,7 +116,8 @@ TEST(PathSampling, ArcLengthResamplingGivesConstantSpeed) {
 TEST(PathSampling, ArcLengthCanWeighTurnsInPlace) {
     CameraPath path;
     path.keys.push_back({0.0, {{0, 0, 0}, orientationFromYawPitch(0, 0)}, {}});
-    path.keys.push_back({1.0, {{0, 0, 0}, orientationFromYawPitch(1.0, 0)}, {}});  // turn 1 rad on the spot
+    path.keys.push_back(
+        {1.0, {{0, 0, 0}, orientationFromYawPitch(1.0, 0)}, {}});  // turn 1 rad on the spot
     path.keys.push_back({5.0, {{1, 0, 0}, orientationFromYawPitch(1.0, 0)}, {}});  // walk 1 unit
     const CameraPath s = resampleByArcLength(path, 5, 1.0);  // 1 rad counts as 1 unit
     EXPECT_NEAR(rotationAngle(s.keys[0].pose.orientation, s.keys[1].pose.orientation), 0.5, 1e-12);

@@ -1,0 +1,264 @@
+// A small glTF written by the test (embedded base64 buffer, and the same as .glb): a matrix node,
+// a TRS node, a sparse accessor, a non-indexed primitive and a line primitive; the imported world
+// positions must be exactly where the transforms put them. Also: URIs that leave the model's
+// folder, directories, and loadScene's errors.
+
+#include "gltf_test_support.h"
+
+#include "scene/gltf/gltf_importer.h"
+#include "scene/scene_loader.h"
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+
+namespace vfc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string base64(const std::vector<uint8_t>& data) {
+    static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < data.size(); i += 3) {
+        const uint32_t n = (uint32_t(data[i]) << 16) | (i + 1 < data.size() ? uint32_t(data[i + 1]) << 8 : 0) |
+                           (i + 2 < data.size() ? data[i + 2] : 0);
+        out += kAlphabet[(n >> 18) & 63];
+        out += kAlphabet[(n >> 12) & 63];
+        out += i + 1 < data.size() ? kAlphabet[(n >> 6) & 63] : '=';
+        out += i + 2 < data.size() ? kAlphabet[n & 63] : '=';
+    }
+    return out;
+}
+
+template <typename T>
+void put(std::vector<uint8_t>& buf, std::initializer_list<T> values) {
+    for (T v : values) {
+        uint8_t bytes[sizeof(T)];
+        std::memcpy(bytes, &v, sizeof(T));
+        buf.insert(buf.end(), bytes, bytes + sizeof(T));
+    }
+}
+
+// Layout: 0 positions (36) | 36 u16 indices (6 + 2 pad) | 44 sparse index u8 (1 + 3 pad) |
+// 48 sparse value (12) | 60 non-indexed positions (36) | 96 line positions (24) = 120 bytes.
+std::vector<uint8_t> bufferBytes() {
+    std::vector<uint8_t> b;
+    put<float>(b, {0, 0, 0, 1, 0, 0, 0, 1, 0});
+    put<uint16_t>(b, {0, 1, 2, 0});
+    put<uint8_t>(b, {1, 0, 0, 0});
+    put<float>(b, {5, 0, 0});
+    put<float>(b, {0, 0, 1, 1, 0, 1, 0, 1, 1});
+    put<float>(b, {0, 0, 0, 1, 1, 1});
+    return b;
+}
+
+std::string modelJson(const std::string& bufferUri) {
+    const std::string uri = bufferUri.empty() ? "" : R"("uri":")" + bufferUri + R"(",)";
+    return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+"nodes":[{"name":"matrix","matrix":[1,0,0,0, 0,1,0,0, 0,0,1,0, 10,0,0,1],"mesh":0,"children":[1,2]},
+         {"name":"trs","translation":[0,2,0],"rotation":[0,0,0.70710678118654752,0.70710678118654752],"scale":[2,2,2],"mesh":1},
+         {"name":"plain","mesh":2}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]},
+          {"primitives":[{"attributes":{"POSITION":2},"indices":1}]},
+          {"primitives":[{"attributes":{"POSITION":3}},{"attributes":{"POSITION":4},"mode":1}]}],
+"buffers":[{)" + uri + R"("byteLength":120}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6},
+               {"buffer":0,"byteOffset":44,"byteLength":1},{"buffer":0,"byteOffset":48,"byteLength":12},
+               {"buffer":0,"byteOffset":60,"byteLength":36},{"buffer":0,"byteOffset":96,"byteLength":24}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+             {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"},
+             {"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[5,1,0],
+              "sparse":{"count":1,"indices":{"bufferView":2,"componentType":5121},"values":{"bufferView":3}}},
+             {"bufferView":4,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,1],"max":[1,1,1]},
+             {"bufferView":5,"componentType":5126,"count":2,"type":"VEC3","min":[0,0,0],"max":[1,1,1]}]})";
+}
+
+std::vector<uint8_t> glbBytes() {
+    std::string json = modelJson("");
+    while (json.size() % 4) json += ' ';
+    const auto bin = bufferBytes();  // 120 bytes, already a multiple of 4
+    std::vector<uint8_t> out;
+    put<uint32_t>(out, {0x46546C67, 2, uint32_t(12 + 8 + json.size() + 8 + bin.size())});
+    put<uint32_t>(out, {uint32_t(json.size()), 0x4E4F534A});
+    out.insert(out.end(), json.begin(), json.end());
+    put<uint32_t>(out, {uint32_t(bin.size()), 0x004E4942});
+    out.insert(out.end(), bin.begin(), bin.end());
+    return out;
+}
+
+class TempDir {
+public:
+    TempDir() : path_(fs::temp_directory_path() / ("vfc_gltf_test_" + std::to_string(::getpid()) + "_" +
+                                                   testing::UnitTest::GetInstance()->current_test_info()->name())) {
+        fs::remove_all(path_);
+        fs::create_directories(path_);
+    }
+    ~TempDir() { fs::remove_all(path_); }
+    [[nodiscard]] const fs::path& path() const { return path_; }
+    fs::path write(const std::string& name, const std::string& text) const {
+        const fs::path p = path_ / name;
+        fs::create_directories(p.parent_path());
+        std::ofstream(p, std::ios::binary) << text;
+        return p;
+    }
+
+private:
+    fs::path path_;
+};
+
+using Triangle = std::array<glm::vec3, 3>;
+
+std::vector<Triangle> worldTriangles(const Scene& s) {
+    std::vector<Triangle> out;
+    for (const DrawItem& d : s.drawItems)
+        for (uint32_t i = d.firstIndex; i < d.firstIndex + d.indexCount; i += 3) {
+            Triangle t;
+            for (int k = 0; k < 3; ++k)
+                t[k] = glm::vec3(s.transforms[d.transform] *
+                                 glm::vec4(s.vertices[d.baseVertex + s.indices[i + k]].position, 1.0f));
+            out.push_back(t);
+        }
+    return out;
+}
+
+void expectHandmadeGeometry(const Scene& s, const std::vector<std::string>& warnings) {
+    const std::vector<Triangle> expected = {
+        {glm::vec3(10, 0, 0), glm::vec3(11, 0, 0), glm::vec3(10, 1, 0)},   // matrix node
+        {glm::vec3(10, 2, 0), glm::vec3(10, 12, 0), glm::vec3(8, 2, 0)},   // TRS node, sparse (5,0,0)
+        {glm::vec3(10, 0, 1), glm::vec3(11, 0, 1), glm::vec3(10, 1, 1)}};  // non-indexed, under the matrix
+    const auto got = worldTriangles(s);
+    ASSERT_EQ(got.size(), expected.size());
+    for (size_t t = 0; t < expected.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[t][k][c], expected[t][k][c], 1e-5f) << "triangle " << t;
+    EXPECT_EQ(s.triangleCount, 3u);
+    // The line primitive is skipped with a warning.
+    EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(),
+                            [](const std::string& w) { return w.find("mode 1") != std::string::npos; }));
+    // Authored: root -> matrix node -> {its primitive leaf, trs node -> leaf, plain node -> leaf}.
+    EXPECT_EQ(s.authored.bvh.leafCount(), 3u);
+    EXPECT_EQ(s.authored.bvh.maxDepth, 3);
+    test::expectConsistentScene(s);
+}
+
+TEST(HandmadeGltf, EmbeddedBufferGivesExactWorldPositions) {
+    TempDir dir;
+    const auto file = dir.write("model.gltf", modelJson("data:application/octet-stream;base64," + base64(bufferBytes())));
+    Scene scene;
+    std::vector<std::string> warnings;
+    const auto err = importGltf(file, scene, warnings);
+    ASSERT_FALSE(err.has_value()) << *err;
+    expectHandmadeGeometry(scene, warnings);
+}
+
+TEST(HandmadeGltf, GlbGivesTheSameScene) {
+    TempDir dir;
+    const auto bytes = glbBytes();
+    const auto file = dir.write("model.glb", std::string(bytes.begin(), bytes.end()));
+    Scene scene;
+    std::vector<std::string> warnings;
+    const auto err = importGltf(file, scene, warnings);
+    ASSERT_FALSE(err.has_value()) << *err;
+    expectHandmadeGeometry(scene, warnings);
+}
+
+TEST(HandmadeGltf, ExternalBufferInsideTheFolderLoads) {
+    TempDir dir;
+    const auto bytes = bufferBytes();
+    dir.write("model/data/buffer.bin", std::string(bytes.begin(), bytes.end()));
+    const auto file = dir.write("model/model.gltf", modelJson("data/../data/buffer.bin"));
+    Scene scene;
+    std::vector<std::string> warnings;
+    const auto err = importGltf(file, scene, warnings);
+    ASSERT_FALSE(err.has_value()) << *err;
+    expectHandmadeGeometry(scene, warnings);
+}
+
+// URIs tinygltf would follow (or abort on) are refused with the reason.
+TEST(HandmadeGltf, UrisOutsideTheFolderAreRefused) {
+    TempDir dir;
+    const auto bytes = bufferBytes();
+    dir.write("outside.bin", std::string(bytes.begin(), bytes.end()));
+    fs::create_directories(dir.path() / "model/subdir");
+    const std::pair<std::string, std::string> cases[] = {
+        {"../outside.bin", "leaves the model's folder"},
+        {"%2E%2E/outside.bin", "leaves the model's folder"},
+        {(dir.path() / "outside.bin").string(), "absolute path"},
+        {"subdir", "is not a regular file"},
+        {".", "is not a regular file"},
+        {"", "empty or missing URI"},
+        {"~/outside.bin", "cannot open '~/outside.bin'"},
+        {"file:///etc/hostname", "not a relative file reference"},
+    };
+    for (const auto& [uri, reason] : cases) {
+        SCOPED_TRACE(uri);
+        const auto file = dir.write("model/model.gltf", modelJson(uri));
+        Scene scene;
+        std::vector<std::string> warnings;
+        const auto err = loadScene(file.string(), {}, scene, warnings);
+        ASSERT_TRUE(err.has_value());
+        EXPECT_NE(err->find(reason), std::string::npos) << *err;
+    }
+}
+
+// Damage that the corpus cannot reach past tinygltf, applied to the hand-made file.
+TEST(HandmadeGltf, CorruptionsAreRefused) {
+    struct Edit {
+        const char* from;
+        const char* to;
+        const char* reason;
+    };
+    const Edit edits[] = {
+        {R"("sparse":{"count":1)", R"("sparse":{"count":4)", "accessor 2: sparse count 4 is out of range"},
+        {R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]})",
+         R"({"bufferView":0,"byteOffset":2,"componentType":5126,"count":3,"type":"VEC3"})",
+         "accessor 0: byteOffset 2 is not a multiple of the component size 4"},
+        {R"({"bufferView":4,"componentType":5126,"count":3)", R"({"bufferView":4,"componentType":5126,"count":4)",
+         "accessor 3 (byteOffset 0, count 4, stride 12) does not fit bufferView 4 (byteLength 36)"},
+        {R"("byteOffset":96,"byteLength":24)", R"("byteOffset":96,"byteLength":28)",
+         "bufferView 5 (byteOffset 96, byteLength 28) does not fit buffer 0 (byteLength 120)"},
+        {R"({"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"})",
+         R"({"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR","normalized":true})",
+         "has the invalid format {SCALAR, UNSIGNED_SHORT}"},
+        {R"({"name":"plain","mesh":2})", R"({"name":"plain","mesh":2,"children":[0]})", "node loop"},
+        {R"("mesh":2})", R"("mesh":7})", "node 2: unresolved reference to mesh 7"},
+        {R"("extensionsRequired":[])", R"("extensionsRequired":["EXT_meshopt_compression"])",
+         "requires extension EXT_meshopt_compression"},
+    };
+    TempDir dir;
+    const std::string good = modelJson("data:application/octet-stream;base64," + base64(bufferBytes()));
+    for (const auto& e : edits) {
+        SCOPED_TRACE(e.reason);
+        std::string json = good;
+        if (std::string(e.from) == R"("extensionsRequired":[])") json.insert(1, R"("extensionsRequired":[],)");
+        const auto at = json.find(e.from);
+        ASSERT_NE(at, std::string::npos);
+        json.replace(at, std::strlen(e.from), e.to);
+        const auto file = dir.write("model.gltf", json);
+        Scene scene;
+        std::vector<std::string> warnings;
+        const auto err = importGltf(file, scene, warnings);
+        ASSERT_TRUE(err.has_value());
+        EXPECT_NE(err->find(e.reason), std::string::npos) << *err;
+    }
+}
+
+TEST(SceneLoader, ReportsUnknownNamesAndMissingFiles) {
+    Scene scene;
+    std::vector<std::string> warnings;
+    EXPECT_EQ(loadScene("no-such-scene", {}, scene, warnings),
+              std::optional<std::string>("no-such-scene: not a built-in scene name or a .gltf/.glb file"));
+    EXPECT_EQ(loadScene("/nonexistent/x.gltf", {}, scene, warnings),
+              std::optional<std::string>("/nonexistent/x.gltf: cannot open (No such file or directory)"));
+    EXPECT_EQ(loadScene("/nonexistent/x.GLB", {}, scene, warnings),
+              std::optional<std::string>("/nonexistent/x.GLB: cannot open (No such file or directory)"));
+    TempDir dir;
+    fs::create_directories(dir.path() / "d.gltf");
+    const auto err = loadScene((dir.path() / "d.gltf").string(), {}, scene, warnings);
+    ASSERT_TRUE(err.has_value());
+    EXPECT_NE(err->find("Is a directory"), std::string::npos) << *err;
+}
+
+}  // namespace
+}  // namespace vfc

@@ -1,0 +1,67 @@
+#include "gltf_test_support.h"
+
+namespace vfc::test {
+namespace {
+
+void expectConsistentHierarchy(const Scene& scene, const SceneHierarchy& h, const char* which) {
+    SCOPED_TRACE(which);
+    const CullHierarchy& b = h.bvh;
+    ASSERT_GT(b.nodeCount(), 0u) << "a hierarchy always has a root";
+    const auto problem = b.validate();
+    ASSERT_FALSE(problem.has_value()) << *problem;
+    const float tol = 1e-5f * (b.coordinateBound + 1.0f);
+    for (uint32_t i = 1; i < b.nodeCount(); ++i) {
+        const auto p = static_cast<uint32_t>(b.parent[i]);
+        EXPECT_TRUE(contains(b.aabb[p], b.aabb[i], tol)) << "AABB of node " << i;
+        EXPECT_TRUE(contains(b.obb[p], b.obb[i], tol)) << "OBB of node " << i;
+        EXPECT_TRUE(contains(b.sphere[p], b.sphere[i], tol)) << "sphere of node " << i;
+    }
+    ASSERT_EQ(h.leafDrawBegin.size(), b.leafCount() + 1);
+    ASSERT_EQ(h.leafDrawBegin.back(), h.leafDrawItems.size());
+    std::vector<int> seen(scene.drawItems.size(), 0);
+    for (uint32_t l = 0; l < b.leafCount(); ++l) {
+        const uint32_t node = b.leafNode[l];
+        uint64_t triangles = 0;
+        for (uint32_t k = h.leafDrawBegin[l]; k < h.leafDrawBegin[l + 1]; ++k) {
+            const uint32_t d = h.leafDrawItems[k];
+            ASSERT_LT(d, scene.drawItems.size());
+            ++seen[d];
+            const DrawItem& item = scene.drawItems[d];
+            triangles += item.indexCount / 3;
+            const glm::mat4& m = scene.transforms[item.transform];
+            for (uint32_t i = item.firstIndex; i < item.firstIndex + item.indexCount; ++i) {
+                const glm::vec3 p(m * glm::vec4(scene.vertices[item.baseVertex + scene.indices[i]].position, 1.0f));
+                ASSERT_TRUE(contains(b.aabb[node], Aabb{p, p}, tol)) << "leaf " << l << " AABB misses a vertex";
+                ASSERT_TRUE(contains(b.obb[node], p, tol)) << "leaf " << l << " OBB misses a vertex";
+                ASSERT_TRUE(contains(b.sphere[node], p, tol)) << "leaf " << l << " sphere misses a vertex";
+            }
+        }
+        EXPECT_EQ(triangles, b.leafTriangles[l]) << "leaf " << l;
+    }
+    for (size_t d = 0; d < seen.size(); ++d) EXPECT_EQ(seen[d], 1) << "draw item " << d;
+    EXPECT_EQ(b.trianglesInLeafRange(0, b.leafCount()), scene.triangleCount);
+}
+
+}  // namespace
+
+std::filesystem::path sharedDir() { return std::filesystem::path(VFC_SHARED_DIR); }
+
+void expectConsistentScene(const Scene& scene) {
+    uint64_t triangles = 0;
+    for (const DrawItem& d : scene.drawItems) {
+        ASSERT_EQ(d.indexCount % 3, 0u);
+        ASSERT_LE(uint64_t(d.firstIndex) + d.indexCount, scene.indices.size());
+        ASSERT_LT(d.material, scene.materials.size());
+        ASSERT_LT(d.transform, scene.transforms.size());
+        for (uint32_t i = d.firstIndex; i < d.firstIndex + d.indexCount; ++i)
+            ASSERT_LT(uint64_t(d.baseVertex) + scene.indices[i], scene.vertices.size());
+        triangles += d.indexCount / 3;
+    }
+    EXPECT_EQ(triangles, scene.triangleCount);
+    for (const Material& m : scene.materials) EXPECT_LT(m.texture, int32_t(scene.textures.size()));
+    for (const Texture& t : scene.textures) EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
+    expectConsistentHierarchy(scene, scene.authored, "authored");
+    expectConsistentHierarchy(scene, scene.rebuilt, "rebuilt");
+}
+
+}  // namespace vfc::test

@@ -1,0 +1,18 @@
+# `vfcview bench`: the paper's tables on this machine. No GL.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+add_library(vfc_bench_cmd STATIC
+    bench_options.cpp
+    bench_plan.cpp
+    bench_report.cpp
+    bench_runner.cpp
+    bench_stats.cpp
+    cmd_bench.cpp
+    paper_figures.cpp
+    svg_plot.cpp)
+target_include_directories(vfc_bench_cmd PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vfc_bench_cmd PUBLIC vfc_cull vfc_camera vfc_gltf vfc_atomic_file PRIVATE nlohmann_json::nlohmann_json)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+target_compile_definitions(vfc_bench_cmd PRIVATE
+    VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+    VFC_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}"
+    VFC_GIT_REVISION="${VFC_GIT_REVISION}")

@@ -1,0 +1,24 @@
+#pragma once
+// The benchmark's outputs: report.md (the paper's tables beside ours, the counters that explain
+// them, the targets), results.csv, results.json, and SVG plots.
+
+#include "app/bench/bench_runner.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vfc {
+
+struct BenchContext {
+    std::string cpu, compiler, buildType, flags, gitRevision, date, pinning, projection;
+    int cores = 0, frames = 0, repeats = 0;
+    uint64_t seed = 0;
+    bool quick = false;
+};
+
+// Writes every output into `dir` (created if needed). Returns an error line on failure.
+[[nodiscard]] std::optional<std::string> writeBenchReport(const std::string& dir, const BenchContext& context,
+                                                          const std::vector<BenchCell>& cells);
+
+}  // namespace vfc

@@ -1,0 +1,95 @@
+#include "app/bench/bench_runner.h"
+
+#include "cull/registry.h"
+
+#include <algorithm>
+#include <chrono>
+#include <sched.h>
+#include <stdexcept>
+
+namespace vfc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double cullWholePath(Culler& c, const std::vector<Frustum>& frames, VisibleSet& visible) {
+    c.invalidate();  // every round starts from cold temporal caches, as the first one did
+    const auto t0 = Clock::now();
+    for (const Frustum& f : frames) c.cull(f, visible, nullptr);
+    return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+const VariantMeasurement* BenchCell::find(std::string_view spec) const {
+    for (const auto& v : variants)
+        if (v.spec == spec) return &v;
+    return nullptr;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+std::string pinCurrentThread() {
+    const int cpu = sched_getcpu();
+    if (cpu < 0) return "not pinned (sched_getcpu failed)";
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    if (sched_setaffinity(0, sizeof(set), &set) != 0) return "not pinned (sched_setaffinity refused)";
+    return "pinned to CPU " + std::to_string(cpu);
+}
+
+BenchCell measureCell(const CullHierarchy& h, const std::vector<Frustum>& frames, const std::vector<std::string>& specs,
+                      int repeats, const std::function<void(const std::string&)>& progress) {
+    BenchCell cell;
+    cell.frames = static_cast<int>(frames.size());
+    cell.nodes = h.nodeCount();
+    cell.leaves = h.leafCount();
+    cell.triangles = h.leafTrianglePrefix.empty() ? 0 : h.leafTrianglePrefix.back();
+    std::vector<std::unique_ptr<Culler>> cullers;
+    for (const std::string& spec : specs) {
+        std::string error;
+        auto c = createCuller(spec, error);
+        if (!c) throw std::runtime_error(error);
+        c->bind(h);
+        cullers.push_back(std::move(c));
+        cell.variants.push_back(VariantMeasurement{spec, {}, {}, {}});
+    }
+    VisibleSet visible;
+    // Counting pass (statistics) doubles as the warm-up: caches, branch predictors, page faults.
+    for (size_t v = 0; v < cullers.size(); ++v) {
+        cullers[v]->invalidate();
+        for (const Frustum& f : frames) {
+            CullStats s;
+            cullers[v]->cull(f, visible, &s);
+            cell.variants[v].totals += s;
+        }
+        (void)cullWholePath(*cullers[v], frames, visible);
+    }
+    for (int r = 0; r < repeats; ++r) {
+        for (size_t k = 0; k < cullers.size(); ++k) {
+            const size_t v = (k + static_cast<size_t>(r)) % cullers.size();  // rotate the order per round
+            cell.variants[v].pathMicros.push_back(cullWholePath(*cullers[v], frames, visible));
+        }
+        if (progress) progress("round " + std::to_string(r + 1) + "/" + std::to_string(repeats));
+    }
+    // One round timed frame by frame, for the per-frame plots (clock overhead included alike).
+    for (size_t v = 0; v < cullers.size(); ++v) {
+        cullers[v]->invalidate();
+        auto& out = cell.variants[v].frameMicros;
+        out.reserve(frames.size());
+        for (const Frustum& f : frames) {
+            const auto t0 = Clock::now();
+            cullers[v]->cull(f, visible, nullptr);
+            out.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        }
+    }
+    return cell;
+}
+
+}  // namespace vfc

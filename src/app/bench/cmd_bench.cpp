@@ -1,0 +1,140 @@
+// `vfcview bench`: reproduce the paper's Tables 1-9 on this machine (see bench_options.h).
+#include "app/bench/bench_options.h"
+#include "app/bench/bench_plan.h"
+#include "app/bench/bench_report.h"
+#include "app/bench/bench_runner.h"
+#include "camera/path_generator.h"
+#include "camera/path_io.h"
+#include "camera/path_sampling.h"
+#include "scene/scene_loader.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#ifndef VFC_BUILD_TYPE
+#define VFC_BUILD_TYPE "unknown"
+#endif
+#ifndef VFC_CXX_FLAGS
+#define VFC_CXX_FLAGS "unknown"
+#endif
+#ifndef VFC_GIT_REVISION
+#define VFC_GIT_REVISION "unknown"
+#endif
+
+namespace vfc {
+namespace {
+
+int fail(const std::string& message) {
+    std::fprintf(stderr, "vfcview bench: %s\n", message.c_str());
+    return 2;
+}
+
+std::string cpuModel() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+    return "unknown";
+}
+
+std::string now() {
+    const std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+    return buf;
+}
+
+// A name fit for file names and table headings: built-in names as they are, files by their stem.
+std::string displayName(const std::string& scene) {
+    const std::filesystem::path p(scene);
+    return p.has_extension() ? p.stem().string() : scene;
+}
+
+Projection benchProjection(const Aabb& bounds) {
+    // 60 degrees, 16:9, near 0.1 m, far past the whole scene.
+    const double diagonal = glm::length(glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
+    return Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, std::max(100.0, 2.0 * diagonal));
+}
+
+}  // namespace
+
+int runBench(std::span<const std::string_view> args) {
+    BenchOptions o;
+    if (auto e = parseBenchOptions(args, o)) return fail(*e);
+    if (o.help) {
+        std::fputs(kBenchUsage, stdout);
+        return 0;
+    }
+    CameraPath givenPath;
+    if (!o.cameraPath.empty()) {
+        if (auto e = readCameraPath(o.cameraPath, givenPath)) return fail(*e);
+        givenPath = samplePath(givenPath, o.frames);
+    }
+    BenchContext ctx;
+    ctx.cpu = cpuModel();
+    ctx.cores = static_cast<int>(std::thread::hardware_concurrency());
+    ctx.compiler = std::string("g++ ") + __VERSION__;
+    ctx.buildType = VFC_BUILD_TYPE;
+    ctx.flags = VFC_CXX_FLAGS;
+    ctx.gitRevision = VFC_GIT_REVISION;
+    ctx.date = now();
+    ctx.pinning = pinCurrentThread();
+    ctx.frames = o.frames;
+    ctx.repeats = o.repeats;
+    ctx.seed = o.seed;
+    ctx.quick = o.quick;
+    ctx.projection = "60° vertical fov, 16:9, near 0.1, far 2 × scene diagonal (≥ 100)";
+    const std::vector<std::string> specs = benchSpecs();
+    std::vector<BenchCell> cells;
+    const auto start = std::chrono::steady_clock::now();
+    for (const std::string& sceneName : o.scenes) {
+        Scene scene;
+        std::vector<std::string> warnings;
+        if (auto e = loadScene(sceneName, SceneLoadOptions{}, scene, warnings)) return fail(*e);
+        const CullHierarchy& h = scene.hierarchy(HierarchyKind::Rebuilt).bvh;
+        if (h.nodeCount() == 0) return fail(sceneName + ": scene has no nodes to cull");
+        const Projection proj = benchProjection(h.aabb[0]);
+        std::vector<std::pair<std::string, CameraPath>> paths;
+        if (!o.cameraPath.empty()) {
+            paths.push_back({std::filesystem::path(o.cameraPath).filename().string(), givenPath});
+        } else {
+            for (const std::string& nav : o.navigation) {
+                PathRequest req;
+                req.sceneMin = glm::dvec3(h.aabb[0].min);
+                req.sceneMax = glm::dvec3(h.aabb[0].max);
+                req.frames = o.frames;
+                req.seed = o.seed;
+                if (!scene.viewpoints.empty()) req.start = scene.viewpoints.front().pose;
+                if (auto e = pathRequestError(req)) return fail(sceneName + ": " + *e);
+                paths.push_back({nav, generatePath(*parseNavigationKind(nav), req)});
+            }
+        }
+        for (const auto& [pathName, path] : paths) {
+            std::vector<Frustum> frames;
+            for (const Keyframe& k : path.keys) {
+                Projection p = proj;
+                if (k.fovY) p = Projection::perspective(*k.fovY, 16.0 / 9.0, proj.nearDist, proj.farDist);
+                Frustum f;
+                if (auto e = makeFrustum(k.pose, p, h.coordinateBound, f)) return fail(pathName + ": " + *e);
+                frames.push_back(f);
+            }
+            const std::string label = displayName(sceneName) + "/" + pathName;
+            BenchCell cell = measureCell(h, frames, specs, o.repeats, nullptr);
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::fprintf(stderr, "bench: %-24s %zu variants x %d rounds x %zu frames done (%.0f s so far)\n",
+                         label.c_str(), specs.size(), o.repeats, frames.size(), elapsed);
+            cell.scene = displayName(sceneName);
+            cell.path = pathName;
+            cells.push_back(std::move(cell));
+        }
+    }
+    if (auto e = writeBenchReport(o.output, ctx, cells)) return fail(*e);
+    std::printf("vfcview bench: wrote %s/report.md, results.csv, results.json and plots\n", o.output.c_str());
+    return 0;
+}
+
+}  // namespace vfc

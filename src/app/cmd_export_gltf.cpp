@@ -1,0 +1,15 @@
+// vfcview export-gltf SCENE -o FILE.glb [--seed N]
+#include "app/export_command.h"
+#include "app/glb_export.h"
+
+namespace vfc {
+
+int runExportGltf(std::span<const std::string_view> args) {
+    static constexpr std::string_view kUsage =
+        "Usage: vfcview export-gltf SCENE -o FILE.glb [--seed N]\n"
+        "Writes SCENE as binary glTF 2.0: its authored hierarchy as nodes, one mesh per geometry\n"
+        "and material, base-colour materials (see README.md, Export formats).\n";
+    return runExport("export-gltf", kUsage, args, [](const Scene& scene, const ExportRequest&) { return sceneToGlb(scene); });
+}
+
+}  // namespace vfc

@@ -1,0 +1,30 @@
+#pragma once
+// What the two export subcommands share: `SCENE -o FILE [--seed N] [--hierarchy KIND]`, loading
+// the scene and writing the result atomically. Errors are one line naming the file and reason.
+
+#include "scene/scene.h"
+
+#include <functional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace vfc {
+
+struct ExportRequest {
+    std::string scene;
+    std::string output;
+    uint64_t seed = 1;
+    HierarchyKind hierarchy = HierarchyKind::Authored;
+};
+
+// Parses the arguments, loads the scene, calls `encode` and writes its bytes to the output.
+// Returns the exit code (0 ok, 2 bad input, usage or I/O, with one line on stderr); --help prints
+// `usage` and returns 0.
+int runExport(std::string_view command, std::string_view usage, std::span<const std::string_view> args,
+              const std::function<std::string(const Scene&, const ExportRequest&)>& encode);
+
+int runExportBounds(std::span<const std::string_view> args);
+int runExportGltf(std::span<const std::string_view> args);
+
+}  // namespace vfc

@@ -1,0 +1,71 @@
+// A full hierarchical cull per frame of a built-in scene along a generated camera path:
+// microseconds per frame for each culler. The paper's Tables 1-9 come from `vfcview bench`, which
+// interleaves variants and reports medians and spread; this is the Google Benchmark view of the
+// same work for quick comparisons.
+#include "bench_support.h"
+
+#include "camera/path_generator.h"
+#include "scene/builtin_scenes.h"
+
+#include <map>
+
+namespace vfc::bench {
+namespace {
+
+struct Walkthrough {
+    Scene scene;
+    std::vector<Frustum> frames;
+};
+
+const Walkthrough& walkthrough(const std::string& sceneName, NavigationKind kind) {
+    static std::map<std::pair<std::string, int>, Walkthrough> cache;
+    auto key = std::pair{sceneName, int(kind)};
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    Walkthrough w;
+    if (!makeBuiltinScene(sceneName, kDefaultSceneSeed, w.scene)) throw std::runtime_error("no scene " + sceneName);
+    const CullHierarchy& h = w.scene.authored.bvh;
+    PathRequest req;
+    req.sceneMin = glm::dvec3(h.aabb[0].min);
+    req.sceneMax = glm::dvec3(h.aabb[0].max);
+    req.frames = 300;
+    req.seed = 1;
+    if (!w.scene.viewpoints.empty()) req.start = w.scene.viewpoints[0].pose;
+    const CameraPath path = generatePath(kind, req);
+    const Projection proj = Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, 1000.0);
+    for (const Keyframe& k : path.keys) w.frames.push_back(makeOrThrow(k.pose, proj, h.coordinateBound));
+    return cache.emplace(key, std::move(w)).first->second;
+}
+
+void cullPath(benchmark::State& state, const std::string& sceneName, NavigationKind kind, const std::string& spec) {
+    const Walkthrough& w = walkthrough(sceneName, kind);
+    auto culler = createOrThrow(spec);
+    culler->bind(w.scene.authored.bvh);
+    VisibleSet visible;
+    for (auto _ : state) {
+        for (const Frustum& f : w.frames) {
+            culler->cull(f, visible, nullptr);
+            benchmark::DoNotOptimize(visible.ranges().data());
+        }
+    }
+    state.counters["us_per_frame"] = benchmark::Counter(double(w.frames.size()) * 1e-6,
+                                                        benchmark::Counter::kIsIterationInvariantRate |
+                                                            benchmark::Counter::kInvert);
+    state.counters["nodes"] = double(w.scene.authored.bvh.nodeCount());
+}
+
+const int kRegistered = [] {
+    const char* specs[] = {"none", "clip-aabb", "vfc-aabb", "vfc-aabb:np", "vfc-aabb:pc,np", "vfc-aabb:pc,oct,np",
+                           "vfc-aabb:pc,tr,np", "vfc-aabb:pc,mask,np", "vfc-aabb:all", "simd-aabb", "vfc-obb:pc",
+                           "exact-sphere", "vfc-sphere:pc", "simple-sphere", "simple-sphere-nonsym"};
+    for (const char* scene : {"factory", "cell", "shopfloor"})
+        for (NavigationKind kind : {NavigationKind::General, NavigationKind::Translation, NavigationKind::Rotation})
+            for (const char* spec : specs)
+                benchmark::RegisterBenchmark(("Walkthrough/" + std::string(scene) + "/" +
+                                              std::string(navigationKindName(kind)) + "/" + spec).c_str(),
+                                             cullPath, std::string(scene), kind, std::string(spec));
+    return 0;
+}();
+
+}  // namespace
+}  // namespace vfc::bench

@@ -1,0 +1,23 @@
+# Runs vfcview and checks its exit code and that stderr is exactly one line matching a pattern.
+#   cmake -DVFCVIEW=... "-DARGS=a;b;c" -DEXPECT_RC=2 "-DEXPECT_STDERR=regex" [-DWORKDIR=dir] -P expect_cli.cmake
+if(NOT WORKDIR)
+    set(WORKDIR ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+execute_process(COMMAND ${VFCVIEW} ${ARGS} WORKING_DIRECTORY ${WORKDIR}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(NOT rc STREQUAL EXPECT_RC)
+    message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT_RC}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(DEFINED EXPECT_STDERR)
+    string(STRIP "${err}" stripped)
+    string(FIND "${stripped}" "\n" newline)
+    if(NOT newline EQUAL -1)
+        message(FATAL_ERROR "stderr has more than one line:\n${err}")
+    endif()
+    if(NOT stripped MATCHES "${EXPECT_STDERR}")
+        message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}':\n${err}")
+    endif()
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+    message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}':\n${out}")
+endif()

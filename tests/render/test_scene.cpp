@@ -1,0 +1,80 @@
+#include "test_scene.h"
+
+#include "scene/hierarchy_builder.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace vfc::test {
+namespace {
+
+// A unit cube centred at the origin, 24 vertices (flat normals).
+void appendCube(Scene& s) {
+    const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (const glm::vec3& n : normals) {
+        const glm::vec3 u = glm::abs(n.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        const glm::vec3 v = glm::cross(n, u);
+        const auto base = static_cast<uint32_t>(s.vertices.size());
+        const glm::vec2 uvs[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        const float sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+        for (int k = 0; k < 4; ++k) s.vertices.push_back({0.5f * (n + sx[k] * u + sy[k] * v), n, uvs[k]});
+        for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) s.indices.push_back(base + i);
+    }
+}
+
+}  // namespace
+
+Scene makeCubeGridScene(int columns, int rows) {
+    Scene s;
+    s.name = "cube-grid";
+    s.source = "test:cube-grid";
+    appendCube(s);
+    // A 2x2 checker texture for the floor, so textures are exercised too.
+    s.textures.push_back({"checker", 2, 2, {230, 230, 230, 255, 60, 60, 60, 255, 60, 60, 60, 255, 230, 230, 230, 255}});
+    s.materials.push_back({"floor", glm::vec4(1.0f), 0});
+
+    HierarchyBuilder b;
+    const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
+    auto addItem = [&](const glm::mat4& m, uint32_t material, int32_t parent) {
+        const auto item = static_cast<uint32_t>(s.drawItems.size());
+        s.transforms.push_back(m);
+        s.drawItems.push_back({0, 36, 0, material, static_cast<uint32_t>(s.transforms.size() - 1)});
+        std::vector<glm::vec3> points;
+        for (int k = 0; k < 8; ++k)
+            points.push_back(glm::vec3(m * glm::vec4((k & 1) ? 0.5f : -0.5f, (k & 2) ? 0.5f : -0.5f,
+                                                     (k & 4) ? 0.5f : -0.5f, 1.0f)));
+        b.addLeaf(parent, points, 12, item);
+    };
+    addItem(glm::scale(glm::translate(glm::mat4(1.0f), {0, -0.55f, 0}), {columns * 2.0f + 2, 0.1f, rows * 2.0f + 2}), 0,
+            root);
+    for (int r = 0; r < rows; ++r) {
+        const int32_t row = b.addGroup(root);
+        for (int c = 0; c < columns; ++c) {
+            const auto material = static_cast<uint32_t>(s.materials.size());
+            const float hue = static_cast<float>(r * columns + c) / static_cast<float>(rows * columns);
+            s.materials.push_back({"cube", glm::vec4(0.3f + 0.7f * hue, 0.8f - 0.5f * hue, 0.4f + 0.3f * (c % 2), 1.0f), -1});
+            const glm::vec3 at(2.0f * c - columns + 1.0f, 0.0f, 2.0f * r - rows + 1.0f);
+            const glm::mat4 m = glm::rotate(glm::translate(glm::mat4(1.0f), at), 0.3f * c, glm::vec3(0, 1, 0));
+            addItem(glm::scale(m, glm::vec3(1.0f, 1.0f + 0.25f * r, 1.0f)), material, row);
+        }
+    }
+    s.authored.bvh = b.build();
+    const CullHierarchy& h = s.authored.bvh;
+    for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
+        s.authored.leafDrawBegin.push_back(leaf);
+        s.authored.leafDrawItems.push_back(h.nodePayload[h.leafNode[leaf]]);
+    }
+    s.authored.leafDrawBegin.push_back(h.leafCount());
+    s.triangleCount = 12ull * s.drawItems.size();
+
+    Viewpoint vp;
+    vp.name = "front";
+    vp.pose.position = {0.0, 4.0, rows + 6.0};
+    vp.pose.orientation = glm::quatLookAtRH(glm::normalize(glm::dvec3(0.0, -4.0, -(rows + 6.0))), glm::dvec3(0, 1, 0));
+    vp.fovY = 0.9;
+    vp.nearDist = 0.1;
+    vp.farDist = 100.0;
+    s.viewpoints.push_back(vp);
+    return s;
+}
+
+}  // namespace vfc::test

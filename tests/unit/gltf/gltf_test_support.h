@@ -1,0 +1,29 @@
+#pragma once
+// Shared helpers for the glTF tests: where ../shared is, and the invariants every imported
+// scene must satisfy.
+
+#include "scene/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace vfc::test {
+
+// ../shared next to the repository (VFC_SHARED_DIR from CMake).
+[[nodiscard]] std::filesystem::path sharedDir();
+
+// Skips the calling test, saying so, when ../shared/<sub> is missing.
+#define VFC_REQUIRE_SHARED(sub)                                                                        \
+    do {                                                                                               \
+        if (!std::filesystem::exists(::vfc::test::sharedDir() / (sub)))                                \
+            GTEST_SKIP() << "skipped: " << (::vfc::test::sharedDir() / (sub)).string()                 \
+                         << " not found (these tests read the shared models next to the repository)"; \
+    } while (0)
+
+// Both hierarchies validate; children are contained in parents (AABB, OBB, sphere); leaf draw
+// lists cover every draw item exactly once with the leaf's triangle count; every draw item's
+// geometry (transformed) lies inside its leaf's volumes; draw items reference valid data.
+void expectConsistentScene(const Scene& scene);
+
+}  // namespace vfc::test
