@@ -13,5 +13,7 @@ ctest --test-dir build --output-on-failure -j "$jobs" -LE soak
 # The sanitizer tree skips the benchmarks (timing under ASan means nothing).
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFC_SANITIZE=ON -DVFC_BUILD_BENCHMARKS=OFF
 cmake --build build-asan -j "$jobs"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+# The random-pair sweep runs 10^6 pairs per culler in the optimized tree above; here 10^5 suffice
+# to exercise every code path under the sanitizers.
+VFC_PAIRS_PER_CULLER=100000 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "soak|nosan"

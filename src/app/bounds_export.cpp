@@ -51,8 +51,8 @@ std::string boundsJson(const Scene& scene, HierarchyKind kind) {
     w.key("depth").value(static_cast<uint32_t>(h.maxDepth)).endObject();
     w.newline().key("nodes").beginArray();
     for (uint32_t i = 0; i < h.nodeCount(); ++i) node(w, h, i);
-    w.newline().endArray().endObject().newline();
-    return w.take();
+    w.newline().endArray().endObject();
+    return w.take() + "\n";
 }
 
 }  // namespace vfc

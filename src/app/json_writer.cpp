@@ -15,6 +15,12 @@ void JsonWriter::separate() {
         if (!first_.back()) out_ += ',';
         first_.back() = false;
     }
+    flushNewline();
+}
+
+void JsonWriter::flushNewline() {
+    if (newline_) out_ += '\n';
+    newline_ = false;
 }
 
 JsonWriter& JsonWriter::beginObject() {
@@ -24,6 +30,7 @@ JsonWriter& JsonWriter::beginObject() {
     return *this;
 }
 JsonWriter& JsonWriter::endObject() {
+    flushNewline();
     out_ += '}';
     first_.pop_back();
     return *this;
@@ -35,6 +42,7 @@ JsonWriter& JsonWriter::beginArray() {
     return *this;
 }
 JsonWriter& JsonWriter::endArray() {
+    flushNewline();
     out_ += ']';
     first_.pop_back();
     return *this;
@@ -114,7 +122,7 @@ JsonWriter& JsonWriter::floats(const float* v, int n) {
     return endArray();
 }
 JsonWriter& JsonWriter::newline() {
-    out_ += '\n';
+    newline_ = true;
     return *this;
 }
 

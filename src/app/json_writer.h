@@ -28,14 +28,17 @@ public:
     JsonWriter& value(uint32_t u) { return value(static_cast<uint64_t>(u)); }
     JsonWriter& value(bool b);
     JsonWriter& floats(const float* v, int n);  // an array of n floats
-    JsonWriter& newline();                      // cosmetic: one node per line in the output
+    // Cosmetic: the next element starts a new line (after its comma), e.g. one node per line.
+    JsonWriter& newline();
 
     [[nodiscard]] const std::string& text() const { return out_; }
     [[nodiscard]] std::string take() { return std::move(out_); }
 
 private:
     void separate();  // a comma before the next element unless it opens a container
+    void flushNewline();
     std::string out_;
+    bool newline_ = false;
     std::vector<bool> first_;  // per open container: no element written yet
     bool afterKey_ = false;
 };

@@ -39,9 +39,11 @@ CullHierarchy flatHierarchy(Rng& rng, const Frustum& f, int leaves, bool allowHu
 }
 
 uint64_t pairsPerCuller() {
-    // VFC_PAIRS_SCALE=10 for a soak; the default gives 10^6 pairs per culler.
-    const char* s = std::getenv("VFC_PAIRS_SCALE");
-    return 1000000ull * (s ? std::max(1, std::atoi(s)) : 1);
+    // 10^6 by default. VFC_PAIRS_PER_CULLER changes it: larger for a soak, smaller in the
+    // sanitizer tree, whose job is memory errors (the optimized tree runs the full count).
+    const char* s = std::getenv("VFC_PAIRS_PER_CULLER");
+    const long long n = s ? std::atoll(s) : 0;
+    return n >= 1000 ? static_cast<uint64_t>(n) : 1000000ull;
 }
 
 TEST(CullRandomPairs, NoCullerEverHidesAVisibleVolume) {

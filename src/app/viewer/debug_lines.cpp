@@ -1,0 +1,51 @@
+#include "app/viewer/debug_lines.h"
+
+#include "math/exact_classify.h"
+
+namespace vfc {
+namespace {
+
+// Corner index bits: 1 = +x (right), 2 = +y (top), 4 = +z (far for a frustum). Two corners
+// share an edge when their indices differ in exactly one bit.
+void appendBoxEdges(const glm::vec3 (&c)[8], const glm::vec4& color, std::vector<LineVertex>& out) {
+    for (int a = 0; a < 8; ++a)
+        for (int bit = 1; bit < 8; bit <<= 1)
+            if (!(a & bit)) {
+                out.push_back({c[a], color});
+                out.push_back({c[a | bit], color});
+            }
+}
+
+}  // namespace
+
+void appendVerdictBoxes(const CullHierarchy& h, const std::vector<uint8_t>& verdicts, uint16_t maxDepth,
+                        std::vector<LineVertex>& out) {
+    const glm::vec4 outside(0.95f, 0.2f, 0.15f, 1.0f), inside(0.2f, 0.9f, 0.3f, 1.0f),
+        intersecting(1.0f, 0.85f, 0.1f, 1.0f);
+    const uint32_t n = std::min<uint32_t>(h.nodeCount(), static_cast<uint32_t>(verdicts.size()));
+    for (uint32_t i = 0; i < n; ++i) {
+        const uint8_t v = verdicts[i];
+        if (v > static_cast<uint8_t>(Classification::Intersecting) || h.depth[i] > maxDepth) continue;
+        const Aabb& b = h.aabb[i];
+        if (b.empty() || !isFinite(b)) continue;
+        glm::vec3 c[8];
+        for (int k = 0; k < 8; ++k)
+            c[k] = glm::vec3(k & 1 ? b.max.x : b.min.x, k & 2 ? b.max.y : b.min.y, k & 4 ? b.max.z : b.min.z);
+        const auto cls = static_cast<Classification>(v);
+        appendBoxEdges(c, cls == Classification::Outside ? outside : cls == Classification::Inside ? inside : intersecting,
+                       out);
+    }
+}
+
+void appendFrustumLines(const Frustum& f, const glm::vec4& color, std::vector<LineVertex>& out) {
+    glm::vec3 c[8];
+    for (int k = 0; k < 8; ++k) c[k] = glm::vec3(f.exactCorners[static_cast<size_t>(k)]);
+    appendBoxEdges(c, color, out);
+    const glm::vec3 eye(f.pose.position);
+    for (int k = 0; k < 4; ++k) {
+        out.push_back({eye, color});
+        out.push_back({c[k], color});
+    }
+}
+
+}  // namespace vfc

@@ -1,0 +1,27 @@
+#pragma once
+// Debug line geometry, built on the CPU each frame (no GL here): the bounding boxes of the nodes
+// a culler visited, coloured by its verdict (F3), and the edges of a frustum (F5).
+
+#include "math/frustum.h"
+#include "scene/cull_hierarchy.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace vfc {
+
+struct LineVertex {
+    glm::vec3 position;
+    glm::vec4 color;
+};
+
+// Appends the 12 edges of each visited node's AABB: red outside, green inside, yellow
+// intersecting. `verdicts` is what Culler::recordVerdicts wrote (kNotVisited: skipped). Only
+// nodes up to `maxDepth` are drawn, so a deep tree stays readable.
+void appendVerdictBoxes(const CullHierarchy& h, const std::vector<uint8_t>& verdicts, uint16_t maxDepth,
+                        std::vector<LineVertex>& out);
+
+// Appends the 12 edges of the frustum plus the 4 lines from the eye to the near corners.
+void appendFrustumLines(const Frustum& f, const glm::vec4& color, std::vector<LineVertex>& out);
+
+}  // namespace vfc

@@ -1,0 +1,105 @@
+#pragma once
+// The viewer's state and what commands do to it: the scene, the culler (and a second one to
+// compare with), the camera rig, the frozen culling camera, path recording and playback, and
+// the per-frame statistics. No window system and no GL here: the loop in viewer_app.cpp feeds it
+// input and commands, asks it to cull, and draws what it says.
+
+#include "camera/camera_rig.h"
+#include "camera/path_recorder.h"
+#include "cull/culler.h"
+#include "math/frustum.h"
+#include "scene/scene.h"
+#include "ui/stats_history.h"
+#include "ui/ui_model.h"
+#include "ui/viewer_command.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vfc {
+
+struct ViewerOptions;
+
+class ViewerSession {
+public:
+    // Takes the scene; sets up the camera at the scene's default viewpoint and the culler.
+    bool init(Scene scene, const ViewerOptions& o, std::string& error);
+
+    // Applies one command. Commands for the window (screenshots, resize, vsync, quit) are left
+    // in `effects` for the loop. Returns an error line for a command that cannot be carried out.
+    [[nodiscard]] std::optional<std::string> apply(const ViewerCommand& c);
+
+    // Advances the camera by one frame: path playback, else the controllers.
+    void update(const InputState& in, double now);
+    // Culls the view for a framebuffer of `aspect` (width / height). False with `error` set when
+    // the view is degenerate (e.g. near >= far).
+    bool cull(double aspect, std::string& error);
+    void recordFrameTimes(double frameMs, double submitMs, std::optional<double> gpuMs, uint64_t drawCalls,
+                          uint64_t triangles);
+
+    [[nodiscard]] const Scene& scene() const { return scene_; }
+    [[nodiscard]] const SceneHierarchy& hierarchy() const { return scene_.hierarchy(hierarchyKind_); }
+    [[nodiscard]] const VisibleSet& visible() const { return visible_; }
+    [[nodiscard]] CameraPose viewPose() const { return rig_.pose(); }
+    [[nodiscard]] const Projection& viewProjection() const { return projection_; }
+    [[nodiscard]] const Frustum& cullFrustum() const { return frustum_; }
+    [[nodiscard]] const std::vector<uint8_t>& verdicts() const { return verdicts_; }
+    [[nodiscard]] const CullStats& stats() const { return stats_; }
+    [[nodiscard]] std::string cullerSpec() const { return culler_->spec(); }
+    [[nodiscard]] bool showBounds() const { return bounds_; }
+    [[nodiscard]] bool showFrustum() const { return showFrustum_ && frozen_; }
+    [[nodiscard]] bool showPanels() const { return panels_; }
+    [[nodiscard]] bool showHelp() const { return help_; }
+    [[nodiscard]] bool vsync() const { return vsync_; }
+    void fillModel(UiModel& m) const;
+    void setStatus(std::string s) { status_ = std::move(s); }
+
+    // Window effects of the commands applied since the loop last took them.
+    struct Effects {
+        std::vector<cmd::Screenshot> screenshots;
+        std::optional<cmd::Resize> resize;
+        bool vsyncChanged = false, quit = false;
+    } effects;
+
+private:
+    std::optional<std::string> setCuller(const std::string& spec);
+    std::optional<std::string> setCompare(const std::string& spec);
+    std::optional<std::string> setFlag(ViewFlag f, std::optional<bool> value);
+    void rebind();
+    void applyPose(const glm::dvec3& position, double yaw, double pitch);
+
+    Scene scene_;
+    HierarchyKind hierarchyKind_ = HierarchyKind::Authored;
+    std::unique_ptr<Culler> culler_, compare_;
+    std::string cullerName_, compareSpec_;
+    uint32_t options_ = 0;
+    CameraRig rig_;
+    double fovY_ = 0.8, near_ = 0.1, far_ = 1000.0;
+    Projection projection_;
+    Frustum frustum_;
+    bool frozen_ = false;
+    CameraPose frozenPose_;
+    Projection frozenProjection_;
+    PathRecorder recorder_;
+    bool recording_ = false;
+    double now_ = 0.0;
+    std::optional<PathPlayer> player_;
+    bool paused_ = false;
+    bool bounds_ = false, showFrustum_ = false, panels_ = true, help_ = false, vsync_ = true;
+    OverlayMode overlay_ = OverlayMode::Off;
+
+    VisibleSet visible_, compareVisible_;
+    std::vector<uint8_t> verdicts_;
+    CullStats stats_, compareStats_;
+    bool setsAgree_ = true;
+    double frameMs_ = 0.0, submitMs_ = 0.0;
+    std::optional<double> gpuMs_;
+    uint64_t drawCalls_ = 0, triangles_ = 0;
+    StatsHistory frameHistory_, cullHistory_, compareHistory_;
+    std::string status_;
+    std::vector<KeyBindingInfo> bindings_;
+};
+
+}  // namespace vfc

@@ -1,0 +1,22 @@
+#pragma once
+// The ImGui panels and overlays, one file each. Each draws from the model and appends what the
+// user asked for to `out`; call between ImGui::NewFrame and ImGui::Render.
+
+#include "ui/ui_model.h"
+
+namespace vfc {
+
+// The side bar holding the collapsible panels below (hidden with the backtick key).
+void drawSidebar(const UiModel& m, CommandQueue& out);
+
+void drawCullingPanel(const UiModel& m, CommandQueue& out);
+void drawStatsPanel(const UiModel& m, CommandQueue& out);
+void drawComparePanel(const UiModel& m, CommandQueue& out);
+void drawScenePanel(const UiModel& m, CommandQueue& out);
+void drawCameraPanel(const UiModel& m, CommandQueue& out);
+
+// F1: every key binding. F2: the stats overlay in its current mode.
+void drawHelpOverlay(const UiModel& m, CommandQueue& out);
+void drawStatsOverlay(const UiModel& m);
+
+}  // namespace vfc

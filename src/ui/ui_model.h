@@ -1,0 +1,71 @@
+#pragma once
+// What the panels show: a read-only snapshot of the viewer's state, filled by the viewer once per
+// frame. Panels read this and emit ViewerCommands; they never change the viewer directly and make
+// no GL calls.
+
+#include "cull/culler.h"
+#include "math/camera_pose.h"
+#include "scene/scene.h"
+#include "ui/stats_history.h"
+#include "ui/viewer_command.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vfc {
+
+struct KeyBindingInfo {
+    std::string keys;         // "RMB + WASD", "F3"
+    std::string description;
+};
+
+struct SceneInfo {
+    std::string name, source;
+    size_t drawItems = 0, materials = 0, textures = 0, vertices = 0;
+    uint64_t triangles = 0;
+    struct Tree {
+        uint32_t nodes = 0, leaves = 0, maxDepth = 0;
+    } authored, rebuilt;  // rebuilt.nodes == 0: the scene has no separate rebuilt hierarchy
+};
+
+struct UiModel {
+    // Culling
+    std::string cullerSpec;   // as the culler reports it
+    std::string cullerName;   // registry name
+    uint32_t options = 0, allowedOptions = 0;
+    HierarchyKind hierarchy = HierarchyKind::Authored;
+    CullStats stats;
+    uint64_t drawCalls = 0, trianglesDrawn = 0;
+    double frameMs = 0.0, submitMs = 0.0;
+    std::optional<double> gpuMs;
+    bool gpuTimerAvailable = false;
+    const StatsHistory* frameHistory = nullptr;  // ms
+    const StatsHistory* cullHistory = nullptr;   // us
+
+    // Compare
+    std::string compareSpec;  // empty: off
+    CullStats compareStats;
+    bool setsAgree = true;
+    const StatsHistory* compareHistory = nullptr;  // us of the second culler
+
+    SceneInfo scene;
+
+    // Camera
+    CameraPose pose;
+    bool orbit = false;
+    double speed = 0.0, fovDeg = 0.0, nearDist = 0.0, farDist = 0.0;
+    bool recording = false, playing = false, paused = false;
+    size_t recordedKeys = 0;
+    double playTime = 0.0, playDuration = 0.0;
+    bool frozen = false, showFrustum = false, showBounds = false;
+
+    // Overlays
+    OverlayMode overlay = OverlayMode::Off;
+    bool help = false, vsync = false;
+    std::string status;  // last notice (screenshot written, path saved, an error)
+    std::vector<KeyBindingInfo> bindings;
+};
+
+}  // namespace vfc
