@@ -12,6 +12,8 @@ void TemporalCoherence::startEpoch(const Frustum& f) {
     frame_.epoch = next == 0 ? 1 : next;
     for (int i = 0; i < kPlaneCount; ++i) epochStartD_[i] = f.exactPlanes[i].w;
     epochStartSlack_ = f.slack;
+    frame_.translationThreshold.fill(f.slack);
+    frame_.insideThreshold = f.slack;
     rotationAxis_ = -1;
     rotationSign_ = 0;
     accumulatedAngle_ = accumulatedOffAxis_ = 0.0;
@@ -33,7 +35,11 @@ MotionFrame TemporalCoherence::update(const Frustum& f) {
     if (samePosition && sameOrientation) {
         // No motion: every verdict of the epoch holds as it did; a fresh epoch becomes a
         // translation epoch with zero offsets.
-        if (frame_.mode == MotionMode::Fresh) frame_.mode = MotionMode::Translation;
+        if (frame_.mode == MotionMode::Fresh) {
+            frame_.mode = MotionMode::Translation;
+            frame_.insideThreshold = *std::max_element(frame_.translationThreshold.begin(),
+                                                       frame_.translationThreshold.end());
+        }
         return frame_;
     }
     if (sameOrientation) {
@@ -50,6 +56,10 @@ MotionFrame TemporalCoherence::update(const Frustum& f) {
             frame_.translationThreshold[i] =
                 slack + static_cast<float>(8.0 * FLT_EPSILON * (std::fabs(delta) + std::fabs(epochStartD_[i])));
         }
+        frame_.maxDeltaD = *std::max_element(frame_.deltaD.begin(), frame_.deltaD.end());
+        frame_.insideThreshold =
+            *std::max_element(frame_.translationThreshold.begin(), frame_.translationThreshold.end()) +
+            static_cast<float>(8.0 * FLT_EPSILON * std::fabs(frame_.maxDeltaD));
         return frame_;
     }
     if (!samePosition) {  // translation and rotation at once: nothing cached survives

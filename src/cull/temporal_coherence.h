@@ -33,6 +33,11 @@ struct MotionFrame {
     // translationThreshold[k].
     std::array<float, kPlaneCount> deltaD{};
     std::array<float, kPlaneCount> translationThreshold{};
+    // INSIDE verdicts under translation: a node cached with normalized margin M (the least, over
+    // the planes, of its inside distance plus that plane's deltaD at caching time) is inside every
+    // plane by at least M - max_i deltaD[i] now; INSIDE while that exceeds insideThreshold.
+    float maxDeltaD = 0.0f;
+    float insideThreshold = 0.0f;
     // Rotation: planes whose cached OUTSIDE verdicts still hold, and the distance they need.
     uint8_t trailingPlanes = 0;
     float rotationThreshold = 0.0f;

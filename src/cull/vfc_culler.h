@@ -14,9 +14,12 @@ namespace vfc {
 
 // Per-node temporal caches, separate arrays so a combination reads only what it uses.
 struct TrEntry {
-    float distance;       // OUTSIDE distance to `plane`, minus the epoch's deltaD at caching time
+    // plane 0-5: OUTSIDE that plane by `distance` minus the epoch's deltaD at caching time.
+    // kTrInside: INSIDE every plane, `distance` the normalized margin (see MotionFrame).
+    float distance;
     uint32_t epochPlane;  // epoch << 3 | plane
 };
+inline constexpr uint32_t kTrInside = 7;
 
 template <class Kind>
 class VfcCuller final : public Culler {

@@ -4,6 +4,8 @@
 
 #include "cull/vfc_culler.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace vfc {
@@ -29,14 +31,22 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
             const TrEntry e = tr[i];
             if ((e.epochPlane >> 3) == epoch) {
                 const uint32_t p = e.epochPlane & 7u;
-                const bool still =
-                    mode == MotionMode::Translation
-                        ? e.distance + fr.motion.deltaD[p] > fr.motion.translationThreshold[p]
-                        : (mode == MotionMode::Rotation && ((fr.motion.trailingPlanes >> p) & 1u) &&
-                           e.distance > fr.motion.rotationThreshold);
-                if (still) {
-                    if constexpr (kCount) ++trEarlyOuts;
-                    return Classification::Outside;
+                if (p == kTrInside) {
+                    if (mode == MotionMode::Translation &&
+                        e.distance - fr.motion.maxDeltaD > fr.motion.insideThreshold) {
+                        if constexpr (kCount) ++trEarlyOuts;
+                        return Classification::Inside;
+                    }
+                } else {
+                    const bool still =
+                        mode == MotionMode::Translation
+                            ? e.distance + fr.motion.deltaD[p] > fr.motion.translationThreshold[p]
+                            : (mode == MotionMode::Rotation && ((fr.motion.trailingPlanes >> p) & 1u) &&
+                               e.distance > fr.motion.rotationThreshold);
+                    if (still) {
+                        if constexpr (kCount) ++trEarlyOuts;
+                        return Classification::Outside;
+                    }
                 }
             }
         }
@@ -62,6 +72,10 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
             }
         }
         bool straddles = false;
+        // TR: the least inside margin over the planes (normalized by each plane's deltaD), for
+        // caching an INSIDE verdict; only when all six planes were tested.
+        float insideMargin = INFINITY;
+        const bool translating = kTr && mode != MotionMode::Rotation;
         for (uint32_t j = 0; j < count; ++j) {
             const PlaneRecord& pl = planes[j];
             if constexpr (kMask) {
@@ -90,8 +104,20 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
             } else if constexpr (kMask) {
                 childMask = static_cast<uint8_t>(childMask | pl.bit);
             }
+            if constexpr (kTr) {
+                if (translating) {
+                    const float shift = mode == MotionMode::Translation ? fr.motion.deltaD[pl.id] : 0.0f;
+                    insideMargin = std::min(insideMargin, -(hi + pl.d) + shift);
+                }
+            }
         }
-        return straddles ? Classification::Intersecting : Classification::Inside;
+        if (straddles) return Classification::Intersecting;
+        if constexpr (kTr) {
+            // Every plane tested (none masked, not the octant shortcut): the margin covers them all.
+            if (translating && count == kPlaneCount && (!kMask || mask == 0))
+                tr[i] = TrEntry{insideMargin, (epoch << 3) | kTrInside};
+        }
+        return Classification::Inside;
     };
     traverseHierarchy<kMask, kCount>(st.topology, test, out, stats);
     if constexpr (kCount) {
@@ -141,7 +167,7 @@ std::string VfcCuller<Kind>::spec() const {
 template <class Kind>
 void VfcCuller<Kind>::cull(const Frustum& f, VisibleSet& out, CullStats* stats) {
     static constexpr auto kTable = makeVfcTable<Kind>(std::make_index_sequence<1u << kVfcOptionCount>{});
-    prepareVfcFrame(f, baseOrder_, state_.frame);
+    prepareVfcFrame(f, baseOrder_, (options_ & kOctant) != 0, state_.frame);
     if (options_ & kTrCoherency) {
         state_.frame.motion = state_.motion.update(f);
         // An epoch counter that wrapped would let stale entries match: clear them instead.

@@ -2,7 +2,8 @@
 
 namespace vfc {
 
-void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& baseOrder, VfcFrame& fr) {
+void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& baseOrder, bool withOctant,
+                     VfcFrame& fr) {
     std::array<PlaneRecord, kPlaneCount> rec;
     for (int p = 0; p < kPlaneCount; ++p) {
         PlaneRecord& r = rec[p];
@@ -25,8 +26,8 @@ void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& b
         for (uint8_t p : baseOrder)
             if (p != cached) fr.ordered[cached][k++] = rec[p];
     }
-    fr.octantUsable = f.symmetric;
-    for (int o = 0; o < 8; ++o) {
+    fr.octantUsable = withOctant && f.symmetric;
+    for (int o = 0; o < 8 && fr.octantUsable; ++o) {
         // Outer planes of octant o: bit 0 = right half, bit 1 = top half, bit 2 = far half.
         const uint8_t outer[3] = {uint8_t((o & 1) ? kRight : kLeft), uint8_t((o & 2) ? kTop : kBottom),
                                   uint8_t((o & 4) ? kFar : kNear)};

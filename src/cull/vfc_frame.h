@@ -44,6 +44,9 @@ struct VfcFrame {
 // Performer's recommended order (section 2.1.2): left, right, near, far, top, bottom.
 inline constexpr std::array<uint8_t, kPlaneCount> kPerformerPlaneOrder = {kLeft, kRight, kNear, kFar, kTop, kBottom};
 
-void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& baseOrder, VfcFrame& out);
+// `withOctant`: also fill the octant tables (224 plane records; skipped when the octant test is
+// off, since rebuilding them every frame is a fixed cost of its own).
+void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& baseOrder, bool withOctant,
+                     VfcFrame& out);
 
 }  // namespace vfc

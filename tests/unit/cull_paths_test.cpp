@@ -127,7 +127,11 @@ TEST(CullPaths, TemporalOptimizationsKeepTheirDocumentedRelation) {
     ASSERT_FALSE(h.validate()) << *h.validate();
     const std::vector<PathStep> path = mixedPath(rng, 10000);
     std::vector<Configuration> configs = configurations();
-    for (auto& c : configs) c.culler->bind(h);
+    std::vector<uint8_t> verdicts;
+    for (auto& c : configs) {
+        c.culler->bind(h);
+        c.culler->recordVerdicts(&verdicts);
+    }
     std::map<std::string, std::vector<uint32_t>> visible;
     VisibleSet set;
     uint64_t failures = 0;
@@ -148,6 +152,13 @@ TEST(CullPaths, TemporalOptimizationsKeepTheirDocumentedRelation) {
             c.total += stats;
             visible[c.spec] = set.leaves();
             if (c.kind < 0) continue;
+            // INSIDE must be exactly inside, also when a temporal cache said so. (An empty group
+            // whose planes are all masked is vacuously inside: it has no geometry.)
+            for (uint32_t node = 0; node < h.nodeCount(); ++node) {
+                if (verdicts[node] == uint8_t(Classification::Inside) && !h.aabb[node].empty() &&
+                    exactFor(c.kind, f, h, node) != Classification::Inside && failures++ < 10)
+                    ADD_FAILURE() << c.spec << " said INSIDE for node " << node << " at frame " << frame;
+            }
             const auto& v = visible[c.spec];
             for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
                 if (!std::binary_search(v.begin(), v.end(), leaf) && exactlyVisible(leaf, c.kind) && failures++ < 10)

@@ -9,8 +9,8 @@
 #include "scene/scene_loader.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
-#include <fstream>
 
 namespace vfc {
 namespace {
@@ -87,38 +87,16 @@ std::vector<uint8_t> glbBytes() {
     return out;
 }
 
-class TempDir {
-public:
-    TempDir() : path_(fs::temp_directory_path() / ("vfc_gltf_test_" + std::to_string(::getpid()) + "_" +
-                                                   testing::UnitTest::GetInstance()->current_test_info()->name())) {
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() { fs::remove_all(path_); }
-    [[nodiscard]] const fs::path& path() const { return path_; }
-    fs::path write(const std::string& name, const std::string& text) const {
-        const fs::path p = path_ / name;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p, std::ios::binary) << text;
-        return p;
-    }
-
-private:
-    fs::path path_;
-};
+using test::TempDir;
 
 using Triangle = std::array<glm::vec3, 3>;
 
 std::vector<Triangle> worldTriangles(const Scene& s) {
     std::vector<Triangle> out;
-    for (const DrawItem& d : s.drawItems)
-        for (uint32_t i = d.firstIndex; i < d.firstIndex + d.indexCount; i += 3) {
-            Triangle t;
-            for (int k = 0; k < 3; ++k)
-                t[k] = glm::vec3(s.transforms[d.transform] *
-                                 glm::vec4(s.vertices[d.baseVertex + s.indices[i + k]].position, 1.0f));
-            out.push_back(t);
-        }
+    for (const DrawItem& d : s.drawItems) {
+        const auto p = test::worldPoints(s, d);
+        for (size_t i = 0; i + 2 < p.size(); i += 3) out.push_back({p[i], p[i + 1], p[i + 2]});
+    }
     return out;
 }
 
@@ -136,9 +114,13 @@ void expectHandmadeGeometry(const Scene& s, const std::vector<std::string>& warn
     // The line primitive is skipped with a warning.
     EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(),
                             [](const std::string& w) { return w.find("mode 1") != std::string::npos; }));
-    // Authored: root -> matrix node -> {its primitive leaf, trs node -> leaf, plain node -> leaf}.
+    // Authored: the matrix node (the one root, with children, so a group) -> {its primitive's
+    // leaf, the trs node, the plain node}; childless nodes drawing one primitive (the plain node's
+    // line primitive is skipped) are leaves themselves.
+    EXPECT_EQ(s.authored.bvh.nodeCount(), 4u);
     EXPECT_EQ(s.authored.bvh.leafCount(), 3u);
-    EXPECT_EQ(s.authored.bvh.maxDepth, 3);
+    EXPECT_EQ(s.authored.bvh.maxDepth, 1);
+    EXPECT_EQ(s.authored.bvh.nodePayload[0], 0u) << "a group's payload is its glTF node";
     test::expectConsistentScene(s);
 }
 

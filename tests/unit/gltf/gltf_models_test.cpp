@@ -14,17 +14,26 @@ struct ModelCase {
     uint32_t nodes, primitives;
     uint64_t uniqueTriangles, instancedTriangles;
     size_t viewpoints;
+    uint32_t authoredNodes, authoredLeaves;
+    uint16_t authoredDepth;
 };
 
-// From ../shared/models/README.md (nodes, primitives, triangles unique / instanced).
+// From ../shared/models/README.md (nodes, primitives, triangles unique / instanced), then the
+// authored hierarchy (nodes, leaves, depth) counted from each file's node tree by the rule in
+// gltf_importer.h: a childless node with one primitive is a leaf, any other node a group plus
+// one leaf per primitive of its own mesh, a synthetic root only above several root nodes.
+// E.g. Box: root node -> mesh node (one primitive) = 2 nodes, depth 1; Duck: root -> {camera
+// node (empty leaf), mesh node} = 3; dream-apartment: one node with 67 primitives = 68, depth 1;
+// BoxAnimated and 2CylinderEngine list two root nodes (BoxAnimated: synthetic root -> {mesh
+// node, node -> node -> mesh node} = 5, depth 3).
 const ModelCase kModels[] = {
-    {"2CylinderEngine/2CylinderEngine.gltf", 82, 34, 75730, 121496, 1},
-    {"VC/VC.gltf", 234, 167, 8383, 8383, 14},
-    {"dream-apartment/dream-apartment.gltf", 1, 67, 177934, 177934, 0},
-    {"BoxAnimated/BoxAnimated.gltf", 4, 2, 254, 254, 0},
-    {"SimpleSparseAccessor/SimpleSparseAccessor.gltf", 1, 1, 12, 12, 0},
-    {"Duck/Duck.gltf", 3, 1, 4212, 4212, 1},
-    {"Box/Box.gltf", 2, 1, 12, 12, 0},
+    {"2CylinderEngine/2CylinderEngine.gltf", 82, 34, 75730, 121496, 1, 159, 116, 7},
+    {"VC/VC.gltf", 234, 167, 8383, 8383, 14, 296, 181, 4},
+    {"dream-apartment/dream-apartment.gltf", 1, 67, 177934, 177934, 0, 68, 67, 1},
+    {"BoxAnimated/BoxAnimated.gltf", 4, 2, 254, 254, 0, 5, 2, 3},
+    {"SimpleSparseAccessor/SimpleSparseAccessor.gltf", 1, 1, 12, 12, 0, 1, 1, 0},
+    {"Duck/Duck.gltf", 3, 1, 4212, 4212, 1, 3, 2, 1},
+    {"Box/Box.gltf", 2, 1, 12, 12, 0, 2, 1, 1},
 };
 
 class SharedModel : public testing::TestWithParam<ModelCase> {};
@@ -44,7 +53,10 @@ TEST_P(SharedModel, LoadsWithReadmeCountsAndConsistentHierarchies) {
     EXPECT_EQ(scene.triangleCount, c.instancedTriangles);
     EXPECT_EQ(scene.viewpoints.size(), c.viewpoints);
     test::expectConsistentScene(scene);
-    // Authored: a group per placed node plus the synthetic root; rebuilt: one leaf per chunk.
+    EXPECT_EQ(scene.authored.bvh.nodeCount(), c.authoredNodes);
+    EXPECT_EQ(scene.authored.bvh.leafCount(), c.authoredLeaves);
+    EXPECT_EQ(scene.authored.bvh.maxDepth, c.authoredDepth);
+    // Rebuilt: one leaf per chunk.
     EXPECT_EQ(scene.rebuilt.bvh.leafCount(), scene.drawItems.size());
     for (const auto& w : warnings) ADD_FAILURE() << "unexpected warning: " << w;
 }
@@ -62,8 +74,8 @@ TEST(SharedModels, DreamApartmentGetsAMultiLevelRebuiltHierarchy) {
     Scene scene;
     std::vector<std::string> warnings;
     ASSERT_FALSE(importGltf(test::sharedDir() / "models/dream-apartment/dream-apartment.gltf", scene, warnings));
-    // One node holding 67 primitives: the authored tree is root -> node -> 67 leaves.
-    EXPECT_EQ(scene.authored.bvh.maxDepth, 2);
+    // One node holding 67 primitives: the authored tree is that node -> 67 leaves.
+    EXPECT_EQ(scene.authored.bvh.maxDepth, 1);
     EXPECT_EQ(scene.authored.bvh.leafCount(), 67u);
     const CullHierarchy& r = scene.rebuilt.bvh;
     EXPECT_GT(r.leafCount(), 67u) << "large primitives must be split into chunks";

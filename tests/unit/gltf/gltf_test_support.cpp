@@ -1,5 +1,9 @@
 #include "gltf_test_support.h"
 
+#include <unistd.h>
+
+#include <fstream>
+
 namespace vfc::test {
 namespace {
 
@@ -28,9 +32,7 @@ void expectConsistentHierarchy(const Scene& scene, const SceneHierarchy& h, cons
             ++seen[d];
             const DrawItem& item = scene.drawItems[d];
             triangles += item.indexCount / 3;
-            const glm::mat4& m = scene.transforms[item.transform];
-            for (uint32_t i = item.firstIndex; i < item.firstIndex + item.indexCount; ++i) {
-                const glm::vec3 p(m * glm::vec4(scene.vertices[item.baseVertex + scene.indices[i]].position, 1.0f));
+            for (const glm::vec3& p : worldPoints(scene, item)) {
                 ASSERT_TRUE(contains(b.aabb[node], Aabb{p, p}, tol)) << "leaf " << l << " AABB misses a vertex";
                 ASSERT_TRUE(contains(b.obb[node], p, tol)) << "leaf " << l << " OBB misses a vertex";
                 ASSERT_TRUE(contains(b.sphere[node], p, tol)) << "leaf " << l << " sphere misses a vertex";
@@ -45,6 +47,34 @@ void expectConsistentHierarchy(const Scene& scene, const SceneHierarchy& h, cons
 }  // namespace
 
 std::filesystem::path sharedDir() { return std::filesystem::path(VFC_SHARED_DIR); }
+
+TempDir::TempDir()
+    : path_(std::filesystem::temp_directory_path() / ("vfc_gltf_test_" + std::to_string(::getpid()) + "_" +
+                                                      testing::UnitTest::GetInstance()->current_test_info()->name())) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+    std::error_code ignored;  // a destructor must not throw; a leftover temp folder is harmless
+    std::filesystem::remove_all(path_, ignored);
+}
+
+std::filesystem::path TempDir::write(const std::string& name, const std::string& text) const {
+    const std::filesystem::path p = path_ / name;
+    std::filesystem::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+}
+
+std::vector<glm::vec3> worldPoints(const Scene& scene, const DrawItem& item) {
+    const glm::mat4& m = scene.transforms[item.transform];
+    std::vector<glm::vec3> points;
+    points.reserve(item.indexCount);
+    for (uint32_t i = item.firstIndex; i < item.firstIndex + item.indexCount; ++i)
+        points.emplace_back(m * glm::vec4(scene.vertices[item.baseVertex + scene.indices[i]].position, 1.0f));
+    return points;
+}
 
 void expectConsistentScene(const Scene& scene) {
     uint64_t triangles = 0;

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace vfc::test {
 
@@ -20,6 +22,25 @@ namespace vfc::test {
             GTEST_SKIP() << "skipped: " << (::vfc::test::sharedDir() / (sub)).string()                 \
                          << " not found (these tests read the shared models next to the repository)"; \
     } while (0)
+
+// A fresh folder under the system temp dir, named after the running test, removed afterwards.
+class TempDir {
+public:
+    TempDir();
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+    // Writes `text` to path()/name (creating folders) and returns the file's path.
+    std::filesystem::path write(const std::string& name, const std::string& text) const;
+
+private:
+    std::filesystem::path path_;
+};
+
+// The draw item's vertices as drawn (transformed to world space in float, as the renderer
+// does), one point per index.
+[[nodiscard]] std::vector<glm::vec3> worldPoints(const Scene& scene, const DrawItem& item);
 
 // Both hierarchies validate; children are contained in parents (AABB, OBB, sphere); leaf draw
 // lists cover every draw item exactly once with the leaf's triangle count; every draw item's
