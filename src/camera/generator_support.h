@@ -5,7 +5,7 @@
 
 #include "camera/camera_path.h"
 #include "camera/path_generator.h"
-#include "camera/rng.h"
+#include "math/splitmix64.h"
 
 namespace vfc::gen {
 

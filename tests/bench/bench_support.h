@@ -3,6 +3,7 @@
 
 #include "cull/registry.h"
 #include "math/frustum.h"
+#include "math/splitmix64.h"
 #include "scene/hierarchy_builder.h"
 
 #include <benchmark/benchmark.h>
@@ -14,20 +15,7 @@
 
 namespace vfc::bench {
 
-class Rng {  // splitmix64
-public:
-    explicit Rng(uint64_t s) : state_(s) {}
-    double uniform() {
-        uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return double((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
-    }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-
-private:
-    uint64_t state_;
-};
+using Rng = SplitMix64;
 
 inline std::unique_ptr<Culler> createOrThrow(const std::string& spec) {
     std::string error;

@@ -6,6 +6,7 @@
 #include "cull/registry.h"
 #include "cull/vfc_options.h"
 #include "math/exact_classify.h"
+#include "math/splitmix64.h"
 #include "scene/hierarchy_builder.h"
 
 #include <cmath>
@@ -16,23 +17,17 @@
 
 namespace vfc::test {
 
-// splitmix64: identical sequences on every standard library.
-class Rng {
+// SplitMix64 plus the geometric draws the culler tests need.
+class Rng : public SplitMix64 {
 public:
-    explicit Rng(uint64_t seed) : state_(seed) {}
-    uint64_t next() {
-        uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return double(next() >> 11) * (1.0 / 9007199254740992.0); }  // [0, 1)
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+    using SplitMix64::SplitMix64;
+    using SplitMix64::uniform;
     double logUniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
-    int below(int n) { return static_cast<int>(next() % static_cast<uint64_t>(n)); }
+    int below(int n) { return static_cast<int>(SplitMix64::below(static_cast<uint32_t>(n))); }
     glm::dvec3 unitVector() {
         for (;;) {
-            glm::dvec3 v{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
+            const double x = uniform(-1, 1), y = uniform(-1, 1), z = uniform(-1, 1);
+            const glm::dvec3 v{x, y, z};
             const double l = glm::length(v);
             if (l > 1e-3 && l <= 1) return v / l;
         }
@@ -41,9 +36,6 @@ public:
         const glm::dvec3 axis = unitVector();
         return glm::angleAxis(uniform(0, 2 * M_PI), axis);
     }
-
-private:
-    uint64_t state_;
 };
 
 // A random camera: sometimes off-axis, sometimes far from the origin, with fovs from 1 to 170

@@ -1,7 +1,9 @@
 #pragma once
-// A small deterministic random generator (splitmix64). The built-in scenes must be identical on
+// The scene generators' float draws on top of SplitMix64. The built-in scenes must be identical on
 // every platform for a given seed, so no std:: distributions (their output is
 // implementation-defined) are used anywhere in the generators.
+
+#include "math/splitmix64.h"
 
 #include <cstdint>
 
@@ -9,14 +11,9 @@ namespace vfc {
 
 class Rng {
 public:
-    explicit Rng(uint64_t seed) : state_(seed) {}
+    explicit Rng(uint64_t seed) : engine_(seed) {}
 
-    uint64_t next() {
-        uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
+    uint64_t next() { return engine_.next(); }
     // Uniform in [0, 1) from the top 24 bits: exactly representable as a float.
     float unit() { return static_cast<float>(next() >> 40) * (1.0f / 16777216.0f); }
     float uniform(float lo, float hi) { return lo + (hi - lo) * unit(); }
@@ -27,7 +24,7 @@ public:
     Rng fork() { return Rng(next()); }
 
 private:
-    uint64_t state_;
+    SplitMix64 engine_;
 };
 
 }  // namespace vfc

@@ -1,7 +1,7 @@
 #pragma once
-// SplitMix64 (Steele, Lea, Flood 2014) and the few distributions the path generators need,
-// written out here because std:: distributions differ between standard libraries and generated
-// paths must be identical everywhere for the same seed.
+// SplitMix64 (Steele, Lea, Flood 2014) and the few distributions vfcview needs, written out here
+// because std:: distributions differ between standard libraries and generated paths, scenes and
+// test data must be identical everywhere for the same seed.
 
 #include <cstdint>
 
