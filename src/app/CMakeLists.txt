@@ -61,4 +61,7 @@ add_executable(vfcview
 # The binary sits at the top of the build tree: build/vfcview.
 set_target_properties(vfcview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(vfcview PRIVATE vfc_headless vfc_cull vfc_export vfc_camera vfc_bench_cmd)
+# The interactive viewer (src/app/viewer, ImGui panels in src/ui).
+add_subdirectory(viewer)
+target_link_libraries(vfcview PRIVATE vfc_viewer)
 target_compile_definitions(vfcview PRIVATE VFC_VERSION="${PROJECT_VERSION}")

@@ -3,6 +3,8 @@
 #include "app/headless_capture.h"
 #include "app/headless_options.h"
 #include "app/subcommands.h"
+#include "app/viewer/viewer_app.h"
+#include "app/viewer/viewer_options.h"
 #include "cull/registry.h"
 
 #include <algorithm>
@@ -54,6 +56,8 @@ int runCli(int argc, char** argv) {
         if (a == "--help" || a == "-h") {
             std::fputs(kUsage, stdout);
             std::fputs("\n", stdout);
+            std::fputs(std::string(viewerUsage()).c_str(), stdout);
+            std::fputs("\n", stdout);
             std::fputs(std::string(headlessUsage()).c_str(), stdout);
             if (!subcommands().empty()) std::fputs("\nSubcommands (vfcview NAME --help for each):\n", stdout);
             for (const Subcommand& sub : subcommands())
@@ -68,23 +72,19 @@ int runCli(int argc, char** argv) {
             std::fputs(describeCullers().c_str(), stdout);
             return 0;
         }
-        if (a == "--culler") {
-            if (i + 1 >= args.size()) return usageError("--culler needs a value");
-            std::string error;
-            if (!createCuller(args[++i], error)) return usageError(error);
-            continue;
-        }
-        if (a.starts_with("-")) return usageError("unknown option '" + std::string(a) + "'");
     }
+    // Everything else is the viewer's: its options are checked before looking for a display.
+    std::string error;
+    const auto viewer = parseViewerOptions(args, error);
+    if (!viewer) return usageError(error);
     const char* display = std::getenv("DISPLAY");
     const bool noDisplay = display == nullptr || *display == '\0';
     if (noDisplay && args.empty()) return runDefaultHeadless();
     if (noDisplay) {
-        std::fprintf(stderr, "vfcview: no display found (DISPLAY is not set); use --headless to render without one\n");
+        std::fprintf(stderr, "vfcview: no display (DISPLAY is not set); use --headless\n");
         return 2;
     }
-    std::fprintf(stderr, "vfcview: the interactive viewer is not built yet; use --headless (see --help)\n");
-    return 2;
+    return runViewer(*viewer);
 }
 
 }  // namespace vfc

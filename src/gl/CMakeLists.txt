@@ -53,10 +53,11 @@ target_include_directories(vfc_gl PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMA
 # libOSMesa is opened at run time (dlopen) rather than linked: GPU servers have no OSMesa, and a
 # hard dependency would stop the binary from starting there even for --backend egl. Its header
 # comes from pkg-config.
-target_include_directories(vfc_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_include_directories(vfc_gl PRIVATE ${OSMESA_INCLUDE_DIRS} ${OPENGL_EGL_INCLUDE_DIRS})
 target_link_libraries(vfc_gl
     PUBLIC vfc_scene vfc_cull vfc_glad
-    PRIVATE OpenGL::EGL glfw ${CMAKE_DL_LIBS}
+    # libEGL alone: OpenGL::EGL would also pull in glvnd's libOpenGL, which nothing here calls.
+    PRIVATE ${OPENGL_egl_LIBRARY} glfw ${CMAKE_DL_LIBS}
     # stb_image / stb_image_write: their implementations live in vfc_tinygltf's one TU
     # (third_party/tinygltf_impl.cpp), so they are defined exactly once in the binary.
     vfc_tinygltf)

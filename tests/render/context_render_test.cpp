@@ -45,6 +45,7 @@ TEST(HeadlessContext, EglSurfacelessMatchesOsMesaByteForByte) {
     }
     auto ctx = createHeadlessContext(HeadlessBackend::Egl, error);
     if (!ctx) GTEST_SKIP() << "EGL cannot start here: " << error;
+    RecordProperty("egl_backend", std::string(ctx->backendName()));
     const RenderedFrame egl = renderFrame(scene, vp.pose, vp.fovY, kWidth, kHeight, "none");
     EXPECT_TRUE(egl.image.rgba == osmesa.image.rgba) << "EGL (" << ctx->backendName() << ") and OSMesa differ";
 }

@@ -3,7 +3,9 @@
 #include "app/headless_options.h"
 #include "cull/registry.h"
 
+#include <algorithm>
 #include <charconv>
+#include <iterator>
 
 namespace vfc {
 
@@ -47,6 +49,10 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
             o.hidden = true;
             continue;
         }
+        constexpr std::string_view kValued[] = {"--culler", "--hierarchy", "--resolution", "--frames",
+                                                "--screenshot", "--script", "--camera-path", "--timings"};
+        if (std::find(std::begin(kValued), std::end(kValued), a) == std::end(kValued))
+            return fail("unknown option '" + std::string(a) + "'");
         if (i + 1 >= args.size()) return fail(std::string(a) + " needs a value");
         const std::string_view v = args[++i];
         if (a == "--culler") {
@@ -73,8 +79,6 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
             o.cameraPath = v;
         } else if (a == "--timings") {
             o.timings = v;
-        } else {
-            return fail("unknown option '" + std::string(a) + "'");
         }
     }
     if (!o.screenshot.empty() && !o.frames) return fail("--screenshot needs --frames N (the frame to capture)");

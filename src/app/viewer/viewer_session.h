@@ -53,7 +53,7 @@ public:
     [[nodiscard]] bool showPanels() const { return panels_; }
     [[nodiscard]] bool showHelp() const { return help_; }
     [[nodiscard]] bool vsync() const { return vsync_; }
-    void fillModel(UiModel& m) const;
+    void fillModel(UiModel& m);
     void setStatus(std::string s) { status_ = std::move(s); }
 
     // Window effects of the commands applied since the loop last took them.

@@ -8,10 +8,14 @@
 //   into spatially coherent chunks of at most kMaxChunkTriangles (triangle_chunks.h);
 // - drawItems: one per (node instance, primitive, chunk), transform = the node's world matrix;
 // - materials: glTF material i is Scene material i; the last one is the default material;
-// - authored: the glTF node tree of the shown scene under one synthetic root. Groups are nodes
-//   (nodePayload = glTF node index, UINT32_MAX for the root); one leaf per primitive instance
-//   (nodePayload = its first draw item), drawing all of that primitive's chunks. A node without
-//   mesh or children is an empty leaf (payload = node index, no draw items);
+// - authored: the glTF node tree of the shown scene, node for node where it can be. A childless
+//   node whose mesh has exactly one drawable primitive is a leaf itself; any other node is a
+//   group (nodePayload = glTF node index) with one leaf per drawable primitive of its own mesh
+//   before its child nodes. A leaf stands for one primitive instance (nodePayload = its first
+//   draw item) and draws all of that primitive's chunks. A childless node drawing nothing is an
+//   empty leaf (payload = node index, no draw items). The scene's root node is the root; only a
+//   scene with several root nodes (or none) gets a synthetic root (payload UINT32_MAX) above
+//   them. So a file written by `vfcview export-gltf` comes back with the exported tree;
 // - rebuilt: a SAH BVH (bvh_builder.h) whose leaves are the chunks, one draw item each
 //   (nodePayload = the draw item, UINT32_MAX for inner nodes);
 // - viewpoints: the perspective cameras placed by nodes.

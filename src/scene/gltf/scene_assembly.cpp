@@ -54,9 +54,12 @@ public:
             if (why) warnings_.push_back(*why);
             cameraUsable_.push_back(!why);
         }
-        authored_.addGroup(HierarchyBuilder::kNoParent, 0);  // payload: authoredNodes_[0]
-        authoredNodes_.push_back(AuthoredNode{});
-        if (auto err = placeNodes(shownRoots())) return err;
+        // The authored tree is the glTF tree itself when the scene has one root node; several
+        // roots (or none) need a synthetic root, since a CullHierarchy has exactly one.
+        const std::vector<int> roots = shownRoots();
+        int32_t top = HierarchyBuilder::kNoParent;
+        if (roots.size() != 1) top = addAuthored(HierarchyBuilder::kNoParent, AuthoredNode{});
+        if (auto err = placeNodes(roots, top)) return err;
         for (const auto& d : out_.drawItems) out_.triangleCount += d.indexCount / 3;
         if (out_.triangleCount == 0) warnings_.push_back("the shown scene has no triangles to draw");
         stats_.instancedTriangles = out_.triangleCount;
@@ -92,15 +95,17 @@ private:
         return roots;
     }
 
-    std::optional<std::string> placeNodes(const std::vector<int>& roots) {
+    // Walks the shown node tree below `top` (a builder handle, or kNoParent for the one root).
+    std::optional<std::string> placeNodes(const std::vector<int>& roots, int32_t top) {
         struct Visit {
             int node;
             int32_t parentHandle;
             glm::dmat4 parentWorld;
-            size_t depth;
+            size_t depth;  // in the authored hierarchy
         };
         std::vector<Visit> stack;
-        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, 0, glm::dmat4(1.0), 1});
+        const size_t rootDepth = top == HierarchyBuilder::kNoParent ? 0 : 1;
+        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, top, glm::dmat4(1.0), rootDepth});
         while (!stack.empty()) {
             const Visit v = stack.back();
             stack.pop_back();
@@ -109,7 +114,6 @@ private:
             if (v.depth > kMaxNodeDepth) return name + ": the node hierarchy is deeper than " + to_string(kMaxNodeDepth);
             const glm::dmat4 world = v.parentWorld * nodeLocalMatrix(node, v.node, warnings_);
             if (!finite(world)) return name + ": world transform is not finite";
-            const int32_t group = addAuthored(v.parentHandle, AuthoredNode{static_cast<uint32_t>(v.node)});
             if (node.camera >= 0 && cameraUsable_[static_cast<size_t>(node.camera)]) {
                 const auto& cam = model_.cameras[static_cast<size_t>(node.camera)];
                 if (auto vp = cameraViewpoint(cam, node.camera, world))
@@ -118,6 +122,17 @@ private:
                     warnings_.push_back(name + ": camera transform has no orientation; camera skipped");
             }
             if (node.mesh >= 0)
+                if (auto err = upload(node.mesh)) return name + ": " + *err;
+            // A childless node drawing one primitive is a leaf itself, so that a file written by
+            // `export-gltf` (one node per hierarchy node) comes back with the same tree. Any other
+            // node is a group; its own primitives become leaves under it.
+            const size_t primitives = node.mesh >= 0 ? uploaded_[static_cast<size_t>(node.mesh)].size() : 0;
+            if (node.children.empty() && primitives == 1) {
+                if (auto err = placeMesh(node.mesh, world, v.parentHandle)) return name + ": " + *err;
+                continue;
+            }
+            const int32_t group = addAuthored(v.parentHandle, AuthoredNode{static_cast<uint32_t>(v.node)});
+            if (primitives > 0)
                 if (auto err = placeMesh(node.mesh, world, group)) return name + ": " + *err;
             for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
                 stack.push_back({*it, group, world, v.depth + 1});
@@ -153,8 +168,8 @@ private:
         return std::nullopt;
     }
 
-    std::optional<std::string> placeMesh(int mesh, const glm::dmat4& world, int32_t group) {
-        if (auto err = upload(mesh)) return err;
+    // One leaf under `parent` per primitive of the (uploaded) mesh, drawing all its chunks.
+    std::optional<std::string> placeMesh(int mesh, const glm::dmat4& world, int32_t parent) {
         const auto transform = static_cast<uint32_t>(out_.transforms.size());
         const glm::mat4 m(world);
         out_.transforms.push_back(m);
@@ -188,7 +203,7 @@ private:
             leaf.drawEnd = static_cast<uint32_t>(out_.drawItems.size());
             const auto handle = static_cast<uint32_t>(authoredNodes_.size());
             authoredNodes_.push_back(leaf);
-            authored_.addLeaf(group, primitivePoints, static_cast<uint32_t>(primitivePoints.size() / 3), handle);
+            authored_.addLeaf(parent, primitivePoints, static_cast<uint32_t>(primitivePoints.size() / 3), handle);
         }
         return std::nullopt;
     }

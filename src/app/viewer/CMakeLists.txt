@@ -1,0 +1,16 @@
+# The interactive viewer: window loop, input mapping, key map, command scripts. A library so the
+# vfcview binary and tests share it.
+add_library(vfc_viewer STATIC
+    debug_lines.cpp
+    frame_log.cpp
+    key_map.cpp
+    line_renderer.cpp
+    screenshot_writer.cpp
+    viewer_app.cpp
+    viewer_options.cpp
+    viewer_script.cpp
+    viewer_session.cpp
+    window_input.cpp)
+target_include_directories(vfc_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
+find_package(glfw3 3.3 CONFIG REQUIRED)
+target_link_libraries(vfc_viewer PUBLIC vfc_ui vfc_headless vfc_gl vfc_camera vfc_cull vfc_atomic_file PRIVATE vfc_imgui glfw)

@@ -1,0 +1,229 @@
+#include "app/viewer/viewer_app.h"
+
+#include "app/scene_source.h"
+#include "app/viewer/frame_log.h"
+#include "app/viewer/key_map.h"
+#include "app/viewer/line_renderer.h"
+#include "app/viewer/screenshot_writer.h"
+#include "app/viewer/viewer_script.h"
+#include "app/viewer/viewer_session.h"
+#include "app/viewer/window_input.h"
+#include "gl/gl_loader.h"
+#include "gl/glfw_context.h"
+#include "gl/renderer.h"
+#include "scene/builtin_scenes.h"
+#include "ui/panels.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace vfc {
+namespace {
+
+// The command line's --frames/--screenshot become the script's last steps, so a scripted and a
+// plain capture run through one mechanism.
+std::optional<std::string> buildScript(const ViewerOptions& o, std::vector<ScriptStep>& steps) {
+    if (!o.script.empty())
+        if (auto e = readScript(o.script, steps)) return e;
+    if (o.frames) {
+        const int wait = o.screenshot.empty() ? *o.frames : *o.frames - 1;
+        if (wait > 0) steps.push_back({0, std::nullopt, wait});
+        if (!o.screenshot.empty()) steps.push_back({0, cmd::Screenshot{o.screenshot, true}, 1});
+    }
+    return std::nullopt;
+}
+
+// ImGui for one GLFW window; the platform and renderer backends are set up and torn down
+// together (Dear ImGui's convention: Init/NewFrame/Shutdown per backend).
+class ImGuiLayer {
+public:
+    explicit ImGuiLayer(GLFWwindow* w) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;  // no imgui.ini: every run (and every test screenshot) starts the same
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(w, true);  // chains to the callbacks already installed
+        ImGui_ImplOpenGL3_Init("#version 330");
+    }
+    ~ImGuiLayer() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    void begin() {
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+    }
+    void end() {
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+};
+
+struct PendingShot {
+    cmd::Screenshot shot;
+    std::string where;  // script location, for error messages
+    bool fatal;         // from a script or the command line: a failure ends the run
+};
+
+}  // namespace
+
+int runViewer(const ViewerOptions& o) {
+    auto fail = [](const std::string& why) {
+        std::fprintf(stderr, "vfcview: %s\n", why.c_str());
+        return 2;
+    };
+    std::vector<ScriptStep> steps;
+    if (auto e = buildScript(o, steps)) return fail(*e);
+    ScriptRunner script(o.script, std::move(steps));
+
+    Scene scene;
+    std::vector<std::string> warnings;
+    const std::string sceneName = o.scene.empty() ? std::string(kDefaultSceneName) : o.scene;
+    if (auto e = loadCliScene(sceneName, scene, warnings)) return fail(*e);
+    for (const auto& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
+
+    std::string error;
+    auto window = GlfwWindowContext::create(o.width, o.height, "vfcview - " + scene.name, !o.hidden, error);
+    if (!window) return fail(error);
+    GLFWwindow* win = window->window();
+
+    ViewerSession session;
+    if (!session.init(std::move(scene), o, error)) return fail(error);
+    Renderer renderer;
+    if (!renderer.init(session.scene(), error)) return fail(error);
+    LineRenderer lines;
+    if (!lines.init(error)) return fail(error);
+
+    int rc = 0;
+    {
+        WindowInput input(win);
+        ImGuiLayer imgui(win);
+        glfwSwapInterval(session.vsync() ? 1 : 0);
+        FrameLog log;
+        CommandQueue uiCommands;
+        std::vector<PendingShot> shots;
+        std::vector<LineVertex> lineVertices;
+        double last = glfwGetTime();
+        int frame = 0;
+        bool quit = false;
+        // Applies a command; window effects are taken at once so their origin is known.
+        auto run = [&](const ViewerCommand& c, const std::string& where, bool fatal) {
+            if (auto e = session.apply(c)) {
+                if (fatal) {
+                    rc = fail(where + *e);
+                    quit = true;
+                } else {
+                    session.setStatus(*e);
+                }
+            }
+            for (auto& s : session.effects.screenshots) shots.push_back({std::move(s), where, fatal});
+            session.effects.screenshots.clear();
+        };
+
+        while (!quit && !glfwWindowShouldClose(win)) {
+            glfwPollEvents();
+            const double now = glfwGetTime();
+            const double dt = now - last;
+            last = now;
+
+            // Commands: the script's, then keys, then what the panels asked for last frame.
+            const auto due = script.nextFrame();
+            for (const ScriptStep* s : due) {
+                run(*s->command, script.where(*s), true);
+                if (quit) break;
+            }
+            if (quit || (script.active() && due.empty() && script.finished())) break;
+            const ImGuiIO& io = ImGui::GetIO();
+            for (const auto& k : input.takeKeyPresses(io.WantCaptureKeyboard))
+                if (const KeyBinding* b = bindingForKey(k.key, k.ctrl); b && b->command) run(*b->command, "", false);
+            for (const auto& c : uiCommands) run(c, "", false);
+            uiCommands.clear();
+            if (session.effects.resize) {
+                glfwSetWindowSize(win, session.effects.resize->width, session.effects.resize->height);
+                session.effects.resize.reset();
+            }
+            if (session.effects.vsyncChanged) glfwSwapInterval(session.vsync() ? 1 : 0);
+            session.effects.vsyncChanged = false;
+            if (session.effects.quit) break;
+
+            session.update(input.poll(dt, io.WantCaptureMouse, io.WantCaptureKeyboard), now);
+            int fbw = 0, fbh = 0;
+            glfwGetFramebufferSize(win, &fbw, &fbh);
+            if (fbw <= 0 || fbh <= 0) {
+                // Minimized: nothing to draw into; wait for the window instead of spinning.
+                glfwWaitEventsTimeout(0.1);
+                continue;
+            }
+            if (!session.cull(static_cast<double>(fbw) / fbh, error)) session.setStatus(error);
+
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, fbw, fbh);
+            DrawCounters counters;
+            const CameraPose pose = session.viewPose();
+            renderer.draw(session.hierarchy(), session.visible(), pose, session.viewProjection(), counters);
+            lineVertices.clear();
+            if (session.showBounds())
+                appendVerdictBoxes(session.hierarchy().bvh, session.verdicts(), 64, lineVertices);
+            if (session.showFrustum()) appendFrustumLines(session.cullFrustum(), glm::vec4(1, 1, 1, 1), lineVertices);
+            lines.draw(lineVertices, glm::mat4(session.viewProjection().matrix() * pose.viewMatrix()));
+
+            // Screenshots without overlays are read before the HUD is drawn over the frame.
+            glReadBuffer(GL_BACK);
+            auto capture = [&](bool hud) {
+                for (auto it = shots.begin(); it != shots.end();) {
+                    if (it->shot.hud != hud) {
+                        ++it;
+                        continue;
+                    }
+                    std::string written;
+                    if (auto e = writeScreenshot(it->shot.file, fbw, fbh, written)) {
+                        if (it->fatal) {
+                            rc = fail(it->where + *e);
+                            quit = true;
+                        } else {
+                            session.setStatus(*e);
+                        }
+                    } else {
+                        session.setStatus("screenshot written to " + written);
+                    }
+                    it = shots.erase(it);
+                }
+            };
+            capture(false);
+
+            imgui.begin();
+            UiModel model;
+            session.fillModel(model);
+            model.gpuTimerAvailable = renderer.gpuTimingAvailable();
+            if (session.showPanels()) {
+                drawSidebar(model, uiCommands);
+                drawStatsOverlay(model);
+                if (session.showHelp()) drawHelpOverlay(model, uiCommands);
+            }
+            imgui.end();
+            capture(true);
+            window->swapBuffers();
+
+            // Frame time: from this frame's start to after its swap (software GL finishes the frame there).
+            const double frameMs = (glfwGetTime() - now) * 1000.0;
+            session.recordFrameTimes(frameMs, counters.submitMs, renderer.gpuMs(false), counters.drawCalls,
+                                     counters.triangles);
+            if (!o.timings.empty()) log.add(frame, session.cullerSpec(), session.stats(), frameMs, counters.drawCalls);
+            ++frame;
+        }
+        if (!o.timings.empty())
+            if (auto e = log.write(o.timings)) rc = fail(*e);
+    }
+    return rc;
+}
+
+}  // namespace vfc

@@ -1,0 +1,367 @@
+#include "app/viewer/viewer_session.h"
+
+#include "app/atomic_file.h"
+#include "app/scene_source.h"
+#include "app/viewer/key_map.h"
+#include "app/viewer/viewer_options.h"
+#include "camera/orientation.h"
+#include "camera/path_io.h"
+#include "cull/registry.h"
+#include "cull/vfc_options.h"
+
+#include <numbers>
+
+namespace vfc {
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180.0;
+
+template <class... F>
+struct Overloaded : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+std::string registryName(const std::string& spec) { return spec.substr(0, spec.find(':')); }
+
+uint32_t allowedOptions(const std::string& name) {
+    const CullerInfo* c = findCuller(name);
+    return c ? c->options : 0;
+}
+
+std::string specOf(const std::string& name, uint32_t options) {
+    return options ? name + ":" + formatVfcOptions(options) : name;
+}
+
+SceneInfo::Tree treeInfo(const SceneHierarchy& h) {
+    return {h.bvh.nodeCount(), h.bvh.leafCount(), h.bvh.maxDepth};
+}
+
+}  // namespace
+
+bool ViewerSession::init(Scene scene, const ViewerOptions& o, std::string& error) {
+    scene_ = std::move(scene);
+    hierarchyKind_ = o.hierarchy;
+    vsync_ = o.vsync;
+    bindings_ = keyBindingHelp();
+    const Viewpoint vp = defaultViewpoint(scene_, hierarchyKind_);
+    fovY_ = vp.fovY;
+    near_ = vp.nearDist;
+    far_ = vp.farDist;
+    rig_.setHome(vp.pose);
+    rig_.setPose(vp.pose);
+    // Fly speed from the scene's size, as framing (F) would set it.
+    const CullHierarchy& h = hierarchy().bvh;
+    if (h.nodeCount() > 0) rig_.fly().setSpeed(std::max(1e-3, 2.0 * static_cast<double>(h.sphere[0].radius)) / 10.0);
+    if (!o.cameraPath.empty()) {
+        CameraPath path;
+        if (auto e = readCameraPath(o.cameraPath, path)) {
+            error = *e;
+            return false;
+        }
+        player_.emplace(std::move(path), true);
+    }
+    if (auto e = setCuller(o.culler)) {
+        error = *e;
+        return false;
+    }
+    return true;
+}
+
+std::optional<std::string> ViewerSession::setCuller(const std::string& spec) {
+    std::string error;
+    auto c = createCuller(spec, error);
+    if (!c) return error;
+    // A new culler starts with empty temporal caches: what a change from a panel must do.
+    c->bind(hierarchy().bvh);
+    culler_ = std::move(c);
+    cullerName_ = registryName(spec);
+    const auto opts = spec.find(':') == std::string::npos
+                          ? std::optional<uint32_t>(0)
+                          : parseVfcOptions(spec.substr(spec.find(':') + 1), allowedOptions(cullerName_), error);
+    options_ = opts.value_or(0);
+    cullHistory_.clear();
+    return std::nullopt;
+}
+
+std::optional<std::string> ViewerSession::setCompare(const std::string& spec) {
+    compareHistory_.clear();
+    if (spec.empty()) {
+        compare_.reset();
+        compareSpec_.clear();
+        return std::nullopt;
+    }
+    std::string error;
+    auto c = createCuller(spec, error);
+    if (!c) return error;
+    c->bind(hierarchy().bvh);
+    compare_ = std::move(c);
+    compareSpec_ = compare_->spec();
+    return std::nullopt;
+}
+
+void ViewerSession::rebind() {
+    if (auto e = setCuller(specOf(cullerName_, options_))) status_ = *e;
+    if (compare_) (void)setCompare(compareSpec_);
+}
+
+void ViewerSession::applyPose(const glm::dvec3& position, double yaw, double pitch) {
+    rig_.setPose(CameraPose{position, orientationFromYawPitch(yaw, pitch)});
+}
+
+std::optional<std::string> ViewerSession::setFlag(ViewFlag f, std::optional<bool> value) {
+    auto set = [&](bool& b) {
+        b = value.value_or(!b);
+        return b;
+    };
+    switch (f) {
+        case ViewFlag::Panels: set(panels_); break;
+        case ViewFlag::Help: set(help_); break;
+        case ViewFlag::Bounds: set(bounds_); break;
+        case ViewFlag::Frustum: set(showFrustum_); break;
+        case ViewFlag::Pause: set(paused_); break;
+        case ViewFlag::Vsync:
+            set(vsync_);
+            effects.vsyncChanged = true;
+            break;
+        case ViewFlag::Freeze: {
+            const bool was = frozen_;
+            if (set(frozen_) && !was) {
+                frozenPose_ = rig_.pose();
+                frozenProjection_ = projection_;
+            }
+            break;
+        }
+        case ViewFlag::Record: {
+            const bool was = recording_;
+            if (set(recording_) && !was) {
+                recorder_.start();
+                player_.reset();
+            }
+            if (was && !recording_) status_ = "recorded " + std::to_string(recorder_.path().keys.size()) + " keyframes";
+            break;
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
+    return std::visit(
+        Overloaded{
+            [&](const cmd::Culler& c) { return setCuller(c.spec); },
+            [&](const cmd::Option& c) -> std::optional<std::string> {
+                std::string error;
+                const auto bit = parseVfcOptions(c.key, kAllVfcOptions, error);
+                if (!bit) return error;
+                if (!(allowedOptions(cullerName_) & *bit))
+                    return "culler '" + cullerName_ + "' has no option '" + c.key + "'";
+                return setCuller(specOf(cullerName_, c.on ? options_ | *bit : options_ & ~*bit));
+            },
+            [&](const cmd::BvKind& c) {
+                const std::string name = "vfc-" + c.kind;
+                return setCuller(specOf(name, options_ & allowedOptions(name)));
+            },
+            [&](const cmd::Hierarchy& c) -> std::optional<std::string> {
+                hierarchyKind_ = c.kind;
+                rebind();
+                return std::nullopt;
+            },
+            [&](const cmd::Compare& c) { return setCompare(c.spec); },
+            [&](const cmd::Pose& c) -> std::optional<std::string> {
+                applyPose(c.position, c.yawDeg * kRad, c.pitchDeg * kRad);
+                return std::nullopt;
+            },
+            [&](const cmd::Move& c) -> std::optional<std::string> {
+                CameraPose p = rig_.pose();
+                p.position += c.delta;
+                rig_.setPose(p);
+                return std::nullopt;
+            },
+            [&](const cmd::Turn& c) -> std::optional<std::string> {
+                const CameraPose p = rig_.pose();
+                const YawPitch yp = yawPitchOf(p.orientation);
+                applyPose(p.position, yp.yaw + c.yawDeg * kRad, std::clamp(yp.pitch + c.pitchDeg * kRad, -kMaxPitch, kMaxPitch));
+                return std::nullopt;
+            },
+            [&](const cmd::Key& c) -> std::optional<std::string> {
+                const KeyBinding* b = findKeyBinding(c.name);
+                if (!b) return "unknown key '" + c.name + "'";
+                return b->command ? apply(*b->command) : std::nullopt;
+            },
+            [&](const cmd::RecordStart&) { return setFlag(ViewFlag::Record, true); },
+            [&](const cmd::RecordStop& c) -> std::optional<std::string> {
+                (void)setFlag(ViewFlag::Record, false);
+                return c.file.empty() ? std::nullopt : apply(cmd::SavePath{c.file});
+            },
+            [&](const cmd::SavePath& c) -> std::optional<std::string> {
+                const CameraPath& path = recorder_.path();
+                if (auto e = pathError(path)) return "cannot save the camera path to " + c.file + ": " + *e;
+                if (auto e = writeFileAtomically(c.file, formatCsvPath(path))) return e;
+                status_ = "saved " + std::to_string(path.keys.size()) + " keyframes to " + c.file;
+                return std::nullopt;
+            },
+            [&](const cmd::Play& c) -> std::optional<std::string> {
+                CameraPath path = recorder_.path();
+                if (!c.file.empty()) {
+                    if (auto e = readCameraPath(c.file, path)) return e;
+                }
+                if (path.empty()) return std::string("no camera path to play (record one with R)");
+                recording_ = false;
+                player_.emplace(std::move(path), false);
+                paused_ = false;
+                return std::nullopt;
+            },
+            [&](const cmd::Speed& c) -> std::optional<std::string> {
+                rig_.fly().setSpeed(c.unitsPerSecond);
+                return std::nullopt;
+            },
+            [&](const cmd::Fov& c) -> std::optional<std::string> {
+                if (!(c.degrees > 0.0 && c.degrees < 180.0)) return std::string("fov must be in (0, 180) degrees");
+                fovY_ = c.degrees * kRad;
+                return std::nullopt;
+            },
+            [&](const cmd::Near& c) -> std::optional<std::string> {
+                if (!(c.distance > 0.0 && c.distance < far_)) return std::string("near must be in (0, far)");
+                near_ = c.distance;
+                return std::nullopt;
+            },
+            [&](const cmd::Far& c) -> std::optional<std::string> {
+                if (!(c.distance > near_)) return std::string("far must be greater than near");
+                far_ = c.distance;
+                return std::nullopt;
+            },
+            [&](const cmd::Screenshot& c) -> std::optional<std::string> {
+                effects.screenshots.push_back(c);
+                return std::nullopt;
+            },
+            [&](const cmd::Flag& c) { return setFlag(c.flag, c.value); },
+            [&](const cmd::Overlay& c) -> std::optional<std::string> {
+                overlay_ = c.mode.value_or(static_cast<OverlayMode>((static_cast<int>(overlay_) + 1) % kOverlayModeCount));
+                return std::nullopt;
+            },
+            [&](const cmd::FrameModel&) -> std::optional<std::string> {
+                const CullHierarchy& h = hierarchy().bvh;
+                if (h.nodeCount() == 0 || h.aabb[0].empty()) return std::nullopt;
+                const FramedView v = rig_.frame(glm::dvec3(h.aabb[0].min), glm::dvec3(h.aabb[0].max), fovY_,
+                                                projection_.aspect());
+                near_ = v.nearDist;
+                far_ = v.farDist;
+                return std::nullopt;
+            },
+            [&](const cmd::Home&) -> std::optional<std::string> {
+                rig_.reset();
+                return std::nullopt;
+            },
+            [&](const cmd::ToggleNavigation&) -> std::optional<std::string> {
+                rig_.toggleMode();
+                return std::nullopt;
+            },
+            [&](const cmd::Resize& c) -> std::optional<std::string> {
+                effects.resize = c;
+                return std::nullopt;
+            },
+            [&](const cmd::Quit&) -> std::optional<std::string> {
+                effects.quit = true;
+                return std::nullopt;
+            },
+        },
+        command);
+}
+
+void ViewerSession::update(const InputState& in, double now) {
+    now_ = now;
+    if (player_) {
+        player_->paused = paused_;
+        player_->update(in.dt);
+        const Keyframe k = player_->current();
+        rig_.setPose(k.pose);
+        if (k.fovY) fovY_ = *k.fovY;
+        if (player_->finished()) player_.reset();
+    } else {
+        rig_.update(in);
+    }
+    if (recording_) recorder_.record(now, rig_.pose(), fovY_);
+}
+
+bool ViewerSession::cull(double aspect, std::string& error) {
+    projection_ = Projection::perspective(fovY_, aspect, near_, far_);
+    const CameraPose pose = frozen_ ? frozenPose_ : rig_.pose();
+    const Projection& proj = frozen_ ? frozenProjection_ : projection_;
+    const CullHierarchy& h = hierarchy().bvh;
+    if (auto e = makeFrustum(pose, proj, h.coordinateBound, frustum_)) {
+        error = *e;
+        return false;
+    }
+    culler_->recordVerdicts(bounds_ ? &verdicts_ : nullptr);
+    if (!bounds_) verdicts_.clear();
+    timedCull(*culler_, frustum_, visible_, &stats_);
+    cullHistory_.push(stats_.cullMicros);
+    if (compare_) {
+        timedCull(*compare_, frustum_, compareVisible_, &compareStats_);
+        compareHistory_.push(compareStats_.cullMicros);
+        setsAgree_ = compareVisible_ == visible_;
+    }
+    return true;
+}
+
+void ViewerSession::recordFrameTimes(double frameMs, double submitMs, std::optional<double> gpuMs, uint64_t drawCalls,
+                                     uint64_t triangles) {
+    frameMs_ = frameMs;
+    submitMs_ = submitMs;
+    gpuMs_ = gpuMs;
+    drawCalls_ = drawCalls;
+    triangles_ = triangles;
+    frameHistory_.push(frameMs);
+}
+
+void ViewerSession::fillModel(UiModel& m) {
+    m.cullerSpec = culler_->spec();
+    m.cullerName = cullerName_;
+    m.options = options_;
+    m.allowedOptions = allowedOptions(cullerName_);
+    m.hierarchy = hierarchyKind_;
+    m.stats = stats_;
+    m.drawCalls = drawCalls_;
+    m.trianglesDrawn = triangles_;
+    m.frameMs = frameMs_;
+    m.submitMs = submitMs_;
+    m.gpuMs = gpuMs_;
+    m.frameHistory = &frameHistory_;
+    m.cullHistory = &cullHistory_;
+    m.compareSpec = compareSpec_;
+    m.compareStats = compareStats_;
+    m.setsAgree = setsAgree_;
+    m.compareHistory = &compareHistory_;
+    m.scene.name = scene_.name;
+    m.scene.source = scene_.source;
+    m.scene.drawItems = scene_.drawItems.size();
+    m.scene.materials = scene_.materials.size();
+    m.scene.textures = scene_.textures.size();
+    m.scene.vertices = scene_.vertices.size();
+    m.scene.triangles = scene_.triangleCount;
+    m.scene.authored = treeInfo(scene_.authored);
+    m.scene.rebuilt = treeInfo(scene_.rebuilt);
+    m.pose = rig_.pose();
+    m.orbit = rig_.mode() == NavigationMode::Orbit;
+    m.speed = rig_.fly().speed();
+    m.fovDeg = fovY_ / kRad;
+    m.nearDist = near_;
+    m.farDist = far_;
+    m.recording = recording_;
+    m.recordedKeys = recorder_.path().keys.size();
+    m.playing = player_.has_value();
+    m.paused = paused_;
+    m.playTime = player_ ? player_->time() : 0.0;
+    m.playDuration = player_ ? player_->path().duration() : 0.0;
+    m.frozen = frozen_;
+    m.showFrustum = showFrustum_;
+    m.showBounds = bounds_;
+    m.overlay = overlay_;
+    m.help = help_;
+    m.vsync = vsync_;
+    m.status = status_;
+    m.bindings = bindings_;
+}
+
+}  // namespace vfc

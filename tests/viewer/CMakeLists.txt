@@ -1,0 +1,15 @@
+# The interactive viewer under Xvfb (run_viewer_test.sh starts it with xvfb-run): ctest label "gl".
+# Small windows, few frames.
+add_executable(vfc_image_compare image_compare_tool.cpp)
+target_link_libraries(vfc_image_compare PRIVATE vfc_headless vfc_gl)
+find_program(VFC_XVFB_RUN xvfb-run)
+if(VFC_XVFB_RUN)
+    foreach(case frames script baseline bad_script_line no_display culling_identical)
+        add_test(NAME viewer_${case}
+                 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh ${case} $<TARGET_FILE:vfcview>
+                         $<TARGET_FILE:vfc_image_compare> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+        set_tests_properties(viewer_${case} PROPERTIES LABELS gl TIMEOUT 300)
+    endforeach()
+else()
+    message(STATUS "xvfb-run not found: the viewer tests are skipped (third_party/install-deps.sh installs xvfb)")
+endif()

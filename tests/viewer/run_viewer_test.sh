@@ -1,0 +1,69 @@
+#!/bin/sh
+# Viewer tests under a virtual X server (xvfb-run -a picks a free display; CI has no display).
+# usage: run_viewer_test.sh CASE VFCVIEW COMPARE_TOOL SOURCE_DIR WORK_DIR
+set -eu
+case_name=$1 vfcview=$2 compare=$3 src=$4 work=$5
+mkdir -p "$work/$case_name"
+cd "$work/$case_name"
+rm -f ./*.png ./*.csv ./*.vfcs ./*.txt
+xrun() { xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$@"; }
+fail() { echo "FAIL: $*" >&2; exit 1; }
+size=640x360
+
+case $case_name in
+frames)
+    # Starts on the default scene, renders, exits after --frames with the last frame written.
+    xrun "$vfcview" --resolution $size --frames 3 --screenshot frames.png --no-vsync
+    [ -s frames.png ] || fail "frames.png not written"
+    ;;
+script)
+    xrun "$vfcview" factory --resolution $size --script "$src/scripted.vfcs" --timings timings.csv --no-vsync
+    for f in scripted.png scripted_nohud.png recorded_path.csv timings.csv; do
+        [ -s "$f" ] || fail "$f not written"
+    done
+    head -1 recorded_path.csv | grep -q '^t,px,py,pz,qx,qy,qz,qw' || fail "recorded_path.csv has no CSV path header"
+    [ "$(wc -l < recorded_path.csv)" -ge 4 ] || fail "recorded_path.csv has too few keyframes"
+    grep -q '"vfc-aabb:pc,mask"' timings.csv || fail "timings.csv does not show the option changes"
+    grep -q '"none"' timings.csv || fail "key 1 did not switch to the culler 'none'"
+    # The HUD screenshot differs from the one without it (panels are in it).
+    ! "$compare" scripted.png scripted_nohud.png >/dev/null 2>&1 || fail "panels missing from scripted.png"
+    ;;
+baseline)
+    # Scene and panels against a committed baseline. The stats text and plots change from run to
+    # run (timings), hence the threshold; a missing panel or scene changes far more pixels.
+    xrun "$vfcview" --resolution $size --frames 4 --screenshot viewer_default.png --no-vsync
+    "$compare" viewer_default.png "$src/baselines/viewer_default.png" --tolerance 24 --threshold 0.04
+    ;;
+bad_script_line)
+    set +e
+    xrun "$vfcview" --resolution $size --script "$src/bad_line.vfcs" 2> err.txt
+    rc=$?
+    set -e
+    [ $rc -eq 2 ] || fail "exit code $rc, expected 2"
+    grep -q "bad_line.vfcs:3: " err.txt || fail "error does not name the line: $(cat err.txt)"
+    ;;
+no_display)
+    set +e
+    env -u DISPLAY "$vfcview" factory --frames 5 --screenshot x.png 2> err.txt
+    rc=$?
+    set -e
+    [ $rc -eq 2 ] || fail "exit code $rc, expected 2"
+    [ "$(cat err.txt)" = "vfcview: no display (DISPLAY is not set); use --headless" ] || fail "stderr: $(cat err.txt)"
+    [ ! -e x.png ] || fail "x.png written without a display"
+    ;;
+culling_identical)
+    # The same poses with no culling and with the most aggressive culler: identical pixels.
+    for c in none vfc-aabb:all clip-aabb; do
+        p=$(echo "$c" | tr ':,' '__')
+        sed "s/@CULLER@/$c/; s/@PREFIX@/$p/g" "$src/poses.vfcs.in" > "$p.vfcs"
+        xrun "$vfcview" factory --resolution $size --script "$p.vfcs" --no-vsync
+    done
+    for i in 0 1 2 3; do
+        for p in vfc-aabb_all clip-aabb; do
+            "$compare" "${p}_$i.png" "none_$i.png" --tolerance 0 --threshold 0
+        done
+    done
+    ;;
+*) fail "unknown case $case_name" ;;
+esac
+echo "PASS: $case_name"
