@@ -36,7 +36,9 @@ public:
         forgetGlFunctions(this);
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display_, context_);
-        eglTerminate(display_);
+        // No eglTerminate: an EGLDisplay is one per platform and device for the whole process,
+        // so terminating it here would pull it from under any other context on it. (It also
+        // keeps Mesa's driver loaded, so LeakSanitizer can name what Mesa keeps.)
     }
     std::string_view backendName() const override { return name_; }
     bool makeCurrent() override {
@@ -105,9 +107,8 @@ std::unique_ptr<GlContext> createEglContext(bool requireHardware, std::string& e
     const DisplayChoice choice = openDisplay(requireHardware, error);
     if (choice.display == EGL_NO_DISPLAY) return nullptr;
     EGLDisplay dpy = choice.display;
-    auto fail = [&](const char* why) -> std::unique_ptr<GlContext> {
+    auto fail = [&error](const char* why) -> std::unique_ptr<GlContext> {
         error = std::string("egl: ") + why;
-        eglTerminate(dpy);
         return nullptr;
     };
     if (!hasExtension(eglQueryString(dpy, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context"))

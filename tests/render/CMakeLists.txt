@@ -1,5 +1,7 @@
 # Headless image tests (OSMesa / EGL on Mesa llvmpipe): ctest label "gl". Small frames, few of
-# them, so the whole set stays quick on a 2-core VM.
+# them, so the whole set stays quick on a 2-core VM. Mesa's own leaks are suppressed for
+# LeakSanitizer (tests/lsan.supp, Mesa libraries only).
+set(vfc_gl_test_env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
 add_executable(vfc_render_tests
     capture_test.cpp
     context_render_test.cpp
@@ -8,7 +10,8 @@ add_executable(vfc_render_tests
 target_link_libraries(vfc_render_tests PRIVATE vfc_headless vfc_gl vfc_scene GTest::gtest_main)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(vfc_render_tests PRIVATE nlohmann_json::nlohmann_json)
-gtest_discover_tests(vfc_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl TIMEOUT 300)
+gtest_discover_tests(vfc_render_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT "${vfc_gl_test_env}")
 
 # The command line: bad inputs exit 2 with one line on stderr, before any frame is rendered.
 set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
@@ -19,7 +22,7 @@ function(vfc_cli_test name rc stderr_regex)
     add_test(NAME ${name}
              COMMAND ${CMAKE_COMMAND} -DVFCVIEW=$<TARGET_FILE:vfcview> "-DARGS=${ARGN}" -DEXPECT_RC=${rc}
                      "-DEXPECT_STDERR=${stderr_regex}" -DWORKDIR=${cli_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake)
-    set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 120)
+    set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 120 ENVIRONMENT "${vfc_gl_test_env}")
 endfunction()
 vfc_cli_test(cli_headless_bad_resolution 2 "^vfcview: bad resolution '12x' "
              factory --headless --resolution 12x)
@@ -46,11 +49,13 @@ vfc_cli_test(cli_headless_hud_not_yet 2 "^vfcview: --hud .*not available yet"
 if(TARGET vfc_builtin)
     add_test(NAME cli_headless_factory_cullers_agree
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/factory_cullers_agree.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(cli_headless_factory_cullers_agree PROPERTIES LABELS gl TIMEOUT 300)
+    set_tests_properties(cli_headless_factory_cullers_agree PROPERTIES LABELS gl TIMEOUT 300
+                         ENVIRONMENT "${vfc_gl_test_env}")
     # No arguments and no display: a headless capture of the default scene that says so.
     add_test(NAME cli_no_display_default_capture
              COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND} -DVFCVIEW=$<TARGET_FILE:vfcview>
                      -DEXPECT_RC=0 "-DEXPECT_STDOUT=no display found; rendered a headless capture of 'factory' to out/vfcview-default.png"
                      -DWORKDIR=${cli_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake)
-    set_tests_properties(cli_no_display_default_capture PROPERTIES LABELS gl TIMEOUT 120)
+    set_tests_properties(cli_no_display_default_capture PROPERTIES LABELS gl TIMEOUT 120
+                         ENVIRONMENT "${vfc_gl_test_env}")
 endif()
