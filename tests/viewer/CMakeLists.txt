@@ -8,7 +8,9 @@ if(VFC_XVFB_RUN)
         add_test(NAME viewer_${case}
                  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh ${case} $<TARGET_FILE:vfcview>
                          $<TARGET_FILE:vfc_image_compare> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-        set_tests_properties(viewer_${case} PROPERTIES LABELS gl TIMEOUT 300)
+        # LeakSanitizer: only third-party display libraries are suppressed (tests/lsan.supp).
+        set_tests_properties(viewer_${case} PROPERTIES LABELS gl TIMEOUT 300
+                             ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
     endforeach()
 else()
     message(STATUS "xvfb-run not found: the viewer tests are skipped (third_party/install-deps.sh installs xvfb)")
