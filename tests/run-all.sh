@@ -10,6 +10,14 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs" -LE soak
 
+# A headless capture of a generated path through the default scene, as CI jobs use vfcview; its
+# per-frame timings and summary are kept in out/ci/.
+mkdir -p out/ci
+build/vfcview gen-path general --scene factory --frames 120 --seed 1 -o out/ci/factory-general.csv
+build/vfcview factory --headless --camera-path out/ci/factory-general.csv --resolution 640x360 \
+    --culler none --culler vfc-aabb:pc,np --culler simd-aabb \
+    --timings out/ci/factory-timings.csv --summary out/ci/factory-summary.json
+
 # The sanitizer tree skips the benchmarks (timing under ASan means nothing).
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFC_SANITIZE=ON -DVFC_BUILD_BENCHMARKS=OFF
 cmake --build build-asan -j "$jobs"

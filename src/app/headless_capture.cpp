@@ -59,7 +59,9 @@ std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
             return "--output '" + o.output + "' needs a {frame} placeholder for " + std::to_string(frames) + " frames";
         if (o.cullers.size() > 1 && !t->hasCuller)
             return "--output '" + o.output + "' needs a {culler} placeholder for several cullers";
-        if (auto e = prepareOutputFolder(expandOutputTemplate(*t, 0, o.cullers.front()))) return e;
+        // Every culler may write into its own folder ({culler} in a directory part).
+        for (const std::string& culler : o.cullers)
+            if (auto e = prepareOutputFolder(expandOutputTemplate(*t, 0, culler))) return e;
     }
     for (const std::string* file : {&o.timings, &o.summary, &o.dumpVisible})
         if (!file->empty())

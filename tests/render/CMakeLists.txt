@@ -51,6 +51,15 @@ if(TARGET vfc_builtin)
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/factory_cullers_agree.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(cli_headless_factory_cullers_agree PROPERTIES LABELS gl TIMEOUT 300
                          ENVIRONMENT "${vfc_gl_test_env}")
+    # Every culler configuration on every factory case, and the committed baseline frames. Slow
+    # under the sanitizers and adds nothing there (the capture path is covered above): nosan.
+    foreach(scene factory cell shopfloor)
+        add_test(NAME cli_headless_${scene}_all_cullers_agree
+                 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/builtin_cullers_agree.sh $<TARGET_FILE:vfcview> ${scene}
+                         ${CMAKE_CURRENT_BINARY_DIR}/agree ${CMAKE_CURRENT_SOURCE_DIR}/baselines)
+        set_tests_properties(cli_headless_${scene}_all_cullers_agree PROPERTIES LABELS "gl;nosan" TIMEOUT 600
+                             ENVIRONMENT "${vfc_gl_test_env}")
+    endforeach()
     # No arguments and no display: a headless capture of the default scene that says so.
     add_test(NAME cli_no_display_default_capture
              COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND} -DVFCVIEW=$<TARGET_FILE:vfcview>

@@ -1,0 +1,46 @@
+#!/bin/sh
+# For a generated path through a built-in scene, frames rendered with culling `none` and with every
+# culler and every combination of its options are pixel-identical (culling never changes a pixel),
+# and frame 0 matches the committed baseline image of that scene.
+# Usage: builtin_cullers_agree.sh VFCVIEW SCENE WORKDIR BASELINE_DIR
+set -eu
+vfcview=$1 scene=$2 dir=$3/$2 baselines=$4
+rm -rf "$dir" && mkdir -p "$dir"
+"$vfcview" gen-path general --scene "$scene" --frames 4 --seed 5 -o "$dir/path.csv"
+# Every culler configuration: each registry name, and for those with options every combination.
+specs=""
+for entry in $("$vfcview" --list-cullers | awk -F'\t' '{ n = $1; o = ""; if (match($2, /\[options:[^]]*\]/)) o = substr($2, RSTART + 9, RLENGTH - 10); gsub(/^ +/, "", o); print n "=" o }' | tr ' ' '+'); do
+    name=${entry%%=*} opts=$(echo "${entry#*=}" | tr '+' ' ')
+    set -- $opts
+    count=$#
+    i=0
+    while [ $i -lt $((1 << count)) ]; do
+        combo="" bit=0
+        for o in $opts; do
+            if [ $(( (i >> bit) & 1 )) -eq 1 ]; then combo="${combo:+$combo,}$o"; fi
+            bit=$((bit + 1))
+        done
+        specs="$specs --culler ${name}${combo:+:$combo}"
+        i=$((i + 1))
+    done
+done
+n=$(echo "$specs" | grep -o -- '--culler' | wc -l)
+# shellcheck disable=SC2086
+"$vfcview" "$scene" --headless --backend osmesa --camera-path "$dir/path.csv" --resolution 256x144 --warmup 0 \
+    $specs --output "$dir/{culler}/{frame:03}.png" --quiet
+for d in "$dir"/*/; do
+    c=$(basename "$d")
+    for f in "$dir/none"/*.png; do
+        cmp -s "$f" "$d/$(basename "$f")" || { echo "$scene: culler $c changes pixels of $(basename "$f")"; exit 1; }
+    done
+done
+# Frame 0 against the baseline (a missing baseline is written for review and the test fails).
+if [ ! -f "$baselines/$scene.png" ]; then
+    cp "$dir/none/000.png" "$baselines/$scene.png"
+    echo "$scene: no baseline yet; wrote $baselines/$scene.png, review and commit it"
+    exit 1
+fi
+mkdir -p "$dir/ref" && cp "$baselines/$scene.png" "$dir/ref/000.png"
+"$vfcview" "$scene" --headless --backend osmesa --camera-path "$dir/path.csv" --frames 1 --resolution 256x144 \
+    --culler none --output "$dir/check/{frame:03}.png" --reference "$dir/ref" --reference-threshold 0.001 --quiet
+echo "$scene: $n culler configurations agree pixel for pixel on 4 frames; frame 0 matches the baseline"
