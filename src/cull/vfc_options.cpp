@@ -9,17 +9,18 @@ std::optional<uint32_t> parseVfcOptions(std::string_view text, uint32_t allowed,
     while (!text.empty()) {
         const size_t comma = text.find(',');
         const std::string_view key = text.substr(0, comma);
-        bool found = false;
-        for (const auto& o : kVfcOptionInfo) {
-            if (o.key == key) {
-                found = (allowed & o.bit) != 0;
-                bits |= o.bit;
-            }
-        }
-        if (!found) {
+        const VfcOptionInfo* info = nullptr;
+        for (const auto& o : kVfcOptionInfo)
+            if (o.key == key) info = &o;
+        if (!info) {
             error = "unknown option '" + std::string(key) + "'";
             return std::nullopt;
         }
+        if (!(allowed & info->bit)) {
+            error = "option '" + std::string(key) + "' does not apply to this culler";
+            return std::nullopt;
+        }
+        bits |= info->bit;
         text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
     }
     return bits;
