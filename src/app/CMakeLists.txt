@@ -20,6 +20,7 @@ add_library(vfc_headless STATIC
     capture_report.cpp
     capture_run.cpp
     frame_watchdog.cpp
+    frame_writer.cpp
     headless_capture.cpp
     headless_options.cpp
     image_compare.cpp

@@ -25,7 +25,11 @@ struct FrameRecord {
     double drawMs = 0.0;      // submit + waiting for the GL to finish
     double frameMs = 0.0;     // frustum + cull + draw (what a viewer frame would cost)
     std::optional<double> gpuMs;
-    double readbackMs = 0.0, writeMs = 0.0;
+    double readbackMs = 0.0;  // glReadPixels + row flip
+    // Handing the frame to the background PNG writer, including any wait for one of its queue's
+    // slots (PNG encoding and the file write run on the writer thread, overlapping later frames;
+    // a writer slower than the renderer shows up here as waiting).
+    double writeMs = 0.0;
 };
 
 // Facts about the run for the summary's "context".

@@ -2,6 +2,7 @@
 
 #include "app/atomic_file.h"
 #include "app/frame_watchdog.h"
+#include "app/frame_writer.h"
 #include "app/image_compare.h"
 #include "cull/registry.h"
 #include "gl/gl_loader.h"
@@ -104,6 +105,23 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
     if (!o.output.empty() && !(output = parseOutputTemplate(o.output, error))) return fail(error);
 
     FrameWatchdog watchdog(o.frameTimeoutSeconds);
+    // PNG encoding, writing and the reference comparison run on a writer thread, in frame order,
+    // while the loop renders the next frames (at most kQueuedFrames images wait in memory). Its
+    // first error stops the run: later frames are never written, and every file goes through a
+    // temporary + rename, so nothing half-written is left looking complete.
+    constexpr size_t kQueuedFrames = 4;
+    int referenceMismatches = 0;  // touched by the writer thread only, read after finish()
+    std::optional<FrameWriter> writer;
+    if (output)
+        writer.emplace(kQueuedFrames, [&o, &referenceMismatches](const FrameJob& job) -> std::optional<std::string> {
+            const auto png = encodePng(job.image);
+            if (png.empty()) return "cannot encode " + job.path + " as PNG";
+            if (auto e = writeFileAtomically(job.path,
+                                             std::string_view(reinterpret_cast<const char*>(png.data()), png.size())))
+                return e;
+            if (!o.reference.empty() && !checkReference(o, job.path, job.image)) ++referenceMismatches;
+            return std::nullopt;
+        });
     VisibleSet visible;
     Frustum frustum;
     // Warm-up: first-use shader compiles and cold caches (OpenSceneGraph#1068) stay out of the
@@ -150,21 +168,27 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
             if (!o.dumpVisible.empty()) result.visible.add(frame, o.cullers[c], h.bvh, visible);
             if (output) {
                 const auto t2 = Clock::now();
-                const Image image = readPixels(target.width(), target.height());
+                Image image = readPixels(target.width(), target.height());
                 r.readbackMs = msSince(t2);
+                // write_ms: handing the frame to the writer, including any wait for a free slot
+                // (so a writer slower than the renderer still shows up here).
                 const auto t3 = Clock::now();
-                const std::string path = expandOutputTemplate(*output, frame, o.cullers[c]);
-                const auto png = encodePng(image);
-                if (png.empty()) return fail("cannot encode " + path + " as PNG");
-                if (auto e = writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size())))
-                    return fail(*e);
+                if (!writer->push({expandOutputTemplate(*output, frame, o.cullers[c]), std::move(image)}))
+                    return fail(writer->error());
                 r.writeMs = msSince(t3);
-                if (!o.reference.empty() && !checkReference(o, path, image)) ++result.referenceMismatches;
             }
             result.records.push_back(r);
         }
         watchdog.disarm();
         progress.frameDone(frame + 1);
+    }
+    if (writer) {
+        // The last frames are still being written: the watchdog covers that wait too.
+        watchdog.arm(views.empty() ? 0 : static_cast<int>(views.size()) - 1);
+        const bool written = writer->finish();
+        watchdog.disarm();
+        if (!written) return fail(writer->error());
+        result.referenceMismatches = referenceMismatches;
     }
     return result.referenceMismatches ? 1 : 0;
 }

@@ -5,6 +5,7 @@ set(vfc_gl_test_env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.
 add_executable(vfc_render_tests
     capture_test.cpp
     context_render_test.cpp
+    frame_writer_test.cpp
     render_helpers.cpp
     test_scene.cpp)
 target_link_libraries(vfc_render_tests PRIVATE vfc_headless vfc_gl vfc_scene GTest::gtest_main)
