@@ -19,11 +19,15 @@ std::vector<uint8_t> encodePng(const Image& img) {
     if (img.width <= 0 || img.height <= 0) return out;
     // Rendered frames are mostly flat colour: PNG filter 0 ("none") compresses them about as well
     // as stb's per-row filter search and encodes ~3x faster (measured on 1280x720 factory frames).
-    const int savedFilter = stbi_write_force_png_filter;
+    // zlib level 2 instead of stb's default 8: the frames' long runs compress nearly as well, and
+    // encoding no longer dominates a headless capture (pixels are unaffected).
+    const int savedFilter = stbi_write_force_png_filter, savedLevel = stbi_write_png_compression_level;
     stbi_write_force_png_filter = 0;
+    stbi_write_png_compression_level = 2;
     if (!stbi_write_png_to_func(appendBytes, &out, img.width, img.height, 4, img.rgba.data(), img.width * 4))
         out.clear();
     stbi_write_force_png_filter = savedFilter;
+    stbi_write_png_compression_level = savedLevel;
     return out;
 }
 
