@@ -22,12 +22,13 @@ add_library(vfc_headless STATIC
     frame_watchdog.cpp
     frame_writer.cpp
     headless_capture.cpp
+    headless_hud.cpp
     headless_options.cpp
     image_compare.cpp
     output_template.cpp
     scene_source.cpp)
 target_include_directories(vfc_headless PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_camera vfc_atomic_file PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_camera vfc_atomic_file PRIVATE vfc_ui nlohmann_json::nlohmann_json)
 target_compile_definitions(vfc_headless PRIVATE
     VFC_VERSION="${PROJECT_VERSION}" VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}" VFC_GIT_REVISION="${VFC_GIT_REVISION}")
 # Scene sources as far as they are built: the loader (glTF + built-ins), else built-ins only.

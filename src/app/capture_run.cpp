@@ -10,6 +10,9 @@
 #include "gl/readback.h"
 #include "gl/render_target.h"
 #include "gl/renderer.h"
+#include "app/headless_hud.h"
+
+#include <optional>
 #include "math/frustum.h"
 
 #include <chrono>
@@ -141,6 +144,9 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
     }
     for (auto& c : cullers) c->invalidate();
 
+    // The overlay appears in captured frames only when asked; timings exclude it.
+    std::optional<HeadlessHud> hud;
+    if (o.hud) hud.emplace(o.width, o.height);
     Progress progress(static_cast<int>(views.size()), o.quiet);
     for (size_t f = 0; f < views.size(); ++f) {
         const CaptureView& view = views[f];
@@ -165,6 +171,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
             r.drawMs = msSince(t1);
             r.frameMs = msSince(t0);
             r.gpuMs = renderer.gpuMs(true);
+            if (hud) hud->draw(o.cullers[c], r.cull, r.draw, r.frameMs, scene.triangleCount, scene.drawItems.size());
             if (!o.dumpVisible.empty()) result.visible.add(frame, o.cullers[c], h.bvh, visible);
             if (output) {
                 const auto t2 = Clock::now();

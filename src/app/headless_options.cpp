@@ -34,7 +34,7 @@ std::string_view headlessUsage() {
           [--output 'dir/{frame:05}.png'] [--timings run.csv] [--summary run.json]
           [--dump-visible vis.csv] [--resolution WxH] [--frames N] [--warmup N]
           [--reference DIR [--reference-threshold T] [--reference-tolerance C]]
-          [--frame-timeout SECONDS] [--quiet]
+          [--frame-timeout SECONDS] [--hud] [--quiet]
   --backend        auto (default): EGL on a GPU, else OSMesa, else EGL's software platform
   --camera-path    CSV (t,px,py,pz,qx,qy,qz,qw[,fov_y]) or OSG .path; sampled at --frames
                    evenly spaced times (default: one frame per keyframe). Without a path the
@@ -50,6 +50,8 @@ std::string_view headlessUsage() {
                    when more than --reference-threshold (default 0) of its pixels differ.
   --warmup         frames rendered (from the first pose) before timing (default 2)
   --frame-timeout  a frame that takes longer is an error, exit 2 (default 60)
+  --hud            draw the stats overlay (times, counters, culler) into the captured frames;
+                   without it frames show the scene only
 )";
 }
 
@@ -78,7 +80,10 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
             o.scene = a;
             continue;
         }
-        if (a == "--hud") return fail("--hud (panels in captured frames) is not available yet");
+        if (a == "--hud") {
+            o.hud = true;
+            continue;
+        }
         if (!value(v)) return fail(std::string(a) + " needs a value");
         if (a == "--backend") {
             const auto b = parseHeadlessBackend(v);

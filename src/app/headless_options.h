@@ -29,6 +29,7 @@ struct HeadlessOptions {
     int referenceTolerance = 2;          // per channel, 0..255
     double frameTimeoutSeconds = 60.0;   // watchdog
     bool quiet = false;                  // no progress lines
+    bool hud = false;                    // draw the stats overlay into the frames
 };
 
 // Parses the arguments (the whole command line after the program name, `--headless` included).

@@ -43,8 +43,6 @@ vfc_cli_test(cli_headless_unwritable_output 2 "^vfcview: cannot .*not-a-folder"
              factory --headless --output not-a-folder/{frame}.png)
 vfc_cli_test(cli_headless_unwritable_timings 2 "^vfcview: cannot .*not-a-folder"
              factory --headless --timings not-a-folder/t.csv)
-vfc_cli_test(cli_headless_hud_not_yet 2 "^vfcview: --hud .*not available yet"
-             factory --headless --hud)
 
 # With the built-in scenes (factory_cullers_agree.sh says what it checks).
 if(TARGET vfc_builtin)
@@ -61,6 +59,10 @@ if(TARGET vfc_builtin)
         set_tests_properties(cli_headless_${scene}_all_cullers_agree PROPERTIES LABELS "gl;nosan" TIMEOUT 600
                              ENVIRONMENT "${vfc_gl_test_env}")
     endforeach()
+    # --hud draws the overlay into frames; without it frames show the scene only.
+    add_test(NAME cli_headless_hud
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hud_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/hud)
+    set_tests_properties(cli_headless_hud PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT "${vfc_gl_test_env}")
     # No arguments and no display: a headless capture of the default scene that says so.
     add_test(NAME cli_no_display_default_capture
              COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND} -DVFCVIEW=$<TARGET_FILE:vfcview>
