@@ -42,3 +42,13 @@ for svg in list(d.glob("*.svg")):
 assert len(list(d.glob("speedup_*.svg"))) == 3 and len(list(d.glob("frametime_*.svg"))) == 3
 print("bench --quick report complete:", len(rows), "rows")
 PY
+# --camera-path benchmarks a given path (e.g. one a user recorded) instead of the generated ones.
+"$vfcview" gen-path random --scene shopfloor --frames 40 --seed 9 -o "$out/walk.csv"
+"$vfcview" bench --quick --scenes shopfloor --camera-path "$out/walk.csv" --output "$out/given"
+/usr/bin/python3 - "$out/given" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/results.csv")))
+assert rows and all(r["path"] == "walk.csv" and r["scene"] == "shopfloor" for r in rows), rows[:2]
+assert all(r["frames"] == "60" for r in rows), "the given path is sampled at --frames"
+print("bench --camera-path:", len(rows), "rows")
+PY
