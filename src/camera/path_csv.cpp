@@ -96,11 +96,7 @@ std::optional<std::string> parseCsvPath(std::string_view text, std::string_view 
         k.pose.orientation = glm::dquat(v[7], v[4], v[5], v[6]);
         if (columns > kPoseColumns && !fields[kPoseColumns].empty())
             k.fovY = v[kPoseColumns] * kRadPerDeg;
-        if (auto e = keyframeError(
-                k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
-            return located(fileName, line.number, *e);
-        k.pose.orientation = unitOrientation(k.pose.orientation);
-        path.keys.push_back(k);
+        if (auto e = path_text::appendKeyframe(path, k, fileName, line.number)) return e;
     }
     out = std::move(path);
     return std::nullopt;

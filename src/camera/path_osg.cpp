@@ -32,11 +32,7 @@ std::optional<std::string> parseOsgPath(std::string_view text, std::string_view 
         k.pose.orientation = glm::dquat(v[7], v[4], v[5], v[6]);
         // OSG keeps control points in a map, so a repeated time silently replaces the earlier
         // point there; here it is an error, like in CSV, so that no pose is dropped unnoticed.
-        if (auto e = keyframeError(
-                k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
-            return located(fileName, line.number, *e);
-        k.pose.orientation = unitOrientation(k.pose.orientation);
-        path.keys.push_back(k);
+        if (auto e = path_text::appendKeyframe(path, k, fileName, line.number)) return e;
     }
     out = std::move(path);
     return std::nullopt;

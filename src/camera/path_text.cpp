@@ -84,4 +84,12 @@ std::string located(std::string_view fileName, int line, std::string_view reason
     return std::string(fileName) + ":" + std::to_string(line) + ": " + std::string(reason);
 }
 
+std::optional<std::string> appendKeyframe(CameraPath& path, Keyframe k, std::string_view fileName, int line) {
+    if (auto e = keyframeError(k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
+        return located(fileName, line, *e);
+    k.pose.orientation = unitOrientation(k.pose.orientation);
+    path.keys.push_back(k);
+    return std::nullopt;
+}
+
 }  // namespace vfc::path_text

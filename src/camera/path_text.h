@@ -2,6 +2,8 @@
 // Internal to the path readers: the line and number rules the CSV and OSG readers share, so that
 // both are equally strict and report problems the same way ("FILE:LINE: reason").
 
+#include "camera/camera_path.h"
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,5 +27,10 @@ struct Line {
 [[nodiscard]] std::optional<std::string> parseFinite(std::string_view field, double& out);
 
 [[nodiscard]] std::string located(std::string_view fileName, int line, std::string_view reason);
+
+// Checks `k` against the keyframe before it (keyframeError), normalizes its orientation and
+// appends it; the error names the file and line.
+[[nodiscard]] std::optional<std::string> appendKeyframe(CameraPath& path, Keyframe k, std::string_view fileName,
+                                                        int line);
 
 }  // namespace vfc::path_text
