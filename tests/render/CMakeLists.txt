@@ -59,6 +59,13 @@ if(TARGET vfc_builtin)
         set_tests_properties(cli_headless_${scene}_all_cullers_agree PROPERTIES LABELS "gl;nosan" TIMEOUT 600
                              ENVIRONMENT "${vfc_gl_test_env}")
     endforeach()
+    # The million-node city the same way, on 2 frames: minutes on software GL, so a soak test
+    # (ctest -L soak).
+    add_test(NAME cli_headless_city_all_cullers_agree
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/builtin_cullers_agree.sh $<TARGET_FILE:vfcview> city
+                     ${CMAKE_CURRENT_BINARY_DIR}/agree ${CMAKE_CURRENT_SOURCE_DIR}/baselines)
+    set_tests_properties(cli_headless_city_all_cullers_agree PROPERTIES LABELS "gl;nosan;soak" TIMEOUT 3600
+                         ENVIRONMENT "${vfc_gl_test_env};VFC_AGREE_FRAMES=2;VFC_AGREE_TIMEOUT=1200")
     # --hud draws the overlay into frames; without it frames show the scene only.
     add_test(NAME cli_headless_hud
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hud_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/hud)

@@ -3,10 +3,13 @@
 # culler and every combination of its options are pixel-identical (culling never changes a pixel),
 # and frame 0 matches the committed baseline image of that scene.
 # Usage: builtin_cullers_agree.sh VFCVIEW SCENE WORKDIR BASELINE_DIR
+# VFC_AGREE_FRAMES (default 4) and VFC_AGREE_TIMEOUT (seconds per frame over all cullers,
+# default 60) size it for heavy scenes such as the million-node city.
 set -eu
 vfcview=$1 scene=$2 dir=$3/$2 baselines=$4
+frames=${VFC_AGREE_FRAMES:-4} timeout=${VFC_AGREE_TIMEOUT:-60}
 rm -rf "$dir" && mkdir -p "$dir"
-"$vfcview" gen-path general --scene "$scene" --frames 4 --seed 5 -o "$dir/path.csv"
+"$vfcview" gen-path general --scene "$scene" --frames "$frames" --seed 5 -o "$dir/path.csv"
 # Every culler configuration: each registry name, and for those with options every combination.
 specs=""
 for entry in $("$vfcview" --list-cullers | awk -F'\t' '{ n = $1; o = ""; if (match($2, /\[options:[^]]*\]/)) o = substr($2, RSTART + 9, RLENGTH - 10); gsub(/^ +/, "", o); print n "=" o }' | tr ' ' '+'); do
@@ -27,7 +30,7 @@ done
 n=$(echo "$specs" | grep -o -- '--culler' | wc -l)
 # shellcheck disable=SC2086
 "$vfcview" "$scene" --headless --backend osmesa --camera-path "$dir/path.csv" --resolution 256x144 --warmup 0 \
-    $specs --output "$dir/{culler}/{frame:03}.png" --quiet
+    --frame-timeout "$timeout" $specs --output "$dir/{culler}/{frame:03}.png" --quiet
 for d in "$dir"/*/; do
     c=$(basename "$d")
     for f in "$dir/none"/*.png; do
@@ -43,4 +46,4 @@ fi
 mkdir -p "$dir/ref" && cp "$baselines/$scene.png" "$dir/ref/000.png"
 "$vfcview" "$scene" --headless --backend osmesa --camera-path "$dir/path.csv" --frames 1 --resolution 256x144 \
     --culler none --output "$dir/check/{frame:03}.png" --reference "$dir/ref" --reference-threshold 0.001 --quiet
-echo "$scene: $n culler configurations agree pixel for pixel on 4 frames; frame 0 matches the baseline"
+echo "$scene: $n culler configurations agree pixel for pixel on $frames frames; frame 0 matches the baseline"
