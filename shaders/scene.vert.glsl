@@ -7,6 +7,9 @@ layout(location = 2) in vec2 aUv;
 uniform mat4 uViewProjection;
 uniform mat4 uModel;        // local -> world
 uniform mat3 uNormalMatrix; // inverse transpose of uModel's upper 3x3, computed once on the CPU
+// World-space plane; what lies on its negative side is clipped (the observer's cut-away). Read
+// only while GL_CLIP_DISTANCE0 is enabled.
+uniform vec4 uClipPlane;
 
 out vec3 vNormal;
 out vec2 vUv;
@@ -14,5 +17,7 @@ out vec2 vUv;
 void main() {
     vNormal = uNormalMatrix * aNormal;
     vUv = aUv;
-    gl_Position = uViewProjection * (uModel * vec4(aPosition, 1.0));
+    vec4 world = uModel * vec4(aPosition, 1.0);
+    gl_ClipDistance[0] = dot(uClipPlane, world);
+    gl_Position = uViewProjection * world;
 }

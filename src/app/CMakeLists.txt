@@ -8,9 +8,10 @@ if(NOT git_rc EQUAL 0 OR VFC_GIT_REVISION STREQUAL "")
     set(VFC_GIT_REVISION "unknown")
 endif()
 
-# Atomic result-file writing, shared by every command that writes files.
-add_library(vfc_atomic_file STATIC atomic_file.cpp)
+# What every command that writes result files shares: atomic writing and CSV row formatting.
+add_library(vfc_atomic_file STATIC atomic_file.cpp csv_rows.cpp resolution.cpp)
 target_include_directories(vfc_atomic_file PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vfc_atomic_file PUBLIC vfc_cull vfc_math)
 
 add_subdirectory(bench)
 

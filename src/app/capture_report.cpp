@@ -1,5 +1,7 @@
 #include "app/capture_report.h"
 
+#include "app/csv_rows.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -19,42 +21,6 @@
 
 namespace vfc {
 namespace {
-
-// The counters of CullStats, by column name: one table for the CSV header and rows.
-struct CounterColumn {
-    const char* name;
-    uint64_t CullStats::*field;
-};
-constexpr CounterColumn kCounters[] = {
-    {"nodes_visited", &CullStats::nodesVisited},   {"plane_tests", &CullStats::planeTests},
-    {"outside", &CullStats::outside},              {"inside", &CullStats::inside},
-    {"intersecting", &CullStats::intersecting},    {"visible_leaves", &CullStats::visibleLeaves},
-    {"visible_triangles", &CullStats::visibleTriangles}, {"coherency_hits", &CullStats::coherencyHits},
-    {"octant_uses", &CullStats::octantUses},       {"masked_planes", &CullStats::maskedPlanes},
-    {"tr_early_outs", &CullStats::trEarlyOuts},    {"exact_tests", &CullStats::exactTests},
-};
-
-void appendf(std::string& out, const char* fmt, auto... args) {
-    char buf[256];
-    const int n = std::snprintf(buf, sizeof buf, fmt, args...);
-    if (n < 0) return;
-    if (static_cast<size_t>(n) < sizeof buf) {
-        out.append(buf, static_cast<size_t>(n));
-        return;
-    }
-    const size_t at = out.size();
-    out.resize(at + static_cast<size_t>(n) + 1);
-    std::snprintf(out.data() + at, static_cast<size_t>(n) + 1, fmt, args...);
-    out.resize(at + static_cast<size_t>(n));
-}
-
-// RFC 4180: culler specs like "vfc-obb:pc,mask" hold commas.
-std::string csvField(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string out = "\"";
-    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return out + "\"";
-}
 
 nlohmann::json toJson(const Distribution& d) {
     return {{"mean", d.mean}, {"median", d.median}, {"p95", d.p95}, {"min", d.min}, {"max", d.max}};
@@ -78,20 +44,19 @@ Distribution distributionOf(std::vector<double> v) {
 }
 
 std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
-    std::string out = "frame,culler,t,px,py,pz,qx,qy,qz,qw,fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,"
-                      "readback_ms,write_ms,draw_calls,triangles_submitted";
-    for (const auto& c : kCounters) (out += ',') += c.name;
+    std::string out = std::string("frame,culler,t,") + kPoseCsvHeader +
+                      ",fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,write_ms,draw_calls,"
+                      "triangles_submitted";
+    appendCounterCsvHeader(out);
     out += '\n';
     for (const FrameRecord& r : records) {
-        const auto& p = r.pose.position;
-        const auto& q = r.pose.orientation;
         appendf(out, "%d,%s,%.9g,", r.frame, csvField(ctx.cullers[r.culler]).c_str(), r.t);
-        appendf(out, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,", p.x, p.y, p.z, q.x, q.y, q.z, q.w);
-        appendf(out, "%.9g,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.drawMs, r.frameMs,
+        appendPoseCsv(out, r.pose);
+        appendf(out, ",%.9g,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.drawMs, r.frameMs,
                 r.draw.submitMs);
         if (r.gpuMs) appendf(out, "%.4f", *r.gpuMs);
         appendf(out, ",%.4f,%.4f,%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs, r.draw.drawCalls, r.draw.triangles);
-        for (const auto& c : kCounters) appendf(out, ",%" PRIu64, r.cull.*c.field);
+        appendCounterCsv(out, r.cull);
         out += '\n';
     }
     return out;

@@ -16,17 +16,6 @@ bool parseNumber(std::string_view s, T& out) {
 
 }  // namespace
 
-bool parseResolution(std::string_view text, int& width, int& height) {
-    const size_t x = text.find('x');
-    if (x == std::string_view::npos) return false;
-    int w = 0, h = 0;
-    if (!parseNumber(text.substr(0, x), w) || !parseNumber(text.substr(x + 1), h)) return false;
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) return false;
-    width = w;
-    height = h;
-    return true;
-}
-
 std::string_view headlessUsage() {
     return R"(Headless capture (no window, no display needed):
   vfcview SCENE --headless [--backend auto|osmesa|egl] [--camera-path FILE]

@@ -2,6 +2,7 @@
 // The options of `vfcview SCENE --headless ...` (viewer.md "Command line"), parsed and checked
 // before anything is rendered, so that a bad input fails at once with one line.
 
+#include "app/resolution.h"
 #include "gl/gl_context.h"
 #include "scene/scene.h"
 
@@ -36,9 +37,6 @@ struct HeadlessOptions {
 // Null with a one-line `error` on bad usage.
 [[nodiscard]] std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_view> args,
                                                                   std::string& error);
-
-// "--resolution" values: "WxH" with 1 <= W, H <= 16384.
-[[nodiscard]] bool parseResolution(std::string_view text, int& width, int& height);
 
 // The help text of the headless options, for --help.
 [[nodiscard]] std::string_view headlessUsage();

@@ -2,22 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 
 namespace vfc {
 
+// Every counter is in the column table; a field added to CullStats without a column fails here.
+static_assert(sizeof(CullStats) == std::size(kCullCounterColumns) * sizeof(uint64_t) + sizeof(double));
+
 CullStats& CullStats::operator+=(const CullStats& o) {
-    nodesVisited += o.nodesVisited;
-    planeTests += o.planeTests;
-    outside += o.outside;
-    inside += o.inside;
-    intersecting += o.intersecting;
-    visibleLeaves += o.visibleLeaves;
-    visibleTriangles += o.visibleTriangles;
-    coherencyHits += o.coherencyHits;
-    octantUses += o.octantUses;
-    maskedPlanes += o.maskedPlanes;
-    trEarlyOuts += o.trEarlyOuts;
-    exactTests += o.exactTests;
+    for (const CullCounterColumn& c : kCullCounterColumns) this->*c.field += o.*c.field;
     cullMicros += o.cullMicros;
     return *this;
 }

@@ -3,6 +3,7 @@
 // Never a virtual call per node (architecture.md). A culler owns its per-scene state (hot data
 // laid out for its test, temporal caches); bind() builds it, invalidate() drops the caches.
 
+#include "cull/cull_stats.h"
 #include "math/frustum.h"
 #include "scene/cull_hierarchy.h"
 
@@ -11,25 +12,6 @@
 #include <vector>
 
 namespace vfc {
-
-// Per-frame counters (culling.md, "What the statistics must show").
-struct CullStats {
-    uint64_t nodesVisited = 0;    // nodes whose volume was looked at
-    uint64_t planeTests = 0;      // BV-plane tests (or clip-space corner sets for clip-aabb)
-    uint64_t outside = 0;         // verdicts per visited node
-    uint64_t inside = 0;
-    uint64_t intersecting = 0;
-    uint64_t visibleLeaves = 0;
-    uint64_t visibleTriangles = 0;
-    uint64_t coherencyHits = 0;   // plane-coherency: the cached plane rejected the node again
-    uint64_t octantUses = 0;      // nodes classified by three octant planes only
-    uint64_t maskedPlanes = 0;    // plane tests skipped because the parent was inside that plane
-    uint64_t trEarlyOuts = 0;     // OUTSIDE verdicts from TR coherency without a plane test
-    uint64_t exactTests = 0;      // exact-sphere: corner/edge distance computations
-    double cullMicros = 0.0;      // wall time of the cull call, filled by timedCull()
-
-    CullStats& operator+=(const CullStats& o);
-};
 
 // Visible leaves as sorted, disjoint half-open ranges of leaf ordinals: an INSIDE subtree costs
 // one range, however many leaves it holds.
@@ -67,7 +49,12 @@ public:
     virtual void bind(const CullHierarchy& h) = 0;
     // Culls one view. `f` must have been made with a coordinateBound >= h.coordinateBound.
     // `stats` may be null: the culler then runs its non-counting instantiation (for timing).
-    virtual void cull(const Frustum& f, VisibleSet& out, CullStats* stats) = 0;
+    // Otherwise *stats is overwritten with this view's counters (cullMicros is 0; timedCull fills
+    // it). Non-virtual so that no culler can get this contract wrong: cullers implement cullView.
+    void cull(const Frustum& f, VisibleSet& out, CullStats* stats) {
+        if (stats) *stats = CullStats{};
+        cullView(f, out, stats);
+    }
     // Drops temporal caches (TR coherency, plane coherency): call when objects moved.
     virtual void invalidate() = 0;
     // "vfc-aabb:pc,oct" style: the registry name plus the enabled options.
@@ -75,6 +62,10 @@ public:
     // When `verdicts` is set, every cull with stats writes each visited node's Classification
     // (as uint8_t) into it, kNotVisited (0xff) elsewhere. Null turns recording off.
     virtual void recordVerdicts(std::vector<uint8_t>* verdicts) = 0;
+
+protected:
+    // The culler's own cull: `stats`, when given, arrives zeroed and is added to.
+    virtual void cullView(const Frustum& f, VisibleSet& out, CullStats* stats) = 0;
 };
 
 // cull() with its wall time written to stats->cullMicros (when stats is given).

@@ -8,15 +8,17 @@ namespace {
 class NoneCuller final : public Culler {
 public:
     void bind(const CullHierarchy& h) override { h_ = &h; }
-    void cull(const Frustum&, VisibleSet& out, CullStats* stats) override {
-        out.clear();
-        if (h_->leafCount() > 0) out.addRange(0, h_->leafCount());
-        if (stats) countVisible(*h_, out, *stats);
-    }
     void invalidate() override {}
     // Nothing is tested, so no node has a verdict.
     void recordVerdicts(std::vector<uint8_t>*) override {}
     [[nodiscard]] std::string spec() const override { return "none"; }
+
+protected:
+    void cullView(const Frustum&, VisibleSet& out, CullStats* stats) override {
+        out.clear();
+        if (h_->leafCount() > 0) out.addRange(0, h_->leafCount());
+        if (stats) countVisible(*h_, out, *stats);
+    }
 
 private:
     const CullHierarchy* h_ = nullptr;

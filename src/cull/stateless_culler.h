@@ -18,7 +18,9 @@ public:
     void invalidate() override {}
     void recordVerdicts(std::vector<uint8_t>* v) override { topology_.verdicts = v; }
     [[nodiscard]] std::string spec() const override { return name_; }
-    void cull(const Frustum& f, VisibleSet& out, CullStats* stats) override {
+
+protected:
+    void cullView(const Frustum& f, VisibleSet& out, CullStats* stats) override {
         if (stats) {
             run<true>(f, out, stats);
             countVisible(*topology_.hierarchy, out, *stats);
@@ -27,7 +29,6 @@ public:
         }
     }
 
-protected:
     // Implemented by each culler as template <bool kCount> void runImpl(...), dispatched here.
     virtual void runCounting(const Frustum& f, VisibleSet& out, CullStats* stats) = 0;
     virtual void runFast(const Frustum& f, VisibleSet& out) = 0;

@@ -26,7 +26,6 @@ class VfcCuller final : public Culler {
 public:
     explicit VfcCuller(uint32_t options);
     void bind(const CullHierarchy& h) override;
-    void cull(const Frustum& f, VisibleSet& out, CullStats* stats) override;
     void invalidate() override;
     [[nodiscard]] std::string spec() const override;
     void recordVerdicts(std::vector<uint8_t>* v) override { state_.topology.verdicts = v; }
@@ -45,6 +44,9 @@ public:
         VfcFrame frame;
         TemporalCoherence motion;
     };
+
+protected:
+    void cullView(const Frustum& f, VisibleSet& out, CullStats* stats) override;
 
 private:
     uint32_t options_;

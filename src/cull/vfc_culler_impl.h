@@ -165,7 +165,7 @@ std::string VfcCuller<Kind>::spec() const {
 }
 
 template <class Kind>
-void VfcCuller<Kind>::cull(const Frustum& f, VisibleSet& out, CullStats* stats) {
+void VfcCuller<Kind>::cullView(const Frustum& f, VisibleSet& out, CullStats* stats) {
     static constexpr auto kTable = makeVfcTable<Kind>(std::make_index_sequence<1u << kVfcOptionCount>{});
     prepareVfcFrame(f, baseOrder_, (options_ & kOctant) != 0, state_.frame);
     if (options_ & kTrCoherency) {

@@ -15,7 +15,7 @@ bool Renderer::init(const Scene& scene, std::string& error) {
     scene_ = &scene;
     u_ = {program_.uniform("uViewProjection"), program_.uniform("uModel"),    program_.uniform("uNormalMatrix"),
           program_.uniform("uBaseColor"),      program_.uniform("uHasTexture"), program_.uniform("uTexture"),
-          program_.uniform("uLightDir")};
+          program_.uniform("uLightDir"),      program_.uniform("uClipPlane")};
     timer_.init(!currentGlInfo().softwareRenderer());
     return true;
 }
@@ -39,6 +39,11 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
     glUniform3fv(u_.lightDir, 1, glm::value_ptr(lightDir));
     glUniform1i(u_.texture, 0);
     glActiveTexture(GL_TEXTURE0);
+    // Enabled only when asked, so frames without a cut-away are rasterized exactly as before.
+    if (clipPlane_) {
+        glEnable(GL_CLIP_DISTANCE0);
+        glUniform4fv(u_.clipPlane, 1, glm::value_ptr(*clipPlane_));
+    }
 
     const Scene& scene = *scene_;
     // State is set only when it changes between consecutive draw items.
@@ -73,6 +78,7 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
         }
     }
     glBindVertexArray(0);
+    if (clipPlane_) glDisable(GL_CLIP_DISTANCE0);
     timer_.end();
     counters.drawCalls = drawCalls;
     counters.triangles = triangles;

@@ -32,6 +32,9 @@ public:
     // must be one of the scene's hierarchies) as seen from `pose` through `projection`.
     void draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
               const Projection& projection, DrawCounters& counters);
+    // A world-space plane (a, b, c, d): geometry where a x + b y + c z + d < 0 is not drawn, until
+    // cleared with nullopt. For looking into a model from outside (the observer's cut-away).
+    void setClipPlane(std::optional<glm::vec4> plane) { clipPlane_ = plane; }
     // The latest GPU time (see GpuTimer::latestMs).
     [[nodiscard]] std::optional<double> gpuMs(bool wait) { return timer_.latestMs(wait); }
 
@@ -40,8 +43,9 @@ private:
     SceneGpu gpu_;
     ShaderProgram program_;
     GpuTimer timer_;
+    std::optional<glm::vec4> clipPlane_;
     struct Uniforms {
-        int32_t viewProjection, model, normalMatrix, baseColor, hasTexture, texture, lightDir;
+        int32_t viewProjection, model, normalMatrix, baseColor, hasTexture, texture, lightDir, clipPlane;
     } u_{};
 };
 

@@ -46,6 +46,11 @@ void drawCameraPanel(const UiModel& m, CommandQueue& out) {
     flagBox("freeze (F4)", m.frozen, ViewFlag::Freeze, out);
     ImGui::SameLine();
     flagBox("frustum (F5)", m.showFrustum, ViewFlag::Frustum, out);
+    if (!m.frozen) ImGui::BeginDisabled();
+    flagBox("cut-away (C)", m.cutaway, ViewFlag::Cutaway, out);
+    if (!m.frozen) ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("while frozen: hide what is above the culling camera's eye, to see from above what it kept");
 
     ImGui::Separator();
     if (ImGui::Button(m.recording ? "stop recording (R)" : "record (R)"))

@@ -59,7 +59,7 @@ struct UiModel {
     bool recording = false, playing = false, paused = false;
     size_t recordedKeys = 0;
     double playTime = 0.0, playDuration = 0.0;
-    bool frozen = false, showFrustum = false, showBounds = false;
+    bool frozen = false, showFrustum = false, showBounds = false, cutaway = false;
 
     // Overlays
     OverlayMode overlay = OverlayMode::Off;

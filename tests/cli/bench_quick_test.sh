@@ -44,11 +44,15 @@ print("bench --quick report complete:", len(rows), "rows")
 PY
 # --camera-path benchmarks a given path (e.g. one a user recorded) instead of the generated ones.
 "$vfcview" gen-path random --scene shopfloor --frames 40 --seed 9 -o "$out/walk.csv"
+# One frame per keyframe, as a capture of the path renders it; --frames resamples (before or after
+# --quick, which sets only the default).
 "$vfcview" bench --quick --scenes shopfloor --camera-path "$out/walk.csv" --output "$out/given"
-/usr/bin/python3 - "$out/given" <<'PY'
+"$vfcview" bench --frames 50 --quick --scenes shopfloor --camera-path "$out/walk.csv" --output "$out/resampled"
+/usr/bin/python3 - "$out" <<'PY'
 import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1] + "/results.csv")))
-assert rows and all(r["path"] == "walk.csv" and r["scene"] == "shopfloor" for r in rows), rows[:2]
-assert all(r["frames"] == "60" for r in rows), "the given path is sampled at --frames"
-print("bench --camera-path:", len(rows), "rows")
+for sub, frames in (("given", "40"), ("resampled", "50")):
+    rows = list(csv.DictReader(open(f"{sys.argv[1]}/{sub}/results.csv")))
+    assert rows and all(r["path"] == "walk.csv" and r["scene"] == "shopfloor" for r in rows), rows[:2]
+    assert all(r["frames"] == frames for r in rows), f"{sub}: expected {frames} frames, got {rows[0]['frames']}"
+    print(f"bench --camera-path ({sub}):", len(rows), "rows of", frames, "frames")
 PY

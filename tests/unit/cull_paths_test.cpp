@@ -206,5 +206,34 @@ TEST(CullPaths, TemporalOptimizationsKeepTheirDocumentedRelation) {
     }
 }
 
+// Culler::cull overwrites the counters: a CullStats kept across frames (as the viewer keeps one)
+// holds this frame's numbers, equal to those of a fresh CullStats, for every configuration.
+TEST(CullStatsContract, CullOverwritesTheCountersEveryFrame) {
+    Rng rng(11);
+    const CullHierarchy h = randomTree(rng, 300);
+    const std::vector<PathStep> path = mixedPath(rng, 60);
+    for (const std::string& spec : allCullerSpecs()) {
+        auto kept = mustCreate(spec), fresh = mustCreate(spec);
+        kept->bind(h);
+        fresh->bind(h);
+        CullStats keptStats;
+        keptStats.nodesVisited = keptStats.planeTests = keptStats.coherencyHits = 12345;  // stale numbers
+        VisibleSet a, b;
+        uint64_t visited = 0;
+        for (size_t frame = 0; frame < path.size(); ++frame) {
+            Frustum f;
+            ASSERT_FALSE(makeFrustum(path[frame].pose, path[frame].projection, h.coordinateBound, f));
+            CullStats freshStats;
+            kept->cull(f, a, &keptStats);
+            fresh->cull(f, b, &freshStats);
+            for (const CullCounterColumn& c : kCullCounterColumns)
+                ASSERT_EQ(keptStats.*c.field, freshStats.*c.field) << spec << " frame " << frame << " " << c.name;
+            EXPECT_LE(keptStats.nodesVisited, h.nodeCount()) << spec << " frame " << frame;
+            visited += keptStats.nodesVisited;
+        }
+        if (spec != "none") EXPECT_GT(visited, 0u) << spec << " visited nothing: the test would prove nothing";
+    }
+}
+
 }  // namespace
 }  // namespace vfc::test

@@ -24,7 +24,7 @@ script)
     head -1 recorded_path.csv | grep -q '^t,px,py,pz,qx,qy,qz,qw' || fail "recorded_path.csv has no CSV path header"
     [ "$(wc -l < recorded_path.csv)" -ge 4 ] || fail "recorded_path.csv has too few keyframes"
     grep -q '"vfc-aabb:pc,mask"' timings.csv || fail "timings.csv does not show the option changes"
-    grep -q '"none"' timings.csv || fail "key 1 did not switch to the culler 'none'"
+    grep -q '^[0-9]*,none,' timings.csv || fail "key 1 did not switch to the culler 'none'"
     # The HUD screenshot differs from the one without it (panels are in it).
     ! "$compare" scripted.png scripted_nohud.png >/dev/null 2>&1 || fail "panels missing from scripted.png"
     ;;
@@ -63,6 +63,14 @@ culling_identical)
             "$compare" "${p}_$i.png" "none_$i.png" --tolerance 0 --threshold 0
         done
     done
+    ;;
+cutaway)
+    # Frozen culling camera, observer high above the factory: the roof hides everything until the
+    # cut-away removes what is above the culling camera's eye. Unfrozen, the setting changes nothing.
+    xrun "$vfcview" factory --resolution $size --script "$src/cutaway.vfcs" --no-vsync
+    ! "$compare" cut_on.png cut_off.png --tolerance 8 --threshold 0.25 >/dev/null 2>&1 ||
+        fail "the cut-away changed less than a quarter of the observer's view"
+    "$compare" unfrozen_on.png unfrozen_off.png --tolerance 0 --threshold 0 || fail "the cut-away acted while not frozen"
     ;;
 *) fail "unknown case $case_name" ;;
 esac

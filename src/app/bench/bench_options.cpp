@@ -1,5 +1,7 @@
 #include "app/bench/bench_options.h"
 
+#include "app/resolution.h"
+
 #include <algorithm>
 #include <charconv>
 
@@ -35,14 +37,19 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
             o.help = true;
             continue;
         }
+        if (a == "--frame-counters") {
+            o.frameCounters = true;
+            continue;
+        }
         if (a == "--quick") {
             o.quick = true;
-            o.frames = 60;
+            if (!o.framesGiven) o.frames = 60;
             o.repeats = 3;
             continue;
         }
         static constexpr std::string_view kValued[] = {"--scenes", "--nav",  "--frames", "--repeats",
-                                                        "--camera-path", "--seed", "--output"};
+                                                        "--camera-path", "--seed", "--output",
+                                                        "--hierarchy", "--resolution"};
         if (std::find(std::begin(kValued), std::end(kValued), a) == std::end(kValued))
             return "unknown option '" + std::string(a) + "'";
         const auto v = value();
@@ -56,12 +63,19 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
                     return "--nav: unknown navigation kind '" + n + "' (general, random, rotation, translation)";
         } else if (a == "--frames") {
             if (!parseNumber(*v, o.frames) || o.frames < 2) return "--frames: expected a whole number >= 2";
+            o.framesGiven = true;
         } else if (a == "--repeats") {
             if (!parseNumber(*v, o.repeats) || o.repeats < 1) return "--repeats: expected a whole number >= 1";
         } else if (a == "--camera-path") {
             o.cameraPath = std::string(*v);
         } else if (a == "--seed") {
             if (!parseNumber(*v, o.seed)) return "--seed: expected a whole number";
+        } else if (a == "--hierarchy") {
+            if (*v != "authored" && *v != "rebuilt") return "--hierarchy: expected authored or rebuilt";
+            o.hierarchy = *v == "rebuilt" ? HierarchyKind::Rebuilt : HierarchyKind::Authored;
+        } else if (a == "--resolution") {
+            if (!parseResolution(*v, o.width, o.height))
+                return "--resolution: expected WxH, each 1..16384, not '" + std::string(*v) + "'";
         } else if (a == "--output") {
             o.output = std::string(*v);
         }

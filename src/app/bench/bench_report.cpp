@@ -4,6 +4,7 @@
 #include "app/bench/bench_plan.h"
 #include "app/bench/bench_stats.h"
 #include "app/bench/svg_plot.h"
+#include "app/csv_rows.h"
 
 #include <nlohmann/json.hpp>
 
@@ -220,12 +221,29 @@ std::string frameTimePlot(const BenchCell& c) {
                         "microseconds");
 }
 
+// Every variant's counting pass, frame by frame, in the --timings files' column names.
+std::string frameCountersCsv(const std::vector<BenchCell>& cells) {
+    std::string out = "scene,path,culler,frame";
+    appendCounterCsvHeader(out);
+    out += '\n';
+    for (const BenchCell& c : cells)
+        for (const VariantMeasurement& v : c.variants)
+            for (size_t f = 0; f < v.frameCounters.size(); ++f) {
+                appendf(out, "%s,%s,%s,%zu", csvField(c.scene).c_str(), csvField(c.path).c_str(),
+                        csvField(v.spec).c_str(), f);
+                appendCounterCsv(out, v.frameCounters[f]);
+                out += '\n';
+            }
+    return out;
+}
+
 }  // namespace
 
 std::optional<std::string> writeBenchReport(const std::string& dir, const BenchContext& ctx,
                                             const std::vector<BenchCell>& cells) {
     std::vector<std::pair<std::string, std::string>> files = {
         {"report.md", markdown(ctx, cells)}, {"results.csv", csv(cells)}, {"results.json", json(ctx, cells).dump(1)}};
+    if (ctx.frameCounters) files.push_back({"frame_counters.csv", frameCountersCsv(cells)});
     for (const auto& [scene, sceneCells] : byScene(cells)) {
         files.push_back({"speedup_" + scene + ".svg", speedupPlot(scene, sceneCells)});
         files.push_back({"frametime_" + scene + "_" + sceneCells.front()->path + ".svg", frameTimePlot(*sceneCells.front())});

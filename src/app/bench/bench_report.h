@@ -15,6 +15,7 @@ struct BenchContext {
     int cores = 0, frames = 0, repeats = 0;
     uint64_t seed = 0;
     bool quick = false;
+    bool frameCounters = false;  // also write frame_counters.csv
 };
 
 // Writes every output into `dir` (created if needed). Returns an error line on failure.

@@ -58,16 +58,17 @@ BenchCell measureCell(const CullHierarchy& h, const std::vector<Frustum>& frames
         if (!c) throw std::runtime_error(error);
         c->bind(h);
         cullers.push_back(std::move(c));
-        cell.variants.push_back(VariantMeasurement{spec, {}, {}, {}});
+        cell.variants.push_back(VariantMeasurement{spec, {}, {}, {}, {}});
     }
     VisibleSet visible;
     // Counting pass (statistics) doubles as the warm-up: caches, branch predictors, page faults.
     for (size_t v = 0; v < cullers.size(); ++v) {
         cullers[v]->invalidate();
-        for (const Frustum& f : frames) {
-            CullStats s;
-            cullers[v]->cull(f, visible, &s);
-            cell.variants[v].totals += s;
+        VariantMeasurement& m = cell.variants[v];
+        m.frameCounters.resize(frames.size());
+        for (size_t f = 0; f < frames.size(); ++f) {
+            cullers[v]->cull(frames[f], visible, &m.frameCounters[f]);
+            m.totals += m.frameCounters[f];
         }
         (void)cullWholePath(*cullers[v], frames, visible);
     }

@@ -17,6 +17,7 @@ struct VariantMeasurement {
     std::vector<double> pathMicros;   // per round: total cull time over the path
     std::vector<double> frameMicros;  // per frame, from one extra round timed frame by frame
     CullStats totals;                 // from one counting pass over the path
+    std::vector<CullStats> frameCounters;  // the same pass, frame by frame
 };
 
 struct BenchCell {

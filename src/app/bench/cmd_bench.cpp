@@ -60,6 +60,17 @@ Projection benchProjection(const Aabb& bounds) {
     return Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, std::max(100.0, 2.0 * diagonal));
 }
 
+// What a headless capture of `scene` at `aspect` renders a camera path with: the scene's first
+// viewpoint's fov and clip distances (a scene without viewpoints gets the bench's own).
+Projection captureProjection(const Scene& scene, double aspect) {
+    if (scene.viewpoints.empty()) {
+        const Projection p = benchProjection(scene.hierarchy(HierarchyKind::Rebuilt).bvh.aabb[0]);
+        return Projection::perspective(p.fovY(), aspect, p.nearDist, p.farDist);
+    }
+    const Viewpoint& vp = scene.viewpoints.front();
+    return Projection::perspective(vp.fovY, aspect, vp.nearDist, vp.farDist);
+}
+
 }  // namespace
 
 int runBench(std::span<const std::string_view> args) {
@@ -72,7 +83,7 @@ int runBench(std::span<const std::string_view> args) {
     CameraPath givenPath;
     if (!o.cameraPath.empty()) {
         if (auto e = readCameraPath(o.cameraPath, givenPath)) return fail(*e);
-        givenPath = samplePath(givenPath, o.frames);
+        if (o.framesGiven) givenPath = samplePath(givenPath, o.frames);
     }
     BenchContext ctx;
     ctx.cpu = cpuModel();
@@ -87,7 +98,10 @@ int runBench(std::span<const std::string_view> args) {
     ctx.repeats = o.repeats;
     ctx.seed = o.seed;
     ctx.quick = o.quick;
-    ctx.projection = "60° vertical fov, 16:9, near 0.1, far 2 × scene diagonal (≥ 100)";
+    ctx.projection = o.cameraPath.empty() ? "60° vertical fov, 16:9, near 0.1, far 2 × scene diagonal (≥ 100)"
+                                          : "the capture's: the scene's first viewpoint's fov and near/far, aspect " +
+                                                std::to_string(o.width) + "x" + std::to_string(o.height);
+    ctx.frameCounters = o.frameCounters;
     const std::vector<std::string> specs = benchSpecs();
     std::vector<BenchCell> cells;
     const auto start = std::chrono::steady_clock::now();
@@ -95,9 +109,10 @@ int runBench(std::span<const std::string_view> args) {
         Scene scene;
         std::vector<std::string> warnings;
         if (auto e = loadScene(sceneName, SceneLoadOptions{}, scene, warnings)) return fail(*e);
-        const CullHierarchy& h = scene.hierarchy(HierarchyKind::Rebuilt).bvh;
+        const CullHierarchy& h = scene.hierarchy(o.cameraPath.empty() ? HierarchyKind::Rebuilt : o.hierarchy).bvh;
         if (h.nodeCount() == 0) return fail(sceneName + ": scene has no nodes to cull");
-        const Projection proj = benchProjection(h.aabb[0]);
+        const double aspect = o.cameraPath.empty() ? 16.0 / 9.0 : static_cast<double>(o.width) / o.height;
+        const Projection proj = o.cameraPath.empty() ? benchProjection(h.aabb[0]) : captureProjection(scene, aspect);
         std::vector<std::pair<std::string, CameraPath>> paths;
         if (!o.cameraPath.empty()) {
             paths.push_back({std::filesystem::path(o.cameraPath).filename().string(), givenPath});
@@ -117,7 +132,7 @@ int runBench(std::span<const std::string_view> args) {
             std::vector<Frustum> frames;
             for (const Keyframe& k : path.keys) {
                 Projection p = proj;
-                if (k.fovY) p = Projection::perspective(*k.fovY, 16.0 / 9.0, proj.nearDist, proj.farDist);
+                if (k.fovY) p = Projection::perspective(*k.fovY, aspect, proj.nearDist, proj.farDist);
                 Frustum f;
                 if (auto e = makeFrustum(k.pose, p, h.coordinateBound, f)) return fail(pathName + ": " + *e);
                 frames.push_back(f);

@@ -1,18 +1,25 @@
 #include "app/viewer/frame_log.h"
 
 #include "app/atomic_file.h"
+#include "app/csv_rows.h"
 
 #include <cinttypes>
-#include <cstdio>
 
 namespace vfc {
 
-void FrameLog::add(int frame, const std::string& culler, const CullStats& s, double frameMs, uint64_t drawCalls) {
-    char row[256];
-    std::snprintf(row, sizeof row, "%d,\"%s\",%.3f,%.3f,%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 "\n", frame,
-                  culler.c_str(), s.cullMicros, frameMs, s.visibleLeaves, s.visibleTriangles, drawCalls,
-                  s.nodesVisited);
-    csv_ += row;
+FrameLog::FrameLog() {
+    csv_ = std::string("frame,culler,") + kPoseCsvHeader + ",cull_us,frame_ms,submit_ms,draw_calls,triangles_submitted";
+    appendCounterCsvHeader(csv_);
+    csv_ += '\n';
+}
+
+void FrameLog::add(const FrameLogRow& r) {
+    appendf(csv_, "%d,%s,", r.frame, csvField(r.culler).c_str());
+    appendPoseCsv(csv_, r.pose);
+    appendf(csv_, ",%.3f,%.4f,%.4f,%" PRIu64 ",%" PRIu64, r.stats.cullMicros, r.frameMs, r.submitMs, r.drawCalls,
+            r.triangles);
+    appendCounterCsv(csv_, r.stats);
+    csv_ += '\n';
 }
 
 std::optional<std::string> FrameLog::write(const std::string& path) const {

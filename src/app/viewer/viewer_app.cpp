@@ -169,6 +169,7 @@ int runViewer(const ViewerOptions& o) {
             glViewport(0, 0, fbw, fbh);
             DrawCounters counters;
             const CameraPose pose = session.viewPose();
+            renderer.setClipPlane(session.cutawayPlane());
             renderer.draw(session.hierarchy(), session.visible(), pose, session.viewProjection(), counters);
             lineVertices.clear();
             if (session.showBounds())
@@ -217,7 +218,14 @@ int runViewer(const ViewerOptions& o) {
             const double frameMs = (glfwGetTime() - now) * 1000.0;
             session.recordFrameTimes(frameMs, counters.submitMs, renderer.gpuMs(false), counters.drawCalls,
                                      counters.triangles);
-            if (!o.timings.empty()) log.add(frame, session.cullerSpec(), session.stats(), frameMs, counters.drawCalls);
+            if (!o.timings.empty()) {
+                log.add(FrameLogRow{frame, session.cullerSpec(), session.cullPose(), session.stats(), frameMs,
+                                    counters.submitMs, counters.drawCalls, counters.triangles});
+                // The compared culler's row, like a headless capture's row per culler (it draws nothing).
+                if (!session.compareSpec().empty())
+                    log.add(FrameLogRow{frame, session.compareSpec(), session.cullPose(), session.compareStats(),
+                                        frameMs, 0.0, 0, 0});
+            }
             ++frame;
         }
         if (!o.timings.empty())

@@ -12,17 +12,20 @@ namespace vfc {
 std::string_view viewerUsage() {
     return R"(Interactive viewer (needs a display; F1 in the window lists the keys):
   vfcview [SCENE] [--culler NAME[:OPTIONS]] [--hierarchy authored|rebuilt] [--resolution WxH]
-          [--camera-path FILE] [--frames N [--screenshot FILE.png]] [--script FILE]
+          [--camera-path FILE [--step-path]] [--frames N [--screenshot FILE.png]] [--script FILE]
           [--timings FILE.csv] [--no-vsync] [--hidden]
   --culler       the culler at start (default vfc-aabb:pc,mask,np); 1-9 and the Culling panel
                  switch it live
   --resolution   window size (default 1280x720)
   --camera-path  a CSV or OSG .path camera path, played (looping) from the start
+  --step-path    play it one keyframe per frame instead of in real time: the poses (and culling
+                 counters) of a headless capture of the same path, whatever the frame rate
   --frames       exit after N frames; with --screenshot, the last frame (panels included) is
                  written to FILE.png first
   --script       run a command script, one command per line (README "Viewer script commands");
                  the viewer exits at its end. An error names the line (exit 2).
-  --timings      CSV, one row per frame: culler, cull us, frame ms, leaves, triangles
+  --timings      CSV, one row per frame: culler, culling pose, cull us, frame and submit ms,
+                 draw calls, and every culling counter (the headless --timings column names)
   --no-vsync     do not wait for the display's refresh (V toggles it)
   --hidden       do not show the window (rendering and screenshots still work)
 )";
@@ -43,6 +46,10 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
         }
         if (a == "--no-vsync") {
             o.vsync = false;
+            continue;
+        }
+        if (a == "--step-path") {
+            o.stepPath = true;
             continue;
         }
         if (a == "--hidden") {
@@ -82,6 +89,7 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
         }
     }
     if (!o.screenshot.empty() && !o.frames) return fail("--screenshot needs --frames N (the frame to capture)");
+    if (o.stepPath && o.cameraPath.empty()) return fail("--step-path needs --camera-path FILE");
     return o;
 }
 

@@ -43,7 +43,8 @@ struct FlagName {
 constexpr FlagName kFlags[] = {{"panels", ViewFlag::Panels}, {"help", ViewFlag::Help},
                                {"bounds", ViewFlag::Bounds}, {"freeze", ViewFlag::Freeze},
                                {"frustum", ViewFlag::Frustum}, {"vsync", ViewFlag::Vsync},
-                               {"pause", ViewFlag::Pause}, {"recording", ViewFlag::Record}};
+                               {"pause", ViewFlag::Pause}, {"recording", ViewFlag::Record},
+                               {"cutaway", ViewFlag::Cutaway}};
 
 }  // namespace
 

@@ -60,7 +60,7 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, std::string& error
             error = *e;
             return false;
         }
-        player_.emplace(std::move(path), true);
+        player_.emplace(std::move(path), true, o.stepPath ? PlayClock::KeyframePerFrame : PlayClock::RealTime);
     }
     if (auto e = setCuller(o.culler)) {
         error = *e;
@@ -120,6 +120,7 @@ std::optional<std::string> ViewerSession::setFlag(ViewFlag f, std::optional<bool
         case ViewFlag::Help: set(help_); break;
         case ViewFlag::Bounds: set(bounds_); break;
         case ViewFlag::Frustum: set(showFrustum_); break;
+        case ViewFlag::Cutaway: set(cutaway_); break;
         case ViewFlag::Pause: set(paused_); break;
         case ViewFlag::Vsync:
             set(vsync_);
@@ -128,7 +129,7 @@ std::optional<std::string> ViewerSession::setFlag(ViewFlag f, std::optional<bool
         case ViewFlag::Freeze: {
             const bool was = frozen_;
             if (set(frozen_) && !was) {
-                frozenPose_ = rig_.pose();
+                frozenPose_ = viewPose();
                 frozenProjection_ = projection_;
             }
             break;
@@ -275,18 +276,21 @@ void ViewerSession::update(const InputState& in, double now) {
         player_->paused = paused_;
         player_->update(in.dt);
         const Keyframe k = player_->current();
+        playedPose_ = k.pose;
+        // The rig follows, to take over where playback ends.
         rig_.setPose(k.pose);
         if (k.fovY) fovY_ = *k.fovY;
         if (player_->finished()) player_.reset();
     } else {
+        playedPose_.reset();
         rig_.update(in);
     }
-    if (recording_) recorder_.record(now, rig_.pose(), fovY_);
+    if (recording_) recorder_.record(now, viewPose(), fovY_);
 }
 
 bool ViewerSession::cull(double aspect, std::string& error) {
     projection_ = Projection::perspective(fovY_, aspect, near_, far_);
-    const CameraPose pose = frozen_ ? frozenPose_ : rig_.pose();
+    const CameraPose pose = cullPose();
     const Projection& proj = frozen_ ? frozenProjection_ : projection_;
     const CullHierarchy& h = hierarchy().bvh;
     if (auto e = makeFrustum(pose, proj, h.coordinateBound, frustum_)) {
@@ -303,6 +307,12 @@ bool ViewerSession::cull(double aspect, std::string& error) {
         setsAgree_ = compareVisible_ == visible_;
     }
     return true;
+}
+
+std::optional<glm::vec4> ViewerSession::cutawayPlane() const {
+    if (!frozen_ || !cutaway_) return std::nullopt;
+    // Keeps y <= eye height: the scenes are Y-up (glTF's convention, and the built-in scenes').
+    return glm::vec4(0.0f, -1.0f, 0.0f, static_cast<float>(frozenPose_.position.y));
 }
 
 void ViewerSession::recordFrameTimes(double frameMs, double submitMs, std::optional<double> gpuMs, uint64_t drawCalls,
@@ -342,7 +352,7 @@ void ViewerSession::fillModel(UiModel& m) {
     m.scene.triangles = scene_.triangleCount;
     m.scene.authored = treeInfo(scene_.authored);
     m.scene.rebuilt = treeInfo(scene_.rebuilt);
-    m.pose = rig_.pose();
+    m.pose = viewPose();
     m.orbit = rig_.mode() == NavigationMode::Orbit;
     m.speed = rig_.fly().speed();
     m.fovDeg = fovY_ / kRad;
@@ -357,6 +367,7 @@ void ViewerSession::fillModel(UiModel& m) {
     m.frozen = frozen_;
     m.showFrustum = showFrustum_;
     m.showBounds = bounds_;
+    m.cutaway = cutaway_;
     m.overlay = overlay_;
     m.help = help_;
     m.vsync = vsync_;

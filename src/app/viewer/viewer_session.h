@@ -42,14 +42,23 @@ public:
     [[nodiscard]] const Scene& scene() const { return scene_; }
     [[nodiscard]] const SceneHierarchy& hierarchy() const { return scene_.hierarchy(hierarchyKind_); }
     [[nodiscard]] const VisibleSet& visible() const { return visible_; }
-    [[nodiscard]] CameraPose viewPose() const { return rig_.pose(); }
+    // The camera: a played path's pose exactly as the path has it (roll included), else the rig's.
+    [[nodiscard]] CameraPose viewPose() const { return playedPose_ ? *playedPose_ : rig_.pose(); }
+    // The pose culling uses: the frozen one while frozen, else the camera's.
+    [[nodiscard]] CameraPose cullPose() const { return frozen_ ? frozenPose_ : viewPose(); }
     [[nodiscard]] const Projection& viewProjection() const { return projection_; }
     [[nodiscard]] const Frustum& cullFrustum() const { return frustum_; }
     [[nodiscard]] const std::vector<uint8_t>& verdicts() const { return verdicts_; }
     [[nodiscard]] const CullStats& stats() const { return stats_; }
+    // The second culler of the Compare panel: its spec (empty when off) and this frame's counters.
+    [[nodiscard]] const std::string& compareSpec() const { return compareSpec_; }
+    [[nodiscard]] const CullStats& compareStats() const { return compareStats_; }
     [[nodiscard]] std::string cullerSpec() const { return culler_->spec(); }
     [[nodiscard]] bool showBounds() const { return bounds_; }
     [[nodiscard]] bool showFrustum() const { return showFrustum_ && frozen_; }
+    // The observer's cut-away (frozen only): the world-space plane above which nothing is drawn,
+    // at the culling camera's eye height, so that an observer above sees what culling kept.
+    [[nodiscard]] std::optional<glm::vec4> cutawayPlane() const;
     [[nodiscard]] bool showPanels() const { return panels_; }
     [[nodiscard]] bool showHelp() const { return help_; }
     [[nodiscard]] bool vsync() const { return vsync_; }
@@ -86,8 +95,9 @@ private:
     bool recording_ = false;
     double now_ = 0.0;
     std::optional<PathPlayer> player_;
+    std::optional<CameraPose> playedPose_;  // while a path plays
     bool paused_ = false;
-    bool bounds_ = false, showFrustum_ = false, panels_ = true, help_ = false, vsync_ = true;
+    bool bounds_ = false, showFrustum_ = false, panels_ = true, help_ = false, vsync_ = true, cutaway_ = false;
     OverlayMode overlay_ = OverlayMode::Off;
 
     VisibleSet visible_, compareVisible_;

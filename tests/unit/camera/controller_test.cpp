@@ -214,5 +214,32 @@ TEST(PathPlayer, PlaysPausesAndLoops) {
     EXPECT_NEAR(looping.current().pose.position.x, 0.5, 1e-12);
 }
 
+// --step-path: one keyframe per frame, each exactly as the path has it (roll included), so the
+// viewer culls the poses a headless capture of the path culls.
+TEST(PathPlayer, KeyframePerFrameShowsEveryKeyframeExactly) {
+    CameraPath path;
+    for (int i = 0; i < 3; ++i) {
+        const glm::dquat q = glm::angleAxis(0.3 * i + 0.1, glm::normalize(glm::dvec3(1, 2, 3)));  // rolls
+        path.keys.push_back({0.7 * i, CameraPose{{i * 1.1, 0.2, -i / 3.0}, q}, {}});
+    }
+    PathPlayer once(path, false, PlayClock::KeyframePerFrame);
+    for (size_t i = 0; i < path.keys.size(); ++i) {
+        once.update(123.0);  // the clock's dt is ignored
+        EXPECT_EQ(once.current().pose.position, path.keys[i].pose.position) << i;
+        EXPECT_EQ(once.current().pose.orientation, path.keys[i].pose.orientation) << i;
+        EXPECT_EQ(once.time(), path.keys[i].t) << i;
+        EXPECT_EQ(once.finished(), i + 1 == path.keys.size()) << i;
+    }
+    PathPlayer looping(path, true, PlayClock::KeyframePerFrame);
+    looping.paused = true;
+    looping.update(0.0);  // a paused player still shows the first keyframe
+    looping.update(0.0);
+    EXPECT_EQ(looping.current().pose.position, path.keys[0].pose.position);
+    looping.paused = false;
+    for (int i = 0; i < 4; ++i) looping.update(0.0);
+    EXPECT_FALSE(looping.finished());
+    EXPECT_EQ(looping.current().pose.position, path.keys[1].pose.position);  // 4 steps on from key 0, wrapped
+}
+
 }  // namespace
 }  // namespace vfc

@@ -1,0 +1,28 @@
+#include "app/csv_rows.h"
+
+#include <cinttypes>
+
+namespace vfc {
+
+std::string csvField(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string out = "\"";
+    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+
+void appendPoseCsv(std::string& out, const CameraPose& pose) {
+    const auto& p = pose.position;
+    const auto& q = pose.orientation;
+    appendf(out, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p.x, p.y, p.z, q.x, q.y, q.z, q.w);
+}
+
+void appendCounterCsvHeader(std::string& out) {
+    for (const CullCounterColumn& c : kCullCounterColumns) (out += ',') += c.name;
+}
+
+void appendCounterCsv(std::string& out, const CullStats& s) {
+    for (const CullCounterColumn& c : kCullCounterColumns) appendf(out, ",%" PRIu64, s.*c.field);
+}
+
+}  // namespace vfc

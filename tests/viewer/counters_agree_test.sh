@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# The viewer's, the headless capture's and the bench's per-frame culling counters are the same
+# numbers for the same poses and cullers: what the Stats panel shows is what the files report.
+# The viewer steps through the path one keyframe per frame (--step-path), so all three see the
+# same frusta; temporal cullers (pc, tr) must also agree from their second frame on, which a
+# counter that adds up across frames would break.
+# usage: counters_agree_test.sh VFCVIEW WORK_DIR
+set -euo pipefail
+vfcview=$1 work=$2/counters_agree
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+cullers=("vfc-aabb:pc,mask,tr" "simd-aabb" "vfc-sphere:pc,oct,mask,tr")
+compare="clip-aabb"
+frames=24
+xrun() { xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$@"; }
+
+"$vfcview" gen-path general --scene factory --frames $frames --seed 7 -o path.csv
+culler_args=()
+for c in "${cullers[@]}" "$compare"; do culler_args+=(--culler "$c"); done
+"$vfcview" factory --headless --camera-path path.csv --resolution 640x360 --quiet "${culler_args[@]}" \
+    --timings headless.csv
+echo "compare $compare" > compare.vfcs
+for i in "${!cullers[@]}"; do
+    xrun "$vfcview" factory --resolution 640x360 --no-vsync --camera-path path.csv --step-path --frames $frames \
+        --culler "${cullers[$i]}" --script compare.vfcs --timings "viewer_$i.csv"
+done
+"$vfcview" bench --quick --scenes factory --camera-path path.csv --hierarchy authored --resolution 640x360 \
+    --frame-counters --output bench >/dev/null
+
+/usr/bin/python3 - "$frames" "$compare" "${cullers[@]}" <<'PY'
+import csv, glob, sys
+frames, compare, cullers = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
+counters = ["nodes_visited", "plane_tests", "outside", "inside", "intersecting", "visible_leaves",
+            "visible_triangles", "coherency_hits", "octant_uses", "masked_planes", "tr_early_outs", "exact_tests"]
+pose = ["px", "py", "pz", "qx", "qy", "qz", "qw"]
+
+def table(rows):
+    out = {}
+    for r in rows:
+        key = (r["culler"], int(r["frame"]))
+        assert key not in out, f"two rows for {key}"
+        out[key] = r
+    return out
+
+headless = table(csv.DictReader(open("headless.csv")))
+bench = table(csv.DictReader(open("bench/frame_counters.csv")))
+viewer = {}
+for f in sorted(glob.glob("viewer_*.csv")):
+    for k, r in table(csv.DictReader(open(f))).items():
+        if k[0] == compare and k in viewer:  # every viewer run compares with the same culler
+            assert [r[c] for c in counters] == [viewer[k][c] for c in counters], f"{f}: compare rows differ at {k}"
+        viewer[k] = r
+failures = []
+for culler in cullers + [compare]:
+    for frame in range(frames):
+        k = (culler, frame)
+        for name, t in (("headless", headless), ("viewer", viewer), ("bench", bench)):
+            if k not in t: failures.append(f"{name} has no row for {k}")
+        if any(k not in t for t in (headless, viewer, bench)): continue
+        h, v, b = headless[k], viewer[k], bench[k]
+        if [h[c] for c in pose] != [v[c] for c in pose]:
+            failures.append(f"{k}: viewer pose {[v[c] for c in pose]} != headless {[h[c] for c in pose]}")
+        for c in counters:
+            if not (h[c] == v[c] == b[c]):
+                failures.append(f"{k} {c}: headless {h[c]}, viewer {v[c]}, bench {b[c]}")
+# The path must exercise the temporal counters, or agreeing on them proves little.
+assert any(int(headless[("vfc-aabb:pc,mask,tr", f)]["coherency_hits"]) > 0 for f in range(frames)), "pc never hit"
+if failures:
+    print("\n".join(failures[:40]))
+    sys.exit(f"{len(failures)} disagreements")
+print(f"counters agree: {len(cullers) + 1} cullers x {frames} frames x {len(counters)} counters, viewer = headless = bench")
+PY
