@@ -10,10 +10,25 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # glad 2 loader for GL 4.5 core, generated at build time from Debian's python3-glad (offline:
 # --reproducible uses the packaged gl.xml). No extensions: everything we use is core.
+# Debian's python3-glad belongs to the system interpreter; a python3 found earlier on PATH (pyenv,
+# a virtualenv) may lack it, so the interpreter is checked and Debian's is the fallback.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+find_program(VFC_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(VFC_GLAD_PYTHON "")
+foreach(candidate IN ITEMS ${Python3_EXECUTABLE} ${VFC_SYSTEM_PYTHON3})
+    execute_process(COMMAND ${candidate} -c "import glad" RESULT_VARIABLE glad_rc OUTPUT_QUIET ERROR_QUIET)
+    if(glad_rc EQUAL 0)
+        set(VFC_GLAD_PYTHON ${candidate})
+        break()
+    endif()
+endforeach()
+if(NOT VFC_GLAD_PYTHON)
+    message(FATAL_ERROR "no python3 with the glad module (${Python3_EXECUTABLE}): install python3-glad")
+endif()
 set(VFC_GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 add_custom_command(
     OUTPUT ${VFC_GLAD_DIR}/src/gl.c ${VFC_GLAD_DIR}/include/glad/gl.h
-    COMMAND /usr/bin/python3 -m glad --quiet --api gl:core=4.5 --extensions= --out-path ${VFC_GLAD_DIR}
+    COMMAND ${VFC_GLAD_PYTHON} -m glad --quiet --api gl:core=4.5 --extensions= --out-path ${VFC_GLAD_DIR}
             --reproducible c
     COMMENT "Generating the glad GL 4.5 core loader"
     VERBATIM)
