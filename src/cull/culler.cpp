@@ -15,26 +15,6 @@ CullStats& CullStats::operator+=(const CullStats& o) {
     return *this;
 }
 
-uint64_t VisibleSet::leafCount() const {
-    uint64_t n = 0;
-    for (const auto& r : ranges_) n += r.end - r.begin;
-    return n;
-}
-
-std::vector<uint32_t> VisibleSet::leaves() const {
-    std::vector<uint32_t> out;
-    out.reserve(leafCount());
-    for (const auto& r : ranges_)
-        for (uint32_t l = r.begin; l < r.end; ++l) out.push_back(l);
-    return out;
-}
-
-bool VisibleSet::contains(uint32_t leaf) const {
-    auto it = std::upper_bound(ranges_.begin(), ranges_.end(), leaf,
-                               [](uint32_t v, const LeafRange& r) { return v < r.end; });
-    return it != ranges_.end() && it->begin <= leaf;
-}
-
 void timedCull(Culler& c, const Frustum& f, VisibleSet& out, CullStats* stats) {
     const auto t0 = std::chrono::steady_clock::now();
     c.cull(f, out, stats);

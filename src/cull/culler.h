@@ -6,40 +6,13 @@
 #include "cull/cull_stats.h"
 #include "math/frustum.h"
 #include "scene/cull_hierarchy.h"
+#include "scene/visible_set.h"
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace vfc {
-
-// Visible leaves as sorted, disjoint half-open ranges of leaf ordinals: an INSIDE subtree costs
-// one range, however many leaves it holds.
-struct LeafRange {
-    uint32_t begin, end;
-    friend bool operator==(const LeafRange&, const LeafRange&) = default;
-};
-
-class VisibleSet {
-public:
-    void clear() { ranges_.clear(); }
-    void addRange(uint32_t begin, uint32_t end) {
-        if (!ranges_.empty() && ranges_.back().end == begin) {
-            ranges_.back().end = end;
-        } else {
-            ranges_.push_back({begin, end});
-        }
-    }
-    void addLeaf(uint32_t leaf) { addRange(leaf, leaf + 1); }
-    [[nodiscard]] const std::vector<LeafRange>& ranges() const { return ranges_; }
-    [[nodiscard]] uint64_t leafCount() const;
-    [[nodiscard]] std::vector<uint32_t> leaves() const;  // expanded, ascending
-    [[nodiscard]] bool contains(uint32_t leaf) const;    // binary search
-    friend bool operator==(const VisibleSet&, const VisibleSet&) = default;
-
-private:
-    std::vector<LeafRange> ranges_;
-};
 
 class Culler {
 public:

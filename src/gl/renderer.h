@@ -3,12 +3,12 @@
 // draws the draw items of the given leaves in ascending leaf order, so culling can never change a
 // pixel (an invisible item contributes no fragments, and the order of the others is the same).
 
-#include "cull/culler.h"
 #include "gl/gpu_timer.h"
 #include "gl/scene_gpu.h"
 #include "gl/shader_program.h"
 #include "math/camera_pose.h"
 #include "scene/scene.h"
+#include "scene/visible_set.h"
 
 #include <optional>
 #include <string>
