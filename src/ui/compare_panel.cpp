@@ -1,6 +1,8 @@
 #include "ui/panels.h"
 
 #include "cull/registry.h"
+#include "ui/history_plot.h"
+#include "ui/plot_colours.h"
 
 #include <imgui.h>
 
@@ -20,11 +22,17 @@ void drawComparePanel(const UiModel& m, CommandQueue& out) {
         ImGui::EndCombo();
     }
     if (!m.compareSpec.empty()) {
-        const double a = m.stats.cullMicros, b = m.compareStats.cullMicros;
-        ImGui::Text("%s: %.1f us", m.cullerSpec.c_str(), a);
-        ImGui::Text("%s: %.1f us", m.compareSpec.c_str(), b);
-        // Speedup of the main culler over the second one on this very frame.
-        if (a > 0.0) ImGui::Text("speedup %.2fx", b / a);
+        if (m.cullHistory && m.compareHistory) {
+            // The same window and scale for both, so the curves compare at a glance.
+            const PlotSeries both[] = {{m.cullerSpec.c_str(), m.cullHistory, kCullRgb},
+                                       {m.compareSpec.c_str(), m.compareHistory, kCompareRgb}};
+            for (const PlotSeries& s : both) plotSummary(s, "us");
+            linePlot(m, "compare_cull_us", both, "us", 44.0f);
+            // Speedup of the main culler over the second one, on the mean of the recent window:
+            // one frame's ratio jumps with every scheduling hiccup.
+            const double a = m.cullHistory->mean(), b = m.compareHistory->mean();
+            if (a > 0.0) ImGui::Text("speedup %.2fx (mean)", b / a);
+        }
         if (m.setsAgree)
             ImGui::TextColored(ImVec4(0.4f, 1.0f, 0.4f, 1.0f), "visible sets agree (%llu leaves)",
                                static_cast<unsigned long long>(m.stats.visibleLeaves));

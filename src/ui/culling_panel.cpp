@@ -2,10 +2,12 @@
 
 #include "cull/registry.h"
 #include "cull/vfc_options.h"
+#include "ui/flow_layout.h"
 
 #include <imgui.h>
 
 #include <string>
+#include <utility>
 
 namespace vfc {
 namespace {
@@ -18,6 +20,16 @@ const char* bvKindOf(std::string_view culler) {
     if (culler.find("sphere") != std::string_view::npos) return "sphere";
     if (culler.find("aabb") != std::string_view::npos) return "aabb";
     return "-";
+}
+
+// Checkbox labels that fit a narrow side bar; the full description is the tooltip.
+std::string shortOptionName(std::string_view key) {
+    constexpr std::pair<std::string_view, std::string_view> kShort[] = {
+        {"pc", "plane coherency"}, {"oct", "octant"},           {"mask", "masking"},
+        {"tr", "TR coherency"},    {"np", "n/p precomputed"}};
+    for (const auto& [k, name] : kShort)
+        if (k == key) return std::string(name);
+    return "";
 }
 
 }  // namespace
@@ -49,11 +61,17 @@ void drawCullingPanel(const UiModel& m, CommandQueue& out) {
     }
 
     if (m.allowedOptions == 0) ImGui::TextDisabled("no optimizations for this culler");
+    bool first = true;
     for (const VfcOptionInfo& o : kVfcOptionInfo) {
         if (!(m.allowedOptions & o.bit)) continue;
         bool on = (m.options & o.bit) != 0;
-        const std::string label = std::string(o.key) + "  " + std::string(o.description);
+        const std::string label = std::string(o.key) + " " + shortOptionName(o.key);
+        if (!first) sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                                   ImGui::CalcTextSize(label.c_str()).x);
+        first = false;
         if (ImGui::Checkbox(label.c_str(), &on)) out.push_back(cmd::Option{std::string(o.key), on});
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s: %s", std::string(o.key).c_str(), std::string(o.description).c_str());
     }
 
     ImGui::TextUnformatted("hierarchy:");
@@ -66,7 +84,9 @@ void drawCullingPanel(const UiModel& m, CommandQueue& out) {
     if (ImGui::RadioButton("rebuilt", m.hierarchy == HierarchyKind::Rebuilt))
         out.push_back(cmd::Hierarchy{HierarchyKind::Rebuilt});
     if (!hasRebuilt) ImGui::EndDisabled();
+    ImGui::PushTextWrapPos(0.0f);  // a long spec wraps instead of running under the edge
     ImGui::TextDisabled("spec: %s", m.cullerSpec.c_str());
+    ImGui::PopTextWrapPos();
     ImGui::PopID();
 }
 

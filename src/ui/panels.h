@@ -6,7 +6,11 @@
 
 namespace vfc {
 
-// The side bar holding the collapsible panels below (hidden with the backtick key).
+// The side bar holding the collapsible panels below (hidden with the backtick key). Its width
+// (ImGui units) starts at the default and the user may drag it within the limits; it records
+// itself as "sidebar" in the model's layout.
+inline constexpr float kSidebarDefaultWidth = 320.0f, kSidebarMinWidth = 240.0f;
+inline constexpr float kSidebarMaxFraction = 0.6f;  // of the window's width
 void drawSidebar(const UiModel& m, CommandQueue& out);
 
 void drawCullingPanel(const UiModel& m, CommandQueue& out);

@@ -6,6 +6,14 @@
 
 namespace vfc {
 
+double nearestRankQuantile(std::vector<float>& values, double q) {
+    if (values.empty()) return 0.0;
+    const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(values.size())));
+    const size_t k = std::clamp<size_t>(rank, 1, values.size()) - 1;
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+    return values[k];
+}
+
 void StatsHistory::push(double v) {
     values_[next_] = static_cast<float>(v);
     next_ = (next_ + 1) % values_.size();
@@ -27,12 +35,8 @@ double StatsHistory::mean() const {
 }
 
 double StatsHistory::p95() const {
-    if (count_ == 0) return 0.0;
     auto v = ordered();
-    const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(v.size())));
-    const size_t k = std::clamp<size_t>(rank, 1, v.size()) - 1;
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-    return v[k];
+    return nearestRankQuantile(v, 0.95);
 }
 
 }  // namespace vfc

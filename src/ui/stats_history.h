@@ -7,6 +7,9 @@
 
 namespace vfc {
 
+// The nearest-rank quantile (q in (0, 1]) of `values`, reordering them; 0 when empty.
+[[nodiscard]] double nearestRankQuantile(std::vector<float>& values, double q);
+
 class StatsHistory {
 public:
     explicit StatsHistory(size_t capacity = 240) : values_(capacity, 0.0f) {}

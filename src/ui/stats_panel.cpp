@@ -1,16 +1,17 @@
 #include "ui/panels.h"
 
-#include "ui/plot_with_budgets.h"
+#include "ui/history_plot.h"
+#include "ui/plot_colours.h"
 
 #include <imgui.h>
 
+#include <array>
 #include <cinttypes>
 
 namespace vfc {
 namespace {
 
-constexpr float kFrameScaleMs = 50.0f;   // fixed: 16.7 and 33.3 ms budget lines fit below it
-constexpr float kCullScaleUs = 500.0f;
+constexpr float kFrameBudgetsMs[] = {16.7f, 33.3f};  // 60 and 30 fps
 
 void row(const char* name, uint64_t v) {
     ImGui::TableNextRow();
@@ -20,16 +21,46 @@ void row(const char* name, uint64_t v) {
     ImGui::Text("%" PRIu64, v);
 }
 
+// Where the frame goes: the CPU stages stacked (they add up to the frame time), GPU time as a
+// line over them where timer queries measure it.
+void drawStagePlot(const UiModel& m) {
+    const FrameStageHistories& h = *m.stageHistory;
+    std::array<PlotSeries, kFrameStageCount> layers;
+    for (size_t i = 0; i < kFrameStageCount; ++i) layers[i] = {kFrameStageNames[i], &h.stage[i], kStageRgb[i]};
+    const bool gpu = m.gpuTimerAvailable && h.gpu.size() > 0;
+    const PlotSeries gpuLine{"gpu", &h.gpu, kGpuRgb};
+    ImGui::TextUnformatted("frame stages, stacked (legend: mean ms)");
+    stackedPlot(m, "frame_stages", layers, kFrameRgb, gpu ? std::span(&gpuLine, 1) : std::span<const PlotSeries>{},
+                "ms", 64.0f, kFrameBudgetsMs);
+    ImGui::BeginGroup();
+    plotLegend(layers);
+    ImGui::EndGroup();
+    if (ImGui::IsItemHovered()) {
+        ImGui::BeginTooltip();
+        for (const PlotSeries& l : layers) plotSummary(l, "ms");
+        ImGui::EndTooltip();
+    }
+    if (gpu)
+        plotSummary(gpuLine, "ms");
+    else
+        ImGui::TextDisabled("gpu: unavailable (software GL)");
+}
+
 }  // namespace
 
 void drawStatsPanel(const UiModel& m, CommandQueue&) {
     const CullStats& s = m.stats;
-    ImGui::Text("frame %.2f ms (%.0f fps)  cull %.1f us", m.frameMs, m.frameMs > 0 ? 1000.0 / m.frameMs : 0.0,
-                s.cullMicros);
-    if (m.gpuTimerAvailable && m.gpuMs)
-        ImGui::Text("submit %.2f ms  gpu %.2f ms", m.submitMs, *m.gpuMs);
-    else
-        ImGui::Text("submit %.2f ms  gpu: unavailable (software GL)", m.submitMs);
+    if (m.frameHistory) {
+        const PlotSeries frame{"frame", m.frameHistory, kFrameRgb};
+        plotSummary(frame, "ms");
+        linePlot(m, "frame_ms", std::span(&frame, 1), "ms", 56.0f, kFrameBudgetsMs);
+    }
+    if (m.cullHistory) {
+        const PlotSeries cull{"cull", m.cullHistory, kCullRgb};
+        plotSummary(cull, "us");
+        linePlot(m, "cull_us", std::span(&cull, 1), "us", 44.0f);
+    }
+    if (m.stageHistory) drawStagePlot(m);
     if (ImGui::BeginTable("counters", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
         row("visible leaves", s.visibleLeaves);
         row("visible triangles", s.visibleTriangles);
@@ -47,8 +78,6 @@ void drawStatsPanel(const UiModel& m, CommandQueue&) {
         row("exact tests", s.exactTests);
         ImGui::EndTable();
     }
-    if (m.frameHistory) plotWithBudgets("frame ms", *m.frameHistory, kFrameScaleMs, {16.7f, 33.3f}, "ms");
-    if (m.cullHistory) plotWithBudgets("cull us", *m.cullHistory, kCullScaleUs, {}, "us");
 }
 
 }  // namespace vfc

@@ -6,7 +6,9 @@
 #include "cull/culler.h"
 #include "math/camera_pose.h"
 #include "scene/scene.h"
+#include "ui/frame_stages.h"
 #include "ui/stats_history.h"
+#include "ui/ui_layout.h"
 #include "ui/viewer_command.h"
 
 #include <cstdint>
@@ -43,6 +45,7 @@ struct UiModel {
     bool gpuTimerAvailable = false;
     const StatsHistory* frameHistory = nullptr;  // ms
     const StatsHistory* cullHistory = nullptr;   // us
+    const FrameStageHistories* stageHistory = nullptr;  // ms per stage of the frame
 
     // Compare
     std::string compareSpec;  // empty: off
@@ -66,6 +69,10 @@ struct UiModel {
     bool help = false, vsync = false;
     std::string status;  // last notice (screenshot written, path saved, an error)
     std::vector<KeyBindingInfo> bindings;
+
+    // Where the panels record the screen rectangles of the side bar and the plots while they
+    // draw (the viewer's scene viewport and the layout dump use them); null: not recorded.
+    UiLayout* layout = nullptr;
 };
 
 }  // namespace vfc

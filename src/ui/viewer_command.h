@@ -40,6 +40,7 @@ struct Fov { double degrees; };
 struct Near { double distance; };
 struct Far { double distance; };
 struct Screenshot { std::string file; bool hud; };  // empty file: vfcview-NNNN.png
+struct LayoutDump { std::string file; };           // the frame's UiLayout as text (ui_layout.h)
 struct Flag { ViewFlag flag; std::optional<bool> value; };
 struct Overlay { std::optional<OverlayMode> mode; };  // no value: next mode
 struct FrameModel {};
@@ -52,7 +53,7 @@ struct Quit {};
 using ViewerCommand =
     std::variant<cmd::Culler, cmd::Option, cmd::BvKind, cmd::Hierarchy, cmd::Compare, cmd::Pose, cmd::Move, cmd::Turn,
                  cmd::Key, cmd::RecordStart, cmd::RecordStop, cmd::Play, cmd::SavePath, cmd::Speed, cmd::Fov, cmd::Near,
-                 cmd::Far, cmd::Screenshot, cmd::Flag, cmd::Overlay, cmd::FrameModel, cmd::Home,
+                 cmd::Far, cmd::Screenshot, cmd::LayoutDump, cmd::Flag, cmd::Overlay, cmd::FrameModel, cmd::Home,
                  cmd::ToggleNavigation, cmd::Resize, cmd::Quit>;
 
 using CommandQueue = std::vector<ViewerCommand>;

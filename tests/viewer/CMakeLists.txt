@@ -2,12 +2,15 @@
 # Small windows, few frames.
 add_executable(vfc_image_compare image_compare_tool.cpp)
 target_link_libraries(vfc_image_compare PRIVATE vfc_headless vfc_gl)
+add_executable(vfc_ui_check ui_check_tool.cpp)
+target_link_libraries(vfc_ui_check PRIVATE vfc_headless vfc_gl vfc_ui)
 find_program(VFC_XVFB_RUN xvfb-run)
 if(VFC_XVFB_RUN)
-    foreach(case frames script baseline bad_script_line no_display culling_identical)
+    foreach(case frames script baseline bad_script_line no_display culling_identical plots viewport scene_aspect)
         add_test(NAME viewer_${case}
                  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh ${case} $<TARGET_FILE:vfcview>
-                         $<TARGET_FILE:vfc_image_compare> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+                         $<TARGET_FILE:vfc_image_compare> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
+                         $<TARGET_FILE:vfc_ui_check>)
         set_tests_properties(viewer_${case} PROPERTIES LABELS gl TIMEOUT 300)
         # Under the sanitizers, leak checking is off for the windowed viewer only: Mesa's GLX
         # driver module allocates for the display's lifetime and is unloaded at exit, so its

@@ -1,8 +1,8 @@
 #!/bin/sh
 # Viewer tests under a virtual X server (xvfb-run -a picks a free display; CI has no display).
-# usage: run_viewer_test.sh CASE VFCVIEW COMPARE_TOOL SOURCE_DIR WORK_DIR
+# usage: run_viewer_test.sh CASE VFCVIEW COMPARE_TOOL SOURCE_DIR WORK_DIR UI_CHECK_TOOL
 set -eu
-case_name=$1 vfcview=$2 compare=$3 src=$4 work=$5
+case_name=$1 vfcview=$2 compare=$3 src=$4 work=$5 check=$6
 mkdir -p "$work/$case_name"
 cd "$work/$case_name"
 rm -f ./*.png ./*.csv ./*.vfcs ./*.txt
@@ -63,6 +63,39 @@ culling_identical)
             "$compare" "${p}_$i.png" "none_$i.png" --tolerance 0 --threshold 0
         done
     done
+    ;;
+plots)
+    # The Stats and Compare plots show their curves (a window tall enough for all panels).
+    xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp" \
+        "$vfcview" factory --resolution 800x1000 --script "$src/plots.vfcs" --no-vsync
+    "$check" plots plots.png plots.txt
+    for p in frame_ms cull_us frame_stages compare_cull_us; do
+        grep -q "^plot\.$p " plots.txt || fail "plot $p missing from the layout"
+    done
+    ;;
+viewport)
+    # Nothing drawn under the side bar; the scene viewport is the rest, all of the window with
+    # the panels hidden, and follows a resize. Clear colour: src/gl/renderer.cpp.
+    xrun "$vfcview" factory --resolution $size --script "$src/viewport.vfcs" --no-vsync
+    rect() { awk -v n="$1" '$1 == n { print $2, $3, $4, $5 }' "$2"; }
+    expect() { [ "$(rect "$1" "$2")" = "$3" ] || fail "$2: $1 is '$(rect "$1" "$2")', expected '$3'"; }
+    expect sidebar shown.txt "0 0 320 360"
+    expect scene shown.txt "320 0 320 360"
+    expect scene hidden.txt "0 0 640 360"
+    [ -z "$(rect sidebar hidden.txt)" ] || fail "a side bar in hidden.txt"
+    expect window resized.txt "0 0 800 450"
+    expect sidebar resized.txt "0 0 320 450"
+    expect scene resized.txt "320 0 480 450"
+    "$check" viewport shown.png shown.txt 9eadbf
+    "$check" viewport resized.png resized.txt 9eadbf
+    ;;
+scene_aspect)
+    for panels in on off; do
+        sed "s/@PANELS@/$panels/; s/@PREFIX@/panels_$panels/g" "$src/aspect.vfcs.in" > "panels_$panels.vfcs"
+    done
+    xrun "$vfcview" factory --resolution $size --script panels_on.vfcs --no-vsync
+    xrun "$vfcview" factory --resolution 320x360 --script panels_off.vfcs --no-vsync
+    "$check" scene-equals panels_on.png panels_on.txt panels_off.png
     ;;
 *) fail "unknown case $case_name" ;;
 esac

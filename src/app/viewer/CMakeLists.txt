@@ -5,6 +5,7 @@ add_library(vfc_viewer STATIC
     frame_log.cpp
     key_map.cpp
     line_renderer.cpp
+    scene_viewport.cpp
     screenshot_writer.cpp
     viewer_app.cpp
     viewer_options.cpp

@@ -1,5 +1,6 @@
 #include "app/viewer/viewer_app.h"
 
+#include "app/atomic_file.h"
 #include "app/scene_source.h"
 #include "app/viewer/frame_log.h"
 #include "app/viewer/key_map.h"
@@ -74,6 +75,21 @@ struct PendingShot {
     bool fatal;         // from a script or the command line: a failure ends the run
 };
 
+struct PendingLayout {
+    std::string file, where;
+    bool fatal;
+};
+
+// The frame's layout in framebuffer pixels, origin top left: the panels' rectangles plus the
+// window and the scene viewport (which GL counts from the bottom).
+UiLayout frameLayout(const UiLayout& panels, int fbw, int fbh, const SceneViewport& view) {
+    UiLayout out;
+    out.add({"window", 0, 0, fbw, fbh, std::nullopt});
+    out.add({"scene", view.x, fbh - view.y - view.height, view.width, view.height, std::nullopt});
+    for (const UiRect& r : panels.rects) out.add(r);
+    return out;
+}
+
 }  // namespace
 
 int runViewer(const ViewerOptions& o) {
@@ -111,6 +127,7 @@ int runViewer(const ViewerOptions& o) {
         FrameLog log;
         CommandQueue uiCommands;
         std::vector<PendingShot> shots;
+        std::vector<PendingLayout> layouts;
         std::vector<LineVertex> lineVertices;
         double last = glfwGetTime();
         int frame = 0;
@@ -127,6 +144,20 @@ int runViewer(const ViewerOptions& o) {
             }
             for (auto& s : session.effects.screenshots) shots.push_back({std::move(s), where, fatal});
             session.effects.screenshots.clear();
+            for (auto& f : session.effects.layoutDumps) layouts.push_back({std::move(f), where, fatal});
+            session.effects.layoutDumps.clear();
+        };
+        // A failed output file ends a script's run and is a status line for a key or a panel.
+        auto report = [&](const std::optional<std::string>& e, const std::string& where, bool fatal,
+                          const std::string& done) {
+            if (!e) {
+                session.setStatus(done);
+            } else if (fatal) {
+                rc = fail(where + *e);
+                quit = true;
+            } else {
+                session.setStatus(*e);
+            }
         };
 
         while (!quit && !glfwWindowShouldClose(win)) {
@@ -163,10 +194,14 @@ int runViewer(const ViewerOptions& o) {
                 glfwWaitEventsTimeout(0.1);
                 continue;
             }
-            if (!session.cull(static_cast<double>(fbw) / fbh, error)) session.setStatus(error);
+            const SceneViewport view = session.sceneViewport(fbw, fbh);
+            const double cullStart = glfwGetTime();
+            if (!session.cull(view.aspect(), error)) session.setStatus(error);
+            const double cullMs = (glfwGetTime() - cullStart) * 1000.0;
 
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            glViewport(0, 0, fbw, fbh);
+            // The clear still covers the whole window: the side bar's columns show the clear colour.
+            glViewport(view.x, view.y, view.width, view.height);
             DrawCounters counters;
             const CameraPose pose = session.viewPose();
             renderer.draw(session.hierarchy(), session.visible(), pose, session.viewProjection(), counters);
@@ -185,38 +220,46 @@ int runViewer(const ViewerOptions& o) {
                         continue;
                     }
                     std::string written;
-                    if (auto e = writeScreenshot(it->shot.file, fbw, fbh, written)) {
-                        if (it->fatal) {
-                            rc = fail(it->where + *e);
-                            quit = true;
-                        } else {
-                            session.setStatus(*e);
-                        }
-                    } else {
-                        session.setStatus("screenshot written to " + written);
-                    }
+                    const auto e = writeScreenshot(it->shot.file, fbw, fbh, written);
+                    report(e, it->where, it->fatal, "screenshot written to " + written);
                     it = shots.erase(it);
                 }
             };
             capture(false);
 
+            const double uiStart = glfwGetTime();
             imgui.begin();
             UiModel model;
+            UiLayout panelLayout;
             session.fillModel(model);
             model.gpuTimerAvailable = renderer.gpuTimingAvailable();
+            model.layout = &panelLayout;
             if (session.showPanels()) {
                 drawSidebar(model, uiCommands);
                 drawStatsOverlay(model);
                 if (session.showHelp()) drawHelpOverlay(model, uiCommands);
             }
             imgui.end();
+            const double uiMs = (glfwGetTime() - uiStart) * 1000.0;
+            // The scene viewport follows a dragged side bar from the next frame on.
+            if (const UiRect* bar = panelLayout.find("sidebar")) session.setSidebarWidth(bar->x + bar->w);
             capture(true);
+            for (const PendingLayout& l : layouts) {
+                const std::string text = formatUiLayout(frameLayout(panelLayout, fbw, fbh, view));
+                auto e = prepareOutputFolder(l.file);
+                if (!e) e = writeFileAtomically(l.file, text);
+                report(e, l.where, l.fatal, "layout written to " + l.file);
+            }
+            layouts.clear();
+            const double swapStart = glfwGetTime();
             window->swapBuffers();
+            const double swapMs = (glfwGetTime() - swapStart) * 1000.0;
 
             // Frame time: from this frame's start to after its swap (software GL finishes the frame there).
             const double frameMs = (glfwGetTime() - now) * 1000.0;
-            session.recordFrameTimes(frameMs, counters.submitMs, renderer.gpuMs(false), counters.drawCalls,
-                                     counters.triangles);
+            const std::optional<double> gpuMs = renderer.gpuMs(false);
+            session.recordFrameTimes(frameMs, counters.submitMs, gpuMs, counters.drawCalls, counters.triangles);
+            session.recordStageTimes({frameMs, cullMs, counters.submitMs, uiMs, swapMs, gpuMs});
             if (!o.timings.empty()) log.add(frame, session.cullerSpec(), session.stats(), frameMs, counters.drawCalls);
             ++frame;
         }

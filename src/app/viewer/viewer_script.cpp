@@ -125,6 +125,10 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
         if (n < 1 || n > 2 || (n == 2 && w[2] != "nohud")) return usage("screenshot FILE.png [nohud]");
         step.command = cmd::Screenshot{std::string(w[1]), n == 1};
         step.waitFrames = 1;
+    } else if (name == "ui-layout") {
+        if (n != 1) return usage("ui-layout FILE.txt");
+        // No wait: `ui-layout F` then `screenshot S` describe one and the same frame.
+        step.command = cmd::LayoutDump{std::string(w[1])};
     } else if (name == "overlay") {
         constexpr std::string_view modes[] = {"off", "fps", "timings", "counts"};
         for (int i = 0; i < kOverlayModeCount; ++i)

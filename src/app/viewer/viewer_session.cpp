@@ -235,6 +235,10 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
                 effects.screenshots.push_back(c);
                 return std::nullopt;
             },
+            [&](const cmd::LayoutDump& c) -> std::optional<std::string> {
+                effects.layoutDumps.push_back(c.file);
+                return std::nullopt;
+            },
             [&](const cmd::Flag& c) { return setFlag(c.flag, c.value); },
             [&](const cmd::Overlay& c) -> std::optional<std::string> {
                 overlay_ = c.mode.value_or(static_cast<OverlayMode>((static_cast<int>(overlay_) + 1) % kOverlayModeCount));
@@ -329,6 +333,7 @@ void ViewerSession::fillModel(UiModel& m) {
     m.gpuMs = gpuMs_;
     m.frameHistory = &frameHistory_;
     m.cullHistory = &cullHistory_;
+    m.stageHistory = &stageHistory_;
     m.compareSpec = compareSpec_;
     m.compareStats = compareStats_;
     m.setsAgree = setsAgree_;

@@ -8,7 +8,10 @@
 #include "camera/path_recorder.h"
 #include "cull/culler.h"
 #include "math/frustum.h"
+#include "app/viewer/scene_viewport.h"
 #include "scene/scene.h"
+#include "ui/frame_stages.h"
+#include "ui/panels.h"
 #include "ui/stats_history.h"
 #include "ui/ui_model.h"
 #include "ui/viewer_command.h"
@@ -38,6 +41,16 @@ public:
     bool cull(double aspect, std::string& error);
     void recordFrameTimes(double frameMs, double submitMs, std::optional<double> gpuMs, uint64_t drawCalls,
                           uint64_t triangles);
+    // The frame's time split by stage, for the stacked plot.
+    void recordStageTimes(const FrameTimes& t) { stageHistory_.push(t); }
+
+    // The side bar's width in framebuffer pixels, as the panels last drew it.
+    void setSidebarWidth(int pixels) { sidebarWidth_ = pixels; }
+    // Where the scene is drawn (and what its aspect is): the window less the side bar, or all of
+    // it with the panels hidden.
+    [[nodiscard]] SceneViewport sceneViewport(int fbWidth, int fbHeight) const {
+        return vfc::sceneViewport(fbWidth, fbHeight, panels_ ? sidebarWidth_ : 0);
+    }
 
     [[nodiscard]] const Scene& scene() const { return scene_; }
     [[nodiscard]] const SceneHierarchy& hierarchy() const { return scene_.hierarchy(hierarchyKind_); }
@@ -59,6 +72,7 @@ public:
     // Window effects of the commands applied since the loop last took them.
     struct Effects {
         std::vector<cmd::Screenshot> screenshots;
+        std::vector<std::string> layoutDumps;
         std::optional<cmd::Resize> resize;
         bool vsyncChanged = false, quit = false;
     } effects;
@@ -98,6 +112,9 @@ private:
     std::optional<double> gpuMs_;
     uint64_t drawCalls_ = 0, triangles_ = 0;
     StatsHistory frameHistory_, cullHistory_, compareHistory_;
+    FrameStageHistories stageHistory_;
+    // Until the panels have drawn once, the default width (at one framebuffer pixel per unit).
+    int sidebarWidth_ = static_cast<int>(kSidebarDefaultWidth);
     std::string status_;
     std::vector<KeyBindingInfo> bindings_;
 };
