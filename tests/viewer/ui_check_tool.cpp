@@ -76,15 +76,15 @@ int checkPlots(const Image& shot, const vfc::UiLayout& layout) {
         }
         const double covered = static_cast<double>(columns) / r.w;
         const int spread = bottom - top, minSpread = std::max(3, r.h / 10);
-        std::printf("%s: curve in %.0f%% of %d columns, rows %d..%d of %d\n", r.name.c_str(), 100.0 * covered, r.w,
-                    top, bottom, r.h);
+        std::printf("%s: curve in %.0f%% of %d columns, rows %d..%d of %d\n", r.name.c_str(), 100.0 * covered, r.w, top,
+                    bottom, r.h);
         if (covered < kMinCurveColumns) {
             std::fprintf(stderr, "%s: the curve covers %.0f%% of the plot's columns, expected >= %.0f%%\n",
                          r.name.c_str(), 100.0 * covered, 100.0 * kMinCurveColumns);
             ++failures;
         } else if (spread < minSpread) {
-            std::fprintf(stderr, "%s: the curve spans %d rows, expected >= %d (a flat line)\n", r.name.c_str(),
-                         spread, minSpread);
+            std::fprintf(stderr, "%s: the curve spans %d rows, expected >= %d (a flat line)\n", r.name.c_str(), spread,
+                         minSpread);
             ++failures;
         }
     }
@@ -109,8 +109,10 @@ int checkViewport(const Image& shot, const vfc::UiLayout& layout, uint32_t clear
     const double sceneClear = static_cast<double>(clearInside) / (static_cast<double>(scene->w) * scene->h);
     std::printf("outside the scene: %llu drawn pixels; inside: %.1f%% clear colour\n",
                 static_cast<unsigned long long>(drawnOutside), 100.0 * sceneClear);
-    if (drawnOutside) return std::fprintf(stderr, "%llu pixels drawn outside the scene viewport\n",
-                                          static_cast<unsigned long long>(drawnOutside)), 1;
+    if (drawnOutside)
+        return std::fprintf(stderr, "%llu pixels drawn outside the scene viewport\n",
+                            static_cast<unsigned long long>(drawnOutside)),
+               1;
     if (sceneClear > 0.5) return std::fprintf(stderr, "the scene viewport is mostly empty\n"), 1;
     return 0;
 }

@@ -29,7 +29,9 @@ TEST(NextPlotScale, StartsAboveThePeakWithHeadroom) {
     EXPECT_LE(14.0 / nextPlotScale(0.0, 14.0), 1.0 / kPlotHeadroom);
 }
 
-TEST(NextPlotScale, GrowsAtOnce) { EXPECT_DOUBLE_EQ(nextPlotScale(20.0, 17.0), 30.0); }
+TEST(NextPlotScale, GrowsAtOnce) {
+    EXPECT_DOUBLE_EQ(nextPlotScale(20.0, 17.0), 30.0);
+}
 
 TEST(NextPlotScale, DoesNotJumpBackForAPeakJustBelowAStep) {
     // 30 was chosen for a peak of 17; the peak dropping to 15.5 (19.4 with headroom, which would
