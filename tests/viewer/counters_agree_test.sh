@@ -18,7 +18,8 @@ culler_args=()
 for c in "${cullers[@]}" "$compare"; do culler_args+=(--culler "$c"); done
 "$vfcview" factory --headless --camera-path path.csv --resolution 640x360 --quiet "${culler_args[@]}" \
     --timings headless.csv
-echo "compare $compare" > compare.vfcs
+# Panels off: the scene then has the whole window, the aspect the headless capture renders at.
+printf 'panels off\ncompare %s\n' "$compare" > compare.vfcs
 for i in "${!cullers[@]}"; do
     xrun "$vfcview" factory --resolution 640x360 --no-vsync --camera-path path.csv --step-path --frames $frames \
         --culler "${cullers[$i]}" --script compare.vfcs --timings "viewer_$i.csv"
