@@ -93,7 +93,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     }
     const Scene& scene = givenScene ? *givenScene : loaded;
     const SceneHierarchy& h = scene.hierarchy(o.hierarchy);
-    const std::vector<CaptureView> views = captureViews(o, path, defaultViewpoint(scene, o.hierarchy));
+    const std::vector<CaptureView> views = captureViews(o, path, defaultViewpoint(scene, o.hierarchy, static_cast<double>(o.width) / o.height));
 
     ctx.width = o.width;
     ctx.height = o.height;

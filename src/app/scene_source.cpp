@@ -1,6 +1,7 @@
 #include "app/scene_source.h"
 
 #include "app/fnv_hash.h"
+#include "camera/frame_bounds.h"
 
 #if defined(VFC_HAVE_SCENE_LOADER)
 #include "scene/scene_loader.h"
@@ -8,8 +9,6 @@
 #include "scene/builtin_scenes.h"
 #endif
 
-#include <algorithm>
-#include <cmath>
 
 namespace vfc {
 
@@ -27,20 +26,18 @@ std::optional<std::string> loadCliScene(std::string_view nameOrPath, Scene& out,
 #endif
 }
 
-Viewpoint defaultViewpoint(const Scene& scene, HierarchyKind kind) {
+Viewpoint defaultViewpoint(const Scene& scene, HierarchyKind kind, double aspect) {
     if (!scene.viewpoints.empty()) return scene.viewpoints.front();
     Viewpoint v;
     v.name = "fitted";
     const CullHierarchy& h = scene.hierarchy(kind).bvh;
-    if (h.nodeCount() == 0) return v;
-    const Sphere& s = h.sphere[0];
-    const double r = std::max(1e-3, static_cast<double>(s.radius));
+    if (h.nodeCount() == 0 || h.aabb[0].empty() || !isFinite(h.aabb[0])) return v;
     const glm::dvec3 dir = glm::normalize(glm::dvec3(-1.0, -0.7, -1.0));  // looking down into the scene
-    const double dist = r / std::sin(v.fovY * 0.5) * 1.05;
-    v.pose.position = glm::dvec3(s.center) - dir * dist;
-    v.pose.orientation = glm::quatLookAtRH(dir, glm::dvec3(0, 1, 0));
-    v.nearDist = std::max(1e-3, (dist - r) * 0.5);
-    v.farDist = dist + 2.0 * r;
+    const FramedView f = frameBounds(glm::dvec3(h.aabb[0].min), glm::dvec3(h.aabb[0].max),
+                                     glm::quatLookAtRH(dir, glm::dvec3(0, 1, 0)), v.fovY, aspect);
+    v.pose = f.pose;
+    v.nearDist = f.nearDist;
+    v.farDist = f.farDist;
     return v;
 }
 

@@ -16,8 +16,10 @@ namespace vfc {
                                                       std::vector<std::string>& warnings);
 
 // Where to look from when no camera path is given: the scene's first viewpoint, or (a scene
-// without cameras) a view of the whole root bounding box from above one corner.
-[[nodiscard]] Viewpoint defaultViewpoint(const Scene& scene, HierarchyKind kind);
+// without cameras) the whole model framed from above one corner for a view of `aspect`
+// (width / height): the sphere around the root bounding box inside both the vertical and the
+// horizontal field of view, looking at its centre, near/far from its size (what F does).
+[[nodiscard]] Viewpoint defaultViewpoint(const Scene& scene, HierarchyKind kind, double aspect);
 
 // FNV-1a of the scene's vertex and index data (the summary's scene hash).
 [[nodiscard]] uint64_t sceneGeometryHash(const Scene& scene);

@@ -5,10 +5,11 @@ set(vfc_gl_test_env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.
 add_executable(vfc_render_tests
     capture_test.cpp
     context_render_test.cpp
+    default_view_test.cpp
     frame_writer_test.cpp
     render_helpers.cpp
     test_scene.cpp)
-target_link_libraries(vfc_render_tests PRIVATE vfc_headless vfc_gl vfc_scene GTest::gtest_main)
+target_link_libraries(vfc_render_tests PRIVATE vfc_headless vfc_export vfc_gl vfc_scene GTest::gtest_main)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(vfc_render_tests PRIVATE nlohmann_json::nlohmann_json)
 gtest_discover_tests(vfc_render_tests DISCOVERY_TIMEOUT 60

@@ -2,7 +2,10 @@
 
 #include "scene/hierarchy_builder.h"
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <utility>
 
 namespace vfc::test {
 namespace {
@@ -19,6 +22,15 @@ void appendCube(Scene& s) {
         for (int k = 0; k < 4; ++k) s.vertices.push_back({0.5f * (n + sx[k] * u + sy[k] * v), n, uvs[k]});
         for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) s.indices.push_back(base + i);
     }
+}
+
+// The corners of that cube placed by `m`.
+std::vector<glm::vec3> cubeCorners(const glm::mat4& m) {
+    std::vector<glm::vec3> points;
+    for (int k = 0; k < 8; ++k)
+        points.push_back(
+            glm::vec3(m * glm::vec4((k & 1) ? 0.5f : -0.5f, (k & 2) ? 0.5f : -0.5f, (k & 4) ? 0.5f : -0.5f, 1.0f)));
+    return points;
 }
 
 }  // namespace
@@ -38,11 +50,7 @@ Scene makeCubeGridScene(int columns, int rows) {
         const auto item = static_cast<uint32_t>(s.drawItems.size());
         s.transforms.push_back(m);
         s.drawItems.push_back({0, 36, 0, material, static_cast<uint32_t>(s.transforms.size() - 1)});
-        std::vector<glm::vec3> points;
-        for (int k = 0; k < 8; ++k)
-            points.push_back(glm::vec3(m * glm::vec4((k & 1) ? 0.5f : -0.5f, (k & 2) ? 0.5f : -0.5f,
-                                                     (k & 4) ? 0.5f : -0.5f, 1.0f)));
-        b.addLeaf(parent, points, 12, item);
+        b.addLeaf(parent, cubeCorners(m), 12, item);
     };
     addItem(glm::scale(glm::translate(glm::mat4(1.0f), {0, -0.55f, 0}), {columns * 2.0f + 2, 0.1f, rows * 2.0f + 2}), 0,
             root);
@@ -74,6 +82,34 @@ Scene makeCubeGridScene(int columns, int rows) {
     vp.nearDist = 0.1;
     vp.farDist = 100.0;
     s.viewpoints.push_back(vp);
+    return s;
+}
+
+Scene makeOffCentrePartScene(float scale) {
+    Scene s;
+    s.name = "off-centre-part";
+    s.source = "test:off-centre-part";
+    appendCube(s);
+    s.materials.push_back({"steel", glm::vec4(0.8f, 0.3f, 0.2f, 1.0f), -1});
+    const float toUnits = scale / 0.01f;
+    glm::mat4 node = glm::translate(glm::mat4(1.0f), glm::vec3(7000, -2500, 4000) * toUnits);
+    node = glm::rotate(node, -glm::half_pi<float>(), glm::vec3(1, 0, 0));
+    node = glm::scale(node, glm::vec3(scale));
+    HierarchyBuilder b;
+    const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
+    // In millimetres, the part's own frame: the bar along x, the block at its +x end.
+    for (const auto& [at, size] : {std::pair{glm::vec3(2000, 0, 0), glm::vec3(4000, 200, 200)},
+                                   std::pair{glm::vec3(3800, 0, 150), glm::vec3(400, 600, 400)}}) {
+        const glm::mat4 m = glm::scale(glm::translate(node, at), size);
+        s.transforms.push_back(m);
+        const auto item = static_cast<uint32_t>(s.drawItems.size());
+        s.drawItems.push_back({0, 36, 0, 0, static_cast<uint32_t>(s.transforms.size() - 1)});
+        b.addLeaf(root, cubeCorners(m), 12, item);
+    }
+    s.authored.bvh = b.build();
+    s.authored.leafDrawBegin = {0, 1, 2};
+    s.authored.leafDrawItems = {0, 1};
+    s.triangleCount = 24;
     return s;
 }
 

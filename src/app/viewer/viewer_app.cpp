@@ -68,6 +68,13 @@ public:
     }
 };
 
+// Width / height of the window's framebuffer (1 while it has no size, e.g. minimized).
+double framebufferAspect(GLFWwindow* w) {
+    int fbw = 0, fbh = 0;
+    glfwGetFramebufferSize(w, &fbw, &fbh);
+    return fbw > 0 && fbh > 0 ? static_cast<double>(fbw) / fbh : 1.0;
+}
+
 struct PendingShot {
     cmd::Screenshot shot;
     std::string where;  // script location, for error messages
@@ -97,7 +104,7 @@ int runViewer(const ViewerOptions& o) {
     GLFWwindow* win = window->window();
 
     ViewerSession session;
-    if (!session.init(std::move(scene), o, error)) return fail(error);
+    if (!session.init(std::move(scene), o, framebufferAspect(win), error)) return fail(error);
     Renderer renderer;
     if (!renderer.init(session.scene(), error)) return fail(error);
     LineRenderer lines;

@@ -40,20 +40,12 @@ SceneInfo::Tree treeInfo(const SceneHierarchy& h) {
 
 }  // namespace
 
-bool ViewerSession::init(Scene scene, const ViewerOptions& o, std::string& error) {
+bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std::string& error) {
     scene_ = std::move(scene);
     hierarchyKind_ = o.hierarchy;
     vsync_ = o.vsync;
     bindings_ = keyBindingHelp();
-    const Viewpoint vp = defaultViewpoint(scene_, hierarchyKind_);
-    fovY_ = vp.fovY;
-    near_ = vp.nearDist;
-    far_ = vp.farDist;
-    rig_.setHome(vp.pose);
-    rig_.setPose(vp.pose);
-    // Fly speed from the scene's size, as framing (F) would set it.
-    const CullHierarchy& h = hierarchy().bvh;
-    if (h.nodeCount() > 0) rig_.fly().setSpeed(std::max(1e-3, 2.0 * static_cast<double>(h.sphere[0].radius)) / 10.0);
+    goToDefaultView(aspect);
     if (!o.cameraPath.empty()) {
         CameraPath path;
         if (auto e = readCameraPath(o.cameraPath, path)) {
@@ -67,6 +59,22 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, std::string& error
         return false;
     }
     return true;
+}
+
+void ViewerSession::goToDefaultView(double aspect) {
+    const Viewpoint vp = defaultViewpoint(scene_, hierarchyKind_, aspect);
+    fovY_ = vp.fovY;
+    near_ = vp.nearDist;
+    far_ = vp.farDist;
+    rig_.setHome(vp.pose);
+    rig_.setPose(vp.pose);
+    const CullHierarchy& h = hierarchy().bvh;
+    if (h.nodeCount() == 0 || h.aabb[0].empty() || !isFinite(h.aabb[0])) return;
+    // Orbiting (Tab) turns about the model's centre, and the fly speed comes from its size, as
+    // framing (F) would set them.
+    const glm::dvec3 lo(h.aabb[0].min), hi(h.aabb[0].max);
+    rig_.orbit().setPose(vp.pose, glm::length(0.5 * (lo + hi) - vp.pose.position));
+    rig_.fly().setSpeed(std::max(glm::length(hi - lo), 1e-3) / 10.0);
 }
 
 std::optional<std::string> ViewerSession::setCuller(const std::string& spec) {

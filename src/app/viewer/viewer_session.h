@@ -24,8 +24,9 @@ struct ViewerOptions;
 
 class ViewerSession {
 public:
-    // Takes the scene; sets up the camera at the scene's default viewpoint and the culler.
-    bool init(Scene scene, const ViewerOptions& o, std::string& error);
+    // Takes the scene; sets up the camera at the scene's default viewpoint (framed for a view of
+    // `aspect`, width / height) and the culler.
+    bool init(Scene scene, const ViewerOptions& o, double aspect, std::string& error);
 
     // Applies one command. Commands for the window (screenshots, resize, vsync, quit) are left
     // in `effects` for the loop. Returns an error line for a command that cannot be carried out.
@@ -68,6 +69,7 @@ private:
     std::optional<std::string> setCompare(const std::string& spec);
     std::optional<std::string> setFlag(ViewFlag f, std::optional<bool> value);
     void rebind();
+    void goToDefaultView(double aspect);
     void applyPose(const glm::dvec3& position, double yaw, double pitch);
 
     Scene scene_;

@@ -1,0 +1,111 @@
+// Where a scene without cameras opens: the whole model framed, looking at its centre, for every
+// window shape. Checked on the viewpoint itself (its frustum holds the model's bounding sphere)
+// and on frames the headless capture renders of an imported glTF part modelled far from the
+// origin under a translated, rotated and scaled node, tiny, CAD-sized and huge.
+#include "app/glb_export.h"
+#include "app/headless_capture.h"
+#include "app/scene_source.h"
+#include "gl/image_file.h"
+#include "math/frustum.h"
+#include "test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace vfc::test {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr double kAspects[] = {0.4, 1.0, 16.0 / 9.0, 3.0};
+constexpr float kScales[] = {1e-5f, 0.01f, 100.0f};  // a 40 um part, a 40 unit one, a 400 km one
+
+TEST(DefaultViewpoint, HoldsTheModelsBoundingSphereAtEveryAspect) {
+    for (const float scale : kScales) {
+        const Scene scene = makeOffCentrePartScene(scale);
+        const CullHierarchy& h = scene.authored.bvh;
+        const glm::dvec3 lo(h.aabb[0].min), hi(h.aabb[0].max);
+        const glm::dvec3 centre = 0.5 * (lo + hi);
+        const double radius = 0.5 * glm::length(hi - lo);
+        for (const double aspect : kAspects) {
+            SCOPED_TRACE("scale " + std::to_string(scale) + ", aspect " + std::to_string(aspect));
+            const Viewpoint vp = defaultViewpoint(scene, HierarchyKind::Authored, aspect);
+            const Projection proj = Projection::perspective(vp.fovY, aspect, vp.nearDist, vp.farDist);
+            Frustum f;
+            ASSERT_EQ(makeFrustum(vp.pose, proj, h.coordinateBound, f), std::nullopt);
+            // Every plane (the four sides, near and far) has the whole sphere on its inner side.
+            for (int k = 0; k < kPlaneCount; ++k) {
+                const glm::dvec4& pl = f.exactPlanes[k];
+                const double signedDistance = (glm::dot(glm::dvec3(pl), centre) + pl.w) / glm::length(glm::dvec3(pl));
+                EXPECT_LT(signedDistance, -radius) << "plane " << k;
+            }
+            // Looking at the centre: it lies on the view axis.
+            const glm::dvec3 toCentre = glm::normalize(centre - vp.pose.position);
+            EXPECT_NEAR(glm::length(glm::cross(vp.pose.forward(), toCentre)), 0.0, 1e-9);
+            EXPECT_GT(glm::dot(vp.pose.forward(), toCentre), 0.0);
+        }
+    }
+}
+
+// The bounding box of the pixels that are not the renderer's clear colour.
+struct PixelBox {
+    int minX = 1 << 30, minY = 1 << 30, maxX = -1, maxY = -1;
+    [[nodiscard]] bool empty() const { return maxX < 0; }
+};
+
+PixelBox modelPixels(const Image& img) {
+    PixelBox b;
+    const uint8_t background[3] = {158, 173, 191};  // Renderer's glClearColor(0.62, 0.68, 0.75)
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const uint8_t* p = &img.rgba[4 * (static_cast<size_t>(y) * img.width + x)];
+            int diff = 0;
+            for (int c = 0; c < 3; ++c) diff += std::abs(int(p[c]) - int(background[c]));
+            if (diff <= 6) continue;
+            b.minX = std::min(b.minX, x), b.maxX = std::max(b.maxX, x);
+            b.minY = std::min(b.minY, y), b.maxY = std::max(b.maxY, y);
+        }
+    return b;
+}
+
+TEST(DefaultViewpoint, ImportedOffCentrePartIsWhollyInTheFrameAndCentred) {
+    const fs::path dir = fs::temp_directory_path() / ("vfc-default-view-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    for (const float scale : kScales) {
+        const fs::path model = dir / ("part-" + std::to_string(scale) + ".glb");
+        std::ofstream(model, std::ios::binary) << sceneToGlb(makeOffCentrePartScene(scale));
+        for (const auto& [w, h] : {std::pair{120, 240}, std::pair{200, 200}, std::pair{320, 180}}) {
+            SCOPED_TRACE("scale " + std::to_string(scale) + ", " + std::to_string(w) + "x" + std::to_string(h));
+            HeadlessOptions o;
+            o.scene = model.string();  // imported as any .glb: no camera, so the default viewpoint
+            o.backend = HeadlessBackend::OsMesa;
+            o.width = w;
+            o.height = h;
+            o.warmup = 0;
+            o.quiet = true;
+            o.output = (dir / "frame.png").string();
+            ASSERT_EQ(runHeadlessCapture(o), 0);
+            std::string error;
+            const auto img = readPng(o.output, error);
+            ASSERT_TRUE(img) << error;
+            const PixelBox b = modelPixels(*img);
+            ASSERT_FALSE(b.empty()) << "the model is not in the frame";
+            // Not cut by the image border...
+            EXPECT_GT(b.minX, 0);
+            EXPECT_GT(b.minY, 0);
+            EXPECT_LT(b.maxX, w - 1);
+            EXPECT_LT(b.maxY, h - 1);
+            // ... roughly centred, and large enough to be seen.
+            EXPECT_NEAR(0.5 * (b.minX + b.maxX), 0.5 * w, 0.12 * w);
+            EXPECT_NEAR(0.5 * (b.minY + b.maxY), 0.5 * h, 0.12 * h);
+            EXPECT_GT(std::max(double(b.maxX - b.minX) / w, double(b.maxY - b.minY) / h), 0.3);
+        }
+    }
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vfc::test
