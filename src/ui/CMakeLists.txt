@@ -5,6 +5,7 @@ add_library(vfc_ui STATIC
     compare_panel.cpp
     culling_panel.cpp
     help_overlay.cpp
+    load_notice.cpp
     plot_with_budgets.cpp
     scene_panel.cpp
     sidebar.cpp

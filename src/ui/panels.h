@@ -15,6 +15,13 @@ void drawComparePanel(const UiModel& m, CommandQueue& out);
 void drawScenePanel(const UiModel& m, CommandQueue& out);
 void drawCameraPanel(const UiModel& m, CommandQueue& out);
 
+// While a scene is opened in the background: "loading FILE... (s)" and a moving bar (the Scene
+// panel and the load notice share it).
+void drawLoadProgress(const UiModel& m);
+void drawLoadError(const UiModel& m);  // the last failed open, wrapped, in red
+// Over the scene, even with the panels hidden: the load in progress, or a failed open.
+void drawLoadNotice(const UiModel& m);
+
 // F1: every key binding. F2: the stats overlay in its current mode.
 void drawHelpOverlay(const UiModel& m, CommandQueue& out);
 void drawStatsOverlay(const UiModel& m);

@@ -65,6 +65,9 @@ struct UiModel {
     OverlayMode overlay = OverlayMode::Off;
     bool help = false, vsync = false;
     std::string status;  // last notice (screenshot written, path saved, an error)
+    std::string loadingFile;    // a scene being opened in the background; empty: none
+    double loadingSeconds = 0.0;
+    std::string loadError;      // a recent failed open ("FILE: reason"); empty: none
     std::vector<KeyBindingInfo> bindings;
 };
 

@@ -46,6 +46,7 @@ struct FrameModel {};
 struct Home {};
 struct ToggleNavigation {};
 struct Resize { int width, height; };
+struct Open { std::string file; };                // a .gltf/.glb path or built-in name, loaded in the background
 struct Quit {};
 }  // namespace cmd
 
@@ -53,7 +54,7 @@ using ViewerCommand =
     std::variant<cmd::Culler, cmd::Option, cmd::BvKind, cmd::Hierarchy, cmd::Compare, cmd::Pose, cmd::Move, cmd::Turn,
                  cmd::Key, cmd::RecordStart, cmd::RecordStop, cmd::Play, cmd::SavePath, cmd::Speed, cmd::Fov, cmd::Near,
                  cmd::Far, cmd::Screenshot, cmd::Flag, cmd::Overlay, cmd::FrameModel, cmd::Home,
-                 cmd::ToggleNavigation, cmd::Resize, cmd::Quit>;
+                 cmd::ToggleNavigation, cmd::Resize, cmd::Open, cmd::Quit>;
 
 using CommandQueue = std::vector<ViewerCommand>;
 

@@ -5,6 +5,7 @@ add_library(vfc_viewer STATIC
     frame_log.cpp
     key_map.cpp
     line_renderer.cpp
+    scene_load_job.cpp
     screenshot_writer.cpp
     viewer_app.cpp
     viewer_options.cpp
@@ -13,4 +14,5 @@ add_library(vfc_viewer STATIC
     window_input.cpp)
 target_include_directories(vfc_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(glfw3 3.3 CONFIG REQUIRED)
-target_link_libraries(vfc_viewer PUBLIC vfc_ui vfc_headless vfc_gl vfc_camera vfc_cull vfc_atomic_file PRIVATE vfc_imgui glfw)
+find_package(Threads REQUIRED)  # scene_load_job.cpp loads on a background thread
+target_link_libraries(vfc_viewer PUBLIC vfc_ui vfc_headless vfc_gl vfc_camera vfc_cull vfc_atomic_file PRIVATE vfc_imgui glfw Threads::Threads)

@@ -68,6 +68,8 @@ public:
     }
 };
 
+std::string windowTitle(const Scene& s) { return "vfcview - " + s.name; }
+
 // Width / height of the window's framebuffer (1 while it has no size, e.g. minimized).
 double framebufferAspect(GLFWwindow* w) {
     int fbw = 0, fbh = 0;
@@ -99,7 +101,7 @@ int runViewer(const ViewerOptions& o) {
     for (const auto& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
 
     std::string error;
-    auto window = GlfwWindowContext::create(o.width, o.height, "vfcview - " + scene.name, !o.hidden, error);
+    auto window = GlfwWindowContext::create(o.width, o.height, windowTitle(scene), !o.hidden, error);
     if (!window) return fail(error);
     GLFWwindow* win = window->window();
 
@@ -135,6 +137,32 @@ int runViewer(const ViewerOptions& o) {
             for (auto& s : session.effects.screenshots) shots.push_back({std::move(s), where, fatal});
             session.effects.screenshots.clear();
         };
+        // A finished background load: the new scene goes to the GPU and replaces the old one, or
+        // the failure is reported (one line on stderr, the panel and the load notice) and the old
+        // scene stays. A failed open is no script error: the run goes on (exit code 0).
+        auto finishLoad = [&](SceneLoadResult r) {
+            for (const auto& w : r.warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
+            auto refuse = [&](const std::string& why) {
+                std::fprintf(stderr, "vfcview: %s (the current scene is kept)\n", why.c_str());
+                session.loadFailed(why);
+            };
+            if (r.error) return refuse(*r.error);
+            const double aspect = framebufferAspect(win);
+            Scene old = session.replaceScene(std::move(r.scene), aspect);
+            if (!renderer.init(session.scene(), error)) {
+                // The scene was validated off-thread, so only the GL upload itself failed.
+                const std::string why = r.file + ": " + error;
+                (void)session.replaceScene(std::move(old), aspect);
+                if (!renderer.init(session.scene(), error)) {
+                    rc = fail(error);
+                    quit = true;
+                }
+                return refuse(why);
+            }
+            glfwSetWindowTitle(win, windowTitle(session.scene()).c_str());
+            std::fprintf(stderr, "vfcview: opened %s (%llu triangles) in %.2f s\n", r.file.c_str(),
+                         static_cast<unsigned long long>(session.scene().triangleCount), r.seconds);
+        };
 
         while (!quit && !glfwWindowShouldClose(win)) {
             glfwPollEvents();
@@ -142,8 +170,11 @@ int runViewer(const ViewerOptions& o) {
             const double dt = now - last;
             last = now;
 
-            // Commands: the script's, then keys, then what the panels asked for last frame.
-            const auto due = script.nextFrame();
+            if (auto loaded = session.takeFinishedLoad()) finishLoad(std::move(*loaded));
+            if (quit) break;
+            // Commands: the script's, then keys, then dropped files, then what the panels asked
+            // for last frame.
+            const auto due = script.nextFrame(session.loading());
             for (const ScriptStep* s : due) {
                 run(*s->command, script.where(*s), true);
                 if (quit) break;
@@ -152,6 +183,8 @@ int runViewer(const ViewerOptions& o) {
             const ImGuiIO& io = ImGui::GetIO();
             for (const auto& k : input.takeKeyPresses(io.WantCaptureKeyboard))
                 if (const KeyBinding* b = bindingForKey(k.key, k.ctrl); b && b->command) run(*b->command, "", false);
+            // A drop is the Scene panel's Open (only the first of several files: one load at a time).
+            if (const auto dropped = input.takeDroppedFiles(); !dropped.empty()) run(cmd::Open{dropped.front()}, "", false);
             for (const auto& c : uiCommands) run(c, "", false);
             uiCommands.clear();
             if (session.effects.resize) {
@@ -216,6 +249,7 @@ int runViewer(const ViewerOptions& o) {
                 drawStatsOverlay(model);
                 if (session.showHelp()) drawHelpOverlay(model, uiCommands);
             }
+            drawLoadNotice(model);
             imgui.end();
             capture(true);
             window->swapBuffers();

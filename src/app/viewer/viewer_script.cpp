@@ -138,6 +138,15 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
         int width = 0, height = 0;
         if (n != 1 || !parseResolution(w[1], width, height)) return usage("resize WxH");
         step.command = cmd::Resize{width, height};
+    } else if (name == "open") {
+        // The rest of the line, so that a path may contain spaces.
+        const size_t at = text.find("open") + 4;
+        const size_t begin = text.find_first_not_of(" \t", at), end = text.find_last_not_of(" \t\r");
+        if (n < 1 || begin == std::string_view::npos) return usage("open FILE.gltf|FILE.glb|BUILTIN");
+        step.command = cmd::Open{std::string(text.substr(begin, end + 1 - begin))};
+    } else if (name == "wait-load") {
+        if (n != 0) return usage("wait-load");
+        step.waitForLoad = true;
     } else if (name == "quit") {
         step.command = cmd::Quit{};
     } else {
@@ -148,7 +157,7 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
             }
         if (!step.command) return "unknown command '" + std::string(name) + "'";
     }
-    if (step.command || step.waitFrames) out.push_back(std::move(step));
+    if (step.command || step.waitFrames || step.waitForLoad) out.push_back(std::move(step));
     return std::nullopt;
 }
 
@@ -165,14 +174,23 @@ std::optional<std::string> readScript(const std::string& path, std::vector<Scrip
     return std::nullopt;
 }
 
-std::vector<const ScriptStep*> ScriptRunner::nextFrame() {
+std::vector<const ScriptStep*> ScriptRunner::nextFrame(bool loading) {
     std::vector<const ScriptStep*> out;
     if (wait_ > 0) {
         --wait_;
         if (wait_ > 0) return out;
     }
+    if (waitingForLoad_) {
+        if (loading) return out;
+        waitingForLoad_ = false;
+    }
     while (next_ < steps_.size()) {
         const ScriptStep& s = steps_[next_++];
+        // Checked from the next frame on: an `open` just before it is applied after this call.
+        if (s.waitForLoad) {
+            waitingForLoad_ = true;
+            break;
+        }
         if (s.command) out.push_back(&s);
         if (s.waitFrames > 0) {
             // This frame is the first of the wait.

@@ -17,6 +17,7 @@ struct ScriptStep {
     int line = 0;                         // 1-based line in the script; 0: from the command line
     std::optional<ViewerCommand> command;  // none: only wait
     int waitFrames = 0;                   // frames to render after the command
+    bool waitForLoad = false;             // `wait-load`: from the next frame, hold until no scene is loading
 };
 
 // Parses one line (without its newline). No steps for a blank or comment line. Error: one line
@@ -33,9 +34,10 @@ public:
     ScriptRunner() = default;
     ScriptRunner(std::string name, std::vector<ScriptStep> steps) : name_(std::move(name)), steps_(std::move(steps)) {}
 
-    // The commands to apply before the frame about to be rendered; call once per frame.
-    [[nodiscard]] std::vector<const ScriptStep*> nextFrame();
-    [[nodiscard]] bool finished() const { return next_ >= steps_.size() && wait_ == 0; }
+    // The commands to apply before the frame about to be rendered; call once per frame with
+    // whether a scene is still loading (`wait-load` holds the script while it is).
+    [[nodiscard]] std::vector<const ScriptStep*> nextFrame(bool loading = false);
+    [[nodiscard]] bool finished() const { return next_ >= steps_.size() && wait_ == 0 && !waitingForLoad_; }
     [[nodiscard]] bool active() const { return !steps_.empty(); }
     // "FILE:LINE: " for messages about a step's command (empty name: the command line).
     [[nodiscard]] std::string where(const ScriptStep& s) const;
@@ -45,6 +47,7 @@ private:
     std::vector<ScriptStep> steps_;
     size_t next_ = 0;
     int wait_ = 0;
+    bool waitingForLoad_ = false;
 };
 
 }  // namespace vfc

@@ -15,6 +15,7 @@ namespace vfc {
 namespace {
 
 constexpr double kRad = std::numbers::pi / 180.0;
+constexpr double kLoadErrorSeconds = 10.0;  // how long a failed open stays on screen
 
 template <class... F>
 struct Overloaded : F... {
@@ -112,6 +113,28 @@ std::optional<std::string> ViewerSession::setCompare(const std::string& spec) {
 void ViewerSession::rebind() {
     if (auto e = setCuller(specOf(cullerName_, options_))) status_ = *e;
     if (compare_) (void)setCompare(compareSpec_);
+}
+
+Scene ViewerSession::replaceScene(Scene scene, double aspect) {
+    std::swap(scene_, scene);
+    // The path, recording and frozen view were in the old scene's coordinates.
+    player_.reset();
+    recording_ = frozen_ = false;
+    visible_ = compareVisible_ = VisibleSet{};
+    verdicts_.clear();
+    stats_ = compareStats_ = CullStats{};
+    frameHistory_.clear();
+    rebind();
+    goToDefaultView(aspect);
+    loadError_.clear();
+    status_ = "opened " + scene_.source;
+    return scene;
+}
+
+void ViewerSession::loadFailed(const std::string& error) {
+    loadError_ = error;
+    loadErrorAt_ = now_;
+    status_ = error;
 }
 
 void ViewerSession::applyPose(const glm::dvec3& position, double yaw, double pitch) {
@@ -269,6 +292,13 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
                 effects.resize = c;
                 return std::nullopt;
             },
+            [&](const cmd::Open& c) -> std::optional<std::string> {
+                if (!loadJob_.start(c.file))
+                    return "cannot open " + c.file + ": still loading " + loadJob_.file() + " (one file at a time)";
+                loadError_.clear();
+                status_ = "loading " + c.file;
+                return std::nullopt;
+            },
             [&](const cmd::Quit&) -> std::optional<std::string> {
                 effects.quit = true;
                 return std::nullopt;
@@ -369,6 +399,9 @@ void ViewerSession::fillModel(UiModel& m) {
     m.help = help_;
     m.vsync = vsync_;
     m.status = status_;
+    m.loadingFile = loadJob_.running() ? loadJob_.file() : "";
+    m.loadingSeconds = loadJob_.elapsedSeconds();
+    m.loadError = now_ - loadErrorAt_ < kLoadErrorSeconds ? loadError_ : "";
     m.bindings = bindings_;
 }
 

@@ -5,6 +5,7 @@
 // input and commands, asks it to cull, and draws what it says.
 
 #include "camera/camera_rig.h"
+#include "app/viewer/scene_load_job.h"
 #include "camera/path_recorder.h"
 #include "cull/culler.h"
 #include "math/frustum.h"
@@ -37,6 +38,15 @@ public:
     // Culls the view for a framebuffer of `aspect` (width / height). False with `error` set when
     // the view is degenerate (e.g. near >= far).
     bool cull(double aspect, std::string& error);
+    // Opening a scene (`open`, a drop, the Scene panel) loads it in the background; the loop
+    // takes the finished load and either swaps it in (replaceScene, after which it uploads the
+    // new scene) or reports its failure (loadFailed), keeping the scene it has.
+    [[nodiscard]] bool loading() const { return loadJob_.running(); }
+    [[nodiscard]] std::optional<SceneLoadResult> takeFinishedLoad() { return loadJob_.takeFinished(); }
+    // Shows `scene` from its default viewpoint framed for `aspect`, with new cullers (no temporal
+    // caches), no frozen view, path or recording, cleared histories. Returns the old scene.
+    Scene replaceScene(Scene scene, double aspect);
+    void loadFailed(const std::string& error);
     void recordFrameTimes(double frameMs, double submitMs, std::optional<double> gpuMs, uint64_t drawCalls,
                           uint64_t triangles);
 
@@ -101,6 +111,9 @@ private:
     uint64_t drawCalls_ = 0, triangles_ = 0;
     StatsHistory frameHistory_, cullHistory_, compareHistory_;
     std::string status_;
+    SceneLoadJob loadJob_;
+    std::string loadError_;  // the last failed open, shown for a while (loadErrorAt_, seconds)
+    double loadErrorAt_ = 0.0;
     std::vector<KeyBindingInfo> bindings_;
 };
 

@@ -9,6 +9,9 @@ WindowInput::WindowInput(GLFWwindow* w) : window_(w) {
     glfwSetWindowUserPointer(w, this);
     glfwSetKeyCallback(w, onKey);
     glfwSetScrollCallback(w, onScroll);
+    // ImGui's GLFW backend (installed after us, chaining to our key and scroll callbacks) has no
+    // drop callback; should one be there already, it still gets the drop.
+    previousDrop_ = glfwSetDropCallback(w, onDrop);
     glfwGetCursorPos(w, &lastX_, &lastY_);
 }
 
@@ -21,6 +24,18 @@ void WindowInput::onKey(GLFWwindow* w, int key, int, int action, int mods) {
 
 void WindowInput::onScroll(GLFWwindow* w, double, double dy) {
     static_cast<WindowInput*>(glfwGetWindowUserPointer(w))->wheel_ += dy;
+}
+
+void WindowInput::onDrop(GLFWwindow* w, int count, const char** paths) {
+    auto* self = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+    if (self->previousDrop_) self->previousDrop_(w, count, paths);
+    for (int i = 0; i < count; ++i) self->drops_.emplace_back(paths[i]);
+}
+
+std::vector<std::string> WindowInput::takeDroppedFiles() {
+    std::vector<std::string> out;
+    out.swap(drops_);
+    return out;
 }
 
 void WindowInput::releaseMouse() {

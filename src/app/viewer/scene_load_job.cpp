@@ -1,0 +1,45 @@
+#include "app/viewer/scene_load_job.h"
+
+#include "app/scene_source.h"
+#include "gl/scene_gpu.h"
+
+namespace vfc {
+namespace {
+
+SceneLoadResult load(const std::string& file) {
+    const auto t0 = std::chrono::steady_clock::now();
+    SceneLoadResult r;
+    r.file = file;
+    r.error = loadCliScene(file, r.scene, r.warnings);
+    // Checked here, off the main thread, so that the upload there can hardly fail and a bad file
+    // never replaces the scene being shown.
+    if (!r.error)
+        if (const std::string e = validateSceneGeometry(r.scene); !e.empty()) r.error = file + ": " + e;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace
+
+SceneLoadJob::~SceneLoadJob() {
+    if (result_.valid()) result_.wait();
+}
+
+bool SceneLoadJob::start(const std::string& file) {
+    if (running()) return false;
+    file_ = file;
+    started_ = std::chrono::steady_clock::now();
+    result_ = std::async(std::launch::async, load, file);
+    return true;
+}
+
+double SceneLoadJob::elapsedSeconds() const {
+    return running() ? std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() : 0.0;
+}
+
+std::optional<SceneLoadResult> SceneLoadJob::takeFinished() {
+    if (!running() || result_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
+    return result_.get();
+}
+
+}  // namespace vfc
