@@ -93,7 +93,8 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     }
     const Scene& scene = givenScene ? *givenScene : loaded;
     const SceneHierarchy& h = scene.hierarchy(o.hierarchy);
-    const std::vector<CaptureView> views = captureViews(o, path, defaultViewpoint(scene, o.hierarchy, static_cast<double>(o.width) / o.height));
+    const double aspect = static_cast<double>(o.width) / o.height;
+    const std::vector<CaptureView> views = captureViews(o, path, defaultViewpoint(scene, o.hierarchy, aspect));
 
     ctx.width = o.width;
     ctx.height = o.height;

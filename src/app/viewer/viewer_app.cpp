@@ -184,7 +184,9 @@ int runViewer(const ViewerOptions& o) {
             for (const auto& k : input.takeKeyPresses(io.WantCaptureKeyboard))
                 if (const KeyBinding* b = bindingForKey(k.key, k.ctrl); b && b->command) run(*b->command, "", false);
             // A drop is the Scene panel's Open (only the first of several files: one load at a time).
-            if (const auto dropped = input.takeDroppedFiles(); !dropped.empty()) run(cmd::Open{dropped.front()}, "", false);
+            // (A real drop cannot be simulated under Xvfb; the script's `open` tests this path.)
+            if (const auto dropped = input.takeDroppedFiles(); !dropped.empty())
+                run(cmd::Open{dropped.front()}, "", false);
             for (const auto& c : uiCommands) run(c, "", false);
             uiCommands.clear();
             if (session.effects.resize) {

@@ -21,7 +21,8 @@ std::string_view viewerUsage() {
   --frames       exit after N frames; with --screenshot, the last frame (panels included) is
                  written to FILE.png first
   --script       run a command script, one command per line (README "Viewer script commands");
-                 the viewer exits at its end. An error names the line (exit 2).
+                 the viewer exits at its end. An error names the line (exit 2). `open FILE`
+                 loads another scene as dropping it on the window or the Scene panel does.
   --timings      CSV, one row per frame: culler, cull us, frame ms, leaves, triangles
   --no-vsync     do not wait for the display's refresh (V toggles it)
   --hidden       do not show the window (rendering and screenshots still work)

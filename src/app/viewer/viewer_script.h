@@ -2,7 +2,8 @@
 // Command scripts (`--script FILE`, README "Viewer script commands"): one command per line, `#`
 // starts a comment. Commands run in order at the start of a frame; `frames N` lets N frames
 // render before the next line runs, and `screenshot` captures the frame its preceding commands
-// produced (so it also lets one frame render). The viewer exits when the script ends.
+// produced (so it also lets one frame render), `wait-load` holds the script while a scene opened
+// with `open` is loading. The viewer exits when the script ends.
 
 #include "ui/viewer_command.h"
 
@@ -17,7 +18,7 @@ struct ScriptStep {
     int line = 0;                         // 1-based line in the script; 0: from the command line
     std::optional<ViewerCommand> command;  // none: only wait
     int waitFrames = 0;                   // frames to render after the command
-    bool waitForLoad = false;             // `wait-load`: from the next frame, hold until no scene is loading
+    bool waitForLoad = false;  // `wait-load`: from the next frame, hold until no scene is loading
 };
 
 // Parses one line (without its newline). No steps for a blank or comment line. Error: one line
@@ -37,7 +38,9 @@ public:
     // The commands to apply before the frame about to be rendered; call once per frame with
     // whether a scene is still loading (`wait-load` holds the script while it is).
     [[nodiscard]] std::vector<const ScriptStep*> nextFrame(bool loading = false);
-    [[nodiscard]] bool finished() const { return next_ >= steps_.size() && wait_ == 0 && !waitingForLoad_; }
+    [[nodiscard]] bool finished() const {
+        return next_ >= steps_.size() && wait_ == 0 && !waitingForLoad_;
+    }
     [[nodiscard]] bool active() const { return !steps_.empty(); }
     // "FILE:LINE: " for messages about a step's command (empty name: the command line).
     [[nodiscard]] std::string where(const ScriptStep& s) const;
