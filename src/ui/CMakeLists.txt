@@ -9,6 +9,7 @@ add_library(vfc_ui STATIC
     help_overlay.cpp
     history_plot.cpp
     layout_recorder.cpp
+    load_notice.cpp
     plot_scale.cpp
     scene_panel.cpp
     sidebar.cpp

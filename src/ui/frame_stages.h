@@ -32,6 +32,10 @@ struct FrameStageHistories {
     std::array<StatsHistory, kFrameStageCount> stage;
     StatsHistory gpu;  // empty without timer queries
     void push(const FrameTimes& t);
+    void clear() {
+        for (StatsHistory& h : stage) h.clear();
+        gpu.clear();
+    }
 };
 
 }  // namespace vfc

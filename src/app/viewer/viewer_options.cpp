@@ -23,7 +23,8 @@ std::string_view viewerUsage() {
   --frames       exit after N frames; with --screenshot, the last frame (panels included) is
                  written to FILE.png first
   --script       run a command script, one command per line (README "Viewer script commands");
-                 the viewer exits at its end. An error names the line (exit 2).
+                 the viewer exits at its end. An error names the line (exit 2). `open FILE`
+                 loads another scene as dropping it on the window or the Scene panel does.
   --timings      CSV, one row per frame: culler, culling pose, cull us, frame and submit ms,
                  draw calls, and every culling counter (the headless --timings column names)
   --no-vsync     do not wait for the display's refresh (V toggles it)

@@ -15,6 +15,7 @@ namespace vfc {
 namespace {
 
 constexpr double kRad = std::numbers::pi / 180.0;
+constexpr double kLoadErrorSeconds = 10.0;  // how long a failed open stays on screen
 
 template <class... F>
 struct Overloaded : F... {
@@ -40,20 +41,12 @@ SceneInfo::Tree treeInfo(const SceneHierarchy& h) {
 
 }  // namespace
 
-bool ViewerSession::init(Scene scene, const ViewerOptions& o, std::string& error) {
+bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std::string& error) {
     scene_ = std::move(scene);
     hierarchyKind_ = o.hierarchy;
     vsync_ = o.vsync;
     bindings_ = keyBindingHelp();
-    const Viewpoint vp = defaultViewpoint(scene_, hierarchyKind_);
-    fovY_ = vp.fovY;
-    near_ = vp.nearDist;
-    far_ = vp.farDist;
-    rig_.setHome(vp.pose);
-    rig_.setPose(vp.pose);
-    // Fly speed from the scene's size, as framing (F) would set it.
-    const CullHierarchy& h = hierarchy().bvh;
-    if (h.nodeCount() > 0) rig_.fly().setSpeed(std::max(1e-3, 2.0 * static_cast<double>(h.sphere[0].radius)) / 10.0);
+    goToDefaultView(aspect);
     if (!o.cameraPath.empty()) {
         CameraPath path;
         if (auto e = readCameraPath(o.cameraPath, path)) {
@@ -67,6 +60,22 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, std::string& error
         return false;
     }
     return true;
+}
+
+void ViewerSession::goToDefaultView(double aspect) {
+    const Viewpoint vp = defaultViewpoint(scene_, hierarchyKind_, aspect);
+    fovY_ = vp.fovY;
+    near_ = vp.nearDist;
+    far_ = vp.farDist;
+    rig_.setHome(vp.pose);
+    rig_.setPose(vp.pose);
+    const CullHierarchy& h = hierarchy().bvh;
+    if (h.nodeCount() == 0 || h.aabb[0].empty() || !isFinite(h.aabb[0])) return;
+    // Orbiting (Tab) turns about the model's centre, and the fly speed comes from its size, as
+    // framing (F) would set them.
+    const glm::dvec3 lo(h.aabb[0].min), hi(h.aabb[0].max);
+    rig_.orbit().setPose(vp.pose, glm::length(0.5 * (lo + hi) - vp.pose.position));
+    rig_.fly().setSpeed(std::max(glm::length(hi - lo), 1e-3) / 10.0);
 }
 
 std::optional<std::string> ViewerSession::setCuller(const std::string& spec) {
@@ -104,6 +113,30 @@ std::optional<std::string> ViewerSession::setCompare(const std::string& spec) {
 void ViewerSession::rebind() {
     if (auto e = setCuller(specOf(cullerName_, options_))) status_ = *e;
     if (compare_) (void)setCompare(compareSpec_);
+}
+
+Scene ViewerSession::replaceScene(Scene scene, double aspect) {
+    std::swap(scene_, scene);
+    // The path, recording and frozen view were in the old scene's coordinates.
+    player_.reset();
+    playedPose_.reset();
+    recording_ = frozen_ = false;
+    visible_ = compareVisible_ = VisibleSet{};
+    verdicts_.clear();
+    stats_ = compareStats_ = CullStats{};
+    frameHistory_.clear();
+    stageHistory_.clear();
+    rebind();
+    goToDefaultView(aspect);
+    loadError_.clear();
+    status_ = "opened " + scene_.source;
+    return scene;
+}
+
+void ViewerSession::loadFailed(const std::string& error) {
+    loadError_ = error;
+    loadErrorAt_ = now_;
+    status_ = error;
 }
 
 void ViewerSession::applyPose(const glm::dvec3& position, double yaw, double pitch) {
@@ -266,6 +299,13 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
                 effects.resize = c;
                 return std::nullopt;
             },
+            [&](const cmd::Open& c) -> std::optional<std::string> {
+                if (!loadJob_.start(c.file))
+                    return "cannot open " + c.file + ": still loading " + loadJob_.file() + " (one file at a time)";
+                loadError_.clear();
+                status_ = "loading " + c.file;
+                return std::nullopt;
+            },
             [&](const cmd::Quit&) -> std::optional<std::string> {
                 effects.quit = true;
                 return std::nullopt;
@@ -377,6 +417,9 @@ void ViewerSession::fillModel(UiModel& m) {
     m.help = help_;
     m.vsync = vsync_;
     m.status = status_;
+    m.loadingFile = loadJob_.running() ? loadJob_.file() : "";
+    m.loadingSeconds = loadJob_.elapsedSeconds();
+    m.loadError = now_ - loadErrorAt_ < kLoadErrorSeconds ? loadError_ : "";
     m.bindings = bindings_;
 }
 

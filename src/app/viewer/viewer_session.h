@@ -5,6 +5,7 @@
 // input and commands, asks it to cull, and draws what it says.
 
 #include "camera/camera_rig.h"
+#include "app/viewer/scene_load_job.h"
 #include "camera/path_recorder.h"
 #include "cull/culler.h"
 #include "math/frustum.h"
@@ -27,8 +28,9 @@ struct ViewerOptions;
 
 class ViewerSession {
 public:
-    // Takes the scene; sets up the camera at the scene's default viewpoint and the culler.
-    bool init(Scene scene, const ViewerOptions& o, std::string& error);
+    // Takes the scene; sets up the camera at the scene's default viewpoint (framed for a view of
+    // `aspect`, width / height) and the culler.
+    bool init(Scene scene, const ViewerOptions& o, double aspect, std::string& error);
 
     // Applies one command. Commands for the window (screenshots, resize, vsync, quit) are left
     // in `effects` for the loop. Returns an error line for a command that cannot be carried out.
@@ -39,6 +41,15 @@ public:
     // Culls the view for a framebuffer of `aspect` (width / height). False with `error` set when
     // the view is degenerate (e.g. near >= far).
     bool cull(double aspect, std::string& error);
+    // Opening a scene (`open`, a drop, the Scene panel) loads it in the background; the loop
+    // takes the finished load and either swaps it in (replaceScene, after which it uploads the
+    // new scene) or reports its failure (loadFailed), keeping the scene it has.
+    [[nodiscard]] bool loading() const { return loadJob_.running(); }
+    [[nodiscard]] std::optional<SceneLoadResult> takeFinishedLoad() { return loadJob_.takeFinished(); }
+    // Shows `scene` from its default viewpoint framed for `aspect`, with new cullers (no temporal
+    // caches), no frozen view, path or recording, cleared histories. Returns the old scene.
+    Scene replaceScene(Scene scene, double aspect);
+    void loadFailed(const std::string& error);
     void recordFrameTimes(double frameMs, double submitMs, std::optional<double> gpuMs, uint64_t drawCalls,
                           uint64_t triangles);
     // The frame's time split by stage, for the stacked plot.
@@ -91,6 +102,7 @@ private:
     std::optional<std::string> setCompare(const std::string& spec);
     std::optional<std::string> setFlag(ViewFlag f, std::optional<bool> value);
     void rebind();
+    void goToDefaultView(double aspect);
     void applyPose(const glm::dvec3& position, double yaw, double pitch);
 
     Scene scene_;
@@ -126,6 +138,9 @@ private:
     // Until the panels have drawn once, the default width (at one framebuffer pixel per unit).
     int sidebarWidth_ = static_cast<int>(kSidebarDefaultWidth);
     std::string status_;
+    SceneLoadJob loadJob_;
+    std::string loadError_;  // the last failed open, shown for a while (loadErrorAt_, seconds)
+    double loadErrorAt_ = 0.0;
     std::vector<KeyBindingInfo> bindings_;
 };
 
