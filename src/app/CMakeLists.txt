@@ -32,14 +32,7 @@ target_include_directories(vfc_headless PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_camera vfc_atomic_file PRIVATE vfc_ui nlohmann_json::nlohmann_json)
 target_compile_definitions(vfc_headless PRIVATE
     VFC_VERSION="${PROJECT_VERSION}" VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}" VFC_GIT_REVISION="${VFC_GIT_REVISION}")
-# Scene sources as far as they are built: the loader (glTF + built-ins), else built-ins only.
-if(TARGET vfc_gltf)
-    target_link_libraries(vfc_headless PRIVATE vfc_gltf)
-    target_compile_definitions(vfc_headless PRIVATE VFC_HAVE_SCENE_LOADER)
-elseif(TARGET vfc_builtin)
-    target_link_libraries(vfc_headless PRIVATE vfc_builtin)
-    target_compile_definitions(vfc_headless PRIVATE VFC_HAVE_BUILTIN_SCENES)
-endif()
+target_link_libraries(vfc_headless PRIVATE vfc_scene_loader)
 
 # The export subcommands (export-bounds, export-gltf). No GL: a library so tests call them.
 add_library(vfc_export STATIC
@@ -51,10 +44,7 @@ add_library(vfc_export STATIC
     json_writer.cpp)
 target_include_directories(vfc_export PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vfc_export PUBLIC vfc_scene vfc_atomic_file PRIVATE vfc_builtin)
-if(TARGET vfc_gltf)
-    target_link_libraries(vfc_export PRIVATE vfc_gltf)
-    target_compile_definitions(vfc_export PRIVATE VFC_HAVE_SCENE_LOADER)
-endif()
+target_link_libraries(vfc_export PRIVATE vfc_scene_loader)
 
 add_executable(vfcview
     main.cpp

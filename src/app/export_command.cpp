@@ -1,10 +1,7 @@
 #include "app/export_command.h"
 
 #include "app/atomic_file.h"
-#include "scene/builtin_scenes.h"
-#if defined(VFC_HAVE_SCENE_LOADER)
-#include "scene/scene_loader.h"
-#endif
+#include "scene/loader/scene_loader.h"
 
 #include <charconv>
 #include <cstdio>
@@ -53,19 +50,12 @@ std::optional<std::string> parse(std::span<const std::string_view> args, ExportR
 }
 
 std::optional<std::string> load(const ExportRequest& r, Scene& scene) {
-#if defined(VFC_HAVE_SCENE_LOADER)
     std::vector<std::string> warnings;
     SceneLoadOptions options;
     options.seed = r.seed;
     if (auto error = loadScene(r.scene, options, scene, warnings)) return error;
     for (const std::string& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
     return std::nullopt;
-#else
-    if (makeBuiltinScene(r.scene, r.seed, scene)) return std::nullopt;
-    std::string names;
-    for (const std::string_view n : builtinSceneNames()) names += (names.empty() ? "" : ", ") + std::string(n);
-    return "unknown scene '" + r.scene + "' (built-in scenes: " + names + ")";
-#endif
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "app/fnv_hash.h"
 #include "app/output_template.h"
 #include "app/scene_source.h"
+#include "camera/default_viewpoint.h"
 #include "camera/path_io.h"
 #include "camera/path_sampling.h"
 #include "scene/builtin_scenes.h"

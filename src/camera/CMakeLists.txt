@@ -3,6 +3,7 @@
 add_library(vfc_camera STATIC
     camera_path.cpp
     camera_rig.cpp
+    default_viewpoint.cpp
     fly_controller.cpp
     frame_bounds.cpp
     generate_general.cpp
@@ -20,4 +21,4 @@ add_library(vfc_camera STATIC
     path_sampling.cpp
     path_text.cpp)
 target_include_directories(vfc_camera PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vfc_camera PUBLIC vfc_math)
+target_link_libraries(vfc_camera PUBLIC vfc_math vfc_scene)

@@ -5,6 +5,7 @@
 #include "app/glb_export.h"
 #include "app/headless_capture.h"
 #include "app/scene_source.h"
+#include "camera/default_viewpoint.h"
 #include "gl/image_file.h"
 #include "math/frustum.h"
 #include "test_scene.h"

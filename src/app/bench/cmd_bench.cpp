@@ -3,10 +3,11 @@
 #include "app/bench/bench_plan.h"
 #include "app/bench/bench_report.h"
 #include "app/bench/bench_runner.h"
+#include "camera/default_viewpoint.h"
 #include "camera/path_generator.h"
 #include "camera/path_io.h"
 #include "camera/path_sampling.h"
-#include "scene/scene_loader.h"
+#include "scene/loader/scene_loader.h"
 
 #include <chrono>
 #include <cstdio>
@@ -60,14 +61,10 @@ Projection benchProjection(const Aabb& bounds) {
     return Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, std::max(100.0, 2.0 * diagonal));
 }
 
-// What a headless capture of `scene` at `aspect` renders a camera path with: the scene's first
-// viewpoint's fov and clip distances (a scene without viewpoints gets the bench's own).
-Projection captureProjection(const Scene& scene, double aspect) {
-    if (scene.viewpoints.empty()) {
-        const Projection p = benchProjection(scene.hierarchy(HierarchyKind::Rebuilt).bvh.aabb[0]);
-        return Projection::perspective(p.fovY(), aspect, p.nearDist, p.farDist);
-    }
-    const Viewpoint& vp = scene.viewpoints.front();
+// What a headless capture of `scene` at `aspect` renders a camera path with: the default
+// viewpoint's fov and clip distances.
+Projection captureProjection(const Scene& scene, HierarchyKind kind, double aspect) {
+    const Viewpoint vp = defaultViewpoint(scene, kind, aspect);
     return Projection::perspective(vp.fovY, aspect, vp.nearDist, vp.farDist);
 }
 
@@ -99,7 +96,7 @@ int runBench(std::span<const std::string_view> args) {
     ctx.seed = o.seed;
     ctx.quick = o.quick;
     ctx.projection = o.cameraPath.empty() ? "60° vertical fov, 16:9, near 0.1, far 2 × scene diagonal (≥ 100)"
-                                          : "the capture's: the scene's first viewpoint's fov and near/far, aspect " +
+                                          : "the capture's: the scene's default view's fov and near/far, aspect " +
                                                 std::to_string(o.width) + "x" + std::to_string(o.height);
     ctx.frameCounters = o.frameCounters;
     const std::vector<std::string> specs = benchSpecs();
@@ -112,7 +109,7 @@ int runBench(std::span<const std::string_view> args) {
         const CullHierarchy& h = scene.hierarchy(o.cameraPath.empty() ? HierarchyKind::Rebuilt : o.hierarchy).bvh;
         if (h.nodeCount() == 0) return fail(sceneName + ": scene has no nodes to cull");
         const double aspect = o.cameraPath.empty() ? 16.0 / 9.0 : static_cast<double>(o.width) / o.height;
-        const Projection proj = o.cameraPath.empty() ? benchProjection(h.aabb[0]) : captureProjection(scene, aspect);
+        const Projection proj = o.cameraPath.empty() ? benchProjection(h.aabb[0]) : captureProjection(scene, o.hierarchy, aspect);
         std::vector<std::pair<std::string, CameraPath>> paths;
         if (!o.cameraPath.empty()) {
             paths.push_back({std::filesystem::path(o.cameraPath).filename().string(), givenPath});

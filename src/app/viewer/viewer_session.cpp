@@ -4,6 +4,7 @@
 #include "app/scene_source.h"
 #include "app/viewer/key_map.h"
 #include "app/viewer/viewer_options.h"
+#include "camera/default_viewpoint.h"
 #include "camera/orientation.h"
 #include "camera/path_io.h"
 #include "cull/registry.h"

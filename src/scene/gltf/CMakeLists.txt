@@ -1,5 +1,4 @@
-# glTF 2.0 import (Debian's tinygltf, checked by our own validation) and the scene loader that
-# dispatches between built-in scenes and files.
+# glTF 2.0 import (Debian's tinygltf, checked by our own validation).
 add_library(vfc_gltf STATIC
     accessor_view.cpp
     bvh_builder.cpp
@@ -12,8 +11,7 @@ add_library(vfc_gltf STATIC
     model_validation.cpp
     node_transform.cpp
     scene_assembly.cpp
-    scene_loader.cpp
     triangle_chunks.cpp)
 target_include_directories(vfc_gltf PUBLIC ${PROJECT_SOURCE_DIR}/src)
-# vfc_builtin provides makeBuiltinScene() for loadScene(); tinygltf stays private to this library.
-target_link_libraries(vfc_gltf PUBLIC vfc_scene PRIVATE vfc_tinygltf vfc_builtin)
+# tinygltf stays private to this library.
+target_link_libraries(vfc_gltf PUBLIC vfc_scene PRIVATE vfc_tinygltf)

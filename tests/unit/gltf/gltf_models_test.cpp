@@ -4,7 +4,7 @@
 #include "gltf_test_support.h"
 
 #include "scene/gltf/gltf_importer.h"
-#include "scene/scene_loader.h"
+#include "scene/loader/scene_loader.h"
 
 namespace vfc {
 namespace {

@@ -19,7 +19,7 @@
 #include "gltf_test_support.h"
 
 #include "app/export_command.h"
-#include "scene/scene_loader.h"
+#include "scene/loader/scene_loader.h"
 
 #include <algorithm>
 #include <cmath>

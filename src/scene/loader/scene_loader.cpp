@@ -1,4 +1,4 @@
-#include "scene/scene_loader.h"
+#include "scene/loader/scene_loader.h"
 
 #include "scene/builtin_scenes.h"
 #include "scene/gltf/gltf_importer.h"

@@ -1,6 +1,6 @@
 #pragma once
 // One entry point for every scene source: a built-in name or a .gltf/.glb path.
-// Implemented in src/scene/gltf/ (it links both the importer and the built-in scenes).
+// Its own library (vfc_scene_loader), over the importer and the built-in generators.
 
 #include "scene/scene.h"
 
