@@ -1,6 +1,6 @@
 #pragma once
 // `vfcview export-bounds`: every node of a scene's culling hierarchy with its world-space AABB,
-// sphere and OBB, as JSON (format in README.md, "Export formats").
+// sphere and OBB, as JSON (format in docs/formats.md, "Bounds").
 
 #include "scene/scene.h"
 

@@ -2,7 +2,7 @@
 // Camera path files. Errors come back as one line "FILE:LINE: reason" (or "FILE: reason"), never
 // as exceptions.
 //
-// CSV (README "Camera path format"): header `t,px,py,pz,qx,qy,qz,qw` or
+// CSV (docs/formats.md "Camera paths"): header `t,px,py,pz,qx,qy,qz,qw` or
 // `t,px,py,pz,qx,qy,qz,qw,fov_y`, then one keyframe per line; t in seconds, the camera-to-world
 // pose in the glTF camera convention (looks down -Z, +Y up), fov_y the full vertical field of
 // view in DEGREES (an empty fov_y cell: that keyframe does not set one).

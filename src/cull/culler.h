@@ -1,6 +1,6 @@
 #pragma once
 // The swappable culler: one virtual call per view per frame, a hierarchy in, a visible set out.
-// Never a virtual call per node (architecture.md). A culler owns its per-scene state (hot data
+// Never a virtual call per node (docs/architecture.md). A culler owns its per-scene state (hot data
 // laid out for its test, temporal caches); bind() builds it, invalidate() drops the caches.
 
 #include "cull/cull_stats.h"

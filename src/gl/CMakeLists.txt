@@ -1,7 +1,7 @@
 # OpenGL layer: contexts (GLFW window | OSMesa | EGL), the loader, shaders, the scene renderer,
 # readback and image files. GL is called only through glad's function pointers, loaded from the
 # current context's get-proc-address: libGL and libOSMesa in one binary bind direct calls to the
-# wrong library (toolchain.md), so nothing here links libGL.
+# wrong library (docs/toolchain.md), so nothing here links libGL.
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(glfw3 3.3 CONFIG REQUIRED)

@@ -24,7 +24,7 @@ void forgetGlFunctions(const void* owner);
 // GL_VENDOR, GL_RENDERER and GL_VERSION of the current context.
 struct GlInfo {
     std::string vendor, renderer, version;
-    // llvmpipe / softpipe / swrast: timer queries are meaningless there (toolchain.md).
+    // llvmpipe / softpipe / swrast: timer queries are meaningless there (docs/toolchain.md).
     [[nodiscard]] bool softwareRenderer() const;
 };
 [[nodiscard]] GlInfo currentGlInfo();

@@ -1,7 +1,7 @@
 #pragma once
 // GPU time of a stretch of commands, from a ring of GL_TIME_ELAPSED queries read a few frames
 // later (so reading never stalls the pipeline). Disabled on software GL, where the queries
-// report nonsense (toolchain.md): available() is false and results are never produced.
+// report nonsense (docs/toolchain.md): available() is false and results are never produced.
 
 #include <array>
 #include <cstdint>

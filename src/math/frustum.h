@@ -1,7 +1,7 @@
 #pragma once
 // A view frustum in world space with everything the cullers precompute once per frame.
 //
-// Conventions (culling.md): six normalized planes n.x + d = 0 with outward normals, so a point is
+// Conventions (docs/culling.md): six normalized planes n.x + d = 0 with outward normals, so a point is
 // outside a plane when n.x + d > 0. Plane order: left, right, bottom, top, near, far.
 
 #include "math/camera_pose.h"
@@ -63,7 +63,7 @@ struct Frustum {
     // A non-spherical BV whose bounding sphere (c, r) lies in an octant may be classified by the
     // three outer planes of that octant alone when r <= halfDepth and
     // r <= octantRadiusSlope * depth(c), depth(c) = distance of c from the eye along the view axis.
-    // Derivation: README "Octant test: when it is valid".
+    // Derivation: docs/culling.md "Octant test: when it is valid".
     float octantRadiusSlope = 0.0f;
 
     // TR coherency: opening angles between left/right and bottom/top planes (radians).

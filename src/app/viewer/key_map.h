@@ -1,5 +1,5 @@
 #pragma once
-// The viewer's key bindings (viewer.md "Controls"): one table that drives key handling, the F1
+// The viewer's key bindings (docs/viewer.md "Controls"): one table that drives key handling, the F1
 // help overlay and the script's `key NAME` command. Continuous controls (WASD, mouse) are listed
 // for the help text; the input mapper polls them.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Command scripts (`--script FILE`, README "Viewer script commands"): one command per line, `#`
+// Command scripts (`--script FILE`, docs/viewer.md "Script commands"): one command per line, `#`
 // starts a comment. Commands run in order at the start of a frame; `frames N` lets N frames
 // render before the next line runs, and `screenshot` captures the frame its preceding commands
 // produced (so it also lets one frame render). The viewer exits when the script ends.
