@@ -23,7 +23,7 @@ constexpr std::string_view kUsage =
     "Usage: vfcview gen-path KIND [--scene SCENE | --bounds X0,Y0,Z0,X1,Y1,Z1] [--frames N] "
     "[--seed K]\n"
     "                        -o FILE.csv\n"
-    "Writes a camera path (README.md, Camera path format) for one of the paper's navigation "
+    "Writes a camera path (docs/formats.md, Camera paths) for one of the paper's navigation "
     "kinds:\n"
     "  general      a walk from one end of the scene to the other, translating and rotating every "
     "frame\n"

@@ -22,7 +22,7 @@ std::string_view viewerUsage() {
                  counters) of a headless capture of the same path, whatever the frame rate
   --frames       exit after N frames; with --screenshot, the last frame (panels included) is
                  written to FILE.png first
-  --script       run a command script, one command per line (README "Viewer script commands");
+  --script       run a command script, one command per line (docs/viewer.md, Script commands);
                  the viewer exits at its end. An error names the line (exit 2).
   --timings      CSV, one row per frame: culler, culling pose, cull us, frame and submit ms,
                  draw calls, and every culling counter (the headless --timings column names)

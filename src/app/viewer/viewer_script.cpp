@@ -104,7 +104,7 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
         step.command = cmd::Turn{v[0], v[1]};
     } else if (name == "key") {
         if (n != 1) return usage("key NAME");
-        if (!findKeyBinding(w[1])) return "unknown key '" + std::string(w[1]) + "' (see F1 or README)";
+        if (!findKeyBinding(w[1])) return "unknown key '" + std::string(w[1]) + "' (see F1 or docs/viewer.md)";
         step.command = cmd::Key{std::string(w[1])};
     } else if (name == "record") {
         if (n >= 1 && w[1] == "start" && n == 1) step.command = cmd::RecordStart{};
