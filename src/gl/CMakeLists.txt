@@ -11,14 +11,16 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # glad 2 loader for GL 4.5 core, generated at build time from Debian's python3-glad (offline:
 # --reproducible uses the packaged gl.xml). No extensions: everything we use is core.
 # Debian's python3-glad belongs to the system interpreter; a python3 found earlier on PATH (pyenv,
-# a virtualenv) may lack it, so the interpreter is checked and Debian's is the fallback.
+# a virtualenv) may lack it. Each candidate is asked to import glad and to name its real
+# executable, which the build then calls: a shim could resolve to another interpreter later.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 find_program(VFC_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(VFC_GLAD_PYTHON "")
 foreach(candidate IN ITEMS ${Python3_EXECUTABLE} ${VFC_SYSTEM_PYTHON3})
-    execute_process(COMMAND ${candidate} -c "import glad" RESULT_VARIABLE glad_rc OUTPUT_QUIET ERROR_QUIET)
-    if(glad_rc EQUAL 0)
-        set(VFC_GLAD_PYTHON ${candidate})
+    execute_process(COMMAND ${candidate} -c "import glad, sys; print(sys.executable)" RESULT_VARIABLE glad_rc
+                    OUTPUT_VARIABLE glad_python OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(glad_rc EQUAL 0 AND EXISTS "${glad_python}")
+        set(VFC_GLAD_PYTHON ${glad_python})
         break()
     endif()
 endforeach()
