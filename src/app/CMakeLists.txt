@@ -13,6 +13,9 @@ add_library(vfc_atomic_file STATIC atomic_file.cpp csv_rows.cpp resolution.cpp)
 target_include_directories(vfc_atomic_file PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vfc_atomic_file PUBLIC vfc_cull vfc_math)
 
+# One command-line parser (CLI11) for every command.
+add_subdirectory(cli)
+
 add_subdirectory(bench)
 
 # Headless capture: options, frame loop, result files. A library so tests can drive it with
@@ -29,7 +32,7 @@ add_library(vfc_headless STATIC
     output_template.cpp
     scene_source.cpp)
 target_include_directories(vfc_headless PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_camera vfc_atomic_file PRIVATE vfc_ui nlohmann_json::nlohmann_json)
+target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_camera vfc_atomic_file PRIVATE vfc_cli vfc_ui nlohmann_json::nlohmann_json)
 target_compile_definitions(vfc_headless PRIVATE
     VFC_VERSION="${PROJECT_VERSION}" VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}" VFC_GIT_REVISION="${VFC_GIT_REVISION}")
 # Scene sources as far as they are built: the loader (glTF + built-ins), else built-ins only.
@@ -50,11 +53,16 @@ add_library(vfc_export STATIC
     glb_export.cpp
     json_writer.cpp)
 target_include_directories(vfc_export PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vfc_export PUBLIC vfc_scene vfc_atomic_file PRIVATE vfc_builtin)
+target_link_libraries(vfc_export PUBLIC vfc_scene vfc_atomic_file vfc_cli PRIVATE vfc_builtin)
 if(TARGET vfc_gltf)
     target_link_libraries(vfc_export PRIVATE vfc_gltf)
     target_compile_definitions(vfc_export PRIVATE VFC_HAVE_SCENE_LOADER)
 endif()
+
+# The command line of gen-path, apart from the command so tests can parse without running it.
+add_library(vfc_gen_path_options STATIC gen_path_options.cpp)
+target_include_directories(vfc_gen_path_options PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vfc_gen_path_options PUBLIC vfc_cli vfc_camera)
 
 add_executable(vfcview
     main.cpp
@@ -63,8 +71,9 @@ add_executable(vfcview
     subcommands.cpp)
 # The binary sits at the top of the build tree: build/vfcview.
 set_target_properties(vfcview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(vfcview PRIVATE vfc_headless vfc_cull vfc_export vfc_camera vfc_bench_cmd)
+target_link_libraries(vfcview PRIVATE vfc_cli vfc_headless vfc_cull vfc_export vfc_camera vfc_bench_cmd
+                                      vfc_gen_path_options vfc_builtin)
 # The interactive viewer (src/app/viewer, ImGui panels in src/ui).
 add_subdirectory(viewer)
 target_link_libraries(vfcview PRIVATE vfc_viewer)
-target_compile_definitions(vfcview PRIVATE VFC_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(vfcview PRIVATE VFC_VERSION="${PROJECT_VERSION}" VFC_GIT_REVISION="${VFC_GIT_REVISION}")

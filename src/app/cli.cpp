@@ -1,34 +1,41 @@
 #include "app/cli.h"
 
-#include "app/headless_capture.h"
-#include "app/headless_options.h"
-#include "app/subcommands.h"
-#include "app/viewer/viewer_app.h"
-#include "app/viewer/viewer_options.h"
-#include "cull/registry.h"
-
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "app/cli/command_parser.h"
+#include "app/headless_capture.h"
+#include "app/headless_options.h"
+#include "app/subcommands.h"
+#include "app/viewer/key_map.h"
+#include "app/viewer/viewer_app.h"
+#include "app/viewer/viewer_options.h"
+#include "cull/registry.h"
+#include "scene/builtin_scenes.h"
+
 #ifndef VFC_VERSION
 #define VFC_VERSION "0.0.0"
+#endif
+#ifndef VFC_GIT_REVISION
+#define VFC_GIT_REVISION "unknown"
 #endif
 
 namespace vfc {
 namespace {
 
-constexpr const char* kUsage = R"(vfcview - walkthrough viewer and view-frustum culling laboratory
+constexpr const char* kIntro = R"(vfcview - walkthrough viewer and view-frustum culling laboratory
 
 Usage:
   vfcview [SCENE] [--culler NAME[:OPTIONS]]     open SCENE (default: the built-in factory)
-  vfcview --list-cullers                        one culler per line: name, then description
-  vfcview --help | --version
+)";
 
-SCENE is a .gltf/.glb path or a built-in scene name.
+constexpr const char* kSceneAndCullers = R"(
+SCENE is a .gltf/.glb path or a built-in scene name (--list-scenes); `--` ends the options, so
+`vfcview -- -x.glb` opens a file named -x.glb. Options take their value as --opt VALUE or
+--opt=VALUE.
 Culler options (vfc-* cullers): pc (plane coherency), oct (octant test), mask (masking),
 tr (TR coherency), np (precomputed n/p indices, vfc-aabb only), or all / none,
 e.g. --culler vfc-aabb:pc,oct,np
@@ -36,9 +43,64 @@ e.g. --culler vfc-aabb:pc,oct,np
 Exit codes: 0 ok, 1 a check failed, 2 bad input or usage.
 )";
 
-int usageError(const std::string& message) {
-    std::fprintf(stderr, "vfcview: %s (try --help)\n", message.c_str());
-    return 2;
+int printUsage();
+
+int printVersion() {
+    std::printf("vfcview %s (git %s)\n", VFC_VERSION, VFC_GIT_REVISION);
+    return 0;
+}
+
+int printCullers() {
+    std::fputs(describeCullers().c_str(), stdout);
+    return 0;
+}
+
+int printScenes() {
+    for (const BuiltinSceneInfo& s : builtinScenes())
+        std::printf("%.*s\t%.*s\n", static_cast<int>(s.name.size()), s.name.data(),
+                    static_cast<int>(s.description.size()), s.description.data());
+    return 0;
+}
+
+int printKeys() {
+    for (const KeyBindingInfo& k : keyBindingHelp())
+        std::printf("  %-10s %s\n", k.keys.c_str(), k.description.c_str());
+    return 0;
+}
+
+// The top-level flags that print something and exit 0, wherever they stand before `--`. A new
+// one is one row: it is parsed, and listed in --help, from here.
+struct InfoFlag {
+    std::string_view name;
+    std::string_view alias;  // a short form, or empty
+    std::string_view summary;
+    int (*print)();
+};
+
+constexpr InfoFlag kInfoFlags[] = {
+    {"--help", "-h", "this text", printUsage},
+    {"--version", "", "the version and the git revision it was built from", printVersion},
+    {"--list-cullers", "", "one culler per line: name, then description", printCullers},
+    {"--list-scenes", "", "one built-in scene per line: name, then description", printScenes},
+    {"--help-keys", "", "the viewer's key bindings (what F1 lists in the window)", printKeys},
+};
+
+int printUsage() {
+    std::fputs(kIntro, stdout);
+    for (const InfoFlag& f : kInfoFlags)
+        std::printf("  vfcview %-37s %.*s\n", std::string(f.name).c_str(),
+                    static_cast<int>(f.summary.size()), f.summary.data());
+    std::fputs(kSceneAndCullers, stdout);
+    std::fputs("\n", stdout);
+    std::fputs(std::string(viewerUsage()).c_str(), stdout);
+    std::fputs("\n", stdout);
+    std::fputs(std::string(headlessUsage()).c_str(), stdout);
+    if (!subcommands().empty())
+        std::fputs("\nSubcommands (vfcview NAME --help for each):\n", stdout);
+    for (const Subcommand& sub : subcommands())
+        std::printf("  %-16s %s\n", std::string(sub.name).c_str(),
+                    std::string(sub.summary).c_str());
+    return 0;
 }
 
 }  // namespace
@@ -47,43 +109,37 @@ int runCli(int argc, char** argv) {
     const std::vector<std::string_view> args(argv + 1, argv + argc);
     if (!args.empty()) {
         for (const Subcommand& sub : subcommands())
-            if (args[0] == sub.name) return sub.run(std::span<const std::string_view>(args).subspan(1));
+            if (args[0] == sub.name)
+                return sub.run(std::span<const std::string_view>(args).subspan(1));
     }
-    const auto has = [&](std::string_view flag) { return std::find(args.begin(), args.end(), flag) != args.end(); };
-    if (has("--headless") && !has("--help") && !has("-h")) return runHeadlessCommand(args);
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        if (a == "--help" || a == "-h") {
-            std::fputs(kUsage, stdout);
-            std::fputs("\n", stdout);
-            std::fputs(std::string(viewerUsage()).c_str(), stdout);
-            std::fputs("\n", stdout);
-            std::fputs(std::string(headlessUsage()).c_str(), stdout);
-            if (!subcommands().empty()) std::fputs("\nSubcommands (vfcview NAME --help for each):\n", stdout);
-            for (const Subcommand& sub : subcommands())
-                std::printf("  %-16s %s\n", std::string(sub.name).c_str(), std::string(sub.summary).c_str());
-            return 0;
-        }
-        if (a == "--version") {
-            std::printf("vfcview %s\n", VFC_VERSION);
-            return 0;
-        }
-        if (a == "--list-cullers") {
-            std::fputs(describeCullers().c_str(), stdout);
-            return 0;
-        }
+    // The mode: an info flag, the headless capture or the viewer. Only the flags that choose it
+    // are read here; the mode's own parser then reads (and checks) the whole command line.
+    const InfoFlag* info = nullptr;
+    bool headless = false;
+    cli::CommandParser modes;
+    modes.allowOthers();
+    for (const InfoFlag& f : kInfoFlags) {
+        const std::string names = f.alias.empty()
+                                      ? std::string(f.name)
+                                      : std::string(f.alias) + "," + std::string(f.name);
+        modes.flag(names, [&info, &f] {
+            if (info == nullptr) info = &f;
+        });
     }
-    // Everything else is the viewer's: its options are checked before looking for a display.
+    modes.flag("--headless", headless);
+    if (const cli::ParseResult r = modes.parse(args); r.error)
+        return cli::usageError(cli::commandName(), *r.error);
+    if (info != nullptr) return info->print();
+    if (headless) return runHeadlessCommand(args);
+    // The viewer's options are checked before looking for a display.
     std::string error;
     const auto viewer = parseViewerOptions(args, error);
-    if (!viewer) return usageError(error);
+    if (!viewer) return cli::usageError(cli::commandName(), error);
     const char* display = std::getenv("DISPLAY");
     const bool noDisplay = display == nullptr || *display == '\0';
     if (noDisplay && args.empty()) return runDefaultHeadless();
-    if (noDisplay) {
-        std::fprintf(stderr, "vfcview: no display (DISPLAY is not set); use --headless\n");
-        return 2;
-    }
+    if (noDisplay)
+        return cli::fail(cli::commandName(), "no display (DISPLAY is not set); use --headless");
     return runViewer(*viewer);
 }
 

@@ -1,87 +1,66 @@
 #include "app/export_command.h"
 
 #include "app/atomic_file.h"
+#include "app/cli/option_values.h"
 #include "scene/builtin_scenes.h"
 #if defined(VFC_HAVE_SCENE_LOADER)
 #include "scene/scene_loader.h"
 #endif
 
-#include <charconv>
 #include <cstdio>
 #include <optional>
 
 namespace vfc {
 namespace {
 
-int fail(std::string_view command, const std::string& message) {
-    std::fprintf(stderr, "vfcview %.*s: %s\n", static_cast<int>(command.size()), command.data(), message.c_str());
-    return 2;
-}
-
-std::optional<std::string> parse(std::span<const std::string_view> args, ExportRequest& r) {
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        const bool hasValue = i + 1 < args.size();
-        if (a == "-o" || a == "--output") {
-            if (!hasValue) return "-o needs a file name";
-            r.output = std::string(args[++i]);
-        } else if (a == "--seed") {
-            if (!hasValue) return "--seed needs a number";
-            const std::string_view v = args[++i];
-            const auto res = std::from_chars(v.data(), v.data() + v.size(), r.seed);
-            if (res.ec != std::errc() || res.ptr != v.data() + v.size()) return "--seed needs a number, not '" + std::string(v) + "'";
-        } else if (a == "--hierarchy") {
-            if (!hasValue) return "--hierarchy needs authored or rebuilt";
-            const std::string_view v = args[++i];
-            if (v == "authored")
-                r.hierarchy = HierarchyKind::Authored;
-            else if (v == "rebuilt")
-                r.hierarchy = HierarchyKind::Rebuilt;
-            else
-                return "--hierarchy needs authored or rebuilt, not '" + std::string(v) + "'";
-        } else if (a.starts_with("-") && a.size() > 1) {
-            return "unknown option '" + std::string(a) + "'";
-        } else if (r.scene.empty()) {
-            r.scene = std::string(a);
-        } else {
-            return "unexpected argument '" + std::string(a) + "'";
-        }
-    }
-    if (r.scene.empty()) return "missing SCENE (a built-in name or a .gltf/.glb file)";
-    if (r.output.empty()) return "missing -o FILE";
-    return std::nullopt;
-}
-
-std::optional<std::string> load(const ExportRequest& r, Scene& scene) {
+std::optional<std::string> load([[maybe_unused]] const std::string& command, const ExportRequest& r,
+                                Scene& scene) {
 #if defined(VFC_HAVE_SCENE_LOADER)
     std::vector<std::string> warnings;
     SceneLoadOptions options;
     options.seed = r.seed;
     if (auto error = loadScene(r.scene, options, scene, warnings)) return error;
-    for (const std::string& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
+    for (const std::string& w : warnings)
+        std::fprintf(stderr, "%s: warning: %s\n", command.c_str(), w.c_str());
     return std::nullopt;
 #else
     if (makeBuiltinScene(r.scene, r.seed, scene)) return std::nullopt;
     std::string names;
-    for (const std::string_view n : builtinSceneNames()) names += (names.empty() ? "" : ", ") + std::string(n);
+    for (const std::string_view n : builtinSceneNames())
+        names += (names.empty() ? "" : ", ") + std::string(n);
     return "unknown scene '" + r.scene + "' (built-in scenes: " + names + ")";
 #endif
 }
 
 }  // namespace
 
-int runExport(std::string_view command, std::string_view usage, std::span<const std::string_view> args,
+cli::ParseResult parseExportRequest(std::span<const std::string_view> args, std::string_view usage,
+                                    ExportRequest& r) {
+    cli::CommandParser p{std::string(usage)};
+    p.positional("SCENE", r.scene);
+    p.option("-o,--output", r.output);
+    p.option("--seed", cli::wholeNumber<uint64_t>(r.seed));
+    p.option("--hierarchy", cli::hierarchyKind(r.hierarchy));
+    cli::ParseResult result = p.parse(args);
+    if (result.help || result.error) return result;
+    if (r.scene.empty())
+        result.error = "missing SCENE (a built-in name or a .gltf/.glb file)";
+    else if (r.output.empty())
+        result.error = "missing -o FILE";
+    return result;
+}
+
+int runExport(std::string_view subcommand, std::string_view usage,
+              std::span<const std::string_view> args,
               const std::function<std::string(const Scene&, const ExportRequest&)>& encode) {
-    for (const std::string_view a : args)
-        if (a == "--help" || a == "-h") {
-            std::printf("%.*s", static_cast<int>(usage.size()), usage.data());
-            return 0;
-        }
+    const std::string command = cli::commandName(subcommand);
     ExportRequest r;
-    if (auto error = parse(args, r)) return fail(command, *error);
+    if (auto exit = cli::finishParse(parseExportRequest(args, usage, r), command, usage))
+        return *exit;
     Scene scene;
-    if (auto error = load(r, scene)) return fail(command, *error);
-    if (auto error = writeFileAtomically(r.output, encode(scene, r))) return fail(command, *error);
+    if (auto error = load(command, r, scene)) return cli::fail(command, *error);
+    if (auto error = writeFileAtomically(r.output, encode(scene, r)))
+        return cli::fail(command, *error);
     return 0;
 }
 

@@ -2,12 +2,13 @@
 // What the two export subcommands share: `SCENE -o FILE [--seed N] [--hierarchy KIND]`, loading
 // the scene and writing the result atomically. Errors are one line naming the file and reason.
 
-#include "scene/scene.h"
-
 #include <functional>
 #include <span>
 #include <string>
 #include <string_view>
+
+#include "app/cli/command_parser.h"
+#include "scene/scene.h"
 
 namespace vfc {
 
@@ -18,10 +19,15 @@ struct ExportRequest {
     HierarchyKind hierarchy = HierarchyKind::Authored;
 };
 
+// Parses the arguments after the subcommand's name (`usage` is what --help asks for).
+[[nodiscard]] cli::ParseResult parseExportRequest(std::span<const std::string_view> args,
+                                                  std::string_view usage, ExportRequest& out);
+
 // Parses the arguments, loads the scene, calls `encode` and writes its bytes to the output.
 // Returns the exit code (0 ok, 2 bad input, usage or I/O, with one line on stderr); --help prints
 // `usage` and returns 0.
-int runExport(std::string_view command, std::string_view usage, std::span<const std::string_view> args,
+int runExport(std::string_view subcommand, std::string_view usage,
+              std::span<const std::string_view> args,
               const std::function<std::string(const Scene&, const ExportRequest&)>& encode);
 
 int runExportBounds(std::span<const std::string_view> args);

@@ -2,6 +2,7 @@
 
 #include "app/atomic_file.h"
 #include "app/capture_run.h"
+#include "app/cli/command_parser.h"
 #include "app/fnv_hash.h"
 #include "app/output_template.h"
 #include "app/scene_source.h"
@@ -17,10 +18,7 @@
 namespace vfc {
 namespace {
 
-int inputError(const std::string& message) {
-    std::fprintf(stderr, "vfcview: %s\n", message.c_str());
-    return 2;
-}
+int inputError(const std::string& message) { return cli::fail(cli::commandName(), message); }
 
 std::optional<std::string> fileHash(const std::string& path, std::string& hash) {
     std::ifstream in(path, std::ios::binary);
@@ -134,10 +132,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
 int runHeadlessCommand(std::span<const std::string_view> args) {
     std::string error;
     const auto o = parseHeadlessOptions(args, error);
-    if (!o) {
-        std::fprintf(stderr, "vfcview: %s (try --help)\n", error.c_str());
-        return 2;
-    }
+    if (!o) return cli::usageError(cli::commandName(), error);
     return runHeadlessCapture(*o);
 }
 

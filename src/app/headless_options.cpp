@@ -1,20 +1,8 @@
 #include "app/headless_options.h"
 
-#include "cull/registry.h"
-
-#include <charconv>
-#include <cmath>
+#include "app/cli/option_values.h"
 
 namespace vfc {
-namespace {
-
-template <typename T>
-bool parseNumber(std::string_view s, T& out) {
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-    return !s.empty() && ec == std::errc() && end == s.data() + s.size();
-}
-
-}  // namespace
 
 std::string_view headlessUsage() {
     return R"(Headless capture (no window, no display needed):
@@ -44,86 +32,55 @@ std::string_view headlessUsage() {
 )";
 }
 
-std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_view> args, std::string& error) {
+std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_view> args,
+                                                    std::string& error) {
     HeadlessOptions o;
     bool cullerGiven = false;
-    auto fail = [&](std::string why) -> std::optional<HeadlessOptions> {
-        error = std::move(why);
+    cli::CommandParser p;  // --help is the top level's (cli.cpp)
+    p.positional("SCENE", o.scene);
+    p.flag("--headless", [] {});
+    p.flag("--quiet", o.quiet);
+    p.flag("--hud", o.hud);
+    p.option("--backend",
+             [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
+                 const auto b = parseHeadlessBackend(v);
+                 if (!b) return cli::badValue(option, "auto, osmesa or egl", v);
+                 o.backend = *b;
+                 return std::nullopt;
+             });
+    p.option("--camera-path", o.cameraPath);
+    // Repeatable: every frame is rendered with each culler given (the first replaces the default).
+    p.option("--culler", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
+        if (auto e = cli::cullerSpecError(v)) return e;
+        if (!cullerGiven) o.cullers.clear();
+        cullerGiven = true;
+        o.cullers.push_back(v);
         return std::nullopt;
-    };
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        auto value = [&](std::string_view& v) {
-            if (i + 1 >= args.size()) return false;
-            v = args[++i];
-            return true;
-        };
-        std::string_view v;
-        if (a == "--headless") continue;
-        if (a == "--quiet") {
-            o.quiet = true;
-            continue;
-        }
-        if (!a.starts_with("-")) {
-            if (!o.scene.empty()) return fail("more than one scene given ('" + o.scene + "', '" + std::string(a) + "')");
-            o.scene = a;
-            continue;
-        }
-        if (a == "--hud") {
-            o.hud = true;
-            continue;
-        }
-        if (!value(v)) return fail(std::string(a) + " needs a value");
-        if (a == "--backend") {
-            const auto b = parseHeadlessBackend(v);
-            if (!b) return fail("unknown backend '" + std::string(v) + "' (use auto, osmesa or egl)");
-            o.backend = *b;
-        } else if (a == "--camera-path") {
-            o.cameraPath = v;
-        } else if (a == "--culler") {
-            std::string why;
-            if (!createCuller(v, why)) return fail(why);
-            if (!cullerGiven) o.cullers.clear();
-            cullerGiven = true;
-            o.cullers.emplace_back(v);
-        } else if (a == "--hierarchy") {
-            if (v != "authored" && v != "rebuilt") return fail("--hierarchy must be authored or rebuilt");
-            o.hierarchy = v == "rebuilt" ? HierarchyKind::Rebuilt : HierarchyKind::Authored;
-        } else if (a == "--output") {
-            o.output = v;
-        } else if (a == "--timings") {
-            o.timings = v;
-        } else if (a == "--summary") {
-            o.summary = v;
-        } else if (a == "--dump-visible") {
-            o.dumpVisible = v;
-        } else if (a == "--resolution") {
-            if (!parseResolution(v, o.width, o.height))
-                return fail("bad resolution '" + std::string(v) + "' (expected WxH, each 1..16384, e.g. 1280x720)");
-        } else if (a == "--frames") {
-            int n = 0;
-            if (!parseNumber(v, n) || n < 1) return fail("--frames must be a positive integer, not '" + std::string(v) + "'");
-            o.frames = n;
-        } else if (a == "--warmup") {
-            if (!parseNumber(v, o.warmup) || o.warmup < 0)
-                return fail("--warmup must be a non-negative integer, not '" + std::string(v) + "'");
-        } else if (a == "--reference") {
-            o.reference = v;
-        } else if (a == "--reference-threshold") {
-            if (!parseNumber(v, o.referenceThreshold) || !(o.referenceThreshold >= 0 && o.referenceThreshold <= 1))
-                return fail("--reference-threshold must be a fraction in [0, 1], not '" + std::string(v) + "'");
-        } else if (a == "--reference-tolerance") {
-            if (!parseNumber(v, o.referenceTolerance) || o.referenceTolerance < 0 || o.referenceTolerance > 255)
-                return fail("--reference-tolerance must be an integer in [0, 255], not '" + std::string(v) + "'");
-        } else if (a == "--frame-timeout") {
-            if (!parseNumber(v, o.frameTimeoutSeconds) || !(o.frameTimeoutSeconds > 0) ||
-                !std::isfinite(o.frameTimeoutSeconds))
-                return fail("--frame-timeout must be a positive number of seconds, not '" + std::string(v) + "'");
-        } else {
-            return fail("unknown option '" + std::string(a) + "' for --headless");
-        }
+    });
+    p.option("--hierarchy", cli::hierarchyKind(o.hierarchy));
+    p.option("--output", o.output);
+    p.option("--timings", o.timings);
+    p.option("--summary", o.summary);
+    p.option("--dump-visible", o.dumpVisible);
+    p.option("--resolution", cli::resolution(o.width, o.height));
+    p.option("--frames", cli::wholeNumber(o.frames, 1));
+    p.option("--warmup", cli::wholeNumber(o.warmup, 0));
+    p.option("--reference", o.reference);
+    p.option("--reference-threshold", cli::realNumber(o.referenceThreshold, "a fraction in [0, 1]",
+                                                      [](double t) { return t >= 0 && t <= 1; }));
+    p.option("--reference-tolerance", cli::wholeNumber(o.referenceTolerance, 0, 255));
+    p.option("--frame-timeout",
+             cli::realNumber(o.frameTimeoutSeconds, "a positive number of seconds",
+                             [](double t) { return t > 0; }));
+    const cli::ParseResult r = p.parse(args);
+    if (r.error) {
+        error = *r.error;
+        return std::nullopt;
     }
-    if (!o.reference.empty() && o.output.empty()) return fail("--reference needs --output (the frames to compare)");
+    if (!o.reference.empty() && o.output.empty()) {
+        error = "--reference needs --output (the frames to compare)";
+        return std::nullopt;
+    }
     return o;
 }
 

@@ -25,15 +25,15 @@ function(vfc_cli_test name rc stderr_regex)
                      "-DEXPECT_STDERR=${stderr_regex}" -DWORKDIR=${cli_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake)
     set_tests_properties(${name} PROPERTIES LABELS gl TIMEOUT 120 ENVIRONMENT "${vfc_gl_test_env}")
 endfunction()
-vfc_cli_test(cli_headless_bad_resolution 2 "^vfcview: bad resolution '12x' "
+vfc_cli_test(cli_headless_bad_resolution 2 "^vfcview: --resolution must be WxH.*, not '12x' "
              factory --headless --resolution 12x)
-vfc_cli_test(cli_headless_zero_resolution 2 "^vfcview: bad resolution '0x10' "
+vfc_cli_test(cli_headless_zero_resolution 2 "^vfcview: --resolution must be WxH.*, not '0x10' "
              factory --headless --resolution 0x10)
 vfc_cli_test(cli_headless_unknown_culler 2 "^vfcview: unknown culler 'nope'"
              factory --headless --culler nope)
 vfc_cli_test(cli_headless_unknown_culler_option 2 "^vfcview: culler 'vfc-aabb': .*zz"
              factory --headless --culler vfc-aabb:zz)
-vfc_cli_test(cli_headless_unknown_backend 2 "^vfcview: unknown backend 'vulkan'"
+vfc_cli_test(cli_headless_unknown_backend 2 "^vfcview: --backend must be auto, osmesa or egl, not 'vulkan'"
              factory --headless --backend vulkan)
 vfc_cli_test(cli_headless_missing_path 2 "^vfcview: .*no-such-path\\.csv"
              factory --headless --camera-path no-such-path.csv)

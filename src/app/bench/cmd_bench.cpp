@@ -3,6 +3,7 @@
 #include "app/bench/bench_plan.h"
 #include "app/bench/bench_report.h"
 #include "app/bench/bench_runner.h"
+#include "app/cli/command_parser.h"
 #include "camera/path_generator.h"
 #include "camera/path_io.h"
 #include "camera/path_sampling.h"
@@ -28,10 +29,9 @@
 namespace vfc {
 namespace {
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "vfcview bench: %s\n", message.c_str());
-    return 2;
-}
+const std::string kCommand = cli::commandName("bench");
+
+int fail(const std::string& message) { return cli::fail(kCommand, message); }
 
 std::string cpuModel() {
     std::ifstream in("/proc/cpuinfo");
@@ -75,11 +75,8 @@ Projection captureProjection(const Scene& scene, double aspect) {
 
 int runBench(std::span<const std::string_view> args) {
     BenchOptions o;
-    if (auto e = parseBenchOptions(args, o)) return fail(*e);
-    if (o.help) {
-        std::fputs(kBenchUsage, stdout);
-        return 0;
-    }
+    const auto error = parseBenchOptions(args, o);
+    if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
     CameraPath givenPath;
     if (!o.cameraPath.empty()) {
         if (auto e = readCameraPath(o.cameraPath, givenPath)) return fail(*e);
@@ -140,15 +137,15 @@ int runBench(std::span<const std::string_view> args) {
             const std::string label = displayName(sceneName) + "/" + pathName;
             BenchCell cell = measureCell(h, frames, specs, o.repeats, nullptr);
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::fprintf(stderr, "bench: %-24s %zu variants x %d rounds x %zu frames done (%.0f s so far)\n",
-                         label.c_str(), specs.size(), o.repeats, frames.size(), elapsed);
+            std::fprintf(stderr, "%s: %-24s %zu variants x %d rounds x %zu frames done (%.0f s so far)\n",
+                         kCommand.c_str(), label.c_str(), specs.size(), o.repeats, frames.size(), elapsed);
             cell.scene = displayName(sceneName);
             cell.path = pathName;
             cells.push_back(std::move(cell));
         }
     }
     if (auto e = writeBenchReport(o.output, ctx, cells)) return fail(*e);
-    std::printf("vfcview bench: wrote %s/report.md, results.csv, results.json and plots\n", o.output.c_str());
+    std::printf("%s: wrote %s/report.md, results.csv, results.json and plots\n", kCommand.c_str(), o.output.c_str());
     return 0;
 }
 

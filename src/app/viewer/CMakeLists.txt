@@ -14,4 +14,4 @@ add_library(vfc_viewer STATIC
     window_input.cpp)
 target_include_directories(vfc_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(glfw3 3.3 CONFIG REQUIRED)
-target_link_libraries(vfc_viewer PUBLIC vfc_ui vfc_headless vfc_gl vfc_camera vfc_cull vfc_atomic_file PRIVATE vfc_imgui glfw)
+target_link_libraries(vfc_viewer PUBLIC vfc_ui vfc_headless vfc_gl vfc_camera vfc_cull vfc_atomic_file PRIVATE vfc_cli vfc_imgui glfw)

@@ -1,11 +1,6 @@
 #include "app/viewer/viewer_options.h"
 
-#include "app/headless_options.h"
-#include "cull/registry.h"
-
-#include <algorithm>
-#include <charconv>
-#include <iterator>
+#include "app/cli/option_values.h"
 
 namespace vfc {
 
@@ -31,66 +26,32 @@ std::string_view viewerUsage() {
 )";
 }
 
-std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view> args, std::string& error) {
+std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view> args,
+                                                std::string& error) {
     ViewerOptions o;
-    auto fail = [&](std::string why) -> std::optional<ViewerOptions> {
-        error = std::move(why);
-        return std::nullopt;
-    };
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        if (!a.starts_with("-")) {
-            if (!o.scene.empty()) return fail("more than one scene given ('" + o.scene + "', '" + std::string(a) + "')");
-            o.scene = a;
-            continue;
-        }
-        if (a == "--no-vsync") {
-            o.vsync = false;
-            continue;
-        }
-        if (a == "--step-path") {
-            o.stepPath = true;
-            continue;
-        }
-        if (a == "--hidden") {
-            o.hidden = true;
-            continue;
-        }
-        constexpr std::string_view kValued[] = {"--culler", "--hierarchy", "--resolution", "--frames",
-                                                "--screenshot", "--script", "--camera-path", "--timings"};
-        if (std::find(std::begin(kValued), std::end(kValued), a) == std::end(kValued))
-            return fail("unknown option '" + std::string(a) + "'");
-        if (i + 1 >= args.size()) return fail(std::string(a) + " needs a value");
-        const std::string_view v = args[++i];
-        if (a == "--culler") {
-            std::string why;
-            if (!createCuller(v, why)) return fail(why);
-            o.culler = v;
-        } else if (a == "--hierarchy") {
-            if (v != "authored" && v != "rebuilt") return fail("--hierarchy must be authored or rebuilt");
-            o.hierarchy = v == "rebuilt" ? HierarchyKind::Rebuilt : HierarchyKind::Authored;
-        } else if (a == "--resolution") {
-            if (!parseResolution(v, o.width, o.height))
-                return fail("bad resolution '" + std::string(v) + "' (expected WxH, each 1..16384, e.g. 1280x720)");
-        } else if (a == "--frames") {
-            int n = 0;
-            const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-            if (ec != std::errc() || end != v.data() + v.size() || n < 1)
-                return fail("--frames must be a positive integer, not '" + std::string(v) + "'");
-            o.frames = n;
-        } else if (a == "--screenshot") {
-            o.screenshot = v;
-        } else if (a == "--script") {
-            o.script = v;
-        } else if (a == "--camera-path") {
-            o.cameraPath = v;
-        } else if (a == "--timings") {
-            o.timings = v;
-        }
-    }
-    if (!o.screenshot.empty() && !o.frames) return fail("--screenshot needs --frames N (the frame to capture)");
-    if (o.stepPath && o.cameraPath.empty()) return fail("--step-path needs --camera-path FILE");
-    return o;
+    cli::CommandParser p;  // --help is the top level's (cli.cpp)
+    p.positional("SCENE", o.scene);
+    p.flag("--no-vsync", [&] { o.vsync = false; });
+    p.flag("--step-path", o.stepPath);
+    p.flag("--hidden", o.hidden);
+    p.option("--culler", cli::cullerSpec(o.culler));
+    p.option("--hierarchy", cli::hierarchyKind(o.hierarchy));
+    p.option("--resolution", cli::resolution(o.width, o.height));
+    p.option("--frames", cli::wholeNumber(o.frames, 1));
+    p.option("--screenshot", o.screenshot);
+    p.option("--script", o.script);
+    p.option("--camera-path", o.cameraPath);
+    p.option("--timings", o.timings);
+    const cli::ParseResult r = p.parse(args);
+    if (r.error)
+        error = *r.error;
+    else if (!o.screenshot.empty() && !o.frames)
+        error = "--screenshot needs --frames N (the frame to capture)";
+    else if (o.stepPath && o.cameraPath.empty())
+        error = "--step-path needs --camera-path FILE";
+    else
+        return o;
+    return std::nullopt;
 }
 
 }  // namespace vfc

@@ -1,0 +1,147 @@
+#include "app/cli/command_parser.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <vector>
+
+namespace vfc::cli {
+namespace {
+
+// The name an option is called by in messages: its long name ("--output" of "-o,--output").
+std::string displayName(const std::string& names) {
+    std::string shortName;
+    size_t start = 0;
+    while (start <= names.size()) {
+        const size_t comma = std::min(names.find(',', start), names.size());
+        const std::string name = names.substr(start, comma - start);
+        if (name.starts_with("--")) return name;
+        if (shortName.empty()) shortName = name;
+        start = comma + 1;
+    }
+    return shortName;
+}
+
+// A Setter as CLI11 calls it: a bad value stops the parse with the Setter's line.
+std::function<void(const std::string&)> throwing(const std::string& names, Setter set) {
+    return [name = displayName(names), set = std::move(set)](const std::string& value) {
+        if (auto error = set(name, value)) throw CLI::ValidationError(*error);
+    };
+}
+
+// The first argument CLI11 could not place: an option it does not know (before `--`), or a
+// positional beyond the last one the command takes.
+std::optional<std::string> unexpectedArgument(const std::vector<std::string>& leftOver) {
+    bool optionsEnded = false;
+    for (const std::string& a : leftOver) {
+        if (a == "--" && !optionsEnded) {
+            optionsEnded = true;
+            continue;
+        }
+        // CLI11 reads "-5" as a value, not an option (unless a command had an option -5).
+        const bool option =
+            !optionsEnded && a.size() > 1 && a[0] == '-' && !(a[1] >= '0' && a[1] <= '9');
+        if (option) return "unknown option '" + a.substr(0, a.find('=')) + "'";
+        return "unexpected argument '" + a + "'";
+    }
+    return std::nullopt;
+}
+
+// CLI11 runs out of arguments only at the end: the last one is the option that lacks its value.
+std::optional<std::string> missingValue(CLI::App& app, std::span<const std::string_view> args) {
+    if (args.empty()) return std::nullopt;
+    const std::string last(args.back().substr(0, args.back().find('=')));
+    if (!last.starts_with("-") || app.get_option_no_throw(last) == nullptr) return std::nullopt;
+    return last + " needs a value";
+}
+
+}  // namespace
+
+CommandParser::CommandParser(std::string usage)
+    : app_(std::make_unique<CLI::App>()), usage_(std::move(usage)) {
+    // Help is ours (the hand-written usage), and only where the command has a usage to show.
+    app_->set_help_flag(usage_.empty() ? "" : "-h,--help");
+    app_->formatter_fn([this](const CLI::App*, std::string, CLI::AppFormatMode) { return usage_; });
+    // A repeated option replaces the earlier value (each occurrence reaches its Setter).
+    app_->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+CommandParser::~CommandParser() = default;
+
+void CommandParser::option(const std::string& names, Setter set) {
+    // Checked as soon as it is read: the first bad value in command-line order is the one reported.
+    app_->add_option_function<std::string>(names, throwing(names, std::move(set)))
+        ->trigger_on_parse();
+}
+
+void CommandParser::option(const std::string& names, std::string& target) {
+    option(names,
+           [&target](std::string_view, const std::string& value) -> std::optional<std::string> {
+               target = value;
+               return std::nullopt;
+           });
+}
+
+void CommandParser::flag(const std::string& names, std::function<void()> set) {
+    app_->add_flag_callback(names, std::move(set));
+}
+
+void CommandParser::flag(const std::string& names, bool& target) {
+    flag(names, [&target] { target = true; });
+}
+
+void CommandParser::positional(const std::string& name, Setter set) {
+    app_->add_option_function<std::string>(name, throwing(name, std::move(set)));
+}
+
+void CommandParser::positional(const std::string& name, std::string& target) {
+    app_->add_option(name, target);
+}
+
+void CommandParser::allowOthers() {
+    app_->allow_extras();
+}
+
+ParseResult CommandParser::parse(std::span<const std::string_view> args) {
+    try {
+        app_->parse(
+            std::vector<std::string>(args.rbegin(), args.rend()));  // CLI11 takes them reversed
+        return {};
+    } catch (const CLI::ParseError& e) {
+        // The order of precedence: help wherever it stands, then an unknown option (rather than
+        // the value check or missing value it may have caused), then what CLI11 or a Setter said.
+        const CLI::Option* help = app_->get_help_ptr();
+        if (help != nullptr && help->count() > 0) return {.help = true, .error = std::nullopt};
+        if (auto unexpected = unexpectedArgument(app_->remaining()))
+            return {.help = false, .error = unexpected};
+        if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr)
+            if (auto missing = missingValue(*app_, args)) return {.help = false, .error = missing};
+        return {.help = false, .error = e.what()};
+    }
+}
+
+int fail(std::string_view command, std::string_view message) {
+    std::fprintf(stderr, "%.*s: %.*s\n", static_cast<int>(command.size()), command.data(),
+                 static_cast<int>(message.size()), message.data());
+    return 2;
+}
+
+int usageError(std::string_view command, std::string_view message) {
+    return fail(command, std::string(message) + " (try " + std::string(command) + " --help)");
+}
+
+std::string commandName(std::string_view subcommand) {
+    return subcommand.empty() ? std::string(kProgramName)
+                              : std::string(kProgramName) + " " + std::string(subcommand);
+}
+
+std::optional<int> finishParse(const ParseResult& result, std::string_view command,
+                               std::string_view usage) {
+    if (result.help) {
+        std::fwrite(usage.data(), 1, usage.size(), stdout);
+        return 0;
+    }
+    if (result.error) return usageError(command, *result.error);
+    return std::nullopt;
+}
+
+}  // namespace vfc::cli

@@ -1,0 +1,79 @@
+#pragma once
+// The one command-line parser of every vfcview command (CLI11 underneath), so that all of them
+// read arguments the same way: `--opt value` and `--opt=value`, `--` ends the options, an unknown
+// option is "unknown option '--x'" wherever it stands, a missing value is "--x needs a value",
+// and a bad value is checked as soon as it is read, in command-line order, with one line naming
+// the option. Errors go to stderr as "vfcview: ..." or "vfcview SUBCOMMAND: ...", exit code 2.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace CLI {
+class App;
+}
+
+namespace vfc::cli {
+
+inline constexpr std::string_view kProgramName = "vfcview";
+
+// Takes an option's value (the option named as the command line spells it, for the message);
+// returns an error line for a bad value. See option_values.h for the shared kinds of value.
+using Setter =
+    std::function<std::optional<std::string>(std::string_view option, const std::string& value)>;
+
+struct ParseResult {
+    bool help = false;                 // -h/--help was given: print the usage, exit 0
+    std::optional<std::string> error;  // a usage error: one line, exit 2
+};
+
+class CommandParser {
+public:
+    // With a `usage`, -h/--help ask for it; without, the caller handles help itself.
+    explicit CommandParser(std::string usage = {});
+    ~CommandParser();
+    CommandParser(const CommandParser&) = delete;
+    CommandParser& operator=(const CommandParser&) = delete;
+
+    // `names`: "--frames" or "-o,--output". A repeated option calls `set` once per occurrence,
+    // so the last one wins unless `set` collects them.
+    void option(const std::string& names, Setter set);
+    void option(const std::string& names, std::string& target);  // any text
+    // A flag takes no value; each occurrence calls `set`.
+    void flag(const std::string& names, std::function<void()> set);
+    void flag(const std::string& names, bool& target);  // sets true
+    // The positional arguments, in order: each takes one value; a surplus one is an error.
+    void positional(const std::string& name, Setter set);
+    void positional(const std::string& name, std::string& target);
+
+    // Arguments this parser does not know are left alone instead of being errors (the top level
+    // picks a mode with the few flags it knows; the mode's parser then reads everything).
+    void allowOthers();
+
+    // Parses `args` (what follows the command's name).
+    [[nodiscard]] ParseResult parse(std::span<const std::string_view> args);
+
+    [[nodiscard]] const std::string& usage() const { return usage_; }
+
+private:
+    std::unique_ptr<CLI::App> app_;
+    std::string usage_;
+};
+
+// Prints "COMMAND: MESSAGE" on stderr and returns 2 (bad input). COMMAND: "vfcview" or
+// "vfcview bench", see commandName().
+int fail(std::string_view command, std::string_view message);
+// A usage error: "COMMAND: MESSAGE (try COMMAND --help)", returns 2.
+int usageError(std::string_view command, std::string_view message);
+// "vfcview" for the top level (empty subcommand), else "vfcview SUBCOMMAND".
+[[nodiscard]] std::string commandName(std::string_view subcommand = {});
+
+// What a command does with a parse result: nothing (null: go on), or print the usage (returns 0)
+// or the usage error (returns 2).
+[[nodiscard]] std::optional<int> finishParse(const ParseResult& result, std::string_view command,
+                                             std::string_view usage);
+
+}  // namespace vfc::cli

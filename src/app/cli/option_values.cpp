@@ -1,0 +1,68 @@
+#include "app/cli/option_values.h"
+
+#include <cmath>
+
+#include "app/resolution.h"
+#include "cull/registry.h"
+
+namespace vfc::cli {
+
+std::string badValue(std::string_view option, std::string_view expected, std::string_view value) {
+    return std::string(option) + " must be " + std::string(expected) + ", not '" +
+           std::string(value) + "'";
+}
+
+Setter realNumber(double& out, std::string expected, bool (*accept)(double)) {
+    return [&out, expected = std::move(expected), accept](
+               std::string_view option, const std::string& value) -> std::optional<std::string> {
+        double x = 0;
+        if (!parseNumber(value, x) || !std::isfinite(x) || !accept(x))
+            return badValue(option, expected, value);
+        out = x;
+        return std::nullopt;
+    };
+}
+
+Setter hierarchyKind(HierarchyKind& out) {
+    return [&out](std::string_view option, const std::string& value) -> std::optional<std::string> {
+        if (value != "authored" && value != "rebuilt")
+            return badValue(option, "authored or rebuilt", value);
+        out = value == "rebuilt" ? HierarchyKind::Rebuilt : HierarchyKind::Authored;
+        return std::nullopt;
+    };
+}
+
+Setter resolution(int& width, int& height) {
+    return [&width, &height](std::string_view option,
+                             const std::string& value) -> std::optional<std::string> {
+        if (!parseResolution(value, width, height))
+            return badValue(option, "WxH, each 1..16384 (e.g. 1280x720)", value);
+        return std::nullopt;
+    };
+}
+
+std::optional<std::string> cullerSpecError(std::string_view spec) {
+    std::string why;
+    if (!createCuller(spec, why)) return why;
+    return std::nullopt;
+}
+
+Setter cullerSpec(std::string& out) {
+    return [&out](std::string_view, const std::string& value) -> std::optional<std::string> {
+        if (auto error = cullerSpecError(value)) return error;
+        out = value;
+        return std::nullopt;
+    };
+}
+
+std::vector<std::string> splitList(std::string_view text) {
+    std::vector<std::string> out;
+    while (!text.empty()) {
+        const size_t comma = text.find(',');
+        out.emplace_back(text.substr(0, comma));
+        text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
+    }
+    return out;
+}
+
+}  // namespace vfc::cli
