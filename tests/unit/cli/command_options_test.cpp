@@ -1,0 +1,200 @@
+// Every command's options, parsed without running the command: names, defaults, checks and the
+// rules that are the command's own (repeatable --culler, --quick as a default, ...).
+#include "app/bench/bench_options.h"
+#include "app/export_command.h"
+#include "app/gen_path_options.h"
+#include "app/headless_options.h"
+#include "app/viewer/viewer_options.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace vfc {
+namespace {
+
+using Args = std::vector<std::string_view>;
+
+std::optional<HeadlessOptions> headless(Args args, std::string& error) { return parseHeadlessOptions(args, error); }
+std::optional<ViewerOptions> viewer(Args args, std::string& error) { return parseViewerOptions(args, error); }
+
+TEST(HeadlessOptions, DefaultsAndValues) {
+    std::string error;
+    const auto d = headless({"--headless"}, error);
+    ASSERT_TRUE(d) << error;
+    EXPECT_EQ(d->cullers, std::vector<std::string>{"none"});
+    EXPECT_EQ(d->warmup, 2);
+    EXPECT_FALSE(d->frames);
+    const auto o = headless({"cell", "--headless", "--backend=osmesa", "--frames", "3", "--warmup=0",
+                             "--resolution", "64x36", "--hierarchy=rebuilt", "--reference", "ref",
+                             "--output", "f.png", "--reference-threshold", "0.5",
+                             "--reference-tolerance=9", "--frame-timeout", "1.5", "--hud", "--quiet"},
+                            error);
+    ASSERT_TRUE(o) << error;
+    EXPECT_EQ(o->scene, "cell");
+    EXPECT_EQ(o->backend, HeadlessBackend::OsMesa);
+    EXPECT_EQ(o->frames, 3);
+    EXPECT_EQ(o->warmup, 0);
+    EXPECT_EQ(o->width, 64);
+    EXPECT_EQ(o->height, 36);
+    EXPECT_EQ(o->hierarchy, HierarchyKind::Rebuilt);
+    EXPECT_EQ(o->referenceThreshold, 0.5);
+    EXPECT_EQ(o->referenceTolerance, 9);
+    EXPECT_EQ(o->frameTimeoutSeconds, 1.5);
+    EXPECT_TRUE(o->hud && o->quiet);
+}
+
+TEST(HeadlessOptions, CullerRepeatsAndReplacesTheDefault) {
+    std::string error;
+    const auto o = headless({"--headless", "--culler", "none", "--culler=vfc-aabb:pc"}, error);
+    ASSERT_TRUE(o) << error;
+    EXPECT_EQ(o->cullers, (std::vector<std::string>{"none", "vfc-aabb:pc"}));
+}
+
+TEST(HeadlessOptions, BadInputIsOneLine) {
+    const std::pair<Args, std::string> cases[] = {
+        {{"--headless", "--bogus"}, "unknown option '--bogus'"},
+        {{"--headless", "--frames"}, "--frames needs a value"},
+        {{"--headless", "--frames", "0"}, "--frames must be a whole number >= 1, not '0'"},
+        {{"--headless", "--backend", "vulkan"}, "--backend must be auto, osmesa or egl, not 'vulkan'"},
+        {{"--headless", "--culler", "nope"}, "unknown culler 'nope' (see --list-cullers)"},
+        {{"--headless", "--reference-threshold", "2"}, "--reference-threshold must be a fraction in [0, 1], not '2'"},
+        {{"--headless", "--frame-timeout", "0"}, "--frame-timeout must be a positive number of seconds, not '0'"},
+        {{"--headless", "--reference", "dir"}, "--reference needs --output (the frames to compare)"},
+        {{"a", "b", "--headless"}, "unexpected argument 'b'"},
+    };
+    for (const auto& [args, expected] : cases) {
+        std::string error;
+        EXPECT_FALSE(headless(args, error));
+        EXPECT_EQ(error, expected);
+    }
+}
+
+TEST(HeadlessOptions, SceneAfterDoubleDash) {
+    std::string error;
+    const auto o = headless({"--headless", "--", "-x.glb"}, error);
+    ASSERT_TRUE(o) << error;
+    EXPECT_EQ(o->scene, "-x.glb");
+}
+
+TEST(ViewerOptions, DefaultsValuesAndChecks) {
+    std::string error;
+    const auto d = viewer({}, error);
+    ASSERT_TRUE(d) << error;
+    EXPECT_EQ(d->culler, kDefaultViewerCuller);
+    EXPECT_TRUE(d->vsync);
+    const auto o = viewer({"--culler=none", "--culler", "clip-aabb", "--frames=4", "--screenshot", "s.png",
+                           "--camera-path", "p.csv", "--step-path", "--no-vsync", "--hidden", "--", "-x.glb"},
+                          error);
+    ASSERT_TRUE(o) << error;
+    EXPECT_EQ(o->culler, "clip-aabb") << "the viewer starts with one culler: the last one given";
+    EXPECT_EQ(o->frames, 4);
+    EXPECT_EQ(o->scene, "-x.glb");
+    EXPECT_TRUE(o->stepPath && o->hidden && !o->vsync);
+    EXPECT_FALSE(viewer({"--screenshot", "s.png"}, error));
+    EXPECT_EQ(error, "--screenshot needs --frames N (the frame to capture)");
+    EXPECT_FALSE(viewer({"--step-path"}, error));
+    EXPECT_EQ(error, "--step-path needs --camera-path FILE");
+    EXPECT_FALSE(viewer({"--bogus", "factory"}, error));
+    EXPECT_EQ(error, "unknown option '--bogus'");
+    EXPECT_FALSE(viewer({"factory", "--script"}, error));
+    EXPECT_EQ(error, "--script needs a value");
+}
+
+std::optional<std::string> bench(Args args, BenchOptions& o) { return parseBenchOptions(args, o); }
+
+TEST(BenchOptions, QuickSetsOnlyTheDefaults) {
+    BenchOptions quick, framesFirst, framesLast;
+    EXPECT_FALSE(bench({"--quick"}, quick));
+    EXPECT_EQ(quick.frames, 60);
+    EXPECT_EQ(quick.repeats, 3);
+    EXPECT_FALSE(bench({"--frames", "50", "--repeats=5", "--quick"}, framesFirst));
+    EXPECT_FALSE(bench({"--quick", "--frames=50", "--repeats", "5"}, framesLast));
+    for (const BenchOptions* o : {&framesFirst, &framesLast}) {
+        EXPECT_EQ(o->frames, 50);
+        EXPECT_EQ(o->repeats, 5);
+        EXPECT_TRUE(o->framesGiven && o->quick);
+    }
+}
+
+TEST(BenchOptions, ValuesAndChecks) {
+    BenchOptions o;
+    EXPECT_FALSE(bench({"--scenes=cell,city", "--nav", "rotation", "--seed", "7", "--hierarchy", "authored",
+                        "--resolution=640x480", "--output", "out/x", "--frame-counters"},
+                       o));
+    EXPECT_EQ(o.scenes, (std::vector<std::string>{"cell", "city"}));
+    EXPECT_EQ(o.navigation, std::vector<std::string>{"rotation"});
+    EXPECT_EQ(o.seed, 7u);
+    EXPECT_EQ(o.hierarchy, HierarchyKind::Authored);
+    EXPECT_EQ(o.width, 640);
+    EXPECT_TRUE(o.frameCounters);
+    BenchOptions b;
+    EXPECT_EQ(bench({"--frames", "1"}, b).value_or(""), "--frames must be a whole number >= 2, not '1'");
+    EXPECT_EQ(bench({"--nav", "fly"}, b).value_or(""),
+              "--nav must be a list of general, random, rotation, translation, not 'fly'");
+    EXPECT_EQ(bench({"--scenes", ""}, b).value_or(""), "--scenes must be at least one scene, not ''");
+    EXPECT_EQ(bench({"--scenes="}, b).value_or(""), "--scenes needs a value");
+    EXPECT_EQ(bench({"--quick", "--bogus"}, b).value_or(""), "unknown option '--bogus'");
+    BenchOptions help;
+    EXPECT_FALSE(bench({"--frames", "7", "-h"}, help));
+    EXPECT_TRUE(help.help);
+}
+
+TEST(GenPathOptions, ValuesAndChecks) {
+    GenPathOptions o;
+    const Args good{"rotation", "--bounds=-10,0,-5,30,4,5", "--frames", "90", "--seed=4", "-o", "p.csv"};
+    const cli::ParseResult r = parseGenPathOptions(good, o);
+    EXPECT_FALSE(r.error) << *r.error;
+    EXPECT_EQ(o.kind, NavigationKind::Rotation);
+    ASSERT_TRUE(o.bounds);
+    EXPECT_EQ((*o.bounds)[0], -10);
+    EXPECT_EQ((*o.bounds)[5], 5);
+    EXPECT_EQ(o.frames, 90);
+    EXPECT_EQ(o.seed, 4u);
+    EXPECT_EQ(o.output, "p.csv");
+    const std::pair<Args, std::string> bad[] = {
+        {{"bogus", "-o", "p.csv"}, "unknown KIND 'bogus' (one of general, random, rotation, translation)"},
+        {{"general"}, "missing -o FILE.csv"},
+        {{"-o", "p.csv"}, "missing KIND (one of general, random, rotation, translation)"},
+        {{"general", "--frames", "1", "-o", "p.csv"}, "--frames must be a whole number from 2 to 10000000, not '1'"},
+        {{"general", "--seed", "-1", "-o", "p.csv"}, "--seed must be a whole number >= 0, not '-1'"},
+        {{"general", "--bounds", "0,0,0,1,1", "-o", "p.csv"},
+         "--bounds must be six finite numbers X0,Y0,Z0,X1,Y1,Z1, not '0,0,0,1,1'"},
+        {{"general", "--fly", "-o", "p.csv"}, "unknown option '--fly'"},
+        {{"general", "translation", "-o", "p.csv"}, "unexpected argument 'translation'"},
+    };
+    for (const auto& [args, expected] : bad) {
+        GenPathOptions g;
+        EXPECT_EQ(parseGenPathOptions(args, g).error.value_or(""), expected);
+    }
+    GenPathOptions h;
+    EXPECT_TRUE(parseGenPathOptions(Args{"--help"}, h).help);
+}
+
+TEST(ExportRequest, ValuesAndChecks) {
+    ExportRequest r;
+    const Args good{"--seed=3", "cell", "--output", "c.glb", "--hierarchy", "rebuilt"};
+    EXPECT_FALSE(parseExportRequest(good, "usage", r).error);
+    EXPECT_EQ(r.scene, "cell");
+    EXPECT_EQ(r.output, "c.glb");
+    EXPECT_EQ(r.seed, 3u);
+    EXPECT_EQ(r.hierarchy, HierarchyKind::Rebuilt);
+    const std::pair<Args, std::string> bad[] = {
+        {{"cell"}, "missing -o FILE"},
+        {{"-o", "c.glb"}, "missing SCENE (a built-in name or a .gltf/.glb file)"},
+        {{"cell", "-o"}, "-o needs a value"},
+        {{"cell", "-o", "c.glb", "--seed", "x1"}, "--seed must be a whole number >= 0, not 'x1'"},
+        {{"cell", "-o", "c.glb", "--bogus"}, "unknown option '--bogus'"},
+    };
+    for (const auto& [args, expected] : bad) {
+        ExportRequest e;
+        EXPECT_EQ(parseExportRequest(args, "usage", e).error.value_or(""), expected);
+    }
+    ExportRequest dash;
+    EXPECT_FALSE(parseExportRequest(Args{"-o", "x.glb", "--", "-cell"}, "usage", dash).error);
+    EXPECT_EQ(dash.scene, "-cell");
+}
+
+}  // namespace
+}  // namespace vfc

@@ -1,0 +1,170 @@
+// The rules every vfcview command follows because they all parse with cli::CommandParser.
+#include "app/cli/command_parser.h"
+#include "app/cli/option_values.h"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vfc::cli {
+namespace {
+
+// A small command: SCENE, --frames N (>= 1), --name TEXT, --tag (repeatable, collected), --quiet.
+struct Parsed {
+    std::string scene, name;
+    int frames = 0;
+    std::vector<std::string> tags;
+    bool quiet = false;
+    ParseResult result;
+};
+
+Parsed parse(std::vector<std::string_view> args) {
+    Parsed p;
+    CommandParser parser("usage text\n");
+    parser.positional("SCENE", p.scene);
+    parser.option("--frames", wholeNumber(p.frames, 1));
+    parser.option("-n,--name", p.name);
+    parser.option("--tag", [&p](std::string_view, const std::string& v) -> std::optional<std::string> {
+        p.tags.push_back(v);
+        return std::nullopt;
+    });
+    parser.flag("--quiet", p.quiet);
+    p.result = parser.parse(args);
+    return p;
+}
+
+std::string errorOf(std::vector<std::string_view> args) { return parse(std::move(args)).result.error.value_or("(none)"); }
+
+TEST(CommandParser, TakesValuesAfterASpaceOrAnEqualsSign) {
+    const Parsed a = parse({"hall", "--frames", "5", "--name", "x"});
+    const Parsed b = parse({"hall", "--frames=5", "--name=x"});
+    for (const Parsed* p : {&a, &b}) {
+        EXPECT_FALSE(p->result.error) << *p->result.error;
+        EXPECT_EQ(p->scene, "hall");
+        EXPECT_EQ(p->frames, 5);
+        EXPECT_EQ(p->name, "x");
+    }
+    EXPECT_EQ(parse({"-n", "short"}).name, "short");
+    EXPECT_EQ(parse({"--name=a=b"}).name, "a=b") << "only the first '=' separates";
+}
+
+TEST(CommandParser, OptionsAndPositionalsInAnyOrder) {
+    const Parsed p = parse({"--quiet", "--frames", "2", "hall"});
+    EXPECT_FALSE(p.result.error);
+    EXPECT_EQ(p.scene, "hall");
+    EXPECT_TRUE(p.quiet);
+}
+
+TEST(CommandParser, DoubleDashEndsTheOptions) {
+    const Parsed p = parse({"--quiet", "--", "-x.glb"});
+    EXPECT_FALSE(p.result.error) << *p.result.error;
+    EXPECT_EQ(p.scene, "-x.glb");
+    EXPECT_EQ(parse({"--", "--help"}).scene, "--help");
+    EXPECT_FALSE(parse({"--", "--help"}).result.help);
+    EXPECT_EQ(errorOf({"-x.glb"}), "unknown option '-x.glb'") << "without --, it is an option";
+}
+
+TEST(CommandParser, UnknownOptionIsReportedAsUnknownWhereverItStands) {
+    EXPECT_EQ(errorOf({"--bogus", "hall"}), "unknown option '--bogus'");
+    EXPECT_EQ(errorOf({"hall", "--bogus"}), "unknown option '--bogus'") << "last: not 'needs a value'";
+    EXPECT_EQ(errorOf({"hall", "--bogus=3"}), "unknown option '--bogus'");
+    EXPECT_EQ(errorOf({"--bogus", "--frames"}), "unknown option '--bogus'") << "before the missing value it caused";
+    EXPECT_EQ(errorOf({"-z"}), "unknown option '-z'");
+}
+
+TEST(CommandParser, MissingValueNeedsAValue) {
+    EXPECT_EQ(errorOf({"hall", "--frames"}), "--frames needs a value");
+    EXPECT_EQ(errorOf({"hall", "-n"}), "-n needs a value");
+}
+
+TEST(CommandParser, BadValueNamesTheOptionWhatItNeedsAndWhatItGot) {
+    EXPECT_EQ(errorOf({"--frames", "0"}), "--frames must be a whole number >= 1, not '0'");
+    EXPECT_EQ(errorOf({"--frames=ten"}), "--frames must be a whole number >= 1, not 'ten'");
+    EXPECT_EQ(errorOf({"--frames", "ten", "--frames", "-1"}), "--frames must be a whole number >= 1, not 'ten'")
+        << "the first bad value in command-line order";
+}
+
+TEST(CommandParser, ASurplusPositionalIsUnexpected) {
+    EXPECT_EQ(errorOf({"a", "b"}), "unexpected argument 'b'");
+    EXPECT_EQ(errorOf({"a", "--", "b"}), "unexpected argument 'b'");
+}
+
+TEST(CommandParser, ValuesMayLookLikeNumbersOrOptions) {
+    EXPECT_EQ(parse({"--name", "-1"}).name, "-1");
+    EXPECT_EQ(parse({"--name", "--quiet"}).name, "--quiet") << "a value is taken as it stands";
+    EXPECT_EQ(parse({"-5"}).scene, "-5");
+}
+
+TEST(CommandParser, RepeatedOptionsReachTheirSetterEachTime) {
+    const Parsed p = parse({"--frames", "2", "--frames", "3", "--tag", "a", "--tag=b", "--quiet", "--quiet"});
+    EXPECT_FALSE(p.result.error) << *p.result.error;
+    EXPECT_EQ(p.frames, 3) << "the last one wins";
+    EXPECT_EQ(p.tags, (std::vector<std::string>{"a", "b"}));
+}
+
+TEST(CommandParser, HelpWinsWhereverItStands) {
+    EXPECT_TRUE(parse({"--help"}).result.help);
+    EXPECT_TRUE(parse({"hall", "-h"}).result.help);
+    EXPECT_TRUE(parse({"--help", "--frames", "0"}).result.help);
+    EXPECT_TRUE(parse({"--bogus", "--help"}).result.help);
+}
+
+TEST(CommandParser, WithoutAUsageHelpIsAnUnknownOption) {
+    CommandParser parser;
+    const std::vector<std::string_view> args{"--help"};
+    EXPECT_EQ(parser.parse(args).error.value_or(""), "unknown option '--help'");
+}
+
+TEST(CommandParser, AllowOthersReadsOnlyItsOwnFlags) {
+    bool headless = false;
+    CommandParser parser;
+    parser.allowOthers();
+    parser.flag("--headless", headless);
+    const std::vector<std::string_view> args{"hall", "--frames", "3", "--headless", "--bogus"};
+    EXPECT_FALSE(parser.parse(args).error);
+    EXPECT_TRUE(headless);
+    bool after = false;
+    CommandParser p2;
+    p2.allowOthers();
+    p2.flag("--headless", after);
+    const std::vector<std::string_view> args2{"--", "--headless"};
+    EXPECT_FALSE(p2.parse(args2).error);
+    EXPECT_FALSE(after) << "after --, it is a positional for the mode's parser";
+}
+
+TEST(CommandName, PrefixesEveryMessage) {
+    EXPECT_EQ(commandName(), "vfcview");
+    EXPECT_EQ(commandName("bench"), "vfcview bench");
+}
+
+TEST(OptionValues, SharedKinds) {
+    int w = 0, h = 0;
+    EXPECT_FALSE(resolution(w, h)("--resolution", "640x360"));
+    EXPECT_EQ(w, 640);
+    EXPECT_EQ(resolution(w, h)("--resolution", "0x1").value_or(""),
+              "--resolution must be WxH, each 1..16384 (e.g. 1280x720), not '0x1'");
+    HierarchyKind k = HierarchyKind::Authored;
+    EXPECT_FALSE(hierarchyKind(k)("--hierarchy", "rebuilt"));
+    EXPECT_EQ(k, HierarchyKind::Rebuilt);
+    EXPECT_EQ(hierarchyKind(k)("--hierarchy", "flat").value_or(""), "--hierarchy must be authored or rebuilt, not 'flat'");
+    uint64_t seed = 0;
+    EXPECT_EQ(wholeNumber<uint64_t>(seed)("--seed", "-1").value_or(""), "--seed must be a whole number >= 0, not '-1'");
+    int tolerance = 0;
+    EXPECT_EQ(wholeNumber(tolerance, 0, 255)("--t", "256").value_or(""),
+              "--t must be a whole number from 0 to 255, not '256'");
+    double x = 0;
+    EXPECT_TRUE(realNumber(x, "a fraction", [](double v) { return v <= 1; })("--x", "nan"));
+    EXPECT_FALSE(realNumber(x, "a fraction", [](double v) { return v <= 1; })("--x", "0.25"));
+    EXPECT_EQ(x, 0.25);
+    std::string spec;
+    EXPECT_FALSE(cullerSpec(spec)("--culler", "vfc-aabb:pc,np"));
+    EXPECT_EQ(spec, "vfc-aabb:pc,np");
+    EXPECT_TRUE(cullerSpec(spec)("--culler", "nope"));
+    EXPECT_EQ(splitList("a,b,,c"), (std::vector<std::string>{"a", "b", "", "c"}));
+    EXPECT_TRUE(splitList("").empty());
+}
+
+}  // namespace
+}  // namespace vfc::cli
