@@ -1,23 +1,27 @@
 // Every command's options, parsed without running the command: names, defaults, checks and the
 // rules that are the command's own (repeatable --culler, --quick as a default, ...).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
 #include "app/bench/bench_options.h"
 #include "app/export_command.h"
 #include "app/gen_path_options.h"
 #include "app/headless_options.h"
 #include "app/viewer/viewer_options.h"
 
-#include <gtest/gtest.h>
-
-#include <string>
-#include <vector>
-
 namespace vfc {
 namespace {
 
 using Args = std::vector<std::string_view>;
 
-std::optional<HeadlessOptions> headless(Args args, std::string& error) { return parseHeadlessOptions(args, error); }
-std::optional<ViewerOptions> viewer(Args args, std::string& error) { return parseViewerOptions(args, error); }
+std::optional<HeadlessOptions> headless(Args args, std::string& error) {
+    return parseHeadlessOptions(args, error);
+}
+std::optional<ViewerOptions> viewer(Args args, std::string& error) {
+    return parseViewerOptions(args, error);
+}
 
 TEST(HeadlessOptions, DefaultsAndValues) {
     std::string error;
@@ -26,10 +30,26 @@ TEST(HeadlessOptions, DefaultsAndValues) {
     EXPECT_EQ(d->cullers, std::vector<std::string>{"none"});
     EXPECT_EQ(d->warmup, 2);
     EXPECT_FALSE(d->frames);
-    const auto o = headless({"cell", "--headless", "--backend=osmesa", "--frames", "3", "--warmup=0",
-                             "--resolution", "64x36", "--hierarchy=rebuilt", "--reference", "ref",
-                             "--output", "f.png", "--reference-threshold", "0.5",
-                             "--reference-tolerance=9", "--frame-timeout", "1.5", "--hud", "--quiet"},
+    const auto o = headless({"cell",
+                             "--headless",
+                             "--backend=osmesa",
+                             "--frames",
+                             "3",
+                             "--warmup=0",
+                             "--resolution",
+                             "64x36",
+                             "--hierarchy=rebuilt",
+                             "--reference",
+                             "ref",
+                             "--output",
+                             "f.png",
+                             "--reference-threshold",
+                             "0.5",
+                             "--reference-tolerance=9",
+                             "--frame-timeout",
+                             "1.5",
+                             "--hud",
+                             "--quiet"},
                             error);
     ASSERT_TRUE(o) << error;
     EXPECT_EQ(o->scene, "cell");
@@ -57,11 +77,15 @@ TEST(HeadlessOptions, BadInputIsOneLine) {
         {{"--headless", "--bogus"}, "unknown option '--bogus'"},
         {{"--headless", "--frames"}, "--frames needs a value"},
         {{"--headless", "--frames", "0"}, "--frames must be a whole number >= 1, not '0'"},
-        {{"--headless", "--backend", "vulkan"}, "--backend must be auto, osmesa or egl, not 'vulkan'"},
+        {{"--headless", "--backend", "vulkan"},
+         "--backend must be auto, osmesa or egl, not 'vulkan'"},
         {{"--headless", "--culler", "nope"}, "unknown culler 'nope' (see --list-cullers)"},
-        {{"--headless", "--reference-threshold", "2"}, "--reference-threshold must be a fraction in [0, 1], not '2'"},
-        {{"--headless", "--frame-timeout", "0"}, "--frame-timeout must be a positive number of seconds, not '0'"},
-        {{"--headless", "--reference", "dir"}, "--reference needs --output (the frames to compare)"},
+        {{"--headless", "--reference-threshold", "2"},
+         "--reference-threshold must be a fraction in [0, 1], not '2'"},
+        {{"--headless", "--frame-timeout", "0"},
+         "--frame-timeout must be a positive number of seconds, not '0'"},
+        {{"--headless", "--reference", "dir"},
+         "--reference needs --output (the frames to compare)"},
         {{"a", "b", "--headless"}, "unexpected argument 'b'"},
     };
     for (const auto& [args, expected] : cases) {
@@ -84,9 +108,10 @@ TEST(ViewerOptions, DefaultsValuesAndChecks) {
     ASSERT_TRUE(d) << error;
     EXPECT_EQ(d->culler, kDefaultViewerCuller);
     EXPECT_TRUE(d->vsync);
-    const auto o = viewer({"--culler=none", "--culler", "clip-aabb", "--frames=4", "--screenshot", "s.png",
-                           "--camera-path", "p.csv", "--step-path", "--no-vsync", "--hidden", "--", "-x.glb"},
-                          error);
+    const auto o =
+        viewer({"--culler=none", "--culler", "clip-aabb", "--frames=4", "--screenshot", "s.png",
+                "--camera-path", "p.csv", "--step-path", "--no-vsync", "--hidden", "--", "-x.glb"},
+               error);
     ASSERT_TRUE(o) << error;
     EXPECT_EQ(o->culler, "clip-aabb") << "the viewer starts with one culler: the last one given";
     EXPECT_EQ(o->frames, 4);
@@ -102,7 +127,9 @@ TEST(ViewerOptions, DefaultsValuesAndChecks) {
     EXPECT_EQ(error, "--script needs a value");
 }
 
-std::optional<std::string> bench(Args args, BenchOptions& o) { return parseBenchOptions(args, o); }
+std::optional<std::string> bench(Args args, BenchOptions& o) {
+    return parseBenchOptions(args, o);
+}
 
 TEST(BenchOptions, QuickSetsOnlyTheDefaults) {
     BenchOptions quick, framesFirst, framesLast;
@@ -120,9 +147,10 @@ TEST(BenchOptions, QuickSetsOnlyTheDefaults) {
 
 TEST(BenchOptions, ValuesAndChecks) {
     BenchOptions o;
-    EXPECT_FALSE(bench({"--scenes=cell,city", "--nav", "rotation", "--seed", "7", "--hierarchy", "authored",
-                        "--resolution=640x480", "--output", "out/x", "--frame-counters"},
-                       o));
+    EXPECT_FALSE(
+        bench({"--scenes=cell,city", "--nav", "rotation", "--seed", "7", "--hierarchy", "authored",
+               "--resolution=640x480", "--output", "out/x", "--frame-counters"},
+              o));
     EXPECT_EQ(o.scenes, (std::vector<std::string>{"cell", "city"}));
     EXPECT_EQ(o.navigation, std::vector<std::string>{"rotation"});
     EXPECT_EQ(o.seed, 7u);
@@ -130,10 +158,12 @@ TEST(BenchOptions, ValuesAndChecks) {
     EXPECT_EQ(o.width, 640);
     EXPECT_TRUE(o.frameCounters);
     BenchOptions b;
-    EXPECT_EQ(bench({"--frames", "1"}, b).value_or(""), "--frames must be a whole number >= 2, not '1'");
+    EXPECT_EQ(bench({"--frames", "1"}, b).value_or(""),
+              "--frames must be a whole number >= 2, not '1'");
     EXPECT_EQ(bench({"--nav", "fly"}, b).value_or(""),
               "--nav must be a list of general, random, rotation, translation, not 'fly'");
-    EXPECT_EQ(bench({"--scenes", ""}, b).value_or(""), "--scenes must be at least one scene, not ''");
+    EXPECT_EQ(bench({"--scenes", ""}, b).value_or(""),
+              "--scenes must be at least one scene, not ''");
     EXPECT_EQ(bench({"--scenes="}, b).value_or(""), "--scenes needs a value");
     EXPECT_EQ(bench({"--quick", "--bogus"}, b).value_or(""), "unknown option '--bogus'");
     BenchOptions help;
@@ -143,7 +173,8 @@ TEST(BenchOptions, ValuesAndChecks) {
 
 TEST(GenPathOptions, ValuesAndChecks) {
     GenPathOptions o;
-    const Args good{"rotation", "--bounds=-10,0,-5,30,4,5", "--frames", "90", "--seed=4", "-o", "p.csv"};
+    const Args good{"rotation", "--bounds=-10,0,-5,30,4,5", "--frames", "90", "--seed=4", "-o",
+                    "p.csv"};
     const cli::ParseResult r = parseGenPathOptions(good, o);
     EXPECT_FALSE(r.error) << *r.error;
     EXPECT_EQ(o.kind, NavigationKind::Rotation);
@@ -154,11 +185,14 @@ TEST(GenPathOptions, ValuesAndChecks) {
     EXPECT_EQ(o.seed, 4u);
     EXPECT_EQ(o.output, "p.csv");
     const std::pair<Args, std::string> bad[] = {
-        {{"bogus", "-o", "p.csv"}, "unknown KIND 'bogus' (one of general, random, rotation, translation)"},
+        {{"bogus", "-o", "p.csv"},
+         "unknown KIND 'bogus' (one of general, random, rotation, translation)"},
         {{"general"}, "missing -o FILE.csv"},
         {{"-o", "p.csv"}, "missing KIND (one of general, random, rotation, translation)"},
-        {{"general", "--frames", "1", "-o", "p.csv"}, "--frames must be a whole number from 2 to 10000000, not '1'"},
-        {{"general", "--seed", "-1", "-o", "p.csv"}, "--seed must be a whole number >= 0, not '-1'"},
+        {{"general", "--frames", "1", "-o", "p.csv"},
+         "--frames must be a whole number from 2 to 10000000, not '1'"},
+        {{"general", "--seed", "-1", "-o", "p.csv"},
+         "--seed must be a whole number >= 0, not '-1'"},
         {{"general", "--bounds", "0,0,0,1,1", "-o", "p.csv"},
          "--bounds must be six finite numbers X0,Y0,Z0,X1,Y1,Z1, not '0,0,0,1,1'"},
         {{"general", "--fly", "-o", "p.csv"}, "unknown option '--fly'"},

@@ -1,12 +1,13 @@
 // The rules every vfcview command follows because they all parse with cli::CommandParser.
 #include "app/cli/command_parser.h"
-#include "app/cli/option_values.h"
 
 #include <gtest/gtest.h>
 
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "app/cli/option_values.h"
 
 namespace vfc::cli {
 namespace {
@@ -26,16 +27,19 @@ Parsed parse(std::vector<std::string_view> args) {
     parser.positional("SCENE", p.scene);
     parser.option("--frames", wholeNumber(p.frames, 1));
     parser.option("-n,--name", p.name);
-    parser.option("--tag", [&p](std::string_view, const std::string& v) -> std::optional<std::string> {
-        p.tags.push_back(v);
-        return std::nullopt;
-    });
+    parser.option("--tag",
+                  [&p](std::string_view, const std::string& v) -> std::optional<std::string> {
+                      p.tags.push_back(v);
+                      return std::nullopt;
+                  });
     parser.flag("--quiet", p.quiet);
     p.result = parser.parse(args);
     return p;
 }
 
-std::string errorOf(std::vector<std::string_view> args) { return parse(std::move(args)).result.error.value_or("(none)"); }
+std::string errorOf(std::vector<std::string_view> args) {
+    return parse(std::move(args)).result.error.value_or("(none)");
+}
 
 TEST(CommandParser, TakesValuesAfterASpaceOrAnEqualsSign) {
     const Parsed a = parse({"hall", "--frames", "5", "--name", "x"});
@@ -68,9 +72,11 @@ TEST(CommandParser, DoubleDashEndsTheOptions) {
 
 TEST(CommandParser, UnknownOptionIsReportedAsUnknownWhereverItStands) {
     EXPECT_EQ(errorOf({"--bogus", "hall"}), "unknown option '--bogus'");
-    EXPECT_EQ(errorOf({"hall", "--bogus"}), "unknown option '--bogus'") << "last: not 'needs a value'";
+    EXPECT_EQ(errorOf({"hall", "--bogus"}), "unknown option '--bogus'")
+        << "last: not 'needs a value'";
     EXPECT_EQ(errorOf({"hall", "--bogus=3"}), "unknown option '--bogus'");
-    EXPECT_EQ(errorOf({"--bogus", "--frames"}), "unknown option '--bogus'") << "before the missing value it caused";
+    EXPECT_EQ(errorOf({"--bogus", "--frames"}), "unknown option '--bogus'")
+        << "before the missing value it caused";
     EXPECT_EQ(errorOf({"-z"}), "unknown option '-z'");
 }
 
@@ -82,7 +88,8 @@ TEST(CommandParser, MissingValueNeedsAValue) {
 TEST(CommandParser, BadValueNamesTheOptionWhatItNeedsAndWhatItGot) {
     EXPECT_EQ(errorOf({"--frames", "0"}), "--frames must be a whole number >= 1, not '0'");
     EXPECT_EQ(errorOf({"--frames=ten"}), "--frames must be a whole number >= 1, not 'ten'");
-    EXPECT_EQ(errorOf({"--frames", "ten", "--frames", "-1"}), "--frames must be a whole number >= 1, not 'ten'")
+    EXPECT_EQ(errorOf({"--frames", "ten", "--frames", "-1"}),
+              "--frames must be a whole number >= 1, not 'ten'")
         << "the first bad value in command-line order";
 }
 
@@ -98,7 +105,8 @@ TEST(CommandParser, ValuesMayLookLikeNumbersOrOptions) {
 }
 
 TEST(CommandParser, RepeatedOptionsReachTheirSetterEachTime) {
-    const Parsed p = parse({"--frames", "2", "--frames", "3", "--tag", "a", "--tag=b", "--quiet", "--quiet"});
+    const Parsed p =
+        parse({"--frames", "2", "--frames", "3", "--tag", "a", "--tag=b", "--quiet", "--quiet"});
     EXPECT_FALSE(p.result.error) << *p.result.error;
     EXPECT_EQ(p.frames, 3) << "the last one wins";
     EXPECT_EQ(p.tags, (std::vector<std::string>{"a", "b"}));
@@ -148,9 +156,11 @@ TEST(OptionValues, SharedKinds) {
     HierarchyKind k = HierarchyKind::Authored;
     EXPECT_FALSE(hierarchyKind(k)("--hierarchy", "rebuilt"));
     EXPECT_EQ(k, HierarchyKind::Rebuilt);
-    EXPECT_EQ(hierarchyKind(k)("--hierarchy", "flat").value_or(""), "--hierarchy must be authored or rebuilt, not 'flat'");
+    EXPECT_EQ(hierarchyKind(k)("--hierarchy", "flat").value_or(""),
+              "--hierarchy must be authored or rebuilt, not 'flat'");
     uint64_t seed = 0;
-    EXPECT_EQ(wholeNumber<uint64_t>(seed)("--seed", "-1").value_or(""), "--seed must be a whole number >= 0, not '-1'");
+    EXPECT_EQ(wholeNumber<uint64_t>(seed)("--seed", "-1").value_or(""),
+              "--seed must be a whole number >= 0, not '-1'");
     int tolerance = 0;
     EXPECT_EQ(wholeNumber(tolerance, 0, 255)("--t", "256").value_or(""),
               "--t must be a whole number from 0 to 255, not '256'");
