@@ -30,7 +30,7 @@ namespace vfc {
 // CSV text that parseCsvPath reads back bit for bit (%.17g; fov_y, written in degrees, as the
 // shortest text that converts back to the same radians, else to within one ulp). The fov_y
 // column is written when any keyframe has one. Check pathError first: an invalid path would not
-// read back. (Files are written by the app with writeFileAtomically, app/atomic_file.h.)
+// read back. (Files are written by the app with writeFileAtomically, app/common/atomic_file.h.)
 [[nodiscard]] std::string formatCsvPath(const CameraPath& path);
 
 // Reads a file: `.path` (any case) as OSG, everything else as CSV.

@@ -1,9 +1,9 @@
 // The headless capture driven in-process with a scene of our own: result files, references,
 // templates and statistics.
-#include "app/capture_report.h"
-#include "app/headless_capture.h"
-#include "app/image_compare.h"
-#include "app/output_template.h"
+#include "app/headless/capture_report.h"
+#include "app/headless/headless_capture.h"
+#include "app/headless/image_compare.h"
+#include "app/common/output_template.h"
 #include "gl/image_file.h"
 #include "test_scene.h"
 

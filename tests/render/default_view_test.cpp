@@ -2,9 +2,9 @@
 // window shape. Checked on the viewpoint itself (its frustum holds the model's bounding sphere)
 // and on frames the headless capture renders of an imported glTF part modelled far from the
 // origin under a translated, rotated and scaled node, tiny, CAD-sized and huge.
-#include "app/glb_export.h"
-#include "app/headless_capture.h"
-#include "app/scene_source.h"
+#include "app/export/glb_export.h"
+#include "app/headless/headless_capture.h"
+#include "app/common/scene_source.h"
 #include "camera/default_viewpoint.h"
 #include "gl/image_file.h"
 #include "math/frustum.h"

@@ -1,6 +1,6 @@
 // The background frame writer: jobs run in hand-over order, at most `capacity` wait, and the first
 // error stops it (later jobs are dropped and every caller learns why).
-#include "app/frame_writer.h"
+#include "app/headless/frame_writer.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // Exit 0 when at most F of the pixels differ by more than C in a channel, 1 otherwise (a diff
 // image ACTUAL.diff.png is written), 2 on bad usage or an unreadable ACTUAL. A missing baseline
 // is written from ACTUAL and the comparison fails (f3d-style: review it and commit it).
-#include "app/atomic_file.h"
-#include "app/image_compare.h"
+#include "app/common/atomic_file.h"
+#include "app/headless/image_compare.h"
 #include "gl/image_file.h"
 
 #include <cstdio>

@@ -12,7 +12,7 @@
 //   vfc_ui_check scene-equals SHOT.png LAYOUT.txt REFERENCE.png
 //     The "scene" rectangle of SHOT equals REFERENCE (the same view rendered into a window of
 //     exactly that size), within a small tolerance: the scene's aspect follows its viewport.
-#include "app/image_compare.h"
+#include "app/headless/image_compare.h"
 #include "gl/image_file.h"
 #include "ui/ui_layout.h"
 

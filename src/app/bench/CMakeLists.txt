@@ -10,7 +10,7 @@ add_library(vfc_bench_cmd STATIC
     paper_figures.cpp
     svg_plot.cpp)
 target_include_directories(vfc_bench_cmd PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vfc_bench_cmd PUBLIC vfc_cull vfc_camera vfc_scene_loader vfc_atomic_file PRIVATE vfc_cli nlohmann_json::nlohmann_json)
+target_link_libraries(vfc_bench_cmd PUBLIC vfc_cull vfc_camera vfc_scene_loader vfc_app_common PRIVATE vfc_cli nlohmann_json::nlohmann_json)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 target_compile_definitions(vfc_bench_cmd PRIVATE
     VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

@@ -1,10 +1,10 @@
 #include "app/bench/bench_report.h"
 
-#include "app/atomic_file.h"
+#include "app/common/atomic_file.h"
 #include "app/bench/bench_plan.h"
 #include "app/bench/bench_stats.h"
 #include "app/bench/svg_plot.h"
-#include "app/csv_rows.h"
+#include "app/common/csv_rows.h"
 
 #include <nlohmann/json.hpp>
 

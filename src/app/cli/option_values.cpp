@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "app/resolution.h"
+#include "app/common/resolution.h"
 #include "cull/registry.h"
 
 namespace vfc::cli {

@@ -1,7 +1,7 @@
 #include "app/viewer/frame_log.h"
 
-#include "app/atomic_file.h"
-#include "app/csv_rows.h"
+#include "app/common/atomic_file.h"
+#include "app/common/csv_rows.h"
 
 #include <cinttypes>
 

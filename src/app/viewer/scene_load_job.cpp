@@ -1,6 +1,6 @@
 #include "app/viewer/scene_load_job.h"
 
-#include "app/scene_source.h"
+#include "app/common/scene_source.h"
 #include "gl/scene_gpu.h"
 
 namespace vfc {

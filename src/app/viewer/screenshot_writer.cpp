@@ -1,6 +1,6 @@
 #include "app/viewer/screenshot_writer.h"
 
-#include "app/atomic_file.h"
+#include "app/common/atomic_file.h"
 #include "gl/image_file.h"
 #include "gl/readback.h"
 

@@ -1,7 +1,7 @@
 #include "app/viewer/viewer_app.h"
 
-#include "app/atomic_file.h"
-#include "app/scene_source.h"
+#include "app/common/atomic_file.h"
+#include "app/common/scene_source.h"
 #include "app/viewer/frame_log.h"
 #include "app/viewer/key_map.h"
 #include "app/viewer/line_renderer.h"

@@ -1,6 +1,6 @@
 #include "app/viewer/viewer_script.h"
 
-#include "app/headless_options.h"
+#include "app/headless/headless_options.h"
 #include "app/viewer/key_map.h"
 #include "cull/registry.h"
 #include "cull/vfc_options.h"

@@ -1,6 +1,6 @@
-#include "app/bounds_export.h"
-#include "app/export_command.h"
-#include "app/glb_export.h"
+#include "app/export/bounds_export.h"
+#include "app/export/export_command.h"
+#include "app/export/glb_export.h"
 #include "scene/builtin_scenes.h"
 #include "scene/hierarchy_builder.h"
 

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "app/bench/bench_options.h"
-#include "app/export_command.h"
-#include "app/gen_path_options.h"
-#include "app/headless_options.h"
+#include "app/export/export_command.h"
+#include "app/gen_path/gen_path_options.h"
+#include "app/headless/headless_options.h"
 #include "app/viewer/viewer_options.h"
 
 namespace vfc {

@@ -18,7 +18,7 @@
 
 #include "gltf_test_support.h"
 
-#include "app/export_command.h"
+#include "app/export/export_command.h"
 #include "scene/loader/scene_loader.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "app/csv_rows.h"
+#include "app/common/csv_rows.h"
 
 #include <cinttypes>
 

@@ -1,16 +1,16 @@
-#include "app/capture_run.h"
+#include "app/headless/capture_run.h"
 
-#include "app/atomic_file.h"
-#include "app/frame_watchdog.h"
-#include "app/frame_writer.h"
-#include "app/image_compare.h"
+#include "app/common/atomic_file.h"
+#include "app/headless/frame_watchdog.h"
+#include "app/headless/frame_writer.h"
+#include "app/headless/image_compare.h"
 #include "cull/registry.h"
 #include "gl/gl_loader.h"
 #include "gl/image_file.h"
 #include "gl/readback.h"
 #include "gl/render_target.h"
 #include "gl/renderer.h"
-#include "app/headless_hud.h"
+#include "app/headless/headless_hud.h"
 
 #include <optional>
 #include "math/frustum.h"

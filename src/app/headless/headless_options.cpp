@@ -1,4 +1,4 @@
-#include "app/headless_options.h"
+#include "app/headless/headless_options.h"
 
 #include "app/cli/option_values.h"
 

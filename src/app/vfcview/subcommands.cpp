@@ -1,4 +1,4 @@
-#include "app/subcommands.h"
+#include "app/vfcview/subcommands.h"
 
 #include <array>
 

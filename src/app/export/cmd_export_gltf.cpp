@@ -1,6 +1,6 @@
 // vfcview export-gltf SCENE -o FILE.glb [--seed N]
-#include "app/export_command.h"
-#include "app/glb_export.h"
+#include "app/export/export_command.h"
+#include "app/export/glb_export.h"
 
 namespace vfc {
 

@@ -1,4 +1,4 @@
-#include "app/resolution.h"
+#include "app/common/resolution.h"
 
 #include <charconv>
 

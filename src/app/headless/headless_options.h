@@ -2,7 +2,7 @@
 // The options of `vfcview SCENE --headless ...` (docs/viewer.md "Command line"), parsed and checked
 // before anything is rendered, so that a bad input fails at once with one line.
 
-#include "app/resolution.h"
+#include "app/common/resolution.h"
 #include "gl/gl_context.h"
 #include "scene/scene.h"
 

@@ -1,4 +1,4 @@
-#include "app/gen_path_options.h"
+#include "app/gen_path/gen_path_options.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "app/frame_watchdog.h"
+#include "app/headless/frame_watchdog.h"
 
 #include <cstdio>
 #include <cstdlib>

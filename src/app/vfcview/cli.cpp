@@ -1,4 +1,4 @@
-#include "app/cli.h"
+#include "app/vfcview/cli.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "app/cli/command_parser.h"
-#include "app/headless_capture.h"
-#include "app/headless_options.h"
-#include "app/subcommands.h"
+#include "app/headless/headless_capture.h"
+#include "app/headless/headless_options.h"
+#include "app/vfcview/subcommands.h"
 #include "app/viewer/key_map.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/viewer_options.h"

@@ -1,6 +1,6 @@
-#include "app/scene_source.h"
+#include "app/common/scene_source.h"
 
-#include "app/fnv_hash.h"
+#include "app/common/fnv_hash.h"
 #include "scene/loader/scene_loader.h"
 
 namespace vfc {

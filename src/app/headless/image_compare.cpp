@@ -1,4 +1,4 @@
-#include "app/image_compare.h"
+#include "app/headless/image_compare.h"
 
 #include <algorithm>
 #include <cstdlib>

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "app/atomic_file.h"
-#include "app/gen_path_options.h"
-#include "app/scene_source.h"
+#include "app/common/atomic_file.h"
+#include "app/gen_path/gen_path_options.h"
+#include "app/common/scene_source.h"
 #include "camera/path_io.h"
 
 namespace vfc {

@@ -1,6 +1,6 @@
-#include "app/export_command.h"
+#include "app/export/export_command.h"
 
-#include "app/atomic_file.h"
+#include "app/common/atomic_file.h"
 #include "app/cli/option_values.h"
 #include "scene/loader/scene_loader.h"
 

@@ -1,6 +1,6 @@
-#include "app/bounds_export.h"
+#include "app/export/bounds_export.h"
 
-#include "app/json_writer.h"
+#include "app/common/json_writer.h"
 
 namespace vfc {
 namespace {

@@ -1,6 +1,6 @@
 // vfcview export-bounds SCENE -o FILE.json [--seed N] [--hierarchy authored|rebuilt]
-#include "app/bounds_export.h"
-#include "app/export_command.h"
+#include "app/export/bounds_export.h"
+#include "app/export/export_command.h"
 
 namespace vfc {
 

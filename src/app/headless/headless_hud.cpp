@@ -1,4 +1,4 @@
-#include "app/headless_hud.h"
+#include "app/headless/headless_hud.h"
 
 #include "ui/panels.h"
 

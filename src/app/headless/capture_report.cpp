@@ -1,6 +1,6 @@
-#include "app/capture_report.h"
+#include "app/headless/capture_report.h"
 
-#include "app/csv_rows.h"
+#include "app/common/csv_rows.h"
 
 #include <nlohmann/json.hpp>
 

@@ -3,7 +3,7 @@
 // OSMesa or EGL, write frames, timings, a summary and visible sets, compare with baselines.
 // Exit codes: 0 ok, 1 a reference mismatch, 2 bad input or no GL (one line on stderr).
 
-#include "app/headless_options.h"
+#include "app/headless/headless_options.h"
 #include "scene/scene.h"
 
 #include <span>

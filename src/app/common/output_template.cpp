@@ -1,4 +1,4 @@
-#include "app/output_template.h"
+#include "app/common/output_template.h"
 
 #include <charconv>
 

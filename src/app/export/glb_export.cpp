@@ -1,6 +1,6 @@
-#include "app/glb_export.h"
+#include "app/export/glb_export.h"
 
-#include "app/json_writer.h"
+#include "app/common/json_writer.h"
 
 #include <cstring>
 #include <limits>

@@ -3,9 +3,9 @@
 // read back, and hand the image on. GL setup and teardown live here; options, inputs and result
 // files in headless_capture.cpp.
 
-#include "app/capture_report.h"
-#include "app/headless_options.h"
-#include "app/output_template.h"
+#include "app/headless/capture_report.h"
+#include "app/headless/headless_options.h"
+#include "app/common/output_template.h"
 #include "camera/camera_path.h"
 #include "scene/scene.h"
 

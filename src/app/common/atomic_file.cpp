@@ -1,4 +1,4 @@
-#include "app/atomic_file.h"
+#include "app/common/atomic_file.h"
 
 #include <cerrno>
 #include <cstdio>
