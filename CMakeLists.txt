@@ -27,6 +27,7 @@ if(VFC_SANITIZE)
 endif()
 
 find_package(glm CONFIG REQUIRED)
+include(GNUInstallDirs)
 
 # Tests by default only as the top-level project (BUILD_TESTING, from CTest, turns them off).
 if(PROJECT_IS_TOP_LEVEL)
@@ -35,6 +36,7 @@ endif()
 add_subdirectory(src/math)
 add_subdirectory(src/scene)
 add_subdirectory(src/cull)
+add_subdirectory(src/package)
 if(NOT VFC_CORE_ONLY)
     add_subdirectory(third_party)
     add_subdirectory(src/scene/builtin)

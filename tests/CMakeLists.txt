@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(unit)
+add_subdirectory(package)
 if(NOT VFC_CORE_ONLY)
     add_subdirectory(unit/builtin)
     add_subdirectory(unit/gltf)

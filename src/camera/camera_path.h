@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "math/camera_pose.h"
+#include "vfc/math/camera_pose.h"
 
 namespace vfc {
 

@@ -2,7 +2,7 @@
 // The view a scene opens with when no camera path is given: the same for the viewer, the
 // headless capture and the bench (which culls a given path as the capture renders it).
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 namespace vfc {
 

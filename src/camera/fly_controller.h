@@ -5,7 +5,7 @@
 // flips, roll is always zero.
 
 #include "camera/input_state.h"
-#include "math/camera_pose.h"
+#include "vfc/math/camera_pose.h"
 
 namespace vfc {
 

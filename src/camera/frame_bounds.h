@@ -1,7 +1,7 @@
 #pragma once
 // "Frame the model" (F): a camera pose that shows a whole box, and near/far planes that hold it.
 
-#include "math/camera_pose.h"
+#include "vfc/math/camera_pose.h"
 
 namespace vfc {
 

@@ -4,7 +4,7 @@
 // or away from the target. Roll is always zero.
 
 #include "camera/input_state.h"
-#include "math/camera_pose.h"
+#include "vfc/math/camera_pose.h"
 
 namespace vfc {
 

@@ -21,7 +21,7 @@
 #include <string_view>
 
 #include "camera/camera_path.h"
-#include "math/camera_pose.h"
+#include "vfc/math/camera_pose.h"
 
 namespace vfc {
 

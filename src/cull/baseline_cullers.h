@@ -2,7 +2,7 @@
 // The cullers the paper compares against (section 4), the Simple sphere variants (section 2.4),
 // and the no-op reference. All share the traversal skeleton of traversal.h.
 
-#include "cull/culler.h"
+#include "vfc/cull/culler.h"
 
 #include <memory>
 

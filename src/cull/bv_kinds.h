@@ -7,7 +7,7 @@
 // node is never OUTSIDE and never inside a plane, i.e. always INTERSECTING (never culled).
 
 #include "cull/vfc_frame.h"
-#include "scene/cull_hierarchy.h"
+#include "vfc/scene/cull_hierarchy.h"
 
 #include <array>
 #include <cmath>

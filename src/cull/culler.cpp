@@ -1,4 +1,4 @@
-#include "cull/culler.h"
+#include "vfc/cull/culler.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,8 +1,8 @@
-#include "cull/registry.h"
+#include "vfc/cull/registry.h"
 
 #include "cull/baseline_cullers.h"
 #include "cull/vfc_culler.h"
-#include "cull/vfc_options.h"
+#include "vfc/cull/vfc_options.h"
 
 namespace vfc {
 

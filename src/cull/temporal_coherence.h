@@ -17,7 +17,7 @@
 //   part is tiny; that part moves the frustum by at most offAxis * farCornerDistance, which the
 //   rotation threshold adds to the required distance.
 
-#include "math/frustum.h"
+#include "vfc/math/frustum.h"
 
 #include <array>
 #include <cstdint>

@@ -3,8 +3,8 @@
 // accepts it whole, INTERSECTING recurses (a leaf is drawn). One skeleton for all cullers keeps
 // comparisons honest: baselines and the paper's tests differ only in their node test.
 
-#include "cull/culler.h"
-#include "math/exact_classify.h"
+#include "vfc/cull/culler.h"
+#include "vfc/math/exact_classify.h"
 
 #include <vector>
 

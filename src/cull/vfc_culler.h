@@ -4,9 +4,9 @@
 // its own instantiation of cullWith<>, picked from a table, so a disabled option costs nothing.
 
 #include "cull/bv_kinds.h"
-#include "cull/culler.h"
+#include "vfc/cull/culler.h"
 #include "cull/traversal.h"
-#include "cull/vfc_options.h"
+#include "vfc/cull/vfc_options.h"
 
 #include <memory>
 

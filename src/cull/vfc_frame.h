@@ -4,7 +4,7 @@
 // n/p-vertex indices, and the TR-coherency motion frame.
 
 #include "cull/temporal_coherence.h"
-#include "math/frustum.h"
+#include "vfc/math/frustum.h"
 
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "cull/vfc_options.h"
+#include "vfc/cull/vfc_options.h"
 
 namespace vfc {
 

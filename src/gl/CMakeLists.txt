@@ -17,8 +17,11 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 find_program(VFC_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(VFC_GLAD_PYTHON "")
 foreach(candidate IN ITEMS ${Python3_EXECUTABLE} ${VFC_SYSTEM_PYTHON3})
+    # From this source folder: run from a build tree, `import glad` would find the generated
+    # glad/ folder there instead of the module.
     execute_process(COMMAND ${candidate} -c "import glad, sys; print(sys.executable)" RESULT_VARIABLE glad_rc
-                    OUTPUT_VARIABLE glad_python OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+                    OUTPUT_VARIABLE glad_python OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
+                    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     if(glad_rc EQUAL 0 AND EXISTS "${glad_python}")
         set(VFC_GLAD_PYTHON ${glad_python})
         break()

@@ -6,9 +6,9 @@
 #include "gl/gpu_timer.h"
 #include "gl/scene_gpu.h"
 #include "gl/shader_program.h"
-#include "math/camera_pose.h"
-#include "scene/scene.h"
-#include "scene/visible_set.h"
+#include "vfc/math/camera_pose.h"
+#include "vfc/scene/scene.h"
+#include "vfc/scene/visible_set.h"
 
 #include <optional>
 #include <string>

@@ -3,7 +3,7 @@
 // items, one texture per scene texture, and per transform the model and normal matrices the
 // renderer sets as uniforms.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <cstdint>
 #include <string>

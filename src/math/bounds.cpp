@@ -1,4 +1,4 @@
-#include "math/bounds.h"
+#include "vfc/math/bounds.h"
 
 #include "math/symmetric_eigen.h"
 

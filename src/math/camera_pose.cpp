@@ -1,4 +1,4 @@
-#include "math/camera_pose.h"
+#include "vfc/math/camera_pose.h"
 
 #include <cmath>
 

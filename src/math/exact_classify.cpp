@@ -1,4 +1,4 @@
-#include "math/exact_classify.h"
+#include "vfc/math/exact_classify.h"
 
 #include <algorithm>
 #include <cfloat>

@@ -1,4 +1,4 @@
-#include "math/frustum.h"
+#include "vfc/math/frustum.h"
 
 #include <algorithm>
 #include <cfloat>

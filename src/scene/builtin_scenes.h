@@ -2,7 +2,7 @@
 // The built-in procedural scenes (deterministic from a seed): the paper's three factory cases and
 // a city for growth measurements. Implemented in src/scene/builtin/.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <cstdint>
 #include <string_view>

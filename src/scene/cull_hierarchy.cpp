@@ -1,4 +1,4 @@
-#include "scene/cull_hierarchy.h"
+#include "vfc/scene/cull_hierarchy.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "scene/hierarchy_builder.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "scene/visible_set.h"
+#include "vfc/scene/visible_set.h"
 
 #include <algorithm>
 

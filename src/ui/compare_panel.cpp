@@ -1,6 +1,6 @@
 #include "ui/panels.h"
 
-#include "cull/registry.h"
+#include "vfc/cull/registry.h"
 #include "ui/history_plot.h"
 #include "ui/plot_colours.h"
 

@@ -1,7 +1,7 @@
 #include "ui/panels.h"
 
-#include "cull/registry.h"
-#include "cull/vfc_options.h"
+#include "vfc/cull/registry.h"
+#include "vfc/cull/vfc_options.h"
 #include "ui/flow_layout.h"
 
 #include <imgui.h>

@@ -3,9 +3,9 @@
 // frame. Panels read this and emit ViewerCommands; they never change the viewer directly and make
 // no GL calls.
 
-#include "cull/culler.h"
-#include "math/camera_pose.h"
-#include "scene/scene.h"
+#include "vfc/cull/culler.h"
+#include "vfc/math/camera_pose.h"
+#include "vfc/scene/scene.h"
 #include "ui/frame_stages.h"
 #include "ui/stats_history.h"
 #include "ui/ui_layout.h"

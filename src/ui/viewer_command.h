@@ -3,7 +3,7 @@
 // and the viewer applies them at the start of the next frame, so a change made from a panel, a
 // key or a script line takes exactly the same path (and a script can test every panel feature).
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <glm/glm.hpp>
 

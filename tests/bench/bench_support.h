@@ -1,10 +1,10 @@
 #pragma once
 // Helpers shared by the culling benchmarks: deterministic frusta and volumes, culler creation.
 
-#include "cull/registry.h"
-#include "math/frustum.h"
+#include "vfc/cull/registry.h"
+#include "vfc/math/frustum.h"
 #include "math/splitmix64.h"
-#include "scene/hierarchy_builder.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <benchmark/benchmark.h>
 

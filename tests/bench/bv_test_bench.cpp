@@ -4,7 +4,7 @@
 // see the walkthrough benchmark for those); this isolates the per-test cost.
 #include "bench_support.h"
 
-#include "cull/vfc_options.h"
+#include "vfc/cull/vfc_options.h"
 
 namespace vfc::bench {
 namespace {

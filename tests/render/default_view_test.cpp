@@ -7,7 +7,7 @@
 #include "app/common/scene_source.h"
 #include "camera/default_viewpoint.h"
 #include "gl/image_file.h"
-#include "math/frustum.h"
+#include "vfc/math/frustum.h"
 #include "test_scene.h"
 
 #include <gtest/gtest.h>

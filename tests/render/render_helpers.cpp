@@ -1,10 +1,10 @@
 #include "render_helpers.h"
 
-#include "cull/registry.h"
+#include "vfc/cull/registry.h"
 #include "gl/gl_loader.h"
 #include "gl/render_target.h"
 #include "gl/renderer.h"
-#include "math/frustum.h"
+#include "vfc/math/frustum.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 #pragma once
 // Rendering one frame of a scene off-screen, for render tests.
 
-#include "cull/culler.h"
+#include "vfc/cull/culler.h"
 #include "gl/readback.h"
-#include "math/camera_pose.h"
-#include "scene/scene.h"
+#include "vfc/math/camera_pose.h"
+#include "vfc/scene/scene.h"
 
 #include <string>
 

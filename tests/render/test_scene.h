@@ -2,7 +2,7 @@
 // A small scene for render tests that need no scene generator: a floor and a grid of coloured
 // cubes (one draw item and one hierarchy leaf each), rows as inner nodes, one viewpoint.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 namespace vfc::test {
 

@@ -2,12 +2,12 @@
 // Shared helpers for the culler tests: deterministic random frusta, volumes and hierarchies,
 // and the list of every culler configuration (every registry entry, every option combination).
 
-#include "cull/culler.h"
-#include "cull/registry.h"
-#include "cull/vfc_options.h"
-#include "math/exact_classify.h"
+#include "vfc/cull/culler.h"
+#include "vfc/cull/registry.h"
+#include "vfc/cull/vfc_options.h"
+#include "vfc/math/exact_classify.h"
 #include "math/splitmix64.h"
-#include "scene/hierarchy_builder.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <cmath>
 #include <cstdint>

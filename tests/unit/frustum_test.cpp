@@ -1,5 +1,5 @@
-#include "math/exact_classify.h"
-#include "math/frustum.h"
+#include "vfc/math/exact_classify.h"
+#include "vfc/math/frustum.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "cull/registry.h"
-#include "cull/vfc_options.h"
+#include "vfc/cull/registry.h"
+#include "vfc/cull/vfc_options.h"
 #include "cull_test_support.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #pragma once
 // Command line of `vfcview bench`.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <optional>
 #include <span>

@@ -1,6 +1,6 @@
 #include "app/bench/bench_runner.h"
 
-#include "cull/registry.h"
+#include "vfc/cull/registry.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,8 +3,8 @@
 // every culler spec; warm-up first, then R rounds in which every spec culls the whole path once,
 // in an order rotated each round (interleaving), so that machine noise hits all of them alike.
 
-#include "cull/culler.h"
-#include "math/frustum.h"
+#include "vfc/cull/culler.h"
+#include "vfc/math/frustum.h"
 
 #include <functional>
 #include <string>

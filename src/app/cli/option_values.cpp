@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "app/common/resolution.h"
-#include "cull/registry.h"
+#include "vfc/cull/registry.h"
 
 namespace vfc::cli {
 

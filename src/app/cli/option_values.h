@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "app/cli/command_parser.h"
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 namespace vfc::cli {
 

@@ -3,8 +3,8 @@
 // per-frame counters): quoting, printf-style appends, the camera pose and the culling counters.
 // One formatter means equal values are equal text in every file.
 
-#include "cull/cull_stats.h"
-#include "math/camera_pose.h"
+#include "vfc/cull/cull_stats.h"
+#include "vfc/math/camera_pose.h"
 
 #include <cstdio>
 #include <string>

@@ -2,7 +2,7 @@
 // Scenes for the command line: a built-in name or a .gltf/.glb path (loadScene with the
 // defaults), and the scene hash the run summaries record.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <optional>
 #include <string>

@@ -2,7 +2,7 @@
 // `vfcview export-bounds`: every node of a scene's culling hierarchy with its world-space AABB,
 // sphere and OBB, as JSON (format in docs/formats.md, "Bounds").
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <string>
 

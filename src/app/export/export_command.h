@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "app/cli/command_parser.h"
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 namespace vfc {
 

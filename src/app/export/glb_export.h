@@ -4,7 +4,7 @@
 // distinct geometry range and material, materials with their base colour factor.
 // Textures are not exported (the built-in scenes have none).
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <string>
 

@@ -3,9 +3,9 @@
 // per frame and culler), the summary JSON (context + per-culler statistics) and the visible-set
 // dump.
 
-#include "cull/culler.h"
+#include "vfc/cull/culler.h"
 #include "gl/renderer.h"
-#include "math/camera_pose.h"
+#include "vfc/math/camera_pose.h"
 
 #include <cstdint>
 #include <optional>

@@ -4,7 +4,7 @@
 #include "app/headless/frame_watchdog.h"
 #include "app/headless/frame_writer.h"
 #include "app/headless/image_compare.h"
-#include "cull/registry.h"
+#include "vfc/cull/registry.h"
 #include "gl/gl_loader.h"
 #include "gl/image_file.h"
 #include "gl/readback.h"
@@ -13,7 +13,7 @@
 #include "app/headless/headless_hud.h"
 
 #include <optional>
-#include "math/frustum.h"
+#include "vfc/math/frustum.h"
 
 #include <chrono>
 #include <cstdio>

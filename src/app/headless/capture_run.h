@@ -7,7 +7,7 @@
 #include "app/headless/headless_options.h"
 #include "app/common/output_template.h"
 #include "camera/camera_path.h"
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <functional>
 #include <optional>

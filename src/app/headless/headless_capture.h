@@ -4,7 +4,7 @@
 // Exit codes: 0 ok, 1 a reference mismatch, 2 bad input or no GL (one line on stderr).
 
 #include "app/headless/headless_options.h"
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <span>
 #include <string_view>

@@ -3,7 +3,7 @@
 // (--hud): Dear ImGui without a platform backend (the display size is set by hand), rendered by
 // the OpenGL3 backend into whatever framebuffer is bound, through the same loader as the scene.
 
-#include "cull/culler.h"
+#include "vfc/cull/culler.h"
 #include "gl/renderer.h"
 
 #include <string>

@@ -4,7 +4,7 @@
 
 #include "app/common/resolution.h"
 #include "gl/gl_context.h"
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <optional>
 #include <span>

@@ -13,7 +13,7 @@
 #include "app/viewer/key_map.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/viewer_options.h"
-#include "cull/registry.h"
+#include "vfc/cull/registry.h"
 #include "scene/builtin_scenes.h"
 
 #ifndef VFC_VERSION

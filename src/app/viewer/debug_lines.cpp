@@ -1,6 +1,6 @@
 #include "app/viewer/debug_lines.h"
 
-#include "math/exact_classify.h"
+#include "vfc/math/exact_classify.h"
 
 namespace vfc {
 namespace {

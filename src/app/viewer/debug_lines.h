@@ -2,8 +2,8 @@
 // Debug line geometry, built on the CPU each frame (no GL here): the bounding boxes of the nodes
 // a culler visited, coloured by its verdict (F3), and the edges of a frustum (F5).
 
-#include "math/frustum.h"
-#include "scene/cull_hierarchy.h"
+#include "vfc/math/frustum.h"
+#include "vfc/scene/cull_hierarchy.h"
 
 #include <cstdint>
 #include <vector>

@@ -3,8 +3,8 @@
 // that the headless capture's --timings also has carry the same names and formats (pose, times,
 // every culling counter), so the two files can be compared for the same poses and culler.
 
-#include "cull/culler.h"
-#include "math/camera_pose.h"
+#include "vfc/cull/culler.h"
+#include "vfc/math/camera_pose.h"
 
 #include <optional>
 #include <string>

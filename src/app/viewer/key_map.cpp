@@ -1,6 +1,6 @@
 #include "app/viewer/key_map.h"
 
-#include "cull/registry.h"
+#include "vfc/cull/registry.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>

@@ -4,7 +4,7 @@
 // is doing. The loaded Scene comes back through a future; the GPU upload and the swap are left
 // to the main thread. One load at a time.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <chrono>
 #include <future>

@@ -2,7 +2,7 @@
 // The options of the interactive viewer, `vfcview [SCENE] ...` with a display. Parsed and checked
 // before a window opens, so a bad input fails at once with one line.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <optional>
 #include <span>

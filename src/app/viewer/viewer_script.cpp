@@ -2,8 +2,8 @@
 
 #include "app/headless/headless_options.h"
 #include "app/viewer/key_map.h"
-#include "cull/registry.h"
-#include "cull/vfc_options.h"
+#include "vfc/cull/registry.h"
+#include "vfc/cull/vfc_options.h"
 
 #include <charconv>
 #include <fstream>

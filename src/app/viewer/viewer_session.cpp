@@ -7,8 +7,8 @@
 #include "camera/default_viewpoint.h"
 #include "camera/orientation.h"
 #include "camera/path_io.h"
-#include "cull/registry.h"
-#include "cull/vfc_options.h"
+#include "vfc/cull/registry.h"
+#include "vfc/cull/vfc_options.h"
 
 #include <numbers>
 

@@ -1,7 +1,7 @@
 #pragma once
 // One generator per built-in scene (each in its own file); builtin_scenes.cpp dispatches by name.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <cstdint>
 

@@ -7,7 +7,7 @@
 #include "scene/builtin/builtin_generators.h"
 #include "scene/builtin/mesh_builder.h"
 #include "scene/builtin/rng.h"
-#include "scene/hierarchy_builder.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <algorithm>
 #include <cfloat>

@@ -3,7 +3,7 @@
 // local space. Every primitive takes a placement matrix (rigid or uniformly scaled) so a part can
 // be composed of several primitives; the part itself is then placed by a DrawItem transform.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <functional>
 #include <vector>

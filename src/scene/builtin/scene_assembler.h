@@ -4,8 +4,8 @@
 // hierarchy leaf whose volumes are fitted to the part's world-space vertices.
 
 #include "scene/builtin/mesh_builder.h"
-#include "scene/hierarchy_builder.h"
-#include "scene/scene.h"
+#include "vfc/scene/hierarchy_builder.h"
+#include "vfc/scene/scene.h"
 
 #include <functional>
 #include <string>

@@ -1,6 +1,6 @@
 #include "scene/gltf/bvh_builder.h"
 
-#include "scene/hierarchy_builder.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // surface area heuristic (evaluated exactly over centroid-sorted items on all three axes) is
 // lowest; every item becomes one leaf.
 
-#include "scene/cull_hierarchy.h"
+#include "vfc/scene/cull_hierarchy.h"
 
 #include <cstdint>
 #include <span>

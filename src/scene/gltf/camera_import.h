@@ -2,7 +2,7 @@
 // glTF cameras as viewpoints. Only perspective cameras become viewpoints: the culling frustum
 // of the paper is a perspective one.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <glm/glm.hpp>
 

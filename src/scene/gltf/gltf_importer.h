@@ -20,7 +20,7 @@
 //   (nodePayload = the draw item, UINT32_MAX for inner nodes);
 // - viewpoints: the perspective cameras placed by nodes.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <cstdint>
 #include <filesystem>

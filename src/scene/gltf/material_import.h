@@ -3,7 +3,7 @@
 // RGBA8. Images are kept encoded while tinygltf parses (storeEncodedImage) and decoded here, so
 // that a missing or corrupt image is a warning rather than a failed load.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <string>
 #include <vector>

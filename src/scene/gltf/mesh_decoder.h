@@ -4,8 +4,8 @@
 // counts, index format and range (including the forbidden primitive-restart value).
 // Mode 4 (triangles) only; other modes are skipped with a warning.
 
-#include "math/bounds.h"
-#include "scene/scene.h"
+#include "vfc/math/bounds.h"
+#include "vfc/scene/scene.h"
 
 #include <cstdint>
 #include <optional>

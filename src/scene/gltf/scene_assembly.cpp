@@ -5,7 +5,7 @@
 #include "scene/gltf/model_validation.h"
 #include "scene/gltf/node_transform.h"
 #include "scene/gltf/triangle_chunks.h"
-#include "scene/hierarchy_builder.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <tiny_gltf.h>
 

@@ -1,6 +1,6 @@
 #include "scene/gltf/triangle_chunks.h"
 
-#include "math/bounds.h"
+#include "vfc/math/bounds.h"
 
 #include <algorithm>
 #include <cassert>

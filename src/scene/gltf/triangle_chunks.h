@@ -3,7 +3,7 @@
 // leaves smaller than a whole primitive: a dream-apartment wall mesh of 40k triangles is useless
 // to a culler as one leaf.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <cstdint>
 #include <span>

@@ -2,7 +2,7 @@
 // One entry point for every scene source: a built-in name or a .gltf/.glb path.
 // Its own library (vfc_scene_loader), over the importer and the built-in generators.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <optional>
 #include <string>

@@ -2,7 +2,7 @@
 #include "app/export/export_command.h"
 #include "app/export/glb_export.h"
 #include "scene/builtin_scenes.h"
-#include "scene/hierarchy_builder.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -6,7 +6,7 @@
 #include "camera/camera_rig.h"
 #include "camera/orientation.h"
 #include "camera/path_recorder.h"
-#include "math/frustum.h"
+#include "vfc/math/frustum.h"
 
 namespace vfc {
 namespace {

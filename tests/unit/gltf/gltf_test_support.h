@@ -2,7 +2,7 @@
 // Shared helpers for the glTF tests: where ../shared is, and the invariants every imported
 // scene must satisfy.
 
-#include "scene/scene.h"
+#include "vfc/scene/scene.h"
 
 #include <gtest/gtest.h>
 

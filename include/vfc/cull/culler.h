@@ -3,10 +3,10 @@
 // Never a virtual call per node (docs/architecture.md). A culler owns its per-scene state (hot data
 // laid out for its test, temporal caches); bind() builds it, invalidate() drops the caches.
 
-#include "cull/cull_stats.h"
-#include "math/frustum.h"
-#include "scene/cull_hierarchy.h"
-#include "scene/visible_set.h"
+#include "vfc/cull/cull_stats.h"
+#include "vfc/math/frustum.h"
+#include "vfc/scene/cull_hierarchy.h"
+#include "vfc/scene/visible_set.h"
 
 #include <cstdint>
 #include <string>

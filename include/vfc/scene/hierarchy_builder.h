@@ -3,7 +3,7 @@
 // a box), inner nodes get volumes that enclose their children. Used by the scene generators, the
 // glTF importer and tests.
 
-#include "scene/cull_hierarchy.h"
+#include "vfc/scene/cull_hierarchy.h"
 
 #include <span>
 

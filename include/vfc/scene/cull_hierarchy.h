@@ -8,7 +8,7 @@
 // contained in its parent's, leafNode/leafBegin/leafEnd consistent, coordinateBound covering
 // every volume.
 
-#include "math/bounds.h"
+#include "vfc/math/bounds.h"
 
 #include <cstdint>
 #include <optional>

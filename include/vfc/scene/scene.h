@@ -4,8 +4,8 @@
 // consumed by the renderer (which never sees a culler) and by the cullers (which never see
 // geometry).
 
-#include "math/camera_pose.h"
-#include "scene/cull_hierarchy.h"
+#include "vfc/math/camera_pose.h"
+#include "vfc/scene/cull_hierarchy.h"
 
 #include <cstdint>
 #include <string>

@@ -3,7 +3,7 @@
 // A culler spec is NAME or NAME:OPTIONS, where OPTIONS is a comma list (pc,oct,mask,tr,np),
 // "all" or "none".
 
-#include "cull/culler.h"
+#include "vfc/cull/culler.h"
 
 #include <functional>
 #include <memory>

@@ -5,8 +5,8 @@
 // OUTSIDE: the closed volume and the closed frustum are disjoint. INSIDE: the volume lies in the
 // frustum. INTERSECTING otherwise. An empty, NaN or inf volume is INTERSECTING: never culled.
 
-#include "math/bounds.h"
-#include "math/frustum.h"
+#include "vfc/math/bounds.h"
+#include "vfc/math/frustum.h"
 
 namespace vfc {
 

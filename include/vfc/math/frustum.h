@@ -4,7 +4,7 @@
 // Conventions (docs/culling.md): six normalized planes n.x + d = 0 with outward normals, so a point is
 // outside a plane when n.x + d > 0. Plane order: left, right, bottom, top, near, far.
 
-#include "math/camera_pose.h"
+#include "vfc/math/camera_pose.h"
 
 #include <array>
 #include <cstdint>
