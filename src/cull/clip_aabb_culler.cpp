@@ -4,8 +4,39 @@
 #include "cull/baseline_cullers.h"
 #include "cull/stateless_culler.h"
 
+#include <cfloat>
+
 namespace vfc {
 namespace {
+
+// What the clip-space test needs, prepared once per frame from the frustum's exact description.
+struct ClipFrame {
+    glm::mat4 viewProjection;  // world -> clip
+    // Clip-space counterpart of the frustum's `slack` per plane, in the order of the clip-space
+    // tests x - w, -x - w, y - w, -y - w, z - w, -z - w (right, left, top, bottom, far, near): each
+    // of those values is the plane distance times that plane's scale, plus its own rounding.
+    std::array<float, kPlaneCount> guard;
+};
+
+ClipFrame prepareClipFrame(const Frustum& f) {
+    ClipFrame fr;
+    const glm::dmat4 vp = f.projection.matrix() * f.exactView;
+    fr.viewProjection = glm::mat4(vp);
+    // coordinateBound holds the (float) bound the slack was sized for, so this is that same double.
+    const double bound = f.coordinateBound;
+    // Each test is (row_k -+ row_3) . X, the plane distance scaled by that combination's normal
+    // length. The guard is the world slack at that scale plus the rounding of computing x and w.
+    auto row = [&](int r) { return glm::dvec4(vp[0][r], vp[1][r], vp[2][r], vp[3][r]); };
+    const glm::dvec4 w = row(3);
+    for (int k = 0; k < kPlaneCount; ++k) {
+        const glm::dvec4 combo = (k % 2 == 0 ? row(k / 2) : -row(k / 2)) - w;
+        const double scale = glm::length(glm::dvec3(combo));
+        const glm::dvec4 absRow = glm::abs(row(k / 2)) + glm::abs(w);
+        const double magnitude = (absRow.x + absRow.y + absRow.z) * bound + absRow.w;
+        fr.guard[k] = static_cast<float>(scale * f.slack + 32.0 * FLT_EPSILON * magnitude);
+    }
+    return fr;
+}
 
 class ClipAabbCuller final : public StatelessCuller<AabbKind::Data> {
 public:
@@ -16,8 +47,9 @@ private:
 
     template <bool kCount>
     void runImpl(const Frustum& f, VisibleSet& out, CullStats* stats) {
-        const glm::mat4& m = f.viewProjection;
-        const std::array<float, kPlaneCount> g = f.clipGuard;
+        const ClipFrame fr = prepareClipFrame(f);
+        const glm::mat4& m = fr.viewProjection;
+        const std::array<float, kPlaneCount>& g = fr.guard;
         const auto& boxes = data_.box;
         uint64_t tests = 0;
         auto test = [&](uint32_t i, uint8_t, uint8_t&) -> Classification {

@@ -65,20 +65,6 @@ std::optional<std::string> makeFrustum(const CameraPose& poseIn, const Projectio
         f.viewPlanes[i] = Plane{glm::vec3(vn), static_cast<float>(vd)};
     }
     f.view = glm::mat4(f.exactView);
-    const glm::dmat4 vp = proj.matrix() * f.exactView;
-    f.viewProjection = glm::mat4(vp);
-    // The clip-space baseline tests x - w, -x - w, ... against 0: each is (row_k -+ row_3) . X,
-    // the plane distance scaled by that combination's normal length. The guard is the world
-    // slack at that scale plus the rounding of computing x and w themselves.
-    auto row = [&](int r) { return glm::dvec4(vp[0][r], vp[1][r], vp[2][r], vp[3][r]); };
-    const glm::dvec4 w = row(3);
-    for (int k = 0; k < kPlaneCount; ++k) {
-        const glm::dvec4 combo = (k % 2 == 0 ? row(k / 2) : -row(k / 2)) - w;
-        const double scale = glm::length(glm::dvec3(combo));
-        const glm::dvec4 absRow = glm::abs(row(k / 2)) + glm::abs(w);
-        const double magnitude1 = (absRow.x + absRow.y + absRow.z) * bound + absRow.w;
-        f.clipGuard[k] = static_cast<float>(scale * f.slack + 32.0 * FLT_EPSILON * magnitude1);
-    }
 
     f.symmetric = proj.symmetric();
     const double mid = (n + fa) * 0.5;

@@ -45,11 +45,6 @@ struct Frustum {
     // View space (camera at origin looking down -Z) for the sphere variants of section 2.4.
     glm::mat4 view{1.0f};            // world -> view
     std::array<Plane, kPlaneCount> viewPlanes{};
-    glm::mat4 viewProjection{1.0f};  // world -> clip, for the clip-space baseline
-    // Clip-space counterpart of `slack` per plane, in the order of the clip-space tests
-    // x - w, -x - w, y - w, -y - w, z - w, -z - w (right, left, top, bottom, far, near): each of
-    // those values is the plane distance times that plane's scale, plus its own rounding.
-    std::array<float, kPlaneCount> clipGuard{};
 
     bool symmetric = false;
     // Octant test (section 2.1.3). The frustum centre, the view axes, and the half depth.
