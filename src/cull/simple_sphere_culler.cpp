@@ -12,6 +12,26 @@ namespace {
 
 using SphereData = SphereKind::Data;
 
+// The view-space frustum, prepared once per frame from the frustum's exact description. Only the
+// normals are needed: the side planes pass through the eye, and near/far are at -nearD / -farD.
+struct ViewSpaceFrame {
+    glm::mat4 view;                              // world -> view
+    std::array<glm::vec3, kPlaneCount> normals;  // plane normals in view space
+    float nearD, farD;
+    float midZ;  // view z of the frustum's middle depth, where the octant splits near from far
+};
+
+ViewSpaceFrame prepareViewSpaceFrame(const Frustum& f) {
+    ViewSpaceFrame v;
+    v.view = glm::mat4(f.exactView);
+    const glm::dmat3 rotation(f.exactView);
+    for (int i = 0; i < kPlaneCount; ++i) v.normals[i] = glm::vec3(rotation * glm::dvec3(f.exactPlanes[i]));
+    v.nearD = static_cast<float>(f.projection.nearDist);
+    v.farD = static_cast<float>(f.projection.farDist);
+    v.midZ = -static_cast<float>((f.projection.nearDist + f.projection.farDist) * 0.5);
+    return v;
+}
+
 // Verdict from one plane distance; returns true when the sphere is OUTSIDE.
 struct PlaneVerdict {
     float slack;
@@ -38,20 +58,20 @@ private:
     void runImpl(const Frustum& f, VisibleSet& out, CullStats* stats) {
         // The symmetric variants need a symmetric frustum; on an off-axis one they fall back to
         // the general form (correctness first).
-        if (!f.symmetric || variant_ == SimpleSphereVariant::NonSymmetric) return runNonSymmetric<kCount>(f, out, stats);
-        if (variant_ == SimpleSphereVariant::Octant) return runSymmetric<kCount, true>(f, out, stats);
-        return runSymmetric<kCount, false>(f, out, stats);
+        const ViewSpaceFrame vf = prepareViewSpaceFrame(f);
+        if (!f.projection.symmetric() || variant_ == SimpleSphereVariant::NonSymmetric)
+            return runNonSymmetric<kCount>(vf, f.slack, out, stats);
+        if (variant_ == SimpleSphereVariant::Octant) return runSymmetric<kCount, true>(vf, f.slack, out, stats);
+        return runSymmetric<kCount, false>(vf, f.slack, out, stats);
     }
 
     template <bool kCount, bool kOctant>
-    void runSymmetric(const Frustum& f, VisibleSet& out, CullStats* stats) {
-        const glm::mat4 v = f.view;
+    void runSymmetric(const ViewSpaceFrame& vf, float slack, VisibleSet& out, CullStats* stats) {
+        const glm::mat4 v = vf.view;
         // Right plane normal (a, 0, b); left is (-a, 0, b). Top (0, c, e); bottom (0, -c, e).
-        const float a = f.viewPlanes[kRight].n.x, b = f.viewPlanes[kRight].n.z;
-        const float c = f.viewPlanes[kTop].n.y, e = f.viewPlanes[kTop].n.z;
-        const float nearD = static_cast<float>(f.projection.nearDist), farD = static_cast<float>(f.projection.farDist);
-        const float mid = -f.midDepth;
-        const float slack = f.slack;
+        const float a = vf.normals[kRight].x, b = vf.normals[kRight].z;
+        const float c = vf.normals[kTop].y, e = vf.normals[kTop].z;
+        const float nearD = vf.nearD, farD = vf.farD, mid = vf.midZ;
         uint64_t tests = 0, octants = 0;
         auto test = [&](uint32_t i, uint8_t, uint8_t&) -> Classification {
             const glm::vec4 s = data_.sphere[i];
@@ -77,13 +97,12 @@ private:
     }
 
     template <bool kCount>
-    void runNonSymmetric(const Frustum& f, VisibleSet& out, CullStats* stats) {
-        const glm::mat4 v = f.view;
-        const auto& vp = f.viewPlanes;
-        const float lx = vp[kLeft].n.x, lz = vp[kLeft].n.z, rx = vp[kRight].n.x, rz = vp[kRight].n.z;
-        const float by = vp[kBottom].n.y, bz = vp[kBottom].n.z, ty = vp[kTop].n.y, tz = vp[kTop].n.z;
-        const float nearD = static_cast<float>(f.projection.nearDist), farD = static_cast<float>(f.projection.farDist);
-        const float slack = f.slack;
+    void runNonSymmetric(const ViewSpaceFrame& vf, float slack, VisibleSet& out, CullStats* stats) {
+        const glm::mat4 v = vf.view;
+        const auto& vn = vf.normals;
+        const float lx = vn[kLeft].x, lz = vn[kLeft].z, rx = vn[kRight].x, rz = vn[kRight].z;
+        const float by = vn[kBottom].y, bz = vn[kBottom].z, ty = vn[kTop].y, tz = vn[kTop].z;
+        const float nearD = vf.nearD, farD = vf.farD;
         uint64_t tests = 0;
         auto test = [&](uint32_t i, uint8_t, uint8_t&) -> Classification {
             const glm::vec4 s = data_.sphere[i];

@@ -60,11 +60,7 @@ std::optional<std::string> makeFrustum(const CameraPose& poseIn, const Projectio
         f.planes[i] = toFloat(f.exactPlanes[i]);
         f.absNormal[i] = glm::abs(f.planes[i].n);
         for (int a = 0; a < 3; ++a) f.pVertexMax[i][a] = f.planes[i].n[a] >= 0.0f ? 1 : 0;
-        const glm::dvec3 vn = glm::dmat3(f.exactView) * glm::dvec3(f.exactPlanes[i]);
-        const double vd = f.exactPlanes[i].w + glm::dot(glm::dvec3(f.exactPlanes[i]), eye);
-        f.viewPlanes[i] = Plane{glm::vec3(vn), static_cast<float>(vd)};
     }
-    f.view = glm::mat4(f.exactView);
 
     f.symmetric = proj.symmetric();
     const double mid = (n + fa) * 0.5;

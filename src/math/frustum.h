@@ -42,10 +42,6 @@ struct Frustum {
     // maximum on that axis (n component >= 0); the n-vertex takes the other one.
     std::array<std::array<uint8_t, 3>, kPlaneCount> pVertexMax{};
 
-    // View space (camera at origin looking down -Z) for the sphere variants of section 2.4.
-    glm::mat4 view{1.0f};            // world -> view
-    std::array<Plane, kPlaneCount> viewPlanes{};
-
     bool symmetric = false;
     // Octant test (section 2.1.3). The frustum centre, the view axes, and the half depth.
     glm::vec3 center{0.0f};
