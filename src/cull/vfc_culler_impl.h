@@ -56,13 +56,14 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
         if constexpr (kOct) {
             if (octant) {
                 const glm::vec4 s = Kind::boundingSphere(data, i);
-                const glm::vec3 rel = glm::vec3(s) - fr.center;
-                const float x = glm::dot(rel, fr.rightAxis);
-                const float y = glm::dot(rel, fr.upAxis);
-                const float z = glm::dot(rel, fr.forwardAxis);
-                // Valid only when the BV cannot reach an inner plane (see Frustum::octantRadiusSlope).
+                const OctantFrame& oc = fr.octant;
+                const glm::vec3 rel = glm::vec3(s) - oc.center;
+                const float x = glm::dot(rel, oc.rightAxis);
+                const float y = glm::dot(rel, oc.upAxis);
+                const float z = glm::dot(rel, oc.forwardAxis);
+                // Valid only when the BV cannot reach an inner plane (see OctantFrame::radiusSlope).
                 const bool applies = !Kind::kOctantNeedsRadiusCheck ||
-                                     (s.w <= fr.halfDepth && s.w <= fr.octantRadiusSlope * (fr.midDepth + z));
+                                     (s.w <= oc.halfDepth && s.w <= oc.radiusSlope * (oc.midDepth + z));
                 if (applies) {
                     const uint32_t o = (x >= 0 ? 1u : 0u) | (y >= 0 ? 2u : 0u) | (z > 0 ? 4u : 0u);
                     planes = fr.octantOrdered[o][cached].data();

@@ -1,6 +1,38 @@
 #include "cull/vfc_frame.h"
 
+#include <algorithm>
+#include <cfloat>
+
 namespace vfc {
+namespace {
+
+double midDepthOf(const Projection& p) { return (p.nearDist + p.farDist) * 0.5; }
+
+}  // namespace
+
+OctantFrame prepareOctantFrame(const Frustum& f) {
+    const Projection& proj = f.projection;
+    const double mid = midDepthOf(proj);
+    OctantFrame o;
+    o.center = glm::vec3(f.pose.position + f.pose.forward() * mid);
+    o.rightAxis = glm::vec3(f.pose.right());
+    o.upAxis = glm::vec3(f.pose.up());
+    o.forwardAxis = glm::vec3(f.pose.forward());
+    o.midDepth = static_cast<float>(mid);
+    o.halfDepth = static_cast<float>((proj.farDist - proj.nearDist) * 0.5);
+    // tan of the half angles of a symmetric frustum; slope t / (1 + t) per axis, the smaller wins.
+    const double th = proj.right / proj.nearDist, tv = proj.top / proj.nearDist;
+    const double slope = std::min(th / (1 + th), tv / (1 + tv));
+    o.radiusSlope = static_cast<float>(slope * (1.0 - 1e-5));  // shaved for rounding
+    return o;
+}
+
+float paperOctantRadius(const Frustum& f) {
+    const glm::dvec3 center = f.pose.position + f.pose.forward() * midDepthOf(f.projection);
+    double nearest = DBL_MAX;
+    for (const auto& p : f.exactPlanes) nearest = std::min(nearest, -(glm::dot(glm::dvec3(p), center) + p.w));
+    return static_cast<float>(nearest);
+}
 
 void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& baseOrder, bool withOctant,
                      VfcFrame& fr) {
@@ -12,7 +44,8 @@ void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& b
         r.dOut = f.planes[p].d - f.slack;
         r.dIn = f.planes[p].d + f.slack;
         for (int a = 0; a < 3; ++a) {
-            const bool pMax = f.pVertexMax[p][a] != 0;
+            // The p-vertex takes the box maximum on an axis where the normal is >= 0 (section 2.2).
+            const bool pMax = f.planes[p].n[a] >= 0.0f;
             r.pIndex[a] = static_cast<uint8_t>(a + (pMax ? 3 : 0));
             r.nIndex[a] = static_cast<uint8_t>(a + (pMax ? 0 : 3));
         }
@@ -26,7 +59,8 @@ void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& b
         for (uint8_t p : baseOrder)
             if (p != cached) fr.ordered[cached][k++] = rec[p];
     }
-    fr.octantUsable = withOctant && f.symmetric;
+    fr.octantUsable = withOctant && f.projection.symmetric();
+    if (fr.octantUsable) fr.octant = prepareOctantFrame(f);
     for (int o = 0; o < 8 && fr.octantUsable; ++o) {
         // Outer planes of octant o: bit 0 = right half, bit 1 = top half, bit 2 = far half.
         const uint8_t outer[3] = {uint8_t((o & 1) ? kRight : kLeft), uint8_t((o & 2) ? kTop : kBottom),
@@ -40,13 +74,6 @@ void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& b
             fr.octantCount[o][cached] = static_cast<uint8_t>(k);
         }
     }
-    fr.center = f.center;
-    fr.rightAxis = f.rightAxis;
-    fr.upAxis = f.upAxis;
-    fr.forwardAxis = f.forwardAxis;
-    fr.midDepth = f.midDepth;
-    fr.halfDepth = f.halfDepth;
-    fr.octantRadiusSlope = f.octantRadiusSlope;
 }
 
 }  // namespace vfc

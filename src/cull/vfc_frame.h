@@ -1,7 +1,7 @@
 #pragma once
 // What the paper's culler precomputes once per frame from the frustum: plane data with the
-// rounding slack folded into the offsets, plane orders for plane-coherency, octant plane lists,
-// n/p-vertex indices, and the TR-coherency motion frame.
+// rounding slack folded into the offsets, plane orders for plane-coherency, octant plane lists and
+// geometry, n/p-vertex indices, and the TR-coherency motion frame.
 
 #include "cull/temporal_coherence.h"
 #include "math/frustum.h"
@@ -27,6 +27,20 @@ struct PlaneRecord {
     uint8_t bit;  // 1 << id
 };
 
+// Octant test (section 2.1.3), symmetric frusta only: the frustum centre, the view axes, and the
+// depths that bound which volumes its three outer planes may classify alone.
+struct OctantFrame {
+    glm::vec3 center{0.0f};
+    glm::vec3 rightAxis{0.0f}, upAxis{0.0f}, forwardAxis{0.0f};
+    float midDepth = 0.0f;   // distance of `center` from the eye along the view axis
+    float halfDepth = 0.0f;  // (far - near) / 2
+    // A non-spherical BV whose bounding sphere (c, r) lies in an octant may be classified by the
+    // three outer planes of that octant alone when r <= halfDepth and
+    // r <= radiusSlope * depth(c), depth(c) = distance of c from the eye along the view axis.
+    // Derivation: README "Octant test: when it is valid".
+    float radiusSlope = 0.0f;
+};
+
 struct VfcFrame {
     // ordered[cached] = the cached plane first, then the base order without it.
     std::array<std::array<PlaneRecord, kPlaneCount>, kPlaneCount + 1> ordered{};
@@ -36,13 +50,18 @@ struct VfcFrame {
     bool octantUsable = false;  // symmetric frustum only
     std::array<std::array<std::array<PlaneRecord, 4>, kPlaneCount + 1>, 8> octantOrdered{};
     std::array<std::array<uint8_t, kPlaneCount + 1>, 8> octantCount{};
-    glm::vec3 center{0.0f}, rightAxis{0.0f}, upAxis{0.0f}, forwardAxis{0.0f};
-    float midDepth = 0.0f, halfDepth = 0.0f, octantRadiusSlope = 0.0f;
+    OctantFrame octant;  // filled only when octantUsable
     MotionFrame motion;
 };
 
 // Performer's recommended order (section 2.1.2): left, right, near, far, top, bottom.
 inline constexpr std::array<uint8_t, kPlaneCount> kPerformerPlaneOrder = {kLeft, kRight, kNear, kFar, kTop, kBottom};
+
+// For a symmetric frustum.
+[[nodiscard]] OctantFrame prepareOctantFrame(const Frustum& f);
+// The paper's d: distance from the frustum centre to its nearest plane. For reports and tests
+// only: it is not a safe bound for non-spherical volumes (see OctantFrame::radiusSlope).
+[[nodiscard]] float paperOctantRadius(const Frustum& f);
 
 // `withOctant`: also fill the octant tables (224 plane records; skipped when the octant test is
 // off, since rebuilding them every frame is a fixed cost of its own).

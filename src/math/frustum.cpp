@@ -56,27 +56,7 @@ std::optional<std::string> makeFrustum(const CameraPose& poseIn, const Projectio
     const double magnitude = 2.0 * std::sqrt(3.0) * bound + glm::length(eye) + fa;
     f.slack = static_cast<float>(32.0 * FLT_EPSILON * magnitude);
     f.coordinateBound = static_cast<float>(bound);
-    for (int i = 0; i < kPlaneCount; ++i) {
-        f.planes[i] = toFloat(f.exactPlanes[i]);
-        f.absNormal[i] = glm::abs(f.planes[i].n);
-        for (int a = 0; a < 3; ++a) f.pVertexMax[i][a] = f.planes[i].n[a] >= 0.0f ? 1 : 0;
-    }
-
-    f.symmetric = proj.symmetric();
-    const double mid = (n + fa) * 0.5;
-    f.center = glm::vec3(eye + fwd * mid);
-    f.rightAxis = glm::vec3(pose.right());
-    f.upAxis = glm::vec3(pose.up());
-    f.forwardAxis = glm::vec3(fwd);
-    f.midDepth = static_cast<float>(mid);
-    f.halfDepth = static_cast<float>((fa - n) * 0.5);
-    double nearest = DBL_MAX;
-    for (const auto& p : f.exactPlanes) nearest = std::min(nearest, -(glm::dot(glm::dvec3(p), eye + fwd * mid) + p.w));
-    f.paperOctantRadius = static_cast<float>(nearest);
-    // tan of the half angles of a symmetric frustum; slope t / (1 + t) per axis, the smaller wins.
-    const double th = proj.right / n, tv = proj.top / n;
-    const double slope = std::min(th / (1 + th), tv / (1 + tv));
-    f.octantRadiusSlope = static_cast<float>(slope * (1.0 - 1e-5));  // shaved for rounding
+    for (int i = 0; i < kPlaneCount; ++i) f.planes[i] = toFloat(f.exactPlanes[i]);
 
     auto opening = [](const glm::dvec4& a, const glm::dvec4& b) {
         return M_PI - std::acos(std::clamp(glm::dot(glm::dvec3(a), glm::dvec3(b)), -1.0, 1.0));

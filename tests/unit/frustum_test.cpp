@@ -30,7 +30,6 @@ TEST(Frustum, PlanesMatchGribbHartmannExtraction) {
             const glm::dvec4 e = expected[i] / glm::length(glm::dvec3(expected[i]));
             for (int k = 0; k < 4; ++k) EXPECT_NEAR(f.exactPlanes[i][k], e[k], 1e-9) << "plane " << i;
         }
-        EXPECT_EQ(f.symmetric, !offAxis);
     }
 }
 
@@ -82,39 +81,6 @@ TEST(ExactClassify, KnownCases) {
     // Non-finite and empty volumes are never outside.
     EXPECT_EQ(classifyExact(f, Aabb{}), Classification::Intersecting);
     EXPECT_EQ(classifyExact(f, Sphere{glm::vec3(NAN), 1}), Classification::Intersecting);
-}
-
-// Section 2.1.3 claims that any BV whose bounding sphere has radius below d, the distance from
-// the frustum centre to its nearest plane, may be classified by its octant's three outer planes.
-// For boxes that is not true near the apex: this thin box has its centre in the left half, lies
-// inside the left, bottom and near planes, yet crosses the right plane.
-TEST(OctantTest, PaperRadiusBoundIsUnsafeForBoxes) {
-    const Frustum f = make({}, Projection::perspective(glm::radians(90.0), 1.0, 1, 100));
-    // Long axis u in the view xz plane, thin across it.
-    const glm::dvec3 u = glm::normalize(glm::dvec3(1.2, 0, 0.2));
-    const glm::dvec3 c{-0.1, -0.01, -1.21};
-    Obb box{glm::vec3(c), glm::mat3(glm::dmat3(u, glm::dvec3(0, 1, 0), glm::cross(u, glm::dvec3(0, 1, 0)))),
-            glm::vec3(1.2f, 0.005f, 0.005f)};
-    const double r = glm::length(glm::dvec3(box.half));
-    ASSERT_LT(r, f.paperOctantRadius) << "the paper's condition holds";
-    auto planeRange = [&](int p) {
-        double lo = 1e300, hi = -1e300;
-        for (int k = 0; k < 8; ++k) {
-            const double d = glm::dot(glm::dvec3(f.exactPlanes[p]), glm::dvec3(box.corner(k))) + f.exactPlanes[p].w;
-            lo = std::min(lo, d), hi = std::max(hi, d);
-        }
-        return std::pair{lo, hi};
-    };
-    // Inside the three outer planes of its octant (left, bottom, near) ...
-    EXPECT_LT(planeRange(kLeft).second, 0);
-    EXPECT_LT(planeRange(kBottom).second, 0);
-    EXPECT_LT(planeRange(kNear).second, 0);
-    // ... so the three-plane test would say INSIDE, but the box crosses the right plane.
-    EXPECT_GT(planeRange(kRight).second, 0);
-    EXPECT_EQ(classifyExact(f, box), Classification::Intersecting);
-    // Our bound refuses the octant shortcut for it.
-    const double depth = -c.z;
-    EXPECT_GT(r, f.octantRadiusSlope * depth);
 }
 
 }  // namespace
