@@ -6,6 +6,18 @@
 
 namespace vfc {
 
+RotationBounds rotationBoundsOf(const Frustum& f) {
+    auto opening = [](const glm::dvec4& a, const glm::dvec4& b) {
+        return M_PI - std::acos(std::clamp(glm::dot(glm::dvec3(a), glm::dvec3(b)), -1.0, 1.0));
+    };
+    RotationBounds r;
+    r.horizontalOpening = opening(f.exactPlanes[kLeft], f.exactPlanes[kRight]);
+    r.verticalOpening = opening(f.exactPlanes[kBottom], f.exactPlanes[kTop]);
+    for (int i = 4; i < 8; ++i)  // the far corners
+        r.farCornerDistance = std::max(r.farCornerDistance, glm::length(f.exactCorners[i] - f.pose.position));
+    return r;
+}
+
 void TemporalCoherence::startEpoch(const Frustum& f) {
     const uint32_t next = frame_.epoch + 1;
     frame_ = MotionFrame{};
@@ -93,8 +105,9 @@ MotionFrame TemporalCoherence::update(const Frustum& f) {
     rotationSign_ = sign;
     accumulatedAngle_ += angle;
     accumulatedOffAxis_ += offAxis;
-    const double limit = axis == 0   ? M_PI - f.verticalOpening
-                         : axis == 1 ? M_PI - f.horizontalOpening
+    const RotationBounds bounds = rotationBoundsOf(f);
+    const double limit = axis == 0   ? M_PI - bounds.verticalOpening
+                         : axis == 1 ? M_PI - bounds.horizontalOpening
                                      : INFINITY;
     if (accumulatedAngle_ + accumulatedOffAxis_ >= limit - 1e-6) {
         startEpoch(f);
@@ -106,7 +119,7 @@ MotionFrame TemporalCoherence::update(const Frustum& f) {
     else if (axis == 0) frame_.trailingPlanes = uint8_t(1u << (sign > 0 ? kBottom : kTop));
     else frame_.trailingPlanes = uint8_t((1u << kNear) | (1u << kFar));
     const float slack = std::max(f.slack, epochStartSlack_);
-    frame_.rotationThreshold = slack + static_cast<float>(accumulatedOffAxis_ * f.farCornerDistance * 1.001);
+    frame_.rotationThreshold = slack + static_cast<float>(accumulatedOffAxis_ * bounds.farCornerDistance * 1.001);
     return frame_;
 }
 

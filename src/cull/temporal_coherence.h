@@ -43,6 +43,14 @@ struct MotionFrame {
     float rotationThreshold = 0.0f;
 };
 
+// What bounds a rotation epoch, from the frustum's exact planes and corners.
+struct RotationBounds {
+    double horizontalOpening = 0.0;  // angle between the left and right planes (radians)
+    double verticalOpening = 0.0;    // between the bottom and top planes
+    double farCornerDistance = 0.0;  // eye to the farthest frustum corner
+};
+[[nodiscard]] RotationBounds rotationBoundsOf(const Frustum& f);
+
 class TemporalCoherence {
 public:
     // Classifies the step from the previous frame to `f` and returns what the culler may trust.

@@ -57,14 +57,6 @@ std::optional<std::string> makeFrustum(const CameraPose& poseIn, const Projectio
     f.slack = static_cast<float>(32.0 * FLT_EPSILON * magnitude);
     f.coordinateBound = static_cast<float>(bound);
     for (int i = 0; i < kPlaneCount; ++i) f.planes[i] = toFloat(f.exactPlanes[i]);
-
-    auto opening = [](const glm::dvec4& a, const glm::dvec4& b) {
-        return M_PI - std::acos(std::clamp(glm::dot(glm::dvec3(a), glm::dvec3(b)), -1.0, 1.0));
-    };
-    f.horizontalOpening = opening(f.exactPlanes[kLeft], f.exactPlanes[kRight]);
-    f.verticalOpening = opening(f.exactPlanes[kBottom], f.exactPlanes[kTop]);
-    f.farCornerDistance = 0;
-    for (int i = 4; i < 8; ++i) f.farCornerDistance = std::max(f.farCornerDistance, glm::length(c[i] - eye));
     return std::nullopt;
 }
 

@@ -1,5 +1,8 @@
 #pragma once
-// A view frustum in world space with everything the cullers precompute once per frame.
+// A view frustum in world space: its exact description and its planes in float with the rounding
+// slack that makes float plane tests conservative. Nothing here belongs to one culler: each
+// culler derives what else it needs (view-space or clip-space data, octant geometry, n/p-vertex
+// indices, TR bounds) once per frame from the exact description, in its own per-frame data.
 //
 // Conventions (culling.md): six normalized planes n.x + d = 0 with outward normals, so a point is
 // outside a plane when n.x + d > 0. Plane order: left, right, bottom, top, near, far.
@@ -25,7 +28,8 @@ struct Frustum {
     CameraPose pose;
     Projection projection;
 
-    // Exact description, for reference tests and for deriving the float data below.
+    // Exact description, for reference tests, for the float planes below and for each culler's
+    // per-frame data.
     std::array<glm::dvec4, kPlaneCount> exactPlanes{};  // (n, d), |n| = 1
     std::array<glm::dvec3, 8> exactCorners{};  // bit 0: right, bit 1: top, bit 2: far
     glm::dmat4 exactView{1.0};
@@ -36,11 +40,7 @@ struct Frustum {
     // a visible object into a culled one (see coordinateBound in makeFrustum).
     std::array<Plane, kPlaneCount> planes{};
     float slack = 0.0f;
-    float coordinateBound = 0.0f;  // the bound `slack` was sized for
-
-    // TR coherency: opening angles between left/right and bottom/top planes (radians).
-    double horizontalOpening = 0.0, verticalOpening = 0.0;
-    double farCornerDistance = 0.0;  // eye to the farthest frustum corner
+    float coordinateBound = 0.0f;  // the bound `slack` was sized for (exactly, as a double too)
 };
 
 // Builds the frustum. `coordinateBound` is the largest absolute coordinate of any bounding volume

@@ -37,7 +37,6 @@ TEST(Frustum, CornersLieOnTheirPlanes) {
     const Frustum f = make({}, Projection::perspective(1.0, 2.0, 0.5, 80));
     for (const auto& c : f.exactCorners)
         for (const auto& p : f.exactPlanes) EXPECT_LE(glm::dot(glm::dvec3(p), c) + p.w, 1e-9);
-    EXPECT_NEAR(f.farCornerDistance, glm::length(f.exactCorners[7] - f.pose.position), 1e-9);
 }
 
 TEST(Frustum, DegenerateProjectionsAreClearErrors) {

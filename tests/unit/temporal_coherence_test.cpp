@@ -11,6 +11,19 @@ Frustum frameAt(const CameraPose& pose, const Projection& p = Projection::perspe
     return f;
 }
 
+TEST(TemporalCoherence, RotationBoundsOfASymmetricFrustum) {
+    const double fovY = 1.0, aspect = 1.5;
+    const Frustum f = frameAt(CameraPose{{1, 2, 3}, glm::angleAxis(0.4, glm::dvec3(0, 0, 1))},
+                              Projection::perspective(fovY, aspect, 0.1, 100));
+    const RotationBounds b = rotationBoundsOf(f);
+    EXPECT_NEAR(b.verticalOpening, fovY, 1e-12);
+    EXPECT_NEAR(b.horizontalOpening, 2 * std::atan(aspect * std::tan(fovY / 2)), 1e-12);
+    // Every far corner is equally far from the eye of a symmetric frustum.
+    EXPECT_NEAR(b.farCornerDistance, glm::length(f.exactCorners[7] - f.pose.position), 1e-9);
+    EXPECT_NEAR(b.farCornerDistance, glm::length(f.exactCorners[4] - f.pose.position), 1e-9);
+    EXPECT_GT(b.farCornerDistance, 100.0);
+}
+
 TEST(TemporalCoherence, ClassifiesPureMotions) {
     TemporalCoherence tc;
     CameraPose pose;
@@ -65,7 +78,7 @@ TEST(TemporalCoherence, AccumulatedRotationPastTheBoundStartsANewEpoch) {
     TemporalCoherence tc;
     CameraPose pose;
     const Frustum f = frameAt(pose);
-    const double bound = M_PI - f.horizontalOpening;
+    const double bound = M_PI - rotationBoundsOf(f).horizontalOpening;
     uint32_t epoch = tc.update(f).epoch;
     double turned = 0;
     const double step = 0.05;
