@@ -4,30 +4,54 @@
 #include "cull/vfc_culler.h"
 #include "cull/vfc_options.h"
 
+#include <utility>
+
 namespace vfc {
 
+namespace {
+
+constexpr std::pair<VolumeKind, std::string_view> kVolumeKindNames[] = {
+    {VolumeKind::None, "none"}, {VolumeKind::Aabb, "aabb"}, {VolumeKind::Obb, "obb"}, {VolumeKind::Sphere, "sphere"}};
+
+}  // namespace
+
+std::string_view volumeKindName(VolumeKind kind) {
+    for (const auto& [k, name] : kVolumeKindNames)
+        if (k == kind) return name;
+    return "none";
+}
+
+std::optional<VolumeKind> parseVolumeKind(std::string_view name) {
+    for (const auto& [k, n] : kVolumeKindNames)
+        if (n == name) return k;
+    return std::nullopt;
+}
+
 const std::vector<CullerInfo>& cullerRegistry() {
+    using V = VolumeKind;
+    constexpr bool kPaper = true, kOther = false;
     static const std::vector<CullerInfo> registry = {
-        {"none", "no culling: every leaf is drawn (reference)", 0, [](uint32_t) { return makeNoneCuller(); }},
-        {"clip-aabb", "baseline (DirectModel): AABB corners to clip space, outcodes", 0,
+        {"none", "no culling: every leaf is drawn (reference)", V::None, kOther, 0,
+         [](uint32_t) { return makeNoneCuller(); }},
+        {"clip-aabb", "baseline (DirectModel): AABB corners to clip space, outcodes", V::Aabb, kOther, 0,
          [](uint32_t) { return makeClipAabbCuller(); }},
-        {"exact-sphere", "baseline (Cosmo3D): sphere-plane loop plus exact edge/corner test", 0,
+        {"exact-sphere", "baseline (Cosmo3D): sphere-plane loop plus exact edge/corner test", V::Sphere, kOther, 0,
          [](uint32_t) { return makeExactSphereCuller(); }},
-        {"plane-sphere", "baseline (Performer): sphere-plane loop in Performer's plane order", 0,
+        {"plane-sphere", "baseline (Performer): sphere-plane loop in Performer's plane order", V::Sphere, kOther, 0,
          [](uint32_t) { return makePlaneSphereCuller(); }},
-        {"vfc-aabb", "Assarsson-Moller basic n/p-vertex test on AABBs", VfcCuller<AabbKind>::kAllowedOptions,
-         makeVfcAabbCuller},
-        {"vfc-obb", "Assarsson-Moller basic test on OBBs (normal projected on the box axes)",
+        {"vfc-aabb", "Assarsson-Moller basic n/p-vertex test on AABBs", V::Aabb, kPaper,
+         VfcCuller<AabbKind>::kAllowedOptions, makeVfcAabbCuller},
+        {"vfc-obb", "Assarsson-Moller basic test on OBBs (normal projected on the box axes)", V::Obb, kPaper,
          VfcCuller<ObbKind>::kAllowedOptions, makeVfcObbCuller},
-        {"vfc-sphere", "Assarsson-Moller basic test on bounding spheres, world space",
+        {"vfc-sphere", "Assarsson-Moller basic test on bounding spheres, world space", V::Sphere, kPaper,
          VfcCuller<SphereKind>::kAllowedOptions, makeVfcSphereCuller},
-        {"simd-aabb", "beyond the paper: centre/extent AABB test, all six planes at once in SIMD lanes", 0,
-         [](uint32_t) { return makeSimdAabbCuller(); }},
-        {"simple-sphere", "section 2.4 Simple: view-space spheres, symmetric frustum shortcuts", 0,
+        {"simd-aabb", "beyond the paper: centre/extent AABB test, all six planes at once in SIMD lanes", V::Aabb,
+         kOther, 0, [](uint32_t) { return makeSimdAabbCuller(); }},
+        {"simple-sphere", "section 2.4 Simple: view-space spheres, symmetric frustum shortcuts", V::Sphere, kOther, 0,
          [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Symmetric); }},
-        {"simple-sphere-octant", "section 2.4 Simple + Octant: three outer planes of the centre's octant", 0,
-         [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Octant); }},
-        {"simple-sphere-nonsym", "section 2.4 Simple + Non-symmetric: any frustum", 0,
+        {"simple-sphere-octant", "section 2.4 Simple + Octant: three outer planes of the centre's octant", V::Sphere,
+         kOther, 0, [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Octant); }},
+        {"simple-sphere-nonsym", "section 2.4 Simple + Non-symmetric: any frustum", V::Sphere, kOther, 0,
          [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::NonSymmetric); }},
     };
     return registry;
@@ -39,9 +63,25 @@ const CullerInfo* findCuller(std::string_view name) {
     return nullptr;
 }
 
+const CullerInfo* findPaperCuller(VolumeKind kind) {
+    for (const auto& c : cullerRegistry())
+        if (c.paperFamily && c.volume == kind) return &c;
+    return nullptr;
+}
+
+std::string_view cullerNameOf(std::string_view spec) { return spec.substr(0, spec.find(':')); }
+
+std::vector<std::string> allCullerConfigs() {
+    std::vector<std::string> specs;
+    for (const CullerInfo& info : cullerRegistry())
+        for (uint32_t bits = 0; bits <= kAllVfcOptions; ++bits)
+            if (!(bits & ~info.options)) specs.push_back(formatCullerSpec(info.name, bits));
+    return specs;
+}
+
 std::unique_ptr<Culler> createCuller(std::string_view spec, std::string& error) {
     const size_t colon = spec.find(':');
-    const std::string_view name = spec.substr(0, colon);
+    const std::string_view name = cullerNameOf(spec);
     const CullerInfo* info = findCuller(name);
     if (!info) {
         error = "unknown culler '" + std::string(name) + "' (see --list-cullers)";

@@ -1,5 +1,6 @@
 #pragma once
-// The culler registry: drives --culler, --list-cullers and the viewer's combo box.
+// The culler registry: drives --culler, --list-cullers, --list-culler-configs and the viewer's
+// culler choice.
 // A culler spec is NAME or NAME:OPTIONS, where OPTIONS is a comma list (pc,oct,mask,tr,np),
 // "all" or "none".
 
@@ -7,21 +8,39 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace vfc {
 
+// The hierarchy's bounding volume a culler tests (None: it tests nothing).
+enum class VolumeKind : uint8_t { None, Aabb, Obb, Sphere };
+[[nodiscard]] std::string_view volumeKindName(VolumeKind kind);  // "none", "aabb", "obb", "sphere"
+[[nodiscard]] std::optional<VolumeKind> parseVolumeKind(std::string_view name);
+
 struct CullerInfo {
     std::string_view name;
     std::string_view description;
+    VolumeKind volume;
+    // One of the paper's switchable cullers (vfc-*): one entry per volume kind, all with the same
+    // optimizations, so a viewer may switch the kind and keep the options.
+    bool paperFamily;
     uint32_t options;  // VfcOption bits this culler accepts (0: none)
     std::function<std::unique_ptr<Culler>(uint32_t options)> make;
 };
 
 [[nodiscard]] const std::vector<CullerInfo>& cullerRegistry();
 [[nodiscard]] const CullerInfo* findCuller(std::string_view name);
+// The paper's culler that tests `kind`, or null.
+[[nodiscard]] const CullerInfo* findPaperCuller(VolumeKind kind);
+// The registry name of a spec: NAME or NAME:OPTIONS.
+[[nodiscard]] std::string_view cullerNameOf(std::string_view spec);
+
+// Every valid configuration, in registry order: each culler, and for one with options every
+// combination of them (in increasing option bits), each spelled as its culler's spec() spells it.
+[[nodiscard]] std::vector<std::string> allCullerConfigs();
 
 // Creates the culler for `spec`; on failure returns null and sets `error` (one line, naming the
 // culler or option that is wrong).

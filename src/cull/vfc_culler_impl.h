@@ -161,8 +161,7 @@ void VfcCuller<Kind>::invalidate() {
 
 template <class Kind>
 std::string VfcCuller<Kind>::spec() const {
-    const std::string opts = formatVfcOptions(options_);
-    return opts.empty() ? std::string(Kind::kName) : std::string(Kind::kName) + ":" + opts;
+    return formatCullerSpec(Kind::kName, options_);
 }
 
 template <class Kind>

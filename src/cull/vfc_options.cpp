@@ -36,4 +36,9 @@ std::string formatVfcOptions(uint32_t bits) {
     return out;
 }
 
+std::string formatCullerSpec(std::string_view name, uint32_t bits) {
+    const std::string options = formatVfcOptions(bits);
+    return options.empty() ? std::string(name) : std::string(name) + ":" + options;
+}
+
 }  // namespace vfc

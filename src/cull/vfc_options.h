@@ -36,5 +36,7 @@ inline constexpr VfcOptionInfo kVfcOptionInfo[kVfcOptionCount] = {
 // offending option.
 [[nodiscard]] std::optional<uint32_t> parseVfcOptions(std::string_view text, uint32_t allowed, std::string& error);
 [[nodiscard]] std::string formatVfcOptions(uint32_t bits);
+// A culler spec: NAME, or NAME:OPTIONS when any option bit is set.
+[[nodiscard]] std::string formatCullerSpec(std::string_view name, uint32_t bits);
 
 }  // namespace vfc

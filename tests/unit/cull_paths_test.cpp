@@ -96,19 +96,18 @@ struct Configuration {
 
 std::vector<Configuration> configurations() {
     std::vector<Configuration> out;
-    for (const std::string& spec : allCullerSpecs()) {
+    for (const std::string& spec : allCullerConfigs()) {
         Configuration c{spec, mustCreate(spec), volumeKindOf(spec), 0, "", Configuration::Relation::None, {}};
         const size_t colon = spec.find(':');
-        const std::string name = spec.substr(0, colon);
-        if (name.starts_with("vfc-")) {
+        const std::string name(cullerNameOf(spec));
+        const CullerInfo* info = findCuller(name);
+        if (info->paperFamily) {
             std::string error;
-            const CullerInfo* info = findCuller(name);
             c.options = colon == std::string::npos ? 0 : *parseVfcOptions(spec.substr(colon + 1), info->options, error);
             if (c.options & kTrCoherency) {
-                const std::string rest = formatVfcOptions(c.options & ~kTrCoherency);
-                c.reference = rest.empty() ? name : name + ":" + rest;
+                c.reference = formatCullerSpec(name, c.options & ~kTrCoherency);
                 c.relation = Configuration::Relation::Subset;
-            } else if ((c.options & kOctant) && name != "vfc-sphere") {
+            } else if ((c.options & kOctant) && info->volume != VolumeKind::Sphere) {
                 c.reference = name;
                 c.relation = Configuration::Relation::Superset;
             } else if (c.options) {
@@ -212,7 +211,7 @@ TEST(CullStatsContract, CullOverwritesTheCountersEveryFrame) {
     Rng rng(11);
     const CullHierarchy h = randomTree(rng, 300);
     const std::vector<PathStep> path = mixedPath(rng, 60);
-    for (const std::string& spec : allCullerSpecs()) {
+    for (const std::string& spec : allCullerConfigs()) {
         auto kept = mustCreate(spec), fresh = mustCreate(spec);
         kept->bind(h);
         fresh->bind(h);

@@ -47,7 +47,7 @@ uint64_t pairsPerCuller() {
 }
 
 TEST(CullRandomPairs, NoCullerEverHidesAVisibleVolume) {
-    const std::vector<std::string> specs = allCullerSpecs();
+    const std::vector<std::string> specs = allCullerConfigs();
     std::vector<std::unique_ptr<Culler>> cullers;
     for (const auto& s : specs) cullers.push_back(mustCreate(s));
     std::map<std::string, Tally> tally;

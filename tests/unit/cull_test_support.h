@@ -1,6 +1,6 @@
 #pragma once
 // Shared helpers for the culler tests: deterministic random frusta, volumes and hierarchies,
-// and the list of every culler configuration (every registry entry, every option combination).
+// and which bounding volume a culler configuration reads.
 
 #include "cull/culler.h"
 #include "cull/registry.h"
@@ -111,24 +111,6 @@ inline TestVolumes randomVolumesNear(Rng& rng, const Frustum& f, bool allowHuge)
     return v;
 }
 
-// Every culler configuration: the registry's cullers, and for those with options, every
-// combination of them.
-inline std::vector<std::string> allCullerSpecs() {
-    std::vector<std::string> specs;
-    for (const CullerInfo& info : cullerRegistry()) {
-        if (!info.options) {
-            specs.emplace_back(info.name);
-            continue;
-        }
-        for (uint32_t bits = 0; bits <= kAllVfcOptions; ++bits) {
-            if (bits & ~info.options) continue;
-            const std::string o = formatVfcOptions(bits);
-            specs.push_back(std::string(info.name) + (o.empty() ? "" : ":" + o));
-        }
-    }
-    return specs;
-}
-
 inline std::unique_ptr<Culler> mustCreate(const std::string& spec) {
     std::string error;
     auto c = createCuller(spec, error);
@@ -136,12 +118,16 @@ inline std::unique_ptr<Culler> mustCreate(const std::string& spec) {
     return c;
 }
 
-// Which BV kind a culler reads: 0 AABB, 1 OBB, 2 sphere, -1 none.
+// Which BV kind a culler reads, from the registry, as exactFor's index: 0 AABB, 1 OBB, 2 sphere,
+// -1 none.
 inline int volumeKindOf(const std::string& spec) {
-    if (spec.starts_with("clip-aabb") || spec.starts_with("vfc-aabb") || spec == "simd-aabb") return 0;
-    if (spec.starts_with("vfc-obb")) return 1;
-    if (spec == "none") return -1;
-    return 2;
+    switch (findCuller(cullerNameOf(spec))->volume) {
+        case VolumeKind::Aabb: return 0;
+        case VolumeKind::Obb: return 1;
+        case VolumeKind::Sphere: return 2;
+        case VolumeKind::None: break;
+    }
+    return -1;
 }
 
 inline Classification exactFor(int kind, const Frustum& f, const CullHierarchy& h, uint32_t node) {

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
+#include <set>
+
 namespace vfc {
 namespace {
 
 TEST(Registry, EveryConfigurationIsCreatableAndNamesItself) {
-    const auto specs = test::allCullerSpecs();
+    const auto specs = allCullerConfigs();
     EXPECT_EQ(specs.size(), 8u + 32u + 16u + 16u);
     for (const auto& spec : specs) {
         std::string error;
@@ -16,6 +19,64 @@ TEST(Registry, EveryConfigurationIsCreatableAndNamesItself) {
         ASSERT_TRUE(c) << spec << ": " << error;
         EXPECT_EQ(c->spec(), spec);
     }
+}
+
+TEST(Registry, EveryEntryKnowsItsVolumeKindAndFamily) {
+    struct Expected {
+        std::string_view name;
+        VolumeKind volume;
+        bool paperFamily;
+    };
+    constexpr Expected kExpected[] = {
+        {"none", VolumeKind::None, false},           {"clip-aabb", VolumeKind::Aabb, false},
+        {"exact-sphere", VolumeKind::Sphere, false}, {"plane-sphere", VolumeKind::Sphere, false},
+        {"vfc-aabb", VolumeKind::Aabb, true},        {"vfc-obb", VolumeKind::Obb, true},
+        {"vfc-sphere", VolumeKind::Sphere, true},    {"simd-aabb", VolumeKind::Aabb, false},
+        {"simple-sphere", VolumeKind::Sphere, false}, {"simple-sphere-octant", VolumeKind::Sphere, false},
+        {"simple-sphere-nonsym", VolumeKind::Sphere, false},
+    };
+    // A new culler must be added here, with the volume it reads.
+    ASSERT_EQ(cullerRegistry().size(), std::size(kExpected));
+    for (const Expected& e : kExpected) {
+        const CullerInfo* c = findCuller(e.name);
+        ASSERT_TRUE(c) << e.name;
+        EXPECT_EQ(c->volume, e.volume) << e.name;
+        EXPECT_EQ(c->paperFamily, e.paperFamily) << e.name;
+        // Only the paper's family has switchable optimizations.
+        EXPECT_EQ(c->options != 0, e.paperFamily) << e.name;
+    }
+}
+
+TEST(Registry, OnePaperCullerPerVolumeKind) {
+    EXPECT_EQ(findPaperCuller(VolumeKind::Aabb)->name, "vfc-aabb");
+    EXPECT_EQ(findPaperCuller(VolumeKind::Obb)->name, "vfc-obb");
+    EXPECT_EQ(findPaperCuller(VolumeKind::Sphere)->name, "vfc-sphere");
+    EXPECT_EQ(findPaperCuller(VolumeKind::None), nullptr);
+    for (VolumeKind k : {VolumeKind::None, VolumeKind::Aabb, VolumeKind::Obb, VolumeKind::Sphere})
+        EXPECT_EQ(parseVolumeKind(volumeKindName(k)), k);
+    EXPECT_FALSE(parseVolumeKind("box"));
+}
+
+// The configuration list is exactly what createCuller accepts: every name with every subset of
+// every option (accepted or not) is tried, and the accepted ones, spelled as the culler spells
+// itself, are the list, each once.
+TEST(Registry, ConfigurationsAreExactlyTheAcceptedSpecs) {
+    const std::vector<std::string> configs = allCullerConfigs();
+    const std::set<std::string> listed(configs.begin(), configs.end());
+    EXPECT_EQ(listed.size(), configs.size()) << "duplicates";
+    std::set<std::string> accepted;
+    for (const CullerInfo& info : cullerRegistry()) {
+        for (uint32_t bits = 0; bits <= kAllVfcOptions; ++bits) {
+            std::string error;
+            auto c = createCuller(formatCullerSpec(info.name, bits), error);
+            EXPECT_EQ(c != nullptr, (bits & ~info.options) == 0) << info.name << " " << bits << ": " << error;
+            if (c) accepted.insert(c->spec());
+        }
+    }
+    EXPECT_EQ(accepted, listed);
+    EXPECT_EQ(configs.front(), "none");
+    EXPECT_EQ(cullerNameOf("vfc-aabb:pc,oct"), "vfc-aabb");
+    EXPECT_EQ(cullerNameOf("simd-aabb"), "simd-aabb");
 }
 
 TEST(Registry, BadSpecsAreRefusedWithAReason) {
