@@ -26,6 +26,7 @@ constexpr const char* kUsage = R"(vfcview - walkthrough viewer and view-frustum 
 Usage:
   vfcview [SCENE] [--culler NAME[:OPTIONS]]     open SCENE (default: the built-in factory)
   vfcview --list-cullers                        one culler per line: name, then description
+  vfcview --list-culler-configs                 every valid --culler spec, one per line
   vfcview --help | --version
 
 SCENE is a .gltf/.glb path or a built-in scene name.
@@ -70,6 +71,10 @@ int runCli(int argc, char** argv) {
         }
         if (a == "--list-cullers") {
             std::fputs(describeCullers().c_str(), stdout);
+            return 0;
+        }
+        if (a == "--list-culler-configs") {
+            for (const std::string& spec : allCullerConfigs()) std::puts(spec.c_str());
             return 0;
         }
     }

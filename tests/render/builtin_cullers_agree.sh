@@ -11,23 +11,10 @@ frames=${VFC_AGREE_FRAMES:-4} timeout=${VFC_AGREE_TIMEOUT:-60}
 rm -rf "$dir" && mkdir -p "$dir"
 "$vfcview" gen-path general --scene "$scene" --frames "$frames" --seed 5 -o "$dir/path.csv"
 # Every culler configuration: each registry name, and for those with options every combination.
-specs=""
-for entry in $("$vfcview" --list-cullers | awk -F'\t' '{ n = $1; o = ""; if (match($2, /\[options:[^]]*\]/)) o = substr($2, RSTART + 9, RLENGTH - 10); gsub(/^ +/, "", o); print n "=" o }' | tr ' ' '+'); do
-    name=${entry%%=*} opts=$(echo "${entry#*=}" | tr '+' ' ')
-    set -- $opts
-    count=$#
-    i=0
-    while [ $i -lt $((1 << count)) ]; do
-        combo="" bit=0
-        for o in $opts; do
-            if [ $(( (i >> bit) & 1 )) -eq 1 ]; then combo="${combo:+$combo,}$o"; fi
-            bit=$((bit + 1))
-        done
-        specs="$specs --culler ${name}${combo:+:$combo}"
-        i=$((i + 1))
-    done
-done
-n=$(echo "$specs" | grep -o -- '--culler' | wc -l)
+configs=$("$vfcview" --list-culler-configs)
+specs="" n=0
+for spec in $configs; do specs="$specs --culler $spec" n=$((n + 1)); done
+[ "$n" -gt 1 ] || { echo "$scene: --list-culler-configs listed $n configurations"; exit 1; }
 # shellcheck disable=SC2086
 "$vfcview" "$scene" --headless --backend osmesa --camera-path "$dir/path.csv" --resolution 256x144 --warmup 0 \
     --frame-timeout "$timeout" $specs --output "$dir/{culler}/{frame:03}.png" --quiet
