@@ -12,14 +12,22 @@
 namespace vfc {
 namespace {
 
-// The paper's culler comes in one registry entry per bounding-volume kind.
-constexpr const char* kBvKinds[] = {"aabb", "obb", "sphere"};
-
-const char* bvKindOf(std::string_view culler) {
-    if (culler.starts_with("vfc-")) return nullptr;  // switchable, shown as radio buttons
-    if (culler.find("sphere") != std::string_view::npos) return "sphere";
-    if (culler.find("aabb") != std::string_view::npos) return "aabb";
-    return "-";
+// The BV kind line: the paper's cullers (one registry entry per kind) switch kind with radio
+// buttons; every other culler's kind is fixed.
+void drawVolumeKind(const std::string& cullerName, CommandQueue& out) {
+    ImGui::TextUnformatted("BV kind:");
+    const CullerInfo* current = findCuller(cullerName);
+    if (current && !current->paperFamily) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("%s (fixed by the culler)", std::string(volumeKindName(current->volume)).c_str());
+        return;
+    }
+    for (const CullerInfo& c : cullerRegistry()) {
+        if (!c.paperFamily) continue;
+        const std::string kind(volumeKindName(c.volume));
+        ImGui::SameLine();
+        if (ImGui::RadioButton(kind.c_str(), c.name == cullerName)) out.push_back(cmd::BvKind{kind});
+    }
 }
 
 // Checkbox labels that fit a narrow side bar; the full description is the tooltip.
@@ -41,24 +49,14 @@ void drawCullingPanel(const UiModel& m, CommandQueue& out) {
             const std::string name(c.name);
             if (ImGui::Selectable(name.c_str(), name == m.cullerName)) {
                 // Keep the options the new culler also accepts.
-                const uint32_t keep = m.options & c.options;
-                out.push_back(cmd::Culler{keep ? name + ":" + formatVfcOptions(keep) : name});
+                out.push_back(cmd::Culler{formatCullerSpec(name, m.options & c.options)});
             }
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(c.description).c_str());
         }
         ImGui::EndCombo();
     }
 
-    ImGui::TextUnformatted("BV kind:");
-    if (const char* fixed = bvKindOf(m.cullerName)) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("%s (fixed by the culler)", fixed);
-    } else {
-        for (const char* kind : kBvKinds) {
-            ImGui::SameLine();
-            if (ImGui::RadioButton(kind, m.cullerName == std::string("vfc-") + kind)) out.push_back(cmd::BvKind{kind});
-        }
-    }
+    drawVolumeKind(m.cullerName, out);
 
     if (m.allowedOptions == 0) ImGui::TextDisabled("no optimizations for this culler");
     bool first = true;

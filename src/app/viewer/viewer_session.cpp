@@ -23,16 +23,12 @@ struct Overloaded : F... {
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
 
-std::string registryName(const std::string& spec) { return spec.substr(0, spec.find(':')); }
 
 uint32_t allowedOptions(const std::string& name) {
     const CullerInfo* c = findCuller(name);
     return c ? c->options : 0;
 }
 
-std::string specOf(const std::string& name, uint32_t options) {
-    return options ? name + ":" + formatVfcOptions(options) : name;
-}
 
 SceneInfo::Tree treeInfo(const SceneHierarchy& h) {
     return {h.bvh.nodeCount(), h.bvh.leafCount(), h.bvh.maxDepth};
@@ -76,7 +72,7 @@ std::optional<std::string> ViewerSession::setCuller(const std::string& spec) {
     // A new culler starts with empty temporal caches: what a change from a panel must do.
     c->bind(hierarchy().bvh);
     culler_ = std::move(c);
-    cullerName_ = registryName(spec);
+    cullerName_ = std::string(cullerNameOf(spec));
     const auto opts = spec.find(':') == std::string::npos
                           ? std::optional<uint32_t>(0)
                           : parseVfcOptions(spec.substr(spec.find(':') + 1), allowedOptions(cullerName_), error);
@@ -102,7 +98,7 @@ std::optional<std::string> ViewerSession::setCompare(const std::string& spec) {
 }
 
 void ViewerSession::rebind() {
-    if (auto e = setCuller(specOf(cullerName_, options_))) status_ = *e;
+    if (auto e = setCuller(formatCullerSpec(cullerName_, options_))) status_ = *e;
     if (compare_) (void)setCompare(compareSpec_);
 }
 
@@ -157,11 +153,13 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
                 if (!bit) return error;
                 if (!(allowedOptions(cullerName_) & *bit))
                     return "culler '" + cullerName_ + "' has no option '" + c.key + "'";
-                return setCuller(specOf(cullerName_, c.on ? options_ | *bit : options_ & ~*bit));
+                return setCuller(formatCullerSpec(cullerName_, c.on ? options_ | *bit : options_ & ~*bit));
             },
-            [&](const cmd::BvKind& c) {
-                const std::string name = "vfc-" + c.kind;
-                return setCuller(specOf(name, options_ & allowedOptions(name)));
+            [&](const cmd::BvKind& c) -> std::optional<std::string> {
+                const auto kind = parseVolumeKind(c.kind);
+                const CullerInfo* paper = kind ? findPaperCuller(*kind) : nullptr;
+                if (!paper) return "no culler of the paper's family tests BV kind '" + c.kind + "'";
+                return setCuller(formatCullerSpec(paper->name, options_ & paper->options));
             },
             [&](const cmd::Hierarchy& c) -> std::optional<std::string> {
                 hierarchyKind_ = c.kind;
