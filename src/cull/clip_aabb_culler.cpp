@@ -47,9 +47,15 @@ private:
 
     template <bool kCount>
     void runImpl(const Frustum& f, VisibleSet& out, CullStats* stats) {
-        const ClipFrame fr = prepareClipFrame(f);
+        cullWith<kCount>(prepareClipFrame(f), out, stats);
+    }
+
+    // The node loop, out of line: inlined next to the frame's preparation, GCC gives it worse
+    // registers (about 1% more instructions per node than reading the frame through a reference).
+    template <bool kCount>
+    [[gnu::noinline]] void cullWith(const ClipFrame& fr, VisibleSet& out, CullStats* stats) {
         const glm::mat4& m = fr.viewProjection;
-        const std::array<float, kPlaneCount>& g = fr.guard;
+        const std::array<float, kPlaneCount> g = fr.guard;
         const auto& boxes = data_.box;
         uint64_t tests = 0;
         auto test = [&](uint32_t i, uint8_t, uint8_t&) -> Classification {
