@@ -38,6 +38,13 @@ public:
     }
 };
 
+// The frustum of a pose and projection that must form one.
+inline Frustum mustMakeFrustum(const CameraPose& pose, const Projection& proj, float coordinateBound = 100.0f) {
+    Frustum f;
+    if (const auto err = makeFrustum(pose, proj, coordinateBound, f)) throw std::runtime_error(*err);
+    return f;
+}
+
 // A random camera: sometimes off-axis, sometimes far from the origin, with fovs from 1 to 170
 // degrees and near/far ratios up to 1e5.
 inline Frustum randomFrustum(Rng& rng, float coordinateBound, bool farFromOrigin, bool allowAsymmetric = true) {
@@ -54,10 +61,7 @@ inline Frustum randomFrustum(Rng& rng, float coordinateBound, bool farFromOrigin
         const double sx = rng.uniform(-0.9, 0.9) * w, sy = rng.uniform(-0.9, 0.9) * h;
         proj.left += sx, proj.right += sx, proj.bottom += sy, proj.top += sy;
     }
-    Frustum f;
-    const auto err = makeFrustum(pose, proj, coordinateBound, f);
-    if (err) throw std::runtime_error(*err);
-    return f;
+    return mustMakeFrustum(pose, proj, coordinateBound);
 }
 
 struct TestVolumes {

@@ -1,3 +1,4 @@
+#include "cull_test_support.h"
 #include "math/exact_classify.h"
 #include "math/frustum.h"
 
@@ -6,12 +7,7 @@
 namespace vfc {
 namespace {
 
-Frustum make(const CameraPose& pose, const Projection& p, float bound = 100.0f) {
-    Frustum f;
-    const auto err = makeFrustum(pose, p, bound, f);
-    EXPECT_FALSE(err) << *err;
-    return f;
-}
+using test::mustMakeFrustum;
 
 TEST(Frustum, PlanesMatchGribbHartmannExtraction) {
     CameraPose pose;
@@ -20,7 +16,7 @@ TEST(Frustum, PlanesMatchGribbHartmannExtraction) {
     for (bool offAxis : {false, true}) {
         Projection p = Projection::perspective(glm::radians(70.0), 1.5, 0.3, 250);
         if (offAxis) p.left += 0.1, p.right += 0.25, p.bottom -= 0.05;
-        const Frustum f = make(pose, p);
+        const Frustum f = mustMakeFrustum(pose, p);
         const glm::dmat4 m = p.matrix() * pose.viewMatrix();
         auto row = [&](int r) { return glm::dvec4(m[0][r], m[1][r], m[2][r], m[3][r]); };
         // Outward planes: -(row3 + row0) is the left plane, -(row3 - row0) the right one, ...
@@ -34,7 +30,7 @@ TEST(Frustum, PlanesMatchGribbHartmannExtraction) {
 }
 
 TEST(Frustum, CornersLieOnTheirPlanes) {
-    const Frustum f = make({}, Projection::perspective(1.0, 2.0, 0.5, 80));
+    const Frustum f = mustMakeFrustum({}, Projection::perspective(1.0, 2.0, 0.5, 80));
     for (const auto& c : f.exactCorners)
         for (const auto& p : f.exactPlanes) EXPECT_LE(glm::dot(glm::dvec3(p), c) + p.w, 1e-9);
 }
@@ -60,7 +56,7 @@ TEST(Frustum, DegenerateProjectionsAreClearErrors) {
 }
 
 TEST(ExactClassify, KnownCases) {
-    const Frustum f = make({}, Projection::perspective(glm::radians(90.0), 1.0, 1, 100));
+    const Frustum f = mustMakeFrustum({}, Projection::perspective(glm::radians(90.0), 1.0, 1, 100));
     EXPECT_EQ(classifyExact(f, Aabb{{-1, -1, -11}, {1, 1, -9}}), Classification::Inside);
     EXPECT_EQ(classifyExact(f, Aabb{{-1, -1, 1}, {1, 1, 3}}), Classification::Outside);  // behind
     EXPECT_EQ(classifyExact(f, Aabb{{-1, -1, -101}, {1, 1, -99}}), Classification::Intersecting);

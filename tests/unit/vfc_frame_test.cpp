@@ -1,6 +1,7 @@
 // The paper's culler's per-frame data, prepared from the frustum's exact description: n/p-vertex
 // indices, the octant geometry and when the octant test may be used at all.
 #include "cull/vfc_frame.h"
+#include "cull_test_support.h"
 #include "math/exact_classify.h"
 
 #include <gtest/gtest.h>
@@ -8,12 +9,7 @@
 namespace vfc {
 namespace {
 
-Frustum make(const CameraPose& pose, const Projection& p, float bound = 100.0f) {
-    Frustum f;
-    const auto err = makeFrustum(pose, p, bound, f);
-    EXPECT_FALSE(err) << *err;
-    return f;
-}
+using test::mustMakeFrustum;
 
 CameraPose tiltedPose() {
     CameraPose pose;
@@ -23,7 +19,7 @@ CameraPose tiltedPose() {
 }
 
 TEST(VfcFrame, VertexIndicesFollowTheNormalSigns) {
-    const Frustum f = make(tiltedPose(), Projection::perspective(glm::radians(70.0), 1.5, 0.3, 250));
+    const Frustum f = mustMakeFrustum(tiltedPose(), Projection::perspective(glm::radians(70.0), 1.5, 0.3, 250));
     VfcFrame fr;
     prepareVfcFrame(f, kPerformerPlaneOrder, false, fr);
     for (const PlaneRecord& r : fr.ordered[kNoPlane]) {
@@ -42,19 +38,19 @@ TEST(VfcFrame, VertexIndicesFollowTheNormalSigns) {
 TEST(VfcFrame, OctantTablesOnlyForSymmetricFrusta) {
     Projection p = Projection::perspective(glm::radians(70.0), 1.5, 0.3, 250);
     VfcFrame fr;
-    prepareVfcFrame(make(tiltedPose(), p), kPerformerPlaneOrder, true, fr);
+    prepareVfcFrame(mustMakeFrustum(tiltedPose(), p), kPerformerPlaneOrder, true, fr);
     EXPECT_TRUE(fr.octantUsable);
     for (int o = 0; o < 8; ++o) EXPECT_EQ(fr.octantCount[o][kNoPlane], 3);
-    prepareVfcFrame(make(tiltedPose(), p), kPerformerPlaneOrder, false, fr);
+    prepareVfcFrame(mustMakeFrustum(tiltedPose(), p), kPerformerPlaneOrder, false, fr);
     EXPECT_FALSE(fr.octantUsable) << "the octant option is off";
     p.left += 0.1, p.right += 0.1;
-    prepareVfcFrame(make(tiltedPose(), p), kPerformerPlaneOrder, true, fr);
+    prepareVfcFrame(mustMakeFrustum(tiltedPose(), p), kPerformerPlaneOrder, true, fr);
     EXPECT_FALSE(fr.octantUsable) << "off-axis frustum";
 }
 
 TEST(OctantFrame, CentreAxesAndDepthsOfASymmetricFrustum) {
     const CameraPose pose = tiltedPose();
-    const Frustum f = make(pose, Projection::perspective(glm::radians(90.0), 1.0, 2, 100));
+    const Frustum f = mustMakeFrustum(pose, Projection::perspective(glm::radians(90.0), 1.0, 2, 100));
     const OctantFrame o = prepareOctantFrame(f);
     EXPECT_FLOAT_EQ(o.midDepth, 51.0f);
     EXPECT_FLOAT_EQ(o.halfDepth, 49.0f);
@@ -72,7 +68,8 @@ TEST(OctantFrame, CentreAxesAndDepthsOfASymmetricFrustum) {
     // The paper's d, the centre's distance to the nearest plane: a side plane, 51 sin 45 deg away;
     // for a shallow frustum, the near and far planes.
     EXPECT_NEAR(paperOctantRadius(f), 51.0 * std::sin(glm::radians(45.0)), 1e-4);
-    EXPECT_NEAR(paperOctantRadius(make(pose, Projection::perspective(glm::radians(90.0), 1.0, 2, 10))), 4.0, 1e-5);
+    const Frustum shallow = mustMakeFrustum(pose, Projection::perspective(glm::radians(90.0), 1.0, 2, 10));
+    EXPECT_NEAR(paperOctantRadius(shallow), 4.0, 1e-5);
 }
 
 // Section 2.1.3 claims that any BV whose bounding sphere has radius below d, the distance from
@@ -80,7 +77,7 @@ TEST(OctantFrame, CentreAxesAndDepthsOfASymmetricFrustum) {
 // For boxes that is not true near the apex: this thin box has its centre in the left half, lies
 // inside the left, bottom and near planes, yet crosses the right plane.
 TEST(OctantTest, PaperRadiusBoundIsUnsafeForBoxes) {
-    const Frustum f = make({}, Projection::perspective(glm::radians(90.0), 1.0, 1, 100));
+    const Frustum f = mustMakeFrustum({}, Projection::perspective(glm::radians(90.0), 1.0, 1, 100));
     // Long axis u in the view xz plane, thin across it.
     const glm::dvec3 u = glm::normalize(glm::dvec3(1.2, 0, 0.2));
     const glm::dvec3 c{-0.1, -0.01, -1.21};
