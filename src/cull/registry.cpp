@@ -7,7 +7,6 @@
 #include <utility>
 
 namespace vfc {
-
 namespace {
 
 constexpr std::pair<VolumeKind, std::string_view> kVolumeKindNames[] = {

@@ -23,12 +23,10 @@ struct Overloaded : F... {
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
 
-
 uint32_t allowedOptions(const std::string& name) {
     const CullerInfo* c = findCuller(name);
     return c ? c->options : 0;
 }
-
 
 SceneInfo::Tree treeInfo(const SceneHierarchy& h) {
     return {h.bvh.nodeCount(), h.bvh.leafCount(), h.bvh.maxDepth};
