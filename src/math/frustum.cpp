@@ -56,53 +56,7 @@ std::optional<std::string> makeFrustum(const CameraPose& poseIn, const Projectio
     const double magnitude = 2.0 * std::sqrt(3.0) * bound + glm::length(eye) + fa;
     f.slack = static_cast<float>(32.0 * FLT_EPSILON * magnitude);
     f.coordinateBound = static_cast<float>(bound);
-    for (int i = 0; i < kPlaneCount; ++i) {
-        f.planes[i] = toFloat(f.exactPlanes[i]);
-        f.absNormal[i] = glm::abs(f.planes[i].n);
-        for (int a = 0; a < 3; ++a) f.pVertexMax[i][a] = f.planes[i].n[a] >= 0.0f ? 1 : 0;
-        const glm::dvec3 vn = glm::dmat3(f.exactView) * glm::dvec3(f.exactPlanes[i]);
-        const double vd = f.exactPlanes[i].w + glm::dot(glm::dvec3(f.exactPlanes[i]), eye);
-        f.viewPlanes[i] = Plane{glm::vec3(vn), static_cast<float>(vd)};
-    }
-    f.view = glm::mat4(f.exactView);
-    const glm::dmat4 vp = proj.matrix() * f.exactView;
-    f.viewProjection = glm::mat4(vp);
-    // The clip-space baseline tests x - w, -x - w, ... against 0: each is (row_k -+ row_3) . X,
-    // the plane distance scaled by that combination's normal length. The guard is the world
-    // slack at that scale plus the rounding of computing x and w themselves.
-    auto row = [&](int r) { return glm::dvec4(vp[0][r], vp[1][r], vp[2][r], vp[3][r]); };
-    const glm::dvec4 w = row(3);
-    for (int k = 0; k < kPlaneCount; ++k) {
-        const glm::dvec4 combo = (k % 2 == 0 ? row(k / 2) : -row(k / 2)) - w;
-        const double scale = glm::length(glm::dvec3(combo));
-        const glm::dvec4 absRow = glm::abs(row(k / 2)) + glm::abs(w);
-        const double magnitude1 = (absRow.x + absRow.y + absRow.z) * bound + absRow.w;
-        f.clipGuard[k] = static_cast<float>(scale * f.slack + 32.0 * FLT_EPSILON * magnitude1);
-    }
-
-    f.symmetric = proj.symmetric();
-    const double mid = (n + fa) * 0.5;
-    f.center = glm::vec3(eye + fwd * mid);
-    f.rightAxis = glm::vec3(pose.right());
-    f.upAxis = glm::vec3(pose.up());
-    f.forwardAxis = glm::vec3(fwd);
-    f.midDepth = static_cast<float>(mid);
-    f.halfDepth = static_cast<float>((fa - n) * 0.5);
-    double nearest = DBL_MAX;
-    for (const auto& p : f.exactPlanes) nearest = std::min(nearest, -(glm::dot(glm::dvec3(p), eye + fwd * mid) + p.w));
-    f.paperOctantRadius = static_cast<float>(nearest);
-    // tan of the half angles of a symmetric frustum; slope t / (1 + t) per axis, the smaller wins.
-    const double th = proj.right / n, tv = proj.top / n;
-    const double slope = std::min(th / (1 + th), tv / (1 + tv));
-    f.octantRadiusSlope = static_cast<float>(slope * (1.0 - 1e-5));  // shaved for rounding
-
-    auto opening = [](const glm::dvec4& a, const glm::dvec4& b) {
-        return M_PI - std::acos(std::clamp(glm::dot(glm::dvec3(a), glm::dvec3(b)), -1.0, 1.0));
-    };
-    f.horizontalOpening = opening(f.exactPlanes[kLeft], f.exactPlanes[kRight]);
-    f.verticalOpening = opening(f.exactPlanes[kBottom], f.exactPlanes[kTop]);
-    f.farCornerDistance = 0;
-    for (int i = 4; i < 8; ++i) f.farCornerDistance = std::max(f.farCornerDistance, glm::length(c[i] - eye));
+    for (int i = 0; i < kPlaneCount; ++i) f.planes[i] = toFloat(f.exactPlanes[i]);
     return std::nullopt;
 }
 

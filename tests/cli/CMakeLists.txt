@@ -49,3 +49,7 @@ vfc_expect(double_dash_scene 2 "^vfcview: -x\\.glb: " "" --headless -- -x.glb)
 add_test(NAME cli.double_dash_opens_scene
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/double_dash_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/dash)
 set_tests_properties(cli.double_dash_opens_scene PROPERTIES LABELS "cli;gl" TIMEOUT 120)
+
+# Every valid --culler spec, one per line, registry order first; the scripts render each of them.
+vfc_expect(list_culler_configs 0 "^$" "^none\nclip-aabb\n.*\nvfc-aabb:pc,oct,mask,tr,np\n.*\nsimple-sphere-nonsym\n$"
+           --list-culler-configs)

@@ -1,6 +1,6 @@
 #pragma once
 // Shared helpers for the culler tests: deterministic random frusta, volumes and hierarchies,
-// and the list of every culler configuration (every registry entry, every option combination).
+// and which bounding volume a culler configuration reads.
 
 #include "vfc/cull/culler.h"
 #include "vfc/cull/registry.h"
@@ -38,6 +38,13 @@ public:
     }
 };
 
+// The frustum of a pose and projection that must form one.
+inline Frustum mustMakeFrustum(const CameraPose& pose, const Projection& proj, float coordinateBound = 100.0f) {
+    Frustum f;
+    if (const auto err = makeFrustum(pose, proj, coordinateBound, f)) throw std::runtime_error(*err);
+    return f;
+}
+
 // A random camera: sometimes off-axis, sometimes far from the origin, with fovs from 1 to 170
 // degrees and near/far ratios up to 1e5.
 inline Frustum randomFrustum(Rng& rng, float coordinateBound, bool farFromOrigin, bool allowAsymmetric = true) {
@@ -54,10 +61,7 @@ inline Frustum randomFrustum(Rng& rng, float coordinateBound, bool farFromOrigin
         const double sx = rng.uniform(-0.9, 0.9) * w, sy = rng.uniform(-0.9, 0.9) * h;
         proj.left += sx, proj.right += sx, proj.bottom += sy, proj.top += sy;
     }
-    Frustum f;
-    const auto err = makeFrustum(pose, proj, coordinateBound, f);
-    if (err) throw std::runtime_error(*err);
-    return f;
+    return mustMakeFrustum(pose, proj, coordinateBound);
 }
 
 struct TestVolumes {
@@ -111,24 +115,6 @@ inline TestVolumes randomVolumesNear(Rng& rng, const Frustum& f, bool allowHuge)
     return v;
 }
 
-// Every culler configuration: the registry's cullers, and for those with options, every
-// combination of them.
-inline std::vector<std::string> allCullerSpecs() {
-    std::vector<std::string> specs;
-    for (const CullerInfo& info : cullerRegistry()) {
-        if (!info.options) {
-            specs.emplace_back(info.name);
-            continue;
-        }
-        for (uint32_t bits = 0; bits <= kAllVfcOptions; ++bits) {
-            if (bits & ~info.options) continue;
-            const std::string o = formatVfcOptions(bits);
-            specs.push_back(std::string(info.name) + (o.empty() ? "" : ":" + o));
-        }
-    }
-    return specs;
-}
-
 inline std::unique_ptr<Culler> mustCreate(const std::string& spec) {
     std::string error;
     auto c = createCuller(spec, error);
@@ -136,12 +122,16 @@ inline std::unique_ptr<Culler> mustCreate(const std::string& spec) {
     return c;
 }
 
-// Which BV kind a culler reads: 0 AABB, 1 OBB, 2 sphere, -1 none.
+// Which BV kind a culler reads, from the registry, as exactFor's index: 0 AABB, 1 OBB, 2 sphere,
+// -1 none.
 inline int volumeKindOf(const std::string& spec) {
-    if (spec.starts_with("clip-aabb") || spec.starts_with("vfc-aabb") || spec == "simd-aabb") return 0;
-    if (spec.starts_with("vfc-obb")) return 1;
-    if (spec == "none") return -1;
-    return 2;
+    switch (findCuller(cullerNameOf(spec))->volume) {
+        case VolumeKind::Aabb: return 0;
+        case VolumeKind::Obb: return 1;
+        case VolumeKind::Sphere: return 2;
+        case VolumeKind::None: break;
+    }
+    return -1;
 }
 
 inline Classification exactFor(int kind, const Frustum& f, const CullHierarchy& h, uint32_t node) {

@@ -1,5 +1,8 @@
 #pragma once
-// A view frustum in world space with everything the cullers precompute once per frame.
+// A view frustum in world space: its exact description and its planes in float with the rounding
+// slack that makes float plane tests conservative. Nothing here belongs to one culler: each
+// culler derives what else it needs (view-space or clip-space data, octant geometry, n/p-vertex
+// indices, TR bounds) once per frame from the exact description, in its own per-frame data.
 //
 // Conventions (docs/culling.md): six normalized planes n.x + d = 0 with outward normals, so a point is
 // outside a plane when n.x + d > 0. Plane order: left, right, bottom, top, near, far.
@@ -25,7 +28,8 @@ struct Frustum {
     CameraPose pose;
     Projection projection;
 
-    // Exact description, for reference tests and for deriving the float data below.
+    // Exact description, for reference tests, for the float planes below and for each culler's
+    // per-frame data.
     std::array<glm::dvec4, kPlaneCount> exactPlanes{};  // (n, d), |n| = 1
     std::array<glm::dvec3, 8> exactCorners{};  // bit 0: right, bit 1: top, bit 2: far
     glm::dmat4 exactView{1.0};
@@ -35,40 +39,8 @@ struct Frustum {
     // distance exceeds +slack and "inside a plane" only below -slack, so rounding can never turn
     // a visible object into a culled one (see coordinateBound in makeFrustum).
     std::array<Plane, kPlaneCount> planes{};
-    std::array<glm::vec3, kPlaneCount> absNormal{};  // |n| per component, for centre/extent tests
     float slack = 0.0f;
-    float coordinateBound = 0.0f;  // the bound `slack` was sized for
-    // n/p-vertex selection (section 2.2): per plane, per axis, 1 when the p-vertex takes the box
-    // maximum on that axis (n component >= 0); the n-vertex takes the other one.
-    std::array<std::array<uint8_t, 3>, kPlaneCount> pVertexMax{};
-
-    // View space (camera at origin looking down -Z) for the sphere variants of section 2.4.
-    glm::mat4 view{1.0f};            // world -> view
-    std::array<Plane, kPlaneCount> viewPlanes{};
-    glm::mat4 viewProjection{1.0f};  // world -> clip, for the clip-space baseline
-    // Clip-space counterpart of `slack` per plane, in the order of the clip-space tests
-    // x - w, -x - w, y - w, -y - w, z - w, -z - w (right, left, top, bottom, far, near): each of
-    // those values is the plane distance times that plane's scale, plus its own rounding.
-    std::array<float, kPlaneCount> clipGuard{};
-
-    bool symmetric = false;
-    // Octant test (section 2.1.3). The frustum centre, the view axes, and the half depth.
-    glm::vec3 center{0.0f};
-    glm::vec3 rightAxis{1, 0, 0}, upAxis{0, 1, 0}, forwardAxis{0, 0, -1};
-    float midDepth = 0.0f;   // distance of `center` from the eye along the view axis
-    float halfDepth = 0.0f;  // (far - near) / 2
-    // The paper's d: distance from `center` to the nearest plane. Kept for reporting only; it is
-    // not a safe bound for non-spherical volumes (see octantRadiusSlope).
-    float paperOctantRadius = 0.0f;
-    // A non-spherical BV whose bounding sphere (c, r) lies in an octant may be classified by the
-    // three outer planes of that octant alone when r <= halfDepth and
-    // r <= octantRadiusSlope * depth(c), depth(c) = distance of c from the eye along the view axis.
-    // Derivation: docs/culling.md "Octant test: when it is valid".
-    float octantRadiusSlope = 0.0f;
-
-    // TR coherency: opening angles between left/right and bottom/top planes (radians).
-    double horizontalOpening = 0.0, verticalOpening = 0.0;
-    double farCornerDistance = 0.0;  // eye to the farthest frustum corner
+    float coordinateBound = 0.0f;  // the bound `slack` was sized for (exactly, as a double too)
 };
 
 // Builds the frustum. `coordinateBound` is the largest absolute coordinate of any bounding volume

@@ -55,6 +55,11 @@ int printCullers() {
     return 0;
 }
 
+int printCullerConfigs() {
+    for (const std::string& spec : allCullerConfigs()) std::puts(spec.c_str());
+    return 0;
+}
+
 int printScenes() {
     for (const BuiltinSceneInfo& s : builtinScenes())
         std::printf("%.*s\t%.*s\n", static_cast<int>(s.name.size()), s.name.data(),
@@ -81,6 +86,7 @@ constexpr InfoFlag kInfoFlags[] = {
     {"--help", "-h", "this text", printUsage},
     {"--version", "", "the version and the git revision it was built from", printVersion},
     {"--list-cullers", "", "one culler per line: name, then description", printCullers},
+    {"--list-culler-configs", "", "every valid --culler spec, one per line", printCullerConfigs},
     {"--list-scenes", "", "one built-in scene per line: name, then description", printScenes},
     {"--help-keys", "", "the viewer's key bindings (what F1 lists in the window)", printKeys},
 };
