@@ -1,0 +1,47 @@
+# The command line, parsed without running anything: the shared parser's rules (CLI11 under
+# vfcview's conventions) and every command's options.
+vfc_gtest(SOURCES command_parser_test.cpp command_options_test.cpp
+          LIBRARIES vfc_cli vfc_headless vfc_viewer vfc_bench_cmd vfc_gen_path vfc_export)
+
+# The same end to end. The top-level flags print without a display.
+vfc_expect_cli(version RC 0 STDERR "^$" STDOUT "^vfcview [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ([0-9a-f]+|unknown)\\)\n$"
+               ARGS --version)
+vfc_expect_cli(list_scenes RC 0 STDERR "^$" STDOUT "^factory\t[^\n]+\ncell\t[^\n]+\nshopfloor\t[^\n]+\ncity\t[^\n]+\n$"
+               ARGS --list-scenes)
+vfc_expect_cli(help_keys RC 0 STDERR "^$" STDOUT "\n  F1 +this help\n.*\n  1 +culler " ARGS --help-keys)
+vfc_expect_cli(help_lists_top_level_flags RC 0 STDERR "^$" STDOUT "vfcview --list-scenes .*vfcview --help-keys "
+               ARGS --help)
+# One rule and one prefix for usage errors in every command.
+vfc_expect_cli(headless_unknown_last_option RC 2 STDERR "^vfcview: unknown option '--bogus' \\(try vfcview --help\\)$"
+               ARGS factory --headless --bogus)
+vfc_expect_cli(viewer_unknown_first_option RC 2 STDERR "^vfcview: unknown option '--bogus' \\(try vfcview --help\\)$"
+               ARGS --bogus factory)
+vfc_expect_cli(headless_missing_value RC 2 STDERR "^vfcview: --frames needs a value \\(try vfcview --help\\)$"
+               ARGS factory --headless --frames)
+vfc_expect_cli(headless_equals_value RC 2 STDERR "^vfcview: --warmup must be a whole number >= 0, not '-1' "
+               ARGS factory --headless --warmup=-1)
+vfc_expect_cli(bench_unknown_option RC 2
+               STDERR "^vfcview bench: unknown option '--bogus' \\(try vfcview bench --help\\)$"
+               ARGS bench --quick --bogus)
+vfc_expect_cli(bench_missing_value RC 2 STDERR "^vfcview bench: --repeats needs a value "
+               ARGS bench --repeats)
+vfc_expect_cli(export_missing_value RC 2 STDERR "^vfcview export-gltf: -o needs a value "
+               ARGS export-gltf cell -o)
+vfc_expect_cli(export_unknown_option RC 2 STDERR "^vfcview export-bounds: unknown option '--bogus' "
+               ARGS export-bounds --bogus cell)
+vfc_expect_cli(gen_path_unknown_option RC 2 STDERR "^vfcview gen-path: unknown option '--fly' "
+               ARGS gen-path general --fly -o p.csv)
+# After `--`, an argument is the scene even when it looks like an option.
+vfc_expect_cli(double_dash_scene RC 2 STDERR "^vfcview: -x\\.glb: " ARGS --headless -- -x.glb)
+
+# A scene file named like an option opens after `--` (needs GL: a one-frame capture).
+vfc_cli_test(double_dash_opens_scene LABELS gl TIMEOUT 120
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/double_dash_test.sh $<TARGET_FILE:vfcview>
+                     ${CMAKE_CURRENT_BINARY_DIR}/dash)
+
+# The committed scenes/ folder: camera paths byte-identical to what the generator writes now, and
+# the small hand-written glTF loads with its documented counts.
+foreach(part paths small)
+    vfc_cli_test(scenes_${part} TIMEOUT 120
+                 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_test.sh $<TARGET_FILE:vfcview> ${PROJECT_SOURCE_DIR} ${part})
+endforeach()

@@ -1,0 +1,47 @@
+# Headless capture. GL-free: the background frame writer, timing distributions, image comparison.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+vfc_gtest(SOURCES capture_report_test.cpp frame_writer_test.cpp LIBRARIES vfc_headless TIMEOUT 300)
+# With a GL context: the capture driven in-process (result files, references, templates,
+# statistics) and the default view of an imported part.
+vfc_gtest(PART gl GL SOURCES capture_test.cpp default_view_test.cpp
+          LIBRARIES vfc_headless vfc_export vfc_gl vfc_test_scene nlohmann_json::nlohmann_json TIMEOUT 300)
+
+# The command line: bad inputs exit 2 with one line on stderr, before any frame is rendered.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/work/not-a-folder "x")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/work/malformed.csv "t,px,py,pz,qx,qy,qz,qw\n0,1,2,3\n")
+function(vfc_bad_input what stderr_regex)
+    vfc_expect_cli(${what} RC 2 STDERR "${stderr_regex}" LABELS gl ARGS factory --headless ${ARGN})
+endfunction()
+vfc_bad_input(bad_resolution "^vfcview: --resolution must be WxH.*, not '12x' " --resolution 12x)
+vfc_bad_input(zero_resolution "^vfcview: --resolution must be WxH.*, not '0x10' " --resolution 0x10)
+vfc_bad_input(unknown_culler "^vfcview: unknown culler 'nope'" --culler nope)
+vfc_bad_input(unknown_culler_option "^vfcview: culler 'vfc-aabb': .*zz" --culler vfc-aabb:zz)
+vfc_bad_input(unknown_backend "^vfcview: --backend must be auto, osmesa or egl, not 'vulkan'" --backend vulkan)
+vfc_bad_input(missing_path "^vfcview: .*no-such-path\\.csv" --camera-path no-such-path.csv)
+vfc_bad_input(malformed_path "^vfcview: .*malformed\\.csv:2" --camera-path malformed.csv)
+vfc_bad_input(unwritable_output "^vfcview: cannot .*not-a-folder" --output not-a-folder/{frame}.png)
+vfc_bad_input(unwritable_timings "^vfcview: cannot .*not-a-folder" --timings not-a-folder/t.csv)
+
+# No arguments and no display: a headless capture of the default scene that says so.
+vfc_expect_cli(no_display_default_capture RC 0 LABELS gl
+               STDOUT "no display found; rendered a headless capture of 'factory' to out/vfcview-default.png")
+# --hud draws the overlay into frames; without it frames show the scene only.
+vfc_cli_test(hud LABELS gl TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hud_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/hud)
+
+# Image tests (tests/CMakeLists.txt, vfc_image_test). The paper's culler and two baselines on the
+# factory, with the timings and summary of the capture.
+vfc_image_test(NAME factory_cullers_agree SCENE factory CULLERS vfc-aabb:all clip-aabb vfc-sphere:all vfc-obb:pc,mask
+               FRAMES 6 SEED 3 RESOLUTION 320x180)
+# Every culler configuration on every factory case, and the committed baseline frames. Slow under
+# the sanitizers and adds nothing there (the capture path is covered above): nosan.
+vfc_image_test(NAME factory_all_cullers_agree SCENE factory CULLERS all REFERENCE baselines/factory.png
+               THRESHOLD 0.001 LABELS nosan TIMEOUT 600)
+vfc_image_test(NAME cell_all_cullers_agree SCENE cell CULLERS all REFERENCE baselines/cell.png
+               THRESHOLD 0.001 LABELS nosan TIMEOUT 600)
+vfc_image_test(NAME shopfloor_all_cullers_agree SCENE shopfloor CULLERS all REFERENCE baselines/shopfloor.png
+               THRESHOLD 0.001 LABELS nosan TIMEOUT 600)
+# The million-node city the same way, on 2 frames: minutes on software GL, so a soak test.
+vfc_image_test(NAME city_all_cullers_agree SCENE city CULLERS all REFERENCE baselines/city.png
+               THRESHOLD 0.001 FRAMES 2 FRAME_TIMEOUT 1200 LABELS nosan soak TIMEOUT 3600)

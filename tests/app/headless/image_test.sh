@@ -1,0 +1,74 @@
+#!/bin/sh
+# One image test (declared with vfc_image_test, tests/CMakeLists.txt). For a generated path through
+# a built-in scene, frames rendered with culling `none` and with each culler of CULLERS are
+# pixel-identical (culling never changes a pixel); the capture's timings have one row per frame and
+# its summary names the GL context; frame 0 matches the committed REFERENCE image on all but
+# THRESHOLD of its pixels. CULLERS "all" means each registry name and, for those with options,
+# every combination of them; REFERENCE "-" means none.
+# Usage: image_test.sh VFCVIEW WORKDIR SCENE CULLERS FRAMES SEED WxH FRAME_TIMEOUT REFERENCE THRESHOLD
+# Everything is written under WORKDIR, in the build tree: a missing REFERENCE fails the test and
+# says where the candidate frame is, it is never written into the source tree.
+set -eu
+vfcview=$1 dir=$2 scene=$3 cullers=$4 frames=$5 seed=$6 size=$7 timeout=$8 reference=$9 threshold=${10}
+fail() { echo "$scene: $*"; exit 1; }
+rm -rf "$dir" && mkdir -p "$dir"
+"$vfcview" gen-path general --scene "$scene" --frames "$frames" --seed "$seed" -o "$dir/path.csv"
+capture() {
+    "$vfcview" "$scene" --headless --backend osmesa --camera-path "$dir/path.csv" --resolution "$size" \
+        --frame-timeout "$timeout" --quiet "$@"
+}
+if [ "$cullers" = all ]; then
+    cullers=""
+    for entry in $("$vfcview" --list-cullers | awk -F'\t' '{ n = $1; o = ""; if (match($2, /\[options:[^]]*\]/)) o = substr($2, RSTART + 9, RLENGTH - 10); gsub(/^ +/, "", o); print n "=" o }' | tr ' ' '+'); do
+        name=${entry%%=*} opts=$(echo "${entry#*=}" | tr '+' ' ')
+        # shellcheck disable=SC2086
+        set -- $opts
+        count=$#
+        i=0
+        while [ $i -lt $((1 << count)) ]; do
+            combo="" bit=0
+            for o in $opts; do
+                if [ $(( (i >> bit) & 1 )) -eq 1 ]; then combo="${combo:+$combo,}$o"; fi
+                bit=$((bit + 1))
+            done
+            cullers="$cullers ${name}${combo:+:$combo}"
+            i=$((i + 1))
+        done
+    done
+fi
+specs="" n=0
+for c in $cullers; do specs="$specs --culler $c" n=$((n + 1)); done
+
+# `none` on its own, with the timings and the summary.
+capture --warmup 1 --culler none --output "$dir/none/{frame:03}.png" --timings "$dir/none.csv" --summary "$dir/none.json"
+rows=$(wc -l < "$dir/none.csv")
+[ "$rows" -eq $((frames + 1)) ] || fail "timings: $rows lines, expected $((frames + 1))"
+grep -q '"gl_renderer"' "$dir/none.json" || fail "summary lacks gl_renderer"
+# Every culler in one capture; each writes frames of its own, identical to those of `none`.
+# shellcheck disable=SC2086
+capture --warmup 0 $specs --output "$dir/cullers/{culler}/{frame:03}.png"
+written=$(find "$dir/cullers" -mindepth 1 -maxdepth 1 -type d | wc -l)
+[ "$written" -eq "$n" ] || fail "$written culler folders for $n cullers"
+for d in "$dir"/cullers/*/; do
+    c=$(basename "$d")
+    for f in "$dir/none"/*.png; do
+        cmp -s "$f" "$d/$(basename "$f")" || fail "culler $c changes pixels of $(basename "$f")"
+    done
+done
+
+if [ "$reference" != - ]; then
+    candidate=$dir/none/000.png
+    if [ ! -f "$reference" ]; then
+        echo "$scene: no reference image $reference"
+        echo "  the candidate (frame 0 with culling none) is $candidate"
+        echo "  look at it; if it is right, commit it: cp '$candidate' '$reference' && git add '$reference'"
+        exit 1
+    fi
+    mkdir -p "$dir/ref" && cp "$reference" "$dir/ref/000.png"
+    capture --frames 1 --culler none --output "$dir/check/{frame:03}.png" --reference "$dir/ref" \
+        --reference-threshold "$threshold" ||
+        fail "frame 0 differs from $reference on more than $threshold of its pixels (frames in $dir/check)"
+fi
+matched=""
+[ "$reference" = - ] || matched="; frame 0 matches $(basename "$reference")"
+echo "$scene: none and $n culler configurations agree pixel for pixel on $frames frames$matched"

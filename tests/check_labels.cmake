@@ -1,0 +1,42 @@
+# Fails when a test of the build tree carries none of the labels LABELS, or when two tests share
+# a name (ctest would run both under one name).
+#   cmake -DCTEST=ctest -DBUILD_DIR=build "-DLABELS=unit;cli;gl;viewer;soak" -P check_labels.cmake
+# Only `ctest -N` is run: it lists the tests and runs none, so this cannot recurse or deadlock.
+cmake_minimum_required(VERSION 3.25)
+string(REPLACE ";" "|" any_label "${LABELS}")
+function(list_tests out)
+    execute_process(COMMAND ${CTEST} --test-dir ${BUILD_DIR} -N ${ARGN}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE listing ERROR_VARIABLE err TIMEOUT 50)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "ctest -N ${ARGN} failed (${rc}): ${err}")
+    endif()
+    string(REGEX MATCHALL "Test +#[0-9]+: [^\n]+" lines "${listing}")
+    set(names)
+    foreach(line IN LISTS lines)
+        string(REGEX REPLACE "^Test +#[0-9]+: " "" name "${line}")
+        list(APPEND names "${name}")
+    endforeach()
+    set(${out} "${names}" PARENT_SCOPE)
+endfunction()
+
+list_tests(unlabelled --label-exclude "^(${any_label})$")
+if(unlabelled)
+    list(JOIN unlabelled "\n  " shown)
+    message(FATAL_ERROR "tests without any of the labels ${LABELS} (tests/CMakeLists.txt says which to give):\n  ${shown}")
+endif()
+
+list_tests(all)
+set(seen)
+set(repeated)
+foreach(name IN LISTS all)
+    if(name IN_LIST seen)
+        list(APPEND repeated "${name}")
+    else()
+        list(APPEND seen "${name}")
+    endif()
+endforeach()
+if(repeated)
+    message(FATAL_ERROR "test names used more than once: ${repeated}")
+endif()
+list(LENGTH all total)
+message(STATUS "${total} tests, every one labelled (${LABELS}) and named once")

@@ -1,0 +1,23 @@
+#pragma once
+// Rendering one frame of a scene off-screen, for the GL tests.
+
+#include "cull/culler.h"
+#include "gl/readback.h"
+#include "math/camera_pose.h"
+#include "scene/scene.h"
+
+#include <string>
+
+namespace vfc::test {
+
+struct RenderedFrame {
+    Image image;
+    uint64_t drawCalls = 0;
+};
+
+// Renders `scene` (authored hierarchy) from `pose` at width x height in the current context,
+// culled with `cullerSpec`. Fails the test on any GL or culler error.
+[[nodiscard]] RenderedFrame renderFrame(const Scene& scene, const CameraPose& pose, double fovY, int width, int height,
+                                        const std::string& cullerSpec);
+
+}  // namespace vfc::test

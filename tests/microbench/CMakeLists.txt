@@ -1,0 +1,23 @@
+# Google Benchmark micro-benchmarks (Release flags, the same for every culler): vfc_*_microbench,
+# named apart from the `vfcview bench` subcommand (src/app/bench, tested in tests/app/bench). Not
+# tests: run them on purpose, e.g. build/tests/microbench/vfc_cull_microbench --benchmark_repetitions=5
+find_package(benchmark CONFIG REQUIRED)
+
+# vfc_microbench(NAME source libraries...): vfc_NAME_microbench.
+function(vfc_microbench name source)
+    add_executable(vfc_${name}_microbench ${source})
+    target_link_libraries(vfc_${name}_microbench PRIVATE ${ARGN} benchmark::benchmark_main)
+endfunction()
+
+# One bounding-volume test per culler (the GL-free core only).
+vfc_microbench(cull bv_test_bench.cpp vfc_cull)
+if(NOT VFC_CORE_ONLY)
+    # A full cull per frame along a generated path: the built-in scenes and the path generators.
+    vfc_microbench(walkthrough walkthrough_bench.cpp vfc_cull vfc_builtin vfc_camera)
+    # Built-in scene generation times.
+    vfc_microbench(scene scene_bench.cpp vfc_builtin)
+    # glTF load + both hierarchy builds for the ~180k-triangle shared models (reads ../shared at
+    # run time; a missing model is reported by the benchmark, not a build error).
+    vfc_microbench(gltf gltf_bench.cpp vfc_gltf)
+    target_compile_definitions(vfc_gltf_microbench PRIVATE VFC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+endif()

@@ -1,0 +1,8 @@
+# The built-in scenes.
+vfc_gtest(SOURCES builtin_scenes_test.cpp LIBRARIES vfc_builtin)
+
+# The million-node city: ~2 s in Release, ~40 s under ASan, where it runs only with -L soak.
+if(VFC_SANITIZE)
+    set(city_labels soak)
+endif()
+vfc_gtest(PART city SOURCES city_scene_test.cpp LIBRARIES vfc_builtin LABELS ${city_labels})

@@ -1,0 +1,17 @@
+#pragma once
+// A small scene for tests that must not depend on a scene generator: a floor and a grid of coloured
+// cubes (one draw item and one hierarchy leaf each), rows as inner nodes, one viewpoint.
+
+#include "scene/scene.h"
+
+namespace vfc::test {
+
+[[nodiscard]] Scene makeCubeGridScene(int columns = 6, int rows = 4);
+
+// An imported CAD part as exporters write them: no camera, modelled in millimetres far from the
+// origin and placed by a node transform (translated, rotated Z-up to Y-up, scaled by `scale`):
+// a long bar with a block at one end, about 40 x 6 x 4 units at scale 0.01, its centre near
+// (7000, -2500, 4000) * scale / 0.01.
+[[nodiscard]] Scene makeOffCentrePartScene(float scale = 0.01f);
+
+}  // namespace vfc::test
