@@ -3,4 +3,4 @@
 add_test(NAME package.consumer_builds_against_install
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(package.consumer_builds_against_install PROPERTIES LABELS "cli;nosan" TIMEOUT 300)
+vfc_test_properties(package.consumer_builds_against_install LABELS cli nosan TIMEOUT 300)

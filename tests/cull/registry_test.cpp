@@ -1,0 +1,105 @@
+#include "vfc/cull/registry.h"
+#include "vfc/cull/vfc_options.h"
+#include "cull_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <iterator>
+#include <set>
+
+namespace vfc {
+namespace {
+
+TEST(Registry, EveryConfigurationIsCreatableAndNamesItself) {
+    const auto specs = allCullerConfigs();
+    EXPECT_EQ(specs.size(), 8u + 32u + 16u + 16u);
+    for (const auto& spec : specs) {
+        std::string error;
+        auto c = createCuller(spec, error);
+        ASSERT_TRUE(c) << spec << ": " << error;
+        EXPECT_EQ(c->spec(), spec);
+    }
+}
+
+TEST(Registry, EveryEntryKnowsItsVolumeKindAndFamily) {
+    struct Expected {
+        std::string_view name;
+        VolumeKind volume;
+        bool paperFamily;
+    };
+    constexpr Expected kExpected[] = {
+        {"none", VolumeKind::None, false},           {"clip-aabb", VolumeKind::Aabb, false},
+        {"exact-sphere", VolumeKind::Sphere, false}, {"plane-sphere", VolumeKind::Sphere, false},
+        {"vfc-aabb", VolumeKind::Aabb, true},        {"vfc-obb", VolumeKind::Obb, true},
+        {"vfc-sphere", VolumeKind::Sphere, true},    {"simd-aabb", VolumeKind::Aabb, false},
+        {"simple-sphere", VolumeKind::Sphere, false}, {"simple-sphere-octant", VolumeKind::Sphere, false},
+        {"simple-sphere-nonsym", VolumeKind::Sphere, false},
+    };
+    // A new culler must be added here, with the volume it reads.
+    ASSERT_EQ(cullerRegistry().size(), std::size(kExpected));
+    for (const Expected& e : kExpected) {
+        const CullerInfo* c = findCuller(e.name);
+        ASSERT_TRUE(c) << e.name;
+        EXPECT_EQ(c->volume, e.volume) << e.name;
+        EXPECT_EQ(c->paperFamily, e.paperFamily) << e.name;
+        // Only the paper's family has switchable optimizations.
+        EXPECT_EQ(c->options != 0, e.paperFamily) << e.name;
+    }
+}
+
+TEST(Registry, OnePaperCullerPerVolumeKind) {
+    EXPECT_EQ(findPaperCuller(VolumeKind::Aabb)->name, "vfc-aabb");
+    EXPECT_EQ(findPaperCuller(VolumeKind::Obb)->name, "vfc-obb");
+    EXPECT_EQ(findPaperCuller(VolumeKind::Sphere)->name, "vfc-sphere");
+    EXPECT_EQ(findPaperCuller(VolumeKind::None), nullptr);
+    for (VolumeKind k : {VolumeKind::None, VolumeKind::Aabb, VolumeKind::Obb, VolumeKind::Sphere})
+        EXPECT_EQ(parseVolumeKind(volumeKindName(k)), k);
+    EXPECT_FALSE(parseVolumeKind("box"));
+}
+
+// The configuration list is exactly what createCuller accepts: every name with every subset of
+// every option (accepted or not) is tried, and the accepted ones, spelled as the culler spells
+// itself, are the list, each once.
+TEST(Registry, ConfigurationsAreExactlyTheAcceptedSpecs) {
+    const std::vector<std::string> configs = allCullerConfigs();
+    const std::set<std::string> listed(configs.begin(), configs.end());
+    EXPECT_EQ(listed.size(), configs.size()) << "duplicates";
+    std::set<std::string> accepted;
+    for (const CullerInfo& info : cullerRegistry()) {
+        for (uint32_t bits = 0; bits <= kAllVfcOptions; ++bits) {
+            std::string error;
+            auto c = createCuller(formatCullerSpec(info.name, bits), error);
+            EXPECT_EQ(c != nullptr, (bits & ~info.options) == 0) << info.name << " " << bits << ": " << error;
+            if (c) accepted.insert(c->spec());
+        }
+    }
+    EXPECT_EQ(accepted, listed);
+    EXPECT_EQ(configs.front(), "none");
+    EXPECT_EQ(cullerNameOf("vfc-aabb:pc,oct"), "vfc-aabb");
+    EXPECT_EQ(cullerNameOf("simd-aabb"), "simd-aabb");
+}
+
+TEST(Registry, BadSpecsAreRefusedWithAReason) {
+    std::string error;
+    EXPECT_FALSE(createCuller("frobnicate", error));
+    EXPECT_NE(error.find("unknown culler 'frobnicate'"), std::string::npos);
+    EXPECT_FALSE(createCuller("vfc-obb:np", error));  // n/p indices are AABB-only
+    EXPECT_NE(error.find("'np'"), std::string::npos);
+    EXPECT_FALSE(createCuller("clip-aabb:pc", error));
+    EXPECT_FALSE(createCuller("vfc-aabb:pc,,oct", error));
+    auto all = createCuller("vfc-aabb:all", error);
+    ASSERT_TRUE(all);
+    EXPECT_EQ(all->spec(), "vfc-aabb:pc,oct,mask,tr,np");
+    EXPECT_EQ(createCuller("vfc-sphere:none", error)->spec(), "vfc-sphere");
+}
+
+TEST(Registry, ListingHasOneLinePerCuller) {
+    const std::string list = describeCullers();
+    size_t lines = 0;
+    for (char ch : list) lines += ch == '\n';
+    EXPECT_EQ(lines, cullerRegistry().size());
+    EXPECT_EQ(list.rfind("none\t", 0), 0u);
+}
+
+}  // namespace
+}  // namespace vfc
