@@ -37,7 +37,7 @@ struct OctantFrame {
     // A non-spherical BV whose bounding sphere (c, r) lies in an octant may be classified by the
     // three outer planes of that octant alone when r <= halfDepth and
     // r <= radiusSlope * depth(c), depth(c) = distance of c from the eye along the view axis.
-    // Derivation: README "Octant test: when it is valid".
+    // Derivation: docs/culling.md "Octant test: when it is valid".
     float radiusSlope = 0.0f;
 };
 

@@ -54,6 +54,9 @@ bool SceneGpu::upload(const Scene& scene, std::string& error) {
         return false;
     }
     destroy();
+    // Errors left by earlier GL work (a previous frame's panels) are not this upload's.
+    while (glGetError() != GL_NO_ERROR) {
+    }
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
     glGenBuffers(1, &vbo_);

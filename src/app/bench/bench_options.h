@@ -47,7 +47,7 @@ results.json and SVG plots.
                       the same column names as the --timings files of the capture and viewer
   --seed K            seed of the generated paths (default 1)
   --output DIR        where the report goes (default out/bench)
-  --quick             60 frames, 3 rounds: checks the pipeline, not the speed
+  --quick             60 frames (of generated paths), 3 rounds: checks the pipeline, not the speed
 )";
 
 // Parses the arguments after "bench"; returns an error line on bad input.

@@ -77,7 +77,9 @@ int runBench(std::span<const std::string_view> args) {
     CameraPath givenPath;
     if (!o.cameraPath.empty()) {
         if (auto e = readCameraPath(o.cameraPath, givenPath)) return fail(*e);
-        if (o.framesGiven) givenPath = samplePath(givenPath, o.frames);
+        // As a headless capture samples it: evenly spaced in time, one frame per keyframe unless
+        // --frames says how many.
+        givenPath = samplePath(givenPath, o.framesGiven ? o.frames : static_cast<int>(givenPath.keys.size()));
     }
     BenchContext ctx;
     ctx.cpu = cpuModel();
@@ -88,7 +90,7 @@ int runBench(std::span<const std::string_view> args) {
     ctx.gitRevision = VFC_GIT_REVISION;
     ctx.date = now();
     ctx.pinning = pinCurrentThread();
-    ctx.frames = o.frames;
+    ctx.frames = o.cameraPath.empty() ? o.frames : static_cast<int>(givenPath.keys.size());
     ctx.repeats = o.repeats;
     ctx.seed = o.seed;
     ctx.quick = o.quick;

@@ -10,11 +10,17 @@ SceneLoadResult load(const std::string& file) {
     const auto t0 = std::chrono::steady_clock::now();
     SceneLoadResult r;
     r.file = file;
-    r.error = loadCliScene(file, r.scene, r.warnings);
-    // Checked here, off the main thread, so that the upload there can hardly fail and a bad file
-    // never replaces the scene being shown.
-    if (!r.error)
-        if (const std::string e = validateSceneGeometry(r.scene); !e.empty()) r.error = file + ": " + e;
+    // Nothing may escape the thread: the future would rethrow it on the main thread mid-frame.
+    try {
+        r.error = loadCliScene(file, r.scene, r.warnings);
+        // Checked here, off the main thread, so that the upload there can hardly fail and a bad
+        // file never replaces the scene being shown.
+        if (!r.error)
+            if (const std::string e = validateSceneGeometry(r.scene); !e.empty()) r.error = file + ": " + e;
+    } catch (const std::exception& e) {
+        r.error = file + ": " + e.what();
+        r.scene = Scene{};
+    }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

@@ -71,11 +71,12 @@ public:
 
 std::string windowTitle(const Scene& s) { return "vfcview - " + s.name; }
 
-// Width / height of the window's framebuffer (1 while it has no size, e.g. minimized).
-double framebufferAspect(GLFWwindow* w) {
+// Width / height of the part of the window the scene is drawn in (beside the side bar while the
+// panels show; 1 while the window has no size, e.g. minimized): what a default view is framed for.
+double sceneAspect(GLFWwindow* w, const ViewerSession& session) {
     int fbw = 0, fbh = 0;
     glfwGetFramebufferSize(w, &fbw, &fbh);
-    return fbw > 0 && fbh > 0 ? static_cast<double>(fbw) / fbh : 1.0;
+    return fbw > 0 && fbh > 0 ? session.sceneViewport(fbw, fbh).aspect() : 1.0;
 }
 
 struct PendingShot {
@@ -122,7 +123,7 @@ int runViewer(const ViewerOptions& o) {
     GLFWwindow* win = window->window();
 
     ViewerSession session;
-    if (!session.init(std::move(scene), o, framebufferAspect(win), error)) return fail(error);
+    if (!session.init(std::move(scene), o, sceneAspect(win, session), error)) return fail(error);
     Renderer renderer;
     if (!renderer.init(session.scene(), error)) return fail(error);
     LineRenderer lines;
@@ -178,7 +179,7 @@ int runViewer(const ViewerOptions& o) {
                 session.loadFailed(why);
             };
             if (r.error) return refuse(*r.error);
-            const double aspect = framebufferAspect(win);
+            const double aspect = sceneAspect(win, session);
             Scene old = session.replaceScene(std::move(r.scene), aspect);
             if (!renderer.init(session.scene(), error)) {
                 // The scene was validated off-thread, so only the GL upload itself failed.
@@ -228,14 +229,15 @@ int runViewer(const ViewerOptions& o) {
             session.effects.vsyncChanged = false;
             if (session.effects.quit) break;
 
-            session.update(input.poll(dt, io.WantCaptureMouse, io.WantCaptureKeyboard), now);
             int fbw = 0, fbh = 0;
             glfwGetFramebufferSize(win, &fbw, &fbh);
             if (fbw <= 0 || fbh <= 0) {
-                // Minimized: nothing to draw into; wait for the window instead of spinning.
+                // Minimized: nothing to draw into; wait for the window instead of spinning. The
+                // camera waits too, so a path stepped one keyframe per frame skips none.
                 glfwWaitEventsTimeout(0.1);
                 continue;
             }
+            session.update(input.poll(dt, io.WantCaptureMouse, io.WantCaptureKeyboard), now);
             const SceneViewport view = session.sceneViewport(fbw, fbh);
             const double cullStart = glfwGetTime();
             if (!session.cull(view.aspect(), error)) session.setStatus(error);

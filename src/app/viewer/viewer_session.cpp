@@ -7,6 +7,7 @@
 #include "camera/default_viewpoint.h"
 #include "camera/orientation.h"
 #include "camera/path_io.h"
+#include "camera/path_sampling.h"
 #include "vfc/cull/registry.h"
 #include "vfc/cull/vfc_options.h"
 
@@ -48,6 +49,9 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std
             error = *e;
             return false;
         }
+        // Stepped, the path is sampled as a headless capture samples it: one frame per keyframe,
+        // evenly spaced in time (a recorded path's keyframes are not), so both see the same poses.
+        if (o.stepPath) path = samplePath(path, static_cast<int>(path.keys.size()));
         player_.emplace(std::move(path), true, o.stepPath ? PlayClock::KeyframePerFrame : PlayClock::RealTime);
     }
     if (auto e = setCuller(o.culler)) {
@@ -115,6 +119,7 @@ Scene ViewerSession::replaceScene(Scene scene, double aspect) {
     // The path, recording and frozen view were in the old scene's coordinates.
     player_.reset();
     playedPose_.reset();
+    recorder_ = PathRecorder{};
     recording_ = frozen_ = false;
     visible_ = compareVisible_ = VisibleSet{};
     verdicts_.clear();

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The viewer's, the headless capture's and the bench's per-frame culling counters are the same
 # numbers for the same poses and cullers: what the Stats panel shows is what the files report.
-# The viewer steps through the path one keyframe per frame (--step-path), so all three see the
-# same frusta; temporal cullers (pc, tr) must also agree from their second frame on, which a
-# counter that adds up across frames would break.
+# The viewer steps through the path one frame per keyframe (--step-path), sampled evenly in time
+# as the capture and the bench sample it, so all three see the same frusta (the path's keyframes
+# are unevenly spaced on purpose); temporal cullers (pc, tr) must also agree from their second
+# frame on, which a counter that adds up across frames would break.
 # usage: counters_agree_test.sh VFCVIEW WORK_DIR
 set -euo pipefail
 vfcview=$1 work=$2/counters_agree
@@ -13,7 +14,15 @@ compare="clip-aabb"
 frames=24
 xrun() { xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$@"; }
 
-"$vfcview" gen-path general --scene factory --frames $frames --seed 7 -o path.csv
+"$vfcview" gen-path general --scene factory --frames $frames --seed 7 -o evenly.csv
+# Keyframes unevenly spaced in time, as a path recorded in the viewer has them: every tool must
+# sample it the same way (evenly in time, one frame per keyframe).
+/usr/bin/python3 - <<'PY'
+import csv
+rows = list(csv.reader(open("evenly.csv")))
+out = [rows[0]] + [[f"{(float(r[0]) * 30) ** 1.5 / 30:.9g}"] + r[1:] for r in rows[1:]]
+csv.writer(open("path.csv", "w", newline="")).writerows(out)
+PY
 culler_args=()
 for c in "${cullers[@]}" "$compare"; do culler_args+=(--culler "$c"); done
 "$vfcview" factory --headless --camera-path path.csv --resolution 640x360 --quiet "${culler_args[@]}" \

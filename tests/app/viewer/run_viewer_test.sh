@@ -105,6 +105,46 @@ scene_aspect)
     xrun "$vfcview" factory --resolution 320x360 --script panels_off.vfcs --no-vsync
     "$check" scene-equals panels_on.png panels_on.txt panels_off.png
     ;;
+open_bad)
+    # A missing file and a malformed glTF: one stderr line each naming the file, exit 0, the
+    # factory still on screen (frames without panels identical to before) and the notice shown.
+    printf '{"asset":{"version":"2.0"},"nodes":[{"mesh":7}],"scenes":[{"nodes":[0]}]}' > malformed.gltf
+    xrun "$vfcview" factory --resolution $size --script "$src/open_bad.vfcs" --no-vsync 2> err.txt ||
+        fail "exit code $?, expected 0: $(cat err.txt)"
+    [ "$(grep -c 'no-such-model.glb' err.txt)" -eq 1 ] || fail "missing file not reported once: $(cat err.txt)"
+    [ "$(grep -c 'malformed.gltf' err.txt)" -eq 1 ] || fail "malformed file not reported once: $(cat err.txt)"
+    grep -q 'the current scene is kept' err.txt || fail "stderr does not say the scene is kept: $(cat err.txt)"
+    for f in missing_nohud.png malformed_nohud.png; do
+        "$compare" "$f" before_nohud.png --tolerance 0 --threshold 0 || fail "$f: the scene changed after a failed open"
+    done
+    ! "$compare" missing.png before.png --tolerance 0 --threshold 0 >/dev/null 2>&1 || fail "no notice after a failed open"
+    ;;
+open_valid)
+    # An exported built-in scene replaces the factory: the frame changes, stderr says so and the
+    # timings switch to the new scene's triangle count.
+    "$vfcview" export-gltf cell -o cell.glb
+    xrun "$vfcview" factory --resolution $size --script "$src/open_valid.vfcs" --no-vsync --timings timings.csv 2> err.txt
+    grep -q 'opened cell.glb (163692 triangles)' err.txt || fail "no 'opened' line: $(cat err.txt)"
+    ! "$compare" opened_nohud.png before_nohud.png --tolerance 8 --threshold 0.05 >/dev/null 2>&1 ||
+        fail "the frame did not change after opening cell.glb"
+    tail -1 timings.csv | grep -q ',163692,' || fail "the last frame's timings are not cell's: $(tail -1 timings.csv)"
+    head -2 timings.csv | tail -1 | grep -vq ',163692,' || fail "the first frame already had cell's counts"
+    ;;
+open_loading)
+    # The frame an open starts in shows the notice over the old scene; a later one the new scene.
+    # A second open while loading is refused by name (a script's failed command: exit 2).
+    "$vfcview" export-gltf cell -o cell.glb
+    xrun "$vfcview" factory --resolution $size --script "$src/open_loading.vfcs" --no-vsync
+    "$compare" loading_nohud.png before_nohud.png --tolerance 0 --threshold 0 || fail "the old scene left before the load ended"
+    ! "$compare" loading.png before.png --tolerance 0 --threshold 0 >/dev/null 2>&1 || fail "no loading notice"
+    ! "$compare" after.png before.png --tolerance 8 --threshold 0.05 >/dev/null 2>&1 || fail "the new scene never came"
+    set +e
+    xrun "$vfcview" factory --resolution $size --script "$src/open_twice.vfcs" --no-vsync 2> err.txt
+    rc=$?
+    set -e
+    [ $rc -eq 2 ] || fail "second open: exit code $rc, expected 2"
+    grep -q 'open_twice.vfcs:4: .*still loading' err.txt || fail "second open not refused by line: $(cat err.txt)"
+    ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "PASS: $case_name"
