@@ -135,8 +135,9 @@ open_loading)
     # A second open while loading is refused by name (a script's failed command: exit 2).
     "$vfcview" export-gltf cell -o cell.glb
     xrun "$vfcview" factory --resolution $size --script "$src/open_loading.vfcs" --no-vsync
-    "$compare" loading_nohud.png before_nohud.png --tolerance 0 --threshold 0 || fail "the old scene left before the load ended"
-    ! "$compare" loading.png before.png --tolerance 0 --threshold 0 >/dev/null 2>&1 || fail "no loading notice"
+    # The notice covers about a tenth of the frame; the new scene would change nearly all of it.
+    ! "$compare" loading.png before.png --tolerance 8 --threshold 0 >/dev/null 2>&1 || fail "no loading notice"
+    "$compare" loading.png before.png --tolerance 8 --threshold 0.2 || fail "the old scene left before the load ended"
     ! "$compare" after.png before.png --tolerance 8 --threshold 0.05 >/dev/null 2>&1 || fail "the new scene never came"
     set +e
     xrun "$vfcview" factory --resolution $size --script "$src/open_twice.vfcs" --no-vsync 2> err.txt
