@@ -13,7 +13,7 @@ void RenderTarget::destroy() {
     fbo_ = color_ = depth_ = 0;
 }
 
-bool RenderTarget::create(int width, int height, std::string& error) {
+bool RenderTarget::create(int width, int height, std::string& error, ColorFormat format) {
     destroy();
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
@@ -24,7 +24,7 @@ bool RenderTarget::create(int width, int height, std::string& error) {
     }
     glGenRenderbuffers(1, &color_);
     glBindRenderbuffer(GL_RENDERBUFFER, color_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, format == ColorFormat::R32ui ? GL_R32UI : GL_RGBA8, width, height);
     glGenRenderbuffers(1, &depth_);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);

@@ -1,6 +1,7 @@
 #include "gl/renderer.h"
 
 #include "gl/gl_loader.h"
+#include "gl/leaf_draw_items.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -51,31 +52,25 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
     uint32_t lastMaterial = std::numeric_limits<uint32_t>::max();
     uint64_t drawCalls = 0, triangles = 0;
     for (const LeafRange& r : visible.ranges()) {
-        for (uint32_t leaf = r.begin; leaf < r.end; ++leaf) {
-            for (uint32_t k = h.leafDrawBegin[leaf]; k < h.leafDrawBegin[leaf + 1]; ++k) {
-                const DrawItem& d = scene.drawItems[h.leafDrawItems[k]];
-                if (d.indexCount == 0) continue;
-                if (d.transform != lastTransform) {
-                    const auto& t = gpu_.transforms()[d.transform];
-                    glUniformMatrix4fv(u_.model, 1, GL_FALSE, glm::value_ptr(t.model));
-                    glUniformMatrix3fv(u_.normalMatrix, 1, GL_FALSE, glm::value_ptr(t.normal));
-                    lastTransform = d.transform;
-                }
-                if (d.material != lastMaterial) {
-                    const Material& m = scene.materials[d.material];
-                    glUniform4fv(u_.baseColor, 1, glm::value_ptr(m.baseColor));
-                    const uint32_t tex = gpu_.texture(m.texture);
-                    glUniform1i(u_.hasTexture, tex != 0);
-                    if (tex) glBindTexture(GL_TEXTURE_2D, tex);
-                    lastMaterial = d.material;
-                }
-                glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(d.indexCount), GL_UNSIGNED_INT,
-                                         reinterpret_cast<const void*>(uintptr_t{d.firstIndex} * sizeof(uint32_t)),
-                                         static_cast<GLint>(d.baseVertex));
-                ++drawCalls;
-                triangles += d.indexCount / 3;
+        forEachLeafDrawItem(scene, h, r.begin, r.end, [&](uint32_t, const DrawItem& d) {
+            if (d.transform != lastTransform) {
+                const auto& t = gpu_.transforms()[d.transform];
+                glUniformMatrix4fv(u_.model, 1, GL_FALSE, glm::value_ptr(t.model));
+                glUniformMatrix3fv(u_.normalMatrix, 1, GL_FALSE, glm::value_ptr(t.normal));
+                lastTransform = d.transform;
             }
-        }
+            if (d.material != lastMaterial) {
+                const Material& m = scene.materials[d.material];
+                glUniform4fv(u_.baseColor, 1, glm::value_ptr(m.baseColor));
+                const uint32_t tex = gpu_.texture(m.texture);
+                glUniform1i(u_.hasTexture, tex != 0);
+                if (tex) glBindTexture(GL_TEXTURE_2D, tex);
+                lastMaterial = d.material;
+            }
+            gpu_.draw(d);
+            ++drawCalls;
+            triangles += d.indexCount / 3;
+        });
     }
     glBindVertexArray(0);
     if (clipPlane_) glDisable(GL_CLIP_DISTANCE0);

@@ -106,4 +106,10 @@ bool SceneGpu::upload(const Scene& scene, std::string& error) {
 
 void SceneGpu::bind() const { glBindVertexArray(vao_); }
 
+void SceneGpu::draw(const DrawItem& d) const {
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(d.indexCount), GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(uintptr_t{d.firstIndex} * sizeof(uint32_t)),
+                             static_cast<GLint>(d.baseVertex));
+}
+
 }  // namespace vfc

@@ -22,6 +22,8 @@ public:
     // inconsistent (an index range or reference out of bounds) or the upload fails.
     bool upload(const Scene& scene, std::string& error);
     void bind() const;  // the vertex array (and with it the index buffer)
+    // Issues `d`'s triangles from the bound vertex array: the one draw call every pass uses.
+    void draw(const DrawItem& d) const;
 
     struct TransformGpu {
         glm::mat4 model;

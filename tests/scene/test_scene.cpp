@@ -113,4 +113,40 @@ Scene makeOffCentrePartScene(float scale) {
     return s;
 }
 
+Scene makeOccludedBoxesScene() {
+    Scene s;
+    s.name = "occluded-boxes";
+    s.source = "test:occluded-boxes";
+    appendCube(s);
+    s.materials.push_back({"box", glm::vec4(0.8f, 0.5f, 0.3f, 1.0f), -1});
+    HierarchyBuilder b;
+    const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
+    // In draw-item order: hidden, front, off-screen (OccludedBoxes).
+    for (const auto& [at, size] : {std::pair{glm::vec3(0, 0, -4), 1.0f}, std::pair{glm::vec3(0, 0, 0), 2.0f},
+                                   std::pair{glm::vec3(30, 0, 0), 1.0f}}) {
+        const glm::mat4 m = glm::scale(glm::translate(glm::mat4(1.0f), at), glm::vec3(size));
+        s.transforms.push_back(m);
+        const auto item = static_cast<uint32_t>(s.drawItems.size());
+        s.drawItems.push_back({0, 36, 0, 0, static_cast<uint32_t>(s.transforms.size() - 1)});
+        b.addLeaf(root, cubeCorners(m), 12, item);
+    }
+    s.authored.bvh = b.build();
+    const CullHierarchy& h = s.authored.bvh;
+    for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
+        s.authored.leafDrawBegin.push_back(leaf);
+        s.authored.leafDrawItems.push_back(h.nodePayload[h.leafNode[leaf]]);
+    }
+    s.authored.leafDrawBegin.push_back(h.leafCount());
+    s.triangleCount = 36;
+
+    Viewpoint vp;
+    vp.name = "front";
+    vp.pose.position = {0.0, 0.0, 5.0};  // identity orientation: looking down -z
+    vp.fovY = 0.8;
+    vp.nearDist = 0.1;
+    vp.farDist = 100.0;
+    s.viewpoints.push_back(vp);
+    return s;
+}
+
 }  // namespace vfc::test

@@ -14,4 +14,12 @@ namespace vfc::test {
 // (7000, -2500, 4000) * scale / 0.01.
 [[nodiscard]] Scene makeOffCentrePartScene(float scale = 0.01f);
 
+// Three unit-material boxes seen from viewpoint 0 (at z = 5, looking down -z): a 2-unit box at the
+// origin, a small box straight behind it (fully hidden, and drawn first, so only the depth test
+// hides it) and one far to the side (off-screen); OccludedBoxes names their draw items.
+struct OccludedBoxes {
+    static constexpr uint32_t hiddenDrawItem = 0, frontDrawItem = 1, offscreenDrawItem = 2;
+};
+[[nodiscard]] Scene makeOccludedBoxesScene();
+
 }  // namespace vfc::test
