@@ -33,6 +33,25 @@ std::vector<glm::vec3> cubeCorners(const glm::mat4& m) {
     return points;
 }
 
+// One more leaf under `parent`: the shared unit cube (appendCube) placed by `m`, with material 0.
+void addCubeLeaf(Scene& s, HierarchyBuilder& b, int32_t parent, const glm::mat4& m) {
+    s.transforms.push_back(m);
+    const auto item = static_cast<uint32_t>(s.drawItems.size());
+    s.drawItems.push_back({0, 36, 0, 0, static_cast<uint32_t>(s.transforms.size() - 1)});
+    b.addLeaf(parent, cubeCorners(m), 12, item);
+}
+
+// The authored hierarchy from `b`, each leaf drawing the one draw item its payload names.
+void setAuthoredHierarchy(Scene& s, HierarchyBuilder& b) {
+    s.authored.bvh = b.build();
+    const CullHierarchy& h = s.authored.bvh;
+    for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
+        s.authored.leafDrawBegin.push_back(leaf);
+        s.authored.leafDrawItems.push_back(h.nodePayload[h.leafNode[leaf]]);
+    }
+    s.authored.leafDrawBegin.push_back(h.leafCount());
+}
+
 }  // namespace
 
 Scene makeCubeGridScene(int columns, int rows) {
@@ -65,13 +84,7 @@ Scene makeCubeGridScene(int columns, int rows) {
             addItem(glm::scale(m, glm::vec3(1.0f, 1.0f + 0.25f * r, 1.0f)), material, row);
         }
     }
-    s.authored.bvh = b.build();
-    const CullHierarchy& h = s.authored.bvh;
-    for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
-        s.authored.leafDrawBegin.push_back(leaf);
-        s.authored.leafDrawItems.push_back(h.nodePayload[h.leafNode[leaf]]);
-    }
-    s.authored.leafDrawBegin.push_back(h.leafCount());
+    setAuthoredHierarchy(s, b);
     s.triangleCount = 12ull * s.drawItems.size();
 
     Viewpoint vp;
@@ -101,14 +114,9 @@ Scene makeOffCentrePartScene(float scale) {
     for (const auto& [at, size] : {std::pair{glm::vec3(2000, 0, 0), glm::vec3(4000, 200, 200)},
                                    std::pair{glm::vec3(3800, 0, 150), glm::vec3(400, 600, 400)}}) {
         const glm::mat4 m = glm::scale(glm::translate(node, at), size);
-        s.transforms.push_back(m);
-        const auto item = static_cast<uint32_t>(s.drawItems.size());
-        s.drawItems.push_back({0, 36, 0, 0, static_cast<uint32_t>(s.transforms.size() - 1)});
-        b.addLeaf(root, cubeCorners(m), 12, item);
+        addCubeLeaf(s, b, root, m);
     }
-    s.authored.bvh = b.build();
-    s.authored.leafDrawBegin = {0, 1, 2};
-    s.authored.leafDrawItems = {0, 1};
+    setAuthoredHierarchy(s, b);
     s.triangleCount = 24;
     return s;
 }
@@ -125,18 +133,9 @@ Scene makeOccludedBoxesScene() {
     for (const auto& [at, size] : {std::pair{glm::vec3(0, 0, -4), 1.0f}, std::pair{glm::vec3(0, 0, 0), 2.0f},
                                    std::pair{glm::vec3(30, 0, 0), 1.0f}}) {
         const glm::mat4 m = glm::scale(glm::translate(glm::mat4(1.0f), at), glm::vec3(size));
-        s.transforms.push_back(m);
-        const auto item = static_cast<uint32_t>(s.drawItems.size());
-        s.drawItems.push_back({0, 36, 0, 0, static_cast<uint32_t>(s.transforms.size() - 1)});
-        b.addLeaf(root, cubeCorners(m), 12, item);
+        addCubeLeaf(s, b, root, m);
     }
-    s.authored.bvh = b.build();
-    const CullHierarchy& h = s.authored.bvh;
-    for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
-        s.authored.leafDrawBegin.push_back(leaf);
-        s.authored.leafDrawItems.push_back(h.nodePayload[h.leafNode[leaf]]);
-    }
-    s.authored.leafDrawBegin.push_back(h.leafCount());
+    setAuthoredHierarchy(s, b);
     s.triangleCount = 36;
 
     Viewpoint vp;
