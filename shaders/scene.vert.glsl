@@ -12,6 +12,10 @@ uniform mat3 uNormalMatrix; // inverse transpose of uModel's upper 3x3, computed
 uniform vec4 uClipPlane;
 
 out vec3 vNormal;
+// Every pass that draws scene geometry (colour, item ids, occluder depth) declares this: the same
+// expression then gives bit-identical positions, so the passes cover the same pixels at the same
+// depths, which exact occlusion relies on (docs/occlusion.md).
+invariant gl_Position;
 out vec2 vUv;
 
 void main() {

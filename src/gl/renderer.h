@@ -3,6 +3,7 @@
 // draws the draw items of the given leaves in ascending leaf order, so culling can never change a
 // pixel (an invisible item contributes no fragments, and the order of the others is the same).
 
+#include "gl/draw_counters.h"
 #include "gl/gpu_timer.h"
 #include "gl/scene_gpu.h"
 #include "gl/shader_program.h"
@@ -15,18 +16,14 @@
 
 namespace vfc {
 
-struct DrawCounters {
-    uint64_t drawCalls = 0;
-    uint64_t triangles = 0;     // submitted
-    double submitMs = 0.0;      // CPU time issuing the draw calls
-};
-
 class Renderer {
 public:
     // Builds the shaders and uploads `scene` into the current context; `scene` must outlive the
     // renderer. False with a one-line `error`.
     bool init(const Scene& scene, std::string& error);
     [[nodiscard]] bool gpuTimingAvailable() const { return timer_.available(); }
+    // The scene's buffers, for passes that draw the same geometry (an occluder's depth pass).
+    [[nodiscard]] const SceneGpu& gpu() const { return gpu_; }
 
     // Clears the bound framebuffer and draws the leaves of `visible` (leaf ordinals of `h`, which
     // must be one of the scene's hierarchies) as seen from `pose` through `projection`.

@@ -24,4 +24,19 @@ bool VisibleSet::contains(uint32_t leaf) const {
     return it != ranges_.end() && it->begin <= leaf;
 }
 
+VisibleSet intersection(const VisibleSet& a, const VisibleSet& b) {
+    VisibleSet out;
+    const auto& ra = a.ranges();
+    const auto& rb = b.ranges();
+    size_t i = 0, j = 0;
+    while (i < ra.size() && j < rb.size()) {
+        const uint32_t begin = std::max(ra[i].begin, rb[j].begin), end = std::min(ra[i].end, rb[j].end);
+        if (begin < end) out.addRange(begin, end);
+        // The range that ends first can meet nothing further on.
+        if (ra[i].end < rb[j].end) ++i;
+        else ++j;
+    }
+    return out;
+}
+
 }  // namespace vfc

@@ -36,4 +36,7 @@ private:
     std::vector<LeafRange> ranges_;
 };
 
+// The leaves in both `a` and `b` (linear in their range counts).
+[[nodiscard]] VisibleSet intersection(const VisibleSet& a, const VisibleSet& b);
+
 }  // namespace vfc

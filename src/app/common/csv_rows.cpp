@@ -25,4 +25,14 @@ void appendCounterCsv(std::string& out, const CullStats& s) {
     for (const CullCounterColumn& c : kCullCounterColumns) appendf(out, ",%" PRIu64, s.*c.field);
 }
 
+void appendOcclusionCsvHeader(std::string& out) {
+    for (const OcclusionCounterColumn& c : kOcclusionCounterColumns) (out += ',') += c.name;
+    for (const OcclusionTimeColumn& c : kOcclusionTimeColumns) (out += ',') += c.name;
+}
+
+void appendOcclusionCsv(std::string& out, const OcclusionStats& s) {
+    for (const OcclusionCounterColumn& c : kOcclusionCounterColumns) appendf(out, ",%" PRIu64, s.*c.field);
+    for (const OcclusionTimeColumn& c : kOcclusionTimeColumns) appendf(out, ",%.4f", s.*c.field);
+}
+
 }  // namespace vfc

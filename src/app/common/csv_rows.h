@@ -3,6 +3,7 @@
 // per-frame counters): quoting, printf-style appends, the camera pose and the culling counters.
 // One formatter means equal values are equal text in every file.
 
+#include "occlusion/occlusion_stats.h"
 #include "vfc/cull/cull_stats.h"
 #include "vfc/math/camera_pose.h"
 
@@ -37,5 +38,8 @@ void appendPoseCsv(std::string& out, const CameraPose& pose);
 // The counter columns of kCullCounterColumns, each preceded by a comma.
 void appendCounterCsvHeader(std::string& out);
 void appendCounterCsv(std::string& out, const CullStats& s);
+// The occlusion stage's columns (kOcclusionCounterColumns, then kOcclusionTimeColumns).
+void appendOcclusionCsvHeader(std::string& out);
+void appendOcclusionCsv(std::string& out, const OcclusionStats& s);
 
 }  // namespace vfc

@@ -29,13 +29,13 @@ bool walkTemplate(std::string_view text, Literal literal, Field field, std::stri
             if (name != "frame" || spec.empty() || ec != std::errc() || end != spec.data() + spec.size() || width < 0 ||
                 width > 12) {
                 error = "output template '" + std::string(text) + "': bad placeholder {" + std::string(inner) +
-                        "} (use {frame}, {frame:05} or {culler})";
+                        "} (use {frame}, {frame:05}, {culler} or {occlusion})";
                 return false;
             }
         }
-        if (name != "frame" && name != "culler") {
+        if (name != "frame" && name != "culler" && name != "occlusion") {
             error = "output template '" + std::string(text) + "': unknown placeholder {" + std::string(inner) +
-                    "} (use {frame}, {frame:05} or {culler})";
+                    "} (use {frame}, {frame:05}, {culler} or {occlusion})";
             return false;
         }
         field(name, width);
@@ -50,18 +50,23 @@ std::optional<OutputTemplate> parseOutputTemplate(std::string_view text, std::st
     OutputTemplate t{std::string(text)};
     const bool ok = walkTemplate(
         text, [](std::string_view) {},
-        [&](std::string_view name, int) { (name == "frame" ? t.hasFrame : t.hasCuller) = true; }, error);
+        [&](std::string_view name, int) {
+            (name == "frame" ? t.hasFrame : name == "culler" ? t.hasCuller : t.hasOcclusion) = true;
+        },
+        error);
     if (!ok) return std::nullopt;
     return t;
 }
 
-std::string expandOutputTemplate(const OutputTemplate& t, int frame, std::string_view cullerSpec) {
+std::string expandOutputTemplate(const OutputTemplate& t, int frame, std::string_view cullerSpec,
+                                 std::string_view occluderSpec) {
     std::string out, unused;
     walkTemplate(
         t.text, [&](std::string_view s) { out += s; },
         [&](std::string_view name, int width) {
-            if (name == "culler") {
-                for (char c : cullerSpec) out += (c == ':' || c == ',' || c == '/') ? (c == ':' ? '_' : '+') : c;
+            if (name != "frame") {
+                for (char c : name == "culler" ? cullerSpec : occluderSpec)
+                    out += (c == ':' || c == ',' || c == '/') ? (c == ':' ? '_' : '+') : c;
                 return;
             }
             std::string digits = std::to_string(frame);

@@ -44,19 +44,22 @@ Distribution distributionOf(std::vector<double> v) {
 }
 
 std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
-    std::string out = std::string("frame,culler,t,") + kPoseCsvHeader +
+    std::string out = std::string("frame,culler,occlusion,t,") + kPoseCsvHeader +
                       ",fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,write_ms,draw_calls,"
                       "triangles_submitted";
     appendCounterCsvHeader(out);
+    appendOcclusionCsvHeader(out);
     out += '\n';
     for (const FrameRecord& r : records) {
-        appendf(out, "%d,%s,%.9g,", r.frame, csvField(ctx.cullers[r.culler]).c_str(), r.t);
+        appendf(out, "%d,%s,%s,%.9g,", r.frame, csvField(ctx.cullers[r.culler]).c_str(),
+                csvField(ctx.occluders[r.occluder]).c_str(), r.t);
         appendPoseCsv(out, r.pose);
         appendf(out, ",%.9g,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.drawMs, r.frameMs,
                 r.draw.submitMs);
         if (r.gpuMs) appendf(out, "%.4f", *r.gpuMs);
         appendf(out, ",%.4f,%.4f,%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs, r.draw.drawCalls, r.draw.triangles);
         appendCounterCsv(out, r.cull);
+        appendOcclusionCsv(out, r.occlusion);
         out += '\n';
     }
     return out;
@@ -95,30 +98,40 @@ std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord
         {"wall_s", ctx.wallSeconds},
     };
     if (ctx.referenceMismatches >= 0) context["reference_mismatches"] = ctx.referenceMismatches;
+    // One entry per culler and occluder, named by the culler alone when no occlusion stage ran
+    // (the shape of earlier summaries), else "culler+occluder".
     json cullers = json::object();
-    for (size_t c = 0; c < ctx.cullers.size(); ++c) {
-        std::vector<double> cullUs, frameMs, drawMs, gpuMs;
-        double leaves = 0, triangles = 0;
-        for (const FrameRecord& r : records) {
-            if (r.culler != c) continue;
-            cullUs.push_back(r.cull.cullMicros);
-            frameMs.push_back(r.frameMs);
-            drawMs.push_back(r.drawMs);
-            if (r.gpuMs) gpuMs.push_back(*r.gpuMs);
-            leaves += static_cast<double>(r.cull.visibleLeaves);
-            triangles += static_cast<double>(r.draw.triangles);
+    const bool frustumOnly = ctx.occluders.size() == 1 && ctx.occluders[0] == "none";
+    for (size_t c = 0; c < ctx.cullers.size(); ++c)
+        for (size_t k = 0; k < ctx.occluders.size(); ++k) {
+            std::vector<double> cullUs, occlusionMs, frameMs, drawMs, gpuMs;
+            double leaves = 0, drawn = 0, triangles = 0;
+            for (const FrameRecord& r : records) {
+                if (r.culler != c || r.occluder != k) continue;
+                cullUs.push_back(r.cull.cullMicros);
+                occlusionMs.push_back(r.occlusion.cpuMs);
+                frameMs.push_back(r.frameMs);
+                drawMs.push_back(r.drawMs);
+                if (r.gpuMs) gpuMs.push_back(*r.gpuMs);
+                leaves += static_cast<double>(r.cull.visibleLeaves);
+                drawn += static_cast<double>(r.cull.visibleLeaves - r.occlusion.leavesRemoved);
+                triangles += static_cast<double>(r.draw.triangles);
+            }
+            if (cullUs.empty()) continue;
+            const double n = static_cast<double>(cullUs.size());
+            json entry = {{"culler", ctx.cullers[c]},
+                          {"occlusion", ctx.occluders[k]},
+                          {"frames", cullUs.size()},
+                          {"cull_us", toJson(distributionOf(cullUs))},
+                          {"occlusion_ms", toJson(distributionOf(occlusionMs))},
+                          {"draw_ms", toJson(distributionOf(drawMs))},
+                          {"frame_ms", toJson(distributionOf(frameMs))},
+                          {"mean_visible_leaves", leaves / n},
+                          {"mean_drawn_leaves", drawn / n},
+                          {"mean_triangles_submitted", triangles / n}};
+            entry["gpu_ms"] = gpuMs.empty() ? json("unavailable") : toJson(distributionOf(gpuMs));
+            cullers[frustumOnly ? ctx.cullers[c] : ctx.cullers[c] + "+" + ctx.occluders[k]] = std::move(entry);
         }
-        if (cullUs.empty()) continue;
-        const double n = static_cast<double>(cullUs.size());
-        json entry = {{"frames", cullUs.size()},
-                      {"cull_us", toJson(distributionOf(cullUs))},
-                      {"draw_ms", toJson(distributionOf(drawMs))},
-                      {"frame_ms", toJson(distributionOf(frameMs))},
-                      {"mean_visible_leaves", leaves / n},
-                      {"mean_triangles_submitted", triangles / n}};
-        entry["gpu_ms"] = gpuMs.empty() ? json("unavailable") : toJson(distributionOf(gpuMs));
-        cullers[ctx.cullers[c]] = std::move(entry);
-    }
     return json{{"context", std::move(context)}, {"cullers", std::move(cullers)}}.dump(2) + "\n";
 }
 

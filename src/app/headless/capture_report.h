@@ -1,10 +1,11 @@
 #pragma once
 // What a headless capture records per frame, and the files made from it: the timings CSV (one row
-// per frame and culler), the summary JSON (context + per-culler statistics) and the visible-set
+// per frame, culler and occluder), the summary JSON (context + per-culler statistics) and the visible-set
 // dump.
 
 #include "vfc/cull/culler.h"
 #include "gl/renderer.h"
+#include "occlusion/occlusion_stats.h"
 #include "vfc/math/camera_pose.h"
 
 #include <cstdint>
@@ -16,14 +17,16 @@ namespace vfc {
 
 struct FrameRecord {
     int frame = 0;
-    size_t culler = 0;  // index into CaptureContext::cullers
+    size_t culler = 0;    // index into CaptureContext::cullers
+    size_t occluder = 0;  // index into CaptureContext::occluders
     double t = 0.0;     // path time (s)
     CameraPose pose;
     double fovY = 0.0;
     CullStats cull;           // counters and cullMicros
+    OcclusionStats occlusion; // the occlusion stage's counters and times
     DrawCounters draw;        // draw calls, triangles, submit time
     double drawMs = 0.0;      // submit + waiting for the GL to finish
-    double frameMs = 0.0;     // frustum + cull + draw (what a viewer frame would cost)
+    double frameMs = 0.0;     // frustum + cull + occlusion + draw (what a viewer frame would cost)
     std::optional<double> gpuMs;
     double readbackMs = 0.0;  // glReadPixels + row flip
     // Handing the frame to the background PNG writer, including any wait for one of its queue's
@@ -42,6 +45,7 @@ struct CaptureContext {
     std::string cameraPath, cameraPathHash;  // empty: the scene's first viewpoint
     int frames = 0, warmup = 0;
     std::vector<std::string> cullers;
+    std::vector<std::string> occluders{"none"};
     double wallSeconds = 0.0;
     int referenceMismatches = -1;  // -1: no --reference
 };

@@ -11,9 +11,10 @@
 #include "gl/render_target.h"
 #include "gl/renderer.h"
 #include "app/headless/headless_hud.h"
+#include "occlusion/occluder_registry.h"
+#include "vfc/math/frustum.h"
 
 #include <optional>
-#include "vfc/math/frustum.h"
 
 #include <chrono>
 #include <cstdio>
@@ -104,6 +105,13 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
         if (!cullers.back()) return fail(error);
         cullers.back()->bind(h.bvh);
     }
+    // Each culler has its own occluders: an occluder's temporal state follows one frame sequence.
+    std::vector<std::vector<std::unique_ptr<Occluder>>> occluders(cullers.size());
+    for (auto& perCuller : occluders)
+        for (const std::string& spec : o.occluders) {
+            perCuller.push_back(createOccluder(spec, error));
+            if (!perCuller.back() || !perCuller.back()->init(scene, renderer.gpu(), error)) return fail(error);
+        }
     std::optional<OutputTemplate> output;
     if (!o.output.empty() && !(output = parseOutputTemplate(o.output, error))) return fail(error);
 
@@ -125,66 +133,88 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
             if (!o.reference.empty() && !checkReference(o, job.path, job.image)) ++referenceMismatches;
             return std::nullopt;
         });
-    VisibleSet visible;
+    VisibleSet visible, drawn;
     Frustum frustum;
+    auto occlusionView = [&](const CaptureView& v) { return OcclusionView{&h, v.pose, v.projection, o.width, o.height}; };
     // Warm-up: first-use shader compiles and cold caches (OpenSceneGraph#1068) stay out of the
-    // numbers; the cullers' temporal caches are dropped afterwards so warm-up changes no count.
+    // numbers; the cullers' and occluders' temporal state is dropped afterwards so warm-up changes
+    // no count.
     for (int w = 0; w < o.warmup && !views.empty(); ++w) {
         watchdog.arm(-1 - w);
-        for (auto& c : cullers) {
+        for (size_t c = 0; c < cullers.size(); ++c) {
             if (auto e = makeFrustum(views[0].pose, views[0].projection, h.bvh.coordinateBound, frustum))
                 return fail("frame 0: " + *e);
-            target.bind();
-            c->cull(frustum, visible, nullptr);
-            DrawCounters unused;
-            renderer.draw(h, visible, views[0].pose, views[0].projection, unused);
-            glFinish();
+            cullers[c]->cull(frustum, visible, nullptr);
+            for (auto& occluder : occluders[c]) {
+                target.bind();
+                if (!occluder->occlude(occlusionView(views[0]), visible, drawn, nullptr, error))
+                    return fail("frame 0: " + error);
+                DrawCounters unused;
+                renderer.draw(h, drawn, views[0].pose, views[0].projection, unused);
+                glFinish();
+            }
         }
         watchdog.disarm();
     }
     for (auto& c : cullers) c->invalidate();
+    for (auto& perCuller : occluders)
+        for (auto& occluder : perCuller) occluder->invalidate();
 
     // The overlay appears in captured frames only when asked; timings exclude it.
     std::optional<HeadlessHud> hud;
     if (o.hud) hud.emplace(o.width, o.height);
+    const bool frustumOnly = o.occluders.size() == 1 && o.occluders[0] == "none";
     Progress progress(static_cast<int>(views.size()), o.quiet);
     for (size_t f = 0; f < views.size(); ++f) {
         const CaptureView& view = views[f];
         const int frame = static_cast<int>(f);
         watchdog.arm(frame);
         for (size_t c = 0; c < cullers.size(); ++c) {
-            FrameRecord r;
-            r.frame = frame;
-            r.culler = c;
-            r.t = view.t;
-            r.pose = view.pose;
-            r.fovY = view.projection.fovY();
+            // Culled once per frame and culler (its temporal state sees each frame once); each
+            // occluder then works on the same frustum-visible set.
             const auto t0 = Clock::now();
             if (auto e = makeFrustum(view.pose, view.projection, h.bvh.coordinateBound, frustum))
                 return fail("frame " + std::to_string(frame) + ": " + *e);
-            timedCull(*cullers[c], frustum, visible, &r.cull);
-            const auto t1 = Clock::now();
-            target.bind();
-            renderer.draw(h, visible, view.pose, view.projection, r.draw);
-            // Software GL renders asynchronously: the frame is done when glFinish returns.
-            glFinish();
-            r.drawMs = msSince(t1);
-            r.frameMs = msSince(t0);
-            r.gpuMs = renderer.gpuMs(true);
-            if (hud) hud->draw(o.cullers[c], r.cull, r.draw, r.frameMs, scene.triangleCount, scene.drawItems.size());
-            if (!o.dumpVisible.empty()) result.visible.add(frame, o.cullers[c], h.bvh, visible);
-            if (output) {
+            CullStats cullStats;
+            timedCull(*cullers[c], frustum, visible, &cullStats);
+            const double cullMs = msSince(t0);
+            for (size_t k = 0; k < occluders[c].size(); ++k) {
+                FrameRecord r;
+                r.frame = frame;
+                r.culler = c;
+                r.occluder = k;
+                r.t = view.t;
+                r.pose = view.pose;
+                r.fovY = view.projection.fovY();
+                r.cull = cullStats;
+                const auto t1 = Clock::now();
+                target.bind();
+                if (!occluders[c][k]->occlude(occlusionView(view), visible, drawn, &r.occlusion, error))
+                    return fail("frame " + std::to_string(frame) + ": " + error);
                 const auto t2 = Clock::now();
-                Image image = readPixels(target.width(), target.height());
-                r.readbackMs = msSince(t2);
-                // write_ms: handing the frame to the writer, including any wait for a free slot
-                // (so a writer slower than the renderer still shows up here).
-                const auto t3 = Clock::now();
-                if (!writer->push({expandOutputTemplate(*output, frame, o.cullers[c]), std::move(image)}))
-                    return fail(writer->error());
-                r.writeMs = msSince(t3);
+                renderer.draw(h, drawn, view.pose, view.projection, r.draw);
+                // Software GL renders asynchronously: the frame is done when glFinish returns.
+                glFinish();
+                r.drawMs = msSince(t2);
+                r.frameMs = cullMs + msSince(t1);
+                r.gpuMs = renderer.gpuMs(true);
+                const std::string label = frustumOnly ? o.cullers[c] : o.cullers[c] + "+" + o.occluders[k];
+                if (hud) hud->draw(label, r.cull, r.draw, r.frameMs, scene.triangleCount, scene.drawItems.size());
+                if (!o.dumpVisible.empty()) result.visible.add(frame, label, h.bvh, drawn);
+                if (output) {
+                    const auto t3 = Clock::now();
+                    Image image = readPixels(target.width(), target.height());
+                    r.readbackMs = msSince(t3);
+                    // write_ms: handing the frame to the writer, including any wait for a free slot
+                    // (so a writer slower than the renderer still shows up here).
+                    const auto t4 = Clock::now();
+                    if (!writer->push({expandOutputTemplate(*output, frame, o.cullers[c], o.occluders[k]),
+                                       std::move(image)}))
+                        return fail(writer->error());
+                    r.writeMs = msSince(t4);
+                }
+                result.records.push_back(r);
             }
-            result.records.push_back(r);
         }
         watchdog.disarm();
         progress.frameDone(frame + 1);

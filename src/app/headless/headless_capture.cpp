@@ -58,9 +58,12 @@ std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
             return "--output '" + o.output + "' needs a {frame} placeholder for " + std::to_string(frames) + " frames";
         if (o.cullers.size() > 1 && !t->hasCuller)
             return "--output '" + o.output + "' needs a {culler} placeholder for several cullers";
-        // Every culler may write into its own folder ({culler} in a directory part).
+        if (o.occluders.size() > 1 && !t->hasOcclusion)
+            return "--output '" + o.output + "' needs an {occlusion} placeholder for several occluders";
+        // Every culler and occluder may write into its own folder (a placeholder in a directory).
         for (const std::string& culler : o.cullers)
-            if (auto e = prepareOutputFolder(expandOutputTemplate(*t, 0, culler))) return e;
+            for (const std::string& occluder : o.occluders)
+                if (auto e = prepareOutputFolder(expandOutputTemplate(*t, 0, culler, occluder))) return e;
     }
     for (const std::string* file : {&o.timings, &o.summary, &o.dumpVisible})
         if (!file->empty())
@@ -109,6 +112,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     ctx.frames = static_cast<int>(views.size());
     ctx.warmup = o.warmup;
     ctx.cullers = o.cullers;
+    ctx.occluders = o.occluders;
 
     CaptureResult result;
     const int rc = runCapture(o, scene, views, ctx, result);

@@ -1,13 +1,15 @@
 #include "app/headless/headless_options.h"
 
 #include "app/cli/option_values.h"
+#include "occlusion/occluder_registry.h"
 
 namespace vfc {
 
 std::string_view headlessUsage() {
     return R"(Headless capture (no window, no display needed):
   vfcview SCENE --headless [--backend auto|osmesa|egl] [--camera-path FILE]
-          [--culler NAME[:OPTIONS]]... [--hierarchy authored|rebuilt]
+          [--culler NAME[:OPTIONS]]... [--occlusion NAME[:OPTION]]...
+          [--hierarchy authored|rebuilt]
           [--output 'dir/{frame:05}.png'] [--timings run.csv] [--summary run.json]
           [--dump-visible vis.csv] [--resolution WxH] [--frames N] [--warmup N]
           [--reference DIR [--reference-threshold T] [--reference-tolerance C]]
@@ -17,8 +19,10 @@ std::string_view headlessUsage() {
                    evenly spaced times (default: one frame per keyframe). Without a path the
                    scene's first viewpoint is rendered --frames times (default 1).
   --culler         may be repeated: every frame is culled and rendered with each culler
-  --output         frame file template: {frame}, {frame:05}, {culler}
-  --timings        CSV, one row per frame and culler: pose, cull/draw/frame times, counters
+  --occlusion      the occlusion stage behind the culler (--list-occluders; default none); may
+                   be repeated: every frame is rendered with each culler and each occluder
+  --output         frame file template: {frame}, {frame:05}, {culler}, {occlusion}
+  --timings        CSV, one row per frame, culler and occluder: pose, times, counters
   --summary        JSON: GL context, resolution, projection, hashes, per-culler statistics
   --dump-visible   CSV, per frame and culler: the node ids of the visible leaves
   --reference      compare each frame with DIR/<its file name>; exit 1 on a mismatch and
@@ -35,7 +39,7 @@ std::string_view headlessUsage() {
 std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_view> args,
                                                     std::string& error) {
     HeadlessOptions o;
-    bool cullerGiven = false;
+    bool cullerGiven = false, occluderGiven = false;
     cli::CommandParser p;  // --help is the top level's (cli.cpp)
     p.positional("SCENE", o.scene);
     p.flag("--headless", [] {});
@@ -55,6 +59,13 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
         if (!cullerGiven) o.cullers.clear();
         cullerGiven = true;
         o.cullers.push_back(v);
+        return std::nullopt;
+    });
+    p.option("--occlusion", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
+        if (auto e = occluderSpecError(v)) return e;
+        if (!occluderGiven) o.occluders.clear();
+        occluderGiven = true;
+        o.occluders.push_back(v);
         return std::nullopt;
     });
     p.option("--hierarchy", cli::hierarchyKind(o.hierarchy));

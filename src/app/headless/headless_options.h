@@ -19,6 +19,7 @@ struct HeadlessOptions {
     HeadlessBackend backend = HeadlessBackend::Auto;
     std::string cameraPath;              // empty: the scene's first viewpoint
     std::vector<std::string> cullers{"none"};  // specs, each frame is rendered with every one
+    std::vector<std::string> occluders{"none"};  // occlusion stages, each behind every culler
     HierarchyKind hierarchy = HierarchyKind::Authored;
     std::string output;                  // template, see output_template.h
     std::string timings, summary, dumpVisible;

@@ -13,6 +13,7 @@
 #include "app/viewer/key_map.h"
 #include "app/viewer/viewer_app.h"
 #include "app/viewer/viewer_options.h"
+#include "occlusion/occluder_registry.h"
 #include "vfc/cull/registry.h"
 #include "scene/builtin_scenes.h"
 
@@ -60,6 +61,11 @@ int printCullerConfigs() {
     return 0;
 }
 
+int printOccluders() {
+    std::fputs(occluderListText().c_str(), stdout);
+    return 0;
+}
+
 int printScenes() {
     for (const BuiltinSceneInfo& s : builtinScenes())
         std::printf("%.*s\t%.*s\n", static_cast<int>(s.name.size()), s.name.data(),
@@ -87,6 +93,7 @@ constexpr InfoFlag kInfoFlags[] = {
     {"--version", "", "the version and the git revision it was built from", printVersion},
     {"--list-cullers", "", "one culler per line: name, then description", printCullers},
     {"--list-culler-configs", "", "every valid --culler spec, one per line", printCullerConfigs},
+    {"--list-occluders", "", "the occlusion stages for --occlusion: name, options, description", printOccluders},
     {"--list-scenes", "", "one built-in scene per line: name, then description", printScenes},
     {"--help-keys", "", "the viewer's key bindings (what F1 lists in the window)", printKeys},
 };

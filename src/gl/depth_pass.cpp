@@ -1,0 +1,209 @@
+#include "gl/depth_pass.h"
+
+#include "gl/gl_loader.h"
+#include "gl/leaf_draw_items.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <chrono>
+#include <limits>
+
+namespace vfc {
+namespace {
+
+// The caller's framebuffers, viewport and colour mask, put back when the pass is done.
+class SavedTargetState {
+public:
+    SavedTargetState() {
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_);
+        glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_);
+        glGetIntegerv(GL_VIEWPORT, viewport_);
+        glGetBooleanv(GL_COLOR_WRITEMASK, mask_);
+    }
+    SavedTargetState(const SavedTargetState&) = delete;
+    SavedTargetState& operator=(const SavedTargetState&) = delete;
+    ~SavedTargetState() {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_));
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_));
+        glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+        glColorMask(mask_[0], mask_[1], mask_[2], mask_[3]);
+    }
+
+private:
+    GLint draw_ = 0, read_ = 0;
+    GLint viewport_[4] = {};
+    GLboolean mask_[4] = {};
+};
+
+uint32_t makeTexture(GLenum internalFormat, GLenum format, int width, int height) {
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, format, GL_FLOAT, nullptr);
+    // Fetched with texelFetch only; no filtering, no depth comparison, one level.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return t;
+}
+
+}  // namespace
+
+DepthPass::~DepthPass() {
+    destroyTargets();
+    if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
+}
+
+void DepthPass::destroyTargets() {
+    for (const Level& l : levels_) {
+        glDeleteFramebuffers(1, &l.fbo);
+        glDeleteTextures(1, &l.texture);
+    }
+    levels_.clear();
+    if (depthFbo_) glDeleteFramebuffers(1, &depthFbo_);
+    if (depthTexture_) glDeleteTextures(1, &depthTexture_);
+    depthFbo_ = depthTexture_ = 0;
+    width_ = height_ = 0;
+}
+
+bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
+    if (!depthProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error)) return false;
+    if (!reduceProgram_.build("depth_reduce.vert.glsl", "depth_reduce.frag.glsl", error)) return false;
+    uViewProjection_ = depthProgram_.uniform("uViewProjection");
+    uModel_ = depthProgram_.uniform("uModel");
+    uSource_ = reduceProgram_.uniform("uSource");
+    uSourceSize_ = reduceProgram_.uniform("uSourceSize");
+    if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
+    scene_ = &scene;
+    gpu_ = &gpu;
+    return true;
+}
+
+bool DepthPass::resize(int width, int height, std::string& error) {
+    if (width == width_ && height == height_ && depthFbo_) return true;
+    destroyTargets();
+    if (width <= 0 || height <= 0) {
+        error = "the depth pass needs a non-empty view, not " + std::to_string(width) + "x" + std::to_string(height);
+        return false;
+    }
+    GLint saved = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &saved);
+    auto complete = [&](GLuint fbo) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    };
+    bool ok = true;
+    depthTexture_ = makeTexture(GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, width, height);
+    glGenFramebuffers(1, &depthFbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTexture_, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    ok = complete(depthFbo_);
+    for (int w = width, h = height; ok && (w > 1 || h > 1);) {
+        w = (w + 1) / 2, h = (h + 1) / 2;
+        Level l{w, h, makeTexture(GL_R32F, GL_RED, w, h), 0};
+        glGenFramebuffers(1, &l.fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, l.fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, l.texture, 0);
+        levels_.push_back(l);
+        ok = complete(l.fbo);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(saved));
+    if (!ok || glGetError() != GL_NO_ERROR) {
+        destroyTargets();
+        error = "cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " depth pyramid";
+        return false;
+    }
+    width_ = width;
+    height_ = height;
+    return true;
+}
+
+void DepthPass::draw(const SceneHierarchy& h, const VisibleSet& leaves, const glm::mat4& viewProjection,
+                     DrawCounters& counters) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const SavedTargetState saved;
+    glBindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
+    glViewport(0, 0, width_, height_);
+    // Renderer::draw's depth state.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    depthProgram_.use();
+    gpu_->bind();
+    glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
+    uint32_t lastTransform = std::numeric_limits<uint32_t>::max();
+    uint64_t drawCalls = 0, triangles = 0;
+    for (const LeafRange& r : leaves.ranges()) {
+        forEachLeafDrawItem(*scene_, h, r.begin, r.end, [&](uint32_t, const DrawItem& d) {
+            if (d.transform != lastTransform) {
+                glUniformMatrix4fv(uModel_, 1, GL_FALSE, glm::value_ptr(gpu_->transforms()[d.transform].model));
+                lastTransform = d.transform;
+            }
+            gpu_->draw(d);
+            ++drawCalls;
+            triangles += d.indexCount / 3;
+        });
+    }
+    glBindVertexArray(0);
+    counters.drawCalls = drawCalls;
+    counters.triangles = triangles;
+    counters.submitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void DepthPass::readDepth(std::vector<float>& out) const {
+    const SavedTargetState saved;
+    out.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, depthFbo_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, out.data());
+}
+
+bool DepthPass::reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error) {
+    const SavedTargetState saved;
+    glDisable(GL_DEPTH_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    reduceProgram_.use();
+    glUniform1i(uSource_, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(emptyVao_);
+    uint32_t source = depthTexture_;
+    int sourceWidth = width_, sourceHeight = height_;
+    for (const Level& l : levels_) {
+        glBindFramebuffer(GL_FRAMEBUFFER, l.fbo);
+        glViewport(0, 0, l.width, l.height);
+        glBindTexture(GL_TEXTURE_2D, source);
+        glUniform2i(uSourceSize_, sourceWidth, sourceHeight);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        source = l.texture;
+        sourceWidth = l.width, sourceHeight = l.height;
+    }
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glEnable(GL_DEPTH_TEST);
+    out.clear();
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    for (size_t k = static_cast<size_t>(firstLevel) - 1; k < levels_.size(); ++k) {
+        const Level& l = levels_[k];
+        std::vector<float> level(static_cast<size_t>(l.width) * static_cast<size_t>(l.height));
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, l.fbo);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        glReadPixels(0, 0, l.width, l.height, GL_RED, GL_FLOAT, level.data());
+        out.push_back(std::move(level));
+    }
+    if (glGetError() != GL_NO_ERROR) {
+        error = "the GPU depth reduction raised a GL error";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace vfc

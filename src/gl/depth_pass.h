@@ -1,0 +1,61 @@
+#pragma once
+// An occluder's depth pass: draws the depth (only) of a set of leaves into a private depth texture,
+// through the same vertex transform and draw order as Renderer::draw, and hands the result back to
+// the CPU, either whole (a read-back) or as a max-depth pyramid reduced on the GPU by fragment
+// passes. It saves and restores the caller's framebuffer, viewport and colour mask, so it can run
+// between a frustum culler and the frame's own draw.
+
+#include "gl/draw_counters.h"
+#include "gl/scene_gpu.h"
+#include "gl/shader_program.h"
+#include "vfc/scene/scene.h"
+#include "vfc/scene/visible_set.h"
+
+#include <glm/mat4x4.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vfc {
+
+class DepthPass {
+public:
+    DepthPass() = default;
+    DepthPass(const DepthPass&) = delete;
+    DepthPass& operator=(const DepthPass&) = delete;
+    ~DepthPass();
+
+    // `gpu` holds `scene`'s buffers (the renderer's); both must outlive the pass. False with a
+    // one-line `error`.
+    bool init(const Scene& scene, const SceneGpu& gpu, std::string& error);
+    // (Re)creates the depth texture and the pyramid levels for a width x height view.
+    bool resize(int width, int height, std::string& error);
+    [[nodiscard]] int width() const { return width_; }
+    [[nodiscard]] int height() const { return height_; }
+
+    // Clears depth to the far plane and draws the depth of `leaves` (of `h`).
+    void draw(const SceneHierarchy& h, const VisibleSet& leaves, const glm::mat4& viewProjection,
+              DrawCounters& counters);
+    // The whole depth image, width x height window depths, row 0 at the bottom.
+    void readDepth(std::vector<float>& out) const;
+    // Reduces the depth image on the GPU into every pyramid level and reads back the levels from
+    // `firstLevel` (>= 1) up: out[k] is level firstLevel + k. False with `error` on a GL error.
+    bool reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error);
+
+private:
+    void destroyTargets();
+    const Scene* scene_ = nullptr;
+    const SceneGpu* gpu_ = nullptr;
+    ShaderProgram depthProgram_, reduceProgram_;
+    int32_t uViewProjection_ = -1, uModel_ = -1, uSource_ = -1, uSourceSize_ = -1;
+    uint32_t depthTexture_ = 0, depthFbo_ = 0, emptyVao_ = 0;
+    struct Level {
+        int width, height;
+        uint32_t texture, fbo;
+    };
+    std::vector<Level> levels_;  // pyramid levels 1, 2, ... (level 0 is the depth texture)
+    int width_ = 0, height_ = 0;
+};
+
+}  // namespace vfc

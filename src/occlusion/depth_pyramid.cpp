@@ -1,0 +1,85 @@
+#include "occlusion/depth_pyramid.h"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+
+namespace vfc {
+
+int DepthPyramid::levelSize(int size, int level) {
+    for (int l = 0; l < level; ++l) size = (size + 1) / 2;
+    return size;
+}
+
+void DepthPyramid::build(const float* depth, int width, int height) {
+    levels_.clear();
+    firstLevel_ = 0;
+    width_ = width;
+    height_ = height;
+    if (width <= 0 || height <= 0) return;
+    Level base;
+    base.width = width;
+    base.height = height;
+    base.depth.assign(depth, depth + static_cast<size_t>(width) * static_cast<size_t>(height));
+    levels_.push_back(std::move(base));
+    while (levels_.back().width > 1 || levels_.back().height > 1) reduceFrom(levels_.size() - 1);
+}
+
+void DepthPyramid::adopt(std::vector<std::vector<float>> levels, int firstLevel, int width, int height) {
+    levels_.clear();
+    firstLevel_ = firstLevel;
+    width_ = width;
+    height_ = height;
+    for (size_t k = 0; k < levels.size(); ++k) {
+        Level l;
+        l.width = levelSize(width, firstLevel + static_cast<int>(k));
+        l.height = levelSize(height, firstLevel + static_cast<int>(k));
+        assert(levels[k].size() == static_cast<size_t>(l.width) * static_cast<size_t>(l.height));
+        l.depth = std::move(levels[k]);
+        levels_.push_back(std::move(l));
+    }
+    // The caller may stop early; the coarse end is cheap to finish here.
+    while (!levels_.empty() && (levels_.back().width > 1 || levels_.back().height > 1))
+        reduceFrom(levels_.size() - 1);
+}
+
+void DepthPyramid::reduceFrom(size_t level) {
+    const Level& src = levels_[level];
+    Level dst;
+    dst.width = (src.width + 1) / 2;
+    dst.height = (src.height + 1) / 2;
+    dst.depth.resize(static_cast<size_t>(dst.width) * static_cast<size_t>(dst.height));
+    for (int y = 0; y < dst.height; ++y) {
+        // An odd last row or column has no partner: it is its own maximum.
+        const int y0 = 2 * y, y1 = std::min(2 * y + 1, src.height - 1);
+        const float* r0 = src.depth.data() + static_cast<size_t>(y0) * static_cast<size_t>(src.width);
+        const float* r1 = src.depth.data() + static_cast<size_t>(y1) * static_cast<size_t>(src.width);
+        float* out = dst.depth.data() + static_cast<size_t>(y) * static_cast<size_t>(dst.width);
+        for (int x = 0; x < dst.width; ++x) {
+            const int x0 = 2 * x, x1 = std::min(2 * x + 1, src.width - 1);
+            out[x] = std::max(std::max(r0[x0], r0[x1]), std::max(r1[x0], r1[x1]));
+        }
+    }
+    levels_.push_back(std::move(dst));
+}
+
+float DepthPyramid::maxDepth(int x0, int y0, int x1, int y1) const {
+    if (levels_.empty()) return 1.0f;
+    // The finest level at which the rectangle spans at most two texels in each direction.
+    const auto span = static_cast<unsigned>(std::max(x1 - x0, y1 - y0));
+    int level = span == 0 ? 0 : std::bit_width(span) - 1;
+    while (((x1 >> level) - (x0 >> level)) > 1 || ((y1 >> level) - (y0 >> level)) > 1) ++level;
+    level = std::max(level, firstLevel_);
+    const auto k = static_cast<size_t>(std::min(level - firstLevel_, static_cast<int>(levels_.size()) - 1));
+    const int shift = firstLevel_ + static_cast<int>(k);
+    const Level& l = levels_[k];
+    const int tx0 = std::min(x0 >> shift, l.width - 1), tx1 = std::min(x1 >> shift, l.width - 1);
+    const int ty0 = std::min(y0 >> shift, l.height - 1), ty1 = std::min(y1 >> shift, l.height - 1);
+    float m = 0.0f;
+    for (int y = ty0; y <= ty1; ++y)
+        for (int x = tx0; x <= tx1; ++x)
+            m = std::max(m, l.depth[static_cast<size_t>(y) * static_cast<size_t>(l.width) + static_cast<size_t>(x)]);
+    return m;
+}
+
+}  // namespace vfc

@@ -1,0 +1,52 @@
+#pragma once
+// `hiz`: hierarchical depth occlusion, two-phase in time. The leaves that were drawn last frame and
+// pass this frame's frustum are the occluders: their depth is drawn into a private buffer, reduced
+// to a max-depth pyramid, and the hierarchy over the frustum's leaves is tested against it; what
+// is not proven hidden is drawn, and becomes next frame's occluders. The pyramid is built on the
+// CPU from a read-back of the depth (`hiz:cpu`) or on the GPU by fragment passes, reading back only
+// its coarser levels (`hiz:gpu`); docs/occlusion.md has the measurements behind the default.
+
+#include "gl/depth_pass.h"
+#include "occlusion/depth_pyramid.h"
+#include "occlusion/occluder.h"
+
+#include <optional>
+
+namespace vfc {
+
+// Auto: the GPU on a hardware renderer, the CPU on a software one (where a read-back is a copy).
+enum class PyramidBuild : uint8_t { Auto, Cpu, Gpu };
+
+class HizOccluder final : public Occluder {
+public:
+    HizOccluder(std::string spec, PyramidBuild build) : Occluder(std::move(spec)), build_(build) {}
+    bool init(const Scene& scene, const SceneGpu& gpu, std::string& error) override;
+    void invalidate() override;
+    // What builds the pyramid (Auto resolved by init).
+    [[nodiscard]] PyramidBuild pyramidBuild() const { return build_; }
+
+    // A node is hidden only when its nearest depth lies this far behind the pyramid: more than the
+    // quantum of a 16-bit depth buffer, so neither the renderer's own depth precision nor float
+    // rounding between the CPU's box projection and the GPU's can turn a tie into a hidden leaf.
+    static constexpr float kDepthMargin = 1.0f / 65536.0f;
+
+private:
+    bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
+                     OcclusionStats& stats, std::string& error) override;
+
+    PyramidBuild build_;
+    DepthPass depthPass_;
+    DepthPyramid pyramid_;
+    std::vector<float> depth_;
+    // Temporal state: last frame's drawn leaves, and what they were judged for.
+    VisibleSet previous_;
+    struct ViewKey {
+        const SceneHierarchy* hierarchy;
+        Projection projection;
+        int width, height;
+        friend bool operator==(const ViewKey&, const ViewKey&) = default;
+    };
+    std::optional<ViewKey> previousKey_;
+};
+
+}  // namespace vfc

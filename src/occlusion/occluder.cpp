@@ -1,0 +1,27 @@
+#include "occlusion/occluder.h"
+
+#include <chrono>
+
+namespace vfc {
+
+bool Occluder::occlude(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
+                       OcclusionStats* stats, std::string& error) {
+    const auto t0 = std::chrono::steady_clock::now();
+    OcclusionStats local;
+    OcclusionStats& s = stats ? *stats : local;
+    s = OcclusionStats{};
+    if (!occludeView(view, frustumVisible, out, s, error)) {
+        out = frustumVisible;
+        return false;
+    }
+    const CullHierarchy& h = view.hierarchy->bvh;
+    uint64_t keptTriangles = 0, inTriangles = 0;
+    for (const LeafRange& r : out.ranges()) keptTriangles += h.trianglesInLeafRange(r.begin, r.end);
+    for (const LeafRange& r : frustumVisible.ranges()) inTriangles += h.trianglesInLeafRange(r.begin, r.end);
+    s.leavesRemoved = frustumVisible.leafCount() - out.leafCount();
+    s.trianglesRemoved = inTriangles - keptTriangles;
+    s.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return true;
+}
+
+}  // namespace vfc

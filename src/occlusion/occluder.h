@@ -1,0 +1,57 @@
+#pragma once
+// The occlusion stage: after the frustum culler, an Occluder removes leaves that other geometry
+// hides. Like a Culler it is called once per view per frame with whole sets, never per node, and
+// swapped through a registry (occluder_registry.h). It draws (a depth pass, queries), so it lives
+// above the GL layer; the tests it relies on are GL-free (depth_pyramid.h, hierarchy_occlusion.h).
+//
+// The contract, which makes an occluder exact: `out` is a subset of the frustum culler's leaves and
+// contains every leaf that owns a pixel of the frame drawn from it in canonical leaf order; so the
+// frame with the stage is pixel-identical to the frame without it (docs/occlusion.md).
+
+#include "gl/scene_gpu.h"
+#include "occlusion/occlusion_stats.h"
+#include "vfc/math/camera_pose.h"
+#include "vfc/scene/scene.h"
+#include "vfc/scene/visible_set.h"
+
+#include <string>
+
+namespace vfc {
+
+// One view of a frame, as the renderer will draw it.
+struct OcclusionView {
+    const SceneHierarchy* hierarchy = nullptr;  // one of the scene's hierarchies
+    CameraPose pose;
+    Projection projection;
+    int width = 0, height = 0;  // the viewport the frame is drawn into, pixels
+};
+
+class Occluder {
+public:
+    virtual ~Occluder() = default;
+    // The canonical spec ("none", "hiz:gpu"), as reports print it.
+    [[nodiscard]] const std::string& spec() const { return spec_; }
+
+    // Attaches to `scene`, whose GPU buffers (the renderer's) are `gpu`, in the current context;
+    // both must outlive the occluder or the next init. Drops all temporal state. False with a
+    // one-line `error` naming what the context lacks.
+    virtual bool init(const Scene& scene, const SceneGpu& gpu, std::string& error) = 0;
+    // Drops temporal state (the next frame is judged as a first frame). Also done by the occluder
+    // itself when the hierarchy, the projection or the viewport changes between frames.
+    virtual void invalidate() = 0;
+
+    // Writes to `out` the leaves of `frustumVisible` to draw. Overwrites `stats` when given. False
+    // with `error` on a GL failure (then `out` is `frustumVisible`: never fewer leaves than exact).
+    bool occlude(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
+                 OcclusionStats* stats, std::string& error);
+
+protected:
+    explicit Occluder(std::string spec) : spec_(std::move(spec)) {}
+    virtual bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
+                             OcclusionStats& stats, std::string& error) = 0;
+
+private:
+    std::string spec_;
+};
+
+}  // namespace vfc

@@ -1,0 +1,26 @@
+#pragma once
+// The conservative screen footprint of a world-space box: the pixel rectangle that contains every
+// pixel any geometry inside the box can cover, and the nearest window depth any of it can have.
+// A box that reaches the near plane or behind the eye has no such bound (its projection is
+// unbounded) and is never judged occluded. GL-free; docs/occlusion.md says why the margins are as
+// they are.
+
+#include "vfc/math/bounds.h"
+
+#include <glm/mat4x4.hpp>
+
+namespace vfc {
+
+struct ScreenBox {
+    bool bounded = false;   // false: reaches the near plane or behind the eye, or off the image
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive pixel rectangle, window coordinates, clamped
+    float nearDepth = 0.0f;  // window depth in [0, 1] (glDepthRange 0..1), a lower bound
+};
+
+// `viewProjection` maps world to clip space exactly as the vertex shader does; the viewport is
+// width x height pixels at the origin. The rectangle is grown by one pixel on every side so
+// vertices that float rounding moves slightly outside the box (the GPU transforms in single
+// precision) stay inside it.
+[[nodiscard]] ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height);
+
+}  // namespace vfc
