@@ -137,7 +137,7 @@ endfunction()
 function(vfc_image_test)
     cmake_parse_arguments(PARSE_ARGV 0 arg ""
                           "NAME;SCENE;REFERENCE;THRESHOLD;FRAMES;SEED;RESOLUTION;FRAME_TIMEOUT;TIMEOUT"
-                          "CULLERS;LABELS")
+                          "CULLERS;OCCLUSION;LABELS")
     # Defaults: small and few frames, the suite runs on two cores.
     foreach(default FRAMES=4 SEED=5 RESOLUTION=256x144 FRAME_TIMEOUT=60 TIMEOUT=300 THRESHOLD=0)
         string(REPLACE "=" ";" default ${default})
@@ -151,11 +151,15 @@ function(vfc_image_test)
         set(reference ${CMAKE_CURRENT_SOURCE_DIR}/${arg_REFERENCE})
     endif()
     string(REPLACE ";" " " cullers "${arg_CULLERS}")
+    set(occluders -)
+    if(arg_OCCLUSION)
+        string(REPLACE ";" " " occluders "${arg_OCCLUSION}")
+    endif()
     vfc_test_folder(folder .)
     add_test(NAME ${folder}.${arg_NAME}
              COMMAND sh ${VFC_TESTS_DIR}/app/headless/image_test.sh $<TARGET_FILE:vfcview>
                      ${CMAKE_CURRENT_BINARY_DIR}/images/${arg_NAME} ${arg_SCENE} "${cullers}" ${arg_FRAMES}
-                     ${arg_SEED} ${arg_RESOLUTION} ${arg_FRAME_TIMEOUT} ${reference} ${arg_THRESHOLD})
+                     ${arg_SEED} ${arg_RESOLUTION} ${arg_FRAME_TIMEOUT} ${reference} ${arg_THRESHOLD} "${occluders}")
     vfc_test_properties(${folder}.${arg_NAME} LABELS cli gl ${arg_LABELS} TIMEOUT ${arg_TIMEOUT})
 endfunction()
 
@@ -169,6 +173,7 @@ if(NOT VFC_CORE_ONLY)
     add_subdirectory(scene/gltf)
     add_subdirectory(camera)
     add_subdirectory(gl)
+    add_subdirectory(occlusion)
     add_subdirectory(ui)
     add_subdirectory(app/common)
     add_subdirectory(app/cli)

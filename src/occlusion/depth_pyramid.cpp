@@ -1,7 +1,6 @@
 #include "occlusion/depth_pyramid.h"
 
 #include <algorithm>
-#include <bit>
 #include <cassert>
 
 namespace vfc {
@@ -65,10 +64,12 @@ void DepthPyramid::reduceFrom(size_t level) {
 
 float DepthPyramid::maxDepth(int x0, int y0, int x1, int y1) const {
     if (levels_.empty()) return 1.0f;
-    // The finest level at which the rectangle spans at most two texels in each direction.
-    const auto span = static_cast<unsigned>(std::max(x1 - x0, y1 - y0));
-    int level = span == 0 ? 0 : std::bit_width(span) - 1;
-    while (((x1 >> level) - (x0 >> level)) > 1 || ((y1 >> level) - (y0 >> level)) > 1) ++level;
+    // The finest level at which the rectangle spans at most kMaxSpan texels in each direction: a
+    // texel there covers no more than a few times the pixels the rectangle has, so the bound stays
+    // close to the rectangle's own maximum, at up to kMaxSpan^2 reads.
+    constexpr int kMaxSpan = 8;
+    int level = 0;
+    while (((x1 >> level) - (x0 >> level)) >= kMaxSpan || ((y1 >> level) - (y0 >> level)) >= kMaxSpan) ++level;
     level = std::max(level, firstLevel_);
     const auto k = static_cast<size_t>(std::min(level - firstLevel_, static_cast<int>(levels_.size()) - 1));
     const int shift = firstLevel_ + static_cast<int>(k);

@@ -22,8 +22,8 @@ public:
     void adopt(std::vector<std::vector<float>> levels, int firstLevel, int width, int height);
 
     // An upper bound of the depths of the pixels [x0, x1] x [y0, y1] (inclusive, clamped to the
-    // image by the caller): the maximum over at most 2x2 texels of the finest level whose texels
-    // are large enough. 1 (the far plane) for an empty pyramid.
+    // image by the caller): the maximum over the texels of the finest level at which the rectangle
+    // spans at most 8 x 8 of them. 1 (the far plane) for an empty pyramid.
     [[nodiscard]] float maxDepth(int x0, int y0, int x1, int y1) const;
 
     [[nodiscard]] int width() const { return width_; }

@@ -32,6 +32,11 @@ void HizOccluder::invalidate() {
 
 bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                               OcclusionStats& stats, std::string& error) {
+    if (view.width <= 0 || view.height <= 0) {  // a minimised window: no pixels, nothing to learn
+        invalidate();
+        out = frustumVisible;
+        return true;
+    }
     const ViewKey key{view.hierarchy, view.projection, view.width, view.height};
     if (previousKey_ != key) invalidate();
     previousKey_ = key;

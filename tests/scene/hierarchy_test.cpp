@@ -8,6 +8,20 @@
 namespace vfc {
 namespace {
 
+TEST(VisibleSet, IntersectionKeepsTheLeavesInBoth) {
+    VisibleSet a, b;
+    a.addRange(0, 10);
+    a.addRange(20, 30);
+    a.addLeaf(40);
+    b.addRange(5, 25);
+    b.addRange(29, 41);
+    const VisibleSet both = intersection(a, b);
+    EXPECT_EQ(both.leaves(), (std::vector<uint32_t>{5, 6, 7, 8, 9, 20, 21, 22, 23, 24, 29, 40}));
+    EXPECT_EQ(intersection(b, a), both);
+    EXPECT_TRUE(intersection(a, VisibleSet{}).ranges().empty());
+    EXPECT_EQ(intersection(a, a), a);
+}
+
 TEST(VisibleSet, RangesMergeAndExpand) {
     VisibleSet v;
     v.addLeaf(3);

@@ -1,4 +1,4 @@
-// Output file templates: {frame}, {frame:NN} and {culler} expand, malformed ones are refused.
+// Output file templates: {frame}, {frame:NN}, {culler} and {occlusion} expand, malformed ones are refused.
 #include "app/common/output_template.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +16,16 @@ TEST(OutputTemplate, ExpandsFrameAndCuller) {
     EXPECT_FALSE(parseOutputTemplate("a{frames}.png", error));
     EXPECT_FALSE(parseOutputTemplate("a{frame:x}.png", error));
     EXPECT_FALSE(parseOutputTemplate("a{frame.png", error));
+    EXPECT_FALSE(t->hasOcclusion);
+}
+
+TEST(OutputTemplate, ExpandsTheOccluder) {
+    std::string error;
+    const auto t = parseOutputTemplate("out/{culler}/{occlusion}/{frame}.png", error);
+    ASSERT_TRUE(t) << error;
+    EXPECT_TRUE(t->hasOcclusion);
+    EXPECT_EQ(expandOutputTemplate(*t, 3, "simd-aabb", "hiz:gpu"), "out/simd-aabb/hiz_gpu/3.png");
+    EXPECT_EQ(expandOutputTemplate(*t, 3, "simd-aabb"), "out/simd-aabb/none/3.png");
 }
 
 }  // namespace

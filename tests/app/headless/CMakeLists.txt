@@ -17,6 +17,11 @@ vfc_bad_input(bad_resolution "^vfcview: --resolution must be WxH.*, not '12x' " 
 vfc_bad_input(zero_resolution "^vfcview: --resolution must be WxH.*, not '0x10' " --resolution 0x10)
 vfc_bad_input(unknown_culler "^vfcview: unknown culler 'nope'" --culler nope)
 vfc_bad_input(unknown_culler_option "^vfcview: culler 'vfc-aabb': .*zz" --culler vfc-aabb:zz)
+vfc_bad_input(unknown_occluder "^vfcview: unknown occluder 'nope' \\(see --list-occluders\\)" --occlusion nope)
+vfc_bad_input(unknown_occluder_option "^vfcview: occluder 'hiz': unknown option 'zz' \\(one of: cpu gpu\\)"
+              --occlusion hiz:zz)
+vfc_bad_input(occluders_share_output "^vfcview: --output .* needs an \\{occlusion\\} placeholder"
+              --occlusion none --occlusion hiz --output f{frame}.png)
 vfc_bad_input(unknown_backend "^vfcview: --backend must be auto, osmesa or egl, not 'vulkan'" --backend vulkan)
 vfc_bad_input(missing_path "^vfcview: .*no-such-path\\.csv" --camera-path no-such-path.csv)
 vfc_bad_input(malformed_path "^vfcview: .*malformed\\.csv:2" --camera-path malformed.csv)
@@ -33,15 +38,19 @@ vfc_cli_test(hud LABELS gl TIMEOUT 300
 # Image tests (tests/CMakeLists.txt, vfc_image_test). The paper's culler and two baselines on the
 # factory, with the timings and summary of the capture.
 vfc_image_test(NAME factory_cullers_agree SCENE factory CULLERS vfc-aabb:all clip-aabb vfc-sphere:all vfc-obb:pc,mask
+               OCCLUSION hiz:cpu
                FRAMES 6 SEED 3 RESOLUTION 320x180)
 # Every culler configuration on every factory case, and the committed baseline frames. Slow under
 # the sanitizers and adds nothing there (the capture path is covered above): nosan.
 vfc_image_test(NAME factory_all_cullers_agree SCENE factory CULLERS all REFERENCE baselines/factory.png
-               THRESHOLD 0.001 LABELS nosan TIMEOUT 600)
+               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu LABELS nosan TIMEOUT 900)
 vfc_image_test(NAME cell_all_cullers_agree SCENE cell CULLERS all REFERENCE baselines/cell.png
-               THRESHOLD 0.001 LABELS nosan TIMEOUT 600)
+               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu LABELS nosan TIMEOUT 900)
 vfc_image_test(NAME shopfloor_all_cullers_agree SCENE shopfloor CULLERS all REFERENCE baselines/shopfloor.png
-               THRESHOLD 0.001 LABELS nosan TIMEOUT 600)
+               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu LABELS nosan TIMEOUT 900)
 # The million-node city the same way, on 2 frames: minutes on software GL, so a soak test.
 vfc_image_test(NAME city_all_cullers_agree SCENE city CULLERS all REFERENCE baselines/city.png
-               THRESHOLD 0.001 FRAMES 2 FRAME_TIMEOUT 1200 LABELS nosan soak TIMEOUT 3600)
+               THRESHOLD 0.001 FRAMES 2 FRAME_TIMEOUT 1200 OCCLUSION hiz:cpu hiz:gpu LABELS nosan soak TIMEOUT 7200)
+# Occlusion on the city in the default run: three frames of a street walk behind two cullers.
+vfc_image_test(NAME city_occluders_agree SCENE city CULLERS simd-aabb vfc-aabb:all FRAMES 3 FRAME_TIMEOUT 600
+               OCCLUSION hiz hiz:cpu hiz:gpu LABELS nosan TIMEOUT 1200)

@@ -66,11 +66,14 @@ TEST_F(Capture, WritesTimingsSummaryVisibleSetsAndFrames) {
     const auto rows = lines(readText(dir / "run.csv"));
     ASSERT_EQ(rows.size(), 1u + 5 * 2);
     EXPECT_EQ(rows[0],
-              "frame,culler,t,px,py,pz,qx,qy,qz,qw,fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,"
-              "write_ms,draw_calls,triangles_submitted,nodes_visited,plane_tests,outside,inside,intersecting,"
-              "visible_leaves,visible_triangles,coherency_hits,octant_uses,masked_planes,tr_early_outs,exact_tests");
-    EXPECT_TRUE(rows[1].starts_with("0,none,0,0,4,10,"));
-    EXPECT_TRUE(rows[2].starts_with("0,vfc-aabb:all,"));
+              "frame,culler,occlusion,t,px,py,pz,qx,qy,qz,qw,fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,"
+              "readback_ms,write_ms,draw_calls,triangles_submitted,nodes_visited,plane_tests,outside,inside,"
+              "intersecting,visible_leaves,visible_triangles,coherency_hits,octant_uses,masked_planes,tr_early_outs,"
+              "exact_tests,occ_nodes_tested,occ_nodes_occluded,occ_leaves_removed,occ_triangles_removed,"
+              "occ_occluder_leaves,occ_occluder_triangles,occ_occluder_draw_calls,occ_queries_issued,"
+              "occ_queries_waited,occ_ms,occ_depth_pass_ms,occ_pyramid_ms,occ_test_ms");
+    EXPECT_TRUE(rows[1].starts_with("0,none,none,0,0,4,10,"));
+    EXPECT_TRUE(rows[2].starts_with("0,vfc-aabb:all,none,"));
 
     const auto summary = nlohmann::json::parse(readText(dir / "run.json"));
     const auto& ctx = summary.at("context");

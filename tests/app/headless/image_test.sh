@@ -4,12 +4,16 @@
 # pixel-identical (culling never changes a pixel); the capture's timings have one row per frame and
 # its summary names the GL context; frame 0 matches the committed REFERENCE image on all but
 # THRESHOLD of its pixels. CULLERS "all" means each registry name and, for those with options,
-# every combination of them; REFERENCE "-" means none.
+# every combination of them; REFERENCE "-" means none. OCCLUSION (optional, "-" for none) lists
+# occluders: every culler is then also run with each of them behind it, and those frames too must be
+# those of `none` (an exact occluder never changes a pixel).
 # Usage: image_test.sh VFCVIEW WORKDIR SCENE CULLERS FRAMES SEED WxH FRAME_TIMEOUT REFERENCE THRESHOLD
+#        [OCCLUSION]
 # Everything is written under WORKDIR, in the build tree: a missing REFERENCE fails the test and
 # says where the candidate frame is, it is never written into the source tree.
 set -eu
 vfcview=$1 dir=$2 scene=$3 cullers=$4 frames=$5 seed=$6 size=$7 timeout=$8 reference=$9 threshold=${10}
+occluders=${11:--}
 fail() { echo "$scene: $*"; exit 1; }
 rm -rf "$dir" && mkdir -p "$dir"
 "$vfcview" gen-path general --scene "$scene" --frames "$frames" --seed "$seed" -o "$dir/path.csv"
@@ -42,6 +46,24 @@ for d in "$dir"/cullers/*/; do
     done
 done
 
+# Every culler with every occluder behind it, in one capture; again identical to `none`.
+occluded=""
+if [ "$occluders" != - ]; then
+    ospecs="" m=0
+    for o in $occluders; do ospecs="$ospecs --occlusion $o" m=$((m + 1)); done
+    # shellcheck disable=SC2086
+    capture --warmup 0 $specs $ospecs --output "$dir/occluded/{culler}/{occlusion}/{frame:03}.png"
+    written=$(find "$dir/occluded" -mindepth 2 -maxdepth 2 -type d | wc -l)
+    [ "$written" -eq $((n * m)) ] || fail "$written culler/occluder folders for $n cullers x $m occluders"
+    for d in "$dir"/occluded/*/*/; do
+        c=$(basename "$(dirname "$d")")/$(basename "$d")
+        for f in "$dir/none"/*.png; do
+            cmp -s "$f" "$d/$(basename "$f")" || fail "culler/occluder $c changes pixels of $(basename "$f")"
+        done
+    done
+    occluded=", behind each of which $occluders agree too"
+fi
+
 if [ "$reference" != - ]; then
     candidate=$dir/none/000.png
     if [ ! -f "$reference" ]; then
@@ -57,4 +79,4 @@ if [ "$reference" != - ]; then
 fi
 matched=""
 [ "$reference" = - ] || matched="; frame 0 matches $(basename "$reference")"
-echo "$scene: none and $n culler configurations agree pixel for pixel on $frames frames$matched"
+echo "$scene: none and $n culler configurations agree pixel for pixel on $frames frames$occluded$matched"

@@ -1,0 +1,231 @@
+// Every occluder is exact: along a walk through the factory, behind several frustum cullers, its
+// frames are byte-identical to those of `--occlusion none`, and it never removes a leaf that owns
+// a pixel of the item-id oracle's frame. Also across a resize, a hierarchy switch and a minimised
+// (zero-area) view between frames; and it does remove what is hidden.
+#include "camera/path_generator.h"
+#include "gl/gl_context.h"
+#include "gl/item_id_render.h"
+#include "gl/readback.h"
+#include "gl/render_target.h"
+#include "gl/renderer.h"
+#include "occlusion/occluder_registry.h"
+#include "scene/builtin_scenes.h"
+#include "scene/test_scene.h"
+#include "vfc/cull/registry.h"
+#include "vfc/math/frustum.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <memory>
+
+namespace vfc::test {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+
+// One GL context, one scene on the GPU, and what a frame needs around it.
+class Rig {
+public:
+    explicit Rig(Scene s) : scene(std::move(s)) {
+        std::string error;
+        context_ = createHeadlessContext(HeadlessBackend::OsMesa, error);
+        EXPECT_TRUE(context_) << error;
+        EXPECT_TRUE(renderer.init(scene, error)) << error;
+        EXPECT_TRUE(ids.init(scene, error)) << error;
+    }
+    [[nodiscard]] std::unique_ptr<Occluder> occluder(const std::string& spec) {
+        std::string error;
+        auto o = createOccluder(spec, error);
+        EXPECT_TRUE(o) << error;
+        if (o) {
+            EXPECT_TRUE(o->init(scene, renderer.gpu(), error)) << error;
+        }
+        return o;
+    }
+    [[nodiscard]] Projection projection(int width, int height) const {
+        const Viewpoint& vp = scene.viewpoints[0];
+        return Projection::perspective(vp.fovY, double(width) / height, vp.nearDist, vp.farDist);
+    }
+    // Culls with `culler`, occludes with `occluder`, draws what is left; the frame and the leaves.
+    Image frame(const SceneHierarchy& h, const CameraPose& pose, int width, int height, Culler& culler,
+                Occluder& occluder, VisibleSet& drawn, VisibleSet& frustumVisible, OcclusionStats* stats = nullptr) {
+        std::string error;
+        if (target_.width() != width || target_.height() != height) {
+            EXPECT_TRUE(target_.create(width, height, error)) << error;
+        }
+        const Projection p = projection(width, height);
+        Frustum frustum;
+        EXPECT_FALSE(makeFrustum(pose, p, h.bvh.coordinateBound, frustum));
+        culler.cull(frustum, frustumVisible, nullptr);
+        target_.bind();
+        EXPECT_TRUE(occluder.occlude({&h, pose, p, width, height}, frustumVisible, drawn, stats, error)) << error;
+        DrawCounters counters;
+        renderer.draw(h, drawn, pose, p, counters);
+        return readPixels(width, height);
+    }
+    [[nodiscard]] std::vector<uint32_t> oracle(const SceneHierarchy& h, const CameraPose& pose, int width, int height) {
+        std::string error;
+        ItemIdFrame f;
+        EXPECT_TRUE(ids.render(h, pose, projection(width, height), width, height, f, error)) << error;
+        return f.visibleLeaves;
+    }
+
+    Scene scene;
+    Renderer renderer;
+    ItemIdRenderer ids;
+
+private:
+    std::unique_ptr<GlContext> context_;
+    RenderTarget target_;
+};
+
+std::unique_ptr<Culler> culler(const std::string& spec, const SceneHierarchy& h) {
+    std::string error;
+    auto c = createCuller(spec, error);
+    EXPECT_TRUE(c) << error;
+    if (c) c->bind(h.bvh);
+    return c;
+}
+
+Scene factory() {
+    Scene s;
+    EXPECT_TRUE(makeBuiltinScene("factory", kDefaultSceneSeed, s));
+    return s;
+}
+
+std::vector<CameraPose> walk(const Scene& scene, int frames) {
+    const Aabb& root = scene.authored.bvh.aabb[0];
+    PathRequest r;
+    r.sceneMin = glm::dvec3(root.min);
+    r.sceneMax = glm::dvec3(root.max);
+    r.frames = frames;
+    r.seed = 4;
+    r.start = scene.viewpoints[0].pose;
+    std::vector<CameraPose> poses;
+    for (const Keyframe& k : generatePath(NavigationKind::General, r).keys) poses.push_back(k.pose);
+    return poses;
+}
+
+// Every frame byte-identical to none's, every oracle leaf kept, and hidden leaves removed.
+TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) {
+    Rig rig(factory());
+    const SceneHierarchy& h = rig.scene.authored;
+    const auto poses = walk(rig.scene, 16);
+    std::vector<Image> reference;
+    std::vector<std::vector<uint32_t>> oracle;
+    {
+        auto none = rig.occluder("none");
+        auto all = culler("none", h);
+        VisibleSet drawn, frustum;
+        for (const CameraPose& pose : poses) {
+            reference.push_back(rig.frame(h, pose, kWidth, kHeight, *all, *none, drawn, frustum));
+            oracle.push_back(rig.oracle(h, pose, kWidth, kHeight));
+        }
+    }
+    for (const std::string& occluderSpec : allOccluderSpecs()) {
+        for (const char* cullerSpec : {"none", "clip-aabb", "vfc-aabb:all", "simd-aabb", "vfc-sphere:all",
+                                       "vfc-obb:pc,mask", "vfc-aabb:tr"}) {
+            auto occluder = rig.occluder(occluderSpec);
+            auto c = culler(cullerSpec, h);
+            uint64_t removed = 0, drawnLeaves = 0, oracleLeaves = 0;
+            VisibleSet drawn, frustum;
+            for (size_t f = 0; f < poses.size(); ++f) {
+                OcclusionStats stats;
+                const Image image = rig.frame(h, poses[f], kWidth, kHeight, *c, *occluder, drawn, frustum, &stats);
+                ASSERT_TRUE(image.rgba == reference[f].rgba)
+                    << occluderSpec << " behind " << cullerSpec << " changes pixels of frame " << f;
+                for (const uint32_t leaf : oracle[f])
+                    ASSERT_TRUE(drawn.contains(leaf)) << occluderSpec << " behind " << cullerSpec << " frame " << f
+                                                      << " culls leaf " << leaf << ", which owns pixels";
+                EXPECT_EQ(stats.leavesRemoved, frustum.leafCount() - drawn.leafCount());
+                removed += stats.leavesRemoved;
+                drawnLeaves += drawn.leafCount();
+                oracleLeaves += oracle[f].size();
+            }
+            if (occluderSpec == "none") {
+                EXPECT_EQ(removed, 0u);
+            } else if (std::string(cullerSpec) == "none") {
+                // Without a frustum culler boxes behind the eye or off the image stay (they cannot
+                // be bounded on the image); the ones in view are still judged.
+                EXPECT_GT(removed, 0u) << occluderSpec;
+            } else {
+                // Shelves hide much of the hall: an occluder that removes little is not working.
+                EXPECT_GT(removed, drawnLeaves / 3) << occluderSpec << " behind " << cullerSpec;
+                std::cout << occluderSpec << " behind " << cullerSpec << ", " << poses.size() << " frames: drawn "
+                          << drawnLeaves << " leaves, removed " << removed << ", oracle-visible " << oracleLeaves
+                          << "\n";
+            }
+        }
+    }
+}
+
+TEST(Occluders, RemoveTheHiddenBoxFromTheSecondFrameOn) {
+    Rig rig(makeOccludedBoxesScene());
+    const SceneHierarchy& h = rig.scene.authored;
+    uint32_t hidden = 0;
+    for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf)
+        if (h.leafDrawItems[h.leafDrawBegin[leaf]] == OccludedBoxes::hiddenDrawItem) hidden = leaf;
+    for (const char* spec : {"hiz", "hiz:cpu", "hiz:gpu"}) {
+        auto occluder = rig.occluder(spec);
+        auto c = culler("simd-aabb", h);
+        VisibleSet drawn, frustum;
+        (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum);
+        EXPECT_TRUE(drawn.contains(hidden)) << spec << ": a first frame has no occluders yet";
+        OcclusionStats stats;
+        (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum, &stats);
+        EXPECT_FALSE(drawn.contains(hidden)) << spec;
+        EXPECT_EQ(stats.leavesRemoved, 1u) << spec;
+        EXPECT_GT(stats.occluderLeaves, 0u) << spec;
+        EXPECT_GT(stats.nodesTested, 0u) << spec;
+        // Invalidated, it starts over.
+        occluder->invalidate();
+        (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum);
+        EXPECT_TRUE(drawn.contains(hidden)) << spec;
+    }
+}
+
+// A resize, a hierarchy switch or a minimised window between frames drops the temporal state; the
+// frames stay those of `none` at the same size and hierarchy.
+TEST(Occluders, StayExactAcrossResizesHierarchySwitchesAndAZeroAreaView) {
+    Rig rig(factory());
+    const auto poses = walk(rig.scene, 9);
+    struct Step {
+        const SceneHierarchy* h;
+        int width, height;
+    };
+    const std::vector<Step> steps = {{&rig.scene.authored, kWidth, kHeight}, {&rig.scene.authored, kWidth, kHeight},
+                                     {&rig.scene.authored, 200, 150},        {&rig.scene.rebuilt, 200, 150},
+                                     {&rig.scene.rebuilt, 200, 150},         {&rig.scene.rebuilt, 0, 0},
+                                     {&rig.scene.authored, kWidth, kHeight}, {&rig.scene.authored, kWidth, kHeight},
+                                     {&rig.scene.rebuilt, kWidth, kHeight}};
+    for (const char* spec : {"hiz:cpu", "hiz:gpu"}) {
+        auto occluder = rig.occluder(spec);
+        auto none = rig.occluder("none");
+        auto authored = culler("simd-aabb", rig.scene.authored), rebuilt = culler("simd-aabb", rig.scene.rebuilt);
+        for (size_t f = 0; f < steps.size(); ++f) {
+            const Step& s = steps[f];
+            Culler& c = s.h == &rig.scene.authored ? *authored : *rebuilt;
+            VisibleSet drawn, frustum;
+            if (s.width == 0) {
+                std::string error;
+                Frustum fr;
+                ASSERT_FALSE(makeFrustum(poses[f], rig.projection(kWidth, kHeight), s.h->bvh.coordinateBound, fr));
+                c.cull(fr, frustum, nullptr);
+                ASSERT_TRUE(occluder->occlude({s.h, poses[f], rig.projection(kWidth, kHeight), 0, 0}, frustum, drawn,
+                                              nullptr, error))
+                    << error;
+                EXPECT_EQ(drawn, frustum) << spec << ": a zero-area view removes nothing";
+                continue;
+            }
+            const Image expected = rig.frame(*s.h, poses[f], s.width, s.height, c, *none, drawn, frustum);
+            const Image got = rig.frame(*s.h, poses[f], s.width, s.height, c, *occluder, drawn, frustum);
+            ASSERT_TRUE(got.rgba == expected.rgba) << spec << " changes pixels at step " << f;
+            for (const uint32_t leaf : rig.oracle(*s.h, poses[f], s.width, s.height))
+                ASSERT_TRUE(drawn.contains(leaf)) << spec << " step " << f << " culls leaf " << leaf;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace vfc::test

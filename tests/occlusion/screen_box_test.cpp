@@ -1,0 +1,74 @@
+// The screen box of a world-space box contains every pixel any point inside it projects to, and
+// its depth is a lower bound of their depths; boxes that reach the near plane are unbounded.
+#include "occlusion/screen_box.h"
+#include "vfc/math/camera_pose.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace vfc {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+
+glm::dmat4 viewProjection(const CameraPose& pose) {
+    const Projection p = Projection::perspective(1.0, double(kWidth) / kHeight, 0.5, 200.0);
+    return glm::dmat4(glm::mat4(p.matrix() * pose.viewMatrix()));
+}
+
+TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> c(-20.0f, 20.0f), e(0.01f, 6.0f), u(0.0f, 1.0f);
+    CameraPose pose;
+    pose.position = {0.0, 1.0, 30.0};
+    const glm::dmat4 vp = viewProjection(pose);
+    int bounded = 0;
+    for (int i = 0; i < 3000; ++i) {
+        Aabb box;
+        const glm::vec3 centre{c(rng), c(rng), c(rng)}, extent{e(rng), e(rng), e(rng)};
+        box.min = centre - extent;
+        box.max = centre + extent;
+        const ScreenBox s = projectBox(box, vp, kWidth, kHeight);
+        if (!s.bounded) continue;
+        ++bounded;
+        for (int k = 0; k < 50; ++k) {
+            const glm::dvec3 p = glm::dvec3(box.min) + glm::dvec3(u(rng), u(rng), u(rng)) * glm::dvec3(box.max - box.min);
+            const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+            ASSERT_GT(clip.w, 0.0);
+            const double x = (clip.x / clip.w + 1.0) * 0.5 * kWidth, y = (clip.y / clip.w + 1.0) * 0.5 * kHeight;
+            const double depth = clip.z / clip.w * 0.5 + 0.5;
+            ASSERT_LE(s.nearDepth, depth);
+            // Points off the image are not its business; those on it lie in the rectangle.
+            if (x < 0 || y < 0 || x >= kWidth || y >= kHeight) continue;
+            ASSERT_GE(int(std::floor(x)), s.x0);
+            ASSERT_LE(int(std::floor(x)), s.x1);
+            ASSERT_GE(int(std::floor(y)), s.y0);
+            ASSERT_LE(int(std::floor(y)), s.y1);
+        }
+    }
+    EXPECT_GT(bounded, 500);  // most of the boxes are in front of the camera and on the image
+}
+
+TEST(ScreenBox, ABoxThroughTheNearPlaneOrBehindTheEyeIsUnbounded) {
+    CameraPose pose;  // at the origin, looking down -z; near plane at z = -0.5
+    const glm::dmat4 vp = viewProjection(pose);
+    Aabb around{{-1, -1, -1}, {1, 1, 1}};  // the eye inside the box
+    EXPECT_FALSE(projectBox(around, vp, kWidth, kHeight).bounded);
+    Aabb crossing{{-1, -1, -3}, {1, 1, -0.3f}};  // straddles the near plane
+    EXPECT_FALSE(projectBox(crossing, vp, kWidth, kHeight).bounded);
+    Aabb behind{{-1, -1, 2}, {1, 1, 4}};
+    EXPECT_FALSE(projectBox(behind, vp, kWidth, kHeight).bounded);
+    Aabb ahead{{-1, -1, -12}, {1, 1, -10}};
+    const ScreenBox s = projectBox(ahead, vp, kWidth, kHeight);
+    ASSERT_TRUE(s.bounded);
+    EXPECT_LT(s.x0, kWidth / 2);
+    EXPECT_GT(s.x1, kWidth / 2);
+    EXPECT_GT(s.nearDepth, 0.0f);
+    EXPECT_LT(s.nearDepth, 1.0f);
+    EXPECT_FALSE(projectBox(Aabb{}, vp, kWidth, kHeight).bounded);  // empty
+}
+
+}  // namespace
+}  // namespace vfc
