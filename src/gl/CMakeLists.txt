@@ -61,6 +61,7 @@ add_library(vfc_gl STATIC
     glfw_context.cpp
     gpu_timer.cpp
     image_file.cpp
+    box_queries.cpp
     depth_pass.cpp
     item_id_render.cpp
     osmesa_context.cpp

@@ -9,16 +9,16 @@
 #include <limits>
 
 namespace vfc {
-namespace {
 
-// The caller's framebuffers, viewport and colour mask, put back when the pass is done.
-class SavedTargetState {
+// The caller's framebuffers, viewport and masks, put back when the pass is done.
+class DepthPass::SavedTargetState {
 public:
     SavedTargetState() {
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_);
         glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_);
         glGetIntegerv(GL_VIEWPORT, viewport_);
         glGetBooleanv(GL_COLOR_WRITEMASK, mask_);
+        glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask_);
     }
     SavedTargetState(const SavedTargetState&) = delete;
     SavedTargetState& operator=(const SavedTargetState&) = delete;
@@ -27,13 +27,17 @@ public:
         glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_));
         glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
         glColorMask(mask_[0], mask_[1], mask_[2], mask_[3]);
+        glDepthMask(depthMask_);
     }
 
 private:
     GLint draw_ = 0, read_ = 0;
     GLint viewport_[4] = {};
     GLboolean mask_[4] = {};
+    GLboolean depthMask_ = GL_TRUE;
 };
+
+namespace {
 
 uint32_t makeTexture(GLenum internalFormat, GLenum format, int width, int height) {
     GLuint t = 0;
@@ -50,6 +54,8 @@ uint32_t makeTexture(GLenum internalFormat, GLenum format, int width, int height
 }
 
 }  // namespace
+
+DepthPass::DepthPass() = default;
 
 DepthPass::~DepthPass() {
     destroyTargets();
@@ -125,38 +131,53 @@ bool DepthPass::resize(int width, int height, std::string& error) {
 void DepthPass::draw(const SceneHierarchy& h, const VisibleSet& leaves, const glm::mat4& viewProjection,
                      DrawCounters& counters) {
     const auto t0 = std::chrono::steady_clock::now();
-    const SavedTargetState saved;
+    begin(viewProjection);
+    counters = {};
+    for (const LeafRange& r : leaves.ranges()) drawLeaves(h, r.begin, r.end, counters);
+    end();
+    counters.submitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void DepthPass::begin(const glm::mat4& viewProjection) {
+    saved_ = std::make_unique<SavedTargetState>();
+    viewProjection_ = viewProjection;
     glBindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
     glViewport(0, 0, width_, height_);
     // Renderer::draw's depth state.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_TRUE);
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
+    bindForDrawing();
+}
+
+void DepthPass::bindForDrawing() {
+    glDepthMask(GL_TRUE);
     depthProgram_.use();
     gpu_->bind();
-    glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
-    uint32_t lastTransform = std::numeric_limits<uint32_t>::max();
-    uint64_t drawCalls = 0, triangles = 0;
-    for (const LeafRange& r : leaves.ranges()) {
-        forEachLeafDrawItem(*scene_, h, r.begin, r.end, [&](uint32_t, const DrawItem& d) {
-            if (d.transform != lastTransform) {
-                glUniformMatrix4fv(uModel_, 1, GL_FALSE, glm::value_ptr(gpu_->transforms()[d.transform].model));
-                lastTransform = d.transform;
-            }
-            gpu_->draw(d);
-            ++drawCalls;
-            triangles += d.indexCount / 3;
-        });
-    }
+    glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection_));
+    lastTransform_ = std::numeric_limits<uint32_t>::max();
+}
+
+void DepthPass::drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end, DrawCounters& counters) {
+    forEachLeafDrawItem(*scene_, h, begin, end, [&](uint32_t, const DrawItem& d) {
+        if (d.transform != lastTransform_) {
+            glUniformMatrix4fv(uModel_, 1, GL_FALSE, glm::value_ptr(gpu_->transforms()[d.transform].model));
+            lastTransform_ = d.transform;
+        }
+        gpu_->draw(d);
+        ++counters.drawCalls;
+        counters.triangles += d.indexCount / 3;
+    });
+}
+
+void DepthPass::end() {
     glBindVertexArray(0);
-    counters.drawCalls = drawCalls;
-    counters.triangles = triangles;
-    counters.submitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    saved_.reset();
 }
 
 void DepthPass::readDepth(std::vector<float>& out) const {

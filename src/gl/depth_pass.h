@@ -14,6 +14,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ namespace vfc {
 
 class DepthPass {
 public:
-    DepthPass() = default;
+    DepthPass();
     DepthPass(const DepthPass&) = delete;
     DepthPass& operator=(const DepthPass&) = delete;
     ~DepthPass();
@@ -37,6 +38,15 @@ public:
     // Clears depth to the far plane and draws the depth of `leaves` (of `h`).
     void draw(const SceneHierarchy& h, const VisibleSet& leaves, const glm::mat4& viewProjection,
               DrawCounters& counters);
+
+    // The same in steps, for occluders that interleave drawing with queries (chc++): begin()
+    // saves the caller's state, binds and clears the depth buffer; bindForDrawing() (again after
+    // other passes changed the program) readies leaf drawing; drawLeaves adds leaves [begin, end)
+    // to `counters`; end() restores the caller's state.
+    void begin(const glm::mat4& viewProjection);
+    void bindForDrawing();
+    void drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end, DrawCounters& counters);
+    void end();
     // The whole depth image, width x height window depths, row 0 at the bottom.
     void readDepth(std::vector<float>& out) const;
     // Reduces the depth image on the GPU into every pyramid level and reads back the levels from
@@ -44,7 +54,11 @@ public:
     bool reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error);
 
 private:
+    class SavedTargetState;
     void destroyTargets();
+    std::unique_ptr<SavedTargetState> saved_;  // between begin() and end()
+    glm::mat4 viewProjection_{1.0f};
+    uint32_t lastTransform_ = 0;
     const Scene* scene_ = nullptr;
     const SceneGpu* gpu_ = nullptr;
     ShaderProgram depthProgram_, reduceProgram_;

@@ -1,5 +1,6 @@
 #include "occlusion/occluder_registry.h"
 
+#include "occlusion/chc_occluder.h"
 #include "occlusion/hiz_occluder.h"
 #include "occlusion/none_occluder.h"
 
@@ -50,6 +51,11 @@ const std::vector<OccluderInfo>& occluderInfos() {
          "reduced by fragment passes, coarse levels read back (default: gpu on a hardware renderer, cpu on "
          "software GL)",
          {"cpu", "gpu"}},
+        {"chc++",
+         "coherent hierarchical culling (CHC++): front-to-back traversal with batched hardware occlusion "
+         "queries, multiqueries for hidden nodes, randomized re-queries of visible leaves, tight boxes for "
+         "small subtrees; GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context has it",
+         {}},
     };
     return infos;
 }
@@ -64,6 +70,7 @@ std::unique_ptr<Occluder> createOccluder(std::string_view spec, std::string& err
     const auto p = parse(spec, error);
     if (!p) return nullptr;
     if (p->info->name == "none") return std::make_unique<NoneOccluder>();
+    if (p->info->name == "chc++") return std::make_unique<ChcOccluder>(std::string(spec));
     const PyramidBuild build = p->option == "cpu"   ? PyramidBuild::Cpu
                                : p->option == "gpu" ? PyramidBuild::Gpu
                                                     : PyramidBuild::Auto;

@@ -8,6 +8,7 @@
 #include "gl/readback.h"
 #include "gl/render_target.h"
 #include "gl/renderer.h"
+#include "occlusion/chc_occluder.h"
 #include "occlusion/occluder_registry.h"
 #include "scene/builtin_scenes.h"
 #include "scene/test_scene.h"
@@ -185,6 +186,47 @@ TEST(Occluders, RemoveTheHiddenBoxFromTheSecondFrameOn) {
     }
 }
 
+// CHC++ queries what was hidden. On the first frame every node is "previously hidden", so the
+// queries of the front and the hidden box go out together, before either is drawn, and both are
+// drawn; from then on the front box is drawn before the hidden one is queried, and once the
+// hidden box's re-query (after at most 2 x kAssumedVisibleFrames frames) finds it hidden, it stays
+// culled.
+TEST(Occluders, ChcQueriesTheHiddenBoxAway) {
+    Rig rig(makeOccludedBoxesScene());
+    const SceneHierarchy& h = rig.scene.authored;
+    uint32_t hidden = 0;
+    for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf)
+        if (h.leafDrawItems[h.leafDrawBegin[leaf]] == OccludedBoxes::hiddenDrawItem) hidden = leaf;
+    auto occluder = rig.occluder("chc++");
+    auto c = culler("simd-aabb", h);
+    const uint32_t settle = 2 * ChcOccluder::kAssumedVisibleFrames + 1;
+    uint64_t queries = 0;
+    for (uint32_t f = 0; f < settle + 10; ++f) {
+        VisibleSet drawn, frustum;
+        OcclusionStats stats;
+        (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum, &stats);
+        queries += stats.queriesIssued;
+        if (f < settle) continue;
+        EXPECT_FALSE(drawn.contains(hidden)) << "frame " << f;
+        EXPECT_EQ(stats.leavesRemoved, 1u) << "frame " << f;
+        EXPECT_GE(stats.nodesOccluded, 1u) << "frame " << f;  // queried every frame: it stays hidden
+    }
+    EXPECT_GT(queries, settle);
+}
+
+TEST(ChcMultiqueries, GrowWhileTheNodesAreLikelyToStayHidden) {
+    // Long-hidden nodes (0.99 each) go together; a node that just became hidden ends the group.
+    EXPECT_GT(ChcOccluder::staysHidden(20), 0.98);
+    EXPECT_LT(ChcOccluder::staysHidden(0), 0.3);
+    const std::vector<double> keep(40, ChcOccluder::staysHidden(20));
+    const size_t n = ChcOccluder::multiqueryLength(keep, 0);
+    EXPECT_GT(n, 4u);
+    EXPECT_LT(n, 40u);  // a failed multiquery of many costs many re-queries
+    const std::vector<double> fresh(10, ChcOccluder::staysHidden(0));
+    EXPECT_EQ(ChcOccluder::multiqueryLength(fresh, 0), 1u);
+    EXPECT_EQ(ChcOccluder::multiqueryLength(keep, 39), 1u);
+}
+
 // A resize, a hierarchy switch or a minimised window between frames drops the temporal state; the
 // frames stay those of `none` at the same size and hierarchy.
 TEST(Occluders, StayExactAcrossResizesHierarchySwitchesAndAZeroAreaView) {
@@ -199,7 +241,7 @@ TEST(Occluders, StayExactAcrossResizesHierarchySwitchesAndAZeroAreaView) {
                                      {&rig.scene.rebuilt, 200, 150},         {&rig.scene.rebuilt, 0, 0},
                                      {&rig.scene.authored, kWidth, kHeight}, {&rig.scene.authored, kWidth, kHeight},
                                      {&rig.scene.rebuilt, kWidth, kHeight}};
-    for (const char* spec : {"hiz:cpu", "hiz:gpu"}) {
+    for (const char* spec : {"hiz:cpu", "hiz:gpu", "chc++"}) {
         auto occluder = rig.occluder(spec);
         auto none = rig.occluder("none");
         auto authored = culler("simd-aabb", rig.scene.authored), rebuilt = culler("simd-aabb", rig.scene.rebuilt);

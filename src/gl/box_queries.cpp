@@ -1,0 +1,74 @@
+#include "gl/box_queries.h"
+
+#include "gl/gl_loader.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace vfc {
+
+BoxQueries::~BoxQueries() {
+    if (!all_.empty()) glDeleteQueries(static_cast<GLsizei>(all_.size()), all_.data());
+    if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+bool BoxQueries::init(float depthMargin, std::string& error) {
+    if (!GLAD_GL_VERSION_3_3) {
+        error = "the context has no GL_ANY_SAMPLES_PASSED occlusion queries (needs OpenGL 3.3)";
+        return false;
+    }
+    if (!program_.build("box_query.vert.glsl", "depth_only.frag.glsl", error)) return false;
+    uViewProjection_ = program_.uniform("uViewProjection");
+    uBoxMin_ = program_.uniform("uBoxMin");
+    uBoxSize_ = program_.uniform("uBoxSize");
+    uDepthMargin_ = program_.uniform("uDepthMargin");
+    if (!vao_) glGenVertexArrays(1, &vao_);
+    target_ = GLAD_GL_VERSION_4_3 ? GL_ANY_SAMPLES_PASSED_CONSERVATIVE : GL_ANY_SAMPLES_PASSED;
+    depthMargin_ = depthMargin;
+    return true;
+}
+
+bool BoxQueries::conservative() const { return target_ == GL_ANY_SAMPLES_PASSED_CONSERVATIVE; }
+
+void BoxQueries::bindForQueries(const glm::mat4& viewProjection) {
+    program_.use();
+    glBindVertexArray(vao_);
+    glDepthMask(GL_FALSE);
+    glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform1f(uDepthMargin_, depthMargin_);
+}
+
+uint32_t BoxQueries::issue(std::span<const Aabb> boxes) {
+    if (free_.empty()) {
+        GLuint q = 0;
+        glGenQueries(1, &q);
+        all_.push_back(q);
+        free_.push_back(q);
+    }
+    const uint32_t q = free_.back();
+    free_.pop_back();
+    glBeginQuery(target_, q);
+    for (const Aabb& b : boxes) {
+        glUniform3fv(uBoxMin_, 1, glm::value_ptr(b.min));
+        const glm::vec3 size = b.max - b.min;
+        glUniform3fv(uBoxSize_, 1, glm::value_ptr(size));
+        glDrawArrays(GL_TRIANGLES, 0, 36);
+    }
+    glEndQuery(target_);
+    return q;
+}
+
+bool BoxQueries::available(uint32_t query) const {
+    GLuint ready = 0;
+    glGetQueryObjectuiv(query, GL_QUERY_RESULT_AVAILABLE, &ready);
+    return ready != 0;
+}
+
+bool BoxQueries::anySamplesPassed(uint32_t query) const {
+    GLuint passed = 0;
+    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &passed);
+    return passed != 0;
+}
+
+void BoxQueries::release(uint32_t query) { free_.push_back(query); }
+
+}  // namespace vfc

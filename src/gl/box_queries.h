@@ -1,0 +1,51 @@
+#pragma once
+// Hardware occlusion queries of bounding boxes against the depth buffer bound at the time: does
+// any sample of these boxes pass the depth test? One query may cover several boxes (a CHC++
+// multiquery). Boxes are drawn with depth and colour writes off, moved towards the viewer by a
+// depth margin, with GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context has it (GL 4.3) and
+// GL_ANY_SAMPLES_PASSED otherwise (GL 3.3).
+
+#include "gl/shader_program.h"
+#include "vfc/math/bounds.h"
+
+#include <glm/mat4x4.hpp>
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace vfc {
+
+class BoxQueries {
+public:
+    BoxQueries() = default;
+    BoxQueries(const BoxQueries&) = delete;
+    BoxQueries& operator=(const BoxQueries&) = delete;
+    ~BoxQueries();
+
+    // False with a one-line `error` when the context has no occlusion queries.
+    bool init(float depthMargin, std::string& error);
+    // Whether the queries are GL_ANY_SAMPLES_PASSED_CONSERVATIVE.
+    [[nodiscard]] bool conservative() const;
+
+    // Readies box drawing (program, no depth writes) for the frame's view-projection; the caller's
+    // framebuffer and depth buffer are the ones queried.
+    void bindForQueries(const glm::mat4& viewProjection);
+    // Issues one query over `boxes`; returns its handle (valid until release()).
+    uint32_t issue(std::span<const Aabb> boxes);
+    [[nodiscard]] bool available(uint32_t query) const;
+    // Whether any sample passed; waits when the result is not available yet.
+    [[nodiscard]] bool anySamplesPassed(uint32_t query) const;
+    void release(uint32_t query);  // back to the pool
+
+private:
+    ShaderProgram program_;
+    int32_t uViewProjection_ = -1, uBoxMin_ = -1, uBoxSize_ = -1, uDepthMargin_ = -1;
+    uint32_t vao_ = 0;
+    uint32_t target_ = 0;
+    float depthMargin_ = 0.0f;
+    std::vector<uint32_t> free_, all_;
+};
+
+}  // namespace vfc

@@ -1,0 +1,303 @@
+#include "occlusion/chc_occluder.h"
+
+#include "occlusion/screen_box.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <queue>
+
+namespace vfc {
+namespace {
+
+// The box a query draws: grown a little so that geometry touching the node's box (they are
+// tight) still lies strictly inside the drawn one, whatever the rasterizer's fill rule does on
+// the silhouette's edges.
+Aabb queryBox(const Aabb& b) {
+    const glm::vec3 size = b.max - b.min;
+    const float scale = std::max({std::abs(b.min.x), std::abs(b.min.y), std::abs(b.min.z), std::abs(b.max.x),
+                                  std::abs(b.max.y), std::abs(b.max.z), 1.0f});
+    const glm::vec3 grow = size * 1e-4f + glm::vec3(scale * 1e-5f);
+    return {b.min - grow, b.max + grow};
+}
+
+float squaredDistance(const Aabb& b, const glm::vec3& p) {
+    const glm::vec3 d = glm::max(glm::max(b.min - p, p - b.max), glm::vec3(0.0f));
+    return glm::dot(d, d);
+}
+
+}  // namespace
+
+double ChcOccluder::staysHidden(uint32_t age) { return 0.99 - 0.7 * std::exp(-static_cast<double>(age)); }
+
+size_t ChcOccluder::multiqueryLength(const std::vector<double>& staysHidden, size_t from) {
+    // Expected queries for n > 1 nodes in one multiquery: 1, plus n more when it fails
+    // (probability 1 - P, P the product of the nodes' probabilities of staying hidden). A single
+    // node costs one query whatever its answer.
+    if (from >= staysHidden.size()) return 0;
+    size_t best = 1;
+    double bestValue = 1.0, allHidden = staysHidden[from];
+    for (size_t n = 2; from + n <= staysHidden.size(); ++n) {
+        allHidden *= staysHidden[from + n - 1];
+        const double value = static_cast<double>(n) / (1.0 + (1.0 - allHidden) * static_cast<double>(n));
+        if (value <= bestValue) break;
+        bestValue = value;
+        best = n;
+    }
+    return best;
+}
+
+bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
+    invalidate();
+    if (!depthPass_.init(scene, gpu, error) || !queries_.init(kDepthMargin, error)) {
+        error = "occluder '" + spec() + "': " + error;
+        return false;
+    }
+    return true;
+}
+
+void ChcOccluder::invalidate() {
+    state_.clear();
+    frame_ = 0;
+    previousKey_.reset();
+}
+
+namespace {
+
+// One frame's traversal, following the CHC++ paper's main loop: take the nearest node, draw it or
+// queue its query, handle the queries whose results are in, and wait for one only when there is
+// nothing else to do.
+class ChcFrame {
+public:
+    struct Setup {
+        const SceneHierarchy& sceneHierarchy;
+        const CullHierarchy& h;
+        const VisibleSet& candidates;
+        DepthPass& depth;
+        BoxQueries& queries;
+        std::vector<ChcNodeState>& state;
+        SplitMix64& rng;
+        glm::mat4 viewProjection;
+        glm::vec3 eye;
+        int width, height;
+        uint32_t frame;
+    };
+    explicit ChcFrame(const Setup& s) : s_(s), projection_(glm::dmat4(s.viewProjection)) {}
+
+    // Runs the traversal; the leaves drawn (ascending) go to `out`.
+    void run(VisibleSet& out, OcclusionStats& stats, DrawCounters& counters) {
+        stats_ = &stats;
+        counters_ = &counters;
+        s_.depth.begin(s_.viewProjection);
+        drawing_ = true;
+        if (s_.h.nodeCount() != 0 && hasCandidate(0)) push(0);
+        while (!nearest_.empty() || !pending_.empty()) {
+            while (!pending_.empty() && (nearest_.empty() || s_.queries.available(pending_.front().query))) {
+                if (!s_.queries.available(pending_.front().query)) ++stats_->queriesWaited;
+                handleReturned();
+            }
+            if (!nearest_.empty()) {
+                const uint32_t node = nearest_.top().second;
+                nearest_.pop();
+                visit(node);
+            }
+            if (nearest_.empty()) issueHiddenQueries();
+        }
+        issueVisibleQueries();
+        s_.depth.end();
+        std::sort(drawn_.begin(), drawn_.end());
+        out.clear();
+        for (const uint32_t leaf : drawn_) out.addLeaf(leaf);
+    }
+
+private:
+    struct Pending {
+        uint32_t query;
+        std::vector<uint32_t> nodes;
+    };
+
+    [[nodiscard]] bool hasCandidate(uint32_t node) const {
+        const auto& r = s_.candidates.ranges();
+        const uint32_t begin = s_.h.leafBegin[node], end = s_.h.leafEnd[node];
+        const auto it = std::upper_bound(r.begin(), r.end(), begin,
+                                         [](uint32_t v, const LeafRange& x) { return v < x.end; });
+        return it != r.end() && it->begin < end;
+    }
+    void push(uint32_t node) { nearest_.emplace(squaredDistance(s_.h.aabb[node], s_.eye), node); }
+    void pushChildren(uint32_t node) {
+        for (uint32_t c = node + 1; c < s_.h.subtreeEnd[node]; c = s_.h.subtreeEnd[c])
+            if (hasCandidate(c)) push(c);
+    }
+    // A box a query cannot judge: through the near plane, off the image, or so near that the
+    // margin would push it past the near plane.
+    [[nodiscard]] bool queryable(uint32_t node) const {
+        const ScreenBox b = projectBox(queryBox(s_.h.aabb[node]), projection_, s_.width, s_.height);
+        return b.bounded && b.nearDepth > 2.0f * ChcOccluder::kDepthMargin;
+    }
+    void pullUp(uint32_t node) {
+        for (int32_t p = s_.h.parent[node]; p >= 0 && !s_.state[static_cast<uint32_t>(p)].visible;
+             p = s_.h.parent[static_cast<uint32_t>(p)])
+            s_.state[static_cast<uint32_t>(p)].visible = true;
+    }
+    void draw(uint32_t leafNode) {
+        if (!drawing_) {
+            s_.depth.bindForDrawing();
+            drawing_ = true;
+        }
+        const uint32_t leaf = s_.h.leafBegin[leafNode];
+        s_.depth.drawLeaves(s_.sceneHierarchy, leaf, leaf + 1, *counters_);
+        drawn_.push_back(leaf);
+    }
+    // Drawn or expanded: the node is visible this frame.
+    void traverse(uint32_t node) {
+        ChcNodeState& st = s_.state[node];
+        st.hiddenAge = 0;
+        if (s_.h.isLeaf(node)) {
+            st.visible = true;
+            pullUp(node);
+            draw(node);
+        } else {
+            st.visible = false;  // until a descendant pulls it up
+            pushChildren(node);
+        }
+    }
+    void visit(uint32_t node) {
+        ChcNodeState& st = s_.state[node];
+        const bool wasVisible = st.visible && st.lastVisited + 1 == s_.frame;
+        st.lastVisited = s_.frame;
+        if (!queryable(node)) {
+            traverse(node);
+            return;
+        }
+        if (!wasVisible) {
+            hidden_.push_back(node);
+            if (hidden_.size() >= ChcOccluder::kBatchSize) issueHiddenQueries();
+            return;
+        }
+        // Visible last frame: drawn at once; a leaf's occasional query decides the next frame.
+        if (s_.h.isLeaf(node) && s_.frame >= st.nextVisibleQuery) visibleQueue_.push_back(node);
+        traverse(node);
+    }
+    void bindQueries() {
+        if (drawing_) {
+            s_.queries.bindForQueries(s_.viewProjection);
+            drawing_ = false;
+        }
+    }
+    // The boxes a node is queried with: its leaves' when it has few, else its own.
+    void appendQueryBoxes(uint32_t node, std::vector<Aabb>& boxes) const {
+        const uint32_t begin = s_.h.leafBegin[node], end = s_.h.leafEnd[node];
+        if (!s_.h.isLeaf(node) && end - begin <= ChcOccluder::kTightBoundLeaves) {
+            for (uint32_t leaf = begin; leaf < end; ++leaf) boxes.push_back(queryBox(s_.h.aabb[s_.h.leafNode[leaf]]));
+        } else {
+            boxes.push_back(queryBox(s_.h.aabb[node]));
+        }
+    }
+    uint32_t issue(const std::vector<uint32_t>& nodes) {
+        bindQueries();
+        boxes_.clear();
+        for (const uint32_t n : nodes) appendQueryBoxes(n, boxes_);
+        ++stats_->queriesIssued;
+        stats_->nodesTested += nodes.size();
+        return s_.queries.issue(boxes_);
+    }
+    // The queued previously hidden nodes, most likely to stay hidden first, as multiqueries.
+    void issueHiddenQueries() {
+        if (hidden_.empty()) return;
+        std::sort(hidden_.begin(), hidden_.end(),
+                  [&](uint32_t a, uint32_t b) { return s_.state[a].hiddenAge > s_.state[b].hiddenAge; });
+        std::vector<double> keep;
+        for (const uint32_t n : hidden_) keep.push_back(ChcOccluder::staysHidden(s_.state[n].hiddenAge));
+        for (size_t i = 0; i < hidden_.size();) {
+            const size_t n = ChcOccluder::multiqueryLength(keep, i);
+            std::vector<uint32_t> group(hidden_.begin() + static_cast<std::ptrdiff_t>(i),
+                                        hidden_.begin() + static_cast<std::ptrdiff_t>(i + n));
+            const uint32_t q = issue(group);
+            pending_.push_back({q, std::move(group)});
+            i += n;
+        }
+        hidden_.clear();
+    }
+    void handleReturned() {
+        Pending p = std::move(pending_.front());
+        pending_.pop_front();
+        const bool visible = s_.queries.anySamplesPassed(p.query);
+        s_.queries.release(p.query);
+        if (visible && p.nodes.size() > 1) {  // a failed multiquery: ask each node on its own
+            for (const uint32_t n : p.nodes) pending_.push_back({issue({n}), {n}});
+            return;
+        }
+        for (const uint32_t n : p.nodes) {
+            if (visible) {
+                // Newly visible leaves are queried again after a random part of the interval, so
+                // that re-queries of leaves that appeared together spread over the frames.
+                s_.state[n].nextVisibleQuery = s_.frame + 1 + s_.rng.below(ChcOccluder::kAssumedVisibleFrames);
+                traverse(n);
+            } else {
+                ++stats_->nodesOccluded;
+                s_.state[n].visible = false;
+                ++s_.state[n].hiddenAge;
+            }
+        }
+    }
+    // The re-queries of visible leaves, against the finished depth buffer: they decide whether a
+    // leaf is drawn next frame or queried as hidden.
+    void issueVisibleQueries() {
+        std::vector<std::pair<uint32_t, uint32_t>> issued;
+        for (const uint32_t n : visibleQueue_) issued.emplace_back(n, issue({n}));
+        for (const auto& [n, q] : issued) {
+            if (!s_.queries.available(q)) ++stats_->queriesWaited;
+            const bool visible = s_.queries.anySamplesPassed(q);
+            s_.queries.release(q);
+            ChcNodeState& st = s_.state[n];
+            if (visible) {
+                st.nextVisibleQuery = s_.frame + ChcOccluder::kAssumedVisibleFrames +
+                                      s_.rng.below(ChcOccluder::kAssumedVisibleFrames);
+            } else {
+                st.visible = false;
+            }
+        }
+    }
+    Setup s_;
+    glm::dmat4 projection_;
+    OcclusionStats* stats_ = nullptr;
+    DrawCounters* counters_ = nullptr;
+    bool drawing_ = false;
+    using Entry = std::pair<float, uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> nearest_;
+    std::deque<Pending> pending_;
+    std::vector<uint32_t> hidden_, visibleQueue_, drawn_;
+    std::vector<Aabb> boxes_;
+};
+
+}  // namespace
+
+bool ChcOccluder::occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
+                              OcclusionStats& stats, std::string& error) {
+    if (view.width <= 0 || view.height <= 0) {  // a minimised window: no pixels, nothing to learn
+        invalidate();
+        out = frustumVisible;
+        return true;
+    }
+    const ViewKey key{view.hierarchy, view.projection, view.width, view.height};
+    if (previousKey_ != key) invalidate();
+    previousKey_ = key;
+    const CullHierarchy& h = view.hierarchy->bvh;
+    if (state_.size() != h.nodeCount()) state_.assign(h.nodeCount(), ChcNodeState{});
+    ++frame_;
+    if (!depthPass_.resize(view.width, view.height, error)) return false;
+    const auto t0 = std::chrono::steady_clock::now();
+    ChcFrame frame({*view.hierarchy, h, frustumVisible, depthPass_, queries_, state_, rng_,
+                    glm::mat4(view.projection.matrix() * view.pose.viewMatrix()), glm::vec3(view.pose.position),
+                    view.width, view.height, frame_});
+    DrawCounters counters;
+    frame.run(out, stats, counters);
+    stats.occluderLeaves = out.leafCount();
+    stats.occluderDrawCalls = counters.drawCalls;
+    stats.occluderTriangles = counters.triangles;
+    stats.testMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return true;
+}
+
+}  // namespace vfc

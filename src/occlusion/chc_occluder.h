@@ -1,0 +1,73 @@
+#pragma once
+// `chc++`: coherent hierarchical culling with hardware occlusion queries (Mattausch, Bittner,
+// Wimmer, "CHC++: Coherent Hierarchical Culling Revisited", Eurographics 2008), run in the
+// occluder's private depth buffer so the frame itself is still drawn in canonical leaf order.
+// The hierarchy is traversed front to back; nodes that were visible last frame are drawn (their
+// depth) without waiting, nodes that were not are queried, in batches, several previously hidden
+// nodes per multiquery, and only skipped once a query says that no sample of their box passes
+// against depth already drawn this frame. Visible leaves are re-queried only every few frames, at
+// randomized offsets, and their queries decide only the next frame. docs/occlusion.md has the
+// details and why the result is exact.
+
+#include "gl/box_queries.h"
+#include "gl/depth_pass.h"
+#include "math/splitmix64.h"
+#include "occlusion/occluder.h"
+
+#include <optional>
+#include <vector>
+
+namespace vfc {
+
+// What CHC++ remembers of a node between frames.
+struct ChcNodeState {
+    uint32_t lastVisited = 0;       // frame number, 0: never
+    uint32_t nextVisibleQuery = 0;  // frame at which a visible leaf is queried again
+    uint32_t hiddenAge = 0;         // frames in a row its query found it hidden
+    bool visible = false;
+};
+
+class ChcOccluder final : public Occluder {
+public:
+    explicit ChcOccluder(std::string spec) : Occluder(std::move(spec)) {}
+    bool init(const Scene& scene, const SceneGpu& gpu, std::string& error) override;
+    void invalidate() override;
+
+    // Queries pass unless the box lies this far (window depth) behind the depth buffer: the same
+    // margin as hiz, for the same reasons.
+    static constexpr float kDepthMargin = 1.0f / 65536.0f;
+    // Previously hidden nodes wait in a queue until this many can be issued together.
+    static constexpr size_t kBatchSize = 32;
+    // A visible leaf is assumed visible for this many frames (plus a random offset below it)
+    // before it is queried again.
+    static constexpr uint32_t kAssumedVisibleFrames = 8;
+    // Interior nodes with at most this many leaves are queried with their leaves' boxes, which
+    // cover less of the screen than the node's own box.
+    static constexpr uint32_t kTightBoundLeaves = 4;
+
+    // The probability that a node hidden for `age` frames is still hidden (CHC++, section 4.2).
+    [[nodiscard]] static double staysHidden(uint32_t age);
+    // How many of the nodes (probabilities of staying hidden, best first) one multiquery should
+    // cover: the count that maximizes nodes per expected query (a failed multiquery costs a query
+    // per node on top).
+    [[nodiscard]] static size_t multiqueryLength(const std::vector<double>& staysHidden, size_t from);
+
+private:
+    bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
+                     OcclusionStats& stats, std::string& error) override;
+
+    DepthPass depthPass_;
+    BoxQueries queries_;
+    std::vector<ChcNodeState> state_;
+    uint32_t frame_ = 0;
+    SplitMix64 rng_{0x6368632B2B};  // fixed seed: the same frames give the same re-query offsets
+    struct ViewKey {
+        const SceneHierarchy* hierarchy;
+        Projection projection;
+        int width, height;
+        friend bool operator==(const ViewKey&, const ViewKey&) = default;
+    };
+    std::optional<ViewKey> previousKey_;
+};
+
+}  // namespace vfc
