@@ -5,6 +5,7 @@ add_library(vfc_app_common STATIC
     csv_rows.cpp
     json_writer.cpp
     output_template.cpp
+    process_memory.cpp
     resolution.cpp
     scene_source.cpp)
 target_include_directories(vfc_app_common PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -45,7 +45,7 @@ Distribution distributionOf(std::vector<double> v) {
 
 std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
     std::string out = std::string("frame,culler,occlusion,t,") + kPoseCsvHeader +
-                      ",fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,write_ms,draw_calls,"
+                      ",fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,write_ms,rss_mib,draw_calls,"
                       "triangles_submitted";
     appendCounterCsvHeader(out);
     appendOcclusionCsvHeader(out);
@@ -57,7 +57,8 @@ std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>
         appendf(out, ",%.9g,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.drawMs, r.frameMs,
                 r.draw.submitMs);
         if (r.gpuMs) appendf(out, "%.4f", *r.gpuMs);
-        appendf(out, ",%.4f,%.4f,%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs, r.draw.drawCalls, r.draw.triangles);
+        appendf(out, ",%.4f,%.4f,%.1f,%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs, r.rssMib, r.draw.drawCalls,
+                r.draw.triangles);
         appendCounterCsv(out, r.cull);
         appendOcclusionCsv(out, r.occlusion);
         out += '\n';
@@ -96,6 +97,7 @@ std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord
         {"frames", ctx.frames},
         {"warmup", ctx.warmup},
         {"wall_s", ctx.wallSeconds},
+        {"peak_rss_mib", ctx.peakRssMib},
     };
     if (ctx.referenceMismatches >= 0) context["reference_mismatches"] = ctx.referenceMismatches;
     // One entry per culler and occluder, named by the culler alone when no occlusion stage ran

@@ -33,6 +33,7 @@ struct FrameRecord {
     // slots (PNG encoding and the file write run on the writer thread, overlapping later frames;
     // a writer slower than the renderer shows up here as waiting).
     double writeMs = 0.0;
+    double rssMib = 0.0;  // the process's resident set after the frame (growth over a run is a leak)
 };
 
 // Facts about the run for the summary's "context".
@@ -47,6 +48,7 @@ struct CaptureContext {
     std::vector<std::string> cullers;
     std::vector<std::string> occluders{"none"};
     double wallSeconds = 0.0;
+    double peakRssMib = 0.0;  // of the whole run
     int referenceMismatches = -1;  // -1: no --reference
 };
 

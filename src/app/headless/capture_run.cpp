@@ -1,6 +1,7 @@
 #include "app/headless/capture_run.h"
 
 #include "app/common/atomic_file.h"
+#include "app/common/process_memory.h"
 #include "app/headless/frame_watchdog.h"
 #include "app/headless/frame_writer.h"
 #include "app/headless/image_compare.h"
@@ -213,6 +214,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                         return fail(writer->error());
                     r.writeMs = msSince(t4);
                 }
+                r.rssMib = static_cast<double>(residentBytes()) / (1024.0 * 1024.0);
                 result.records.push_back(r);
             }
         }

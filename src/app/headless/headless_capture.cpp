@@ -1,5 +1,7 @@
 #include "app/headless/headless_capture.h"
 
+#include "app/common/process_memory.h"
+
 #include "app/common/atomic_file.h"
 #include "app/headless/capture_run.h"
 #include "app/cli/command_parser.h"
@@ -118,6 +120,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     const int rc = runCapture(o, scene, views, ctx, result);
     if (rc == 2) return inputError(result.error);
     ctx.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ctx.peakRssMib = static_cast<double>(peakResidentBytes()) / (1024.0 * 1024.0);
     if (!o.reference.empty()) ctx.referenceMismatches = result.referenceMismatches;
 
     if (!o.timings.empty())
