@@ -1,4 +1,5 @@
-# `vfcview bench`: the paper's tables on this machine. No GL.
+# `vfcview bench`: the paper's tables on this machine (culling only, no GL), and --frames-rendered
+# (headless rendered frames per culler x occluder, which needs the capture's GL pieces).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_library(vfc_bench_cmd STATIC
     bench_options.cpp
@@ -7,10 +8,13 @@ add_library(vfc_bench_cmd STATIC
     bench_runner.cpp
     bench_stats.cpp
     cmd_bench.cpp
+    frame_bench_plan.cpp
+    frame_bench_report.cpp
+    frame_bench_runner.cpp
     paper_figures.cpp
     svg_plot.cpp)
 target_include_directories(vfc_bench_cmd PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vfc_bench_cmd PUBLIC vfc_cull vfc_camera vfc_scene_loader vfc_app_common PRIVATE vfc_cli nlohmann_json::nlohmann_json)
+target_link_libraries(vfc_bench_cmd PUBLIC vfc_cull vfc_camera vfc_scene_loader vfc_app_common vfc_headless vfc_gl vfc_occlusion PRIVATE vfc_cli nlohmann_json::nlohmann_json)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 target_compile_definitions(vfc_bench_cmd PRIVATE
     VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

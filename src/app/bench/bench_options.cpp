@@ -2,15 +2,36 @@
 
 #include "app/cli/option_values.h"
 #include "camera/path_generator.h"
+#include "occlusion/occluder_registry.h"
+#include "vfc/cull/registry.h"
 
 namespace vfc {
+namespace {
+
+// Culler specs hold commas of their own ("vfc-aabb:pc,oct"): a piece that names no culler continues
+// the options of the spec before it, so "simd-aabb,vfc-aabb:pc,oct" is two specs.
+std::vector<std::string> splitCullerList(std::string_view text) {
+    std::vector<std::string> specs;
+    for (const std::string& piece : cli::splitList(text)) {
+        const bool continues = !specs.empty() && specs.back().find(':') != std::string::npos &&
+                               piece.find(':') == std::string::npos && !findCuller(piece);
+        if (continues)
+            specs.back() += "," + piece;
+        else
+            specs.push_back(piece);
+    }
+    return specs;
+}
+
+}  // namespace
 
 std::optional<std::string> parseBenchOptions(std::span<const std::string_view> args,
                                              BenchOptions& o) {
-    bool repeatsGiven = false;
+    bool repeatsGiven = false, scenesGiven = false, stagesGiven = false;
     cli::CommandParser p(kBenchUsage);
     p.option("--scenes",
              [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
+                 scenesGiven = true;
                  o.scenes = cli::splitList(v);
                  if (o.scenes.empty() || o.scenes[0].empty())
                      return cli::badValue(option, "at least one scene", v);
@@ -42,9 +63,36 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     p.option("--output", o.output);
     p.flag("--frame-counters", o.frameCounters);
     p.flag("--quick", o.quick);
+    p.flag("--frames-rendered", o.framesRendered);
+    p.option("--cullers", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
+        stagesGiven = true;
+        o.cullers = splitCullerList(v);
+        if (o.cullers.empty()) return cli::badValue(option, "a list of culler specs", v);
+        for (const std::string& spec : o.cullers)
+            if (auto e = cli::cullerSpecError(spec)) return std::string(option) + ": " + *e;
+        return std::nullopt;
+    });
+    p.option("--occlusion", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
+        stagesGiven = true;
+        o.occluders = cli::splitList(v);
+        if (o.occluders.empty()) return cli::badValue(option, "a list of occluder specs", v);
+        for (const std::string& spec : o.occluders)
+            if (auto e = occluderSpecError(spec)) return std::string(option) + ": " + *e;
+        return std::nullopt;
+    });
+    p.option("--paths", o.pathsDir);
     const cli::ParseResult r = p.parse(args);
     o.help = r.help;
     if (r.error) return r.error;
+    if (stagesGiven && !o.framesRendered) return "--cullers and --occlusion need --frames-rendered";
+    if (o.framesRendered) {
+        // Rendering costs about a thousand times culling: fewer frames and rounds by default, and
+        // the city, whose street walk is the case occlusion is for.
+        if (!scenesGiven) o.scenes.push_back("city");
+        if (!o.framesGiven) o.frames = o.quick ? kFrameBenchQuickFrames : kFrameBenchFrames;
+        if (!repeatsGiven) o.repeats = o.quick ? 1 : kFrameBenchRepeats;
+        return std::nullopt;
+    }
     // --quick sets only the defaults: --frames and --repeats win wherever they stand.
     if (o.quick && !o.framesGiven) o.frames = 60;
     if (o.quick && !repeatsGiven) o.repeats = 3;

@@ -27,7 +27,20 @@ struct BenchOptions {
     uint64_t seed = 1;
     bool quick = false;
     bool help = false;
+    // --frames-rendered: headless rendered frames per frustum culler x occluder (frame_bench_runner.h),
+    // along the committed paths in `pathsDir` unless --camera-path gives one.
+    bool framesRendered = false;
+    std::vector<std::string> cullers{"simd-aabb"};
+    std::vector<std::string> occluders{"none", "hiz"};
+    std::string pathsDir = "scenes/paths";
 };
+
+// --frames-rendered's defaults, where they differ from the culling bench's. 40 frames keep the
+// default run (12 built-in paths and the city street, 3 rounds, 1280x720) under ten minutes on
+// the project's 2-core llvmpipe VM, where a city frame without occlusion takes about a second.
+inline constexpr int kFrameBenchFrames = 40;
+inline constexpr int kFrameBenchRepeats = 3;
+inline constexpr int kFrameBenchQuickFrames = 4;
 
 inline constexpr const char* kBenchUsage = R"(Usage: vfcview bench [options]
 Reproduces the paper's Tables 1-9: culls fixed-step camera paths through the built-in scenes with
@@ -48,6 +61,22 @@ results.json and SVG plots.
   --seed K            seed of the generated paths (default 1)
   --output DIR        where the report goes (default out/bench)
   --quick             60 frames (of generated paths), 3 rounds: checks the pipeline, not the speed
+
+Rendered frames (--frames-rendered): headless end-to-end frame time (cull + occlusion + draw +
+glFinish) per frustum culler x occluder, on an OSMesa/EGL context, with the item-id oracle's count
+of truly visible leaves per frame; writes report.md, frames.csv, results.json and SVG plots.
+  --frames-rendered   switch to this mode
+  --cullers LIST      frustum cullers (default simd-aabb)
+  --occlusion LIST    occluders, see --list-occluders (default none,hiz)
+  --scenes LIST       default factory,cell,shopfloor,city: the built-in scenes along their committed
+                      paths (PATHS/SCENE-NAV.csv for each --nav kind), the city along
+                      PATHS/city-street.csv only (whatever --nav says); --camera-path replaces them
+  --paths DIR         where the committed paths are (default scenes/paths)
+  --frames N          frames per path, sampled evenly as a capture samples it (default 40: the
+                      default run stays under ten minutes on a 2-core software-GL machine)
+  --repeats R         interleaved rounds (default 3); --resolution WxH (default 1280x720)
+  --hierarchy H       authored or rebuilt (default rebuilt)
+  --quick             4 frames, 1 round: checks the pipeline, not the speed
 )";
 
 // Parses the arguments after "bench"; returns an error line on bad input.

@@ -111,10 +111,7 @@ std::string targetsSection(const std::vector<BenchCell>& cells) {
 }
 
 std::string markdown(const BenchContext& ctx, const std::vector<BenchCell>& cells) {
-    std::string s = "# vfcview bench: Assarsson & Möller, Tables 1–9, on this machine\n\n";
-    s += "- CPU: " + ctx.cpu + " (" + std::to_string(ctx.cores) + " cores), thread " + ctx.pinning + "\n";
-    s += "- Build: " + ctx.buildType + ", " + ctx.compiler + ", flags `" + ctx.flags + "` (the same for every culler)\n";
-    s += "- Revision: " + ctx.gitRevision + ", run " + ctx.date + (ctx.quick ? ", **--quick** (not a speed run)" : "") + "\n";
+    std::string s = "# vfcview bench: Assarsson & Möller, Tables 1–9, on this machine\n\n" + machineLines(ctx);
     s += "- Paths: " + std::to_string(ctx.frames) + " fixed-step frames, seed " + std::to_string(ctx.seed) +
          "; projection " + ctx.projection + "\n";
     s += "- Method: warm-up and a counting pass, then " + std::to_string(ctx.repeats) +
@@ -248,6 +245,19 @@ std::optional<std::string> writeBenchReport(const std::string& dir, const BenchC
         files.push_back({"speedup_" + scene + ".svg", speedupPlot(scene, sceneCells)});
         files.push_back({"frametime_" + scene + "_" + sceneCells.front()->path + ".svg", frameTimePlot(*sceneCells.front())});
     }
+    return writeReportFiles(dir, files);
+}
+
+std::string machineLines(const BenchContext& ctx) {
+    return "- CPU: " + ctx.cpu + " (" + std::to_string(ctx.cores) + " cores), thread " + ctx.pinning + "\n" +
+           "- Build: " + ctx.buildType + ", " + ctx.compiler + ", flags `" + ctx.flags +
+           "` (the same for every culler)\n" +
+           "- Revision: " + ctx.gitRevision + ", run " + ctx.date +
+           (ctx.quick ? ", **--quick** (not a speed run)" : "") + "\n";
+}
+
+std::optional<std::string> writeReportFiles(const std::string& dir,
+                                            const std::vector<std::pair<std::string, std::string>>& files) {
     if (auto e = prepareOutputFolder(dir + "/report.md")) return e;
     for (const auto& [name, bytes] : files)
         if (auto e = writeFileAtomically(dir + "/" + name, bytes)) return e;

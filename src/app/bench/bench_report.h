@@ -18,6 +18,12 @@ struct BenchContext {
     bool frameCounters = false;  // also write frame_counters.csv
 };
 
+// The report's first lines: CPU, build and revision, as Markdown list items.
+[[nodiscard]] std::string machineLines(const BenchContext& ctx);
+// Writes each (file name, bytes) into `dir` (created if needed). Returns an error line on failure.
+[[nodiscard]] std::optional<std::string> writeReportFiles(
+    const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
+
 // Writes every output into `dir` (created if needed). Returns an error line on failure.
 [[nodiscard]] std::optional<std::string> writeBenchReport(const std::string& dir, const BenchContext& context,
                                                           const std::vector<BenchCell>& cells);

@@ -3,14 +3,11 @@
 #include <algorithm>
 
 namespace vfc {
-namespace {
 
-Spread summarize(const std::vector<double>& v) {
+Spread spreadOf(const std::vector<double>& v) {
     if (v.empty()) return {};
     return Spread{median(v), *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
 }
-
-}  // namespace
 
 Spread speedup(const BenchCell& cell, std::string_view baseline, std::string_view variant) {
     const VariantMeasurement* b = cell.find(baseline);
@@ -19,7 +16,7 @@ Spread speedup(const BenchCell& cell, std::string_view baseline, std::string_vie
     std::vector<double> ratios;
     for (size_t r = 0; r < std::min(b->pathMicros.size(), v->pathMicros.size()); ++r)
         if (v->pathMicros[r] > 0) ratios.push_back(b->pathMicros[r] / v->pathMicros[r]);
-    return summarize(ratios);
+    return spreadOf(ratios);
 }
 
 Spread microsPerFrame(const BenchCell& cell, std::string_view spec) {
@@ -27,7 +24,7 @@ Spread microsPerFrame(const BenchCell& cell, std::string_view spec) {
     if (!v || cell.frames == 0) return {};
     std::vector<double> perFrame;
     for (double t : v->pathMicros) perFrame.push_back(t / cell.frames);
-    return summarize(perFrame);
+    return spreadOf(perFrame);
 }
 
 }  // namespace vfc

@@ -3,11 +3,16 @@
 #include "app/bench/bench_plan.h"
 #include "app/bench/bench_report.h"
 #include "app/bench/bench_runner.h"
+#include "app/bench/frame_bench_plan.h"
+#include "app/bench/frame_bench_report.h"
+#include "app/bench/frame_bench_runner.h"
 #include "app/cli/command_parser.h"
+#include "app/common/scene_source.h"
 #include "camera/default_viewpoint.h"
 #include "camera/path_generator.h"
 #include "camera/path_io.h"
 #include "camera/path_sampling.h"
+#include "gl/gl_loader.h"
 #include "scene/loader/scene_loader.h"
 
 #include <chrono>
@@ -68,19 +73,8 @@ Projection captureProjection(const Scene& scene, HierarchyKind kind, double aspe
     return Projection::perspective(vp.fovY, aspect, vp.nearDist, vp.farDist);
 }
 
-}  // namespace
-
-int runBench(std::span<const std::string_view> args) {
-    BenchOptions o;
-    const auto error = parseBenchOptions(args, o);
-    if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
-    CameraPath givenPath;
-    if (!o.cameraPath.empty()) {
-        if (auto e = readCameraPath(o.cameraPath, givenPath)) return fail(*e);
-        // As a headless capture samples it: evenly spaced in time, one frame per keyframe unless
-        // --frames says how many.
-        givenPath = samplePath(givenPath, o.framesGiven ? o.frames : static_cast<int>(givenPath.keys.size()));
-    }
+// The machine, build and run facts every report starts with.
+BenchContext machineContext(const BenchOptions& o) {
     BenchContext ctx;
     ctx.cpu = cpuModel();
     ctx.cores = static_cast<int>(std::thread::hardware_concurrency());
@@ -89,11 +83,76 @@ int runBench(std::span<const std::string_view> args) {
     ctx.flags = VFC_CXX_FLAGS;
     ctx.gitRevision = VFC_GIT_REVISION;
     ctx.date = now();
+    ctx.frames = o.frames;
+    ctx.repeats = o.repeats;
+    ctx.quick = o.quick;
+    return ctx;
+}
+
+// --frames-rendered: every scene and path rendered with every culler x occluder (frame_bench_*.h).
+int runFramesRendered(const BenchOptions& o) {
+    const auto start = std::chrono::steady_clock::now();
+    FrameBenchContext ctx;
+    ctx.machine = machineContext(o);
+    // Not pinned: the software rasterizer's threads would inherit the one CPU.
+    ctx.machine.pinning = "not pinned (the GL renders on threads of its own)";
+    ctx.width = o.width;
+    ctx.height = o.height;
+    ctx.hierarchy = o.hierarchy == HierarchyKind::Rebuilt ? "rebuilt" : "authored";
+    // Every path is checked before the first (slow) frame.
+    std::vector<std::vector<FrameBenchPath>> paths(o.scenes.size());
+    for (size_t i = 0; i < o.scenes.size(); ++i)
+        if (auto e = frameBenchPaths(o, o.scenes[i], paths[i])) return fail(*e);
+    std::string error;
+    FrameBench bench;
+    if (!bench.init(error)) return fail(error);
+    const GlInfo info = currentGlInfo();
+    ctx.glRenderer = info.renderer;
+    ctx.glVersion = info.version;
+    ctx.backend = std::string(bench.context().backendName());
+    std::vector<FrameBenchCell> cells;
+    for (size_t i = 0; i < o.scenes.size(); ++i) {
+        Scene scene;
+        std::vector<std::string> warnings;
+        if (auto e = loadCliScene(o.scenes[i], scene, warnings)) return fail(*e);
+        for (const FrameBenchPath& path : paths[i]) {
+            std::vector<CaptureView> views;
+            if (auto e = frameBenchViews(o, scene, path.file, views)) return fail(*e);
+            FrameBenchCell cell{displayName(o.scenes[i]), path.name, o.cullers, o.occluders, {}, {}};
+            const std::string label = cell.scene + "/" + cell.path;
+            auto progress = [&](const std::string& line) {
+                const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                std::fprintf(stderr, "%s: %s: %s (%.0f s so far)\n", kCommand.c_str(), label.c_str(), line.c_str(), s);
+            };
+            if (!bench.measure(scene, o.hierarchy, views, o.width, o.height, o.repeats, cell, progress, error))
+                return fail(label + ": " + error);
+            cells.push_back(std::move(cell));
+        }
+    }
+    ctx.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (auto e = writeFrameBenchReport(o.output, ctx, cells)) return fail(*e);
+    std::printf("%s: wrote %s/report.md, frames.csv, results.json and plots\n", kCommand.c_str(), o.output.c_str());
+    return 0;
+}
+
+}  // namespace
+
+int runBench(std::span<const std::string_view> args) {
+    BenchOptions o;
+    const auto error = parseBenchOptions(args, o);
+    if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
+    if (o.framesRendered) return runFramesRendered(o);
+    CameraPath givenPath;
+    if (!o.cameraPath.empty()) {
+        if (auto e = readCameraPath(o.cameraPath, givenPath)) return fail(*e);
+        // As a headless capture samples it: evenly spaced in time, one frame per keyframe unless
+        // --frames says how many.
+        givenPath = samplePath(givenPath, o.framesGiven ? o.frames : static_cast<int>(givenPath.keys.size()));
+    }
+    BenchContext ctx = machineContext(o);
     ctx.pinning = pinCurrentThread();
     ctx.frames = o.cameraPath.empty() ? o.frames : static_cast<int>(givenPath.keys.size());
-    ctx.repeats = o.repeats;
     ctx.seed = o.seed;
-    ctx.quick = o.quick;
     ctx.projection = o.cameraPath.empty() ? "60° vertical fov, 16:9, near 0.1, far 2 × scene diagonal (≥ 100)"
                                           : "the capture's: the scene's default view's fov and near/far, aspect " +
                                                 std::to_string(o.width) + "x" + std::to_string(o.height);

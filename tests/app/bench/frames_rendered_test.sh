@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# `vfcview bench --frames-rendered --quick` end to end on a tiny viewport: the files complete, one
+# row per frame and combination, and the counts an exact occluder must keep on every frame.
+set -euo pipefail
+vfcview=$1
+paths=$2
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+"$vfcview" bench --frames-rendered --quick --scenes factory --nav general --resolution 160x90 --paths "$paths" \
+    --output "$out/frames"
+/usr/bin/python3 - "$out/frames" <<'PY'
+import csv, json, sys, pathlib
+d = pathlib.Path(sys.argv[1])
+report = (d / "report.md").read_text()
+assert "## factory, general" in report and "## Targets" in report, report
+assert "`simd-aabb + none`" in report and "`simd-aabb + hiz`" in report, report
+rows = list(csv.DictReader(open(d / "frames.csv")))
+frames = 4  # --quick
+combos = ("none", "hiz")
+assert len(rows) == frames * len(combos), f"expected {frames} frames x {len(combos)} combinations, got {len(rows)}"
+for r in rows:
+    assert r["scene"] == "factory" and r["path"] == "general" and r["round"] == "0" and r["culler"] == "simd-aabb", r
+    assert float(r["frame_ms"]) > 0 and int(r["draw_calls"]) > 0, r
+by = {(r["occlusion"], int(r["frame"])): r for r in rows}
+assert sorted(by) == sorted((o, f) for o in combos for f in range(frames)), sorted(by)
+for f in range(frames):
+    none, hiz = by[("none", f)], by[("hiz", f)]
+    truly = int(none["truly_visible"])
+    assert truly == int(hiz["truly_visible"]) and truly > 0, (f, truly, hiz["truly_visible"])
+    # Without occlusion the frame draws exactly what the frustum culler keeps.
+    assert int(none["leaves_drawn"]) == int(none["visible_leaves"]), (f, none["leaves_drawn"], none["visible_leaves"])
+    assert int(none["occ_leaves_removed"]) == 0, f
+    # An exact occluder removes only hidden leaves: never more than none draws, never fewer than own pixels.
+    assert truly <= int(hiz["leaves_drawn"]) <= int(none["leaves_drawn"]), \
+        (f, truly, hiz["leaves_drawn"], none["leaves_drawn"])
+    assert int(hiz["leaves_drawn"]) == int(hiz["visible_leaves"]) - int(hiz["occ_leaves_removed"]), f
+j = json.load(open(d / "results.json"))
+assert j["context"]["quick"] is True and j["context"]["frames"] == frames and j["context"]["repeats"] == 1
+assert j["context"]["resolution"] == {"width": 160, "height": 90}, j["context"]
+[cell] = j["cells"]
+assert len(cell["truly_visible"]) == frames and [c["occluder"] for c in cell["combinations"]] == list(combos)
+for c in cell["combinations"]:
+    assert len(c["frame_ms_per_round"]) == 1 and len(c["frame_ms_per_frame"]) == frames, c["occluder"]
+    assert c["frame_ms"]["min"] <= c["frame_ms"]["median"] <= c["frame_ms"]["max"], c
+    assert c["efficiency"] >= 1.0, c  # drawn >= truly visible on every frame, so on average too
+none = cell["combinations"][0]
+assert abs(none["speedup_vs_none"]["median"] - 1.0) < 1e-12, none
+svg = d / "frametime_factory_general.svg"
+assert svg.read_text().startswith("<svg") and "simd-aabb + hiz" in svg.read_text(), svg
+print("bench --frames-rendered --quick complete:", len(rows), "rows")
+PY
