@@ -17,3 +17,6 @@ vfc_expect_cli(frames_rendered_unknown_scene RC 2
 vfc_expect_cli(stages_without_frames_rendered RC 2
                STDERR "^vfcview bench: --cullers and --occlusion need --frames-rendered"
                ARGS bench --occlusion hiz)
+# Culler specs hold commas: "vfc-aabb:pc,zz" is one spec (with a bad option), not a culler 'zz'.
+vfc_expect_cli(frames_rendered_culler_options RC 2 STDERR "^vfcview bench: --cullers: culler 'vfc-aabb': .*'zz'"
+               ARGS bench --frames-rendered --cullers simd-aabb,vfc-aabb:pc,zz)
