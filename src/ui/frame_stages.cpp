@@ -5,8 +5,8 @@
 namespace vfc {
 
 std::array<double, kFrameStageCount> stageSplit(const FrameTimes& t) {
-    const double measured = t.cullMs + t.submitMs + t.uiMs + t.swapMs;
-    return {t.cullMs, t.submitMs, t.uiMs, t.swapMs, std::max(0.0, t.frameMs - measured)};
+    const double measured = t.cullMs + t.occlusionMs + t.submitMs + t.uiMs + t.swapMs;
+    return {t.cullMs, t.occlusionMs, t.submitMs, t.uiMs, t.swapMs, std::max(0.0, t.frameMs - measured)};
 }
 
 void FrameStageHistories::push(const FrameTimes& t) {

@@ -13,12 +13,13 @@
 namespace vfc {
 
 // Bottom of the stack first.
-inline constexpr size_t kFrameStageCount = 5;
-inline constexpr const char* kFrameStageNames[kFrameStageCount] = {"cull", "submit", "ui", "swap", "other"};
+inline constexpr size_t kFrameStageCount = 6;
+inline constexpr const char* kFrameStageNames[kFrameStageCount] = {"cull", "occlusion", "submit", "ui", "swap", "other"};
 
 struct FrameTimes {
     double frameMs = 0.0;
-    double cullMs = 0.0;    // both cullers, when comparing
+    double cullMs = 0.0;       // both cullers, when comparing
+    double occlusionMs = 0.0;  // the occlusion stage (its depth pass and read-back included)
     double submitMs = 0.0;  // issuing the scene's draw calls
     double uiMs = 0.0;      // building and drawing the panels
     double swapMs = 0.0;    // swapBuffers: waiting for the frame to be presented

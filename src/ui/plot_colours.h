@@ -13,6 +13,8 @@ inline constexpr uint32_t kFrameRgb = 0xffd200;    // frame time, also the total
 inline constexpr uint32_t kCullRgb = 0x46c8ff;     // the culler's time
 inline constexpr uint32_t kCompareRgb = 0xff6ec8;  // the second culler's time
 inline constexpr uint32_t kGpuRgb = 0xff6ec8;      // GPU time, a line over the stacked CPU stages
-inline constexpr uint32_t kStageRgb[kFrameStageCount] = {kCullRgb, 0x5ac85a, 0xaa78e6, 0xf08c32, 0x828282};
+inline constexpr uint32_t kOcclusionRgb = 0x3c64dc;  // the occlusion stage's time
+inline constexpr uint32_t kStageRgb[kFrameStageCount] = {kCullRgb, kOcclusionRgb, 0x5ac85a, 0xaa78e6, 0xf08c32,
+                                                         0x828282};
 
 }  // namespace vfc

@@ -305,7 +305,7 @@ int runViewer(const ViewerOptions& o) {
             const double frameMs = (glfwGetTime() - now) * 1000.0;
             const std::optional<double> gpuMs = renderer.gpuMs(false);
             session.recordFrameTimes(frameMs, counters.submitMs, gpuMs, counters.drawCalls, counters.triangles);
-            session.recordStageTimes({frameMs, cullMs, counters.submitMs, uiMs, swapMs, gpuMs});
+            session.recordStageTimes({frameMs, cullMs, 0.0, counters.submitMs, uiMs, swapMs, gpuMs});
             if (!o.timings.empty()) {
                 log.add(FrameLogRow{frame, session.cullerSpec(), session.cullPose(), session.stats(), frameMs,
                                     counters.submitMs, counters.drawCalls, counters.triangles});
