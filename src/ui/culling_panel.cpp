@@ -85,6 +85,15 @@ void drawCullingPanel(const UiModel& m, CommandQueue& out) {
     ImGui::PushTextWrapPos(0.0f);  // a long spec wraps instead of running under the edge
     ImGui::TextDisabled("spec: %s", m.cullerSpec.c_str());
     ImGui::PopTextWrapPos();
+
+    // The second stage: what the occluder removes of the culler's leaves (never a pixel).
+    if (ImGui::BeginCombo("occlusion", m.occlusionSpec.c_str())) {
+        for (const OccluderChoice& c : m.occluders) {
+            if (ImGui::Selectable(c.spec.c_str(), c.spec == m.occlusionSpec)) out.push_back(cmd::Occlusion{c.spec});
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.description.c_str());
+        }
+        ImGui::EndCombo();
+    }
     ImGui::PopID();
 }
 

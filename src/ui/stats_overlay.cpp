@@ -18,7 +18,8 @@ void drawStatsOverlay(const UiModel& m) {
         const double mean = m.frameHistory ? m.frameHistory->mean() : m.frameMs;
         ImGui::Text("%.2f ms  (%.1f fps, mean %.2f ms)", m.frameMs, mean > 0 ? 1000.0 / mean : 0.0, mean);
         if (m.overlay == OverlayMode::Timings) {
-            ImGui::Text("cull %.1f us   submit %.2f ms", m.stats.cullMicros, m.submitMs);
+            ImGui::Text("cull %.1f us   occlusion %.2f ms   submit %.2f ms", m.stats.cullMicros, m.occlusion.cpuMs,
+                        m.submitMs);
             if (m.gpuTimerAvailable && m.gpuMs)
                 ImGui::Text("gpu %.2f ms", *m.gpuMs);
             else
@@ -26,7 +27,8 @@ void drawStatsOverlay(const UiModel& m) {
             if (m.frameHistory) ImGui::Text("p95 frame %.2f ms", m.frameHistory->p95());
         }
         if (m.overlay == OverlayMode::Counts) {
-            ImGui::Text("leaves %llu  triangles %llu", static_cast<unsigned long long>(m.stats.visibleLeaves),
+            ImGui::Text("leaves %llu (drawn %llu)  triangles %llu", static_cast<unsigned long long>(m.stats.visibleLeaves),
+                        static_cast<unsigned long long>(m.leavesDrawn),
                         static_cast<unsigned long long>(m.stats.visibleTriangles));
             ImGui::Text("draw calls %llu  nodes visited %llu", static_cast<unsigned long long>(m.drawCalls),
                         static_cast<unsigned long long>(m.stats.nodesVisited));

@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cinttypes>
+#include <string>
+#include <string_view>
 
 namespace vfc {
 namespace {
@@ -19,6 +21,38 @@ void row(const char* name, uint64_t v) {
     ImGui::TextUnformatted(name);
     ImGui::TableNextColumn();
     ImGui::Text("%" PRIu64, v);
+}
+
+void msRow(const char* name, double ms) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(name);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.3f", ms);
+}
+
+// A --timings column's name as a row label: "occ_nodes_tested" is "nodes tested" (one name per
+// counter everywhere, and no second list to keep in step with occlusion_stats.h).
+std::string occlusionLabel(std::string_view column) {
+    std::string label(column.substr(column.find('_') + 1));
+    for (char& c : label)
+        if (c == '_') c = ' ';
+    return label;
+}
+
+// The occlusion stage's counters and times of this frame (occlusion_stats.h), when one runs.
+void drawOcclusionTable(const UiModel& m) {
+    const OcclusionStats& o = m.occlusion;
+    if (m.occlusionSpec == "none") {
+        // Its counters are all zero: one line instead of a table of them.
+        ImGui::TextDisabled("occlusion: none (O or the Culling panel turns it on)");
+        return;
+    }
+    ImGui::Text("occlusion: %s", m.occlusionSpec.c_str());
+    if (!ImGui::BeginTable("occlusion", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) return;
+    for (const OcclusionCounterColumn& c : kOcclusionCounterColumns) row(occlusionLabel(c.name).c_str(), o.*c.field);
+    for (const OcclusionTimeColumn& c : kOcclusionTimeColumns) msRow(occlusionLabel(c.name).c_str(), o.*c.field);
+    ImGui::EndTable();
 }
 
 // Where the frame goes: the CPU stages stacked (they add up to the frame time), GPU time as a
@@ -64,6 +98,7 @@ void drawStatsPanel(const UiModel& m, CommandQueue&) {
     if (ImGui::BeginTable("counters", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
         row("visible leaves", s.visibleLeaves);
         row("visible triangles", s.visibleTriangles);
+        row("leaves drawn", m.leavesDrawn);
         row("draw calls", m.drawCalls);
         row("triangles drawn", m.trianglesDrawn);
         row("nodes visited", s.nodesVisited);
@@ -78,6 +113,7 @@ void drawStatsPanel(const UiModel& m, CommandQueue&) {
         row("exact tests", s.exactTests);
         ImGui::EndTable();
     }
+    drawOcclusionTable(m);
 }
 
 }  // namespace vfc

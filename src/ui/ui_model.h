@@ -3,6 +3,7 @@
 // frame. Panels read this and emit ViewerCommands; they never change the viewer directly and make
 // no GL calls.
 
+#include "occlusion/occlusion_stats.h"
 #include "vfc/cull/culler.h"
 #include "vfc/math/camera_pose.h"
 #include "vfc/scene/scene.h"
@@ -23,6 +24,12 @@ struct KeyBindingInfo {
     std::string description;
 };
 
+// An entry of the Culling panel's occlusion list: a spec and its registry description. The viewer
+// fills them, so the panels need not link the occluders (which draw).
+struct OccluderChoice {
+    std::string spec, description;
+};
+
 struct SceneInfo {
     std::string name, source;
     size_t drawItems = 0, materials = 0, textures = 0, vertices = 0;
@@ -39,7 +46,12 @@ struct UiModel {
     uint32_t options = 0, allowedOptions = 0;
     HierarchyKind hierarchy = HierarchyKind::Authored;
     CullStats stats;
-    uint64_t drawCalls = 0, trianglesDrawn = 0;
+    // The occlusion stage behind the culler, this frame's counters and times, and every spec.
+    std::string occlusionSpec;
+    OcclusionStats occlusion;
+    std::vector<OccluderChoice> occluders;
+    // What the renderer drew: the occlusion stage's output (the culler's, with occlusion none).
+    uint64_t leavesDrawn = 0, drawCalls = 0, trianglesDrawn = 0;
     double frameMs = 0.0, submitMs = 0.0;
     std::optional<double> gpuMs;
     bool gpuTimerAvailable = false;

@@ -16,5 +16,5 @@ add_library(vfc_viewer STATIC
 target_include_directories(vfc_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(glfw3 3.3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)  # scene_load_job.cpp loads on a background thread
-target_link_libraries(vfc_viewer PUBLIC vfc_ui vfc_headless vfc_gl vfc_camera vfc_cull vfc_app_common PRIVATE vfc_cli vfc_imgui glfw)
+target_link_libraries(vfc_viewer PUBLIC vfc_ui vfc_headless vfc_occlusion vfc_gl vfc_camera vfc_cull vfc_app_common PRIVATE vfc_cli vfc_imgui glfw)
 target_link_libraries(vfc_viewer PRIVATE Threads::Threads)

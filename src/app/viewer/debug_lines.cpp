@@ -16,6 +16,15 @@ void appendBoxEdges(const glm::vec3 (&c)[8], const glm::vec4& color, std::vector
             }
 }
 
+// A node's box; nothing for an empty or non-finite one.
+void appendAabbEdges(const Aabb& b, const glm::vec4& color, std::vector<LineVertex>& out) {
+    if (b.empty() || !isFinite(b)) return;
+    glm::vec3 c[8];
+    for (int k = 0; k < 8; ++k)
+        c[k] = glm::vec3(k & 1 ? b.max.x : b.min.x, k & 2 ? b.max.y : b.min.y, k & 4 ? b.max.z : b.min.z);
+    appendBoxEdges(c, color, out);
+}
+
 }  // namespace
 
 void appendVerdictBoxes(const CullHierarchy& h, const std::vector<uint8_t>& verdicts, uint16_t maxDepth,
@@ -26,15 +35,19 @@ void appendVerdictBoxes(const CullHierarchy& h, const std::vector<uint8_t>& verd
     for (uint32_t i = 0; i < n; ++i) {
         const uint8_t v = verdicts[i];
         if (v > static_cast<uint8_t>(Classification::Intersecting) || h.depth[i] > maxDepth) continue;
-        const Aabb& b = h.aabb[i];
-        if (b.empty() || !isFinite(b)) continue;
-        glm::vec3 c[8];
-        for (int k = 0; k < 8; ++k)
-            c[k] = glm::vec3(k & 1 ? b.max.x : b.min.x, k & 2 ? b.max.y : b.min.y, k & 4 ? b.max.z : b.min.z);
         const auto cls = static_cast<Classification>(v);
-        appendBoxEdges(c, cls == Classification::Outside ? outside : cls == Classification::Inside ? inside : intersecting,
-                       out);
+        appendAabbEdges(h.aabb[i],
+                        cls == Classification::Outside ? outside : cls == Classification::Inside ? inside : intersecting,
+                        out);
     }
+}
+
+void appendOccludedLeafBoxes(const CullHierarchy& h, const VisibleSet& frustumVisible, const VisibleSet& drawn,
+                             std::vector<LineVertex>& out) {
+    const glm::vec4 occluded(0.25f, 0.45f, 1.0f, 1.0f);
+    for (const LeafRange& r : frustumVisible.ranges())
+        for (uint32_t leaf = r.begin; leaf < r.end && leaf < h.leafCount(); ++leaf)
+            if (!drawn.contains(leaf)) appendAabbEdges(h.aabb[h.leafNode[leaf]], occluded, out);
 }
 
 void appendFrustumLines(const Frustum& f, const glm::vec4& color, std::vector<LineVertex>& out) {

@@ -1,8 +1,10 @@
 #pragma once
 // `--timings FILE.csv`: one row per rendered frame, written when the viewer exits. The columns
-// that the headless capture's --timings also has carry the same names and formats (pose, times,
-// every culling counter), so the two files can be compared for the same poses and culler.
+// that the headless capture's --timings also has carry the same names and formats (occlusion
+// stage, pose, times, every culling and occlusion column), so the two files can be compared for
+// the same poses, culler and occluder.
 
+#include "occlusion/occlusion_stats.h"
 #include "vfc/cull/culler.h"
 #include "vfc/math/camera_pose.h"
 
@@ -14,8 +16,10 @@ namespace vfc {
 struct FrameLogRow {
     int frame = 0;
     std::string culler;
+    std::string occlusion;  // the occluder's spec
     CameraPose pose;  // the culling camera's
     CullStats stats;
+    OcclusionStats occlusionStats;
     double frameMs = 0.0, submitMs = 0.0;
     uint64_t drawCalls = 0, triangles = 0;
 };

@@ -25,6 +25,7 @@ std::vector<KeyBinding> makeBindings() {
         {"F3", GLFW_KEY_F3, false, "bounding volumes coloured by result", cmd::Flag{ViewFlag::Bounds, std::nullopt}},
         {"F4", GLFW_KEY_F4, false, "freeze the culling camera, fly an observer", cmd::Flag{ViewFlag::Freeze, std::nullopt}},
         {"F5", GLFW_KEY_F5, false, "draw the frozen frustum", cmd::Flag{ViewFlag::Frustum, std::nullopt}},
+        {"O", GLFW_KEY_O, false, "next occlusion stage (none, hiz, hiz:cpu, ...)", cmd::Occlusion{}},
         {"C", GLFW_KEY_C, false, "frozen: cut away what is above the culling camera's eye",
          cmd::Flag{ViewFlag::Cutaway, std::nullopt}},
         {"R", GLFW_KEY_R, false, "record a camera path (again: stop)", cmd::Flag{ViewFlag::Record, std::nullopt}},

@@ -240,8 +240,14 @@ int runViewer(const ViewerOptions& o) {
             session.update(input.poll(dt, io.WantCaptureMouse, io.WantCaptureKeyboard), now);
             const SceneViewport view = session.sceneViewport(fbw, fbh);
             const double cullStart = glfwGetTime();
-            if (!session.cull(view.aspect(), error)) session.setStatus(error);
+            const bool culled = session.cull(view.aspect(), error);
+            if (!culled) session.setStatus(error);
             const double cullMs = (glfwGetTime() - cullStart) * 1000.0;
+            // Before the frame's own framebuffer state is set: the occluder draws into its own
+            // buffers (and restores what it changes). A failure draws the culled set.
+            const double occlusionStart = glfwGetTime();
+            if (culled && !session.occlude(renderer.gpu(), view.width, view.height, error)) session.setStatus(error);
+            const double occlusionMs = (glfwGetTime() - occlusionStart) * 1000.0;
 
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             // The clear still covers the whole window: the side bar's columns show the clear colour.
@@ -249,10 +255,13 @@ int runViewer(const ViewerOptions& o) {
             DrawCounters counters;
             const CameraPose pose = session.viewPose();
             renderer.setClipPlane(session.cutawayPlane());
-            renderer.draw(session.hierarchy(), session.visible(), pose, session.viewProjection(), counters);
+            renderer.draw(session.hierarchy(), session.drawn(), pose, session.viewProjection(), counters);
             lineVertices.clear();
-            if (session.showBounds())
+            if (session.showBounds()) {
                 appendVerdictBoxes(session.hierarchy().bvh, session.verdicts(), 64, lineVertices);
+                // After the verdicts, so an occluded leaf's box shows the stage that removed it.
+                appendOccludedLeafBoxes(session.hierarchy().bvh, session.visible(), session.drawn(), lineVertices);
+            }
             if (session.showFrustum()) appendFrustumLines(session.cullFrustum(), glm::vec4(1, 1, 1, 1), lineVertices);
             lines.draw(lineVertices, glm::mat4(session.viewProjection().matrix() * pose.viewMatrix()));
 
@@ -305,14 +314,16 @@ int runViewer(const ViewerOptions& o) {
             const double frameMs = (glfwGetTime() - now) * 1000.0;
             const std::optional<double> gpuMs = renderer.gpuMs(false);
             session.recordFrameTimes(frameMs, counters.submitMs, gpuMs, counters.drawCalls, counters.triangles);
-            session.recordStageTimes({frameMs, cullMs, 0.0, counters.submitMs, uiMs, swapMs, gpuMs});
+            session.recordStageTimes({frameMs, cullMs, occlusionMs, counters.submitMs, uiMs, swapMs, gpuMs});
             if (!o.timings.empty()) {
-                log.add(FrameLogRow{frame, session.cullerSpec(), session.cullPose(), session.stats(), frameMs,
-                                    counters.submitMs, counters.drawCalls, counters.triangles});
-                // The compared culler's row, like a headless capture's row per culler (it draws nothing).
+                log.add(FrameLogRow{frame, session.cullerSpec(), session.occluderSpec(), session.cullPose(),
+                                    session.stats(), session.occlusionStats(), frameMs, counters.submitMs,
+                                    counters.drawCalls, counters.triangles});
+                // The compared culler's row, like a headless capture's row per culler (it draws
+                // nothing, and no occlusion stage runs behind it).
                 if (!session.compareSpec().empty())
-                    log.add(FrameLogRow{frame, session.compareSpec(), session.cullPose(), session.compareStats(),
-                                        frameMs, 0.0, 0, 0});
+                    log.add(FrameLogRow{frame, session.compareSpec(), "none", session.cullPose(),
+                                        session.compareStats(), OcclusionStats{}, frameMs, 0.0, 0, 0});
             }
             ++frame;
         }

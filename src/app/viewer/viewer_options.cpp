@@ -1,16 +1,19 @@
 #include "app/viewer/viewer_options.h"
 
 #include "app/cli/option_values.h"
+#include "occlusion/occluder_registry.h"
 
 namespace vfc {
 
 std::string_view viewerUsage() {
     return R"(Interactive viewer (needs a display; F1 in the window lists the keys):
-  vfcview [SCENE] [--culler NAME[:OPTIONS]] [--hierarchy authored|rebuilt] [--resolution WxH]
-          [--camera-path FILE [--step-path]] [--frames N [--screenshot FILE.png]] [--script FILE]
-          [--timings FILE.csv] [--no-vsync] [--hidden]
+  vfcview [SCENE] [--culler NAME[:OPTIONS]] [--occlusion NAME[:OPTION]] [--hierarchy authored|rebuilt]
+          [--resolution WxH] [--camera-path FILE [--step-path]] [--frames N [--screenshot FILE.png]]
+          [--script FILE] [--timings FILE.csv] [--no-vsync] [--hidden]
   --culler       the culler at start (default vfc-aabb:pc,mask,np); 1-9 and the Culling panel
                  switch it live
+  --occlusion    the occlusion stage behind the culler (--list-occluders; default none); O and
+                 the Culling panel switch it live
   --resolution   window size (default 1280x720)
   --camera-path  a CSV or OSG .path camera path, played (looping) from the start
   --step-path    play it one keyframe per frame instead of in real time: the poses (and culling
@@ -20,8 +23,9 @@ std::string_view viewerUsage() {
   --script       run a command script, one command per line (docs/viewer.md, Script commands);
                  the viewer exits at its end. An error names the line (exit 2). `open FILE`
                  loads another scene as dropping it on the window or the Scene panel does.
-  --timings      CSV, one row per frame: culler, culling pose, cull us, frame and submit ms,
-                 draw calls, and every culling counter (the headless --timings column names)
+  --timings      CSV, one row per frame: culler, occlusion, culling pose, cull us, frame and
+                 submit ms, draw calls, every culling and occlusion counter and the occlusion
+                 times (the headless --timings column names)
   --no-vsync     do not wait for the display's refresh (V toggles it)
   --hidden       do not show the window (rendering and screenshots still work)
 )";
@@ -36,6 +40,11 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
     p.flag("--step-path", o.stepPath);
     p.flag("--hidden", o.hidden);
     p.option("--culler", cli::cullerSpec(o.culler));
+    p.option("--occlusion", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
+        if (auto e = occluderSpecError(v)) return e;
+        o.occlusion = v;
+        return std::nullopt;
+    });
     p.option("--hierarchy", cli::hierarchyKind(o.hierarchy));
     p.option("--resolution", cli::resolution(o.width, o.height));
     p.option("--frames", cli::wholeNumber(o.frames, 1));

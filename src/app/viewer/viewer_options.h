@@ -18,6 +18,7 @@ inline constexpr std::string_view kDefaultViewerCuller = "vfc-aabb:pc,mask,np";
 struct ViewerOptions {
     std::string scene;  // empty: the built-in default
     std::string culler{kDefaultViewerCuller};
+    std::string occlusion = "none";  // the occlusion stage behind the culler (occluder_registry.h)
     HierarchyKind hierarchy = HierarchyKind::Authored;
     int width = 1280, height = 720;
     std::optional<int> frames;  // exit after this many frames

@@ -2,6 +2,7 @@
 
 #include "app/headless/headless_options.h"
 #include "app/viewer/key_map.h"
+#include "occlusion/occluder_registry.h"
 #include "vfc/cull/registry.h"
 #include "vfc/cull/vfc_options.h"
 
@@ -93,6 +94,10 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
         std::string error;
         if (w[1] != "off" && !createCuller(w[1], error)) return error;
         step.command = cmd::Compare{w[1] == "off" ? "" : std::string(w[1])};
+    } else if (name == "occlusion") {
+        if (n != 1) return usage("occlusion NAME[:OPTION]");
+        if (auto e = occluderSpecError(w[1])) return e;
+        step.command = cmd::Occlusion{std::string(w[1])};
     } else if (name == "camera") {
         if (!numbers(5, v)) return usage("camera PX PY PZ YAW PITCH (degrees)");
         step.command = cmd::Pose{{v[0], v[1], v[2]}, v[3], v[4]};

@@ -8,9 +8,11 @@
 #include "camera/orientation.h"
 #include "camera/path_io.h"
 #include "camera/path_sampling.h"
+#include "occlusion/occluder_registry.h"
 #include "vfc/cull/registry.h"
 #include "vfc/cull/vfc_options.h"
 
+#include <algorithm>
 #include <numbers>
 
 namespace vfc {
@@ -35,6 +37,15 @@ SceneInfo::Tree treeInfo(const SceneHierarchy& h) {
     return {h.bvh.nodeCount(), h.bvh.leafCount(), h.bvh.maxDepth};
 }
 
+// Every occluder spec with the description of its name, for the Culling panel's list.
+std::vector<OccluderChoice> occluderChoices() {
+    std::vector<OccluderChoice> out;
+    for (const std::string& spec : allOccluderSpecs())
+        for (const OccluderInfo& i : occluderInfos())
+            if (spec.substr(0, spec.find(':')) == i.name) out.push_back({spec, i.description});
+    return out;
+}
+
 }  // namespace
 
 bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std::string& error) {
@@ -42,6 +53,7 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std
     hierarchyKind_ = o.hierarchy;
     vsync_ = o.vsync;
     bindings_ = keyBindingHelp();
+    occluderChoices_ = occluderChoices();
     goToDefaultView(aspect);
     if (!o.cameraPath.empty()) {
         CameraPath path;
@@ -55,6 +67,10 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std
         player_.emplace(std::move(path), true, o.stepPath ? PlayClock::KeyframePerFrame : PlayClock::RealTime);
     }
     if (auto e = setCuller(o.culler)) {
+        error = *e;
+        return false;
+    }
+    if (auto e = setOccluder(o.occlusion)) {
         error = *e;
         return false;
     }
@@ -109,9 +125,27 @@ std::optional<std::string> ViewerSession::setCompare(const std::string& spec) {
     return std::nullopt;
 }
 
+std::optional<std::string> ViewerSession::setOccluder(const std::string& spec) {
+    std::string next = spec;
+    if (next.empty()) {
+        const auto specs = allOccluderSpecs();
+        const auto at = std::find(specs.begin(), specs.end(), occluder_ ? occluder_->spec() : "");
+        next = at == specs.end() || at + 1 == specs.end() ? specs.front() : *(at + 1);
+    }
+    std::string error;
+    auto o = createOccluder(next, error);
+    if (!o) return error;
+    occluder_ = std::move(o);
+    occluderReady_ = false;
+    initError_.reset();
+    return std::nullopt;
+}
+
 void ViewerSession::rebind() {
     if (auto e = setCuller(formatCullerSpec(cullerName_, options_))) status_ = *e;
     if (compare_) (void)setCompare(compareSpec_);
+    // Last frame's leaves belong to the other hierarchy (or scene): judge the next frame afresh.
+    occluder_->invalidate();
 }
 
 Scene ViewerSession::replaceScene(Scene scene, double aspect) {
@@ -121,9 +155,13 @@ Scene ViewerSession::replaceScene(Scene scene, double aspect) {
     playedPose_.reset();
     recorder_ = PathRecorder{};
     recording_ = frozen_ = false;
-    visible_ = compareVisible_ = VisibleSet{};
+    visible_ = compareVisible_ = drawn_ = VisibleSet{};
     verdicts_.clear();
     stats_ = compareStats_ = CullStats{};
+    occlusionStats_ = OcclusionStats{};
+    // The occluder holds the old scene's buffers: initialized again with the new scene's.
+    occluderReady_ = false;
+    initError_.reset();
     frameHistory_.clear();
     stageHistory_.clear();
     rebind();
@@ -204,6 +242,7 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
                 return std::nullopt;
             },
             [&](const cmd::Compare& c) { return setCompare(c.spec); },
+            [&](const cmd::Occlusion& c) { return setOccluder(c.spec); },
             [&](const cmd::Pose& c) -> std::optional<std::string> {
                 applyPose(c.position, c.yawDeg * kRad, c.pitchDeg * kRad);
                 return std::nullopt;
@@ -355,6 +394,24 @@ bool ViewerSession::cull(double aspect, std::string& error) {
     return true;
 }
 
+bool ViewerSession::occlude(const SceneGpu& gpu, int width, int height, std::string& error) {
+    if (!occluderReady_ && !initError_) {
+        if (occluder_->init(scene_, gpu, error))
+            occluderReady_ = true;
+        else
+            initError_ = error;
+    }
+    if (initError_) {
+        error = *initError_;
+        drawn_ = visible_;
+        occlusionStats_ = OcclusionStats{};
+        return false;
+    }
+    // The culling camera's view, as culled: while frozen the observer sees what was judged there.
+    const OcclusionView view{&hierarchy(), cullPose(), frozen_ ? frozenProjection_ : projection_, width, height};
+    return occluder_->occlude(view, visible_, drawn_, &occlusionStats_, error);
+}
+
 std::optional<glm::vec4> ViewerSession::cutawayPlane() const {
     if (!frozen_ || !cutaway_) return std::nullopt;
     // Keeps y <= eye height: the scenes are Y-up (glTF's convention, and the built-in scenes').
@@ -378,6 +435,10 @@ void ViewerSession::fillModel(UiModel& m) {
     m.allowedOptions = allowedOptions(cullerName_);
     m.hierarchy = hierarchyKind_;
     m.stats = stats_;
+    m.occlusionSpec = occluder_->spec();
+    m.occlusion = occlusionStats_;
+    m.occluders = occluderChoices_;
+    m.leavesDrawn = drawn_.leafCount();
     m.drawCalls = drawCalls_;
     m.trianglesDrawn = triangles_;
     m.frameMs = frameMs_;

@@ -1,12 +1,15 @@
 #pragma once
 // The viewer's state and what commands do to it: the scene, the culler (and a second one to
-// compare with), the camera rig, the frozen culling camera, path recording and playback, and
-// the per-frame statistics. No window system and no GL here: the loop in viewer_app.cpp feeds it
-// input and commands, asks it to cull, and draws what it says.
+// compare with), the occlusion stage behind it, the camera rig, the frozen culling camera, path
+// recording and playback, and the per-frame statistics. No window system and no GL calls of its
+// own (only its occluder draws, into its own buffers): the loop in viewer_app.cpp feeds it input
+// and commands, asks it to cull and occlude, and draws what it says.
 
 #include "camera/camera_rig.h"
 #include "app/viewer/scene_load_job.h"
 #include "camera/path_recorder.h"
+#include "gl/scene_gpu.h"
+#include "occlusion/occluder.h"
 #include "vfc/cull/culler.h"
 #include "vfc/math/frustum.h"
 #include "app/viewer/scene_viewport.h"
@@ -41,6 +44,11 @@ public:
     // Culls the view for a framebuffer of `aspect` (width / height). False with `error` set when
     // the view is degenerate (e.g. near >= far).
     bool cull(double aspect, std::string& error);
+    // Runs the occlusion stage on the culled set, for a scene viewport of `width` x `height`
+    // pixels, from the culling camera; `gpu` is the renderer's (the current scene's buffers). The
+    // occluder is (re)initialized here after the scene or the occluder changed. False with
+    // `error` when it cannot run: then drawn() is the culled set.
+    bool occlude(const SceneGpu& gpu, int width, int height, std::string& error);
     // Opening a scene (`open`, a drop, the Scene panel) loads it in the background; the loop
     // takes the finished load and either swaps it in (replaceScene, after which it uploads the
     // new scene) or reports its failure (loadFailed), keeping the scene it has.
@@ -65,7 +73,11 @@ public:
 
     [[nodiscard]] const Scene& scene() const { return scene_; }
     [[nodiscard]] const SceneHierarchy& hierarchy() const { return scene_.hierarchy(hierarchyKind_); }
+    // The culler's leaves, and what the occlusion stage left of them: what the renderer draws.
     [[nodiscard]] const VisibleSet& visible() const { return visible_; }
+    [[nodiscard]] const VisibleSet& drawn() const { return drawn_; }
+    [[nodiscard]] const OcclusionStats& occlusionStats() const { return occlusionStats_; }
+    [[nodiscard]] const std::string& occluderSpec() const { return occluder_->spec(); }
     // The camera: a played path's pose exactly as the path has it (roll included), else the rig's.
     [[nodiscard]] CameraPose viewPose() const { return playedPose_ ? *playedPose_ : rig_.pose(); }
     // The pose culling uses: the frozen one while frozen, else the camera's.
@@ -100,6 +112,8 @@ public:
 private:
     std::optional<std::string> setCuller(const std::string& spec);
     std::optional<std::string> setCompare(const std::string& spec);
+    // Empty `spec`: the spec after the current one in allOccluderSpecs(), wrapping around.
+    std::optional<std::string> setOccluder(const std::string& spec);
     std::optional<std::string> setFlag(ViewFlag f, std::optional<bool> value);
     void rebind();
     void goToDefaultView(double aspect);
@@ -109,6 +123,11 @@ private:
     HierarchyKind hierarchyKind_ = HierarchyKind::Authored;
     std::unique_ptr<Culler> culler_, compare_;
     std::string cullerName_, compareSpec_;
+    std::unique_ptr<Occluder> occluder_;
+    // Init needs the renderer's buffers, so it waits for the next occlude(); a failed init is not
+    // retried until the scene or the occluder changes (initError_ is shown meanwhile).
+    bool occluderReady_ = false;
+    std::optional<std::string> initError_;
     uint32_t options_ = 0;
     CameraRig rig_;
     double fovY_ = 0.8, near_ = 0.1, far_ = 1000.0;
@@ -126,7 +145,9 @@ private:
     bool bounds_ = false, showFrustum_ = false, panels_ = true, help_ = false, vsync_ = true, cutaway_ = false;
     OverlayMode overlay_ = OverlayMode::Off;
 
-    VisibleSet visible_, compareVisible_;
+    VisibleSet visible_, compareVisible_, drawn_;
+    OcclusionStats occlusionStats_;
+    std::vector<OccluderChoice> occluderChoices_;
     std::vector<uint8_t> verdicts_;
     CullStats stats_, compareStats_;
     bool setsAgree_ = true;

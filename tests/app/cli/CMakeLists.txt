@@ -18,6 +18,10 @@ vfc_expect_cli(help_lists_top_level_flags RC 0 STDERR "^$" STDOUT "vfcview --lis
 # One rule and one prefix for usage errors in every command.
 vfc_expect_cli(headless_unknown_last_option RC 2 STDERR "^vfcview: unknown option '--bogus' \\(try vfcview --help\\)$"
                ARGS factory --headless --bogus)
+# A bad occlusion stage is one line and exit 2, before a window (or the lack of a display) matters.
+vfc_expect_cli(viewer_bad_occlusion RC 2
+               STDERR "^vfcview: unknown occluder 'nope' \\(see --list-occluders\\) \\(try vfcview --help\\)$"
+               ARGS --occlusion nope)
 vfc_expect_cli(viewer_unknown_first_option RC 2 STDERR "^vfcview: unknown option '--bogus' \\(try vfcview --help\\)$"
                ARGS --bogus factory)
 vfc_expect_cli(headless_missing_value RC 2 STDERR "^vfcview: --frames needs a value \\(try vfcview --help\\)$"

@@ -127,6 +127,18 @@ TEST(ViewerOptions, DefaultsValuesAndChecks) {
     EXPECT_EQ(error, "--script needs a value");
 }
 
+TEST(ViewerOptions, OcclusionStageIsCheckedBeforeAnyWindow) {
+    std::string error;
+    EXPECT_EQ(viewer({}, error)->occlusion, "none");
+    const auto o = viewer({"--occlusion", "hiz:cpu"}, error);
+    ASSERT_TRUE(o) << error;
+    EXPECT_EQ(o->occlusion, "hiz:cpu");
+    EXPECT_FALSE(viewer({"--occlusion", "nope"}, error));
+    EXPECT_EQ(error, "unknown occluder 'nope' (see --list-occluders)");
+    EXPECT_FALSE(viewer({"--occlusion=hiz:fast"}, error));
+    EXPECT_EQ(error, "occluder 'hiz': unknown option 'fast' (one of: cpu gpu)");
+}
+
 std::optional<std::string> bench(Args args, BenchOptions& o) {
     return parseBenchOptions(args, o);
 }

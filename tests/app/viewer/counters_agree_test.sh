@@ -5,6 +5,8 @@
 # as the capture and the bench sample it, so all three see the same frusta (the path's keyframes
 # are unevenly spaced on purpose); temporal cullers (pc, tr) must also agree from their second
 # frame on, which a counter that adds up across frames would break.
+# With an occlusion stage (hiz:cpu) the viewer's and the capture's occ_* counters agree as well
+# (the bench has no occlusion stage yet): the occluder's temporal state sees the same frames.
 # usage: counters_agree_test.sh VFCVIEW WORK_DIR
 set -euo pipefail
 vfcview=$1 work=$2/counters_agree
@@ -33,12 +35,20 @@ for i in "${!cullers[@]}"; do
     xrun "$vfcview" factory --resolution 640x360 --no-vsync --camera-path path.csv --step-path --frames $frames \
         --culler "${cullers[$i]}" --script compare.vfcs --timings "viewer_$i.csv"
 done
+occlusion="hiz:cpu"
+"$vfcview" factory --headless --camera-path path.csv --resolution 640x360 --quiet "${culler_args[@]}" \
+    --occlusion "$occlusion" --timings occ_headless.csv
+printf 'panels off\n' > panels.vfcs
+for i in "${!cullers[@]}"; do
+    xrun "$vfcview" factory --resolution 640x360 --no-vsync --camera-path path.csv --step-path --frames $frames \
+        --culler "${cullers[$i]}" --occlusion "$occlusion" --script panels.vfcs --timings "occ_viewer_$i.csv"
+done
 "$vfcview" bench --quick --scenes factory --camera-path path.csv --hierarchy authored --resolution 640x360 \
     --frame-counters --output bench >/dev/null
 
-/usr/bin/python3 - "$frames" "$compare" "${cullers[@]}" <<'PY'
+/usr/bin/python3 - "$frames" "$compare" "$occlusion" "${cullers[@]}" <<'PY'
 import csv, glob, sys
-frames, compare, cullers = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
+frames, compare, occlusion, cullers = int(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4:]
 counters = ["nodes_visited", "plane_tests", "outside", "inside", "intersecting", "visible_leaves",
             "visible_triangles", "coherency_hits", "octant_uses", "masked_planes", "tr_early_outs", "exact_tests"]
 pose = ["px", "py", "pz", "qx", "qy", "qz", "qw"]
@@ -74,8 +84,32 @@ for culler in cullers + [compare]:
                 failures.append(f"{k} {c}: headless {h[c]}, viewer {v[c]}, bench {b[c]}")
 # The path must exercise the temporal counters, or agreeing on them proves little.
 assert any(int(headless[("vfc-aabb:pc,mask,tr", f)]["coherency_hits"]) > 0 for f in range(frames)), "pc never hit"
+
+# The occlusion stage's counters (not its times), viewer against capture, row for row.
+occ_counters = ["occ_nodes_tested", "occ_nodes_occluded", "occ_leaves_removed", "occ_triangles_removed",
+                "occ_occluder_leaves", "occ_occluder_triangles", "occ_occluder_draw_calls", "occ_queries_issued",
+                "occ_queries_waited"]
+occ_headless = table(csv.DictReader(open("occ_headless.csv")))
+occ_viewer = {}
+for f in sorted(glob.glob("occ_viewer_*.csv")):
+    occ_viewer.update(table(csv.DictReader(open(f))))
+for culler in cullers:
+    for frame in range(frames):
+        k = (culler, frame)
+        if k not in occ_headless or k not in occ_viewer:
+            failures.append(f"occlusion: {'headless' if k not in occ_headless else 'viewer'} has no row for {k}")
+            continue
+        h, v = occ_headless[k], occ_viewer[k]
+        if not (h["occlusion"] == v["occlusion"] == occlusion):
+            failures.append(f"{k}: occlusion column headless {h['occlusion']}, viewer {v['occlusion']}")
+        for c in pose + counters + occ_counters:
+            if h[c] != v[c]:
+                failures.append(f"{k} {occlusion} {c}: headless {h[c]}, viewer {v[c]}")
+# The stage must remove leaves along the path, or agreeing on its counters proves little.
+assert any(int(r["occ_leaves_removed"]) > 0 for r in occ_headless.values()), "occlusion never removed a leaf"
 if failures:
     print("\n".join(failures[:40]))
     sys.exit(f"{len(failures)} disagreements")
-print(f"counters agree: {len(cullers) + 1} cullers x {frames} frames x {len(counters)} counters, viewer = headless = bench")
+print(f"counters agree: {len(cullers) + 1} cullers x {frames} frames x {len(counters)} counters, viewer = headless = bench;"
+      f" with {occlusion}: {len(cullers)} cullers x {len(occ_counters)} occ_* counters, viewer = headless")
 PY

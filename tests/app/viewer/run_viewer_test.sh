@@ -9,6 +9,14 @@ rm -f ./*.png ./*.csv ./*.vfcs ./*.txt
 xrun() { xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$@"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
 size=640x360
+# The poses of poses.vfcs.in, prefixed PREFIX: culler CULLER, occlusion OCC then OCC2 (live).
+# usage: poses PREFIX CULLER OCC OCC2 [viewer options...]
+poses() {
+    p=$1 c=$2 occ=$3 occ2=$4
+    shift 4
+    sed "s/@CULLER@/$c/; s/@OCCLUSION@/$occ/; s/@OCCLUSION2@/$occ2/; s/@PREFIX@/$p/g" "$src/poses.vfcs.in" > "$p.vfcs"
+    xrun "$vfcview" factory --resolution $size --script "$p.vfcs" --no-vsync "$@"
+}
 
 case $case_name in
 frames)
@@ -35,12 +43,16 @@ baseline)
     "$compare" viewer_default.png "$src/baselines/viewer_default.png" --tolerance 24 --threshold 0.04
     ;;
 bad_script_line)
-    set +e
-    xrun "$vfcview" --resolution $size --script "$src/bad_line.vfcs" 2> err.txt
-    rc=$?
-    set -e
-    [ $rc -eq 2 ] || fail "exit code $rc, expected 2"
-    grep -q "bad_line.vfcs:3: " err.txt || fail "error does not name the line: $(cat err.txt)"
+    # Each a one-line error naming the line and the reason, exit 2.
+    for bad in "bad_line.vfcs:3: unknown option 'bogus'" "bad_occlusion.vfcs:3: unknown occluder 'nope'"; do
+        set +e
+        xrun "$vfcview" --resolution $size --script "$src/${bad%%:*}" 2> err.txt
+        rc=$?
+        set -e
+        [ $rc -eq 2 ] || fail "${bad%%:*}: exit code $rc, expected 2"
+        [ "$(wc -l < err.txt)" -eq 1 ] || fail "${bad%%:*}: not one line: $(cat err.txt)"
+        grep -qF "$bad" err.txt || fail "error does not name the line and reason ($bad): $(cat err.txt)"
+    done
     ;;
 no_display)
     set +e
@@ -54,15 +66,26 @@ no_display)
 culling_identical)
     # The same poses with no culling and with the most aggressive culler: identical pixels.
     for c in none vfc-aabb:all clip-aabb; do
-        p=$(echo "$c" | tr ':,' '__')
-        sed "s/@CULLER@/$c/; s/@PREFIX@/$p/g" "$src/poses.vfcs.in" > "$p.vfcs"
-        xrun "$vfcview" factory --resolution $size --script "$p.vfcs" --no-vsync
+        poses "$(echo "$c" | tr ':,' '__')" "$c" none none
     done
     for i in 0 1 2 3; do
         for p in vfc-aabb_all clip-aabb; do
             "$compare" "${p}_$i.png" "none_$i.png" --tolerance 0 --threshold 0
         done
     done
+    ;;
+occlusion_identical)
+    # The occlusion stage never changes a pixel either: the same poses without it, and with hiz
+    # switched on live (then hiz:gpu half way), identical; and it did remove leaves meanwhile.
+    poses none simd-aabb none none
+    poses hiz simd-aabb hiz hiz:gpu --timings hiz.csv
+    for i in 0 1 2 3; do
+        "$compare" "hiz_$i.png" "none_$i.png" --tolerance 0 --threshold 0 || fail "occlusion changed pose $i"
+    done
+    col() { head -1 hiz.csv | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
+    removed=$(awk -F, -v c="$(col occ_leaves_removed)" 'NR > 1 && $c > 0' hiz.csv | wc -l)
+    [ "$removed" -gt 0 ] || fail "hiz removed no leaf in any frame"
+    grep -q '^[0-9]*,simd-aabb,hiz:gpu,' hiz.csv || fail "the live switch to hiz:gpu is not in hiz.csv"
     ;;
 cutaway)
     # Frozen culling camera, observer high above the factory: the roof hides everything until the
