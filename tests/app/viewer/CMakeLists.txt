@@ -1,5 +1,6 @@
 # The interactive viewer under Xvfb (run_viewer_test.sh starts it with xvfb-run). Small windows,
 # few frames. vfc_image_compare and vfc_ui_check are the scripts' helper tools.
+vfc_gtest(SOURCES debug_lines_test.cpp LIBRARIES vfc_viewer vfc_test_scene)
 add_executable(vfc_image_compare image_compare_tool.cpp)
 target_link_libraries(vfc_image_compare PRIVATE vfc_headless vfc_gl)
 add_executable(vfc_ui_check ui_check_tool.cpp)
