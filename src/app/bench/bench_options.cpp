@@ -58,7 +58,13 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     });
     p.option("--camera-path", o.cameraPath);
     p.option("--seed", cli::wholeNumber<uint64_t>(o.seed));
-    p.option("--hierarchy", cli::hierarchyKind(o.hierarchy));
+    bool hierarchyGiven = false;
+    const cli::Setter hierarchy = cli::hierarchyKind(o.hierarchy);
+    p.option("--hierarchy", [&](std::string_view option, const std::string& v) {
+        hierarchyGiven = true;
+        return hierarchy(option, v);
+    });
+    p.flag("--spread", o.spread);
     p.option("--resolution", cli::resolution(o.width, o.height));
     p.option("--output", o.output);
     p.flag("--frame-counters", o.frameCounters);
@@ -84,13 +90,15 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     const cli::ParseResult r = p.parse(args);
     o.help = r.help;
     if (r.error) return r.error;
-    if (stagesGiven && !o.framesRendered) return "--cullers and --occlusion need --frames-rendered";
+    if ((stagesGiven || o.spread) && !o.framesRendered)
+        return "--cullers, --occlusion and --spread need --frames-rendered";
     if (o.framesRendered) {
         // Rendering costs about a thousand times culling: fewer frames and rounds by default, and
         // the city, whose street walk is the case occlusion is for.
         if (!scenesGiven) o.scenes.push_back("city");
         if (!o.framesGiven) o.frames = o.quick ? kFrameBenchQuickFrames : kFrameBenchFrames;
         if (!repeatsGiven) o.repeats = o.quick ? 1 : kFrameBenchRepeats;
+        if (!hierarchyGiven) o.hierarchy = HierarchyKind::Authored;
         return std::nullopt;
     }
     // --quick sets only the defaults: --frames and --repeats win wherever they stand.

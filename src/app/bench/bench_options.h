@@ -33,6 +33,7 @@ struct BenchOptions {
     std::vector<std::string> cullers{"simd-aabb"};
     std::vector<std::string> occluders{"none", "hiz"};
     std::string pathsDir = "scenes/paths";
+    bool spread = false;  // sample the whole path evenly instead of taking its first keyframes
 };
 
 // --frames-rendered's defaults, where they differ from the culling bench's. 40 frames keep the
@@ -41,6 +42,8 @@ struct BenchOptions {
 inline constexpr int kFrameBenchFrames = 40;
 inline constexpr int kFrameBenchRepeats = 3;
 inline constexpr int kFrameBenchQuickFrames = 4;
+// Frames at the start of each round that the per-frame statistics leave out (frame_bench_report.cpp).
+inline constexpr size_t kFrameBenchSettlingFrames = 2;
 
 inline constexpr const char* kBenchUsage = R"(Usage: vfcview bench [options]
 Reproduces the paper's Tables 1-9: culls fixed-step camera paths through the built-in scenes with
@@ -72,10 +75,13 @@ of truly visible leaves per frame; writes report.md, frames.csv, results.json an
                       paths (PATHS/SCENE-NAV.csv for each --nav kind), the city along
                       PATHS/city-street.csv only (whatever --nav says); --camera-path replaces them
   --paths DIR         where the committed paths are (default scenes/paths)
-  --frames N          frames per path, sampled evenly as a capture samples it (default 40: the
-                      default run stays under ten minutes on a 2-core software-GL machine)
+  --frames N          frames per path: its first N keyframes, at the path's own 30 Hz step, as a
+                      walk plays in the viewer (default 40: the default run stays under ten
+                      minutes on a 2-core software-GL machine)
+  --spread            sample the N frames evenly over the whole path instead (as a capture with
+                      --frames does): frames far apart, so an occluder's last frame is a poorer guess
   --repeats R         interleaved rounds (default 3); --resolution WxH (default 1280x720)
-  --hierarchy H       authored or rebuilt (default rebuilt)
+  --hierarchy H       authored or rebuilt (default authored, as the viewer and the capture)
   --quick             4 frames, 1 round: checks the pipeline, not the speed
 )";
 

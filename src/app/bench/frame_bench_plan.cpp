@@ -41,7 +41,13 @@ std::optional<std::string> frameBenchViews(const BenchOptions& o, const Scene& s
     const double aspect = static_cast<double>(o.width) / o.height;
     const Viewpoint vp = defaultViewpoint(scene, o.hierarchy, aspect);
     out.clear();
-    for (const Keyframe& k : samplePath(path, o.frames).keys)
+    // The first keyframes as they are (a walk at the path's own step), unless asked to spread the
+    // frames over the whole path or the path is shorter.
+    const bool window = !o.spread && static_cast<size_t>(o.frames) <= path.keys.size();
+    const CameraPath sampled =
+        window ? CameraPath{std::vector<Keyframe>(path.keys.begin(), path.keys.begin() + o.frames)}
+               : samplePath(path, o.frames);
+    for (const Keyframe& k : sampled.keys)
         out.push_back(
             {k.t, k.pose,
              Projection::perspective(k.fovY.value_or(vp.fovY), aspect, vp.nearDist, vp.farDist)});

@@ -13,8 +13,9 @@ namespace {
 
 // What a combination cost and drew along a path, over all rounds.
 struct ComboSummary {
-    Spread frameMs;        // per-round mean frame time: median, min, max over rounds
+    Spread frameMs;        // per-round mean frame time after the settling frames: median, min, max over rounds
     Spread speedupVsNone;  // per round: none's mean / this one's mean, behind the same culler
+    double settlingMs = 0;  // mean time of the settling frames (median over rounds)
     bool hasNone = false;
     double fps = 0, leavesDrawn = 0, trulyVisible = 0, efficiency = 0, triangles = 0, drawCalls = 0,
            queries = 0, occlusionMs = 0;
@@ -25,23 +26,35 @@ double mean(const std::vector<double>& v) {
     return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
 }
 
-std::vector<double> roundMeans(const FrameBenchCombo& c) {
+// Per round, the mean frame time of frames [begin, end) (clamped to the round).
+std::vector<double> roundMeans(const FrameBenchCombo& c, size_t begin, size_t end) {
     std::vector<double> out;
     for (const auto& round : c.rounds) {
         double sum = 0;
-        for (const FrameRecord& r : round) sum += r.frameMs;
-        out.push_back(round.empty() ? 0.0 : sum / round.size());
+        size_t n = 0;
+        for (size_t f = begin; f < std::min(end, round.size()); ++f, ++n) sum += round[f].frameMs;
+        out.push_back(n == 0 ? 0.0 : sum / static_cast<double>(n));
     }
     return out;
 }
 
+// The frames a round's statistics start after: an occluder starts each round without temporal
+// state, so its first frame draws everything and its second draws all of that as occluders. A
+// walkthrough pays that once; the steady frames are what it pays every frame. Paths too short to
+// have steady frames are taken whole.
+size_t settlingFrames(const FrameBenchCell& cell) {
+    return cell.frames() > 2 * static_cast<int>(kFrameBenchSettlingFrames) ? kFrameBenchSettlingFrames : 0;
+}
+
 ComboSummary summarize(const FrameBenchCell& cell, const FrameBenchCombo& c) {
     ComboSummary s;
-    const std::vector<double> means = roundMeans(c);
+    const size_t settle = settlingFrames(cell), all = static_cast<size_t>(cell.frames());
+    const std::vector<double> means = roundMeans(c, settle, all);
     s.frameMs = spreadOf(means);
+    if (settle > 0) s.settlingMs = median(roundMeans(c, 0, settle));
     s.fps = s.frameMs.median > 0 ? 1000.0 / s.frameMs.median : 0.0;
     if (const FrameBenchCombo* none = cell.find(c.culler, "none")) {
-        const std::vector<double> noneMeans = roundMeans(*none);
+        const std::vector<double> noneMeans = roundMeans(*none, settle, all);
         std::vector<double> ratios;
         for (size_t r = 0; r < std::min(means.size(), noneMeans.size()); ++r)
             if (means[r] > 0) ratios.push_back(noneMeans[r] / means[r]);
@@ -82,10 +95,9 @@ std::string label(const FrameBenchCell& cell, const FrameBenchCombo& c) {
 
 std::string cellTable(const FrameBenchCell& cell) {
     std::string s =
-        "| culler + occluder | ms/frame (min–max) | × vs none | fps | drawn leaves | truly visible "
-        "| "
-        "drawn / visible | triangles | draw calls | queries | occlusion ms |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "| culler + occluder | ms/frame (min–max) | × vs none | fps | first frames ms | drawn leaves "
+        "| truly visible | drawn / visible | triangles | draw calls | queries | occlusion ms |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const FrameBenchCombo& c : cell.combos) {
         const ComboSummary m = summarize(cell, c);
         appendf(s, "| `%s` | **%.2f** (%.2f–%.2f) | ", label(cell, c).c_str(), m.frameMs.median,
@@ -95,7 +107,7 @@ std::string cellTable(const FrameBenchCell& cell) {
                     m.speedupVsNone.max);
         else
             s += "–";
-        appendf(s, " | %.1f | %.0f | %.0f | %.2f | %.0f | %.0f | %.0f | %.2f |\n", m.fps,
+        appendf(s, " | %.1f | %.0f | %.0f | %.0f | %.2f | %.0f | %.0f | %.0f | %.2f |\n", m.fps, m.settlingMs,
                 m.leavesDrawn, m.trulyVisible, m.efficiency, m.triangles, m.drawCalls, m.queries,
                 m.occlusionMs);
     }
@@ -138,10 +150,11 @@ std::string markdown(const FrameBenchContext& ctx, const std::vector<FrameBenchC
             ctx.glVersion.c_str(), ctx.backend.c_str(), ctx.width, ctx.height,
             ctx.hierarchy.c_str());
     appendf(s,
-            "- Paths: %d frames per path, sampled evenly in time as a capture samples it; the "
-            "capture's projection "
-            "(the scene's default view's fov and near/far)\n",
-            b.frames);
+            "- Paths: %d frames per path, %s; the capture's projection (the scene's default view's fov "
+            "and near/far)\n",
+            b.frames,
+            b.spread ? "sampled evenly in time over the whole path as a capture samples it"
+                     : "its first keyframes at their own time step (a walk as the viewer plays it)");
     s += "- Method: one warm-up frame per combination, then " + std::to_string(b.repeats) +
          " round(s) in which every combination renders the whole path (cull + occlusion + draw + "
          "glFinish timed per "
@@ -149,8 +162,13 @@ std::string markdown(const FrameBenchContext& ctx, const std::vector<FrameBenchC
          "The truly visible "
          "leaves are the item-id oracle's (untimed).";
     appendf(s, " The run took %.0f s.\n\n", ctx.wallSeconds);
-    s += "Per combination: **median** over rounds of the round's mean frame time (min–max over "
-         "rounds); × vs none: "
+    appendf(s,
+            "Per combination: **median** over rounds of the round's mean frame time from frame %d on "
+            "(min–max over rounds; an occluder starts each round without history, so its first frame draws "
+            "everything and its second all of that as occluders: a walkthrough pays that once, and the "
+            "first-frames column shows it); × vs none: ",
+            static_cast<int>(kFrameBenchSettlingFrames));
+    s += ""
          "the same culler without occlusion, same round, its time / this time; means per frame of "
          "drawn leaves, truly "
          "visible leaves, triangles, draw calls (scene + occluder depth pass), queries and "
@@ -231,7 +249,8 @@ nlohmann::json json(const FrameBenchContext& ctx, const std::vector<FrameBenchCe
             const ComboSummary m = summarize(cell, c);
             nlohmann::json jm = {{"culler", cell.cullers[c.culler]},
                                  {"occluder", cell.occluders[c.occluder]},
-                                 {"frame_ms_per_round", roundMeans(c)},
+                                 {"frame_ms_per_round", roundMeans(c, settlingFrames(cell), cell.frames())},
+                                 {"first_frames_ms", m.settlingMs},
                                  {"frame_ms", toJson(m.frameMs)},
                                  {"fps", m.fps},
                                  {"leaves_drawn_mean", m.leavesDrawn},

@@ -1,5 +1,6 @@
 # The interactive viewer under Xvfb (run_viewer_test.sh starts it with xvfb-run). Small windows,
 # few frames. vfc_image_compare and vfc_ui_check are the scripts' helper tools.
+vfc_gtest(SOURCES debug_lines_test.cpp LIBRARIES vfc_viewer vfc_test_scene)
 add_executable(vfc_image_compare image_compare_tool.cpp)
 target_link_libraries(vfc_image_compare PRIVATE vfc_headless vfc_gl)
 add_executable(vfc_ui_check ui_check_tool.cpp)
@@ -9,8 +10,8 @@ if(NOT VFC_XVFB_RUN)
     message(STATUS "xvfb-run not found: the viewer tests are skipped (third_party/install-deps.sh installs xvfb)")
     return()
 endif()
-foreach(case frames script baseline bad_script_line no_display culling_identical cutaway plots viewport scene_aspect
-             open_bad open_valid open_loading)
+foreach(case frames script baseline bad_script_line no_display culling_identical occlusion_identical cutaway plots
+             viewport scene_aspect open_bad open_valid open_loading)
     vfc_cli_test(${case} LABELS gl viewer TIMEOUT 300
                  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh ${case} $<TARGET_FILE:vfcview>
                          $<TARGET_FILE:vfc_image_compare> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
