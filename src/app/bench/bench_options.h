@@ -31,7 +31,7 @@ struct BenchOptions {
     // along the committed paths in `pathsDir` unless --camera-path gives one.
     bool framesRendered = false;
     std::vector<std::string> cullers{"simd-aabb"};
-    std::vector<std::string> occluders{"none", "hiz"};
+    std::vector<std::string> occluders{"none", "hiz", "chc++"};
     std::string pathsDir = "scenes/paths";
     bool spread = false;  // sample the whole path evenly instead of taking its first keyframes
 };
@@ -70,7 +70,7 @@ glFinish) per frustum culler x occluder, on an OSMesa/EGL context, with the item
 of truly visible leaves per frame; writes report.md, frames.csv, results.json and SVG plots.
   --frames-rendered   switch to this mode
   --cullers LIST      frustum cullers (default simd-aabb)
-  --occlusion LIST    occluders, see --list-occluders (default none,hiz)
+  --occlusion LIST    occluders, see --list-occluders (default none,hiz,chc++)
   --scenes LIST       default factory,cell,shopfloor,city: the built-in scenes along their committed
                       paths (PATHS/SCENE-NAV.csv for each --nav kind), the city along
                       PATHS/city-street.csv only (whatever --nav says); --camera-path replaces them

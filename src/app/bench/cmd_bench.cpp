@@ -99,6 +99,7 @@ int runFramesRendered(const BenchOptions& o) {
     ctx.width = o.width;
     ctx.height = o.height;
     ctx.hierarchy = o.hierarchy == HierarchyKind::Rebuilt ? "rebuilt" : "authored";
+    ctx.spread = o.spread;
     // Every path is checked before the first (slow) frame.
     std::vector<std::vector<FrameBenchPath>> paths(o.scenes.size());
     for (size_t i = 0; i < o.scenes.size(); ++i)

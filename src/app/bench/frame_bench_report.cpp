@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 
+#include "app/bench/bench_options.h"
 #include "app/bench/bench_runner.h"
 #include "app/bench/bench_stats.h"
 #include "app/bench/svg_plot.h"
@@ -153,7 +154,7 @@ std::string markdown(const FrameBenchContext& ctx, const std::vector<FrameBenchC
             "- Paths: %d frames per path, %s; the capture's projection (the scene's default view's fov "
             "and near/far)\n",
             b.frames,
-            b.spread ? "sampled evenly in time over the whole path as a capture samples it"
+            ctx.spread ? "sampled evenly in time over the whole path as a capture samples it"
                      : "its first keyframes at their own time step (a walk as the viewer plays it)");
     s += "- Method: one warm-up frame per combination, then " + std::to_string(b.repeats) +
          " round(s) in which every combination renders the whole path (cull + occlusion + draw + "
@@ -236,6 +237,7 @@ nlohmann::json json(const FrameBenchContext& ctx, const std::vector<FrameBenchCe
                     {"gl_version", ctx.glVersion},
                     {"backend", ctx.backend},
                     {"hierarchy", ctx.hierarchy},
+                    {"spread", ctx.spread},
                     {"resolution", {{"width", ctx.width}, {"height", ctx.height}}},
                     {"wall_seconds", ctx.wallSeconds}};
     j["cells"] = nlohmann::json::array();

@@ -16,6 +16,7 @@ struct FrameBenchContext {
     BenchContext machine;  // cpu, build, revision, date, frames, repeats, quick
     std::string glRenderer, glVersion, backend, hierarchy;
     int width = 0, height = 0;
+    bool spread = false;  // frames sampled over the whole path (--spread), not its first keyframes
     double wallSeconds = 0.0;
 };
 
