@@ -1,0 +1,44 @@
+#!/bin/sh
+# Memory over a long run: starts COMMAND, samples its resident set (VmRSS) and peak (VmHWM) from
+# /proc twice a second until it exits, and fails when the resident set near the end exceeds the
+# one after the first fifth of the run by more than TOLERANCE_MIB: a leak per frame shows up as
+# growth over thousands of frames, a cache that fills once does not. Prints the peak, which the
+# docs report. The process measured is the vfcview one: COMMAND itself, or its descendant of that
+# name when COMMAND is a wrapper (xvfb-run). Usage: rss_soak_test.sh NAME TOLERANCE_MIB COMMAND...
+set -eu
+name=$1 tolerance=$2
+shift 2
+samples=$(mktemp)
+trap 'rm -f "$samples"' EXIT
+# The vfcview process at or below $1, breadth first; empty while there is none yet.
+vfcview_below() {
+    level=$1
+    while [ -n "$level" ]; do
+        next=""
+        for p in $level; do
+            [ "$(cat "/proc/$p/comm" 2>/dev/null)" = vfcview ] && { echo "$p"; return; }
+            next="$next $(ps -o pid= --ppid "$p" 2>/dev/null | tr '\n' ' ')"
+        done
+        # shellcheck disable=SC2086
+        level=$(echo $next)
+    done
+}
+"$@" &
+pid=$!
+while kill -0 "$pid" 2>/dev/null; do
+    target=$(vfcview_below "$pid")
+    # VmRSS and VmHWM in kB; a process that is exiting may have neither.
+    [ -z "$target" ] || awk '/^VmRSS:/ {r = $2} /^VmHWM:/ {h = $2} END {if (r != "") print r, h}' \
+        "/proc/$target/status" >> "$samples" 2>/dev/null || true
+    sleep 0.5
+done
+wait "$pid" || { echo "$name: the command failed"; exit 1; }
+n=$(wc -l < "$samples")
+[ "$n" -ge 20 ] || { echo "$name: only $n samples: the run is too short to judge growth"; exit 1; }
+# Early: the median of the samples in the second fifth; late: the largest of the last fifth.
+early=$(awk -v n="$n" 'NR > n / 5 && NR <= 2 * n / 5 {print $1}' "$samples" | sort -n | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}')
+late=$(awk -v n="$n" 'NR > 4 * n / 5 {print $1}' "$samples" | sort -n | tail -1)
+peak=$(awk '{if ($2 > m) m = $2} END {print m}' "$samples")
+echo "$name: resident set $((early / 1024)) MiB after the first fifth, $((late / 1024)) MiB at most in the last fifth; peak $((peak / 1024)) MiB ($n samples)"
+[ $((late - early)) -le $((tolerance * 1024)) ] ||
+    { echo "$name: the resident set grew by $(((late - early) / 1024)) MiB (more than $tolerance MiB)"; exit 1; }
