@@ -65,9 +65,11 @@ void DepthPyramid::reduceFrom(size_t level) {
 float DepthPyramid::maxDepth(int x0, int y0, int x1, int y1) const {
     if (levels_.empty()) return 1.0f;
     // The finest level at which the rectangle spans at most kMaxSpan texels in each direction: a
-    // texel there covers no more than a few times the pixels the rectangle has, so the bound stays
-    // close to the rectangle's own maximum, at up to kMaxSpan^2 reads.
-    constexpr int kMaxSpan = 8;
+    // texel there covers little beyond the rectangle, so the bound stays close to the rectangle's
+    // own maximum, at up to (kMaxSpan + 1)^2 reads. Measured on the bench's walks (1280x720): 8
+    // kept 6 % more factory leaves than 32, and 128 no fewer than 32; the test's time (under 1 ms a
+    // frame) did not change.
+    constexpr int kMaxSpan = 32;
     int level = 0;
     while (((x1 >> level) - (x0 >> level)) >= kMaxSpan || ((y1 >> level) - (y0 >> level)) >= kMaxSpan) ++level;
     level = std::max(level, firstLevel_);

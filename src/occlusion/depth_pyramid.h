@@ -23,7 +23,7 @@ public:
 
     // An upper bound of the depths of the pixels [x0, x1] x [y0, y1] (inclusive, clamped to the
     // image by the caller): the maximum over the texels of the finest level at which the rectangle
-    // spans at most 8 x 8 of them. 1 (the far plane) for an empty pyramid.
+    // spans at most 32 x 32 of them. 1 (the far plane) for an empty pyramid.
     [[nodiscard]] float maxDepth(int x0, int y0, int x1, int y1) const;
 
     [[nodiscard]] int width() const { return width_; }

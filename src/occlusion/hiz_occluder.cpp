@@ -2,6 +2,7 @@
 
 #include "gl/gl_loader.h"
 #include "occlusion/hierarchy_occlusion.h"
+#include "occlusion/occluder_selection.h"
 
 #include <chrono>
 
@@ -39,18 +40,22 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     }
     const ViewKey key{view.hierarchy, view.projection, view.width, view.height};
     if (previousKey_ != key) invalidate();
+    // The matrix the vertex shader receives, in float, so the CPU projects what the GPU rasterizes.
+    const glm::mat4 viewProjection{view.projection.matrix() * view.pose.viewMatrix()};
+    // Phase one: last frame's leaves that are still in the frustum are the occluders. Without any
+    // (the first frame, after a change, or when none of them is still in view), the leaves that
+    // cover the most of the screen.
+    VisibleSet occluders = intersection(previous_, frustumVisible);
+    if (occluders.ranges().empty())
+        occluders = largestOnScreen(view.hierarchy->bvh, frustumVisible, glm::dmat4(viewProjection), view.width,
+                                    view.height, kFirstFrameOccluders);
     previousKey_ = key;
-    // Phase one: last frame's leaves that are still in the frustum are the occluders. With none (the
-    // first frame, or after a change) nothing can be proven hidden: draw everything, remember it.
-    const VisibleSet occluders = intersection(previous_, frustumVisible);
-    if (occluders.ranges().empty()) {
+    if (occluders.ranges().empty()) {  // nothing to judge by: draw everything, remember it
         out = frustumVisible;
         previous_ = out;
         return true;
     }
     if (!depthPass_.resize(view.width, view.height, error)) return false;
-    // The matrix the vertex shader receives, in float, so the CPU projects what the GPU rasterizes.
-    const glm::mat4 viewProjection{view.projection.matrix() * view.pose.viewMatrix()};
     auto t = std::chrono::steady_clock::now();
     DrawCounters depthCounters;
     depthPass_.draw(*view.hierarchy, occluders, viewProjection, depthCounters);

@@ -29,6 +29,9 @@ public:
     // quantum of a 16-bit depth buffer, so neither the renderer's own depth precision nor float
     // rounding between the CPU's box projection and the GPU's can turn a tie into a hidden leaf.
     static constexpr float kDepthMargin = 1.0f / 65536.0f;
+    // Occluders of a frame without history: this many of the frustum's leaves that cover the most
+    // pixels (occluder_selection.h).
+    static constexpr size_t kFirstFrameOccluders = 256;
 
 private:
     bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,

@@ -2,6 +2,7 @@
 // box goes, the box in front of it and the one off the image stay, nothing outside the candidates
 // is ever added, and an empty pyramid hides nothing.
 #include "occlusion/hierarchy_occlusion.h"
+#include "occlusion/occluder_selection.h"
 #include "scene/test_scene.h"
 #include "vfc/math/camera_pose.h"
 
@@ -92,6 +93,22 @@ TEST(HierarchyOcclusion, AnEmptyPyramidOrAWallWithinTheMarginHidesNothing) {
     EXPECT_FALSE(out.contains(v.leafOf(test::OccludedBoxes::hiddenDrawItem)));
     occludeHierarchy(v.scene.authored.bvh, v.allLeaves(), v.wallAt(-3.4), v.viewProjection, 0.01f, out, counts);
     EXPECT_TRUE(out.contains(v.leafOf(test::OccludedBoxes::hiddenDrawItem)));
+}
+
+TEST(OccluderSelection, TakesTheLeavesCoveringTheMostPixels) {
+    const WallView v;
+    const CullHierarchy& h = v.scene.authored.bvh;
+    const uint32_t front = v.leafOf(test::OccludedBoxes::frontDrawItem);
+    const uint32_t hidden = v.leafOf(test::OccludedBoxes::hiddenDrawItem);
+    VisibleSet one = largestOnScreen(h, v.allLeaves(), v.viewProjection, kWidth, kHeight, 1);
+    EXPECT_EQ(one.leaves(), std::vector<uint32_t>{front});
+    // The off-screen box has no bounded rectangle: never chosen, however many are asked for.
+    VisibleSet all = largestOnScreen(h, v.allLeaves(), v.viewProjection, kWidth, kHeight, 10);
+    EXPECT_EQ(all.leaves(), (std::vector<uint32_t>{std::min(front, hidden), std::max(front, hidden)}));
+    VisibleSet onlyHidden;
+    onlyHidden.addLeaf(hidden);
+    EXPECT_EQ(largestOnScreen(h, onlyHidden, v.viewProjection, kWidth, kHeight, 10), onlyHidden);
+    EXPECT_TRUE(largestOnScreen(h, v.allLeaves(), v.viewProjection, kWidth, kHeight, 0).ranges().empty());
 }
 
 }  // namespace

@@ -161,7 +161,9 @@ TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) 
     }
 }
 
-TEST(Occluders, RemoveTheHiddenBoxFromTheSecondFrameOn) {
+// hiz's first frame has no history: its occluders are the leaves that cover the most pixels, here
+// the front box, so the hidden box goes from the first frame on, and again after invalidate().
+TEST(Occluders, HizRemovesTheHiddenBoxFromTheFirstFrameOn) {
     Rig rig(makeOccludedBoxesScene());
     const SceneHierarchy& h = rig.scene.authored;
     uint32_t hidden = 0;
@@ -172,17 +174,18 @@ TEST(Occluders, RemoveTheHiddenBoxFromTheSecondFrameOn) {
         auto c = culler("simd-aabb", h);
         VisibleSet drawn, frustum;
         (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum);
-        EXPECT_TRUE(drawn.contains(hidden)) << spec << ": a first frame has no occluders yet";
+        EXPECT_FALSE(drawn.contains(hidden)) << spec << ": the first frame's largest leaf hides it";
         OcclusionStats stats;
         (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum, &stats);
         EXPECT_FALSE(drawn.contains(hidden)) << spec;
         EXPECT_EQ(stats.leavesRemoved, 1u) << spec;
         EXPECT_GT(stats.occluderLeaves, 0u) << spec;
         EXPECT_GT(stats.nodesTested, 0u) << spec;
-        // Invalidated, it starts over.
+        // Invalidated, it starts over, from the largest leaves again.
         occluder->invalidate();
-        (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum);
-        EXPECT_TRUE(drawn.contains(hidden)) << spec;
+        (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum, &stats);
+        EXPECT_FALSE(drawn.contains(hidden)) << spec;
+        EXPECT_EQ(stats.occluderLeaves, 2u) << spec << ": both boxes in the frustum are drawn as occluders";
     }
 }
 
