@@ -1,8 +1,8 @@
 #include "gl/box_queries.h"
 
-#include "gl/gl_loader.h"
-
 #include <glm/gtc/type_ptr.hpp>
+
+#include "gl/gl_loader.h"
 
 namespace vfc {
 
@@ -27,7 +27,9 @@ bool BoxQueries::init(float depthMargin, std::string& error) {
     return true;
 }
 
-bool BoxQueries::conservative() const { return target_ == GL_ANY_SAMPLES_PASSED_CONSERVATIVE; }
+bool BoxQueries::conservative() const {
+    return target_ == GL_ANY_SAMPLES_PASSED_CONSERVATIVE;
+}
 
 void BoxQueries::bindForQueries(const glm::mat4& viewProjection) {
     program_.use();
@@ -69,6 +71,8 @@ bool BoxQueries::anySamplesPassed(uint32_t query) const {
     return passed != 0;
 }
 
-void BoxQueries::release(uint32_t query) { free_.push_back(query); }
+void BoxQueries::release(uint32_t query) {
+    free_.push_back(query);
+}
 
 }  // namespace vfc

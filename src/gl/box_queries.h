@@ -5,15 +5,14 @@
 // depth margin, with GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context has it (GL 4.3) and
 // GL_ANY_SAMPLES_PASSED otherwise (GL 3.3).
 
-#include "gl/shader_program.h"
-#include "vfc/math/bounds.h"
-
-#include <glm/mat4x4.hpp>
-
 #include <cstdint>
+#include <glm/mat4x4.hpp>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "gl/shader_program.h"
+#include "vfc/math/bounds.h"
 
 namespace vfc {
 

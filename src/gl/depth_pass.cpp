@@ -1,12 +1,11 @@
 #include "gl/depth_pass.h"
 
+#include <chrono>
+#include <glm/gtc/type_ptr.hpp>
+#include <limits>
+
 #include "gl/gl_loader.h"
 #include "gl/leaf_draw_items.h"
-
-#include <glm/gtc/type_ptr.hpp>
-
-#include <chrono>
-#include <limits>
 
 namespace vfc {
 

@@ -5,18 +5,17 @@
 // passes. It saves and restores the caller's framebuffer, viewport and colour mask, so it can run
 // between a frustum culler and the frame's own draw.
 
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "gl/draw_counters.h"
 #include "gl/scene_gpu.h"
 #include "gl/shader_program.h"
 #include "vfc/scene/scene.h"
 #include "vfc/scene/visible_set.h"
-
-#include <glm/mat4x4.hpp>
-
-#include <cstdint>
-#include <memory>
-#include <string>
-#include <vector>
 
 namespace vfc {
 

@@ -1,12 +1,12 @@
 #include "occlusion/chc_occluder.h"
 
-#include "occlusion/screen_box.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <queue>
+
+#include "occlusion/screen_box.h"
 
 namespace vfc {
 namespace {
@@ -29,7 +29,9 @@ float squaredDistance(const Aabb& b, const glm::vec3& p) {
 
 }  // namespace
 
-double ChcOccluder::staysHidden(uint32_t age) { return 0.99 - 0.7 * std::exp(-static_cast<double>(age)); }
+double ChcOccluder::staysHidden(uint32_t age) {
+    return 0.99 - 0.7 * std::exp(-static_cast<double>(age));
+}
 
 size_t ChcOccluder::multiqueryLength(const std::vector<double>& staysHidden, size_t from) {
     // Expected queries for n > 1 nodes in one multiquery: 1, plus n more when it fails
@@ -50,7 +52,7 @@ size_t ChcOccluder::multiqueryLength(const std::vector<double>& staysHidden, siz
 
 bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
     invalidate();
-    if (!depthPass_.init(scene, gpu, error) || !queries_.init(kDepthMargin, error)) {
+    if (!depthPass_.init(scene, gpu, error) || !queries_.init(kOcclusionDepthMargin, error)) {
         error = "occluder '" + spec() + "': " + error;
         return false;
     }
@@ -60,7 +62,6 @@ bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
 void ChcOccluder::invalidate() {
     state_.clear();
     frame_ = 0;
-    previousKey_.reset();
 }
 
 namespace {
@@ -120,8 +121,8 @@ private:
     [[nodiscard]] bool hasCandidate(uint32_t node) const {
         const auto& r = s_.candidates.ranges();
         const uint32_t begin = s_.h.leafBegin[node], end = s_.h.leafEnd[node];
-        const auto it = std::upper_bound(r.begin(), r.end(), begin,
-                                         [](uint32_t v, const LeafRange& x) { return v < x.end; });
+        const auto it =
+            std::upper_bound(r.begin(), r.end(), begin, [](uint32_t v, const LeafRange& x) { return v < x.end; });
         return it != r.end() && it->begin < end;
     }
     void push(uint32_t node) { nearest_.emplace(squaredDistance(s_.h.aabb[node], s_.eye), node); }
@@ -133,7 +134,7 @@ private:
     // margin would push it past the near plane.
     [[nodiscard]] bool queryable(uint32_t node) const {
         const ScreenBox b = projectBox(queryBox(s_.h.aabb[node]), projection_, s_.width, s_.height);
-        return b.bounded && b.nearDepth > 2.0f * ChcOccluder::kDepthMargin;
+        return b.bounded && b.nearDepth > 2.0f * kOcclusionDepthMargin;
     }
     void pullUp(uint32_t node) {
         for (int32_t p = s_.h.parent[node]; p >= 0 && !s_.state[static_cast<uint32_t>(p)].visible;
@@ -252,8 +253,8 @@ private:
             s_.queries.release(q);
             ChcNodeState& st = s_.state[n];
             if (visible) {
-                st.nextVisibleQuery = s_.frame + ChcOccluder::kAssumedVisibleFrames +
-                                      s_.rng.below(ChcOccluder::kAssumedVisibleFrames);
+                st.nextVisibleQuery =
+                    s_.frame + ChcOccluder::kAssumedVisibleFrames + s_.rng.below(ChcOccluder::kAssumedVisibleFrames);
             } else {
                 st.visible = false;
             }
@@ -275,14 +276,6 @@ private:
 
 bool ChcOccluder::occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                               OcclusionStats& stats, std::string& error) {
-    if (view.width <= 0 || view.height <= 0) {  // a minimised window: no pixels, nothing to learn
-        invalidate();
-        out = frustumVisible;
-        return true;
-    }
-    const ViewKey key{view.hierarchy, view.projection, view.width, view.height};
-    if (previousKey_ != key) invalidate();
-    previousKey_ = key;
     const CullHierarchy& h = view.hierarchy->bvh;
     if (state_.size() != h.nodeCount()) state_.assign(h.nodeCount(), ChcNodeState{});
     ++frame_;

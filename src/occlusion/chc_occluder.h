@@ -9,13 +9,12 @@
 // randomized offsets, and their queries decide only the next frame. docs/occlusion.md has the
 // details and why the result is exact.
 
+#include <vector>
+
 #include "gl/box_queries.h"
 #include "gl/depth_pass.h"
 #include "math/splitmix64.h"
 #include "occlusion/occluder.h"
-
-#include <optional>
-#include <vector>
 
 namespace vfc {
 
@@ -33,9 +32,6 @@ public:
     bool init(const Scene& scene, const SceneGpu& gpu, std::string& error) override;
     void invalidate() override;
 
-    // Queries pass unless the box lies this far (window depth) behind the depth buffer: the same
-    // margin as hiz, for the same reasons.
-    static constexpr float kDepthMargin = 1.0f / 65536.0f;
     // Previously hidden nodes wait in a queue until this many can be issued together.
     static constexpr size_t kBatchSize = 32;
     // A visible leaf is assumed visible for this many frames (plus a random offset below it)
@@ -61,13 +57,6 @@ private:
     std::vector<ChcNodeState> state_;
     uint32_t frame_ = 0;
     SplitMix64 rng_{0x6368632B2B};  // fixed seed: the same frames give the same re-query offsets
-    struct ViewKey {
-        const SceneHierarchy* hierarchy;
-        Projection projection;
-        int width, height;
-        friend bool operator==(const ViewKey&, const ViewKey&) = default;
-    };
-    std::optional<ViewKey> previousKey_;
 };
 
 }  // namespace vfc

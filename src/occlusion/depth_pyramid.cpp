@@ -38,8 +38,7 @@ void DepthPyramid::adopt(std::vector<std::vector<float>> levels, int firstLevel,
         levels_.push_back(std::move(l));
     }
     // The caller may stop early; the coarse end is cheap to finish here.
-    while (!levels_.empty() && (levels_.back().width > 1 || levels_.back().height > 1))
-        reduceFrom(levels_.size() - 1);
+    while (!levels_.empty() && (levels_.back().width > 1 || levels_.back().height > 1)) reduceFrom(levels_.size() - 1);
 }
 
 void DepthPyramid::reduceFrom(size_t level) {

@@ -3,13 +3,12 @@
 // kept, and drop every subtree whose box lies entirely behind a depth pyramid. GL-free: it needs
 // only the hierarchy, the pyramid and the view-projection that produced it.
 
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+
 #include "occlusion/depth_pyramid.h"
 #include "vfc/scene/cull_hierarchy.h"
 #include "vfc/scene/visible_set.h"
-
-#include <glm/mat4x4.hpp>
-
-#include <cstdint>
 
 namespace vfc {
 

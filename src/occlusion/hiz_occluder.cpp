@@ -1,10 +1,10 @@
 #include "occlusion/hiz_occluder.h"
 
+#include <chrono>
+
 #include "gl/gl_loader.h"
 #include "occlusion/hierarchy_occlusion.h"
 #include "occlusion/occluder_selection.h"
-
-#include <chrono>
 
 namespace vfc {
 namespace {
@@ -28,18 +28,10 @@ bool HizOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
 
 void HizOccluder::invalidate() {
     previous_.clear();
-    previousKey_.reset();
 }
 
 bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                               OcclusionStats& stats, std::string& error) {
-    if (view.width <= 0 || view.height <= 0) {  // a minimised window: no pixels, nothing to learn
-        invalidate();
-        out = frustumVisible;
-        return true;
-    }
-    const ViewKey key{view.hierarchy, view.projection, view.width, view.height};
-    if (previousKey_ != key) invalidate();
     // The matrix the vertex shader receives, in float, so the CPU projects what the GPU rasterizes.
     const glm::mat4 viewProjection{view.projection.matrix() * view.pose.viewMatrix()};
     // Phase one: last frame's leaves that are still in the frustum are the occluders. Without any
@@ -49,7 +41,6 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     if (occluders.ranges().empty())
         occluders = largestOnScreen(view.hierarchy->bvh, frustumVisible, glm::dmat4(viewProjection), view.width,
                                     view.height, kFirstFrameOccluders);
-    previousKey_ = key;
     if (occluders.ranges().empty()) {  // nothing to judge by: draw everything, remember it
         out = frustumVisible;
         previous_ = out;
@@ -79,8 +70,8 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     // others drops out) against the pyramid.
     t = std::chrono::steady_clock::now();
     HierarchyOcclusionCounts counts;
-    occludeHierarchy(view.hierarchy->bvh, frustumVisible, pyramid_, glm::dmat4(viewProjection), kDepthMargin, out,
-                     counts);
+    occludeHierarchy(view.hierarchy->bvh, frustumVisible, pyramid_, glm::dmat4(viewProjection), kOcclusionDepthMargin,
+                     out, counts);
     stats.nodesTested = counts.nodesTested;
     stats.nodesOccluded = counts.nodesOccluded;
     stats.testMs = msSince(t);

@@ -10,8 +10,6 @@
 #include "occlusion/depth_pyramid.h"
 #include "occlusion/occluder.h"
 
-#include <optional>
-
 namespace vfc {
 
 // Auto: the GPU on a hardware renderer, the CPU on a software one (where a read-back is a copy).
@@ -25,10 +23,6 @@ public:
     // What builds the pyramid (Auto resolved by init).
     [[nodiscard]] PyramidBuild pyramidBuild() const { return build_; }
 
-    // A node is hidden only when its nearest depth lies this far behind the pyramid: more than the
-    // quantum of a 16-bit depth buffer, so neither the renderer's own depth precision nor float
-    // rounding between the CPU's box projection and the GPU's can turn a tie into a hidden leaf.
-    static constexpr float kDepthMargin = 1.0f / 65536.0f;
     // Occluders of a frame without history: this many of the frustum's leaves that cover the most
     // pixels (occluder_selection.h).
     static constexpr size_t kFirstFrameOccluders = 256;
@@ -41,15 +35,8 @@ private:
     DepthPass depthPass_;
     DepthPyramid pyramid_;
     std::vector<float> depth_;
-    // Temporal state: last frame's drawn leaves, and what they were judged for.
+    // Temporal state: last frame's drawn leaves.
     VisibleSet previous_;
-    struct ViewKey {
-        const SceneHierarchy* hierarchy;
-        Projection projection;
-        int width, height;
-        friend bool operator==(const ViewKey&, const ViewKey&) = default;
-    };
-    std::optional<ViewKey> previousKey_;
 };
 
 }  // namespace vfc

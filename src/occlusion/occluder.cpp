@@ -10,6 +10,15 @@ bool Occluder::occlude(const OcclusionView& view, const VisibleSet& frustumVisib
     OcclusionStats local;
     OcclusionStats& s = stats ? *stats : local;
     s = OcclusionStats{};
+    if (view.width <= 0 || view.height <= 0) {  // a minimised window: no pixels, nothing to learn
+        invalidate();
+        previousView_.reset();
+        out = frustumVisible;
+        return true;
+    }
+    const ViewKey key{view.hierarchy, view.projection, view.width, view.height};
+    if (previousView_ != key) invalidate();
+    previousView_ = key;
     if (!occludeView(view, frustumVisible, out, s, error)) {
         out = frustumVisible;
         return false;

@@ -8,15 +8,22 @@
 // contains every leaf that owns a pixel of the frame drawn from it in canonical leaf order; so the
 // frame with the stage is pixel-identical to the frame without it (docs/occlusion.md).
 
+#include <optional>
+#include <string>
+
 #include "gl/scene_gpu.h"
 #include "occlusion/occlusion_stats.h"
 #include "vfc/math/camera_pose.h"
 #include "vfc/scene/scene.h"
 #include "vfc/scene/visible_set.h"
 
-#include <string>
-
 namespace vfc {
+
+// An occluder hides a node only when it lies more than this (window depth) behind depth that real
+// geometry wrote: more than the quantum of a 16-bit depth buffer, so neither the frame's own depth
+// precision nor float rounding between two passes (or the CPU and the GPU) can turn a tie into a
+// hidden leaf (docs/occlusion.md, "Why it is exact").
+inline constexpr float kOcclusionDepthMargin = 1.0f / 65536.0f;
 
 // One view of a frame, as the renderer will draw it.
 struct OcclusionView {
@@ -36,22 +43,32 @@ public:
     // both must outlive the occluder or the next init. Drops all temporal state. False with a
     // one-line `error` naming what the context lacks.
     virtual bool init(const Scene& scene, const SceneGpu& gpu, std::string& error) = 0;
-    // Drops temporal state (the next frame is judged as a first frame). Also done by the occluder
-    // itself when the hierarchy, the projection or the viewport changes between frames.
+    // Drops temporal state (the next frame is judged as a first frame). occlude() also calls it
+    // when the hierarchy, the projection or the viewport changes between frames.
     virtual void invalidate() = 0;
 
     // Writes to `out` the leaves of `frustumVisible` to draw. Overwrites `stats` when given. False
     // with `error` on a GL failure (then `out` is `frustumVisible`: never fewer leaves than exact).
-    bool occlude(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
-                 OcclusionStats* stats, std::string& error);
+    // A view without pixels (a minimised window) removes nothing and drops the temporal state.
+    bool occlude(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out, OcclusionStats* stats,
+                 std::string& error);
 
 protected:
     explicit Occluder(std::string spec) : spec_(std::move(spec)) {}
+    // Called by occlude() for a view with pixels, after invalidate() when the view changed.
     virtual bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                              OcclusionStats& stats, std::string& error) = 0;
 
 private:
+    // What the temporal state was built for.
+    struct ViewKey {
+        const SceneHierarchy* hierarchy;
+        Projection projection;
+        int width, height;
+        friend bool operator==(const ViewKey&, const ViewKey&) = default;
+    };
     std::string spec_;
+    std::optional<ViewKey> previousView_;
 };
 
 }  // namespace vfc

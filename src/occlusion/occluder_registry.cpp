@@ -1,10 +1,10 @@
 #include "occlusion/occluder_registry.h"
 
+#include <algorithm>
+
 #include "occlusion/chc_occluder.h"
 #include "occlusion/hiz_occluder.h"
 #include "occlusion/none_occluder.h"
-
-#include <algorithm>
 
 namespace vfc {
 namespace {

@@ -2,13 +2,13 @@
 // The list of occlusion stages behind --occlusion, --list-occluders, the viewer's Culling panel and
 // the bench: name, description, accepted options, factory. A spec is NAME or NAME:OPTION.
 
-#include "occlusion/occluder.h"
-
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "occlusion/occluder.h"
 
 namespace vfc {
 

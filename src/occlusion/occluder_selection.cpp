@@ -1,9 +1,9 @@
 #include "occlusion/occluder_selection.h"
 
-#include "occlusion/screen_box.h"
-
 #include <algorithm>
 #include <vector>
+
+#include "occlusion/screen_box.h"
 
 namespace vfc {
 
@@ -20,7 +20,9 @@ VisibleSet largestOnScreen(const CullHierarchy& h, const VisibleSet& candidates,
             if (!s.bounded) continue;  // through the near plane: its real footprint is unknown
             scored.push_back({uint64_t(s.x1 - s.x0 + 1) * uint64_t(s.y1 - s.y0 + 1), leaf});
         }
-    const auto larger = [](const Scored& a, const Scored& b) { return a.area != b.area ? a.area > b.area : a.leaf < b.leaf; };
+    const auto larger = [](const Scored& a, const Scored& b) {
+        return a.area != b.area ? a.area > b.area : a.leaf < b.leaf;
+    };
     if (scored.size() > count) {
         std::nth_element(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count), scored.end(), larger);
         scored.resize(count);

@@ -5,12 +5,11 @@
 // the most, so a few hundred of them let the first frame cull instead of drawing everything.
 // GL-free.
 
-#include "vfc/scene/cull_hierarchy.h"
-#include "vfc/scene/visible_set.h"
-
+#include <cstdint>
 #include <glm/mat4x4.hpp>
 
-#include <cstdint>
+#include "vfc/scene/cull_hierarchy.h"
+#include "vfc/scene/visible_set.h"
 
 namespace vfc {
 

@@ -10,19 +10,19 @@
 namespace vfc {
 
 struct OcclusionStats {
-    uint64_t nodesTested = 0;       // hierarchy nodes compared with the depth pyramid (or queried)
-    uint64_t nodesOccluded = 0;     // of those, proven hidden (their subtrees are skipped)
-    uint64_t leavesRemoved = 0;     // frustum-visible leaves the stage removed
-    uint64_t trianglesRemoved = 0;  // their triangles
-    uint64_t occluderLeaves = 0;    // leaves drawn into the stage's own depth pass
-    uint64_t occluderTriangles = 0; // their triangles
-    uint64_t occluderDrawCalls = 0; // the depth pass's draw calls
-    uint64_t queriesIssued = 0;     // hardware occlusion queries issued
-    uint64_t queriesWaited = 0;     // of those, results the CPU had to wait for
-    double cpuMs = 0.0;             // wall time of the occlude call (includes waiting for the GL)
-    double depthPassMs = 0.0;       // of which: drawing the occluders' depth
-    double pyramidMs = 0.0;         // of which: read-back and pyramid build
-    double testMs = 0.0;            // of which: testing the hierarchy
+    uint64_t nodesTested = 0;        // hierarchy nodes compared with the depth pyramid (or queried)
+    uint64_t nodesOccluded = 0;      // of those, proven hidden (their subtrees are skipped)
+    uint64_t leavesRemoved = 0;      // frustum-visible leaves the stage removed
+    uint64_t trianglesRemoved = 0;   // their triangles
+    uint64_t occluderLeaves = 0;     // leaves drawn into the stage's own depth pass
+    uint64_t occluderTriangles = 0;  // their triangles
+    uint64_t occluderDrawCalls = 0;  // the depth pass's draw calls
+    uint64_t queriesIssued = 0;      // hardware occlusion queries issued
+    uint64_t queriesWaited = 0;      // of those, results the CPU had to wait for
+    double cpuMs = 0.0;              // wall time of the occlude call (includes waiting for the GL)
+    double depthPassMs = 0.0;        // of which: drawing the occluders' depth
+    double pyramidMs = 0.0;          // of which: read-back and pyramid build
+    double testMs = 0.0;             // of which: testing the hierarchy
 };
 
 struct OcclusionCounterColumn {
@@ -51,7 +51,7 @@ inline constexpr OcclusionTimeColumn kOcclusionTimeColumns[] = {
     {"occ_pyramid_ms", &OcclusionStats::pyramidMs},
     {"occ_test_ms", &OcclusionStats::testMs},
 };
-static_assert(sizeof(OcclusionStats) ==
-              std::size(kOcclusionCounterColumns) * sizeof(uint64_t) + std::size(kOcclusionTimeColumns) * sizeof(double));
+static_assert(sizeof(OcclusionStats) == std::size(kOcclusionCounterColumns) * sizeof(uint64_t) +
+                                            std::size(kOcclusionTimeColumns) * sizeof(double));
 
 }  // namespace vfc

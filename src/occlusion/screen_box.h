@@ -5,16 +5,16 @@
 // unbounded) and is never judged occluded. GL-free; docs/occlusion.md says why the margins are as
 // they are.
 
-#include "vfc/math/bounds.h"
-
 #include <glm/mat4x4.hpp>
+
+#include "vfc/math/bounds.h"
 
 namespace vfc {
 
 struct ScreenBox {
-    bool bounded = false;   // false: reaches the near plane or behind the eye, or off the image
+    bool bounded = false;                // false: reaches the near plane or behind the eye, or off the image
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive pixel rectangle, window coordinates, clamped
-    float nearDepth = 0.0f;  // window depth in [0, 1] (glDepthRange 0..1), a lower bound
+    float nearDepth = 0.0f;              // window depth in [0, 1] (glDepthRange 0..1), a lower bound
 };
 
 // `viewProjection` maps world to clip space exactly as the vertex shader does; the viewport is

@@ -2,11 +2,12 @@
 // box goes, the box in front of it and the one off the image stay, nothing outside the candidates
 // is ever added, and an empty pyramid hides nothing.
 #include "occlusion/hierarchy_occlusion.h"
+
+#include <gtest/gtest.h>
+
 #include "occlusion/occluder_selection.h"
 #include "scene/test_scene.h"
 #include "vfc/math/camera_pose.h"
-
-#include <gtest/gtest.h>
 
 namespace vfc {
 namespace {
@@ -75,8 +76,7 @@ TEST(HierarchyOcclusion, NeverAddsALeafThatWasNotACandidate) {
     candidates.addLeaf(v.leafOf(test::OccludedBoxes::offscreenDrawItem));
     VisibleSet out;
     HierarchyOcclusionCounts counts;
-    occludeHierarchy(v.scene.authored.bvh, candidates, v.wallAt(-90.0), v.viewProjection,
-                     0.0f, out, counts);
+    occludeHierarchy(v.scene.authored.bvh, candidates, v.wallAt(-90.0), v.viewProjection, 0.0f, out, counts);
     EXPECT_EQ(out, candidates);
 }
 

@@ -2,6 +2,11 @@
 // frames are byte-identical to those of `--occlusion none`, and it never removes a leaf that owns
 // a pixel of the item-id oracle's frame. Also across a resize, a hierarchy switch and a minimised
 // (zero-area) view between frames; and it does remove what is hidden.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <memory>
+
 #include "camera/path_generator.h"
 #include "gl/gl_context.h"
 #include "gl/item_id_render.h"
@@ -14,11 +19,6 @@
 #include "scene/test_scene.h"
 #include "vfc/cull/registry.h"
 #include "vfc/math/frustum.h"
-
-#include <gtest/gtest.h>
-
-#include <iostream>
-#include <memory>
 
 namespace vfc::test {
 namespace {
@@ -125,8 +125,8 @@ TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) 
         }
     }
     for (const std::string& occluderSpec : allOccluderSpecs()) {
-        for (const char* cullerSpec : {"none", "clip-aabb", "vfc-aabb:all", "simd-aabb", "vfc-sphere:all",
-                                       "vfc-obb:pc,mask", "vfc-aabb:tr"}) {
+        for (const char* cullerSpec :
+             {"none", "clip-aabb", "vfc-aabb:all", "simd-aabb", "vfc-sphere:all", "vfc-obb:pc,mask", "vfc-aabb:tr"}) {
             auto occluder = rig.occluder(occluderSpec);
             auto c = culler(cullerSpec, h);
             uint64_t removed = 0, drawnLeaves = 0, oracleLeaves = 0;
@@ -161,14 +161,19 @@ TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) 
     }
 }
 
+uint32_t hiddenLeaf(const SceneHierarchy& h) {
+    for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf)
+        if (h.leafDrawItems[h.leafDrawBegin[leaf]] == OccludedBoxes::hiddenDrawItem) return leaf;
+    ADD_FAILURE() << "no leaf draws the hidden box";
+    return 0;
+}
+
 // hiz's first frame has no history: its occluders are the leaves that cover the most pixels, here
 // the front box, so the hidden box goes from the first frame on, and again after invalidate().
 TEST(Occluders, HizRemovesTheHiddenBoxFromTheFirstFrameOn) {
     Rig rig(makeOccludedBoxesScene());
     const SceneHierarchy& h = rig.scene.authored;
-    uint32_t hidden = 0;
-    for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf)
-        if (h.leafDrawItems[h.leafDrawBegin[leaf]] == OccludedBoxes::hiddenDrawItem) hidden = leaf;
+    const uint32_t hidden = hiddenLeaf(h);
     for (const char* spec : {"hiz", "hiz:cpu", "hiz:gpu"}) {
         auto occluder = rig.occluder(spec);
         auto c = culler("simd-aabb", h);
@@ -197,9 +202,7 @@ TEST(Occluders, HizRemovesTheHiddenBoxFromTheFirstFrameOn) {
 TEST(Occluders, ChcQueriesTheHiddenBoxAway) {
     Rig rig(makeOccludedBoxesScene());
     const SceneHierarchy& h = rig.scene.authored;
-    uint32_t hidden = 0;
-    for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf)
-        if (h.leafDrawItems[h.leafDrawBegin[leaf]] == OccludedBoxes::hiddenDrawItem) hidden = leaf;
+    const uint32_t hidden = hiddenLeaf(h);
     auto occluder = rig.occluder("chc++");
     auto c = culler("simd-aabb", h);
     const uint32_t settle = 2 * ChcOccluder::kAssumedVisibleFrames + 1;

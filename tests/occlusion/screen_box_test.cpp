@@ -1,12 +1,13 @@
 // The screen box of a world-space box contains every pixel any point inside it projects to, and
 // its depth is a lower bound of their depths; boxes that reach the near plane are unbounded.
 #include "occlusion/screen_box.h"
-#include "vfc/math/camera_pose.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "vfc/math/camera_pose.h"
 
 namespace vfc {
 namespace {
@@ -34,7 +35,8 @@ TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
         if (!s.bounded) continue;
         ++bounded;
         for (int k = 0; k < 50; ++k) {
-            const glm::dvec3 p = glm::dvec3(box.min) + glm::dvec3(u(rng), u(rng), u(rng)) * glm::dvec3(box.max - box.min);
+            const glm::dvec3 p =
+                glm::dvec3(box.min) + glm::dvec3(u(rng), u(rng), u(rng)) * glm::dvec3(box.max - box.min);
             const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
             ASSERT_GT(clip.w, 0.0);
             const double x = (clip.x / clip.w + 1.0) * 0.5 * kWidth, y = (clip.y / clip.w + 1.0) * 0.5 * kHeight;
