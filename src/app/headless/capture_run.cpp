@@ -200,7 +200,9 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 r.frameMs = cullMs + msSince(t1);
                 r.gpuMs = renderer.gpuMs(true);
                 const std::string label = frustumOnly ? o.cullers[c] : o.cullers[c] + "+" + o.occluders[k];
-                if (hud) hud->draw(label, r.cull, r.draw, r.frameMs, scene.triangleCount, scene.drawItems.size());
+                if (hud)
+                    hud->draw(o.cullers[c], o.occluders[k], r, drawn.leafCount(), scene.triangleCount,
+                              scene.drawItems.size());
                 if (!o.dumpVisible.empty()) result.visible.add(frame, label, h.bvh, drawn);
                 if (output) {
                     const auto t3 = Clock::now();

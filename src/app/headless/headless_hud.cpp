@@ -23,15 +23,18 @@ HeadlessHud::~HeadlessHud() {
     ImGui::DestroyContext();
 }
 
-void HeadlessHud::draw(const std::string& cullerSpec, const CullStats& stats, const DrawCounters& counters,
-                       double frameMs, uint64_t sceneTriangles, size_t sceneDrawItems) {
+void HeadlessHud::draw(const std::string& cullerSpec, const std::string& occlusionSpec, const FrameRecord& record,
+                       uint64_t leavesDrawn, uint64_t sceneTriangles, size_t sceneDrawItems) {
     UiModel m;
     m.cullerSpec = cullerSpec;
-    m.stats = stats;
-    m.drawCalls = counters.drawCalls;
-    m.trianglesDrawn = counters.triangles;
-    m.submitMs = counters.submitMs;
-    m.frameMs = frameMs;
+    m.stats = record.cull;
+    m.occlusionSpec = occlusionSpec;
+    m.occlusion = record.occlusion;
+    m.leavesDrawn = leavesDrawn;
+    m.drawCalls = record.draw.drawCalls;
+    m.trianglesDrawn = record.draw.triangles;
+    m.submitMs = record.draw.submitMs;
+    m.frameMs = record.frameMs;
     m.scene.triangles = sceneTriangles;
     m.scene.drawItems = sceneDrawItems;
     // Auto-sized windows take their size from the previous ImGui frame, and every captured frame

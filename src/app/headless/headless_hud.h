@@ -3,6 +3,7 @@
 // (--hud): Dear ImGui without a platform backend (the display size is set by hand), rendered by
 // the OpenGL3 backend into whatever framebuffer is bound, through the same loader as the scene.
 
+#include "app/headless/capture_report.h"
 #include "vfc/cull/culler.h"
 #include "gl/renderer.h"
 
@@ -18,8 +19,10 @@ public:
     HeadlessHud& operator=(const HeadlessHud&) = delete;
 
     // Draws the overlay for one frame over the bound framebuffer.
-    void draw(const std::string& cullerSpec, const CullStats& stats, const DrawCounters& draw, double frameMs,
-              uint64_t sceneTriangles, size_t sceneDrawItems);
+    // One frame's overlay: the culler and occluder, the record's counters and times, the leaves
+    // drawn (what the occluder kept).
+    void draw(const std::string& cullerSpec, const std::string& occlusionSpec, const FrameRecord& record,
+              uint64_t leavesDrawn, uint64_t sceneTriangles, size_t sceneDrawItems);
 
 private:
     int width_, height_;
