@@ -93,10 +93,16 @@ public:
         s_.depth.begin(s_.viewProjection);
         drawing_ = true;
         if (s_.h.nodeCount() != 0 && hasCandidate(0)) push(0);
+        size_t sincePoll = 0;
         while (!nearest_.empty() || !pending_.empty()) {
-            while (!pending_.empty() && (nearest_.empty() || s_.queries.available(pending_.front().query))) {
-                if (!s_.queries.available(pending_.front().query)) ++stats_->queriesWaited;
-                handleReturned();
+            // Asking whether a result is in makes Mesa flush what is queued, so results are polled
+            // every kPollInterval traversal steps, and waited for when there is nothing to traverse.
+            if (!pending_.empty() && (nearest_.empty() || ++sincePoll >= ChcOccluder::kPollInterval)) {
+                sincePoll = 0;
+                while (!pending_.empty() && (nearest_.empty() || s_.queries.available(pending_.front().query))) {
+                    if (!s_.queries.available(pending_.front().query)) ++stats_->queriesWaited;
+                    handleReturned();
+                }
             }
             if (!nearest_.empty()) {
                 const uint32_t node = nearest_.top().second;

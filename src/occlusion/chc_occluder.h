@@ -32,6 +32,8 @@ public:
     bool init(const Scene& scene, const SceneGpu& gpu, std::string& error) override;
     void invalidate() override;
 
+    // Query results are polled once per this many traversal steps (each poll flushes the GL).
+    static constexpr size_t kPollInterval = 64;
     // Previously hidden nodes wait in a queue until this many can be issued together.
     static constexpr size_t kBatchSize = 32;
     // A visible leaf is assumed visible for this many frames (plus a random offset below it)
