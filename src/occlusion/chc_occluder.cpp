@@ -138,9 +138,14 @@ private:
     }
     // A box a query cannot judge: through the near plane, off the image, or so near that the
     // margin would push it past the near plane.
-    [[nodiscard]] bool queryable(uint32_t node) const {
+    enum class Judgement : uint8_t { NoPixels, Queryable, Open };
+    // Whether a query can judge the node: not when its box reaches through the near plane or lies
+    // so near that the margin would push it there (then it is opened or drawn); a box that covers
+    // no pixel at all is hidden without a query.
+    [[nodiscard]] Judgement judge(uint32_t node) const {
         const ScreenBox b = projectBox(queryBox(s_.h.aabb[node]), projection_, s_.width, s_.height);
-        return b.bounded && b.nearDepth > 2.0f * kOcclusionDepthMargin;
+        if (b.noPixels) return Judgement::NoPixels;
+        return b.bounded && b.nearDepth > 2.0f * kOcclusionDepthMargin ? Judgement::Queryable : Judgement::Open;
     }
     void pullUp(uint32_t node) {
         for (int32_t p = s_.h.parent[node]; p >= 0 && !s_.state[static_cast<uint32_t>(p)].visible;
@@ -173,7 +178,13 @@ private:
         ChcNodeState& st = s_.state[node];
         const bool wasVisible = st.visible && st.lastVisited + 1 == s_.frame;
         st.lastVisited = s_.frame;
-        if (!queryable(node)) {
+        const Judgement j = judge(node);
+        if (j == Judgement::NoPixels) {
+            st.visible = false;
+            ++stats_->nodesOccluded;
+            return;
+        }
+        if (j == Judgement::Open) {
             traverse(node);
             return;
         }

@@ -26,7 +26,7 @@ void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, cons
         }
         ++counts.nodesTested;
         const ScreenBox s = projectBox(h.aabb[node], viewProjection, pyramid.width(), pyramid.height());
-        if (s.bounded && s.nearDepth > pyramid.maxDepth(s.x0, s.y0, s.x1, s.y1) + depthMargin) {
+        if (s.noPixels || (s.bounded && s.nearDepth > pyramid.maxDepth(s.x0, s.y0, s.x1, s.y1) + depthMargin)) {
             ++counts.nodesOccluded;
             node = h.subtreeEnd[node];
             continue;

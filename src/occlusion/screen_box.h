@@ -2,7 +2,8 @@
 // The conservative screen footprint of a world-space box: the pixel rectangle that contains every
 // pixel any geometry inside the box can cover, and the nearest window depth any of it can have.
 // A box that reaches the near plane or behind the eye has no such bound (its projection is
-// unbounded) and is never judged occluded. GL-free; docs/occlusion.md says why the margins are as
+// unbounded) and is never judged occluded; one that lies wholly off the image, or wholly on the
+// clipped side of the near or the far plane, covers no pixel at all. GL-free; docs/occlusion.md says why the margins are as
 // they are.
 
 #include <glm/mat4x4.hpp>
@@ -12,7 +13,8 @@
 namespace vfc {
 
 struct ScreenBox {
-    bool bounded = false;                // false: reaches the near plane or behind the eye, or off the image
+    bool bounded = false;   // the rectangle and depth below hold (in front of the near plane, on the image)
+    bool noPixels = false;  // wholly off the image or clipped away: nothing inside can cover a pixel
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive pixel rectangle, window coordinates, clamped
     float nearDepth = 0.0f;              // window depth in [0, 1] (glDepthRange 0..1), a lower bound
 };

@@ -56,13 +56,13 @@ TEST(HierarchyOcclusion, DropsTheBoxBehindAWallAndKeepsTheOthers) {
     const uint32_t hidden = v.leafOf(test::OccludedBoxes::hiddenDrawItem);
     EXPECT_FALSE(out.contains(hidden));
     EXPECT_TRUE(out.contains(v.leafOf(test::OccludedBoxes::frontDrawItem)));
-    EXPECT_TRUE(out.contains(v.leafOf(test::OccludedBoxes::offscreenDrawItem)));  // off the image: unbounded
-    EXPECT_EQ(counts.nodesOccluded, 1u);
+    // Off the image, the third box covers no pixel: hidden without a depth test.
+    EXPECT_FALSE(out.contains(v.leafOf(test::OccludedBoxes::offscreenDrawItem)));
+    EXPECT_EQ(counts.nodesOccluded, 2u);
     EXPECT_EQ(counts.nodesTested, 4u);  // the root and its three leaves
 
     // A wall in front of everything hides the root: one test removes the whole scene, the
-    // off-screen box too (on its own it is unbounded, but its part of the root's rectangle that is
-    // on the image is behind the wall, and the rest has no pixels).
+    // off-screen box with it.
     counts = {};
     occludeHierarchy(h, v.allLeaves(), v.wallAt(3.0), v.viewProjection, 0.0f, out, counts);
     EXPECT_TRUE(out.ranges().empty());
@@ -73,7 +73,7 @@ TEST(HierarchyOcclusion, DropsTheBoxBehindAWallAndKeepsTheOthers) {
 TEST(HierarchyOcclusion, NeverAddsALeafThatWasNotACandidate) {
     const WallView v;
     VisibleSet candidates;
-    candidates.addLeaf(v.leafOf(test::OccludedBoxes::offscreenDrawItem));
+    candidates.addLeaf(v.leafOf(test::OccludedBoxes::frontDrawItem));
     VisibleSet out;
     HierarchyOcclusionCounts counts;
     occludeHierarchy(v.scene.authored.bvh, candidates, v.wallAt(-90.0), v.viewProjection, 0.0f, out, counts);
@@ -102,7 +102,7 @@ TEST(OccluderSelection, TakesTheLeavesCoveringTheMostPixels) {
     const uint32_t hidden = v.leafOf(test::OccludedBoxes::hiddenDrawItem);
     VisibleSet one = largestOnScreen(h, v.allLeaves(), v.viewProjection, kWidth, kHeight, 1);
     EXPECT_EQ(one.leaves(), std::vector<uint32_t>{front});
-    // The off-screen box has no bounded rectangle: never chosen, however many are asked for.
+    // The off-screen box covers no pixel: never chosen, however many are asked for.
     VisibleSet all = largestOnScreen(h, v.allLeaves(), v.viewProjection, kWidth, kHeight, 10);
     EXPECT_EQ(all.leaves(), (std::vector<uint32_t>{std::min(front, hidden), std::max(front, hidden)}));
     VisibleSet onlyHidden;

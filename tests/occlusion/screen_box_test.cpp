@@ -53,15 +53,22 @@ TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
     EXPECT_GT(bounded, 500);  // most of the boxes are in front of the camera and on the image
 }
 
-TEST(ScreenBox, ABoxThroughTheNearPlaneOrBehindTheEyeIsUnbounded) {
-    CameraPose pose;  // at the origin, looking down -z; near plane at z = -0.5
+TEST(ScreenBox, ABoxThroughTheNearPlaneIsUnboundedAndOneBehindItOrOffTheImageCoversNoPixel) {
+    CameraPose pose;  // at the origin, looking down -z; near plane at z = -0.5, far at -200
     const glm::dmat4 vp = viewProjection(pose);
     Aabb around{{-1, -1, -1}, {1, 1, 1}};  // the eye inside the box
     EXPECT_FALSE(projectBox(around, vp, kWidth, kHeight).bounded);
+    EXPECT_FALSE(projectBox(around, vp, kWidth, kHeight).noPixels);
     Aabb crossing{{-1, -1, -3}, {1, 1, -0.3f}};  // straddles the near plane
     EXPECT_FALSE(projectBox(crossing, vp, kWidth, kHeight).bounded);
-    Aabb behind{{-1, -1, 2}, {1, 1, 4}};
-    EXPECT_FALSE(projectBox(behind, vp, kWidth, kHeight).bounded);
+    EXPECT_FALSE(projectBox(crossing, vp, kWidth, kHeight).noPixels);
+    for (const Aabb& gone : {Aabb{{-1, -1, 2}, {1, 1, 4}},          // behind the eye
+                             Aabb{{-1, -1, -0.4f}, {1, 1, -0.1f}},  // between the eye and the near plane
+                             Aabb{{-1, -1, -260}, {1, 1, -210}},    // beyond the far plane
+                             Aabb{{40, -1, -12}, {44, 1, -10}}}) {  // beside the image
+        EXPECT_FALSE(projectBox(gone, vp, kWidth, kHeight).bounded);
+        EXPECT_TRUE(projectBox(gone, vp, kWidth, kHeight).noPixels);
+    }
     Aabb ahead{{-1, -1, -12}, {1, 1, -10}};
     const ScreenBox s = projectBox(ahead, vp, kWidth, kHeight);
     ASSERT_TRUE(s.bounded);

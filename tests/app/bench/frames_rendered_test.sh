@@ -13,10 +13,10 @@ import csv, json, sys, pathlib
 d = pathlib.Path(sys.argv[1])
 report = (d / "report.md").read_text()
 assert "## factory, general" in report and "## Targets" in report, report
-assert "`simd-aabb + none`" in report and "`simd-aabb + hiz`" in report, report
+assert all(f"`simd-aabb + {o}`" in report for o in ("none", "hiz", "chc++")), report
 rows = list(csv.DictReader(open(d / "frames.csv")))
 frames = 4  # --quick
-combos = ("none", "hiz")
+combos = ("none", "hiz", "chc++")  # the default occluders
 assert len(rows) == frames * len(combos), f"expected {frames} frames x {len(combos)} combinations, got {len(rows)}"
 for r in rows:
     assert r["scene"] == "factory" and r["path"] == "general" and r["round"] == "0" and r["culler"] == "simd-aabb", r
@@ -24,16 +24,19 @@ for r in rows:
 by = {(r["occlusion"], int(r["frame"])): r for r in rows}
 assert sorted(by) == sorted((o, f) for o in combos for f in range(frames)), sorted(by)
 for f in range(frames):
-    none, hiz = by[("none", f)], by[("hiz", f)]
+    none = by[("none", f)]
     truly = int(none["truly_visible"])
-    assert truly == int(hiz["truly_visible"]) and truly > 0, (f, truly, hiz["truly_visible"])
+    assert truly > 0, f
     # Without occlusion the frame draws exactly what the frustum culler keeps.
     assert int(none["leaves_drawn"]) == int(none["visible_leaves"]), (f, none["leaves_drawn"], none["visible_leaves"])
     assert int(none["occ_leaves_removed"]) == 0, f
-    # An exact occluder removes only hidden leaves: never more than none draws, never fewer than own pixels.
-    assert truly <= int(hiz["leaves_drawn"]) <= int(none["leaves_drawn"]), \
-        (f, truly, hiz["leaves_drawn"], none["leaves_drawn"])
-    assert int(hiz["leaves_drawn"]) == int(hiz["visible_leaves"]) - int(hiz["occ_leaves_removed"]), f
+    for o in combos[1:]:
+        occ = by[(o, f)]
+        assert truly == int(occ["truly_visible"]), (o, f, truly, occ["truly_visible"])
+        # An exact occluder removes only hidden leaves: never more than none draws, never fewer than own pixels.
+        assert truly <= int(occ["leaves_drawn"]) <= int(none["leaves_drawn"]), \
+            (o, f, truly, occ["leaves_drawn"], none["leaves_drawn"])
+        assert int(occ["leaves_drawn"]) == int(occ["visible_leaves"]) - int(occ["occ_leaves_removed"]), (o, f)
 j = json.load(open(d / "results.json"))
 assert j["context"]["quick"] is True and j["context"]["frames"] == frames and j["context"]["repeats"] == 1
 assert j["context"]["resolution"] == {"width": 160, "height": 90}, j["context"]
