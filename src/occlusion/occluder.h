@@ -20,10 +20,13 @@
 namespace vfc {
 
 // An occluder hides a node only when it lies more than this (window depth) behind depth that real
-// geometry wrote: more than the quantum of a 16-bit depth buffer, so neither the frame's own depth
-// precision nor float rounding between two passes (or the CPU and the GPU) can turn a tie into a
-// hidden leaf (docs/occlusion.md, "Why it is exact").
-inline constexpr float kOcclusionDepthMargin = 1.0f / 65536.0f;
+// geometry wrote: 16 steps of the frames' 24-bit depth buffers (RenderTarget, the viewer's window),
+// so that "strictly behind" survives the frame's own depth quantization (two steps) and the float
+// rounding of window depth (a step or so near 1) and never becomes a tie that the canonical draw
+// order would resolve differently (docs/occlusion.md, "Why it is exact"). Far from the eye window
+// depth is compressed: a larger margin would stop culling there (2^-16 kept four in five of the
+// city street's far leaves).
+inline constexpr float kOcclusionDepthMargin = 1.0f / 1048576.0f;  // 2^-20
 
 // One view of a frame, as the renderer will draw it.
 struct OcclusionView {
