@@ -19,6 +19,7 @@ void DepthPyramid::build(const float* depth, int width, int height) {
     Level base;
     base.width = width;
     base.height = height;
+    base.shift = 0;
     base.depth.assign(depth, depth + static_cast<size_t>(width) * static_cast<size_t>(height));
     levels_.push_back(std::move(base));
     while (levels_.back().width > 1 || levels_.back().height > 1) reduceFrom(levels_.size() - 1);
@@ -31,8 +32,9 @@ void DepthPyramid::adopt(std::vector<std::vector<float>> levels, int firstLevel,
     height_ = height;
     for (size_t k = 0; k < levels.size(); ++k) {
         Level l;
-        l.width = levelSize(width, firstLevel + static_cast<int>(k));
-        l.height = levelSize(height, firstLevel + static_cast<int>(k));
+        l.shift = firstLevel + static_cast<int>(k);
+        l.width = levelSize(width, l.shift);
+        l.height = levelSize(height, l.shift);
         assert(levels[k].size() == static_cast<size_t>(l.width) * static_cast<size_t>(l.height));
         l.depth = std::move(levels[k]);
         levels_.push_back(std::move(l));
@@ -44,6 +46,7 @@ void DepthPyramid::adopt(std::vector<std::vector<float>> levels, int firstLevel,
 void DepthPyramid::reduceFrom(size_t level) {
     const Level& src = levels_[level];
     Level dst;
+    dst.shift = src.shift + 1;
     dst.width = (src.width + 1) / 2;
     dst.height = (src.height + 1) / 2;
     dst.depth.resize(static_cast<size_t>(dst.width) * static_cast<size_t>(dst.height));
@@ -61,6 +64,13 @@ void DepthPyramid::reduceFrom(size_t level) {
     levels_.push_back(std::move(dst));
 }
 
+const DepthPyramid::Level& DepthPyramid::levelFor(int x0, int y0, int x1, int y1, int maxSpan) const {
+    int level = 0;
+    while (((x1 >> level) - (x0 >> level)) >= maxSpan || ((y1 >> level) - (y0 >> level)) >= maxSpan) ++level;
+    level = std::max(level, firstLevel_);
+    return levels_[static_cast<size_t>(std::min(level - firstLevel_, static_cast<int>(levels_.size()) - 1))];
+}
+
 float DepthPyramid::maxDepth(int x0, int y0, int x1, int y1) const {
     if (levels_.empty()) return 1.0f;
     // The finest level at which the rectangle spans at most kMaxSpan texels in each direction: a
@@ -69,19 +79,7 @@ float DepthPyramid::maxDepth(int x0, int y0, int x1, int y1) const {
     // kept 6 % more factory leaves than 32, and 128 no fewer than 32; the test's time (under 1 ms a
     // frame) did not change.
     constexpr int kMaxSpan = 32;
-    int level = 0;
-    while (((x1 >> level) - (x0 >> level)) >= kMaxSpan || ((y1 >> level) - (y0 >> level)) >= kMaxSpan) ++level;
-    level = std::max(level, firstLevel_);
-    const auto k = static_cast<size_t>(std::min(level - firstLevel_, static_cast<int>(levels_.size()) - 1));
-    const int shift = firstLevel_ + static_cast<int>(k);
-    const Level& l = levels_[k];
-    const int tx0 = std::min(x0 >> shift, l.width - 1), tx1 = std::min(x1 >> shift, l.width - 1);
-    const int ty0 = std::min(y0 >> shift, l.height - 1), ty1 = std::min(y1 >> shift, l.height - 1);
-    float m = 0.0f;
-    for (int y = ty0; y <= ty1; ++y)
-        for (int x = tx0; x <= tx1; ++x)
-            m = std::max(m, l.depth[static_cast<size_t>(y) * static_cast<size_t>(l.width) + static_cast<size_t>(x)]);
-    return m;
+    return maxDepthWhere(x0, y0, x1, y1, kMaxSpan, 1.0f, [](int, int, int, int) { return true; });
 }
 
 }  // namespace vfc

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
 #include <vector>
 
 namespace vfc {
@@ -25,6 +26,26 @@ public:
     // image by the caller): the maximum over the texels of the finest level at which the rectangle
     // spans at most 32 x 32 of them. 1 (the far plane) for an empty pyramid.
     [[nodiscard]] float maxDepth(int x0, int y0, int x1, int y1) const;
+    // The same bound, restricted to the texels a caller's shape may touch: `touches(x0, y0, x1, y1)`
+    // gets each texel's pixel square (inclusive) of the level chosen as maxDepth chooses it (with
+    // at most `maxSpan` texels across), and only the texels it accepts count. Returns as soon as the
+    // bound reaches `stopAt` (the caller's question is then answered).
+    template <class Touches>
+    [[nodiscard]] float maxDepthWhere(int x0, int y0, int x1, int y1, int maxSpan, float stopAt,
+                                      Touches&& touches) const {
+        if (levels_.empty()) return 1.0f;
+        const Level& l = levelFor(x0, y0, x1, y1, maxSpan);
+        const int shift = l.shift;
+        float m = 0.0f;
+        for (int y = std::min(y0 >> shift, l.height - 1); y <= std::min(y1 >> shift, l.height - 1); ++y)
+            for (int x = std::min(x0 >> shift, l.width - 1); x <= std::min(x1 >> shift, l.width - 1); ++x) {
+                const float d = l.depth[static_cast<size_t>(y) * static_cast<size_t>(l.width) + static_cast<size_t>(x)];
+                if (d <= m || !touches(x << shift, y << shift, ((x + 1) << shift) - 1, ((y + 1) << shift) - 1)) continue;
+                m = d;
+                if (m >= stopAt) return m;
+            }
+        return m;
+    }
 
     [[nodiscard]] int width() const { return width_; }
     [[nodiscard]] int height() const { return height_; }
@@ -37,8 +58,11 @@ public:
 private:
     struct Level {
         int width = 0, height = 0;
+        int shift = 0;             // its level number: a texel covers 2^shift pixels across
         std::vector<float> depth;  // row-major, row 0 at the bottom
     };
+    // The finest level at which [x0, x1] x [y0, y1] spans fewer than maxSpan texels each way.
+    [[nodiscard]] const Level& levelFor(int x0, int y0, int x1, int y1, int maxSpan) const;
     void reduceFrom(size_t level);  // appends level + 1
     std::vector<Level> levels_;     // levels_[k] is level firstLevel_ + k
     int firstLevel_ = 0;

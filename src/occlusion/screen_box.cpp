@@ -25,6 +25,7 @@ ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int widt
         }
         const double invW = 1.0 / clip.w;
         const double x = clip.x * invW, y = clip.y * invW, z = clip.z * invW;
+        s.corners[static_cast<size_t>(corner)] = {(x + 1.0) * 0.5 * width, (y + 1.0) * 0.5 * height};
         minX = std::min(minX, x), maxX = std::max(maxX, x);
         minY = std::min(minY, y), maxY = std::max(maxY, y);
         minZ = std::min(minZ, z);
@@ -53,6 +54,47 @@ ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int widt
     s.nearDepth = std::nextafter(static_cast<float>(depth), 0.0f);
     s.bounded = true;
     return s;
+}
+
+SilhouetteTest::SilhouetteTest(const ScreenBox& s) {
+    // Andrew's monotone chain over the 8 corners, counter-clockwise.
+    std::array<glm::dvec2, 8> p = s.corners;
+    std::sort(p.begin(), p.end(), [](const glm::dvec2& a, const glm::dvec2& b) {
+        return a.x != b.x ? a.x < b.x : a.y < b.y;
+    });
+    auto cross = [](const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
+        return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+    };
+    std::array<glm::dvec2, 17> hull{};
+    int k = 0;
+    for (int i = 0; i < 8; ++i) {
+        while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+        hull[k++] = p[i];
+    }
+    for (int i = 6, lower = k + 1; i >= 0; --i) {
+        while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+        hull[k++] = p[i];
+    }
+    const int n = k - 1;  // the last point repeats the first
+    for (int i = 0; i < n && edgeCount_ < 8; ++i) {
+        const glm::dvec2 d = hull[i + 1] - hull[i];
+        const double len = std::sqrt(d.x * d.x + d.y * d.y);
+        if (len < 1e-9) continue;
+        const glm::dvec2 normal{d.y / len, -d.x / len};  // outward for a counter-clockwise hull
+        edges_[static_cast<size_t>(edgeCount_++)] = {normal, glm::dot(normal, hull[i]) + 1.0};
+    }
+}
+
+bool SilhouetteTest::touches(int x0, int y0, int x1, int y1) const {
+    // Pixel centres of the square: its corners' centres bound them all.
+    const glm::dvec2 lo{x0 + 0.5, y0 + 0.5}, hi{x1 + 0.5, y1 + 0.5};
+    for (int e = 0; e < edgeCount_; ++e) {
+        const Edge& edge = edges_[static_cast<size_t>(e)];
+        // The square's point furthest against the normal, i.e. nearest the hull.
+        const glm::dvec2 nearest{edge.normal.x > 0 ? lo.x : hi.x, edge.normal.y > 0 ? lo.y : hi.y};
+        if (glm::dot(edge.normal, nearest) > edge.offset) return false;
+    }
+    return true;
 }
 
 }  // namespace vfc

@@ -7,6 +7,9 @@
 // they are.
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+
+#include <array>
 
 #include "vfc/math/bounds.h"
 
@@ -17,6 +20,9 @@ struct ScreenBox {
     bool noPixels = false;  // wholly off the image or clipped away: nothing inside can cover a pixel
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive pixel rectangle, window coordinates, clamped
     float nearDepth = 0.0f;              // window depth in [0, 1] (glDepthRange 0..1), a lower bound
+    // When bounded: the projected corners in window pixels (x right, y up), whose convex hull holds
+    // the box's silhouette.
+    std::array<glm::dvec2, 8> corners{};
 };
 
 // `viewProjection` maps world to clip space exactly as the vertex shader does; the viewport is
@@ -24,5 +30,22 @@ struct ScreenBox {
 // vertices that float rounding moves slightly outside the box (the GPU transforms in single
 // precision) stay inside it.
 [[nodiscard]] ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height);
+
+// Whether the pixels [x0, x1] x [y0, y1] (inclusive) may hold a pixel the box covers: false only
+// when one edge of the convex hull of its projected corners, moved out by one pixel (the
+// rectangle's margin), separates the square from the hull. `s` must be bounded.
+class SilhouetteTest {
+public:
+    explicit SilhouetteTest(const ScreenBox& s);
+    [[nodiscard]] bool touches(int x0, int y0, int x1, int y1) const;
+
+private:
+    struct Edge {
+        glm::dvec2 normal;  // outward, unit
+        double offset;      // the hull lies where dot(normal, p) <= offset (margin included)
+    };
+    std::array<Edge, 8> edges_{};
+    int edgeCount_ = 0;
+};
 
 }  // namespace vfc

@@ -1,7 +1,9 @@
 // The screen box of a world-space box contains every pixel any point inside it projects to, and
-// its depth is a lower bound of their depths; boxes that reach the near plane are unbounded.
+// its depth is a lower bound of their depths, and its silhouette test accepts every pixel of theirs;
+// boxes that reach the near plane are unbounded.
 #include "occlusion/screen_box.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,6 +36,7 @@ TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
         const ScreenBox s = projectBox(box, vp, kWidth, kHeight);
         if (!s.bounded) continue;
         ++bounded;
+        const SilhouetteTest silhouette(s);
         for (int k = 0; k < 50; ++k) {
             const glm::dvec3 p =
                 glm::dvec3(box.min) + glm::dvec3(u(rng), u(rng), u(rng)) * glm::dvec3(box.max - box.min);
@@ -44,6 +47,8 @@ TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
             ASSERT_LE(s.nearDepth, depth);
             // Points off the image are not its business; those on it lie in the rectangle.
             if (x < 0 || y < 0 || x >= kWidth || y >= kHeight) continue;
+            ASSERT_TRUE(silhouette.touches(int(std::floor(x)), int(std::floor(y)), int(std::floor(x)), int(std::floor(y))))
+                << "pixel " << x << "," << y << " of a point inside the box is outside its silhouette";
             ASSERT_GE(int(std::floor(x)), s.x0);
             ASSERT_LE(int(std::floor(x)), s.x1);
             ASSERT_GE(int(std::floor(y)), s.y0);
@@ -51,6 +56,25 @@ TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
         }
     }
     EXPECT_GT(bounded, 500);  // most of the boxes are in front of the camera and on the image
+}
+
+TEST(ScreenBox, TheSilhouetteOfAnObliqueBoxLeavesOutMostOfItsRectangle) {
+    // A long thin box seen diagonally: its silhouette is a slanted band, its rectangle the band's
+    // bounding box; the rectangle's far corners are not touched, its centre is.
+    CameraPose pose;
+    pose.position = {0.0, 0.0, 30.0};
+    const glm::dmat4 vp = viewProjection(pose);
+    const Aabb rod{{-10.0f, -0.2f, -0.2f}, {10.0f, 0.2f, 0.2f}};
+    glm::dmat4 tilt = vp * glm::rotate(glm::dmat4(1.0), 0.6, glm::dvec3(0, 0, 1));
+    const ScreenBox s = projectBox(rod, tilt, kWidth, kHeight);
+    ASSERT_TRUE(s.bounded);
+    const SilhouetteTest silhouette(s);
+    const int cx = (s.x0 + s.x1) / 2, cy = (s.y0 + s.y1) / 2;
+    EXPECT_TRUE(silhouette.touches(cx, cy, cx, cy));
+    EXPECT_TRUE(silhouette.touches(s.x0, s.y0, s.x1, s.y1));  // the whole rectangle holds the band
+    // Rotated counter-clockwise, the band runs from lower left to upper right.
+    EXPECT_FALSE(silhouette.touches(s.x0, s.y1 - 2, s.x0 + 2, s.y1));
+    EXPECT_FALSE(silhouette.touches(s.x1 - 2, s.y0, s.x1, s.y0 + 2));
 }
 
 TEST(ScreenBox, ABoxThroughTheNearPlaneIsUnboundedAndOneBehindItOrOffTheImageCoversNoPixel) {
