@@ -38,8 +38,9 @@ int main(int argc, char** argv) {
     const auto expected = vfc::readPng(baselinePath, error);
     if (!expected) return std::fprintf(stderr, "vfc_image_compare: %s\n", error.c_str()), 2;
     const vfc::ImageDiff d = vfc::compareImages(*actual, *expected, tolerance);
-    std::printf("vfc_image_compare: %s vs %s: %.4f%% of pixels differ (max delta %d)\n", actualPath.c_str(),
-                baselinePath.c_str(), 100.0 * d.fraction(), d.maxChannelDelta);
+    std::printf("vfc_image_compare: %s vs %s: %llu of %llu pixels (%.4f%%) differ (max delta %d)\n",
+                actualPath.c_str(), baselinePath.c_str(), static_cast<unsigned long long>(d.differing),
+                static_cast<unsigned long long>(d.total), 100.0 * d.fraction(), d.maxChannelDelta);
     if (d.sameSize && d.fraction() <= threshold) return 0;
     const auto png = vfc::encodePng(vfc::diffImage(*actual, *expected, tolerance));
     const std::string diffPath = std::filesystem::path(actualPath).replace_extension(".diff.png").string();
