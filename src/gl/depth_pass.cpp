@@ -1,6 +1,7 @@
 #include "gl/depth_pass.h"
 
 #include <chrono>
+#include <iterator>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
 
@@ -9,7 +10,9 @@
 
 namespace vfc {
 
-// The caller's framebuffers, viewport and masks, put back when the pass is done.
+// What the passes change of the caller's state, put back when they are done: framebuffers,
+// viewport, masks, and the capabilities a frame may have left on. The program, the vertex array and
+// the texture bindings are not restored: every pass of the renderer binds its own.
 class DepthPass::SavedTargetState {
 public:
     SavedTargetState() {
@@ -18,6 +21,8 @@ public:
         glGetIntegerv(GL_VIEWPORT, viewport_);
         glGetBooleanv(GL_COLOR_WRITEMASK, mask_);
         glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask_);
+        glGetIntegerv(GL_POLYGON_MODE, polygonMode_);
+        for (size_t i = 0; i < std::size(kCapabilities); ++i) enabled_[i] = glIsEnabled(kCapabilities[i]);
     }
     SavedTargetState(const SavedTargetState&) = delete;
     SavedTargetState& operator=(const SavedTargetState&) = delete;
@@ -27,13 +32,34 @@ public:
         glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
         glColorMask(mask_[0], mask_[1], mask_[2], mask_[3]);
         glDepthMask(depthMask_);
+        glPolygonMode(GL_FRONT_AND_BACK, static_cast<GLenum>(polygonMode_[0]));
+        for (size_t i = 0; i < std::size(kCapabilities); ++i)
+            (enabled_[i] ? glEnable : glDisable)(kCapabilities[i]);
+    }
+    // The state a depth pass must have whatever the caller left: a scissor would keep old depth
+    // outside its box, a polygon offset or depth clamp would write depth the frame does not have.
+    static void setPassState() {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_SCISSOR_TEST);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glDisable(GL_DEPTH_CLAMP);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     }
 
 private:
+    static constexpr GLenum kCapabilities[] = {GL_DEPTH_TEST,         GL_BLEND,         GL_CULL_FACE, GL_SCISSOR_TEST,
+                                               GL_POLYGON_OFFSET_FILL, GL_DEPTH_CLAMP};
     GLint draw_ = 0, read_ = 0;
     GLint viewport_[4] = {};
     GLboolean mask_[4] = {};
     GLboolean depthMask_ = GL_TRUE;
+    GLint polygonMode_[2] = {GL_FILL, GL_FILL};
+    bool enabled_[std::size(kCapabilities)] = {};
 };
 
 namespace {
@@ -93,8 +119,8 @@ bool DepthPass::resize(int width, int height, std::string& error) {
         error = "the depth pass needs a non-empty view, not " + std::to_string(width) + "x" + std::to_string(height);
         return false;
     }
-    GLint saved = 0;
-    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &saved);
+    const SavedTargetState saved;
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {}  // only this function's errors count below
     auto complete = [&](GLuint fbo) {
         glBindFramebuffer(GL_FRAMEBUFFER, fbo);
         return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
@@ -116,7 +142,6 @@ bool DepthPass::resize(int width, int height, std::string& error) {
         levels_.push_back(l);
         ok = complete(l.fbo);
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(saved));
     if (!ok || glGetError() != GL_NO_ERROR) {
         destroyTargets();
         error = "cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " depth pyramid";
@@ -142,13 +167,7 @@ void DepthPass::begin(const glm::mat4& viewProjection) {
     viewProjection_ = viewProjection;
     glBindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
     glViewport(0, 0, width_, height_);
-    // Renderer::draw's depth state.
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glDepthMask(GL_TRUE);
+    SavedTargetState::setPassState();  // Renderer::draw's depth state, and nothing else on
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
     bindForDrawing();
@@ -189,6 +208,8 @@ void DepthPass::readDepth(std::vector<float>& out) const {
 
 bool DepthPass::reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error) {
     const SavedTargetState saved;
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {}  // only this pass's errors count below
+    SavedTargetState::setPassState();
     glDisable(GL_DEPTH_TEST);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     reduceProgram_.use();
@@ -208,7 +229,6 @@ bool DepthPass::reduceAndRead(int firstLevel, std::vector<std::vector<float>>& o
     }
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
-    glEnable(GL_DEPTH_TEST);
     out.clear();
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     for (size_t k = static_cast<size_t>(firstLevel) - 1; k < levels_.size(); ++k) {

@@ -2,8 +2,10 @@
 // An occluder's depth pass: draws the depth (only) of a set of leaves into a private depth texture,
 // through the same vertex transform and draw order as Renderer::draw, and hands the result back to
 // the CPU, either whole (a read-back) or as a max-depth pyramid reduced on the GPU by fragment
-// passes. It saves and restores the caller's framebuffer, viewport and colour mask, so it can run
-// between a frustum culler and the frame's own draw.
+// passes. It saves and restores the caller's framebuffers, viewport, colour and depth masks, polygon
+// mode, and depth test, blending, face culling, scissor, polygon offset and depth clamp, so it can
+// run between a frustum culler and the frame's own draw (the program, vertex array and texture
+// bindings it leaves changed: the renderer binds its own).
 
 #include <cstdint>
 #include <glm/mat4x4.hpp>

@@ -11,16 +11,10 @@
 namespace vfc {
 namespace {
 
-// The box a query draws: grown a little so that geometry touching the node's box (they are
-// tight) still lies strictly inside the drawn one, whatever the rasterizer's fill rule does on
-// the silhouette's edges.
-Aabb queryBox(const Aabb& b) {
-    const glm::vec3 size = b.max - b.min;
-    const float scale = std::max({std::abs(b.min.x), std::abs(b.min.y), std::abs(b.min.z), std::abs(b.max.x),
-                                  std::abs(b.max.y), std::abs(b.max.z), 1.0f});
-    const glm::vec3 grow = size * 1e-4f + glm::vec3(scale * 1e-5f);
-    return {b.min - grow, b.max + grow};
-}
+// The box a query draws: grown (grownForRounding) so that geometry touching the node's box (they
+// are tight) still lies strictly inside the drawn one, whatever float rounding and the
+// rasterizer's fill rule do on the silhouette's edges.
+Aabb queryBox(const Aabb& b) { return grownForRounding(b); }
 
 float squaredDistance(const Aabb& b, const glm::vec3& p) {
     const glm::vec3 d = glm::max(glm::max(b.min - p, p - b.max), glm::vec3(0.0f));
@@ -143,7 +137,7 @@ private:
     // so near that the margin would push it there (then it is opened or drawn); a box that covers
     // no pixel at all is hidden without a query.
     [[nodiscard]] Judgement judge(uint32_t node) const {
-        const ScreenBox b = projectBox(queryBox(s_.h.aabb[node]), projection_, s_.width, s_.height);
+        const ScreenBox b = projectBox(s_.h.aabb[node], projection_, s_.width, s_.height);  // grows it too
         if (b.noPixels) return Judgement::NoPixels;
         return b.bounded && b.nearDepth > 2.0f * kOcclusionDepthMargin ? Judgement::Queryable : Judgement::Open;
     }
@@ -179,6 +173,7 @@ private:
         const bool wasVisible = st.visible && st.lastVisited + 1 == s_.frame;
         st.lastVisited = s_.frame;
         const Judgement j = judge(node);
+        if (j != Judgement::Open) ++stats_->nodesTested;  // judged: by its footprint or by a query
         if (j == Judgement::NoPixels) {
             st.visible = false;
             ++stats_->nodesOccluded;
@@ -217,7 +212,6 @@ private:
         boxes_.clear();
         for (const uint32_t n : nodes) appendQueryBoxes(n, boxes_);
         ++stats_->queriesIssued;
-        stats_->nodesTested += nodes.size();
         return s_.queries.issue(boxes_);
     }
     // The queued previously hidden nodes, most likely to stay hidden first, as multiqueries.

@@ -75,7 +75,7 @@ float DepthPyramid::maxDepth(int x0, int y0, int x1, int y1) const {
     if (levels_.empty()) return 1.0f;
     // The finest level at which the rectangle spans at most kMaxSpan texels in each direction: a
     // texel there covers little beyond the rectangle, so the bound stays close to the rectangle's
-    // own maximum, at up to (kMaxSpan + 1)^2 reads. Measured on the bench's walks (1280x720): 8
+    // own maximum, at up to kMaxSpan^2 reads. Measured on the bench's walks (1280x720): 8
     // kept 6 % more factory leaves than 32, and 128 no fewer than 32; the test's time (under 1 ms a
     // frame) did not change.
     constexpr int kMaxSpan = 32;

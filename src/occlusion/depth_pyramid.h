@@ -61,7 +61,7 @@ private:
         int shift = 0;             // its level number: a texel covers 2^shift pixels across
         std::vector<float> depth;  // row-major, row 0 at the bottom
     };
-    // The finest level at which [x0, x1] x [y0, y1] spans fewer than maxSpan texels each way.
+    // The finest level at which [x0, x1] x [y0, y1] spans at most maxSpan texels each way.
     [[nodiscard]] const Level& levelFor(int x0, int y0, int x1, int y1, int maxSpan) const;
     void reduceFrom(size_t level);  // appends level + 1
     std::vector<Level> levels_;     // levels_[k] is level firstLevel_ + k

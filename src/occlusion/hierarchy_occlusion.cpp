@@ -13,7 +13,7 @@ bool hiddenBehind(const ScreenBox& s, const DepthPyramid& pyramid, float margin)
     if (s.nearDepth > pyramid.maxDepth(s.x0, s.y0, s.x1, s.y1) + margin) return true;
     const float stopAt = s.nearDepth - margin;  // a texel this deep or deeper: not hidden
     if (stopAt <= 0.0f) return false;
-    constexpr int kSilhouetteSpan = 16;  // texels across: up to 17^2 reads, each with up to 8 edge tests
+    constexpr int kSilhouetteSpan = 16;  // texels across: up to 16^2 reads, each with up to 8 edge tests
     const SilhouetteTest silhouette(s);
     return pyramid.maxDepthWhere(s.x0, s.y0, s.x1, s.y1, kSilhouetteSpan, stopAt,
                                  [&](int x0, int y0, int x1, int y1) { return silhouette.touches(x0, y0, x1, y1); }) <

@@ -5,9 +5,18 @@
 
 namespace vfc {
 
-ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height) {
+Aabb grownForRounding(const Aabb& b) {
+    const glm::vec3 size = b.max - b.min;
+    const float scale = std::max({std::abs(b.min.x), std::abs(b.min.y), std::abs(b.min.z), std::abs(b.max.x),
+                                  std::abs(b.max.y), std::abs(b.max.z), 1.0f});
+    const glm::vec3 grow = size * 1e-4f + glm::vec3(scale * 1e-5f);
+    return {b.min - grow, b.max + grow};
+}
+
+ScreenBox projectBox(const Aabb& unrounded, const glm::dmat4& viewProjection, int width, int height) {
     ScreenBox s;
-    if (box.empty() || width <= 0 || height <= 0) return s;
+    if (unrounded.empty() || width <= 0 || height <= 0) return s;
+    const Aabb box = grownForRounding(unrounded);
     double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY, minZ = INFINITY;
     bool bounded = true, allBeforeNear = true, allBeyondFar = true;
     for (int corner = 0; corner < 8; ++corner) {

@@ -25,10 +25,15 @@ struct ScreenBox {
     std::array<glm::dvec2, 8> corners{};
 };
 
+// `box` grown for the GPU's single-precision transforms: by 10^-4 of its size and 10^-5 of its
+// largest coordinate (the float error of a transformed vertex grows with the coordinates, and near
+// the eye it is larger than a pixel or the depth margin), so geometry inside `box` lies strictly
+// inside the grown box wherever the GPU rasterizes it.
+[[nodiscard]] Aabb grownForRounding(const Aabb& box);
+
 // `viewProjection` maps world to clip space exactly as the vertex shader does; the viewport is
-// width x height pixels at the origin. The rectangle is grown by one pixel on every side so
-// vertices that float rounding moves slightly outside the box (the GPU transforms in single
-// precision) stay inside it.
+// width x height pixels at the origin. The box is grown (grownForRounding) before it is
+// projected, and the rectangle by one pixel on every side.
 [[nodiscard]] ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height);
 
 // Whether the pixels [x0, x1] x [y0, y1] (inclusive) may hold a pixel the box covers: false only

@@ -244,7 +244,8 @@ int runViewer(const ViewerOptions& o) {
             if (!culled) session.setStatus(error);
             const double cullMs = (glfwGetTime() - cullStart) * 1000.0;
             // Before the frame's own framebuffer state is set: the occluder draws into its own
-            // buffers (and restores what it changes). A failure draws the culled set.
+            // buffers and restores the framebuffer state (gl/depth_pass.h says which); the
+            // renderer binds its own program. A failure draws the culled set.
             const double occlusionStart = glfwGetTime();
             if (culled && !session.occlude(renderer.gpu(), view.width, view.height, error)) session.setStatus(error);
             const double occlusionMs = (glfwGetTime() - occlusionStart) * 1000.0;
