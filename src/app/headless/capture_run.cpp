@@ -217,7 +217,9 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                     r.writeMs = msSince(t4);
                 }
                 r.rssMib = static_cast<double>(residentBytes()) / (1024.0 * 1024.0);
-                result.records.push_back(r);
+                // Kept only for the files made from them, so a long run without them holds
+                // nothing per frame (tests/soak measures exactly that).
+                if (!o.timings.empty() || !o.summary.empty()) result.records.push_back(r);
             }
         }
         watchdog.disarm();
