@@ -1,8 +1,10 @@
 #!/bin/sh
-# Memory over a long run: starts COMMAND, samples its resident set (VmRSS) and peak (VmHWM) from
-# /proc twice a second until it exits, and fails when the resident set near the end exceeds the
-# one after the first fifth of the run by more than TOLERANCE_MIB: a leak per frame shows up as
-# growth over thousands of frames, a cache that fills once does not. Prints the peak, which the
+# Memory over a long run: starts COMMAND, samples its anonymous resident memory (RssAnon: heap and
+# private mappings), its resident set (VmRSS) and peak (VmHWM) from /proc twice a second until it
+# exits, and fails when the anonymous memory near the end exceeds the one after the first fifth of
+# the run by more than TOLERANCE_MIB: a leak per frame shows up as growth over thousands of frames,
+# a cache that fills once does not. File-backed pages are left out of the judgement: VmRSS also
+# grows as code of the shared libraries (LLVM's, tens of MiB) is first executed, which is no leak. Prints the peak, which the
 # docs report. The process measured is the vfcview one: COMMAND itself, or its descendant of that
 # name when COMMAND is a wrapper (xvfb-run). Usage: rss_soak_test.sh NAME TOLERANCE_MIB COMMAND...
 set -eu
@@ -27,9 +29,9 @@ vfcview_below() {
 pid=$!
 while kill -0 "$pid" 2>/dev/null; do
     target=$(vfcview_below "$pid")
-    # VmRSS and VmHWM in kB; a process that is exiting may have neither.
-    [ -z "$target" ] || awk '/^VmRSS:/ {r = $2} /^VmHWM:/ {h = $2} END {if (r != "") print r, h}' \
-        "/proc/$target/status" >> "$samples" 2>/dev/null || true
+    # RssAnon, VmHWM and VmRSS in kB; a process that is exiting may have none of them.
+    [ -z "$target" ] || awk '/^RssAnon:/ {a = $2} /^VmHWM:/ {h = $2} /^VmRSS:/ {r = $2}
+        END {if (a != "") print a, h, r}' "/proc/$target/status" >> "$samples" 2>/dev/null || true
     sleep 0.5
 done
 wait "$pid" || { echo "$name: the command failed"; exit 1; }
@@ -39,6 +41,7 @@ n=$(wc -l < "$samples")
 early=$(awk -v n="$n" 'NR > n / 5 && NR <= 2 * n / 5 {print $1}' "$samples" | sort -n | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}')
 late=$(awk -v n="$n" 'NR > 4 * n / 5 {print $1}' "$samples" | sort -n | tail -1)
 peak=$(awk '{if ($2 > m) m = $2} END {print m}' "$samples")
-echo "$name: resident set $((early / 1024)) MiB after the first fifth, $((late / 1024)) MiB at most in the last fifth; peak $((peak / 1024)) MiB ($n samples)"
+rss=$(awk -v n="$n" 'NR > 4 * n / 5 {if ($3 > m) m = $3} END {print m}' "$samples")
+echo "$name: anonymous memory $((early / 1024)) MiB after the first fifth, $((late / 1024)) MiB at most in the last fifth; resident set at most $((rss / 1024)) MiB in the last fifth, peak $((peak / 1024)) MiB ($n samples)"
 [ $((late - early)) -le $((tolerance * 1024)) ] ||
-    { echo "$name: the resident set grew by $(((late - early) / 1024)) MiB (more than $tolerance MiB)"; exit 1; }
+    { echo "$name: anonymous memory grew by $(((late - early) / 1024)) MiB (more than $tolerance MiB)"; exit 1; }
