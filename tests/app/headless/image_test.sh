@@ -39,12 +39,13 @@ grep -q '"gl_renderer"' "$dir/none.json" || fail "summary lacks gl_renderer"
 capture --warmup 0 $specs --output "$dir/cullers/{culler}/{frame:03}.png"
 written=$(find "$dir/cullers" -mindepth 1 -maxdepth 1 -type d | wc -l)
 [ "$written" -eq "$n" ] || fail "$written culler folders for $n cullers"
-for d in "$dir"/cullers/*/; do
-    c=$(basename "$d")
+# Every frame in folder $1 is byte-identical to none's; $2 names the folder's stages in the message.
+same_as_none() {
     for f in "$dir/none"/*.png; do
-        cmp -s "$f" "$d/$(basename "$f")" || fail "culler $c changes pixels of $(basename "$f")"
+        cmp -s "$f" "$1/$(basename "$f")" || fail "$2 changes pixels of $(basename "$f")"
     done
-done
+}
+for d in "$dir"/cullers/*/; do same_as_none "$d" "culler $(basename "$d")"; done
 
 # Every culler with every occluder behind it, in one capture; again identical to `none`.
 occluded=""
@@ -56,10 +57,7 @@ if [ "$occluders" != - ]; then
     written=$(find "$dir/occluded" -mindepth 2 -maxdepth 2 -type d | wc -l)
     [ "$written" -eq $((n * m)) ] || fail "$written culler/occluder folders for $n cullers x $m occluders"
     for d in "$dir"/occluded/*/*/; do
-        c=$(basename "$(dirname "$d")")/$(basename "$d")
-        for f in "$dir/none"/*.png; do
-            cmp -s "$f" "$d/$(basename "$f")" || fail "culler/occluder $c changes pixels of $(basename "$f")"
-        done
+        same_as_none "$d" "culler/occluder $(basename "$(dirname "$d")")/$(basename "$d")"
     done
     occluded=", behind each of which $occluders agree too"
 fi
