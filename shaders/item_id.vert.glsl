@@ -1,16 +1,33 @@
 #version 330 core
 // Position-only geometry, for the item-id oracle and the occluders' depth pass: the position exactly
-// as scene.vert.glsl computes it (same inputs, same expression order).
+// as scene.vert.glsl computes it (same inputs, same expression order), with the transform a
+// uniform (per-leaf submission) or, in the batched variant (VFC_INDIRECT, docs/drawing.md), read
+// through the instance's draw item as scene.vert.glsl reads it.
 layout(location = 0) in vec3 aPosition;
 
 uniform mat4 uViewProjection;
+#ifdef VFC_INDIRECT
+layout(location = 3) in uint aDrawItem;
+struct TransformRecord {
+    mat4 model;
+    mat3 normal;
+};
+layout(std430, binding = 0) readonly buffer DrawRecords { uvec2 drawRecords[]; };  // transform, material
+layout(std430, binding = 1) readonly buffer Transforms { TransformRecord transforms[]; };
+#else
 uniform mat4 uModel;  // local -> world
+#endif
 // Every pass that draws scene geometry (colour, item ids, occluder depth) declares this: the same
 // expression then gives bit-identical positions, so the passes cover the same pixels at the same
 // depths, which exact occlusion relies on (docs/occlusion.md).
 invariant gl_Position;
 
 void main() {
-    vec4 world = uModel * vec4(aPosition, 1.0);
+#ifdef VFC_INDIRECT
+    mat4 model = transforms[drawRecords[aDrawItem].x].model;
+#else
+    mat4 model = uModel;
+#endif
+    vec4 world = model * vec4(aPosition, 1.0);
     gl_Position = uViewProjection * world;
 }

@@ -4,17 +4,17 @@
 // framebuffer is plain RGBA8 (the same on OSMesa, EGL and a window).
 in vec3 vNormal;
 in vec2 vUv;
+flat in vec4 vBaseColor;    // linear
+flat in int vHasTexture;
 
-uniform vec4 uBaseColor;    // linear
-uniform bool uHasTexture;
 uniform sampler2D uTexture; // sRGB texture: sampling returns linear values
 uniform vec3 uLightDir;     // world space, unit, pointing towards the light
 
 out vec4 fragColor;
 
 void main() {
-    vec4 base = uBaseColor;
-    if (uHasTexture) base *= texture(uTexture, vUv);
+    vec4 base = vBaseColor;
+    if (vHasTexture != 0) base *= texture(uTexture, vUv);
     // Two-sided: imported and generated meshes do not agree on winding.
     vec3 n = normalize(gl_FrontFacing ? vNormal : -vNormal);
     float diffuse = max(dot(n, uLightDir), 0.0);

@@ -67,8 +67,11 @@ add_library(vfc_gl STATIC
     osmesa_context.cpp
     readback.cpp
     render_target.cpp
+    indirect_submitter.cpp
     renderer.cpp
     scene_gpu.cpp
+    stream_buffer.cpp
+    submit_caps.cpp
     shader_program.cpp
     shader_sources.cpp
     ${VFC_EMBEDDED_SHADERS})
@@ -78,7 +81,7 @@ target_include_directories(vfc_gl PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMA
 # comes from pkg-config.
 target_include_directories(vfc_gl PRIVATE ${OSMESA_INCLUDE_DIRS} ${OPENGL_EGL_INCLUDE_DIRS})
 target_link_libraries(vfc_gl
-    PUBLIC vfc_scene vfc_cull vfc_glad
+    PUBLIC vfc_scene vfc_cull vfc_draw_core vfc_glad
     # libEGL alone: OpenGL::EGL would also pull in glvnd's libOpenGL, which nothing here calls.
     PRIVATE ${OPENGL_egl_LIBRARY} glfw ${CMAKE_DL_LIBS}
     # stb_image / stb_image_write: their implementations live in vfc_tinygltf's one TU

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "gl/gl_loader.h"
-#include "gl/leaf_draw_items.h"
+#include "draw/leaf_draw_items.h"
 
 namespace vfc {
 
@@ -100,7 +100,9 @@ void DepthPass::destroyTargets() {
 }
 
 bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
-    if (!depthProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error)) return false;
+    const bool indirect = gpu.submitMode() == SubmitMode::Indirect;
+    if (!depthProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error, indirect ? kIndirectVertexVariant : ""))
+        return false;
     if (!reduceProgram_.build("depth_reduce.vert.glsl", "depth_reduce.frag.glsl", error)) return false;
     uViewProjection_ = depthProgram_.uniform("uViewProjection");
     uModel_ = depthProgram_.uniform("uModel");
@@ -157,7 +159,7 @@ void DepthPass::draw(const SceneHierarchy& h, const VisibleSet& leaves, const gl
     const auto t0 = std::chrono::steady_clock::now();
     begin(viewProjection);
     counters = {};
-    for (const LeafRange& r : leaves.ranges()) drawLeaves(h, r.begin, r.end, counters);
+    drawRanges(h, leaves.ranges(), counters);
     end();
     counters.submitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -182,15 +184,28 @@ void DepthPass::bindForDrawing() {
 }
 
 void DepthPass::drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end, DrawCounters& counters) {
-    forEachLeafDrawItem(*scene_, h, begin, end, [&](uint32_t, const DrawItem& d) {
-        if (d.transform != lastTransform_) {
-            glUniformMatrix4fv(uModel_, 1, GL_FALSE, glm::value_ptr(gpu_->transforms()[d.transform].model));
-            lastTransform_ = d.transform;
-        }
-        gpu_->draw(d);
-        ++counters.drawCalls;
-        counters.triangles += d.indexCount / 3;
-    });
+    const LeafRange range{begin, end};
+    drawRanges(h, {&range, 1}, counters);
+}
+
+void DepthPass::drawRanges(const SceneHierarchy& h, std::span<const LeafRange> ranges, DrawCounters& counters) {
+    if (gpu_->submitMode() == SubmitMode::Indirect) {
+        submitter_.draw(*scene_, *gpu_, h, ranges, {}, counters);  // depth only: no texture, one batch
+        return;
+    }
+    gpu_->bind();
+    for (const LeafRange& r : ranges) {
+        forEachLeafDrawItem(*scene_, h, r.begin, r.end, [&](uint32_t, const DrawItem& d) {
+            if (d.transform != lastTransform_) {
+                glUniformMatrix4fv(uModel_, 1, GL_FALSE, glm::value_ptr(gpu_->transforms()[d.transform].model));
+                lastTransform_ = d.transform;
+            }
+            gpu_->draw(d);
+            ++counters.drawCalls;
+            ++counters.commands;
+            counters.triangles += d.indexCount / 3;
+        });
+    }
 }
 
 void DepthPass::end() {

@@ -10,10 +10,12 @@
 #include <cstdint>
 #include <glm/mat4x4.hpp>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "gl/draw_counters.h"
+#include "gl/indirect_submitter.h"
 #include "gl/scene_gpu.h"
 #include "gl/shader_program.h"
 #include "vfc/scene/scene.h"
@@ -28,8 +30,9 @@ public:
     DepthPass& operator=(const DepthPass&) = delete;
     ~DepthPass();
 
-    // `gpu` holds `scene`'s buffers (the renderer's); both must outlive the pass. False with a
-    // one-line `error`.
+    // `gpu` holds `scene`'s buffers (the renderer's); both must outlive the pass, which submits the
+    // way `gpu` was uploaded for (per-leaf or indirect, docs/drawing.md). False with a one-line
+    // `error`.
     bool init(const Scene& scene, const SceneGpu& gpu, std::string& error);
     // (Re)creates the depth texture and the pyramid levels for a width x height view.
     bool resize(int width, int height, std::string& error);
@@ -47,6 +50,7 @@ public:
     void begin(const glm::mat4& viewProjection);
     void bindForDrawing();
     void drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end, DrawCounters& counters);
+    void drawRanges(const SceneHierarchy& h, std::span<const LeafRange> ranges, DrawCounters& counters);
     void end();
     // The whole depth image, width x height window depths, row 0 at the bottom.
     void readDepth(std::vector<float>& out) const;
@@ -62,6 +66,7 @@ private:
     uint32_t lastTransform_ = 0;
     const Scene* scene_ = nullptr;
     const SceneGpu* gpu_ = nullptr;
+    IndirectSubmitter submitter_;
     ShaderProgram depthProgram_, reduceProgram_;
     int32_t uViewProjection_ = -1, uModel_ = -1, uSource_ = -1, uSourceSize_ = -1;
     uint32_t depthTexture_ = 0, depthFbo_ = 0, emptyVao_ = 0;

@@ -1,7 +1,7 @@
 #include "gl/item_id_render.h"
 
 #include "gl/gl_loader.h"
-#include "gl/leaf_draw_items.h"
+#include "draw/leaf_draw_items.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -12,7 +12,8 @@ namespace vfc {
 
 bool ItemIdRenderer::init(const Scene& scene, std::string& error) {
     if (!program_.build("item_id.vert.glsl", "item_id.frag.glsl", error)) return false;
-    if (!gpu_.upload(scene, error)) return false;
+    // Per-leaf always: every item carries its own leaf id as a uniform.
+    if (!gpu_.upload(scene, SubmitMode::PerLeaf, error)) return false;
     scene_ = &scene;
     uViewProjection_ = program_.uniform("uViewProjection");
     uModel_ = program_.uniform("uModel");

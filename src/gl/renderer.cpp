@@ -1,7 +1,9 @@
 #include "gl/renderer.h"
 
+#include "draw/leaf_draw_items.h"
+#include "draw/submit_support.h"
 #include "gl/gl_loader.h"
-#include "gl/leaf_draw_items.h"
+#include "gl/submit_caps.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -10,9 +12,13 @@
 
 namespace vfc {
 
-bool Renderer::init(const Scene& scene, std::string& error) {
-    if (!program_.build("scene.vert.glsl", "scene.frag.glsl", error)) return false;
-    if (!gpu_.upload(scene, error)) return false;
+bool Renderer::init(const Scene& scene, SubmitMode mode, std::string& error) {
+    const std::optional<SubmitMode> resolved = resolveSubmitMode(mode, currentIndirectSupport(), scene, error);
+    if (!resolved) return false;
+    const bool indirect = *resolved == SubmitMode::Indirect;
+    if (!program_.build("scene.vert.glsl", "scene.frag.glsl", error, indirect ? kIndirectVertexVariant : ""))
+        return false;
+    if (!gpu_.upload(scene, *resolved, error)) return false;
     scene_ = &scene;
     u_ = {program_.uniform("uViewProjection"), program_.uniform("uModel"),    program_.uniform("uNormalMatrix"),
           program_.uniform("uBaseColor"),      program_.uniform("uHasTexture"), program_.uniform("uTexture"),
@@ -33,7 +39,6 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     program_.use();
-    gpu_.bind();
     const glm::mat4 viewProjection{projection.matrix() * pose.viewMatrix()};
     glUniformMatrix4fv(u_.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
     const glm::vec3 lightDir = glm::normalize(glm::vec3(0.35f, 0.85f, 0.4f));
@@ -46,6 +51,24 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
         glUniform4fv(u_.clipPlane, 1, glm::value_ptr(*clipPlane_));
     }
 
+    counters.drawCalls = counters.commands = counters.triangles = 0;
+    if (gpu_.submitMode() == SubmitMode::Indirect) {
+        submitter_.draw(*scene_, gpu_, h, visible.ranges(),
+                        [&](int32_t texture) {
+                            if (texture >= 0) glBindTexture(GL_TEXTURE_2D, gpu_.texture(texture));
+                        },
+                        counters);
+    } else {
+        drawPerLeaf(h, visible, counters);
+    }
+    glBindVertexArray(0);
+    if (clipPlane_) glDisable(GL_CLIP_DISTANCE0);
+    timer_.end();
+    counters.submitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Renderer::drawPerLeaf(const SceneHierarchy& h, const VisibleSet& visible, DrawCounters& counters) {
+    gpu_.bind();
     const Scene& scene = *scene_;
     // State is set only when it changes between consecutive draw items.
     uint32_t lastTransform = std::numeric_limits<uint32_t>::max();
@@ -72,12 +95,8 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
             triangles += d.indexCount / 3;
         });
     }
-    glBindVertexArray(0);
-    if (clipPlane_) glDisable(GL_CLIP_DISTANCE0);
-    timer_.end();
-    counters.drawCalls = drawCalls;
+    counters.drawCalls = counters.commands = drawCalls;
     counters.triangles = triangles;
-    counters.submitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace vfc

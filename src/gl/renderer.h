@@ -2,9 +2,13 @@
 // Draws a scene's visible leaves. The renderer knows scenes and visible sets, never cullers: it
 // draws the draw items of the given leaves in ascending leaf order, so culling can never change a
 // pixel (an invisible item contributes no fragments, and the order of the others is the same).
+// It submits them one draw call per item or batched into multi-draw-indirect calls in that same
+// order (docs/drawing.md): the two give identical pixels.
 
+#include "draw/submit_mode.h"
 #include "gl/draw_counters.h"
 #include "gl/gpu_timer.h"
+#include "gl/indirect_submitter.h"
 #include "gl/scene_gpu.h"
 #include "gl/shader_program.h"
 #include "vfc/math/camera_pose.h"
@@ -18,9 +22,14 @@ namespace vfc {
 
 class Renderer {
 public:
-    // Builds the shaders and uploads `scene` into the current context; `scene` must outlive the
-    // renderer. False with a one-line `error`.
-    bool init(const Scene& scene, std::string& error);
+    // Builds the shaders and uploads `scene` into the current context for the submission `mode`
+    // asks for (auto: indirect where the context and scene allow it); `scene` must outlive the
+    // renderer. False with a one-line `error`, also when an explicit indirect is refused.
+    bool init(const Scene& scene, SubmitMode mode, std::string& error);
+    // The submission in use: PerLeaf or Indirect.
+    [[nodiscard]] SubmitMode submitMode() const { return gpu_.submitMode(); }
+    // Bytes of the stream buffers the indirect path has grown to (0 per-leaf).
+    [[nodiscard]] size_t streamBufferBytes() const { return submitter_.bufferBytes(); }
     [[nodiscard]] bool gpuTimingAvailable() const { return timer_.available(); }
     // The scene's buffers, for passes that draw the same geometry (an occluder's depth pass).
     [[nodiscard]] const SceneGpu& gpu() const { return gpu_; }
@@ -36,8 +45,10 @@ public:
     [[nodiscard]] std::optional<double> gpuMs(bool wait) { return timer_.latestMs(wait); }
 
 private:
+    void drawPerLeaf(const SceneHierarchy& h, const VisibleSet& visible, DrawCounters& counters);
     const Scene* scene_ = nullptr;
     SceneGpu gpu_;
+    IndirectSubmitter submitter_;
     ShaderProgram program_;
     GpuTimer timer_;
     std::optional<glm::vec4> clipPlane_;

@@ -1,5 +1,6 @@
 #include "gl/scene_gpu.h"
 
+#include "draw/draw_records.h"
 #include "gl/gl_loader.h"
 
 #include <cstddef>
@@ -44,10 +45,67 @@ void SceneGpu::destroy() {
     if (ibo_) glDeleteBuffers(1, &ibo_);
     if (vbo_) glDeleteBuffers(1, &vbo_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
-    vao_ = vbo_ = ibo_ = 0;
+    if (indirectVao_) glDeleteVertexArrays(1, &indirectVao_);
+    for (uint32_t& b : records_) {
+        if (b) glDeleteBuffers(1, &b);
+        b = 0;
+    }
+    vao_ = vbo_ = ibo_ = indirectVao_ = 0;
+    bufferBytes_ = 0;
+    transforms_.clear();
 }
 
-bool SceneGpu::upload(const Scene& scene, std::string& error) {
+namespace {
+
+// The vertex layout both vertex arrays share: position, normal, uv from the bound array buffer.
+void setVertexAttributes() {
+    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, uv)));
+}
+
+// The draw-item index: attribute 3, one per instance, from binding point 3 (glVertexAttribPointer
+// has tied bindings 0-2 to attributes 0-2). The buffer is bound per draw by bindIndirect.
+constexpr GLuint kDrawItemAttribute = 3, kDrawItemBinding = 3;
+
+template <class T>
+GLuint storageBuffer(const std::vector<T>& records, uint64_t& bytes) {
+    GLuint b = 0;
+    glGenBuffers(1, &b);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, b);
+    // An empty block is still bound: give it one zeroed record.
+    const std::vector<T> one(1);
+    const auto& data = records.empty() ? one : records;
+    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(),
+                 GL_STATIC_DRAW);
+    bytes += data.size() * sizeof(T);
+    return b;
+}
+
+}  // namespace
+
+void SceneGpu::uploadRecords(const Scene& scene) {
+    records_[0] = storageBuffer(drawRecords(scene), bufferBytes_);
+    records_[1] = storageBuffer(transformRecords(scene), bufferBytes_);
+    records_[2] = storageBuffer(materialRecords(scene), bufferBytes_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    glGenVertexArrays(1, &indirectVao_);
+    glBindVertexArray(indirectVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    setVertexAttributes();
+    glEnableVertexAttribArray(kDrawItemAttribute);
+    glVertexAttribIFormat(kDrawItemAttribute, 1, GL_UNSIGNED_INT, 0);
+    glVertexAttribBinding(kDrawItemAttribute, kDrawItemBinding);
+    glVertexBindingDivisor(kDrawItemBinding, 1);
+    glBindVertexArray(0);
+}
+
+bool SceneGpu::upload(const Scene& scene, SubmitMode mode, std::string& error) {
     error = validateSceneGeometry(scene);
     if (!error.empty()) {
         error = "scene '" + scene.name + "': " + error;
@@ -67,14 +125,9 @@ bool SceneGpu::upload(const Scene& scene, std::string& error) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.indices.size() * sizeof(uint32_t)),
                  scene.indices.data(), GL_STATIC_DRAW);
-    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, normal)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, uv)));
+    setVertexAttributes();
     glBindVertexArray(0);
+    bufferBytes_ = scene.vertices.size() * sizeof(Vertex) + scene.indices.size() * sizeof(uint32_t);
 
     textures_.resize(scene.textures.size());
     if (!textures_.empty()) glGenTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
@@ -82,6 +135,7 @@ bool SceneGpu::upload(const Scene& scene, std::string& error) {
         const Texture& t = scene.textures[i];
         glBindTexture(GL_TEXTURE_2D, textures_[i]);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        bufferBytes_ += t.rgba.size();
         glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, static_cast<GLsizei>(t.width), static_cast<GLsizei>(t.height), 0,
                      GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
         glGenerateMipmap(GL_TEXTURE_2D);
@@ -92,10 +146,13 @@ bool SceneGpu::upload(const Scene& scene, std::string& error) {
     }
     glBindTexture(GL_TEXTURE_2D, 0);
 
-    transforms_.clear();
-    transforms_.reserve(scene.transforms.size());
-    for (const glm::mat4& m : scene.transforms)
-        transforms_.push_back({m, glm::transpose(glm::inverse(glm::mat3(m)))});
+    mode_ = mode == SubmitMode::Indirect ? SubmitMode::Indirect : SubmitMode::PerLeaf;
+    if (mode_ == SubmitMode::Indirect) {
+        uploadRecords(scene);
+    } else {
+        transforms_.reserve(scene.transforms.size());
+        for (const glm::mat4& m : scene.transforms) transforms_.push_back({m, normalMatrix(m)});
+    }
     if (glGetError() != GL_NO_ERROR) {
         error = "scene '" + scene.name + "': uploading the geometry failed (out of GPU memory?)";
         destroy();
@@ -105,6 +162,12 @@ bool SceneGpu::upload(const Scene& scene, std::string& error) {
 }
 
 void SceneGpu::bind() const { glBindVertexArray(vao_); }
+
+void SceneGpu::bindIndirect(uint32_t instanceBuffer, size_t offset) const {
+    glBindVertexArray(indirectVao_);
+    glBindVertexBuffer(kDrawItemBinding, instanceBuffer, static_cast<GLintptr>(offset), sizeof(uint32_t));
+    for (GLuint i = 0; i < 3; ++i) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, i, records_[i]);
+}
 
 void SceneGpu::draw(const DrawItem& d) const {
     glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(d.indexCount), GL_UNSIGNED_INT,

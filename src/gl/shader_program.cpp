@@ -21,11 +21,18 @@ std::string infoLog(GLuint object, bool program) {
     return s;
 }
 
-GLuint compile(GLenum stage, std::string_view file, std::string& error) {
-    const std::string_view source = embeddedShader(file);
-    if (source.empty()) {
+GLuint compile(GLenum stage, std::string_view file, std::string_view versionLine, std::string& error) {
+    const std::string_view embedded = embeddedShader(file);
+    if (embedded.empty()) {
         error = "shader " + std::string(file) + " is not embedded in this build";
         return 0;
+    }
+    std::string source(embedded);
+    if (!versionLine.empty()) {
+        // The variant's #version (and defines) in place of the file's first line, so line numbers
+        // in the driver's log still match the file.
+        const size_t eol = source.find('\n');
+        source.replace(0, eol, versionLine);
     }
     const GLuint shader = glCreateShader(stage);
     const char* text = source.data();
@@ -48,10 +55,11 @@ ShaderProgram::~ShaderProgram() {
     if (program_) glDeleteProgram(program_);
 }
 
-bool ShaderProgram::build(std::string_view vertexFile, std::string_view fragmentFile, std::string& error) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, error);
+bool ShaderProgram::build(std::string_view vertexFile, std::string_view fragmentFile, std::string& error,
+                          std::string_view vertexVersionLine) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, vertexVersionLine, error);
     if (!vs) return false;
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragmentFile, error);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragmentFile, {}, error);
     if (!fs) {
         glDeleteShader(vs);
         return false;

@@ -8,6 +8,10 @@
 
 namespace vfc {
 
+// The batched submission's variant of a geometry vertex shader (docs/drawing.md): GL 4.3 for
+// storage buffers, and VFC_INDIRECT to read the per-draw data from them instead of uniforms.
+inline constexpr std::string_view kIndirectVertexVariant = "#version 430 core\n#define VFC_INDIRECT 1\n#line 2";
+
 class ShaderProgram {
 public:
     ShaderProgram() = default;
@@ -16,8 +20,10 @@ public:
     ~ShaderProgram();
 
     // Compiles and links shaders/`vertexFile` and shaders/`fragmentFile`. False with `error`
-    // holding the file name and the driver's log.
-    bool build(std::string_view vertexFile, std::string_view fragmentFile, std::string& error);
+    // holding the file name and the driver's log. A non-empty `vertexVersionLine` replaces the vertex
+    // shader's first line (its #version): one source, several variants, e.g. kIndirectVertexVariant.
+    bool build(std::string_view vertexFile, std::string_view fragmentFile, std::string& error,
+               std::string_view vertexVersionLine = {});
     void use() const;
     [[nodiscard]] int32_t uniform(const char* name) const;  // -1 when unused or absent
     [[nodiscard]] uint32_t id() const { return program_; }

@@ -30,7 +30,9 @@ void drawStatsOverlay(const UiModel& m) {
             ImGui::Text("leaves %llu (drawn %llu)  triangles %llu", static_cast<unsigned long long>(m.stats.visibleLeaves),
                         static_cast<unsigned long long>(m.leavesDrawn),
                         static_cast<unsigned long long>(m.stats.visibleTriangles));
-            ImGui::Text("draw calls %llu  nodes visited %llu", static_cast<unsigned long long>(m.drawCalls),
+            ImGui::Text("draw calls %llu (%s, %llu commands)  nodes visited %llu",
+                        static_cast<unsigned long long>(m.drawCalls), m.submitMode.c_str(),
+                        static_cast<unsigned long long>(m.drawCommands),
                         static_cast<unsigned long long>(m.stats.nodesVisited));
             ImGui::Text("scene: %llu triangles, %zu draw items", static_cast<unsigned long long>(m.scene.triangles),
                         m.scene.drawItems);

@@ -95,11 +95,13 @@ void drawStatsPanel(const UiModel& m, CommandQueue&) {
         linePlot(m, "cull_us", std::span(&cull, 1), "us", 44.0f);
     }
     if (m.stageHistory) drawStagePlot(m);
+    if (!m.submitMode.empty()) ImGui::Text("submit: %s", m.submitMode.c_str());
     if (ImGui::BeginTable("counters", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
         row("visible leaves", s.visibleLeaves);
         row("visible triangles", s.visibleTriangles);
         row("leaves drawn", m.leavesDrawn);
         row("draw calls", m.drawCalls);
+        row("draw commands", m.drawCommands);
         row("triangles drawn", m.trianglesDrawn);
         row("nodes visited", s.nodesVisited);
         row("plane tests", s.planeTests);

@@ -28,7 +28,7 @@ TEST(HeadlessContext, OsMesaRendersTheScene) {
     const Viewpoint& vp = scene.viewpoints[0];
     const RenderedFrame f = renderFrame(scene, vp.pose, vp.fovY, kWidth, kHeight, "none");
     ASSERT_EQ(f.image.rgba.size(), size_t{kWidth} * kHeight * 4);
-    EXPECT_EQ(f.drawCalls, scene.drawItems.size());
+    EXPECT_EQ(f.triangles, scene.triangleCount);
     // Background, floor checker and two dozen lit cubes: many colours, not a cleared screen.
     EXPECT_GT(distinctColours(f.image), 50u);
 }
@@ -77,7 +77,7 @@ TEST(Culling, NeverChangesAPixel) {
         for (const char* spec : {"vfc-aabb:all", "clip-aabb", "vfc-obb:all", "vfc-sphere:pc,oct,mask"}) {
             const RenderedFrame f = renderFrame(scene, poses[i], 0.9, kWidth, kHeight, spec);
             EXPECT_TRUE(f.image.rgba == reference.image.rgba) << spec << " changed pixels at pose " << i;
-            culledSomewhere += reference.drawCalls - f.drawCalls;
+            culledSomewhere += reference.triangles - f.triangles;
         }
     }
     EXPECT_GT(culledSomewhere, 0u) << "no pose culled anything: the comparison proves nothing";

@@ -95,7 +95,7 @@ Image colourFrame(const Scene& scene, const Viewpoint& vp, const VisibleSet& vis
     RenderTarget target;
     EXPECT_TRUE(target.create(kWidth, kHeight, error)) << error;
     Renderer renderer;
-    EXPECT_TRUE(renderer.init(scene, error)) << error;
+    EXPECT_TRUE(renderer.init(scene, SubmitMode::Auto, error)) << error;
     target.bind();
     DrawCounters counters;
     renderer.draw(scene.authored, visible, vp.pose, projectionFor(vp), counters);

@@ -11,13 +11,13 @@
 namespace vfc::test {
 
 RenderedFrame renderFrame(const Scene& scene, const CameraPose& pose, double fovY, int width, int height,
-                          const std::string& cullerSpec) {
+                          const std::string& cullerSpec, SubmitMode submit) {
     RenderedFrame out;
     std::string error;
     RenderTarget target;
     EXPECT_TRUE(target.create(width, height, error)) << error;
     Renderer renderer;
-    EXPECT_TRUE(renderer.init(scene, error)) << error;
+    EXPECT_TRUE(renderer.init(scene, submit, error)) << error;
     auto culler = createCuller(cullerSpec, error);
     EXPECT_TRUE(culler) << error;
     if (!culler) return out;
@@ -34,6 +34,8 @@ RenderedFrame renderFrame(const Scene& scene, const CameraPose& pose, double fov
     renderer.draw(h, visible, pose, projection, counters);
     out.image = readPixels(width, height);
     out.drawCalls = counters.drawCalls;
+    out.commands = counters.commands;
+    out.triangles = counters.triangles;
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     return out;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Rendering one frame of a scene off-screen, for the GL tests.
 
+#include "draw/submit_mode.h"
 #include "vfc/cull/culler.h"
 #include "gl/readback.h"
 #include "vfc/math/camera_pose.h"
@@ -12,12 +13,12 @@ namespace vfc::test {
 
 struct RenderedFrame {
     Image image;
-    uint64_t drawCalls = 0;
+    uint64_t drawCalls = 0, commands = 0, triangles = 0;
 };
 
 // Renders `scene` (authored hierarchy) from `pose` at width x height in the current context,
-// culled with `cullerSpec`. Fails the test on any GL or culler error.
+// culled with `cullerSpec`, submitted as `submit` says. Fails the test on any GL or culler error.
 [[nodiscard]] RenderedFrame renderFrame(const Scene& scene, const CameraPose& pose, double fovY, int width, int height,
-                                        const std::string& cullerSpec);
+                                        const std::string& cullerSpec, SubmitMode submit = SubmitMode::Auto);
 
 }  // namespace vfc::test

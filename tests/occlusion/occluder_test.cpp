@@ -32,7 +32,7 @@ public:
         std::string error;
         context_ = createHeadlessContext(HeadlessBackend::OsMesa, error);
         EXPECT_TRUE(context_) << error;
-        EXPECT_TRUE(renderer.init(scene, error)) << error;
+        EXPECT_TRUE(renderer.init(scene, SubmitMode::Auto, error)) << error;
         EXPECT_TRUE(ids.init(scene, error)) << error;
     }
     [[nodiscard]] std::unique_ptr<Occluder> occluder(const std::string& spec) {

@@ -77,7 +77,7 @@ bool FrameBench::measure(const Scene& scene, HierarchyKind kind,
     RenderTarget target;
     Renderer renderer;
     ItemIdRenderer oracle;
-    if (!target.create(width, height, error) || !renderer.init(scene, error) ||
+    if (!target.create(width, height, error) || !renderer.init(scene, SubmitMode::Auto, error) ||
         !oracle.init(scene, error))
         return false;
     std::vector<Pipeline> pipelines;

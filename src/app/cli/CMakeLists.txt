@@ -3,4 +3,4 @@
 find_package(CLI11 CONFIG REQUIRED)
 add_library(vfc_cli STATIC command_parser.cpp option_values.cpp)
 target_include_directories(vfc_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vfc_cli PUBLIC vfc_scene PRIVATE vfc_app_common vfc_cull CLI11::CLI11)
+target_link_libraries(vfc_cli PUBLIC vfc_scene vfc_draw_core PRIVATE vfc_app_common vfc_cull CLI11::CLI11)

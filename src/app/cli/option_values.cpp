@@ -32,6 +32,15 @@ Setter hierarchyKind(HierarchyKind& out) {
     };
 }
 
+Setter submitMode(SubmitMode& out) {
+    return [&out](std::string_view option, const std::string& value) -> std::optional<std::string> {
+        const auto mode = parseSubmitMode(value);
+        if (!mode) return badValue(option, "auto, indirect or per-leaf", value);
+        out = *mode;
+        return std::nullopt;
+    };
+}
+
 Setter resolution(int& width, int& height) {
     return [&width, &height](std::string_view option,
                              const std::string& value) -> std::optional<std::string> {

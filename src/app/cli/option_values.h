@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/cli/command_parser.h"
+#include "draw/submit_mode.h"
 #include "vfc/scene/scene.h"
 
 namespace vfc::cli {
@@ -55,6 +56,8 @@ template <std::integral T, class Target>
 
 // authored | rebuilt.
 [[nodiscard]] Setter hierarchyKind(HierarchyKind& out);
+// auto, indirect or per-leaf (docs/drawing.md).
+[[nodiscard]] Setter submitMode(SubmitMode& out);
 
 // WxH, each 1..16384.
 [[nodiscard]] Setter resolution(int& width, int& height);

@@ -22,6 +22,10 @@
 namespace vfc {
 namespace {
 
+double perLeaf(uint64_t bytes, uint64_t leaves) {
+    return leaves ? static_cast<double>(bytes) / static_cast<double>(leaves) : 0.0;
+}
+
 nlohmann::json toJson(const Distribution& d) {
     return {{"mean", d.mean}, {"median", d.median}, {"p95", d.p95}, {"min", d.min}, {"max", d.max}};
 }
@@ -46,7 +50,7 @@ Distribution distributionOf(std::vector<double> v) {
 std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
     std::string out = std::string("frame,culler,occlusion,t,") + kPoseCsvHeader +
                       ",fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,write_ms,rss_mib,draw_calls,"
-                      "triangles_submitted";
+                      "draw_commands,triangles_submitted";
     appendCounterCsvHeader(out);
     appendOcclusionCsvHeader(out);
     out += '\n';
@@ -57,8 +61,8 @@ std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>
         appendf(out, ",%.9g,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.drawMs, r.frameMs,
                 r.draw.submitMs);
         if (r.gpuMs) appendf(out, "%.4f", *r.gpuMs);
-        appendf(out, ",%.4f,%.4f,%.1f,%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs, r.rssMib, r.draw.drawCalls,
-                r.draw.triangles);
+        appendf(out, ",%.4f,%.4f,%.1f,%" PRIu64 ",%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs, r.rssMib,
+                r.draw.drawCalls, r.draw.commands, r.draw.triangles);
         appendCounterCsv(out, r.cull);
         appendOcclusionCsv(out, r.occlusion);
         out += '\n';
@@ -77,6 +81,7 @@ std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord
         {"gl_version", ctx.glVersion},
         {"backend", ctx.backend},
         {"gpu_timer", ctx.gpuTimer},
+        {"submit", ctx.submit},
         {"resolution", {{"width", ctx.width}, {"height", ctx.height}}},
         {"projection",
          {{"fov_y_deg", ctx.projection.fovY() * 180.0 / M_PI},
@@ -98,6 +103,12 @@ std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord
         {"warmup", ctx.warmup},
         {"wall_s", ctx.wallSeconds},
         {"peak_rss_mib", ctx.peakRssMib},
+        {"memory",
+         {{"scene_cpu_bytes", ctx.sceneCpuBytes},
+          {"scene_cpu_bytes_per_leaf", perLeaf(ctx.sceneCpuBytes, ctx.hierarchyLeaves)},
+          {"gpu_scene_bytes", ctx.gpuSceneBytes},
+          {"gpu_scene_bytes_per_leaf", perLeaf(ctx.gpuSceneBytes, ctx.hierarchyLeaves)},
+          {"gpu_stream_bytes", ctx.gpuStreamBytes}}},
     };
     if (ctx.referenceMismatches >= 0) context["reference_mismatches"] = ctx.referenceMismatches;
     // One entry per culler and occluder, named by the culler alone when no occlusion stage ran
@@ -106,14 +117,17 @@ std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord
     const bool frustumOnly = ctx.occluders.size() == 1 && ctx.occluders[0] == "none";
     for (size_t c = 0; c < ctx.cullers.size(); ++c)
         for (size_t k = 0; k < ctx.occluders.size(); ++k) {
-            std::vector<double> cullUs, occlusionMs, frameMs, drawMs, gpuMs;
-            double leaves = 0, drawn = 0, triangles = 0;
+            std::vector<double> cullUs, occlusionMs, frameMs, drawMs, submitMs, gpuMs;
+            double leaves = 0, drawn = 0, triangles = 0, calls = 0, commands = 0;
             for (const FrameRecord& r : records) {
                 if (r.culler != c || r.occluder != k) continue;
                 cullUs.push_back(r.cull.cullMicros);
                 occlusionMs.push_back(r.occlusion.cpuMs);
                 frameMs.push_back(r.frameMs);
                 drawMs.push_back(r.drawMs);
+                submitMs.push_back(r.draw.submitMs);
+                calls += static_cast<double>(r.draw.drawCalls);
+                commands += static_cast<double>(r.draw.commands);
                 if (r.gpuMs) gpuMs.push_back(*r.gpuMs);
                 leaves += static_cast<double>(r.cull.visibleLeaves);
                 drawn += static_cast<double>(r.cull.visibleLeaves - r.occlusion.leavesRemoved);
@@ -127,10 +141,13 @@ std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord
                           {"cull_us", toJson(distributionOf(cullUs))},
                           {"occlusion_ms", toJson(distributionOf(occlusionMs))},
                           {"draw_ms", toJson(distributionOf(drawMs))},
+                          {"submit_ms", toJson(distributionOf(submitMs))},
                           {"frame_ms", toJson(distributionOf(frameMs))},
                           {"mean_visible_leaves", leaves / n},
                           {"mean_drawn_leaves", drawn / n},
-                          {"mean_triangles_submitted", triangles / n}};
+                          {"mean_triangles_submitted", triangles / n},
+                          {"mean_draw_calls", calls / n},
+                          {"mean_draw_commands", commands / n}};
             entry["gpu_ms"] = gpuMs.empty() ? json("unavailable") : toJson(distributionOf(gpuMs));
             cullers[frustumOnly ? ctx.cullers[c] : ctx.cullers[c] + "+" + ctx.occluders[k]] = std::move(entry);
         }

@@ -39,6 +39,10 @@ struct FrameRecord {
 // Facts about the run for the summary's "context".
 struct CaptureContext {
     std::string glVendor, glRenderer, glVersion, backend, gpuTimer;
+    std::string submit;  // the submission the renderer ran: indirect or per-leaf
+    // Memory (docs/drawing.md): the scene's CPU arrays; what the renderer uploaded (geometry,
+    // textures, per-draw records); its stream buffers at their largest (indirect only).
+    uint64_t sceneCpuBytes = 0, gpuSceneBytes = 0, gpuStreamBytes = 0;
     int width = 0, height = 0;
     Projection projection;  // of the first frame
     std::string sceneName, sceneSource, sceneHash, hierarchy;

@@ -96,7 +96,8 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
     RenderTarget target;
     if (!target.create(o.width, o.height, error)) return fail(error);
     Renderer renderer;
-    if (!renderer.init(scene, error)) return fail(error);
+    if (!renderer.init(scene, o.submit, error)) return fail(error);
+    ctx.submit = std::string(submitModeName(renderer.submitMode()));
     ctx.gpuTimer = renderer.gpuTimingAvailable() ? "GL_TIME_ELAPSED" : "unavailable (software renderer)";
 
     const SceneHierarchy& h = scene.hierarchy(o.hierarchy);
@@ -201,7 +202,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 r.gpuMs = renderer.gpuMs(true);
                 const std::string label = frustumOnly ? o.cullers[c] : o.cullers[c] + "+" + o.occluders[k];
                 if (hud)
-                    hud->draw(o.cullers[c], o.occluders[k], r, drawn.leafCount(), scene.triangleCount,
+                    hud->draw(o.cullers[c], o.occluders[k], submitModeName(renderer.submitMode()), r, drawn.leafCount(), scene.triangleCount,
                               scene.drawItems.size());
                 if (!o.dumpVisible.empty()) result.visible.add(frame, label, h.bvh, drawn);
                 if (output) {
@@ -225,6 +226,8 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
         watchdog.disarm();
         progress.frameDone(frame + 1);
     }
+    ctx.gpuSceneBytes = renderer.gpu().bufferBytes();
+    ctx.gpuStreamBytes = renderer.streamBufferBytes();
     if (writer) {
         // The last frames are still being written: the watchdog covers that wait too.
         watchdog.arm(views.empty() ? 0 : static_cast<int>(views.size()) - 1);

@@ -1,5 +1,7 @@
 #include "app/headless/headless_capture.h"
 
+#include "app/common/scene_memory.h"
+
 #include "app/common/process_memory.h"
 
 #include "app/common/atomic_file.h"
@@ -111,6 +113,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     ctx.hierarchy = &h == &scene.rebuilt ? "rebuilt" : "authored";
     ctx.hierarchyNodes = h.bvh.nodeCount();
     ctx.hierarchyLeaves = h.bvh.leafCount();
+    ctx.sceneCpuBytes = sceneMemory(scene).total();
     ctx.frames = static_cast<int>(views.size());
     ctx.warmup = o.warmup;
     ctx.cullers = o.cullers;

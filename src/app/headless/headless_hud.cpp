@@ -23,15 +23,17 @@ HeadlessHud::~HeadlessHud() {
     ImGui::DestroyContext();
 }
 
-void HeadlessHud::draw(const std::string& cullerSpec, const std::string& occlusionSpec, const FrameRecord& record,
-                       uint64_t leavesDrawn, uint64_t sceneTriangles, size_t sceneDrawItems) {
+void HeadlessHud::draw(const std::string& cullerSpec, const std::string& occlusionSpec, std::string_view submitMode,
+                       const FrameRecord& record, uint64_t leavesDrawn, uint64_t sceneTriangles, size_t sceneDrawItems) {
     UiModel m;
     m.cullerSpec = cullerSpec;
     m.stats = record.cull;
     m.occlusionSpec = occlusionSpec;
     m.occlusion = record.occlusion;
     m.leavesDrawn = leavesDrawn;
+    m.submitMode = std::string(submitMode);
     m.drawCalls = record.draw.drawCalls;
+    m.drawCommands = record.draw.commands;
     m.trianglesDrawn = record.draw.triangles;
     m.submitMs = record.draw.submitMs;
     m.frameMs = record.frameMs;

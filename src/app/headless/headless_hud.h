@@ -8,6 +8,7 @@
 #include "gl/renderer.h"
 
 #include <string>
+#include <string_view>
 
 namespace vfc {
 
@@ -21,8 +22,8 @@ public:
     // Draws the overlay for one frame over the bound framebuffer.
     // One frame's overlay: the culler and occluder, the record's counters and times, the leaves
     // drawn (what the occluder kept).
-    void draw(const std::string& cullerSpec, const std::string& occlusionSpec, const FrameRecord& record,
-              uint64_t leavesDrawn, uint64_t sceneTriangles, size_t sceneDrawItems);
+    void draw(const std::string& cullerSpec, const std::string& occlusionSpec, std::string_view submitMode,
+              const FrameRecord& record, uint64_t leavesDrawn, uint64_t sceneTriangles, size_t sceneDrawItems);
 
 private:
     int width_, height_;

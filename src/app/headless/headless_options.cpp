@@ -9,7 +9,7 @@ std::string_view headlessUsage() {
     return R"(Headless capture (no window, no display needed):
   vfcview SCENE --headless [--backend auto|osmesa|egl] [--camera-path FILE]
           [--culler NAME[:OPTIONS]]... [--occlusion NAME[:OPTION]]...
-          [--hierarchy authored|rebuilt]
+          [--hierarchy authored|rebuilt] [--submit auto|indirect|per-leaf]
           [--output 'dir/{frame:05}.png'] [--timings run.csv] [--summary run.json]
           [--dump-visible vis.csv] [--resolution WxH] [--frames N] [--warmup N]
           [--reference DIR [--reference-threshold T] [--reference-tolerance C]]
@@ -21,6 +21,9 @@ std::string_view headlessUsage() {
   --culler         may be repeated: every frame is culled and rendered with each culler
   --occlusion      the occlusion stage behind the culler (--list-occluders; default none); may
                    be repeated: every frame is rendered with each culler and each occluder
+  --submit         how the visible set is drawn: indirect (a few multi-draw-indirect calls,
+                   GL 4.3), per-leaf (a draw call per draw item) or auto (default: indirect
+                   where the context and scene allow it); the same pixels either way
   --output         frame file template: {frame}, {frame:05}, {culler}, {occlusion}
   --timings        CSV, one row per frame, culler and occluder: pose, times, counters
   --summary        JSON: GL context, resolution, projection, hashes, per-culler statistics
@@ -69,6 +72,7 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
         return std::nullopt;
     });
     p.option("--hierarchy", cli::hierarchyKind(o.hierarchy));
+    p.option("--submit", cli::submitMode(o.submit));
     p.option("--output", o.output);
     p.option("--timings", o.timings);
     p.option("--summary", o.summary);

@@ -3,6 +3,7 @@
 // before anything is rendered, so that a bad input fails at once with one line.
 
 #include "app/common/resolution.h"
+#include "draw/submit_mode.h"
 #include "gl/gl_context.h"
 #include "vfc/scene/scene.h"
 
@@ -21,6 +22,7 @@ struct HeadlessOptions {
     std::vector<std::string> cullers{"none"};  // specs, each frame is rendered with every one
     std::vector<std::string> occluders{"none"};  // occlusion stages, each behind every culler
     HierarchyKind hierarchy = HierarchyKind::Authored;
+    SubmitMode submit = SubmitMode::Auto;  // how the visible set is drawn (docs/drawing.md)
     std::string output;                  // template, see output_template.h
     std::string timings, summary, dumpVisible;
     int width = 1280, height = 720;

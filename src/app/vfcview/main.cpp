@@ -10,5 +10,11 @@ int main(int argc, char** argv) {
     // frame with 50,000 leaves) and stays there. A fixed threshold keeps every block over 1 MiB in
     // its own mapping, returned when freed (tests/soak: the resident set over 10,000 frames).
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    // Fixing the mmap threshold also freezes the trim threshold at 128 KiB: llvmpipe's per-draw
+    // scratch blocks (hundreds of KiB, freed at the end of each draw) then give the top of the
+    // heap back to the kernel and fault it in again on every one of a multi-draw's commands, which
+    // cost the city's indirect frame three times its draw time (docs/drawing.md). 32 MiB of free
+    // heap top may stay resident instead: a fixed amount, not growth.
+    mallopt(M_TRIM_THRESHOLD, 32 << 20);
     return vfc::runCli(argc, argv);
 }

@@ -4,6 +4,7 @@
 // stage, pose, times, every culling and occlusion column), so the two files can be compared for
 // the same poses, culler and occluder.
 
+#include "gl/draw_counters.h"
 #include "occlusion/occlusion_stats.h"
 #include "vfc/cull/culler.h"
 #include "vfc/math/camera_pose.h"
@@ -20,8 +21,8 @@ struct FrameLogRow {
     CameraPose pose;  // the culling camera's
     CullStats stats;
     OcclusionStats occlusionStats;
-    double frameMs = 0.0, submitMs = 0.0;
-    uint64_t drawCalls = 0, triangles = 0;
+    double frameMs = 0.0;
+    DrawCounters draw;  // calls, commands, triangles, submit time
 };
 
 class FrameLog {

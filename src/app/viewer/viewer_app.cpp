@@ -125,7 +125,8 @@ int runViewer(const ViewerOptions& o) {
     ViewerSession session;
     if (!session.init(std::move(scene), o, sceneAspect(win, session), error)) return fail(error);
     Renderer renderer;
-    if (!renderer.init(session.scene(), error)) return fail(error);
+    if (!renderer.init(session.scene(), o.submit, error)) return fail(error);
+    session.setSubmitMode(renderer.submitMode());
     LineRenderer lines;
     if (!lines.init(error)) return fail(error);
 
@@ -181,16 +182,17 @@ int runViewer(const ViewerOptions& o) {
             if (r.error) return refuse(*r.error);
             const double aspect = sceneAspect(win, session);
             Scene old = session.replaceScene(std::move(r.scene), aspect);
-            if (!renderer.init(session.scene(), error)) {
+            if (!renderer.init(session.scene(), o.submit, error)) {
                 // The scene was validated off-thread, so only the GL upload itself failed.
                 const std::string why = r.file + ": " + error;
                 (void)session.replaceScene(std::move(old), aspect);
-                if (!renderer.init(session.scene(), error)) {
+                if (!renderer.init(session.scene(), o.submit, error)) {
                     rc = fail(error);
                     quit = true;
                 }
                 return refuse(why);
             }
+            session.setSubmitMode(renderer.submitMode());
             glfwSetWindowTitle(win, windowTitle(session.scene()).c_str());
             std::fprintf(stderr, "vfcview: opened %s (%llu triangles) in %.2f s\n", r.file.c_str(),
                          static_cast<unsigned long long>(session.scene().triangleCount), r.seconds);
@@ -314,17 +316,16 @@ int runViewer(const ViewerOptions& o) {
             // Frame time: from this frame's start to after its swap (software GL finishes the frame there).
             const double frameMs = (glfwGetTime() - now) * 1000.0;
             const std::optional<double> gpuMs = renderer.gpuMs(false);
-            session.recordFrameTimes(frameMs, counters.submitMs, gpuMs, counters.drawCalls, counters.triangles);
+            session.recordFrameTimes(frameMs, gpuMs, counters);
             session.recordStageTimes({frameMs, cullMs, occlusionMs, counters.submitMs, uiMs, swapMs, gpuMs});
             if (!o.timings.empty()) {
                 log.add(FrameLogRow{frame, session.cullerSpec(), session.occluderSpec(), session.cullPose(),
-                                    session.stats(), session.occlusionStats(), frameMs, counters.submitMs,
-                                    counters.drawCalls, counters.triangles});
+                                    session.stats(), session.occlusionStats(), frameMs, counters});
                 // The compared culler's row, like a headless capture's row per culler (it draws
                 // nothing, and no occlusion stage runs behind it).
                 if (!session.compareSpec().empty())
                     log.add(FrameLogRow{frame, session.compareSpec(), "none", session.cullPose(),
-                                        session.compareStats(), OcclusionStats{}, frameMs, 0.0, 0, 0});
+                                        session.compareStats(), OcclusionStats{}, frameMs, DrawCounters{}});
             }
             ++frame;
         }

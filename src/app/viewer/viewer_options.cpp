@@ -9,12 +9,15 @@ std::string_view viewerUsage() {
     return R"(Interactive viewer (needs a display; F1 in the window lists the keys):
   vfcview [SCENE] [--culler NAME[:OPTIONS]] [--occlusion NAME[:OPTION]] [--hierarchy authored|rebuilt]
           [--resolution WxH] [--camera-path FILE [--step-path]] [--frames N [--screenshot FILE.png]]
-          [--script FILE] [--timings FILE.csv] [--no-vsync] [--hidden]
+          [--submit auto|indirect|per-leaf] [--script FILE] [--timings FILE.csv] [--no-vsync] [--hidden]
   --culler       the culler at start (default vfc-aabb:pc,mask,np); 1-9 and the Culling panel
                  switch it live
   --occlusion    the occlusion stage behind the culler (--list-occluders; default none); O and
                  the Culling panel switch it live
   --resolution   window size (default 1280x720)
+  --submit       how the visible set is drawn: indirect (multi-draw indirect), per-leaf (a draw
+                 call per draw item) or auto (default: indirect where the context allows it);
+                 the Stats panel shows which, with the draw calls
   --camera-path  a CSV or OSG .path camera path, played (looping) from the start
   --step-path    play it one keyframe per frame instead of in real time: the poses (and culling
                  counters) of a headless capture of the same path, whatever the frame rate
@@ -24,7 +27,7 @@ std::string_view viewerUsage() {
                  the viewer exits at its end. An error names the line (exit 2). `open FILE`
                  loads another scene as dropping it on the window or the Scene panel does.
   --timings      CSV, one row per frame: culler, occlusion, culling pose, cull us, frame and
-                 submit ms, draw calls, every culling and occlusion counter and the occlusion
+                 submit ms, draw calls and commands, every culling and occlusion counter and the occlusion
                  times (the headless --timings column names)
   --no-vsync     do not wait for the display's refresh (V toggles it)
   --hidden       do not show the window (rendering and screenshots still work)
@@ -46,6 +49,7 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
         return std::nullopt;
     });
     p.option("--hierarchy", cli::hierarchyKind(o.hierarchy));
+    p.option("--submit", cli::submitMode(o.submit));
     p.option("--resolution", cli::resolution(o.width, o.height));
     p.option("--frames", cli::wholeNumber(o.frames, 1));
     p.option("--screenshot", o.screenshot);

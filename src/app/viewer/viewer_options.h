@@ -2,6 +2,7 @@
 // The options of the interactive viewer, `vfcview [SCENE] ...` with a display. Parsed and checked
 // before a window opens, so a bad input fails at once with one line.
 
+#include "draw/submit_mode.h"
 #include "vfc/scene/scene.h"
 
 #include <optional>
@@ -20,6 +21,7 @@ struct ViewerOptions {
     std::string culler{kDefaultViewerCuller};
     std::string occlusion = "none";  // the occlusion stage behind the culler (occluder_registry.h)
     HierarchyKind hierarchy = HierarchyKind::Authored;
+    SubmitMode submit = SubmitMode::Auto;  // docs/drawing.md
     int width = 1280, height = 720;
     std::optional<int> frames;  // exit after this many frames
     std::string screenshot;     // written after the last frame (needs --frames)

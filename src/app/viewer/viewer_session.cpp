@@ -418,13 +418,10 @@ std::optional<glm::vec4> ViewerSession::cutawayPlane() const {
     return glm::vec4(0.0f, -1.0f, 0.0f, static_cast<float>(frozenPose_.position.y));
 }
 
-void ViewerSession::recordFrameTimes(double frameMs, double submitMs, std::optional<double> gpuMs, uint64_t drawCalls,
-                                     uint64_t triangles) {
+void ViewerSession::recordFrameTimes(double frameMs, std::optional<double> gpuMs, const DrawCounters& draw) {
     frameMs_ = frameMs;
-    submitMs_ = submitMs;
     gpuMs_ = gpuMs;
-    drawCalls_ = drawCalls;
-    triangles_ = triangles;
+    draw_ = draw;
     frameHistory_.push(frameMs);
 }
 
@@ -439,10 +436,12 @@ void ViewerSession::fillModel(UiModel& m) {
     m.occlusion = occlusionStats_;
     m.occluders = occluderChoices_;
     m.leavesDrawn = drawn_.leafCount();
-    m.drawCalls = drawCalls_;
-    m.trianglesDrawn = triangles_;
+    m.submitMode = std::string(submitModeName(submitMode_));
+    m.drawCalls = draw_.drawCalls;
+    m.drawCommands = draw_.commands;
+    m.trianglesDrawn = draw_.triangles;
     m.frameMs = frameMs_;
-    m.submitMs = submitMs_;
+    m.submitMs = draw_.submitMs;
     m.gpuMs = gpuMs_;
     m.frameHistory = &frameHistory_;
     m.cullHistory = &cullHistory_;

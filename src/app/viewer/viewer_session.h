@@ -8,6 +8,8 @@
 #include "camera/camera_rig.h"
 #include "app/viewer/scene_load_job.h"
 #include "camera/path_recorder.h"
+#include "draw/submit_mode.h"
+#include "gl/draw_counters.h"
 #include "gl/scene_gpu.h"
 #include "occlusion/occluder.h"
 #include "vfc/cull/culler.h"
@@ -58,8 +60,9 @@ public:
     // caches), no frozen view, path or recording, cleared histories. Returns the old scene.
     Scene replaceScene(Scene scene, double aspect);
     void loadFailed(const std::string& error);
-    void recordFrameTimes(double frameMs, double submitMs, std::optional<double> gpuMs, uint64_t drawCalls,
-                          uint64_t triangles);
+    void recordFrameTimes(double frameMs, std::optional<double> gpuMs, const DrawCounters& draw);
+    // The submission the renderer runs (indirect or per-leaf), shown in the Stats panel.
+    void setSubmitMode(SubmitMode mode) { submitMode_ = mode; }
     // The frame's time split by stage, for the stacked plot.
     void recordStageTimes(const FrameTimes& t) { stageHistory_.push(t); }
 
@@ -151,9 +154,10 @@ private:
     std::vector<uint8_t> verdicts_;
     CullStats stats_, compareStats_;
     bool setsAgree_ = true;
-    double frameMs_ = 0.0, submitMs_ = 0.0;
+    double frameMs_ = 0.0;
     std::optional<double> gpuMs_;
-    uint64_t drawCalls_ = 0, triangles_ = 0;
+    DrawCounters draw_;
+    SubmitMode submitMode_ = SubmitMode::PerLeaf;
     StatsHistory frameHistory_, cullHistory_, compareHistory_;
     FrameStageHistories stageHistory_;
     // Until the panels have drawn once, the default width (at one framebuffer pixel per unit).

@@ -6,7 +6,9 @@
 # THRESHOLD of its pixels. CULLERS "all" means each registry name and, for those with options,
 # every combination of them; REFERENCE "-" means none. OCCLUSION (optional, "-" for none) lists
 # occluders: every culler is then also run with each of them behind it, and those frames too must be
-# those of `none` (an exact occluder never changes a pixel).
+# those of `none` (an exact occluder never changes a pixel). `none` is drawn with one draw call per
+# draw item (--submit per-leaf), everything else batched (--submit indirect): the two submissions
+# must give the same pixels too (docs/drawing.md).
 # Usage: image_test.sh VFCVIEW WORKDIR SCENE CULLERS FRAMES SEED WxH FRAME_TIMEOUT REFERENCE THRESHOLD
 #        [OCCLUSION]
 # Everything is written under WORKDIR, in the build tree: a missing REFERENCE fails the test and
@@ -30,13 +32,14 @@ specs="" n=0
 for c in $cullers; do specs="$specs --culler $c" n=$((n + 1)); done
 
 # `none` on its own, with the timings and the summary.
-capture --warmup 1 --culler none --output "$dir/none/{frame:03}.png" --timings "$dir/none.csv" --summary "$dir/none.json"
+capture --warmup 1 --culler none --submit per-leaf --output "$dir/none/{frame:03}.png" --timings "$dir/none.csv" \
+    --summary "$dir/none.json"
 rows=$(wc -l < "$dir/none.csv")
 [ "$rows" -eq $((frames + 1)) ] || fail "timings: $rows lines, expected $((frames + 1))"
 grep -q '"gl_renderer"' "$dir/none.json" || fail "summary lacks gl_renderer"
 # Every culler in one capture; each writes frames of its own, identical to those of `none`.
 # shellcheck disable=SC2086
-capture --warmup 0 $specs --output "$dir/cullers/{culler}/{frame:03}.png"
+capture --warmup 0 --submit indirect $specs --output "$dir/cullers/{culler}/{frame:03}.png"
 written=$(find "$dir/cullers" -mindepth 1 -maxdepth 1 -type d | wc -l)
 [ "$written" -eq "$n" ] || fail "$written culler folders for $n cullers"
 # Every frame in folder $1 is byte-identical to none's; $2 names the folder's stages in the message.
@@ -53,7 +56,7 @@ if [ "$occluders" != - ]; then
     ospecs="" m=0
     for o in $occluders; do ospecs="$ospecs --occlusion $o" m=$((m + 1)); done
     # shellcheck disable=SC2086
-    capture --warmup 0 $specs $ospecs --output "$dir/occluded/{culler}/{occlusion}/{frame:03}.png"
+    capture --warmup 0 --submit indirect $specs $ospecs --output "$dir/occluded/{culler}/{occlusion}/{frame:03}.png"
     written=$(find "$dir/occluded" -mindepth 2 -maxdepth 2 -type d | wc -l)
     [ "$written" -eq $((n * m)) ] || fail "$written culler/occluder folders for $n cullers x $m occluders"
     for d in "$dir"/occluded/*/*/; do
@@ -77,4 +80,4 @@ if [ "$reference" != - ]; then
 fi
 matched=""
 [ "$reference" = - ] || matched="; frame 0 matches $(basename "$reference")"
-echo "$scene: none and $n culler configurations agree pixel for pixel on $frames frames$occluded$matched"
+echo "$scene: none (per-leaf) and $n culler configurations (indirect) agree pixel for pixel on $frames frames$occluded$matched"

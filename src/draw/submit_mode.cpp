@@ -1,0 +1,23 @@
+#include "draw/submit_mode.h"
+
+namespace vfc {
+
+std::optional<SubmitMode> parseSubmitMode(std::string_view name) {
+    if (name == "auto") return SubmitMode::Auto;
+    if (name == "indirect") return SubmitMode::Indirect;
+    if (name == "per-leaf") return SubmitMode::PerLeaf;
+    return std::nullopt;
+}
+
+std::string_view submitModeName(SubmitMode mode) {
+    switch (mode) {
+        case SubmitMode::Auto: return "auto";
+        case SubmitMode::Indirect: return "indirect";
+        case SubmitMode::PerLeaf: return "per-leaf";
+    }
+    return "auto";
+}
+
+std::string_view submitModeChoices() { return "auto|indirect|per-leaf"; }
+
+}  // namespace vfc

@@ -1,0 +1,51 @@
+#include "draw/submit_support.h"
+
+#include "draw/draw_records.h"
+
+#include <limits>
+
+namespace vfc {
+namespace {
+
+// The storage blocks scene.vert.glsl reads: draw records, transforms, materials.
+constexpr int64_t kStorageBlocks = 3;
+
+std::string tooLarge(const char* what, size_t count, size_t recordBytes, int64_t limit) {
+    return "the scene's " + std::to_string(count) + " " + what + " need " + std::to_string(count * recordBytes) +
+           " bytes of storage buffer; the context allows " + std::to_string(limit);
+}
+
+}  // namespace
+
+std::string indirectRefusal(const IndirectSupport& s, const Scene& scene) {
+    if (s.glMajor < 4 || (s.glMajor == 4 && s.glMinor < 3))
+        return "needs GL 4.3 (multi-draw indirect, storage buffers); the context is GL " + std::to_string(s.glMajor) +
+               "." + std::to_string(s.glMinor);
+    if (s.vertexStorageBlocks < kStorageBlocks)
+        return "needs " + std::to_string(kStorageBlocks) + " storage buffers in the vertex shader; the context allows " +
+               std::to_string(s.vertexStorageBlocks);
+    // A command's draw count is a GLsizei and its baseInstance a 32-bit index into the draw items.
+    if (scene.drawItems.size() > static_cast<size_t>(std::numeric_limits<int32_t>::max()))
+        return "the scene's " + std::to_string(scene.drawItems.size()) +
+               " draw items exceed the 2^31 - 1 commands one multi-draw call can index";
+    const auto limit = static_cast<uint64_t>(s.maxStorageBlockBytes);
+    if (scene.transforms.size() * sizeof(TransformRecord) > limit)
+        return tooLarge("transforms", scene.transforms.size(), sizeof(TransformRecord), s.maxStorageBlockBytes);
+    if (scene.materials.size() * sizeof(MaterialRecord) > limit)
+        return tooLarge("materials", scene.materials.size(), sizeof(MaterialRecord), s.maxStorageBlockBytes);
+    if (scene.drawItems.size() * sizeof(DrawRecord) > limit)
+        return tooLarge("draw items", scene.drawItems.size(), sizeof(DrawRecord), s.maxStorageBlockBytes);
+    return {};
+}
+
+std::optional<SubmitMode> resolveSubmitMode(SubmitMode requested, const IndirectSupport& support, const Scene& scene,
+                                            std::string& error) {
+    if (requested == SubmitMode::PerLeaf) return SubmitMode::PerLeaf;
+    const std::string refusal = indirectRefusal(support, scene);
+    if (refusal.empty()) return SubmitMode::Indirect;
+    if (requested == SubmitMode::Auto) return SubmitMode::PerLeaf;
+    error = "--submit indirect: " + refusal;
+    return std::nullopt;
+}
+
+}  // namespace vfc

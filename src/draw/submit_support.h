@@ -1,0 +1,32 @@
+#pragma once
+// Which submission a renderer runs (docs/drawing.md, "Fallback and limits"): the rule `auto`
+// follows and the refusals an explicit `indirect` gets, from what the context reports and what the
+// scene needs. GL-free: the context is described, not queried, so every refusal is testable on any
+// machine.
+
+#include "draw/submit_mode.h"
+#include "vfc/scene/scene.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace vfc {
+
+// What the current context offers the indirect path (gl/submit_caps.h fills it).
+struct IndirectSupport {
+    int glMajor = 0, glMinor = 0;
+    int64_t vertexStorageBlocks = 0;   // GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS
+    int64_t maxStorageBlockBytes = 0;  // GL_MAX_SHADER_STORAGE_BLOCK_SIZE
+};
+
+// Empty when `scene` can be drawn by the indirect path in such a context; else one line saying why
+// not (the GL version, a missing limit, or a buffer the scene would overflow).
+[[nodiscard]] std::string indirectRefusal(const IndirectSupport& support, const Scene& scene);
+
+// `requested`, with auto resolved: indirect when indirectRefusal is empty, else per-leaf. An
+// explicit indirect that is refused gives nullopt and `error` = "--submit indirect: <reason>".
+[[nodiscard]] std::optional<SubmitMode> resolveSubmitMode(SubmitMode requested, const IndirectSupport& support,
+                                                          const Scene& scene, std::string& error);
+
+}  // namespace vfc

@@ -1,0 +1,26 @@
+#include "gl/submit_caps.h"
+
+#include "gl/gl_loader.h"
+
+namespace vfc {
+
+IndirectSupport currentIndirectSupport() {
+    IndirectSupport s;
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    s.glMajor = major;
+    s.glMinor = minor;
+    // Storage-buffer limits exist only from 4.3; asking an older context would raise an error.
+    if (major > 4 || (major == 4 && minor >= 3)) {
+        GLint blocks = 0;
+        glGetIntegerv(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, &blocks);
+        GLint64 bytes = 0;
+        glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
+        s.vertexStorageBlocks = blocks;
+        s.maxStorageBlockBytes = bytes;
+    }
+    return s;
+}
+
+}  // namespace vfc

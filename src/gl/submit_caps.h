@@ -1,0 +1,10 @@
+#pragma once
+// What the current context offers the batched submission, for draw/submit_support.h's rule.
+
+#include "draw/submit_support.h"
+
+namespace vfc {
+
+[[nodiscard]] IndirectSupport currentIndirectSupport();
+
+}  // namespace vfc

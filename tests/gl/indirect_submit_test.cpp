@@ -1,0 +1,154 @@
+// The batched submission (docs/drawing.md) draws the same pixels and depths as one draw call per
+// draw item, on the built-in scenes, a textured scene whose batches split at texture changes, a
+// visible set spanning several stream-buffer chunks, and with the cut-away clip plane; the depth
+// pass of the occluders matches too. Refusals are tested GL-free (tests/draw).
+#include "draw/draw_records.h"
+#include "gl/depth_pass.h"
+#include "gl/gl_context.h"
+#include "gl/gl_loader.h"
+#include "gl/render_target.h"
+#include "gl/renderer.h"
+#include "render_helpers.h"
+#include "scene/builtin_scenes.h"
+#include "test_scene.h"
+#include "vfc/cull/registry.h"
+#include "vfc/math/frustum.h"
+
+#include <gtest/gtest.h>
+
+namespace vfc::test {
+namespace {
+
+constexpr int kWidth = 256, kHeight = 144;
+
+class IndirectSubmit : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string error;
+        context_ = createHeadlessContext(HeadlessBackend::OsMesa, error);
+        ASSERT_TRUE(context_) << error;
+    }
+    std::unique_ptr<GlContext> context_;
+};
+
+// Both submissions of one frame; fails unless their pixels are identical.
+void expectSamePixels(const Scene& scene, const Viewpoint& vp, const std::string& culler, RenderedFrame& indirect,
+                      int width = kWidth, int height = kHeight) {
+    const RenderedFrame perLeaf = renderFrame(scene, vp.pose, vp.fovY, width, height, culler, SubmitMode::PerLeaf);
+    indirect = renderFrame(scene, vp.pose, vp.fovY, width, height, culler, SubmitMode::Indirect);
+    EXPECT_TRUE(perLeaf.image.rgba == indirect.image.rgba)
+        << scene.name << ", viewpoint " << vp.name << ", " << culler << ": indirect and per-leaf pixels differ";
+    EXPECT_EQ(perLeaf.triangles, indirect.triangles);
+    EXPECT_EQ(perLeaf.commands, perLeaf.drawCalls) << "per-leaf: one command per call";
+    EXPECT_LE(indirect.commands, perLeaf.commands);
+}
+
+TEST_F(IndirectSubmit, BuiltInScenesArePixelIdenticalToPerLeafInAFewCalls) {
+    for (const char* name : {"factory", "cell", "shopfloor"}) {
+        std::optional<Scene> scene{Scene{}};
+        ASSERT_TRUE(makeBuiltinScene(name, kDefaultSceneSeed, *scene)) << name;
+        for (size_t v = 0; v < std::min<size_t>(scene->viewpoints.size(), 2); ++v)
+            for (const char* culler : {"none", "vfc-aabb:pc,mask,np"}) {
+                RenderedFrame indirect;
+                expectSamePixels(*scene, scene->viewpoints[v], culler, indirect);
+                // Untextured scenes: one multi-draw call for the whole visible set.
+                EXPECT_EQ(indirect.drawCalls, 1u) << name;
+            }
+    }
+}
+
+// The cube grid with two textured materials and an untextured one in runs along the leaf order.
+Scene texturedCubeGrid() {
+    Scene s = makeCubeGridScene(8, 5);
+    s.textures.push_back({"stripes", 4, 1, {250, 40, 40, 255, 40, 250, 40, 255, 40, 40, 250, 255, 250, 250, 40, 255}});
+    const auto red = static_cast<int32_t>(s.textures.size() - 1), checker = 0;
+    s.materials.push_back({"striped", glm::vec4(1.0f), red});
+    s.materials.push_back({"checkered", glm::vec4(0.8f), checker});
+    const auto striped = static_cast<uint32_t>(s.materials.size() - 2);
+    // Leaf order runs: 3 striped, 2 untextured, 3 checkered, ... so batches split at texture changes.
+    for (size_t i = 1; i < s.drawItems.size(); ++i) {
+        const size_t phase = i % 8;
+        if (phase < 3) s.drawItems[i].material = striped;
+        else if (phase >= 5) s.drawItems[i].material = striped + 1;
+    }
+    return s;
+}
+
+TEST_F(IndirectSubmit, TexturedBatchesSplitAtTextureChangesAndMatchPerLeaf) {
+    const Scene scene = texturedCubeGrid();
+    RenderedFrame indirect;
+    expectSamePixels(scene, scene.viewpoints[0], "none", indirect);
+    // The floor (checker) then runs of striped and checkered cubes: many batches, each one call,
+    // fewer than the per-leaf calls.
+    EXPECT_GT(indirect.drawCalls, 2u);
+    EXPECT_LT(indirect.drawCalls, scene.drawItems.size());
+}
+
+TEST_F(IndirectSubmit, AVisibleSetSpanningSeveralChunksIsDrawnWhole) {
+    // 70,200 cubes: two stream-buffer chunks of 65,536 items.
+    const Scene scene = makeCubeGridScene(270, 260);
+    Viewpoint vp = scene.viewpoints[0];
+    vp.pose.position = {0.0, 300.0, 300.0};
+    vp.pose.orientation = glm::quatLookAtRH(glm::normalize(glm::dvec3(0.0, -300.0, -300.0)), glm::dvec3(0, 1, 0));
+    RenderedFrame indirect;
+    expectSamePixels(scene, vp, "none", indirect, 96, 64);
+    EXPECT_EQ(indirect.drawCalls, 2u);
+    // The cubes share one mesh and neighbour each other in leaf order: instanced commands.
+    EXPECT_LT(indirect.commands, 100u);
+}
+
+TEST_F(IndirectSubmit, TheCutAwayClipPlaneClipsBothAlike) {
+    const Scene scene = makeCubeGridScene();
+    const Viewpoint& vp = scene.viewpoints[0];
+    const Projection projection = Projection::perspective(vp.fovY, double(kWidth) / kHeight, 0.1, 100.0);
+    std::vector<Image> images;
+    for (SubmitMode mode : {SubmitMode::PerLeaf, SubmitMode::Indirect}) {
+        std::string error;
+        RenderTarget target;
+        ASSERT_TRUE(target.create(kWidth, kHeight, error)) << error;
+        Renderer renderer;
+        ASSERT_TRUE(renderer.init(scene, mode, error)) << error;
+        EXPECT_EQ(renderer.submitMode(), mode);
+        renderer.setClipPlane(glm::vec4(0.0f, -1.0f, 0.0f, 0.2f));
+        VisibleSet all;
+        all.addRange(0, scene.authored.bvh.leafCount());
+        target.bind();
+        DrawCounters counters;
+        renderer.draw(scene.authored, all, vp.pose, projection, counters);
+        images.push_back(readPixels(kWidth, kHeight));
+        EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    }
+    EXPECT_TRUE(images[0].rgba == images[1].rgba);
+}
+
+TEST_F(IndirectSubmit, TheOccludersDepthPassWritesTheSameDepths) {
+    std::string error;
+    std::optional<Scene> scene{Scene{}};
+    ASSERT_TRUE(makeBuiltinScene("factory", kDefaultSceneSeed, *scene));
+    const Viewpoint& vp = scene->viewpoints[0];
+    const Projection projection = Projection::perspective(vp.fovY, double(kWidth) / kHeight, 0.1, vp.farDist);
+    const glm::mat4 viewProjection{projection.matrix() * vp.pose.viewMatrix()};
+    VisibleSet all;
+    all.addRange(0, scene->authored.bvh.leafCount());
+    std::vector<std::vector<float>> depths;
+    for (SubmitMode mode : {SubmitMode::PerLeaf, SubmitMode::Indirect}) {
+        SceneGpu gpu;
+        ASSERT_TRUE(gpu.upload(*scene, mode, error)) << error;
+        DepthPass pass;
+        ASSERT_TRUE(pass.init(*scene, gpu, error)) << error;
+        ASSERT_TRUE(pass.resize(kWidth, kHeight, error)) << error;
+        DrawCounters counters;
+        pass.draw(scene->authored, all, viewProjection, counters);
+        EXPECT_EQ(counters.drawCalls, mode == SubmitMode::Indirect ? 1u : counters.commands);
+        depths.emplace_back();
+        pass.readDepth(depths.back());
+        EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    }
+    EXPECT_TRUE(depths[0] == depths[1]) << "the depth pass differs between submissions";
+    size_t covered = 0;
+    for (float d : depths[0]) covered += d < 1.0f;
+    EXPECT_GT(covered, depths[0].size() / 2) << "the factory should cover most of the view";
+}
+
+}  // namespace
+}  // namespace vfc::test
