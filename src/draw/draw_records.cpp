@@ -4,7 +4,9 @@
 
 namespace vfc {
 
-glm::mat3 normalMatrix(const glm::mat4& model) { return glm::transpose(glm::inverse(glm::mat3(model))); }
+glm::mat3 normalMatrix(const glm::mat4& model) {
+    return glm::transpose(glm::inverse(glm::mat3(model)));
+}
 
 std::vector<TransformRecord> transformRecords(const Scene& scene) {
     std::vector<TransformRecord> out(scene.transforms.size());

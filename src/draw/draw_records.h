@@ -5,19 +5,18 @@
 // those the per-leaf path sets as uniforms (the same model and normal matrices, the same colours),
 // so both paths compute bit-identical vertices and fragments.
 
-#include "vfc/scene/scene.h"
-
+#include <cstdint>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
-
-#include <cstdint>
 #include <vector>
+
+#include "vfc/scene/scene.h"
 
 namespace vfc {
 
 struct TransformRecord {
-    glm::mat4 model;          // local -> world
-    glm::vec4 normal[3];      // the inverse transpose of model's upper 3x3: std430 pads a mat3's columns to vec4
+    glm::mat4 model;      // local -> world
+    glm::vec4 normal[3];  // the inverse transpose of model's upper 3x3: std430 pads a mat3's columns to vec4
 };
 struct MaterialRecord {
     glm::vec4 baseColor;      // linear

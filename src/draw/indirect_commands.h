@@ -9,12 +9,12 @@
 // - a batch (one multi-draw call) ends only where the bound texture must change (an untextured
 //   item joins whichever batch it falls in) or where a chunk of the stream buffer is full.
 
-#include "vfc/scene/scene.h"
-#include "vfc/scene/visible_set.h"
-
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include "vfc/scene/scene.h"
+#include "vfc/scene/visible_set.h"
 
 namespace vfc {
 

@@ -3,9 +3,9 @@
 // issue the same draw items in the same order (ascending leaf, then the leaf's own item order), or
 // the oracle's depth test would resolve ties differently from the frame it stands for.
 
-#include "vfc/scene/scene.h"
-
 #include <cstdint>
+
+#include "vfc/scene/scene.h"
 
 namespace vfc {
 

@@ -11,13 +11,18 @@ std::optional<SubmitMode> parseSubmitMode(std::string_view name) {
 
 std::string_view submitModeName(SubmitMode mode) {
     switch (mode) {
-        case SubmitMode::Auto: return "auto";
-        case SubmitMode::Indirect: return "indirect";
-        case SubmitMode::PerLeaf: return "per-leaf";
+        case SubmitMode::Auto:
+            return "auto";
+        case SubmitMode::Indirect:
+            return "indirect";
+        case SubmitMode::PerLeaf:
+            return "per-leaf";
     }
     return "auto";
 }
 
-std::string_view submitModeChoices() { return "auto|indirect|per-leaf"; }
+std::string_view submitModeChoices() {
+    return "auto|indirect|per-leaf";
+}
 
 }  // namespace vfc

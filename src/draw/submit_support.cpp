@@ -1,8 +1,8 @@
 #include "draw/submit_support.h"
 
-#include "draw/draw_records.h"
-
 #include <limits>
+
+#include "draw/draw_records.h"
 
 namespace vfc {
 namespace {
@@ -22,8 +22,8 @@ std::string indirectRefusal(const IndirectSupport& s, const Scene& scene) {
         return "needs GL 4.3 (multi-draw indirect, storage buffers); the context is GL " + std::to_string(s.glMajor) +
                "." + std::to_string(s.glMinor);
     if (s.vertexStorageBlocks < kStorageBlocks)
-        return "needs " + std::to_string(kStorageBlocks) + " storage buffers in the vertex shader; the context allows " +
-               std::to_string(s.vertexStorageBlocks);
+        return "needs " + std::to_string(kStorageBlocks) +
+               " storage buffers in the vertex shader; the context allows " + std::to_string(s.vertexStorageBlocks);
     // A command's draw count is a GLsizei and its baseInstance a 32-bit index into the draw items.
     if (scene.drawItems.size() > static_cast<size_t>(std::numeric_limits<int32_t>::max()))
         return "the scene's " + std::to_string(scene.drawItems.size()) +
@@ -42,8 +42,9 @@ std::optional<SubmitMode> resolveSubmitMode(SubmitMode requested, const Indirect
                                             std::string& error) {
     if (requested == SubmitMode::PerLeaf) return SubmitMode::PerLeaf;
     const std::string refusal = indirectRefusal(support, scene);
+    if (requested == SubmitMode::Auto)
+        return refusal.empty() && !support.softwareRenderer ? SubmitMode::Indirect : SubmitMode::PerLeaf;
     if (refusal.empty()) return SubmitMode::Indirect;
-    if (requested == SubmitMode::Auto) return SubmitMode::PerLeaf;
     error = "--submit indirect: " + refusal;
     return std::nullopt;
 }

@@ -1,8 +1,8 @@
 #include "gl/indirect_submitter.h"
 
-#include "gl/gl_loader.h"
-
 #include <algorithm>
+
+#include "gl/gl_loader.h"
 
 namespace vfc {
 

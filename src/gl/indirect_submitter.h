@@ -5,14 +5,14 @@
 // bound program must be a VFC_INDIRECT variant. Chunks bound the buffers (about 1.5 MB a chunk)
 // whatever the visible set, at one more draw call per 65,536 items.
 
+#include <functional>
+#include <span>
+#include <vector>
+
 #include "draw/indirect_commands.h"
 #include "gl/draw_counters.h"
 #include "gl/scene_gpu.h"
 #include "gl/stream_buffer.h"
-
-#include <functional>
-#include <span>
-#include <vector>
 
 namespace vfc {
 

@@ -1,8 +1,8 @@
 #include "gl/stream_buffer.h"
 
-#include "gl/gl_loader.h"
-
 #include <algorithm>
+
+#include "gl/gl_loader.h"
 
 namespace vfc {
 namespace {

@@ -11,6 +11,7 @@ IndirectSupport currentIndirectSupport() {
     glGetIntegerv(GL_MINOR_VERSION, &minor);
     s.glMajor = major;
     s.glMinor = minor;
+    s.softwareRenderer = currentGlInfo().softwareRenderer();
     // Storage-buffer limits exist only from 4.3; asking an older context would raise an error.
     if (major > 4 || (major == 4 && minor >= 3)) {
         GLint blocks = 0;

@@ -1,9 +1,10 @@
 #include "draw/indirect_commands.h"
-#include "draw/leaf_draw_items.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
+
+#include "draw/leaf_draw_items.h"
 
 namespace vfc {
 namespace {
@@ -72,8 +73,9 @@ Built buildAll(const Scene& scene, const SceneHierarchy& h, const std::vector<Le
 std::vector<uint32_t> perLeafItems(const Scene& scene, const SceneHierarchy& h, const std::vector<LeafRange>& ranges) {
     std::vector<uint32_t> out;
     for (const LeafRange& r : ranges)
-        forEachLeafDrawItem(scene, h, r.begin, r.end,
-                            [&](uint32_t, const DrawItem& d) { out.push_back(static_cast<uint32_t>(&d - scene.drawItems.data())); });
+        forEachLeafDrawItem(scene, h, r.begin, r.end, [&](uint32_t, const DrawItem& d) {
+            out.push_back(static_cast<uint32_t>(&d - scene.drawItems.data()));
+        });
     return out;
 }
 
@@ -113,7 +115,8 @@ TEST(IndirectCommands, NeighboursSharingAMeshBecomeOneInstancedCommand) {
 
 TEST(IndirectCommands, BatchesSplitOnlyWhereTheTextureChanges) {
     // Textures: 0, none, 0, 1, none, 0: the untextured items join the batch they fall in.
-    ItemScene s = makeItemScene({{mesh(0, 1)}, {mesh(36, 0)}, {mesh(72, 1)}, {mesh(108, 2)}, {mesh(144, 0)}, {mesh(180, 1)}});
+    ItemScene s =
+        makeItemScene({{mesh(0, 1)}, {mesh(36, 0)}, {mesh(72, 1)}, {mesh(108, 2)}, {mesh(144, 0)}, {mesh(180, 1)}});
     const Built split = buildAll(s.scene, s.h(), {{0, 6}}, true, 64);
     ASSERT_EQ(split.batches.size(), 1u);
     EXPECT_EQ(split.batches[0], (std::vector<CommandBatch>{{0, 3, 0}, {3, 2, 1}, {5, 1, 0}}));
@@ -195,7 +198,8 @@ TEST(IndirectCommands, EveryTexturedItemSamplesItsBatchTexture) {
             }
             for (uint32_t c = batches[i].firstCommand; c < batches[i].firstCommand + batches[i].commandCount; ++c)
                 for (uint32_t k = 0; k < commands[c].instanceCount; ++k) {
-                    const int32_t t = s.scene.materials[s.scene.drawItems[instances[commands[c].baseInstance + k]].material].texture;
+                    const int32_t t =
+                        s.scene.materials[s.scene.drawItems[instances[commands[c].baseInstance + k]].material].texture;
                     if (t >= 0) {
                         EXPECT_EQ(t, batches[i].texture);
                     }

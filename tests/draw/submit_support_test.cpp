@@ -1,13 +1,17 @@
-#include "draw/draw_records.h"
 #include "draw/submit_support.h"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "draw/draw_records.h"
 
 namespace vfc {
 namespace {
 
-IndirectSupport gl45() { return IndirectSupport{4, 5, 16, int64_t{128} << 20}; }
+IndirectSupport gl45() {
+    return IndirectSupport{4, 5, 16, int64_t{128} << 20};
+}
 
 Scene sceneOf(size_t transforms, size_t materials, size_t drawItems) {
     Scene s;
@@ -31,6 +35,15 @@ TEST(SubmitSupport, AutoTakesIndirectWhereTheContextAllowsIt) {
     EXPECT_EQ(resolveSubmitMode(SubmitMode::Indirect, gl45(), s, error), SubmitMode::Indirect);
     EXPECT_EQ(resolveSubmitMode(SubmitMode::PerLeaf, gl45(), s, error), SubmitMode::PerLeaf);
     EXPECT_TRUE(error.empty());
+}
+
+TEST(SubmitSupport, AutoStaysPerLeafOnSoftwareGl) {
+    IndirectSupport llvmpipe = gl45();
+    llvmpipe.softwareRenderer = true;
+    const Scene s = sceneOf(10, 2, 10);
+    std::string error;
+    EXPECT_EQ(resolveSubmitMode(SubmitMode::Auto, llvmpipe, s, error), SubmitMode::PerLeaf);
+    EXPECT_EQ(resolveSubmitMode(SubmitMode::Indirect, llvmpipe, s, error), SubmitMode::Indirect) << "asked for: given";
 }
 
 TEST(SubmitSupport, AGl33ContextFallsBackOrRefusesByName) {

@@ -2,6 +2,8 @@
 // draw item, on the built-in scenes, a textured scene whose batches split at texture changes, a
 // visible set spanning several stream-buffer chunks, and with the cut-away clip plane; the depth
 // pass of the occluders matches too. Refusals are tested GL-free (tests/draw).
+#include <gtest/gtest.h>
+
 #include "draw/draw_records.h"
 #include "gl/depth_pass.h"
 #include "gl/gl_context.h"
@@ -13,8 +15,6 @@
 #include "test_scene.h"
 #include "vfc/cull/registry.h"
 #include "vfc/math/frustum.h"
-
-#include <gtest/gtest.h>
 
 namespace vfc::test {
 namespace {
@@ -68,8 +68,10 @@ Scene texturedCubeGrid() {
     // Leaf order runs: 3 striped, 2 untextured, 3 checkered, ... so batches split at texture changes.
     for (size_t i = 1; i < s.drawItems.size(); ++i) {
         const size_t phase = i % 8;
-        if (phase < 3) s.drawItems[i].material = striped;
-        else if (phase >= 5) s.drawItems[i].material = striped + 1;
+        if (phase < 3)
+            s.drawItems[i].material = striped;
+        else if (phase >= 5)
+            s.drawItems[i].material = striped + 1;
     }
     return s;
 }

@@ -86,12 +86,23 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
             if (auto e = occluderSpecError(spec)) return std::string(option) + ": " + *e;
         return std::nullopt;
     });
+    p.option("--submit", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
+        stagesGiven = true;
+        o.submits.clear();
+        for (const std::string& name : cli::splitList(v)) {
+            const auto mode = parseSubmitMode(name);
+            if (!mode) return cli::badValue(option, "a list of auto, indirect, per-leaf", v);
+            o.submits.push_back(*mode);
+        }
+        if (o.submits.empty()) return cli::badValue(option, "a list of auto, indirect, per-leaf", v);
+        return std::nullopt;
+    });
     p.option("--paths", o.pathsDir);
     const cli::ParseResult r = p.parse(args);
     o.help = r.help;
     if (r.error) return r.error;
     if ((stagesGiven || o.spread) && !o.framesRendered)
-        return "--cullers, --occlusion and --spread need --frames-rendered";
+        return "--cullers, --occlusion, --submit and --spread need --frames-rendered";
     if (o.framesRendered) {
         // Rendering costs about a thousand times culling: fewer frames and rounds by default, and
         // the city, whose street walk is the case occlusion is for.

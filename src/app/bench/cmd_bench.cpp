@@ -119,7 +119,7 @@ int runFramesRendered(const BenchOptions& o) {
         for (const FrameBenchPath& path : paths[i]) {
             std::vector<CaptureView> views;
             if (auto e = frameBenchViews(o, scene, path.file, views)) return fail(*e);
-            FrameBenchCell cell{displayName(o.scenes[i]), path.name, o.cullers, o.occluders, {}, {}};
+            FrameBenchCell cell{displayName(o.scenes[i]), path.name, o.cullers, o.occluders, o.submits, {}, {}, {}};
             const std::string label = cell.scene + "/" + cell.path;
             auto progress = [&](const std::string& line) {
                 const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -20,6 +20,8 @@ struct ComboSummary {
     bool hasNone = false;
     double fps = 0, leavesDrawn = 0, trulyVisible = 0, efficiency = 0, triangles = 0, drawCalls = 0,
            queries = 0, occlusionMs = 0;
+    // The scene pass alone (the occluder's depth pass not included): calls, commands, submit time.
+    double sceneDrawCalls = 0, sceneCommands = 0, submitMs = 0;
     std::vector<double> frameMsPerFrame;  // per frame: median over rounds
 };
 
@@ -27,13 +29,18 @@ double mean(const std::vector<double>& v) {
     return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
 }
 
-// Per round, the mean frame time of frames [begin, end) (clamped to the round).
-std::vector<double> roundMeans(const FrameBenchCombo& c, size_t begin, size_t end) {
+double frameMsOf(const FrameRecord& r) { return r.frameMs; }
+double submitMsOf(const FrameRecord& r) { return r.draw.submitMs; }
+
+// Per round, the mean of `value` (default: the frame time) over frames [begin, end) (clamped to the
+// round).
+std::vector<double> roundMeans(const FrameBenchCombo& c, size_t begin, size_t end,
+                               double (*value)(const FrameRecord&) = frameMsOf) {
     std::vector<double> out;
     for (const auto& round : c.rounds) {
         double sum = 0;
         size_t n = 0;
-        for (size_t f = begin; f < std::min(end, round.size()); ++f, ++n) sum += round[f].frameMs;
+        for (size_t f = begin; f < std::min(end, round.size()); ++f, ++n) sum += value(round[f]);
         out.push_back(n == 0 ? 0.0 : sum / static_cast<double>(n));
     }
     return out;
@@ -54,7 +61,7 @@ ComboSummary summarize(const FrameBenchCell& cell, const FrameBenchCombo& c) {
     s.frameMs = spreadOf(means);
     if (settle > 0) s.settlingMs = median(roundMeans(c, 0, settle));
     s.fps = s.frameMs.median > 0 ? 1000.0 / s.frameMs.median : 0.0;
-    if (const FrameBenchCombo* none = cell.find(c.culler, "none")) {
+    if (const FrameBenchCombo* none = cell.find(c.culler, "none", c.submit)) {
         const std::vector<double> noneMeans = roundMeans(*none, settle, all);
         std::vector<double> ratios;
         for (size_t r = 0; r < std::min(means.size(), noneMeans.size()); ++r)
@@ -62,7 +69,7 @@ ComboSummary summarize(const FrameBenchCell& cell, const FrameBenchCombo& c) {
         s.speedupVsNone = spreadOf(ratios);
         s.hasNone = true;
     }
-    std::vector<double> drawn, triangles, calls, queries, occMs;
+    std::vector<double> drawn, triangles, calls, queries, occMs, sceneCalls, sceneCommands, submitMs;
     for (size_t r = 0; r < c.rounds.size(); ++r)
         for (size_t f = 0; f < c.rounds[r].size(); ++f) {
             const FrameRecord& rec = c.rounds[r][f];
@@ -72,6 +79,9 @@ ComboSummary summarize(const FrameBenchCell& cell, const FrameBenchCombo& c) {
             calls.push_back(
                 static_cast<double>(rec.draw.drawCalls + rec.occlusion.occluderDrawCalls));
             queries.push_back(static_cast<double>(rec.occlusion.queriesIssued));
+            sceneCalls.push_back(static_cast<double>(rec.draw.drawCalls));
+            sceneCommands.push_back(static_cast<double>(rec.draw.commands));
+            submitMs.push_back(rec.draw.submitMs);
             occMs.push_back(rec.occlusion.cpuMs);
         }
     s.leavesDrawn = mean(drawn);
@@ -81,6 +91,9 @@ ComboSummary summarize(const FrameBenchCell& cell, const FrameBenchCombo& c) {
     s.drawCalls = mean(calls);
     s.queries = mean(queries);
     s.occlusionMs = mean(occMs);
+    s.sceneDrawCalls = mean(sceneCalls);
+    s.sceneCommands = mean(sceneCommands);
+    s.submitMs = mean(submitMs);
     for (int f = 0; f < cell.frames(); ++f) {
         std::vector<double> perRound;
         for (const auto& round : c.rounds)
@@ -91,14 +104,15 @@ ComboSummary summarize(const FrameBenchCell& cell, const FrameBenchCombo& c) {
 }
 
 std::string label(const FrameBenchCell& cell, const FrameBenchCombo& c) {
-    return cell.cullers[c.culler] + " + " + cell.occluders[c.occluder];
+    return cell.cullers[c.culler] + " + " + cell.occluders[c.occluder] + ", " + cell.submitNames[c.submit];
 }
 
 std::string cellTable(const FrameBenchCell& cell) {
     std::string s =
-        "| culler + occluder | ms/frame (min–max) | × vs none | fps | first frames ms | drawn leaves "
-        "| truly visible | drawn / visible | triangles | draw calls | queries | occlusion ms |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "| culler + occluder, submission | ms/frame (min–max) | × vs none | fps | first frames ms | drawn leaves "
+        "| truly visible | drawn / visible | triangles | draw calls | scene calls | scene commands | submit ms "
+        "| queries | occlusion ms |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const FrameBenchCombo& c : cell.combos) {
         const ComboSummary m = summarize(cell, c);
         appendf(s, "| `%s` | **%.2f** (%.2f–%.2f) | ", label(cell, c).c_str(), m.frameMs.median,
@@ -108,9 +122,9 @@ std::string cellTable(const FrameBenchCell& cell) {
                     m.speedupVsNone.max);
         else
             s += "–";
-        appendf(s, " | %.1f | %.0f | %.0f | %.0f | %.2f | %.0f | %.0f | %.0f | %.2f |\n", m.fps, m.settlingMs,
-                m.leavesDrawn, m.trulyVisible, m.efficiency, m.triangles, m.drawCalls, m.queries,
-                m.occlusionMs);
+        appendf(s, " | %.1f | %.0f | %.0f | %.0f | %.2f | %.0f | %.0f | %.0f | %.0f | %.2f | %.0f | %.2f |\n", m.fps,
+                m.settlingMs, m.leavesDrawn, m.trulyVisible, m.efficiency, m.triangles, m.drawCalls,
+                m.sceneDrawCalls, m.sceneCommands, m.submitMs, m.queries, m.occlusionMs);
     }
     return s;
 }
@@ -142,10 +156,55 @@ std::string targetsSection(const std::vector<FrameBenchCell>& cells) {
     return s + "\n";
 }
 
+// Per round, a's mean / b's mean of `value` over the steady frames: the ratios of two combinations
+// measured in the same rounds.
+Spread roundRatios(const FrameBenchCell& cell, const FrameBenchCombo& a, const FrameBenchCombo& b,
+                   double (*value)(const FrameRecord&)) {
+    const size_t settle = settlingFrames(cell), all = static_cast<size_t>(cell.frames());
+    const std::vector<double> am = roundMeans(a, settle, all, value), bm = roundMeans(b, settle, all, value);
+    std::vector<double> ratios;
+    for (size_t r = 0; r < std::min(am.size(), bm.size()); ++r)
+        if (bm[r] > 0) ratios.push_back(am[r] / bm[r]);
+    return spreadOf(ratios);
+}
+
+// The drawing issue's comparison (12, part 3): every culler + occluder drawn per-leaf and indirect in
+// the same rounds, and its targets: scene draw calls per frame factory <= 32, city <= 256 indirect;
+// city submit time at least 10x less.
+std::string submissionSection(const std::vector<FrameBenchCell>& cells) {
+    std::string rows;
+    for (const FrameBenchCell& cell : cells)
+        for (const FrameBenchCombo& c : cell.combos) {
+            const FrameBenchCombo* perLeaf = cell.find(c.culler, c.occluder, "per-leaf");
+            if (cell.submitNames[c.submit] != "indirect" || !perLeaf) continue;
+            const ComboSummary in = summarize(cell, c), pl = summarize(cell, *perLeaf);
+            const Spread submit = roundRatios(cell, *perLeaf, c, submitMsOf), frame = roundRatios(cell, *perLeaf, c, frameMsOf);
+            const double callTarget = cell.scene == "factory" ? 32 : cell.scene == "city" ? 256 : 0;
+            std::string target;
+            if (callTarget > 0)
+                appendf(target, "calls ≤ %.0f: %s", callTarget, in.sceneDrawCalls <= callTarget ? "met" : "**not met**");
+            if (cell.scene == "city")
+                appendf(target, "; submit ≥ 10× less: %s", submit.median >= 10 ? "met" : "**not met**");
+            appendf(rows, "| %s | %s | `%s + %s` | %.2f | %.2f | **%.2f** (%.2f–%.2f) | **%.2f** (%.2f–%.2f) | %.0f → %.0f | %s |\n",
+                    cell.scene.c_str(), cell.path.c_str(), cell.cullers[c.culler].c_str(),
+                    cell.occluders[c.occluder].c_str(), pl.submitMs, in.submitMs, submit.median, submit.min, submit.max,
+                    frame.median, frame.min, frame.max, pl.sceneDrawCalls, in.sceneDrawCalls,
+                    target.empty() ? "–" : target.c_str());
+        }
+    if (rows.empty()) return "";
+    return "## Submission: per-leaf vs indirect\n\nThe same culler + occluder drawn both ways in the same rounds; "
+           "× less: per round, per-leaf's mean / indirect's mean (median, min–max over rounds). Submit ms is the "
+           "CPU time of the scene pass's GL calls: on a software GL it includes the vertex processing the driver "
+           "does inside the draw calls (docs/drawing.md).\n\n"
+           "| scene | path | culler + occluder | per-leaf submit ms | indirect submit ms | submit × less | frame × "
+           "faster | scene calls per-leaf → indirect | targets |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n" +
+           rows + "\n";
+}
+
 std::string markdown(const FrameBenchContext& ctx, const std::vector<FrameBenchCell>& cells) {
     const BenchContext& b = ctx.machine;
     std::string s =
-        "# vfcview bench --frames-rendered: frame time per frustum culler × occluder\n\n" +
+        "# vfcview bench --frames-rendered: frame time per frustum culler × occluder × submission\n\n" +
         machineLines(b);
     appendf(s, "- GL: %s, %s (%s backend); %dx%d, hierarchy %s\n", ctx.glRenderer.c_str(),
             ctx.glVersion.c_str(), ctx.backend.c_str(), ctx.width, ctx.height,
@@ -172,12 +231,12 @@ std::string markdown(const FrameBenchContext& ctx, const std::vector<FrameBenchC
     s += ""
          "the same culler without occlusion, same round, its time / this time; means per frame of "
          "drawn leaves, truly "
-         "visible leaves, triangles, draw calls (scene + occluder depth pass), queries and "
-         "occlusion-stage time.\n\n";
+         "visible leaves, triangles, draw calls (scene + occluder depth pass), the scene pass's own calls, "
+         "commands and submit time, queries and occlusion-stage time.\n\n";
     for (const FrameBenchCell& cell : cells)
         appendf(s, "## %s, %s (%d frames)\n\n%s\n", cell.scene.c_str(), cell.path.c_str(),
                 cell.frames(), cellTable(cell).c_str());
-    return s + targetsSection(cells);
+    return s + targetsSection(cells) + submissionSection(cells);
 }
 
 // Every round, frame and combination: the capture's --timings row (timingsCsv), between the scene,
@@ -192,20 +251,22 @@ std::string framesCsv(const std::vector<FrameBenchCell>& cells) {
         for (size_t r = 0; r < rounds; ++r) {
             std::vector<FrameRecord> records;
             std::vector<uint64_t> drawn, visible;
+            std::vector<const std::string*> submits;  // per row
             for (const FrameBenchCombo& c : cell.combos) {
                 records.insert(records.end(), c.rounds[r].begin(), c.rounds[r].end());
+                submits.insert(submits.end(), c.rounds[r].size(), &cell.submitNames[c.submit]);
                 drawn.insert(drawn.end(), c.leavesDrawn[r].begin(), c.leavesDrawn[r].end());
                 visible.insert(visible.end(), cell.trulyVisible.begin(), cell.trulyVisible.end());
             }
             const std::string timings = timingsCsv(ctx, records);
             size_t at = timings.find('\n') + 1;
             if (out.empty())
-                out = "scene,path,round," + timings.substr(0, at - 1) +
+                out = "scene,path,round,submit," + timings.substr(0, at - 1) +
                       ",leaves_drawn,truly_visible\n";
             for (size_t row = 0; at < timings.size(); ++row) {
                 const size_t end = timings.find('\n', at);
-                appendf(out, "%s,%s,%zu,", csvField(cell.scene).c_str(),
-                        csvField(cell.path).c_str(), r);
+                appendf(out, "%s,%s,%zu,%s,", csvField(cell.scene).c_str(), csvField(cell.path).c_str(), r,
+                        submits[row]->c_str());
                 out.append(timings, at, end - at);
                 appendf(out, ",%llu,%llu\n", static_cast<unsigned long long>(drawn[row]),
                         static_cast<unsigned long long>(visible[row]));
@@ -251,6 +312,10 @@ nlohmann::json json(const FrameBenchContext& ctx, const std::vector<FrameBenchCe
             const ComboSummary m = summarize(cell, c);
             nlohmann::json jm = {{"culler", cell.cullers[c.culler]},
                                  {"occluder", cell.occluders[c.occluder]},
+                                 {"submit", cell.submitNames[c.submit]},
+                                 {"scene_draw_calls_mean", m.sceneDrawCalls},
+                                 {"scene_draw_commands_mean", m.sceneCommands},
+                                 {"submit_ms_mean", m.submitMs},
                                  {"frame_ms_per_round", roundMeans(c, settlingFrames(cell), cell.frames())},
                                  {"first_frames_ms", m.settlingMs},
                                  {"frame_ms", toJson(m.frameMs)},

@@ -23,13 +23,13 @@ double msSince(Clock::time_point t0) {
 struct Pipeline {
     std::unique_ptr<Culler> culler;
     std::unique_ptr<Occluder> occluder;
+    Renderer* renderer;  // the combination's submission
 };
 
 // What one frame of a capture costs: frustum + cull + occlusion + draw + glFinish.
 struct FrameStep {
     const SceneHierarchy& h;
     RenderTarget& target;
-    Renderer& renderer;
     int width, height;
     VisibleSet visible, drawn;
 
@@ -46,7 +46,7 @@ struct FrameStep {
                                  drawn, &r.occlusion, error))
             return false;
         const auto t1 = Clock::now();
-        renderer.draw(h, drawn, v.pose, v.projection, r.draw);
+        p.renderer->draw(h, drawn, v.pose, v.projection, r.draw);
         // Software GL renders asynchronously: the frame is done when glFinish returns.
         glFinish();
         r.drawMs = msSince(t1);
@@ -57,9 +57,15 @@ struct FrameStep {
 
 }  // namespace
 
-const FrameBenchCombo* FrameBenchCell::find(size_t culler, std::string_view occluder) const {
+const FrameBenchCombo* FrameBenchCell::find(size_t culler, std::string_view occluder, size_t submit) const {
     for (const FrameBenchCombo& c : combos)
-        if (c.culler == culler && occluders[c.occluder] == occluder) return &c;
+        if (c.culler == culler && occluders[c.occluder] == occluder && c.submit == submit) return &c;
+    return nullptr;
+}
+
+const FrameBenchCombo* FrameBenchCell::find(size_t culler, size_t occluder, std::string_view submit) const {
+    for (const FrameBenchCombo& c : combos)
+        if (c.culler == culler && c.occluder == occluder && submitNames[c.submit] == submit) return &c;
     return nullptr;
 }
 
@@ -75,23 +81,28 @@ bool FrameBench::measure(const Scene& scene, HierarchyKind kind,
                          std::string& error) {
     const SceneHierarchy& h = scene.hierarchy(kind);
     RenderTarget target;
-    Renderer renderer;
     ItemIdRenderer oracle;
-    if (!target.create(width, height, error) || !renderer.init(scene, SubmitMode::Auto, error) ||
-        !oracle.init(scene, error))
-        return false;
+    if (!target.create(width, height, error) || !oracle.init(scene, error)) return false;
+    // One renderer (and its own upload of the scene) per submission.
+    std::vector<std::unique_ptr<Renderer>> renderers;
+    cell.submitNames.clear();
+    for (SubmitMode mode : cell.submits) {
+        renderers.push_back(std::make_unique<Renderer>());
+        if (!renderers.back()->init(scene, mode, error)) return false;
+        cell.submitNames.emplace_back(submitModeName(renderers.back()->submitMode()));
+    }
     std::vector<Pipeline> pipelines;
     cell.combos.clear();
     for (size_t c = 0; c < cell.cullers.size(); ++c)
-        for (size_t k = 0; k < cell.occluders.size(); ++k) {
-            Pipeline p{createCuller(cell.cullers[c], error),
-                       createOccluder(cell.occluders[k], error)};
-            if (!p.culler || !p.occluder || !p.occluder->init(scene, renderer.gpu(), error))
-                return false;
-            p.culler->bind(h.bvh);
-            pipelines.push_back(std::move(p));
-            cell.combos.push_back(FrameBenchCombo{c, k, {}, {}});
-        }
+        for (size_t k = 0; k < cell.occluders.size(); ++k)
+            for (size_t s = 0; s < renderers.size(); ++s) {
+                Pipeline p{createCuller(cell.cullers[c], error), createOccluder(cell.occluders[k], error),
+                           renderers[s].get()};
+                if (!p.culler || !p.occluder || !p.occluder->init(scene, renderers[s]->gpu(), error)) return false;
+                p.culler->bind(h.bvh);
+                pipelines.push_back(std::move(p));
+                cell.combos.push_back(FrameBenchCombo{c, k, s, {}, {}});
+            }
     auto frameError = [&](size_t f) {
         error = "frame " + std::to_string(f) + ": " + error;
         return false;
@@ -104,7 +115,7 @@ bool FrameBench::measure(const Scene& scene, HierarchyKind kind,
             return frameError(f);
         cell.trulyVisible.push_back(ids.visibleLeaves.size());
     }
-    FrameStep step{h, target, renderer, width, height, {}, {}};
+    FrameStep step{h, target, width, height, {}, {}};
     FrameRecord r;
     // Warm-up, one frame each: first-use shader compiles and cold caches stay out of the numbers
     // (each round invalidates the state it leaves).

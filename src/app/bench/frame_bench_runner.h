@@ -1,6 +1,6 @@
 #pragma once
 // Runs `vfcview bench --frames-rendered` on one scene and path: every frame of the path rendered
-// headless with every frustum culler x occluder, as a capture renders it (cull, occlude, draw,
+// headless with every frustum culler x occluder x submission, as a capture renders it (cull, occlude, draw,
 // glFinish), in R interleaved rounds; and, once per frame and untimed, the item-id oracle's count
 // of the leaves that own a pixel (the truly visible ones).
 
@@ -11,13 +11,14 @@
 
 #include "app/headless/capture_report.h"
 #include "app/headless/capture_run.h"
+#include "draw/submit_mode.h"
 #include "gl/gl_context.h"
 #include "vfc/scene/scene.h"
 
 namespace vfc {
 
 struct FrameBenchCombo {
-    size_t culler = 0, occluder = 0;  // indices into FrameBenchCell::cullers / occluders
+    size_t culler = 0, occluder = 0, submit = 0;  // indices into FrameBenchCell::cullers / occluders / submits
     // Per round, per frame: FrameRecord as the capture fills it (frame_ms = cull + occlusion + draw
     // + glFinish), and the leaves actually drawn.
     std::vector<std::vector<FrameRecord>> rounds;
@@ -27,13 +28,16 @@ struct FrameBenchCombo {
 struct FrameBenchCell {
     std::string scene, path;
     std::vector<std::string> cullers, occluders;
+    std::vector<SubmitMode> submits;  // as asked; auto is resolved in submitNames after measure()
+    std::vector<std::string> submitNames;
     std::vector<uint64_t> trulyVisible;  // per frame: leaves owning at least one pixel (the oracle)
     std::vector<FrameBenchCombo>
-        combos;  // culler-major: culler 0 with each occluder, then culler 1...
+        combos;  // culler-major: culler 0 with each occluder and each submission, then culler 1...
 
     [[nodiscard]] int frames() const { return static_cast<int>(trulyVisible.size()); }
-    // The combination of `culler` with the occluder spec `occluder`, or null.
-    [[nodiscard]] const FrameBenchCombo* find(size_t culler, std::string_view occluder) const;
+    // The combination of `culler` with the occluder spec `occluder` and submission `submit`, or null.
+    [[nodiscard]] const FrameBenchCombo* find(size_t culler, std::string_view occluder, size_t submit) const;
+    [[nodiscard]] const FrameBenchCombo* find(size_t culler, size_t occluder, std::string_view submit) const;
 };
 
 // The GL context of the whole run: one per process, current on the calling thread.

@@ -2,9 +2,9 @@
 // What a loaded scene holds in CPU memory, by part, for the capture summary's memory figures
 // (docs/drawing.md, "Memory"): the vectors' sizes, not the allocator's overhead.
 
-#include "vfc/scene/scene.h"
-
 #include <cstdint>
+
+#include "vfc/scene/scene.h"
 
 namespace vfc {
 

@@ -15,8 +15,11 @@ vfc_expect_cli(frames_rendered_unknown_scene RC 2
                STDERR "^vfcview bench: .*no committed camera paths for scene 'x\\.glb'"
                ARGS bench --frames-rendered --scenes x.glb)
 vfc_expect_cli(stages_without_frames_rendered RC 2
-               STDERR "^vfcview bench: --cullers, --occlusion and --spread need --frames-rendered"
+               STDERR "^vfcview bench: --cullers, --occlusion, --submit and --spread need --frames-rendered"
                ARGS bench --occlusion hiz)
+vfc_expect_cli(frames_rendered_unknown_submit RC 2
+               STDERR "^vfcview bench: --submit must be a list of auto, indirect, per-leaf, not 'per-leaf,batched'"
+               ARGS bench --frames-rendered --submit per-leaf,batched)
 # Culler specs hold commas: "vfc-aabb:pc,zz" is one spec (with a bad option), not a culler 'zz'.
 vfc_expect_cli(frames_rendered_culler_options RC 2 STDERR "^vfcview bench: --cullers: culler 'vfc-aabb': .*'zz'"
                ARGS bench --frames-rendered --cullers simd-aabb,vfc-aabb:pc,zz)

@@ -24,6 +24,9 @@ vfc_expect_cli(headless_unknown_last_option RC 2 STDERR "^vfcview: unknown optio
 vfc_expect_cli(viewer_bad_occlusion RC 2
                STDERR "^vfcview: unknown occluder 'nope' \\(see --list-occluders\\) \\(try vfcview --help\\)$"
                ARGS --occlusion nope)
+vfc_expect_cli(viewer_bad_submit RC 2
+               STDERR "^vfcview: --submit must be auto, indirect or per-leaf, not 'x' \\(try vfcview --help\\)$"
+               ARGS --submit x)
 vfc_expect_cli(viewer_unknown_first_option RC 2 STDERR "^vfcview: unknown option '--bogus' \\(try vfcview --help\\)$"
                ARGS --bogus factory)
 vfc_expect_cli(headless_missing_value RC 2 STDERR "^vfcview: --frames needs a value \\(try vfcview --help\\)$"

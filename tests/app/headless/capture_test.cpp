@@ -54,6 +54,48 @@ protected:
     Scene scene = makeCubeGridScene();
 };
 
+TEST_F(Capture, IndirectSubmissionDrawsTheSameFramesInOneCallAndReportsItsBuffers) {
+    o.frames = 3;
+    o.output = (dir / "per-leaf/{frame}.png").string();
+    o.submit = SubmitMode::PerLeaf;
+    ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
+    o.output = (dir / "indirect/{frame}.png").string();
+    o.submit = SubmitMode::Indirect;
+    o.timings = (dir / "indirect.csv").string();
+    o.summary = (dir / "indirect.json").string();
+    ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
+    for (int f = 0; f < 3; ++f)
+        EXPECT_EQ(readText(dir / "per-leaf" / (std::to_string(f) + ".png")),
+                  readText(dir / "indirect" / (std::to_string(f) + ".png")))
+            << "frame " << f;
+    const auto summary = nlohmann::json::parse(readText(dir / "indirect.json"));
+    const auto& ctx = summary.at("context");
+    EXPECT_EQ(ctx["submit"], "indirect");
+    EXPECT_GT(ctx["memory"]["gpu_stream_bytes"].get<uint64_t>(), 0u);
+    EXPECT_EQ(summary["cullers"]["none"]["mean_draw_calls"].get<double>(), 1.0);
+    const auto rows = lines(readText(dir / "indirect.csv"));
+    ASSERT_EQ(rows.size(), 4u);
+    auto fields = [](const std::string& row) {
+        std::vector<std::string> out(1);
+        for (char c : row) {
+            if (c == ',')
+                out.emplace_back();
+            else
+                out.back().push_back(c);
+        }
+        return out;
+    };
+    const auto header = fields(rows[0]);
+    const auto calls = std::find(header.begin(), header.end(), "draw_calls") - header.begin();
+    const auto commands = std::find(header.begin(), header.end(), "draw_commands") - header.begin();
+    ASSERT_LT(commands, static_cast<std::ptrdiff_t>(header.size()));
+    for (size_t r = 1; r < rows.size(); ++r) {
+        EXPECT_EQ(fields(rows[r])[calls], "1") << rows[r];
+        // The floor and the cubes are one mesh, neighbours in leaf order: one instanced command.
+        EXPECT_EQ(fields(rows[r])[commands], "1") << rows[r];
+    }
+}
+
 TEST_F(Capture, WritesTimingsSummaryVisibleSetsAndFrames) {
     o.frames = 5;
     o.cullers = {"none", "vfc-aabb:all"};
@@ -85,6 +127,16 @@ TEST_F(Capture, WritesTimingsSummaryVisibleSetsAndFrames) {
     EXPECT_EQ(ctx["scene"]["hash_fnv1a64"].get<std::string>().size(), 16u);
     EXPECT_EQ(ctx["camera_path"]["hash_fnv1a64"].get<std::string>().size(), 16u);
     EXPECT_EQ(ctx["gpu_timer"], "unavailable (software renderer)");
+    // auto on software GL: one call per item (docs/drawing.md).
+    EXPECT_EQ(ctx["submit"], "per-leaf");
+    const auto& memory = ctx.at("memory");
+    EXPECT_GT(memory.at("scene_cpu_bytes").get<uint64_t>(), 0u);
+    EXPECT_GT(memory.at("gpu_scene_bytes").get<uint64_t>(), 0u);
+    EXPECT_DOUBLE_EQ(memory.at("scene_cpu_bytes_per_leaf").get<double>(),
+                     memory.at("scene_cpu_bytes").get<double>() / scene.authored.bvh.leafCount());
+    EXPECT_EQ(memory.at("gpu_stream_bytes"), 0u) << "per-leaf streams nothing";
+    EXPECT_EQ(summary["cullers"]["none"]["mean_draw_calls"].get<double>(),
+              summary["cullers"]["none"]["mean_draw_commands"].get<double>());
     for (const char* culler : {"none", "vfc-aabb:all"})
         for (const char* stat : {"mean", "median", "p95", "min", "max"}) {
             EXPECT_TRUE(summary["cullers"][culler]["cull_us"].contains(stat)) << culler << " " << stat;

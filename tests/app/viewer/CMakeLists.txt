@@ -10,7 +10,8 @@ if(NOT VFC_XVFB_RUN)
     message(STATUS "xvfb-run not found: the viewer tests are skipped (third_party/install-deps.sh installs xvfb)")
     return()
 endif()
-foreach(case frames script baseline bad_script_line no_display culling_identical occlusion_identical cutaway plots
+foreach(case frames script baseline bad_script_line no_display culling_identical occlusion_identical submit_identical
+             cutaway plots
              viewport scene_aspect open_bad open_valid open_loading)
     vfc_cli_test(${case} LABELS gl viewer TIMEOUT 300
                  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.sh ${case} $<TARGET_FILE:vfcview>

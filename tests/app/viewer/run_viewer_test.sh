@@ -87,6 +87,18 @@ occlusion_identical)
     [ "$removed" -gt 0 ] || fail "hiz removed no leaf in any frame"
     grep -q '^[0-9]*,simd-aabb,hiz:gpu,' hiz.csv || fail "the live switch to hiz:gpu is not in hiz.csv"
     ;;
+submit_identical)
+    # The batched submission draws the pixels of one call per item in the window too, behind a
+    # culler and behind hiz (docs/drawing.md); its timings say it was indirect, in few calls.
+    poses perleaf simd-aabb none hiz --submit per-leaf
+    poses indirect simd-aabb none hiz --submit indirect --timings indirect.csv
+    for i in 0 1 2 3; do
+        "$compare" "indirect_$i.png" "perleaf_$i.png" --tolerance 0 --threshold 0 || fail "indirect changed pose $i"
+    done
+    col() { head -1 indirect.csv | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
+    many=$(awk -F, -v c="$(col draw_calls)" 'NR > 1 && $c > 32' indirect.csv | wc -l)
+    [ "$many" -eq 0 ] || fail "$many indirect frames took more than 32 draw calls"
+    ;;
 cutaway)
     # Frozen culling camera, observer high above the factory: the roof hides everything until the
     # cut-away removes what is above the culling camera's eye. Unfrozen, the setting changes nothing.
