@@ -94,6 +94,12 @@ void drawCullingPanel(const UiModel& m, CommandQueue& out) {
         }
         ImGui::EndCombo();
     }
+    // How the renderer submits what is left (docs/drawing.md): the same pixels either way.
+    ImGui::TextUnformatted("submit:");
+    for (const char* mode : {"per-leaf", "indirect"}) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(mode, m.submitMode == mode)) out.push_back(cmd::Submit{mode});
+    }
     ImGui::PopID();
 }
 

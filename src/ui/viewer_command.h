@@ -28,6 +28,7 @@ struct BvKind { std::string kind; };               // aabb | obb | sphere (the v
 struct Hierarchy { HierarchyKind kind; };
 struct Compare { std::string spec; };              // empty: compare off
 struct Occlusion { std::string spec; };            // NAME[:OPTION]; empty: the next of the registry's specs
+struct Submit { std::string mode; };               // auto | indirect | per-leaf (docs/drawing.md)
 struct Pose { glm::dvec3 position; double yawDeg, pitchDeg; };
 struct Move { glm::dvec3 delta; };                 // world space
 struct Turn { double yawDeg, pitchDeg; };
@@ -53,7 +54,7 @@ struct Quit {};
 }  // namespace cmd
 
 using ViewerCommand =
-    std::variant<cmd::Culler, cmd::Option, cmd::BvKind, cmd::Hierarchy, cmd::Compare, cmd::Occlusion, cmd::Pose,
+    std::variant<cmd::Culler, cmd::Option, cmd::BvKind, cmd::Hierarchy, cmd::Compare, cmd::Occlusion, cmd::Submit, cmd::Pose,
                  cmd::Move, cmd::Turn, cmd::Key, cmd::RecordStart, cmd::RecordStop, cmd::Play, cmd::SavePath, cmd::Speed, cmd::Fov, cmd::Near,
                  cmd::Far, cmd::Screenshot, cmd::LayoutDump, cmd::Flag, cmd::Overlay, cmd::FrameModel, cmd::Home,
                  cmd::ToggleNavigation, cmd::Resize, cmd::Open, cmd::Quit>;

@@ -34,8 +34,9 @@ struct BenchOptions {
     bool framesRendered = false;
     std::vector<std::string> cullers{"simd-aabb"};
     std::vector<std::string> occluders{"none", "hiz", "chc++"};
-    // Submissions compared (docs/drawing.md): each combination is drawn with each.
-    std::vector<SubmitMode> submits{SubmitMode::PerLeaf, SubmitMode::Indirect};
+    // Submissions compared (docs/drawing.md): each combination is drawn with each. One by default,
+    // as the capture's: two double the run.
+    std::vector<SubmitMode> submits{SubmitMode::Auto};
     std::string pathsDir = "scenes/paths";
     bool spread = false;  // sample the whole path evenly instead of taking its first keyframes
 };
@@ -75,8 +76,8 @@ of truly visible leaves per frame; writes report.md, frames.csv, results.json an
   --frames-rendered   switch to this mode
   --cullers LIST      frustum cullers (default simd-aabb)
   --occlusion LIST    occluders, see --list-occluders (default none,hiz,chc++)
-  --submit LIST       submissions, each culler x occluder drawn with each: per-leaf, indirect
-                      (default per-leaf,indirect; auto resolves as the capture's --submit)
+  --submit LIST       submissions, each culler x occluder drawn with each (default auto, as the
+                      capture's --submit); per-leaf,indirect compares them in the same rounds
   --scenes LIST       default factory,cell,shopfloor,city: the built-in scenes along their committed
                       paths (PATHS/SCENE-NAV.csv for each --nav kind), the city along
                       PATHS/city-street.csv only (whatever --nav says); --camera-path replaces them

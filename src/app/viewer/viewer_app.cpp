@@ -22,6 +22,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <cstdio>
+#include <utility>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace vfc {
@@ -143,6 +144,30 @@ int runViewer(const ViewerOptions& o) {
         double last = glfwGetTime();
         int frame = 0;
         bool quit = false;
+        // The submission asked for (the command line's, then the latest switch): a scene opened
+        // later is uploaded for it too.
+        SubmitMode askedSubmit = o.submit;
+        // Re-uploads the scene for another submission. A refusal (indirect on a context without
+        // GL 4.3) keeps the current one: a status line, or for a script an error naming the line.
+        auto switchSubmission = [&](SubmitMode mode, const std::string& where, bool fatal) {
+            const SubmitMode current = renderer.submitMode();
+            if (!renderer.init(session.scene(), mode, error)) {
+                const std::string why = error;
+                if (!renderer.init(session.scene(), current, error)) {
+                    rc = fail(error);
+                    quit = true;
+                } else if (fatal) {
+                    rc = fail(where + why);
+                    quit = true;
+                } else {
+                    session.setStatus(why);
+                }
+                return;
+            }
+            askedSubmit = mode;
+            session.submissionChanged(renderer.submitMode());
+            session.setStatus("submission: " + std::string(submitModeName(renderer.submitMode())));
+        };
         // Applies a command; window effects are taken at once so their origin is known.
         auto run = [&](const ViewerCommand& c, const std::string& where, bool fatal) {
             if (auto e = session.apply(c)) {
@@ -157,6 +182,7 @@ int runViewer(const ViewerOptions& o) {
             session.effects.screenshots.clear();
             for (auto& f : session.effects.layoutDumps) layouts.push_back({std::move(f), where, fatal});
             session.effects.layoutDumps.clear();
+            if (const auto mode = std::exchange(session.effects.submit, std::nullopt)) switchSubmission(*mode, where, fatal);
         };
         // A failed output file ends a script's run and is a status line for a key or a panel.
         auto report = [&](const std::optional<std::string>& e, const std::string& where, bool fatal,
@@ -182,11 +208,11 @@ int runViewer(const ViewerOptions& o) {
             if (r.error) return refuse(*r.error);
             const double aspect = sceneAspect(win, session);
             Scene old = session.replaceScene(std::move(r.scene), aspect);
-            if (!renderer.init(session.scene(), o.submit, error)) {
+            if (!renderer.init(session.scene(), askedSubmit, error)) {
                 // The scene was validated off-thread, so only the GL upload itself failed.
                 const std::string why = r.file + ": " + error;
                 (void)session.replaceScene(std::move(old), aspect);
-                if (!renderer.init(session.scene(), o.submit, error)) {
+                if (!renderer.init(session.scene(), askedSubmit, error)) {
                     rc = fail(error);
                     quit = true;
                 }

@@ -1,5 +1,7 @@
 #include "app/viewer/viewer_script.h"
 
+#include "draw/submit_mode.h"
+
 #include "app/headless/headless_options.h"
 #include "app/viewer/key_map.h"
 #include "occlusion/occluder_registry.h"
@@ -98,6 +100,9 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
         if (n != 1) return usage("occlusion NAME[:OPTION]");
         if (auto e = occluderSpecError(w[1])) return e;
         step.command = cmd::Occlusion{std::string(w[1])};
+    } else if (name == "submit") {
+        if (n != 1 || !parseSubmitMode(w[1])) return usage("submit auto|indirect|per-leaf");
+        step.command = cmd::Submit{std::string(w[1])};
     } else if (name == "camera") {
         if (!numbers(5, v)) return usage("camera PX PY PZ YAW PITCH (degrees)");
         step.command = cmd::Pose{{v[0], v[1], v[2]}, v[3], v[4]};

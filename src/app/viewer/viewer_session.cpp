@@ -141,6 +141,11 @@ std::optional<std::string> ViewerSession::setOccluder(const std::string& spec) {
     return std::nullopt;
 }
 
+void ViewerSession::submissionChanged(SubmitMode mode) {
+    submitMode_ = mode;
+    if (auto e = setOccluder(occluder_->spec())) status_ = *e;
+}
+
 void ViewerSession::rebind() {
     if (auto e = setCuller(formatCullerSpec(cullerName_, options_))) status_ = *e;
     if (compare_) (void)setCompare(compareSpec_);
@@ -338,6 +343,12 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
             },
             [&](const cmd::Resize& c) -> std::optional<std::string> {
                 effects.resize = c;
+                return std::nullopt;
+            },
+            [&](const cmd::Submit& c) -> std::optional<std::string> {
+                const auto mode = parseSubmitMode(c.mode);
+                if (!mode) return "unknown submission '" + c.mode + "' (auto, indirect or per-leaf)";
+                effects.submit = *mode;
                 return std::nullopt;
             },
             [&](const cmd::Open& c) -> std::optional<std::string> {

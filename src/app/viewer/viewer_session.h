@@ -63,6 +63,9 @@ public:
     void recordFrameTimes(double frameMs, std::optional<double> gpuMs, const DrawCounters& draw);
     // The submission the renderer runs (indirect or per-leaf), shown in the Stats panel.
     void setSubmitMode(SubmitMode mode) { submitMode_ = mode; }
+    // After the renderer re-uploaded the scene for `mode`: the occluder's depth pass was built for
+    // the old buffers, so the occluder starts afresh.
+    void submissionChanged(SubmitMode mode);
     // The frame's time split by stage, for the stacked plot.
     void recordStageTimes(const FrameTimes& t) { stageHistory_.push(t); }
 
@@ -109,6 +112,9 @@ public:
         std::vector<cmd::Screenshot> screenshots;
         std::vector<std::string> layoutDumps;
         std::optional<cmd::Resize> resize;
+        // A submission to switch the renderer to: the loop re-uploads the scene for it, then calls
+        // submissionChanged().
+        std::optional<SubmitMode> submit;
         bool vsyncChanged = false, quit = false;
     } effects;
 

@@ -8,13 +8,13 @@ paths=$2
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 "$vfcview" bench --frames-rendered --quick --scenes factory --nav general --resolution 160x90 --paths "$paths" \
-    --output "$out/frames"
+    --submit per-leaf,indirect --output "$out/frames"
 /usr/bin/python3 - "$out/frames" <<'PY'
 import csv, json, sys, pathlib
 d = pathlib.Path(sys.argv[1])
 report = (d / "report.md").read_text()
 assert "## factory, general" in report and "## Targets" in report, report
-submits = ("per-leaf", "indirect")  # the default submissions
+submits = ("per-leaf", "indirect")  # as asked
 assert all(f"`simd-aabb + {o}, {s}`" in report for o in ("none", "hiz", "chc++") for s in submits), report
 assert "## Submission: per-leaf vs indirect" in report and "calls ≤ 32: met" in report, report
 rows = list(csv.DictReader(open(d / "frames.csv")))

@@ -98,6 +98,19 @@ submit_identical)
     col() { head -1 indirect.csv | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
     many=$(awk -F, -v c="$(col draw_calls)" 'NR > 1 && $c > 32' indirect.csv | wc -l)
     [ "$many" -eq 0 ] || fail "$many indirect frames took more than 32 draw calls"
+    # Switched live (the script's `submit`, as the Culling panel does) half way: still identical,
+    # and the draw calls drop from one per item to a few.
+    sed "s/@CULLER@/simd-aabb/; s/@OCCLUSION@/none/; s/@OCCLUSION2@/hiz/; s/@PREFIX@/switched/g" \
+        "$src/poses.vfcs.in" | sed 's/^occlusion hiz$/occlusion hiz\nsubmit indirect/' > switched.vfcs
+    grep -q '^submit indirect$' switched.vfcs || fail "switched.vfcs lacks the switch"
+    xrun "$vfcview" factory --resolution $size --script switched.vfcs --no-vsync --submit per-leaf --timings switched.csv
+    for i in 0 1 2 3; do
+        "$compare" "switched_$i.png" "perleaf_$i.png" --tolerance 0 --threshold 0 || fail "the live switch changed pose $i"
+    done
+    calls=$(col draw_calls)
+    first=$(awk -F, -v c="$calls" 'NR == 2 {print $c}' switched.csv)
+    last=$(awk -F, -v c="$calls" 'END {print $c}' switched.csv)
+    [ "$first" -gt 32 ] && [ "$last" -le 32 ] || fail "draw calls $first at the start, $last at the end: no live switch"
     ;;
 cutaway)
     # Frozen culling camera, observer high above the factory: the roof hides everything until the
