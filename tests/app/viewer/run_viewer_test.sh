@@ -18,6 +18,15 @@ poses() {
     xrun "$vfcview" factory --resolution $size --script "$p.vfcs" --no-vsync "$@"
 }
 
+# Fails unless poses 0-3 with prefix $1 are those with prefix $2, pixel for pixel; $3 names the change.
+same_poses() {
+    for i in 0 1 2 3; do
+        "$compare" "$1_$i.png" "$2_$i.png" --tolerance 0 --threshold 0 || fail "$3 changed pose $i"
+    done
+}
+# The (1-based) number of the column named $2 in the CSV file $1.
+col() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
+
 case $case_name in
 frames)
     # Starts on the default scene, renders, exits after --frames with the last frame written.
@@ -68,22 +77,15 @@ culling_identical)
     for c in none vfc-aabb:all clip-aabb; do
         poses "$(echo "$c" | tr ':,' '__')" "$c" none none
     done
-    for i in 0 1 2 3; do
-        for p in vfc-aabb_all clip-aabb; do
-            "$compare" "${p}_$i.png" "none_$i.png" --tolerance 0 --threshold 0
-        done
-    done
+    for p in vfc-aabb_all clip-aabb; do same_poses "$p" none "culler $p"; done
     ;;
 occlusion_identical)
     # The occlusion stage never changes a pixel either: the same poses without it, and with hiz
     # switched on live (then hiz:gpu half way), identical; and it did remove leaves meanwhile.
     poses none simd-aabb none none
     poses hiz simd-aabb hiz hiz:gpu --timings hiz.csv
-    for i in 0 1 2 3; do
-        "$compare" "hiz_$i.png" "none_$i.png" --tolerance 0 --threshold 0 || fail "occlusion changed pose $i"
-    done
-    col() { head -1 hiz.csv | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
-    removed=$(awk -F, -v c="$(col occ_leaves_removed)" 'NR > 1 && $c > 0' hiz.csv | wc -l)
+    same_poses hiz none "occlusion"
+    removed=$(awk -F, -v c="$(col hiz.csv occ_leaves_removed)" 'NR > 1 && $c > 0' hiz.csv | wc -l)
     [ "$removed" -gt 0 ] || fail "hiz removed no leaf in any frame"
     grep -q '^[0-9]*,simd-aabb,hiz:gpu,' hiz.csv || fail "the live switch to hiz:gpu is not in hiz.csv"
     ;;
@@ -92,11 +94,8 @@ submit_identical)
     # culler and behind hiz (docs/drawing.md); its timings say it was indirect, in few calls.
     poses perleaf simd-aabb none hiz --submit per-leaf
     poses indirect simd-aabb none hiz --submit indirect --timings indirect.csv
-    for i in 0 1 2 3; do
-        "$compare" "indirect_$i.png" "perleaf_$i.png" --tolerance 0 --threshold 0 || fail "indirect changed pose $i"
-    done
-    col() { head -1 indirect.csv | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
-    many=$(awk -F, -v c="$(col draw_calls)" 'NR > 1 && $c > 32' indirect.csv | wc -l)
+    same_poses indirect perleaf "indirect"
+    many=$(awk -F, -v c="$(col indirect.csv draw_calls)" 'NR > 1 && $c > 32' indirect.csv | wc -l)
     [ "$many" -eq 0 ] || fail "$many indirect frames took more than 32 draw calls"
     # Switched live (the script's `submit`, as the Culling panel does) half way: still identical,
     # and the draw calls drop from one per item to a few.
@@ -104,10 +103,8 @@ submit_identical)
         "$src/poses.vfcs.in" | sed 's/^occlusion hiz$/occlusion hiz\nsubmit indirect/' > switched.vfcs
     grep -q '^submit indirect$' switched.vfcs || fail "switched.vfcs lacks the switch"
     xrun "$vfcview" factory --resolution $size --script switched.vfcs --no-vsync --submit per-leaf --timings switched.csv
-    for i in 0 1 2 3; do
-        "$compare" "switched_$i.png" "perleaf_$i.png" --tolerance 0 --threshold 0 || fail "the live switch changed pose $i"
-    done
-    calls=$(col draw_calls)
+    same_poses switched perleaf "the live switch"
+    calls=$(col switched.csv draw_calls)
     first=$(awk -F, -v c="$calls" 'NR == 2 {print $c}' switched.csv)
     last=$(awk -F, -v c="$calls" 'END {print $c}' switched.csv)
     [ "$first" -gt 32 ] && [ "$last" -le 32 ] || fail "draw calls $first at the start, $last at the end: no live switch"
