@@ -1,6 +1,10 @@
 #include "draw/submit_support.h"
 
 #include "draw/draw_records.h"
+#include "draw/gpu_cull_tables.h"
+#include "draw/indirect_commands.h"
+
+#include <algorithm>
 
 #include <limits>
 
@@ -38,9 +42,37 @@ std::string indirectRefusal(const IndirectSupport& s, const Scene& scene) {
     return {};
 }
 
+std::string gpuRefusal(const IndirectSupport& s, const Scene& scene) {
+    if (std::string refusal = indirectRefusal(s, scene); !refusal.empty()) return refusal;
+    if (s.computeStorageBlocks < kGpuCullComputeBlocks)
+        return "needs " + std::to_string(kGpuCullComputeBlocks) +
+               " storage buffers in a compute shader; the context allows " + std::to_string(s.computeStorageBlocks);
+    const size_t leaves = std::max(scene.authored.bvh.leafCount(), scene.rebuilt.bvh.leafCount());
+    const size_t entries = std::max(scene.authored.leafDrawItems.size(), scene.rebuilt.leafDrawItems.size());
+    // The per-leaf passes run one thread per leaf (and one for the scan's total) in one dispatch.
+    const uint64_t groups = (leaves + kGpuCullGroupSize) / kGpuCullGroupSize;
+    if (groups > static_cast<uint64_t>(s.maxComputeGroupsX))
+        return "the scene's " + std::to_string(leaves) + " leaves need " + std::to_string(groups) +
+               " compute work groups in one dispatch; the context allows " + std::to_string(s.maxComputeGroupsX);
+    const auto limit = static_cast<uint64_t>(s.maxStorageBlockBytes);
+    if (leaves * sizeof(GpuLeafBox) > limit)
+        return tooLarge("leaf boxes", leaves, sizeof(GpuLeafBox), s.maxStorageBlockBytes);
+    if (entries * sizeof(IndirectCommand) > limit)
+        return tooLarge("indirect commands", entries, sizeof(IndirectCommand), s.maxStorageBlockBytes);
+    if (entries * sizeof(GpuCullEntry) > limit)
+        return tooLarge("draw entries", entries, sizeof(GpuCullEntry), s.maxStorageBlockBytes);
+    return {};
+}
+
 std::optional<SubmitMode> resolveSubmitMode(SubmitMode requested, const IndirectSupport& support, const Scene& scene,
                                             std::string& error) {
     if (requested == SubmitMode::PerLeaf) return SubmitMode::PerLeaf;
+    if (requested == SubmitMode::Gpu) {
+        const std::string refusal = gpuRefusal(support, scene);
+        if (refusal.empty()) return SubmitMode::Gpu;
+        error = "--submit gpu: " + refusal;
+        return std::nullopt;
+    }
     const std::string refusal = indirectRefusal(support, scene);
     if (refusal.empty()) return SubmitMode::Indirect;
     if (requested == SubmitMode::Auto) return SubmitMode::PerLeaf;

@@ -13,19 +13,27 @@
 
 namespace vfc {
 
-// What the current context offers the indirect path (gl/submit_caps.h fills it).
+// What the current context offers the indirect and gpu paths (gl/submit_caps.h fills it).
 struct IndirectSupport {
     int glMajor = 0, glMinor = 0;
     int64_t vertexStorageBlocks = 0;   // GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS
     int64_t maxStorageBlockBytes = 0;  // GL_MAX_SHADER_STORAGE_BLOCK_SIZE
+    int64_t computeStorageBlocks = 0;  // GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS
+    int64_t maxComputeGroupsX = 0;     // GL_MAX_COMPUTE_WORK_GROUP_COUNT[0]
 };
 
 // Empty when `scene` can be drawn by the indirect path in such a context; else one line saying why
 // not (the GL version, a missing limit, or a buffer the scene would overflow).
 [[nodiscard]] std::string indirectRefusal(const IndirectSupport& support, const Scene& scene);
 
-// `requested`, with auto resolved: indirect when indirectRefusal is empty, else per-leaf. An
-// explicit indirect that is refused gives nullopt and `error` = "--submit indirect: <reason>".
+// Empty when the GPU-driven culling of `--submit gpu` can run `scene` in such a context: the
+// indirect path's needs, plus the compute passes' storage blocks, work groups and buffers for the
+// larger of the scene's hierarchies (draw/gpu_cull_tables.h); else one line saying why not.
+[[nodiscard]] std::string gpuRefusal(const IndirectSupport& support, const Scene& scene);
+
+// `requested`, with auto resolved: indirect when indirectRefusal is empty, else per-leaf (auto never
+// takes gpu). An explicit indirect or gpu that is refused gives nullopt and `error` =
+// "--submit indirect: <reason>" (or gpu).
 [[nodiscard]] std::optional<SubmitMode> resolveSubmitMode(SubmitMode requested, const IndirectSupport& support,
                                                           const Scene& scene, std::string& error);
 

@@ -51,7 +51,7 @@ struct UiModel {
     OcclusionStats occlusion;
     std::vector<OccluderChoice> occluders;
     // What the renderer drew: the occlusion stage's output (the culler's, with occlusion none).
-    std::string submitMode;  // how they were submitted: indirect or per-leaf (docs/drawing.md)
+    std::string submitMode;  // how they were submitted: indirect, per-leaf or gpu (docs/drawing.md)
     uint64_t leavesDrawn = 0, drawCalls = 0, drawCommands = 0, trianglesDrawn = 0;
     double frameMs = 0.0, submitMs = 0.0;
     std::optional<double> gpuMs;

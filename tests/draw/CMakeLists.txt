@@ -2,4 +2,4 @@
 # not), merge only neighbouring same-mesh items into instances, split batches only at texture
 # changes; the submission rule falls back and refuses as documented; the per-draw records hold the
 # per-leaf path's values.
-vfc_gtest(SOURCES indirect_commands_test.cpp submit_support_test.cpp LIBRARIES vfc_draw_core)
+vfc_gtest(SOURCES gpu_cull_tables_test.cpp indirect_commands_test.cpp submit_support_test.cpp LIBRARIES vfc_draw_core)

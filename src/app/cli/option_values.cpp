@@ -35,7 +35,7 @@ Setter hierarchyKind(HierarchyKind& out) {
 Setter submitMode(SubmitMode& out) {
     return [&out](std::string_view option, const std::string& value) -> std::optional<std::string> {
         const auto mode = parseSubmitMode(value);
-        if (!mode) return badValue(option, "auto, indirect or per-leaf", value);
+        if (!mode) return badValue(option, "auto, indirect, per-leaf or gpu", value);
         out = *mode;
         return std::nullopt;
     };

@@ -56,7 +56,7 @@ template <std::integral T, class Target>
 
 // authored | rebuilt.
 [[nodiscard]] Setter hierarchyKind(HierarchyKind& out);
-// auto, indirect or per-leaf (docs/drawing.md).
+// auto, indirect, per-leaf or gpu (docs/drawing.md).
 [[nodiscard]] Setter submitMode(SubmitMode& out);
 
 // WxH, each 1..16384.

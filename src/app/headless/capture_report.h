@@ -39,7 +39,7 @@ struct FrameRecord {
 // Facts about the run for the summary's "context".
 struct CaptureContext {
     std::string glVendor, glRenderer, glVersion, backend, gpuTimer;
-    std::string submit;  // the submission the renderer ran: indirect or per-leaf
+    std::string submit;  // the submission the renderer ran: indirect, per-leaf or gpu
     // Memory (docs/drawing.md): the scene's CPU arrays; what the renderer uploaded (geometry,
     // textures, per-draw records); its stream buffers at their largest (indirect only).
     uint64_t sceneCpuBytes = 0, gpuSceneBytes = 0, gpuStreamBytes = 0;

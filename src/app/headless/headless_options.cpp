@@ -9,7 +9,7 @@ std::string_view headlessUsage() {
     return R"(Headless capture (no window, no display needed):
   vfcview SCENE --headless [--backend auto|osmesa|egl] [--camera-path FILE]
           [--culler NAME[:OPTIONS]]... [--occlusion NAME[:OPTION]]...
-          [--hierarchy authored|rebuilt] [--submit auto|indirect|per-leaf]
+          [--hierarchy authored|rebuilt] [--submit auto|indirect|per-leaf|gpu]
           [--output 'dir/{frame:05}.png'] [--timings run.csv] [--summary run.json]
           [--dump-visible vis.csv] [--resolution WxH] [--frames N] [--warmup N]
           [--reference DIR [--reference-threshold T] [--reference-tolerance C]]

@@ -9,7 +9,7 @@ std::string_view viewerUsage() {
     return R"(Interactive viewer (needs a display; F1 in the window lists the keys):
   vfcview [SCENE] [--culler NAME[:OPTIONS]] [--occlusion NAME[:OPTION]] [--hierarchy authored|rebuilt]
           [--resolution WxH] [--camera-path FILE [--step-path]] [--frames N [--screenshot FILE.png]]
-          [--submit auto|indirect|per-leaf] [--script FILE] [--timings FILE.csv] [--no-vsync] [--hidden]
+          [--submit auto|indirect|per-leaf|gpu] [--script FILE] [--timings FILE.csv] [--no-vsync] [--hidden]
   --culler       the culler at start (default vfc-aabb:pc,mask,np); 1-9 and the Culling panel
                  switch it live
   --occlusion    the occlusion stage behind the culler (--list-occluders; default none); O and

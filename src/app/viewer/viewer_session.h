@@ -61,7 +61,7 @@ public:
     Scene replaceScene(Scene scene, double aspect);
     void loadFailed(const std::string& error);
     void recordFrameTimes(double frameMs, std::optional<double> gpuMs, const DrawCounters& draw);
-    // The submission the renderer runs (indirect or per-leaf), shown in the Stats panel.
+    // The submission the renderer runs (indirect, per-leaf or gpu), shown in the Stats panel.
     void setSubmitMode(SubmitMode mode) { submitMode_ = mode; }
     // The frame's time split by stage, for the stacked plot.
     void recordStageTimes(const FrameTimes& t) { stageHistory_.push(t); }
