@@ -9,7 +9,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # glad 2 loader for GL 4.5 core, generated at build time from Debian's python3-glad (offline:
-# --reproducible uses the packaged gl.xml). No extensions: everything we use is core.
+# --reproducible uses the packaged gl.xml). One extension: ARB_indirect_parameters, the draw count
+# read from a buffer that GPU-driven culling uses where the context has it (checked at run time).
 # Debian's python3-glad belongs to the system interpreter; a python3 found earlier on PATH (pyenv,
 # a virtualenv) may lack it. Each candidate is asked to import glad and to name its real
 # executable, which the build then calls: a shim could resolve to another interpreter later.
@@ -33,7 +34,7 @@ endif()
 set(VFC_GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 add_custom_command(
     OUTPUT ${VFC_GLAD_DIR}/src/gl.c ${VFC_GLAD_DIR}/include/glad/gl.h
-    COMMAND ${VFC_GLAD_PYTHON} -m glad --quiet --api gl:core=4.5 --extensions= --out-path ${VFC_GLAD_DIR}
+    COMMAND ${VFC_GLAD_PYTHON} -m glad --quiet --api gl:core=4.5 --extensions=GL_ARB_indirect_parameters --out-path ${VFC_GLAD_DIR}
             --reproducible c
     COMMENT "Generating the glad GL 4.5 core loader"
     VERBATIM)
@@ -58,6 +59,8 @@ add_library(vfc_gl STATIC
     egl_context.cpp
     gl_context.cpp
     gl_loader.cpp
+    gpu_culler.cpp
+    gpu_scan.cpp
     glfw_context.cpp
     gpu_timer.cpp
     image_file.cpp

@@ -100,7 +100,7 @@ void DepthPass::destroyTargets() {
 }
 
 bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
-    const bool indirect = gpu.submitMode() == SubmitMode::Indirect;
+    const bool indirect = gpu.hasIndirectRecords();
     if (!depthProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error, indirect ? kIndirectVertexVariant : ""))
         return false;
     if (!reduceProgram_.build("depth_reduce.vert.glsl", "depth_reduce.frag.glsl", error)) return false;
@@ -189,7 +189,7 @@ void DepthPass::drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end
 }
 
 void DepthPass::drawRanges(const SceneHierarchy& h, std::span<const LeafRange> ranges, DrawCounters& counters) {
-    if (gpu_->submitMode() == SubmitMode::Indirect) {
+    if (gpu_->hasIndirectRecords()) {
         submitter_.draw(*scene_, *gpu_, h, ranges, {}, counters);  // depth only: no texture, one batch
         return;
     }

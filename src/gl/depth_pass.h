@@ -31,8 +31,8 @@ public:
     ~DepthPass();
 
     // `gpu` holds `scene`'s buffers (the renderer's); both must outlive the pass, which submits the
-    // way `gpu` was uploaded for (per-leaf or indirect, docs/drawing.md). False with a one-line
-    // `error`.
+    // way `gpu` was uploaded for (per-leaf, or indirect for indirect and gpu: its leaf sets are the
+    // CPU's, docs/drawing.md). False with a one-line `error`.
     bool init(const Scene& scene, const SceneGpu& gpu, std::string& error);
     // (Re)creates the depth texture and the pyramid levels for a width x height view.
     bool resize(int width, int height, std::string& error);

@@ -4,6 +4,7 @@
 #include "draw/submit_support.h"
 #include "gl/gl_loader.h"
 #include "gl/submit_caps.h"
+#include "vfc/math/frustum.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -15,10 +16,15 @@ namespace vfc {
 bool Renderer::init(const Scene& scene, SubmitMode mode, std::string& error) {
     const std::optional<SubmitMode> resolved = resolveSubmitMode(mode, currentIndirectSupport(), scene, error);
     if (!resolved) return false;
-    const bool indirect = *resolved == SubmitMode::Indirect;
+    const bool indirect = *resolved != SubmitMode::PerLeaf;
     if (!program_.build("scene.vert.glsl", "scene.frag.glsl", error, indirect ? kIndirectVertexVariant : ""))
         return false;
     if (!gpu_.upload(scene, *resolved, error)) return false;
+    gpuCuller_.reset();
+    if (*resolved == SubmitMode::Gpu) {
+        gpuCuller_ = std::make_unique<GpuCuller>();
+        if (!gpuCuller_->init(error)) return false;
+    }
     scene_ = &scene;
     u_ = {program_.uniform("uViewProjection"), program_.uniform("uModel"),    program_.uniform("uNormalMatrix"),
           program_.uniform("uBaseColor"),      program_.uniform("uHasTexture"), program_.uniform("uTexture"),
@@ -27,10 +33,20 @@ bool Renderer::init(const Scene& scene, SubmitMode mode, std::string& error) {
     return true;
 }
 
+size_t Renderer::streamBufferBytes() const {
+    return gpuCuller_ ? static_cast<size_t>(gpuCuller_->bufferBytes()) : submitter_.bufferBytes();
+}
+
 void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
                     const Projection& projection, DrawCounters& counters) {
     const auto t0 = std::chrono::steady_clock::now();
     timer_.begin();
+    // gpu: the compute passes first (they bind programs of their own), against the frustum the CPU
+    // cullers would be given for this view: its float planes and rounding slack make the test
+    // conservative (docs/drawing.md). A degenerate view has none: the set is drawn as indirect.
+    Frustum frustum;
+    gpuCulled_ = gpuCuller_ && !makeFrustum(pose, projection, h.bvh.coordinateBound, frustum);
+    if (gpuCulled_) gpuCuller_->cull(*scene_, h, visible.ranges(), frustum, true);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_BLEND);
@@ -51,13 +67,14 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
         glUniform4fv(u_.clipPlane, 1, glm::value_ptr(*clipPlane_));
     }
 
-    counters.drawCalls = counters.commands = counters.triangles = 0;
-    if (gpu_.submitMode() == SubmitMode::Indirect) {
-        submitter_.draw(*scene_, gpu_, h, visible.ranges(),
-                        [&](int32_t texture) {
-                            if (texture >= 0) glBindTexture(GL_TEXTURE_2D, gpu_.texture(texture));
-                        },
-                        counters);
+    counters.drawCalls = counters.commands = counters.triangles = counters.gpuCulledLeaves = 0;
+    const auto bindTexture = [&](int32_t texture) {
+        if (texture >= 0) glBindTexture(GL_TEXTURE_2D, gpu_.texture(texture));
+    };
+    if (gpuCulled_) {
+        gpuCuller_->draw(gpu_, bindTexture, counters);
+    } else if (gpu_.hasIndirectRecords()) {
+        submitter_.draw(*scene_, gpu_, h, visible.ranges(), bindTexture, counters);
     } else {
         drawPerLeaf(h, visible, counters);
     }

@@ -3,10 +3,12 @@
 // draws the draw items of the given leaves in ascending leaf order, so culling can never change a
 // pixel (an invisible item contributes no fragments, and the order of the others is the same).
 // It submits them one draw call per item or batched into multi-draw-indirect calls in that same
-// order (docs/drawing.md): the two give identical pixels.
+// order, or (gpu) lets compute passes cull the given leaves against the frustum and write those
+// calls' commands (docs/drawing.md): all give identical pixels.
 
 #include "draw/submit_mode.h"
 #include "gl/draw_counters.h"
+#include "gl/gpu_culler.h"
 #include "gl/gpu_timer.h"
 #include "gl/indirect_submitter.h"
 #include "gl/scene_gpu.h"
@@ -15,6 +17,7 @@
 #include "vfc/scene/scene.h"
 #include "vfc/scene/visible_set.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -24,12 +27,13 @@ class Renderer {
 public:
     // Builds the shaders and uploads `scene` into the current context for the submission `mode`
     // asks for (auto: indirect where the context and scene allow it); `scene` must outlive the
-    // renderer. False with a one-line `error`, also when an explicit indirect is refused.
+    // renderer. False with a one-line `error`, also when an explicit indirect or gpu is refused.
     bool init(const Scene& scene, SubmitMode mode, std::string& error);
-    // The submission in use: PerLeaf or Indirect.
+    // The submission in use: PerLeaf, Indirect or Gpu.
     [[nodiscard]] SubmitMode submitMode() const { return gpu_.submitMode(); }
-    // Bytes of the stream buffers the indirect path has grown to (0 per-leaf).
-    [[nodiscard]] size_t streamBufferBytes() const { return submitter_.bufferBytes(); }
+    // Bytes of the per-frame buffers: the stream buffers the indirect path has grown to, or the gpu
+    // path's culling buffers (0 per-leaf).
+    [[nodiscard]] size_t streamBufferBytes() const;
     [[nodiscard]] bool gpuTimingAvailable() const { return timer_.available(); }
     // The scene's buffers, for passes that draw the same geometry (an occluder's depth pass).
     [[nodiscard]] const SceneGpu& gpu() const { return gpu_; }
@@ -41,6 +45,13 @@ public:
     // A world-space plane (a, b, c, d): geometry where a x + b y + c z + d < 0 is not drawn, until
     // cleared with nullopt. For looking into a model from outside (the observer's cut-away).
     void setClipPlane(std::optional<glm::vec4> plane) { clipPlane_ = plane; }
+    // gpu: the latest draw's GPU-side counts (commands, triangles, culled leaves) into `counters`,
+    // a small read-back; call it when the frame is finished. Does nothing in the other modes.
+    void readGpuCounters(DrawCounters& counters) const {
+        if (gpuCulled_) gpuCuller_->readCounters(counters);
+    }
+    // gpu: the compute culler (tests force its read-back path and read its survivors); else null.
+    [[nodiscard]] GpuCuller* gpuCuller() { return gpuCuller_.get(); }
     // The latest GPU time (see GpuTimer::latestMs).
     [[nodiscard]] std::optional<double> gpuMs(bool wait) { return timer_.latestMs(wait); }
 
@@ -49,6 +60,8 @@ private:
     const Scene* scene_ = nullptr;
     SceneGpu gpu_;
     IndirectSubmitter submitter_;
+    std::unique_ptr<GpuCuller> gpuCuller_;  // gpu only
+    bool gpuCulled_ = false;                // the latest draw went through gpuCuller_
     ShaderProgram program_;
     GpuTimer timer_;
     std::optional<glm::vec4> clipPlane_;

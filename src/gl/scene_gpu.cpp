@@ -146,8 +146,8 @@ bool SceneGpu::upload(const Scene& scene, SubmitMode mode, std::string& error) {
     }
     glBindTexture(GL_TEXTURE_2D, 0);
 
-    mode_ = mode == SubmitMode::Indirect ? SubmitMode::Indirect : SubmitMode::PerLeaf;
-    if (mode_ == SubmitMode::Indirect) {
+    mode_ = mode == SubmitMode::Auto ? SubmitMode::PerLeaf : mode;
+    if (hasIndirectRecords()) {
         uploadRecords(scene);
     } else {
         transforms_.reserve(scene.transforms.size());

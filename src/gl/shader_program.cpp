@@ -64,17 +64,23 @@ bool ShaderProgram::build(std::string_view vertexFile, std::string_view fragment
         glDeleteShader(vs);
         return false;
     }
+    return link({vs, fs}, std::string(vertexFile) + " + " + std::string(fragmentFile), error);
+}
+
+bool ShaderProgram::buildCompute(std::string_view computeFile, std::string& error) {
+    const GLuint cs = compile(GL_COMPUTE_SHADER, computeFile, {}, error);
+    return cs && link({cs}, std::string(computeFile), error);
+}
+
+bool ShaderProgram::link(std::initializer_list<uint32_t> shaders, const std::string& what, std::string& error) {
     const GLuint program = glCreateProgram();
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
+    for (GLuint s : shaders) glAttachShader(program, s);
     glLinkProgram(program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
+    for (GLuint s : shaders) glDeleteShader(s);
     GLint ok = 0;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
-        error = "linking shaders/" + std::string(vertexFile) + " + " + std::string(fragmentFile) + ": " +
-                infoLog(program, true);
+        error = "linking shaders/" + what + ": " + infoLog(program, true);
         glDeleteProgram(program);
         return false;
     }

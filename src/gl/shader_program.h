@@ -1,8 +1,9 @@
 #pragma once
-// A linked vertex + fragment program from embedded sources, with its uniform locations looked up
-// once.
+// A linked program from embedded sources, vertex + fragment or compute, with its uniform locations
+// looked up once.
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -24,11 +25,16 @@ public:
     // shader's first line (its #version): one source, several variants, e.g. kIndirectVertexVariant.
     bool build(std::string_view vertexFile, std::string_view fragmentFile, std::string& error,
                std::string_view vertexVersionLine = {});
+    // Compiles and links the compute shader shaders/`computeFile` alone; the same errors.
+    bool buildCompute(std::string_view computeFile, std::string& error);
     void use() const;
     [[nodiscard]] int32_t uniform(const char* name) const;  // -1 when unused or absent
     [[nodiscard]] uint32_t id() const { return program_; }
 
 private:
+    // Links the compiled `shaders` (all non-zero, deleted here) into program_; `what` names them in
+    // the error.
+    bool link(std::initializer_list<uint32_t> shaders, const std::string& what, std::string& error);
     uint32_t program_ = 0;
 };
 

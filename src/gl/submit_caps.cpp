@@ -19,6 +19,11 @@ IndirectSupport currentIndirectSupport() {
         glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
         s.vertexStorageBlocks = blocks;
         s.maxStorageBlockBytes = bytes;
+        GLint computeBlocks = 0, groupsX = 0;
+        glGetIntegerv(GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS, &computeBlocks);
+        glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, 0, &groupsX);
+        s.computeStorageBlocks = computeBlocks;
+        s.maxComputeGroupsX = groupsX;
     }
     return s;
 }

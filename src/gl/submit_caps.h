@@ -1,5 +1,5 @@
 #pragma once
-// What the current context offers the batched submission, for draw/submit_support.h's rule.
+// What the current context offers the batched submissions (indirect, gpu), for draw/submit_support.h's rule.
 
 #include "draw/submit_support.h"
 

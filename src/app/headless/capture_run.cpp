@@ -198,6 +198,8 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 // Software GL renders asynchronously: the frame is done when glFinish returns.
                 glFinish();
                 r.drawMs = msSince(t2);
+                // gpu: the compute passes' counts, 16 bytes, once the frame is done anyway.
+                renderer.readGpuCounters(r.draw);
                 r.frameMs = cullMs + msSince(t1);
                 r.gpuMs = renderer.gpuMs(true);
                 const std::string label = frustumOnly ? o.cullers[c] : o.cullers[c] + "+" + o.occluders[k];

@@ -316,6 +316,8 @@ int runViewer(const ViewerOptions& o) {
             // Frame time: from this frame's start to after its swap (software GL finishes the frame there).
             const double frameMs = (glfwGetTime() - now) * 1000.0;
             const std::optional<double> gpuMs = renderer.gpuMs(false);
+            // gpu: the compute passes' counts, read back after the swap, outside the frame time.
+            renderer.readGpuCounters(counters);
             session.recordFrameTimes(frameMs, gpuMs, counters);
             session.recordStageTimes({frameMs, cullMs, occlusionMs, counters.submitMs, uiMs, swapMs, gpuMs});
             if (!o.timings.empty()) {
