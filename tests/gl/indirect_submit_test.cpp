@@ -57,23 +57,6 @@ TEST_F(IndirectSubmit, BuiltInScenesArePixelIdenticalToPerLeafInAFewCalls) {
     }
 }
 
-// The cube grid with two textured materials and an untextured one in runs along the leaf order.
-Scene texturedCubeGrid() {
-    Scene s = makeCubeGridScene(8, 5);
-    s.textures.push_back({"stripes", 4, 1, {250, 40, 40, 255, 40, 250, 40, 255, 40, 40, 250, 255, 250, 250, 40, 255}});
-    const auto red = static_cast<int32_t>(s.textures.size() - 1), checker = 0;
-    s.materials.push_back({"striped", glm::vec4(1.0f), red});
-    s.materials.push_back({"checkered", glm::vec4(0.8f), checker});
-    const auto striped = static_cast<uint32_t>(s.materials.size() - 2);
-    // Leaf order runs: 3 striped, 2 untextured, 3 checkered, ... so batches split at texture changes.
-    for (size_t i = 1; i < s.drawItems.size(); ++i) {
-        const size_t phase = i % 8;
-        if (phase < 3) s.drawItems[i].material = striped;
-        else if (phase >= 5) s.drawItems[i].material = striped + 1;
-    }
-    return s;
-}
-
 TEST_F(IndirectSubmit, TexturedBatchesSplitAtTextureChangesAndMatchPerLeaf) {
     const Scene scene = texturedCubeGrid();
     RenderedFrame indirect;

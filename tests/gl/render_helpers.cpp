@@ -1,5 +1,7 @@
 #include "render_helpers.h"
 
+#include "test_scene.h"
+
 #include "vfc/cull/registry.h"
 #include "gl/gl_loader.h"
 #include "gl/render_target.h"
@@ -38,6 +40,22 @@ RenderedFrame renderFrame(const Scene& scene, const CameraPose& pose, double fov
     out.triangles = counters.triangles;
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     return out;
+}
+
+Scene texturedCubeGrid() {
+    Scene s = makeCubeGridScene(8, 5);
+    s.textures.push_back({"stripes", 4, 1, {250, 40, 40, 255, 40, 250, 40, 255, 40, 40, 250, 255, 250, 250, 40, 255}});
+    const auto red = static_cast<int32_t>(s.textures.size() - 1), checker = 0;
+    s.materials.push_back({"striped", glm::vec4(1.0f), red});
+    s.materials.push_back({"checkered", glm::vec4(0.8f), checker});
+    const auto striped = static_cast<uint32_t>(s.materials.size() - 2);
+    // Leaf order runs: 3 striped, 2 untextured, 3 checkered, ... so batches split at texture changes.
+    for (size_t i = 1; i < s.drawItems.size(); ++i) {
+        const size_t phase = i % 8;
+        if (phase < 3) s.drawItems[i].material = striped;
+        else if (phase >= 5) s.drawItems[i].material = striped + 1;
+    }
+    return s;
 }
 
 }  // namespace vfc::test

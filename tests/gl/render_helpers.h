@@ -21,4 +21,8 @@ struct RenderedFrame {
 [[nodiscard]] RenderedFrame renderFrame(const Scene& scene, const CameraPose& pose, double fovY, int width, int height,
                                         const std::string& cullerSpec, SubmitMode submit = SubmitMode::Auto);
 
+// The cube grid with two textured materials and an untextured one in runs along the leaf order
+// (3 striped, 2 untextured, 3 checkered, ...), so batches split at texture changes.
+[[nodiscard]] Scene texturedCubeGrid();
+
 }  // namespace vfc::test
