@@ -22,6 +22,8 @@ vfc_bad_input(unknown_occluder_option "^vfcview: occluder 'hiz': unknown option 
               --occlusion hiz:zz)
 vfc_bad_input(occluders_share_output "^vfcview: --output .* needs an \\{occlusion\\} placeholder"
               --occlusion none --occlusion hiz --output f{frame}.png)
+vfc_bad_input(unknown_submit "^vfcview: --submit must be auto, indirect, per-leaf or gpu, not 'batched'"
+              --submit batched)
 vfc_bad_input(unknown_backend "^vfcview: --backend must be auto, osmesa or egl, not 'vulkan'" --backend vulkan)
 vfc_bad_input(missing_path "^vfcview: .*no-such-path\\.csv" --camera-path no-such-path.csv)
 vfc_bad_input(malformed_path "^vfcview: .*malformed\\.csv:2" --camera-path malformed.csv)

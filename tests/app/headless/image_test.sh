@@ -8,7 +8,8 @@
 # occluders: every culler is then also run with each of them behind it, and those frames too must be
 # those of `none` (an exact occluder never changes a pixel). `none` is drawn with one draw call per
 # draw item (--submit per-leaf), everything else batched (--submit indirect): the two submissions
-# must give the same pixels too (docs/drawing.md).
+# must give the same pixels too (docs/drawing.md). One more capture culls on the GPU instead
+# (--culler none --submit gpu, docs/drawing.md, "GPU-driven culling"): its frames too are none's.
 # Usage: image_test.sh VFCVIEW WORKDIR SCENE CULLERS FRAMES SEED WxH FRAME_TIMEOUT REFERENCE THRESHOLD
 #        [OCCLUSION]
 # Everything is written under WORKDIR, in the build tree: a missing REFERENCE fails the test and
@@ -49,6 +50,10 @@ same_as_none() {
     done
 }
 for d in "$dir"/cullers/*/; do same_as_none "$d" "culler $(basename "$d")"; done
+# GPU-driven culling: no CPU culler, the compute passes cull and compact; its summary says so.
+capture --warmup 0 --culler none --submit gpu --output "$dir/gpu/{frame:03}.png" --summary "$dir/gpu.json"
+grep -q '"submit": "gpu"' "$dir/gpu.json" || fail "the --submit gpu summary does not say \"submit\": \"gpu\""
+same_as_none "$dir/gpu" "--submit gpu"
 
 # Every culler with every occluder behind it, in one capture; again identical to `none`.
 occluded=""
@@ -80,4 +85,4 @@ if [ "$reference" != - ]; then
 fi
 matched=""
 [ "$reference" = - ] || matched="; frame 0 matches $(basename "$reference")"
-echo "$scene: none (per-leaf) and $n culler configurations (indirect) agree pixel for pixel on $frames frames$occluded$matched"
+echo "$scene: none (per-leaf), GPU-driven culling and $n culler configurations (indirect) agree pixel for pixel on $frames frames$occluded$matched"
