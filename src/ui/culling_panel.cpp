@@ -96,7 +96,7 @@ void drawCullingPanel(const UiModel& m, CommandQueue& out) {
     }
     // How the renderer submits what is left (docs/drawing.md): the same pixels either way.
     ImGui::TextUnformatted("submit:");
-    for (const char* mode : {"per-leaf", "indirect"}) {
+    for (const char* mode : {"per-leaf", "indirect", "gpu"}) {
         ImGui::SameLine();
         if (ImGui::RadioButton(mode, m.submitMode == mode)) out.push_back(cmd::Submit{mode});
     }

@@ -91,10 +91,10 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         o.submits.clear();
         for (const std::string& name : cli::splitList(v)) {
             const auto mode = parseSubmitMode(name);
-            if (!mode) return cli::badValue(option, "a list of auto, indirect, per-leaf", v);
+            if (!mode) return cli::badValue(option, "a list of auto, indirect, per-leaf, gpu", v);
             o.submits.push_back(*mode);
         }
-        if (o.submits.empty()) return cli::badValue(option, "a list of auto, indirect, per-leaf", v);
+        if (o.submits.empty()) return cli::badValue(option, "a list of auto, indirect, per-leaf, gpu", v);
         return std::nullopt;
     });
     p.option("--paths", o.pathsDir);

@@ -76,8 +76,9 @@ of truly visible leaves per frame; writes report.md, frames.csv, results.json an
   --frames-rendered   switch to this mode
   --cullers LIST      frustum cullers (default simd-aabb)
   --occlusion LIST    occluders, see --list-occluders (default none,hiz,chc++)
-  --submit LIST       submissions, each culler x occluder drawn with each (default auto, as the
-                      capture's --submit); per-leaf,indirect compares them in the same rounds
+  --submit LIST       submissions (auto, indirect, per-leaf, gpu), each culler x occluder drawn
+                      with each (default auto, as the capture's --submit); per-leaf,indirect,gpu
+                      compares them in the same rounds
   --scenes LIST       default factory,cell,shopfloor,city: the built-in scenes along their committed
                       paths (PATHS/SCENE-NAV.csv for each --nav kind), the city along
                       PATHS/city-street.csv only (whatever --nav says); --camera-path replaces them

@@ -9,15 +9,16 @@ std::string_view viewerUsage() {
     return R"(Interactive viewer (needs a display; F1 in the window lists the keys):
   vfcview [SCENE] [--culler NAME[:OPTIONS]] [--occlusion NAME[:OPTION]] [--hierarchy authored|rebuilt]
           [--resolution WxH] [--camera-path FILE [--step-path]] [--frames N [--screenshot FILE.png]]
-          [--submit auto|indirect|per-leaf] [--script FILE] [--timings FILE.csv] [--no-vsync] [--hidden]
+          [--submit auto|indirect|per-leaf|gpu] [--script FILE] [--timings FILE.csv] [--no-vsync] [--hidden]
   --culler       the culler at start (default vfc-aabb:pc,mask,np); 1-9 and the Culling panel
                  switch it live
   --occlusion    the occlusion stage behind the culler (--list-occluders; default none); O and
                  the Culling panel switch it live
   --resolution   window size (default 1280x720)
   --submit       how the visible set is drawn: indirect (multi-draw indirect), per-leaf (a draw
-                 call per draw item) or auto (default: indirect where the context allows it);
-                 the Stats panel shows which, with the draw calls
+                 call per draw item), gpu (compute passes cull the culler's leaves against the
+                 frustum and write the draws) or auto (default: indirect where the context
+                 allows it, never gpu); the Stats panel shows which, with the draw calls
   --camera-path  a CSV or OSG .path camera path, played (looping) from the start
   --step-path    play it one keyframe per frame instead of in real time: the poses (and culling
                  counters) of a headless capture of the same path, whatever the frame rate

@@ -101,7 +101,7 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
         if (auto e = occluderSpecError(w[1])) return e;
         step.command = cmd::Occlusion{std::string(w[1])};
     } else if (name == "submit") {
-        if (n != 1 || !parseSubmitMode(w[1])) return usage("submit auto|indirect|per-leaf");
+        if (n != 1 || !parseSubmitMode(w[1])) return usage("submit " + std::string(submitModeChoices()));
         step.command = cmd::Submit{std::string(w[1])};
     } else if (name == "camera") {
         if (!numbers(5, v)) return usage("camera PX PY PZ YAW PITCH (degrees)");

@@ -347,7 +347,7 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
             },
             [&](const cmd::Submit& c) -> std::optional<std::string> {
                 const auto mode = parseSubmitMode(c.mode);
-                if (!mode) return "unknown submission '" + c.mode + "' (auto, indirect or per-leaf)";
+                if (!mode) return "unknown submission '" + c.mode + "' (" + std::string(submitModeChoices()) + ")";
                 effects.submit = *mode;
                 return std::nullopt;
             },

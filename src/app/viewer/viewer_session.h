@@ -61,7 +61,7 @@ public:
     Scene replaceScene(Scene scene, double aspect);
     void loadFailed(const std::string& error);
     void recordFrameTimes(double frameMs, std::optional<double> gpuMs, const DrawCounters& draw);
-    // The submission the renderer runs (indirect or per-leaf), shown in the Stats panel.
+    // The submission the renderer runs (indirect, per-leaf or gpu), shown in the Stats panel.
     void setSubmitMode(SubmitMode mode) { submitMode_ = mode; }
     // After the renderer re-uploaded the scene for `mode`: the occluder's depth pass was built for
     // the old buffers, so the occluder starts afresh.
