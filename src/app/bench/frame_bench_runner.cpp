@@ -51,6 +51,8 @@ struct FrameStep {
         glFinish();
         r.drawMs = msSince(t1);
         r.frameMs = msSince(t0);
+        // gpu: the compute passes' counts, once the frame is done (outside its time, as the capture).
+        p.renderer->readGpuCounters(r.draw);
         return true;
     }
 };
@@ -141,7 +143,7 @@ bool FrameBench::measure(const Scene& scene, HierarchyKind kind,
                 r.fovY = views[f].projection.fovY();
                 if (!step.run(p, views[f], r, error)) return frameError(f);
                 records.push_back(r);
-                drawn.push_back(step.drawn.leafCount());
+                drawn.push_back(leavesDrawn(r));
             }
         }
         if (progress)

@@ -36,6 +36,12 @@ struct FrameRecord {
     double rssMib = 0.0;  // the process's resident set after the frame (growth over a run is a leak)
 };
 
+// The leaves the frame drew: the frustum culler's, less what the occlusion stage removed, less what
+// the gpu submission's compute pass culled.
+[[nodiscard]] inline uint64_t leavesDrawn(const FrameRecord& r) {
+    return r.cull.visibleLeaves - r.occlusion.leavesRemoved - r.draw.gpuCulledLeaves;
+}
+
 // Facts about the run for the summary's "context".
 struct CaptureContext {
     std::string glVendor, glRenderer, glVersion, backend, gpuTimer;

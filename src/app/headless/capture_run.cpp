@@ -204,7 +204,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 r.gpuMs = renderer.gpuMs(true);
                 const std::string label = frustumOnly ? o.cullers[c] : o.cullers[c] + "+" + o.occluders[k];
                 if (hud)
-                    hud->draw(o.cullers[c], o.occluders[k], submitModeName(renderer.submitMode()), r, drawn.leafCount(), scene.triangleCount,
+                    hud->draw(o.cullers[c], o.occluders[k], submitModeName(renderer.submitMode()), r, leavesDrawn(r), scene.triangleCount,
                               scene.drawItems.size());
                 if (!o.dumpVisible.empty()) result.visible.add(frame, label, h.bvh, drawn);
                 if (output) {

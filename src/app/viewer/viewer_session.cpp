@@ -446,7 +446,8 @@ void ViewerSession::fillModel(UiModel& m) {
     m.occlusionSpec = occluder_->spec();
     m.occlusion = occlusionStats_;
     m.occluders = occluderChoices_;
-    m.leavesDrawn = drawn_.leafCount();
+    // The gpu submission's compute pass culls further (its count arrives with the frame's counters).
+    m.leavesDrawn = drawn_.leafCount() - std::min<uint64_t>(drawn_.leafCount(), draw_.gpuCulledLeaves);
     m.submitMode = std::string(submitModeName(submitMode_));
     m.drawCalls = draw_.drawCalls;
     m.drawCommands = draw_.commands;
