@@ -14,6 +14,8 @@ vfc_microbench(cull bv_test_bench.cpp vfc_cull)
 if(NOT VFC_CORE_ONLY)
     # A full cull per frame along a generated path: the built-in scenes and the path generators.
     vfc_microbench(walkthrough walkthrough_bench.cpp vfc_cull vfc_builtin vfc_camera)
+    # Building the batched submission's command list of a frame (docs/drawing.md).
+    vfc_microbench(command_list command_list_bench.cpp vfc_draw_core vfc_cull vfc_builtin)
     # Built-in scene generation times.
     vfc_microbench(scene scene_bench.cpp vfc_builtin)
     # glTF load + both hierarchy builds for the ~180k-triangle shared models (reads ../shared at
