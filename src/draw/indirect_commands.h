@@ -55,6 +55,7 @@ struct CommandListTotals {
 // each chunk is one batch (a depth-only pass samples nothing).
 class CommandListBuilder {
 public:
+    // Keeps references: `scene`, `h` and the memory `ranges` views must outlive the builder.
     CommandListBuilder(const Scene& scene, const SceneHierarchy& h, std::span<const LeafRange> ranges,
                        bool splitByTexture);
     [[nodiscard]] bool done() const { return range_ == ranges_.size(); }

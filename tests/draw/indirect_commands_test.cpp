@@ -186,7 +186,8 @@ TEST(IndirectCommands, EveryTexturedItemSamplesItsBatchTexture) {
     for (auto& items : leaves)
         items.push_back(mesh(static_cast<uint32_t>(36 * (rng() % 3)), static_cast<uint32_t>(rng() % 3)));
     ItemScene s = makeItemScene(leaves);
-    CommandListBuilder builder(s.scene, s.h(), std::vector<LeafRange>{{0, 200}}, true);
+    const std::vector<LeafRange> all{{0, 200}};  // the builder keeps a view of its ranges
+    CommandListBuilder builder(s.scene, s.h(), all, true);
     std::vector<IndirectCommand> commands(50);
     std::vector<uint32_t> instances(50);
     std::vector<CommandBatch> batches;
