@@ -23,6 +23,19 @@ void row(const char* name, uint64_t v) {
     ImGui::Text("%" PRIu64, v);
 }
 
+// The draw calls, labelled with the submission; the draws the GPU executes beside them where they
+// differ (indirect and gpu: one call, many commands; docs/drawing.md).
+void drawCallsRow(const UiModel& m) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::Text("draw calls, %s", m.submitMode.c_str());
+    ImGui::TableNextColumn();
+    if (m.drawCommands == m.drawCalls)
+        ImGui::Text("%" PRIu64, m.drawCalls);
+    else
+        ImGui::Text("%" PRIu64 " (%" PRIu64 " commands)", m.drawCalls, m.drawCommands);
+}
+
 void msRow(const char* name, double ms) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
@@ -95,13 +108,11 @@ void drawStatsPanel(const UiModel& m, CommandQueue&) {
         linePlot(m, "cull_us", std::span(&cull, 1), "us", 44.0f);
     }
     if (m.stageHistory) drawStagePlot(m);
-    if (!m.submitMode.empty()) ImGui::Text("submit: %s", m.submitMode.c_str());
     if (ImGui::BeginTable("counters", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
         row("visible leaves", s.visibleLeaves);
         row("visible triangles", s.visibleTriangles);
         row("leaves drawn", m.leavesDrawn);
-        row("draw calls", m.drawCalls);
-        row("draw commands", m.drawCommands);
+        drawCallsRow(m);
         row("triangles drawn", m.trianglesDrawn);
         row("nodes visited", s.nodesVisited);
         row("plane tests", s.planeTests);
