@@ -100,7 +100,10 @@ void DepthPass::destroyTargets() {
 }
 
 bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
-    const bool indirect = gpu.hasIndirectRecords();
+    // The program variant and the submission path must agree: both are fixed here, from the
+    // upload the pass is built on (an occluder is rebuilt when the renderer re-uploads).
+    indirect_ = gpu.hasIndirectRecords();
+    const bool indirect = indirect_;
     if (!depthProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error, indirect ? kIndirectVertexVariant : ""))
         return false;
     if (!reduceProgram_.build("depth_reduce.vert.glsl", "depth_reduce.frag.glsl", error)) return false;
@@ -189,7 +192,7 @@ void DepthPass::drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end
 }
 
 void DepthPass::drawRanges(const SceneHierarchy& h, std::span<const LeafRange> ranges, DrawCounters& counters) {
-    if (gpu_->hasIndirectRecords()) {
+    if (indirect_) {
         submitter_.draw(*scene_, *gpu_, h, ranges, {}, counters);  // depth only: no texture, one batch
         return;
     }

@@ -66,6 +66,7 @@ private:
     uint32_t lastTransform_ = 0;
     const Scene* scene_ = nullptr;
     const SceneGpu* gpu_ = nullptr;
+    bool indirect_ = false;  // built for gpu_'s indirect records (and the VFC_INDIRECT program)
     IndirectSubmitter submitter_;
     ShaderProgram depthProgram_, reduceProgram_;
     int32_t uViewProjection_ = -1, uModel_ = -1, uSource_ = -1, uSourceSize_ = -1;

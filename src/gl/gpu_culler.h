@@ -3,8 +3,8 @@
 // passes test every leaf of the given ranges against the frustum, compact the surviving draw items
 // into indirect commands in exactly the per-leaf order, and draw them with one multi-draw call per
 // texture run, the draw count read from a buffer (ARB_indirect_parameters) or, where the context
-// lacks it, read back first. No per-frame CPU work grows with the scene: the CPU uploads the input
-// ranges (one for `--culler none`) and the frustum's planes.
+// lacks it, read back first. No per-frame CPU work grows with the leaves: the CPU uploads the input
+// ranges (one for `--culler none`) and the frustum's planes, and issues one draw per texture run.
 
 #include "draw/gpu_cull_tables.h"
 #include "gl/draw_counters.h"

@@ -27,7 +27,7 @@ public:
     // commands and triangles to `counters`.
     void draw(const Scene& scene, const SceneGpu& gpu, const SceneHierarchy& h, std::span<const LeafRange> ranges,
               const std::function<void(int32_t)>& bindTexture, DrawCounters& counters);
-    // The stream buffers' current size: what the largest visible set so far needed.
+    // The stream buffers' current size: room for a few of the largest chunks written so far.
     [[nodiscard]] size_t bufferBytes() const { return commands_.capacityBytes() + instances_.capacityBytes(); }
 
 private:

@@ -21,6 +21,7 @@ bool Renderer::init(const Scene& scene, SubmitMode mode, std::string& error) {
         return false;
     if (!gpu_.upload(scene, *resolved, error)) return false;
     gpuCuller_.reset();
+    gpuCulled_ = false;  // no draw of this upload yet: nothing for readGpuCounters
     if (*resolved == SubmitMode::Gpu) {
         gpuCuller_ = std::make_unique<GpuCuller>();
         if (!gpuCuller_->init(error)) return false;

@@ -26,8 +26,8 @@ namespace vfc {
 class Renderer {
 public:
     // Builds the shaders and uploads `scene` into the current context for the submission `mode`
-    // asks for (auto: indirect where the context and scene allow it); `scene` must outlive the
-    // renderer. False with a one-line `error`, also when an explicit indirect or gpu is refused.
+    // asks for (auto: indirect on a hardware context that allows it, else per-leaf); `scene` must
+    // outlive the renderer. False with a one-line `error`, also when an explicit indirect or gpu is refused.
     bool init(const Scene& scene, SubmitMode mode, std::string& error);
     // The submission in use: PerLeaf, Indirect or Gpu.
     [[nodiscard]] SubmitMode submitMode() const { return gpu_.submitMode(); }
@@ -48,7 +48,7 @@ public:
     // gpu: the latest draw's GPU-side counts (commands, triangles, culled leaves) into `counters`,
     // a small read-back; call it when the frame is finished. Does nothing in the other modes.
     void readGpuCounters(DrawCounters& counters) const {
-        if (gpuCulled_) gpuCuller_->readCounters(counters);
+        if (gpuCulled_ && gpuCuller_) gpuCuller_->readCounters(counters);
     }
     // gpu: the compute culler (tests force its read-back path and read its survivors); else null.
     [[nodiscard]] GpuCuller* gpuCuller() { return gpuCuller_.get(); }

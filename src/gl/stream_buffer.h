@@ -2,8 +2,8 @@
 // A buffer rewritten every frame (the batched submission's commands and instances): each write is
 // appended behind the previous ones without synchronisation, and when the buffer is full it is
 // orphaned (given new storage, the old one freed once the GPU is done with it), so the CPU never
-// waits for the GPU and never overwrites what a draw still reads. It grows to the largest write
-// and never shrinks: sized by the largest visible set seen.
+// waits for the GPU and never overwrites what a draw still reads. It grows to room for a few of the
+// largest writes and never shrinks (with IndirectSubmitter's chunks: four chunks at most).
 
 #include <cstddef>
 #include <cstdint>

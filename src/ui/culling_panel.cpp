@@ -98,7 +98,7 @@ void drawCullingPanel(const UiModel& m, CommandQueue& out) {
     ImGui::TextUnformatted("submit:");
     for (const char* mode : {"per-leaf", "indirect", "gpu"}) {
         ImGui::SameLine();
-        if (ImGui::RadioButton(mode, m.submitMode == mode)) out.push_back(cmd::Submit{mode});
+        if (ImGui::RadioButton(mode, m.submitMode == mode) && m.submitMode != mode) out.push_back(cmd::Submit{mode});
     }
     ImGui::PopID();
 }

@@ -28,7 +28,7 @@ struct BvKind { std::string kind; };               // aabb | obb | sphere (the v
 struct Hierarchy { HierarchyKind kind; };
 struct Compare { std::string spec; };              // empty: compare off
 struct Occlusion { std::string spec; };            // NAME[:OPTION]; empty: the next of the registry's specs
-struct Submit { std::string mode; };               // auto | indirect | per-leaf (docs/drawing.md)
+struct Submit { std::string mode; };               // auto | indirect | per-leaf | gpu (docs/drawing.md)
 struct Pose { glm::dvec3 position; double yawDeg, pitchDeg; };
 struct Move { glm::dvec3 delta; };                 // world space
 struct Turn { double yawDeg, pitchDeg; };

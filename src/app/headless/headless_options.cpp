@@ -24,8 +24,8 @@ std::string_view headlessUsage() {
   --submit         how the visible set is drawn: indirect (a few multi-draw-indirect calls,
                    GL 4.3), per-leaf (a draw call per draw item), gpu (compute passes cull the
                    culler's leaves against the frustum and write the draws; with --culler none
-                   no CPU traversal) or auto (default: indirect where the context and scene
-                   allow it, never gpu); the same pixels every way
+                   no CPU traversal) or auto (default: indirect on a hardware context and scene
+                   that allow it, per-leaf on software GL, never gpu); the same pixels every way
   --output         frame file template: {frame}, {frame:05}, {culler}, {occlusion}
   --timings        CSV, one row per frame, culler and occluder: pose, times, counters
   --summary        JSON: GL context, resolution, projection, hashes, per-culler statistics

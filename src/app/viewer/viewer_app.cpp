@@ -11,7 +11,9 @@
 #include "app/viewer/window_input.h"
 #include "gl/gl_loader.h"
 #include "gl/glfw_context.h"
+#include "draw/submit_support.h"
 #include "gl/renderer.h"
+#include "gl/submit_caps.h"
 #include "scene/builtin_scenes.h"
 #include "ui/panels.h"
 
@@ -151,7 +153,13 @@ int runViewer(const ViewerOptions& o) {
         // GL 4.3) keeps the current one: a status line, or for a script an error naming the line.
         auto switchSubmission = [&](SubmitMode mode, const std::string& where, bool fatal) {
             const SubmitMode current = renderer.submitMode();
-            if (!renderer.init(session.scene(), mode, error)) {
+            // A refusal is known before anything is uploaded; the current mode needs no upload.
+            const auto resolved = resolveSubmitMode(mode, currentIndirectSupport(), session.scene(), error);
+            if (resolved && *resolved == current) {
+                askedSubmit = mode;
+                return;
+            }
+            if (!resolved || !renderer.init(session.scene(), mode, error)) {
                 const std::string why = error;
                 if (!renderer.init(session.scene(), current, error)) {
                     rc = fail(error);

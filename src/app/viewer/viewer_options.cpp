@@ -17,8 +17,10 @@ std::string_view viewerUsage() {
   --resolution   window size (default 1280x720)
   --submit       how the visible set is drawn: indirect (multi-draw indirect), per-leaf (a draw
                  call per draw item), gpu (compute passes cull the culler's leaves against the
-                 frustum and write the draws) or auto (default: indirect where the context
-                 allows it, never gpu); the Stats panel shows which, with the draw calls
+                 frustum and write the draws) or auto (default: indirect on a hardware context
+                 that allows it, per-leaf on software GL, never gpu); the Stats panel shows
+                 which, with the draw calls; the Culling panel and the script's `submit`
+                 switch it live
   --camera-path  a CSV or OSG .path camera path, played (looping) from the start
   --step-path    play it one keyframe per frame instead of in real time: the poses (and culling
                  counters) of a headless capture of the same path, whatever the frame rate

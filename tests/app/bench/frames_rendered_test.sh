@@ -21,7 +21,7 @@ assert "## Submission: per-leaf vs indirect" in report and "calls ≤ 32: met" i
 rows = list(csv.DictReader(open(d / "frames.csv")))
 frames = 4  # --quick
 combos = ("none", "hiz", "chc++")  # the default occluders
-assert len(rows) == frames * len(combos) * len(submits), f"expected {frames} frames x {len(combos)} x 2, got {len(rows)}"
+assert len(rows) == frames * len(combos) * len(submits), f"expected {frames} frames x {len(combos)} x {len(submits)}, got {len(rows)}"
 for r in rows:
     assert r["scene"] == "factory" and r["path"] == "general" and r["round"] == "0" and r["culler"] == "simd-aabb", r
     assert float(r["frame_ms"]) > 0 and int(r["draw_calls"]) > 0, r
