@@ -30,15 +30,7 @@ namespace {
 
 constexpr int kWidth = 192, kHeight = 108;
 
-class GpuCull : public ::testing::Test {
-protected:
-    void SetUp() override {
-        std::string error;
-        context_ = createHeadlessContext(HeadlessBackend::OsMesa, error);
-        ASSERT_TRUE(context_) << error;
-    }
-    std::unique_ptr<GlContext> context_;
-};
+class GpuCull : public OsMesaTest {};
 
 Projection projectionFor(double fovY) { return Projection::perspective(fovY, double(kWidth) / kHeight, 0.1, 100.0); }
 

@@ -21,15 +21,7 @@ namespace {
 
 constexpr int kWidth = 256, kHeight = 144;
 
-class IndirectSubmit : public ::testing::Test {
-protected:
-    void SetUp() override {
-        std::string error;
-        context_ = createHeadlessContext(HeadlessBackend::OsMesa, error);
-        ASSERT_TRUE(context_) << error;
-    }
-    std::unique_ptr<GlContext> context_;
-};
+class IndirectSubmit : public OsMesaTest {};
 
 // Both submissions of one frame; fails unless their pixels are identical.
 void expectSamePixels(const Scene& scene, const Viewpoint& vp, const std::string& culler, RenderedFrame& indirect,

@@ -1,15 +1,31 @@
 #pragma once
-// Rendering one frame of a scene off-screen, for the GL tests.
+// Rendering one frame of a scene off-screen, and a fixture with a context of its own, for the GL
+// tests.
 
 #include "draw/submit_mode.h"
+#include "gl/gl_context.h"
 #include "vfc/cull/culler.h"
 #include "gl/readback.h"
 #include "vfc/math/camera_pose.h"
 #include "vfc/scene/scene.h"
 
+#include <gtest/gtest.h>
+
+#include <memory>
 #include <string>
 
 namespace vfc::test {
+
+// A fixture whose tests run in a fresh OSMesa context of their own.
+class OsMesaTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string error;
+        context_ = createHeadlessContext(HeadlessBackend::OsMesa, error);
+        ASSERT_TRUE(context_) << error;
+    }
+    std::unique_ptr<GlContext> context_;
+};
 
 struct RenderedFrame {
     Image image;
