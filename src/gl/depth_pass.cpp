@@ -103,8 +103,7 @@ bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error
     // The program variant and the submission path must agree: both are fixed here, from the
     // upload the pass is built on (an occluder is rebuilt when the renderer re-uploads).
     indirect_ = gpu.hasIndirectRecords();
-    const bool indirect = indirect_;
-    if (!depthProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error, indirect ? kIndirectVertexVariant : ""))
+    if (!depthProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error, indirect_ ? kIndirectVertexVariant : ""))
         return false;
     if (!reduceProgram_.build("depth_reduce.vert.glsl", "depth_reduce.frag.glsl", error)) return false;
     uViewProjection_ = depthProgram_.uniform("uViewProjection");
@@ -196,7 +195,7 @@ void DepthPass::drawRanges(const SceneHierarchy& h, std::span<const LeafRange> r
         submitter_.draw(*scene_, *gpu_, h, ranges, {}, counters);  // depth only: no texture, one batch
         return;
     }
-    gpu_->bind();
+    // Per-leaf: the vertex array bindForDrawing() bound (the submitter binds its own).
     for (const LeafRange& r : ranges) {
         forEachLeafDrawItem(*scene_, h, r.begin, r.end, [&](uint32_t, const DrawItem& d) {
             if (d.transform != lastTransform_) {
