@@ -3,9 +3,12 @@ vfc_core_library(cull
     SOURCES
         clip_aabb_culler.cpp
         culler.cpp
+        flat_aabb_culler.cpp
+        flat_boxes.cpp
         none_culler.cpp
         registry.cpp
         simd_aabb_culler.cpp
+        simd_level.cpp
         simple_sphere_culler.cpp
         sphere_baseline_cullers.cpp
         temporal_coherence.cpp
@@ -13,5 +16,9 @@ vfc_core_library(cull
         vfc_culler_instances.cpp
         vfc_frame.cpp
         vfc_options.cpp
-    PUBLIC_HEADERS cull_stats.h culler.h registry.h vfc_options.h
+        wide_aabb_culler.cpp
+        wide_kernels_avx2.cpp
+        wide_kernels_sse2.cpp
+        wide_tree.cpp
+    PUBLIC_HEADERS cull_stats.h culler.h registry.h simd_level.h vfc_options.h
     DEPENDS vfc_scene vfc_math)

@@ -23,6 +23,11 @@ enum class SimpleSphereVariant { Symmetric, Octant, NonSymmetric };
 std::unique_ptr<Culler> makeSimpleSphereCuller(SimpleSphereVariant v);
 // Beyond the paper: the centre/extent AABB test against all six planes at once in SIMD lanes.
 std::unique_ptr<Culler> makeSimdAabbCuller();
+// Beyond the paper: the hierarchy collapsed into a 4- or 8-wide tree tested in SIMD lanes
+// (SSE2, AVX2 chosen at run time, scalar twin), with masking per lane.
+std::unique_ptr<Culler> makeWideAabbCuller(int width);
+// Beyond the paper: no hierarchy, every leaf's AABB in one SIMD batch, one bit per leaf.
+std::unique_ptr<Culler> makeFlatAabbCuller();
 // Everything visible.
 std::unique_ptr<Culler> makeNoneCuller();
 

@@ -79,18 +79,10 @@ Sphere sphereFromPoints(std::span<const glm::vec3> points) {
     return s;
 }
 
-Obb obbFromPoints(std::span<const glm::vec3> points) {
-    if (points.empty()) return {};
-    if (!allFinite(points)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};
-    glm::dvec3 mean{0.0};
-    for (const glm::vec3& p : points) mean += glm::dvec3(p);
-    mean /= static_cast<double>(points.size());
-    glm::dmat3 cov{0.0};
-    for (const glm::vec3& p : points) {
-        const glm::dvec3 d = glm::dvec3(p) - mean;
-        cov += glm::outerProduct(d, d);
-    }
-    glm::dmat3 axes = symmetricEigenvectors(cov);
+namespace {
+
+// The box with orthonormal `axes` around finite, non-empty `points`.
+Obb boxWithAxes(std::span<const glm::vec3> points, const glm::dmat3& axes) {
     glm::dvec3 lo{DBL_MAX}, hi{-DBL_MAX};
     for (const glm::vec3& p : points) {
         const glm::dvec3 q = glm::transpose(axes) * glm::dvec3(p);
@@ -103,6 +95,28 @@ Obb obbFromPoints(std::span<const glm::vec3> points) {
     const glm::vec3 half = glm::vec3((hi - lo) * 0.5);
     b.half = half + glm::vec3(roundingPad(maxAbs(b.center) + maxAbs(half)));
     return b;
+}
+
+}  // namespace
+
+Obb obbFromPoints(std::span<const glm::vec3> points) {
+    if (points.empty()) return {};
+    if (!allFinite(points)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};
+    glm::dvec3 mean{0.0};
+    for (const glm::vec3& p : points) mean += glm::dvec3(p);
+    mean /= static_cast<double>(points.size());
+    glm::dmat3 cov{0.0};
+    for (const glm::vec3& p : points) {
+        const glm::dvec3 d = glm::dvec3(p) - mean;
+        cov += glm::outerProduct(d, d);
+    }
+    return boxWithAxes(points, symmetricEigenvectors(cov));
+}
+
+Obb obbFromPointsWithAxes(std::span<const glm::vec3> points, const glm::mat3& axes) {
+    if (points.empty()) return {};
+    if (!allFinite(points)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};
+    return boxWithAxes(points, glm::dmat3(axes));
 }
 
 Obb obbFromAabb(const Aabb& b) {

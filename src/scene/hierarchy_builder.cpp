@@ -24,6 +24,23 @@ float maxAbsCoordinate(const Aabb& b) {
                      std::fabs(b.max.y), std::fabs(b.max.z)});
 }
 
+float volume(const Obb& b) { return b.half.x * b.half.y * b.half.z; }
+
+// The parent OBB must contain the child OBBs: it is fitted to their corners, as the smallest of
+// three boxes: the principal axes of the corners, the world axes, and the axes of the largest
+// child. The last keeps a deep chain of nested groups from growing: boxing a rotated box in
+// other axes grows it by up to sqrt(3), level after level (a 3,000-deep chain reached 1e24),
+// while the largest child's own axes add only what the other children stick out.
+Obb smallestParentObb(std::span<const glm::vec3> childCorners, const Obb* largestChild) {
+    Obb best = obbFromPoints(childCorners);
+    auto consider = [&](const Obb& candidate) {
+        if (!candidate.empty() && (best.empty() || volume(candidate) < volume(best))) best = candidate;
+    };
+    consider(obbFromAabb(aabbFromPoints(childCorners)));
+    if (largestChild) consider(obbFromPointsWithAxes(childCorners, largestChild->axes));
+    return best;
+}
+
 }  // namespace
 
 int32_t HierarchyBuilder::addGroup(int32_t parent, uint32_t payload) {
@@ -101,6 +118,7 @@ CullHierarchy HierarchyBuilder::build() const {
         Sphere sphere;
         bool poisoned = false;
         std::vector<glm::vec3> points;
+        const Obb* largestChild = nullptr;
         // Children of `pos` are the nodes at pos + 1, then at each child's subtree end.
         for (uint32_t c = pos + 1; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) {
             end = h.subtreeEnd[c];
@@ -110,20 +128,15 @@ CullHierarchy HierarchyBuilder::build() const {
             }
             box.expand(h.aabb[c]);
             sphere = merge(sphere, h.sphere[c]);
-            // The parent OBB must contain the child OBBs: fit it to their corners.
-            if (!h.obb[c].empty())
+            if (!h.obb[c].empty()) {
                 for (int k = 0; k < 8; ++k) points.push_back(h.obb[c].corner(k));
+                if (!largestChild || volume(h.obb[c]) > volume(*largestChild)) largestChild = &h.obb[c];
+            }
         }
         h.subtreeEnd[pos] = end;
         h.aabb[pos] = box;
         h.sphere[pos] = sphere;
-        h.obb[pos] = obbFromPoints(points);
-        // Prefer an axis-aligned box when it is smaller; it must hold the child OBBs, which can
-        // stick out of the child AABBs, so it is the box around their corners.
-        const Obb asBox = obbFromAabb(aabbFromPoints(points));
-        if (!asBox.empty() && (h.obb[pos].empty() || asBox.half.x * asBox.half.y * asBox.half.z <
-                                                         h.obb[pos].half.x * h.obb[pos].half.y * h.obb[pos].half.z))
-            h.obb[pos] = asBox;
+        h.obb[pos] = smallestParentObb(points, largestChild);
         if (poisoned) poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
     }
     // Leaf ordinals and triangle counts.

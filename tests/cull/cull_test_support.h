@@ -136,4 +136,72 @@ inline Classification exactFor(int kind, const Frustum& f, const CullHierarchy& 
     }
 }
 
+// A random hierarchy of nested clusters (about leaves / 4 groups) with leaves of 8 random points.
+inline CullHierarchy randomTree(Rng& rng, int leaves) {
+    HierarchyBuilder b;
+    std::vector<int32_t> groups{b.addGroup(HierarchyBuilder::kNoParent)};
+    std::vector<glm::dvec3> centers{glm::dvec3(0)};
+    std::vector<double> spans{100};
+    while (static_cast<int>(groups.size()) < leaves / 4) {  // nested clusters
+        const int parent = rng.below(static_cast<int>(groups.size()));
+        groups.push_back(b.addGroup(groups[parent]));
+        centers.push_back(centers[parent] + rng.unitVector() * spans[parent] * 0.5);
+        spans.push_back(spans[parent] * 0.4);
+    }
+    for (int i = 0; i < leaves; ++i) {
+        const int g = rng.below(static_cast<int>(groups.size()));
+        const glm::dvec3 c = centers[g] + rng.unitVector() * spans[g] * rng.uniform();
+        std::vector<glm::vec3> pts;
+        const double size = rng.logUniform(0.05, 8);
+        for (int k = 0; k < 8; ++k) pts.emplace_back(c + rng.unitVector() * size * rng.uniform());
+        b.addLeaf(groups[g], pts, 12);
+    }
+    return b.build();
+}
+
+// A camera path of `frames` steps built from segments of one kind of motion each.
+struct PathStep {
+    CameraPose pose;
+    Projection projection;
+};
+
+inline std::vector<PathStep> mixedPath(Rng& rng, int frames) {
+    std::vector<PathStep> path;
+    CameraPose pose;
+    pose.position = glm::dvec3(0, 0, 60);
+    Projection proj = Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, 300);
+    const glm::dvec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    while (static_cast<int>(path.size()) < frames) {
+        const int kind = rng.below(8);
+        const int length = 5 + rng.below(120);
+        const int axis = rng.below(3);
+        // Step sizes from tiny to large; "long" rotation segments exceed 180 deg - fov in total.
+        const double angle = (rng.below(2) ? 1 : -1) * (kind == 6 ? glm::radians(6.0) : rng.logUniform(1e-6, 0.05));
+        const glm::dvec3 move = rng.unitVector() * rng.logUniform(1e-5, 2.0);
+        for (int s = 0; s < length && static_cast<int>(path.size()) < frames; ++s) {
+            switch (kind) {
+                case 0: case 1: case 6:  // pure rotation about one camera axis: position untouched
+                    pose.orientation = pose.orientation * glm::angleAxis(angle, axes[axis]);
+                    break;
+                case 2: case 3:  // pure translation: orientation untouched
+                    pose.position += move;
+                    break;
+                case 4:  // combined motion
+                    pose.position += move;
+                    pose.orientation = pose.orientation * glm::angleAxis(angle, glm::normalize(glm::dvec3(1, 2, 3)));
+                    break;
+                case 5:  // pause
+                    break;
+                default:  // zoom: the projection changes, which must invalidate TR caches
+                    proj = Projection::perspective(glm::radians(rng.uniform(20, 100)), 16.0 / 9.0, 0.1, 300);
+                    break;
+            }
+            // Keep the camera near the scene so that there is something to cull.
+            if (glm::length(pose.position) > 150) pose.position *= 0.5;
+            path.push_back({pose, proj});
+        }
+    }
+    return path;
+}
+
 }  // namespace vfc::test

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 namespace vfc {
 namespace {
 
@@ -57,6 +61,32 @@ TEST(HierarchyBuilder, DepthFirstLayoutAndLeafRanges) {
     EXPECT_EQ(h.maxDepth, 2);
     EXPECT_FLOAT_EQ(h.aabb[0].max.x, 5.0f);
     EXPECT_TRUE(contains(h.sphere[0], h.sphere[5]));
+}
+
+// A deep chain of nested groups (as glTF files nest them) keeps its OBBs near its boxes: fitting
+// each parent OBB in axes of its own boxed the children's rotated boxes again at every level, and
+// a 3,000-deep chain grew to 1e24, which sized the rounding slack of every culler for that scale
+// (nothing could be culled any more).
+TEST(HierarchyBuilder, DeepChainsKeepTheirObbsNearTheirBoxes) {
+    HierarchyBuilder b;
+    int32_t g = b.addGroup(HierarchyBuilder::kNoParent);
+    for (int level = 0; level < 3000; ++level) {
+        // Leaves in a slanted tube, each a little rotated, so that principal axes wander.
+        const float t = float(level) * 0.05f;
+        const std::vector<glm::vec3> pts{{0.3f * std::sin(t * 7), 0.3f * std::cos(t * 5), -t},
+                                         {0.1f + 0.3f * std::sin(t * 3), 0.2f, 0.1f - t},
+                                         {0.2f, 0.1f + 0.3f * std::cos(t * 11), 0.05f - t}};
+        b.addLeaf(g, pts, 1);
+        g = b.addGroup(g);
+    }
+    const CullHierarchy h = b.build();
+    ASSERT_FALSE(h.validate()) << *h.validate();
+    const glm::vec3 extent = h.aabb[0].extent();
+    const float diagonal = glm::length(extent);
+    for (int a = 0; a < 3; ++a) EXPECT_LE(h.obb[0].half[a], diagonal) << "axis " << a;
+    float boxBound = 0;
+    for (int a = 0; a < 3; ++a) boxBound = std::max({boxBound, std::fabs(h.aabb[0].min[a]), std::fabs(h.aabb[0].max[a])});
+    EXPECT_LE(h.coordinateBound, 2 * boxBound);
 }
 
 }  // namespace

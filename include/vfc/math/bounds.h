@@ -63,6 +63,8 @@ struct Sphere {
 [[nodiscard]] Sphere sphereFromPoints(std::span<const glm::vec3> points);
 // Principal axes of the points' covariance; falls back to world axes when degenerate.
 [[nodiscard]] Obb obbFromPoints(std::span<const glm::vec3> points);
+// The box with the given orthonormal axes (columns) around `points`, padded like obbFromPoints.
+[[nodiscard]] Obb obbFromPointsWithAxes(std::span<const glm::vec3> points, const glm::mat3& axes);
 
 [[nodiscard]] Obb obbFromAabb(const Aabb& b);
 [[nodiscard]] Sphere sphereAround(const Aabb& b);  // circumscribed sphere of the box

@@ -29,6 +29,9 @@ const std::vector<BenchRow>& benchRows() {
         {G::Aabb, "Plane-coherency test + TR coherency + precomputed n/p indices", "vfc-aabb:pc,tr,np", false},
         // Beyond the paper.
         {G::Aabb, "SIMD centre/extent test, all six planes at once", "simd-aabb", false},
+        {G::Aabb, "4-wide tree, a node's children in SIMD lanes, masking", "wide4-aabb", false},
+        {G::Aabb, "8-wide tree, a node's children in SIMD lanes, masking", "wide8-aabb", false},
+        {G::Aabb, "Flat batch: every leaf in SIMD lanes, no hierarchy", "flat-aabb", false},
         // Tables 4-6 (spheres, against Cosmo3D's exact sphere culler).
         {G::Sphere, "only Basic intersection test", "vfc-sphere", true},
         {G::Sphere, "Plane-coherency test", "vfc-sphere:pc", true},
