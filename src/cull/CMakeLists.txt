@@ -5,6 +5,7 @@ vfc_core_library(cull
         culler.cpp
         flat_aabb_culler.cpp
         flat_boxes.cpp
+        frontier_aabb_culler.cpp
         none_culler.cpp
         registry.cpp
         simd_aabb_culler.cpp

@@ -28,6 +28,11 @@ std::unique_ptr<Culler> makeSimdAabbCuller();
 std::unique_ptr<Culler> makeWideAabbCuller(int width);
 // Beyond the paper: no hierarchy, every leaf's AABB in one SIMD batch, one bit per leaf.
 std::unique_ptr<Culler> makeFlatAabbCuller();
+// Beyond the paper: last frame's cut through the hierarchy, updated from the camera's motion.
+// Adaptive (the registry's): walks like simd-aabb while keeping the cut costs more than walking.
+// AlwaysKeepCut: keeps the cut whenever the motion allows (for tests and measurements).
+enum class FrontierPolicy { Adaptive, AlwaysKeepCut };
+std::unique_ptr<Culler> makeFrontierAabbCuller(FrontierPolicy policy);
 // Everything visible.
 std::unique_ptr<Culler> makeNoneCuller();
 

@@ -52,6 +52,8 @@ const std::vector<CullerInfo>& cullerRegistry() {
          V::Aabb, kOther, 0, [](uint32_t) { return makeWideAabbCuller(8); }},
         {"flat-aabb", "beyond the paper: no hierarchy, every leaf box in one SIMD batch, a bit per leaf", V::Aabb,
          kOther, 0, [](uint32_t) { return makeFlatAabbCuller(); }},
+        {"frontier-aabb", "beyond the paper: last frame's cut kept and updated from the motion; walks when that costs more",
+         V::Aabb, kOther, 0, [](uint32_t) { return makeFrontierAabbCuller(FrontierPolicy::Adaptive); }},
         {"simple-sphere", "section 2.4 Simple: view-space spheres, symmetric frustum shortcuts", V::Sphere, kOther, 0,
          [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Symmetric); }},
         {"simple-sphere-octant", "section 2.4 Simple + Octant: three outer planes of the centre's octant", V::Sphere,

@@ -3,6 +3,7 @@
 // INSIDE / recurse). Masking and plane-coherency have nothing left to save here: every plane costs
 // the same lane. Same traversal skeleton and hot box layout as every other culler.
 #include "cull/baseline_cullers.h"
+#include "cull/center_extent.h"
 #include "cull/stateless_culler.h"
 
 #if defined(__SSE2__)
@@ -11,48 +12,6 @@
 
 namespace vfc {
 namespace {
-
-// Per node: centre and extent, padded to 8 floats (32 bytes) for aligned loads; NaN when the
-// box is empty or non-finite (never culled: NaN compares false both ways).
-struct alignas(32) CenterExtent {
-    float c[4];  // x, y, z, pad
-    float e[4];
-};
-
-struct CenterExtentData {
-    std::vector<CenterExtent> box;
-    void build(const CullHierarchy& h) {
-        box.resize(h.nodeCount());
-        for (uint32_t i = 0; i < h.nodeCount(); ++i) {
-            const Aabb& b = h.aabb[i];
-            const bool bad = b.empty() || !isFinite(b);
-            const glm::vec3 c = bad ? glm::vec3(kHotNaN) : b.center(), e = bad ? glm::vec3(kHotNaN) : b.extent();
-            box[i] = CenterExtent{{c.x, c.y, c.z, 0}, {e.x, e.y, e.z, 0}};
-        }
-    }
-};
-
-// Planes in structure-of-arrays form, 8 lanes: lanes 6 and 7 are padding planes that every box
-// is inside of.
-struct alignas(32) PlaneLanes {
-    float nx[8], ny[8], nz[8], ax[8], ay[8], az[8], dOut[8], dIn[8];
-};
-
-PlaneLanes planeLanes(const Frustum& f) {
-    PlaneLanes l{};
-    for (int p = 0; p < 8; ++p) {
-        if (p < kPlaneCount) {
-            const Plane& pl = f.planes[p];
-            l.nx[p] = pl.n.x, l.ny[p] = pl.n.y, l.nz[p] = pl.n.z;
-            l.ax[p] = std::fabs(pl.n.x), l.ay[p] = std::fabs(pl.n.y), l.az[p] = std::fabs(pl.n.z);
-            l.dOut[p] = pl.d - f.slack;
-            l.dIn[p] = pl.d + f.slack;
-        } else {
-            l.dOut[p] = l.dIn[p] = -1.0f;  // n = 0: never outside, always inside
-        }
-    }
-    return l;
-}
 
 class SimdAabbCuller final : public StatelessCuller<CenterExtentData> {
 public:

@@ -28,7 +28,7 @@ void TemporalCoherence::startEpoch(const Frustum& f) {
     frame_.insideThreshold = f.slack;
     rotationAxis_ = -1;
     rotationSign_ = 0;
-    accumulatedAngle_ = accumulatedOffAxis_ = 0.0;
+    accumulatedAngle_ = accumulatedOffAxis_ = accumulatedTurn_ = travelled_ = 0.0;
 }
 
 MotionFrame TemporalCoherence::update(const Frustum& f) {
@@ -60,6 +60,8 @@ MotionFrame TemporalCoherence::update(const Frustum& f) {
             return frame_;
         }
         frame_.mode = MotionMode::Translation;
+        travelled_ += glm::length(cur.position - prev.position);
+        frame_.travelled = travelled_ * (1.0 + 1e-12);
         const float slack = std::max(f.slack, epochStartSlack_);
         for (int i = 0; i < kPlaneCount; ++i) {
             const double delta = f.exactPlanes[i].w - epochStartD_[i];
@@ -105,6 +107,10 @@ MotionFrame TemporalCoherence::update(const Frustum& f) {
     rotationSign_ = sign;
     accumulatedAngle_ += angle;
     accumulatedOffAxis_ += offAxis;
+    // The whole step's angle (on- and off-axis together); the sum over the epoch bounds the turn
+    // between any two of its frames.
+    accumulatedTurn_ += 2.0 * std::atan2(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), q.w);
+    frame_.rotationAngle = accumulatedTurn_ * (1.0 + 1e-12);
     const RotationBounds bounds = rotationBoundsOf(f);
     const double limit = axis == 0   ? M_PI - bounds.verticalOpening
                          : axis == 1 ? M_PI - bounds.horizontalOpening

@@ -41,6 +41,14 @@ struct MotionFrame {
     // Rotation: planes whose cached OUTSIDE verdicts still hold, and the distance they need.
     uint8_t trailingPlanes = 0;
     float rotationThreshold = 0.0f;
+    // Rotation: the angle turned since the epoch began, off-axis parts included (radians, an
+    // upper bound). Between two frames of the epoch the frustum turned about the eye by at most
+    // the difference of their angles, so a point at distance R from the eye moved by at most R
+    // times that relative to every plane (frontier-aabb's bound for any plane, INSIDE included).
+    double rotationAngle = 0.0;
+    // Translation: the length of the path the eye travelled since the epoch began (an upper bound
+    // of the distance between any two of its frames' eyes, so of how far any plane moved).
+    double travelled = 0.0;
 };
 
 // What bounds a rotation epoch, from the frustum's exact planes and corners.
@@ -75,7 +83,7 @@ private:
     float epochStartSlack_ = 0.0f;
     int rotationAxis_ = -1;  // 0 = view x, 1 = view y, 2 = view z
     int rotationSign_ = 0;
-    double accumulatedAngle_ = 0.0, accumulatedOffAxis_ = 0.0;
+    double accumulatedAngle_ = 0.0, accumulatedOffAxis_ = 0.0, accumulatedTurn_ = 0.0, travelled_ = 0.0;
 };
 
 }  // namespace vfc

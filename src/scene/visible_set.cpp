@@ -1,8 +1,19 @@
 #include "vfc/scene/visible_set.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace vfc {
+
+void VisibleSet::assignSortedRanges(const LeafRange* first, const LeafRange* last) {
+    ranges_.assign(first, last);
+#ifndef NDEBUG
+    for (size_t i = 0; i < ranges_.size(); ++i) {
+        assert(ranges_[i].begin < ranges_[i].end);
+        assert(i == 0 || ranges_[i - 1].end < ranges_[i].begin);
+    }
+#endif
+}
 
 uint64_t VisibleSet::leafCount() const {
     uint64_t n = 0;

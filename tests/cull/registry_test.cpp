@@ -12,7 +12,7 @@ namespace {
 
 TEST(Registry, EveryConfigurationIsCreatableAndNamesItself) {
     const auto specs = allCullerConfigs();
-    EXPECT_EQ(specs.size(), 11u + 32u + 16u + 16u);
+    EXPECT_EQ(specs.size(), 12u + 32u + 16u + 16u);
     for (const auto& spec : specs) {
         std::string error;
         auto c = createCuller(spec, error);
@@ -33,7 +33,7 @@ TEST(Registry, EveryEntryKnowsItsVolumeKindAndFamily) {
         {"vfc-aabb", VolumeKind::Aabb, true},        {"vfc-obb", VolumeKind::Obb, true},
         {"vfc-sphere", VolumeKind::Sphere, true},    {"simd-aabb", VolumeKind::Aabb, false},
         {"wide4-aabb", VolumeKind::Aabb, false},      {"wide8-aabb", VolumeKind::Aabb, false},
-        {"flat-aabb", VolumeKind::Aabb, false},
+        {"flat-aabb", VolumeKind::Aabb, false},       {"frontier-aabb", VolumeKind::Aabb, false},
         {"simple-sphere", VolumeKind::Sphere, false}, {"simple-sphere-octant", VolumeKind::Sphere, false},
         {"simple-sphere-nonsym", VolumeKind::Sphere, false},
     };

@@ -57,7 +57,8 @@ void cullPath(benchmark::State& state, const std::string& sceneName, NavigationK
 const int kRegistered = [] {
     const char* specs[] = {"none", "clip-aabb", "vfc-aabb", "vfc-aabb:np", "vfc-aabb:pc,np", "vfc-aabb:pc,oct,np",
                            "vfc-aabb:pc,tr,np", "vfc-aabb:pc,mask,np", "vfc-aabb:all", "simd-aabb", "vfc-obb:pc",
-                           "exact-sphere", "vfc-sphere:pc", "simple-sphere", "simple-sphere-nonsym"};
+                           "exact-sphere", "vfc-sphere:pc", "simple-sphere", "simple-sphere-nonsym",
+                           "wide4-aabb", "wide8-aabb", "flat-aabb", "frontier-aabb"};
     for (const char* scene : {"factory", "cell", "shopfloor"})
         for (NavigationKind kind : {NavigationKind::General, NavigationKind::Translation, NavigationKind::Rotation})
             for (const char* spec : specs)

@@ -26,6 +26,9 @@ public:
         }
     }
     void addLeaf(uint32_t leaf) { addRange(leaf, leaf + 1); }
+    // Replaces the set by [first, last): ranges that are already sorted, non-empty, disjoint and
+    // not touching (what addRange would have made of them); checked in debug builds.
+    void assignSortedRanges(const LeafRange* first, const LeafRange* last);
     [[nodiscard]] const std::vector<LeafRange>& ranges() const { return ranges_; }
     [[nodiscard]] uint64_t leafCount() const;
     [[nodiscard]] std::vector<uint32_t> leaves() const;  // expanded, ascending

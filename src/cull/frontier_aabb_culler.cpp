@@ -1,0 +1,489 @@
+// Beyond the paper: a temporal frontier culler. It keeps last frame's cut through the hierarchy
+// (the nodes where traversal stopped: OUTSIDE, INSIDE, or a drawn leaf) and updates it from the
+// camera's motion instead of walking from the root. docs/culling.md "The temporal frontier".
+//
+// Each cut entry caches what its verdict rests on, in the current motion epoch
+// (temporal_coherence.h): the distance outside its plane, or the margin by which it is inside
+// every plane (INSIDE) or by which it is not outside any (a drawn leaf). An entry the motion
+// cannot have changed is kept untouched; any other is tested again with simd-aabb's test and,
+// when it now intersects, refined into its subtree's cut. Siblings that all reach one OUTSIDE or
+// INSIDE verdict are coarsened into their parent when it agrees. Where the motion is not
+// coherent (a new epoch every frame: general or random navigation) nothing can be kept, and the
+// culler walks the hierarchy like simd-aabb without building a cut.
+#include "cull/baseline_cullers.h"
+#include "cull/center_extent.h"
+#include "cull/temporal_coherence.h"
+#include "cull/traversal.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace vfc {
+namespace {
+
+enum class CutVerdict : uint8_t { Outside, Inside, Drawn };
+
+constexpr uint32_t kNoLeaf = 0xffffffffu;
+constexpr uint8_t kCoarsenRetry = 8;
+// What a frame costs, in relative units measured with vfc_walkthrough_microbench on factory
+// (docs/culling.md "The temporal frontier"): a node visit of the walk 2, a kept cut entry 5 (it
+// is read, checked, copied and emitted), a test of the update 6 (with its new entry). When an
+// update costs more than the last walk did, the culler walks before it builds a cut again: 64
+// frames after the first such update, twice as long after each next one (up to 4096), since a
+// scene and motion that did not pay are unlikely to start paying.
+constexpr uint64_t kVisitCost = 2, kKeptCost = 5, kTestCost = 6;
+constexpr uint32_t kFirstWalkFrames = 64, kMaxWalkFrames = 4096;
+
+struct CutEntry {
+    uint32_t node;
+    uint32_t leafBegin, leafEnd;
+    uint32_t epoch;  // 0: never trusted (a rebuild's root)
+    // Outside: distance outside `plane`, less that plane's offset when cached (TR coherency's
+    // normalization). Inside/Drawn: the least margin over the planes, raw.
+    float value;
+    // The translation check, branch-free for every verdict: key > bound[keyBound] and
+    // straddle > bound[plane]. Outside: key = value, keyBound = plane, straddle = +inf. Inside:
+    // key = value + progress (rounded down), keyBound = kPlaneCount (the margin's bound),
+    // straddle = +inf. Drawn: the same key, and straddle = how far the box sticks out of `plane`,
+    // normalized like an Outside value.
+    float key;
+    float straddle;
+    float progress;  // the epoch's travelled path or turned angle when cached, rounded down
+    float reach;     // an upper bound of the box's distance from the eye; < 0: not yet known
+    CutVerdict verdict;
+    uint8_t plane;
+    uint8_t keyBound;
+    bool lastChild;  // the node is its parent's last child: only then can it complete a group
+    bool empty;      // an empty leaf: drawn alone (never culled), but no obstacle to coarsening
+};
+
+// Collects this frame's visible leaf ranges in entry (so leaf) order without a branch on the
+// verdict: an entry's range (empty when OUTSIDE) either extends the open range or starts a new
+// one. The open range stays in registers; `buffer` needs a slot per entry plus two.
+struct RangeEmitter {
+    LeafRange* buffer;
+    size_t count = 0;
+    uint32_t openBegin = kNoLeaf, openEnd = kNoLeaf;  // slot 0 receives this sentinel
+
+    void emit(uint32_t begin, uint32_t end) {
+        const bool extends = openEnd == begin;
+        const bool starts = !extends & (begin != end);
+        buffer[count] = {openBegin, openEnd};  // the open range, kept only when a new one starts
+        count += starts;
+        openBegin = starts ? begin : openBegin;
+        openEnd = (starts | extends) ? end : openEnd;
+    }
+    // The ranges, from slot 1 (slot 0 is the sentinel; count is 0 when nothing was visible).
+    std::pair<const LeafRange*, const LeafRange*> finish() {
+        buffer[count] = {openBegin, openEnd};
+        count += openBegin != kNoLeaf;
+        return {buffer + 1, buffer + std::max<size_t>(count, 1)};
+    }
+};
+
+// One node's test: simd-aabb's verdict, and per plane lo = s + d - r and hi = s + d + r for the
+// cached distances and margins.
+struct NodeTest {
+    Classification verdict;
+    int outsidePlane;  // the first plane the node is OUTSIDE of
+    float lo[8], hi[8];
+};
+
+// kValues: also store lo and hi (a walk needs the verdict only).
+template <bool kValues>
+inline void testNode(const PlaneLanes& l, const CenterExtent& b, NodeTest& t) {
+#if defined(__SSE2__)
+    const __m128 c = _mm_load_ps(b.c), e = _mm_load_ps(b.e);
+    const __m128 cx = _mm_shuffle_ps(c, c, 0x00), cy = _mm_shuffle_ps(c, c, 0x55), cz = _mm_shuffle_ps(c, c, 0xaa);
+    const __m128 ex = _mm_shuffle_ps(e, e, 0x00), ey = _mm_shuffle_ps(e, e, 0x55), ez = _mm_shuffle_ps(e, e, 0xaa);
+    int outside = 0, inside = 0;
+    for (int g = 0; g < 2; ++g) {
+        const int o = 4 * g;
+        const __m128 s = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_load_ps(l.nx + o), cx), _mm_mul_ps(_mm_load_ps(l.ny + o), cy)),
+                                    _mm_mul_ps(_mm_load_ps(l.nz + o), cz));
+        const __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_load_ps(l.ax + o), ex), _mm_mul_ps(_mm_load_ps(l.ay + o), ey)),
+                                    _mm_mul_ps(_mm_load_ps(l.az + o), ez));
+        // The verdict exactly as simd-aabb computes it.
+        outside |= _mm_movemask_ps(_mm_cmpgt_ps(_mm_add_ps(s, _mm_load_ps(l.dOut + o)), r)) << o;
+        inside |= _mm_movemask_ps(_mm_cmple_ps(_mm_add_ps(_mm_add_ps(s, _mm_load_ps(l.dIn + o)), r), _mm_setzero_ps())) << o;
+        if constexpr (kValues) {
+            const __m128 sd = _mm_add_ps(s, _mm_load_ps(l.d + o));
+            _mm_storeu_ps(t.lo + o, _mm_sub_ps(sd, r));
+            _mm_storeu_ps(t.hi + o, _mm_add_ps(sd, r));
+        }
+    }
+    t.outsidePlane = outside ? std::countr_zero(static_cast<unsigned>(outside)) : -1;
+    t.verdict = outside ? Classification::Outside : inside == 0xff ? Classification::Inside : Classification::Intersecting;
+#else
+    bool straddles = false;
+    t.outsidePlane = -1;
+    for (int p = 0; p < 8; ++p) {
+        const float s = l.nx[p] * b.c[0] + l.ny[p] * b.c[1] + l.nz[p] * b.c[2];
+        const float r = l.ax[p] * b.e[0] + l.ay[p] * b.e[1] + l.az[p] * b.e[2];
+        t.lo[p] = s + l.d[p] - r;
+        t.hi[p] = s + l.d[p] + r;
+        if (t.outsidePlane < 0 && s + l.dOut[p] > r) t.outsidePlane = p;
+        if (!(s + l.dIn[p] + r <= 0.0f)) straddles = true;
+    }
+    t.verdict = t.outsidePlane >= 0 ? Classification::Outside
+                : straddles         ? Classification::Intersecting
+                                    : Classification::Inside;
+#endif
+}
+
+// `x` in float, rounded toward minus (plus) infinity. The neighbouring float is found on the
+// bits (std::nextafter is a library call, and this runs per entry and per frame).
+inline float adjacentFloat(float f, bool up) {
+    if (!std::isfinite(f)) return f;
+    if (f == 0.0f) return up ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
+    const uint32_t bits = std::bit_cast<uint32_t>(f);
+    return std::bit_cast<float>(up == (f > 0.0f) ? bits + 1 : bits - 1);
+}
+inline float roundedDown(double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) > x ? adjacentFloat(f, false) : f;
+}
+inline float roundedUp(double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) < x ? adjacentFloat(f, true) : f;
+}
+
+class FrontierAabbCuller final : public Culler {
+public:
+    explicit FrontierAabbCuller(FrontierPolicy policy) : adaptive_(policy == FrontierPolicy::Adaptive) {}
+    void bind(const CullHierarchy& h) override {
+        hierarchy_ = &h;
+        topology_.build(h);
+        boxes_.build(h);
+        childCount_.assign(h.nodeCount(), 0);
+        lastChild_.assign(h.nodeCount(), 0);
+        emptyLeaf_.assign(h.nodeCount(), 0);
+        for (uint32_t i = 0; i < h.nodeCount(); ++i) emptyLeaf_[i] = h.isLeaf(i) && h.aabb[i].empty();
+        for (uint32_t i = 1; i < h.nodeCount(); ++i) {
+            const auto p = static_cast<uint32_t>(h.parent[i]);
+            ++childCount_[p];
+            lastChild_[i] = h.subtreeEnd[i] == h.subtreeEnd[p];
+        }
+        invalidate();
+    }
+    void invalidate() override {
+        motion_.invalidate();
+        cut_.clear();
+        walkFramesLeft_ = 0;
+        walkPeriod_ = kFirstWalkFrames;
+    }
+    [[nodiscard]] std::string spec() const override { return "frontier-aabb"; }
+    void recordVerdicts(std::vector<uint8_t>* v) override { verdicts_ = v; }
+
+private:
+    // A frame's shared inputs, and the translation checks' bounds in float, rounded so that
+    // `value > bound[p]` implies value + deltaD[p] > translationThreshold[p] exactly, and
+    // `key > bound[kPlaneCount]` implies margin - (travelled now - travelled then) >
+    // insideThreshold.
+    struct Frame {
+        PlaneLanes lanes;
+        MotionFrame motion;
+        glm::dvec3 eye;
+        float bound[kPlaneCount + 1];
+    };
+
+    void cullView(const Frustum& f, VisibleSet& out, CullStats* stats) override {
+        Frame fr{planeLanes(f), motion_.update(f), f.pose.position, {}};
+        if (fr.motion.epoch >= (1u << 30)) {  // wrapped epochs would let stale entries match
+            motion_ = TemporalCoherence{};
+            fr.motion = motion_.update(f);
+            cut_.clear();
+        }
+        lanes_ = &fr.lanes;
+        if (stats) {
+            if (verdicts_) verdicts_->assign(hierarchy_->nodeCount(), kNotVisited);
+            run<true>(fr, out, stats);
+            countVisible(*hierarchy_, out, *stats);
+        } else {
+            run<false>(fr, out, nullptr);
+        }
+    }
+
+    template <bool kCount>
+    void run(Frame& fr, VisibleSet& out, CullStats* stats) {
+        counts_ = {};
+        tests_ = 0;
+        uint64_t kept = 0;
+        if (fr.motion.mode == MotionMode::Fresh || walkFramesLeft_ > 0) {
+            // A new epoch: nothing cached can be trusted, and whether the next frame continues
+            // this one's motion is unknown. Or the cut lately cost more than walking. Walk like
+            // simd-aabb; the cut is built on the first frame of a coherent motion, from the root.
+            if (walkFramesLeft_ > 0) --walkFramesLeft_;
+            cut_.clear();
+            walk<kCount>(out);
+            walkVisits_ = tests_;
+        } else {
+            if (cut_.empty()) cut_.assign(1, CutEntry{});  // the root, untrusted: refined from scratch
+            const MotionFrame& m = fr.motion;
+            for (int p = 0; p < kPlaneCount; ++p)
+                fr.bound[p] = roundedUp(double(m.translationThreshold[p]) - double(m.deltaD[p]));
+            fr.bound[kPlaneCount] = roundedUp(m.travelled + double(m.insideThreshold));
+            kept = update<kCount>(fr, out);
+        }
+        if constexpr (kCount) {
+            stats->nodesVisited += counts_.tested;
+            stats->planeTests += counts_.tested * kPlaneCount;
+            stats->outside += counts_.outside;
+            stats->inside += counts_.inside;
+            stats->intersecting += counts_.tested - counts_.outside - counts_.inside;
+            stats->trEarlyOuts += kept;
+        }
+    }
+
+    template <bool kCount>
+    void walk(VisibleSet& out) {
+        NodeTest t;
+        auto test = [&](uint32_t i, uint8_t, uint8_t&) { return this->test<kCount, false>(i, t); };
+        traverseHierarchy<false, false>(topology_, test, out, nullptr);
+    }
+
+    // Goes through last frame's cut, keeping what the motion cannot have changed and retesting
+    // the rest. Returns how many entries were kept.
+    template <bool kCount>
+    uint64_t update(const Frame& fr, VisibleSet& out) {
+        next_.clear();
+        ranges_.resize(hierarchy_->nodeCount() + 2);  // an entry per node at most
+        RangeEmitter emitter{ranges_.data()};
+        const bool rebuilding = cut_.size() == 1 && cut_[0].epoch == 0;
+        lastChanged_ = -1;
+        pendingGroup_ = false;
+        // Unchanged sibling groups are tried for coarsening every kCoarsenRetry frames: their
+        // parent may have come to agree with them while they kept their verdicts.
+        const bool retryGroups = ++frame_ % kCoarsenRetry == 0;
+        uint64_t kept = 0, changed = 0;
+        for (CutEntry& e : cut_) {
+            if (trusted(e, fr)) {
+                ++kept;
+                next_.push_back(e);
+                emitter.emit(e.leafBegin, e.verdict == CutVerdict::Outside ? e.leafBegin : e.leafEnd);
+                if constexpr (kCount) record(e.node, toClassification(e.verdict));
+                if ((pendingGroup_ || retryGroups) && e.lastChild) {
+                    coarsen<kCount>(fr);
+                    pendingGroup_ = false;
+                }
+                continue;
+            }
+            const size_t at = next_.size();
+            refine<kCount>(e.node, fr, emitter);
+            changed += !(next_.size() == at + 1 && next_[at].node == e.node && next_[at].verdict == e.verdict);
+        }
+        const auto [first, last] = emitter.finish();
+        out.assignSortedRanges(first, last);
+        const size_t before = cut_.size();
+        std::swap(cut_, next_);
+        // When most of the cut changed, walking it cost more than a fresh walk would have; a cut
+        // grown far past a fresh one's size (coarsening is local) is rebuilt too.
+        if (rebuilding) {
+            freshSize_ = cut_.size();
+        } else if (2 * changed > before || cut_.size() > 2 * freshSize_ + 64) {
+            cut_.assign(1, CutEntry{});
+        } else if (adaptive_ && walkVisits_ > 0 && kKeptCost * kept + kTestCost * tests_ > kVisitCost * walkVisits_) {
+            // Keeping this cut cost more than walking would have: walk for a while, then try a
+            // new cut (the motion may have slowed down).
+            walkFramesLeft_ = walkPeriod_;
+            walkPeriod_ = std::min(2 * walkPeriod_, kMaxWalkFrames);
+        }
+        return kept;
+    }
+
+    static Classification toClassification(CutVerdict v) {
+        return v == CutVerdict::Outside  ? Classification::Outside
+               : v == CutVerdict::Inside ? Classification::Inside
+                                         : Classification::Intersecting;
+    }
+
+    // Whether the motion since the entry was cached cannot have changed its verdict.
+    bool trusted(CutEntry& e, const Frame& fr) const {
+        const MotionFrame& m = fr.motion;
+        if (e.epoch != m.epoch) return false;
+        if (m.mode == MotionMode::Translation) {
+            // OUTSIDE one plane, and how far a drawn leaf sticks out of its worst plane: that
+            // plane's own offset (TR coherency). The margins over all planes: no plane moved
+            // farther than the eye did since the entry was cached.
+            // A drawn leaf is kept while it can become neither OUTSIDE nor INSIDE, so that leaves
+            // that became INSIDE are found and coarsened with their siblings.
+            return (e.key > fr.bound[e.keyBound]) & (e.straddle > fr.bound[e.plane]);
+        }
+        if (m.mode != MotionMode::Rotation) return false;
+        if (e.verdict == CutVerdict::Outside && ((m.trailingPlanes >> e.plane) & 1u) && e.value > m.rotationThreshold)
+            return true;
+        // Every point of the box moved by at most reach * (turn since caching) against any plane.
+        // The eye has not moved in a rotation epoch, so the reach is the same as when cached; it
+        // is computed on first use, as most entries never meet a rotation.
+        if (e.reach < 0.0f) e.reach = reachOf(e.node, fr.eye);
+        const double moved = double(e.reach) * (m.rotationAngle - double(e.progress)) * (1.0 + 1e-6);
+        auto holds = [&](float v) { return double(v) - moved > double(m.rotationThreshold) + std::fabs(double(v)) * 1e-6; };
+        return holds(e.value) && (e.verdict != CutVerdict::Drawn || holds(e.straddle));
+    }
+
+    // Appends the cut entry for node `i` after test `t` (not INTERSECTING an inner node). Written
+    // in place: an entry built aside and copied in stalls on store forwarding.
+    void appendEntry(uint32_t i, const NodeTest& t, const Frame& fr) {
+        const MotionFrame& m = fr.motion;
+        const bool translating = m.mode == MotionMode::Translation;
+        CutEntry& e = next_.emplace_back();
+        e.node = i;
+        e.lastChild = lastChild_[i] != 0;
+        e.empty = emptyLeaf_[i] != 0;
+        e.leafBegin = topology_.nodes[i].leafBegin;
+        e.leafEnd = topology_.leafEnd[i];
+        e.epoch = m.epoch;
+        const double progress = m.mode == MotionMode::Rotation ? m.rotationAngle : m.travelled;
+        e.progress = roundedDown(progress);
+        e.reach = -1.0f;
+        if (t.verdict == Classification::Outside) {
+            e.verdict = CutVerdict::Outside;
+            e.plane = static_cast<uint8_t>(t.outsidePlane);
+            e.value = t.lo[t.outsidePlane] - (translating ? m.deltaD[t.outsidePlane] : 0.0f);
+            e.key = e.value;
+            e.keyBound = e.plane;
+            e.straddle = INFINITY;
+            return;
+        }
+        // INSIDE: the least margin inside a plane; a drawn leaf: the least margin by which it is
+        // not outside one. NaN for a NaN volume, which is then never trusted.
+        e.verdict = t.verdict == Classification::Inside ? CutVerdict::Inside : CutVerdict::Drawn;
+        const float* v = e.verdict == CutVerdict::Inside ? t.hi : t.lo;
+        float margin = -v[0];
+        for (int p = 1; p < kPlaneCount; ++p) margin = std::min(margin, -v[p]);
+        e.value = margin;
+        e.key = roundedDown(double(margin) + progress);
+        e.keyBound = kPlaneCount;
+        e.straddle = INFINITY;
+        e.plane = 0;
+        if (e.verdict == CutVerdict::Drawn) {
+            // The plane the box sticks out of the most (hi + d > 0): while it still sticks out of
+            // it, the leaf is not INSIDE. (A leaf already inside them all is drawn the same; its
+            // straddle is negative and it is retested when it could become OUTSIDE only.)
+            int plane = 0;
+            for (int p = 1; p < kPlaneCount; ++p)
+                if (t.hi[p] > t.hi[plane]) plane = p;
+            e.straddle = t.hi[plane] - (translating ? m.deltaD[plane] : 0.0f);
+            e.plane = static_cast<uint8_t>(plane);
+        }
+    }
+
+    // |c - eye| + |e| bounds the distance of every point of the box from the eye.
+    float reachOf(uint32_t i, const glm::dvec3& eye) const {
+        const CenterExtent& b = boxes_.box[i];
+        const glm::dvec3 c(b.c[0], b.c[1], b.c[2]);
+        return roundedUp((glm::length(c - eye) + glm::length(glm::dvec3(b.e[0], b.e[1], b.e[2]))) * (1.0 + 1e-6));
+    }
+
+    template <bool kCount, bool kValues = true>
+    Classification test(uint32_t i, NodeTest& t) {
+        testNode<kValues>(*lanes_, boxes_.box[i], t);
+        ++tests_;
+        if constexpr (kCount) {
+            ++counts_.tested;
+            counts_.outside += t.verdict == Classification::Outside;
+            counts_.inside += t.verdict == Classification::Inside;
+            record(i, t.verdict);
+        }
+        return t.verdict;
+    }
+
+    // Tests `n` and, while it intersects, its subtree, appending the new cut entries.
+    template <bool kCount>
+    void refine(uint32_t n, const Frame& fr, RangeEmitter& emitter) {
+        const uint32_t end = topology_.nodes[n].subtreeEnd;
+        uint32_t i = n;
+        NodeTest t;
+        while (i < end) {
+            const NodeTopology& node = topology_.nodes[i];
+            const Classification c = test<kCount>(i, t);
+            if (c == Classification::Intersecting && node.subtreeEnd != i + 1) {
+                ++i;
+                continue;
+            }
+            lastChanged_ = static_cast<int64_t>(next_.size());
+            pendingGroup_ = true;
+            appendEntry(i, t, fr);
+            if (c != Classification::Outside) emitter.emit(next_.back().leafBegin, next_.back().leafEnd);
+            // Only the retested entry itself can complete a sibling group that changed: inside
+            // the subtree, the parent just intersected.
+            if (i == n && next_.back().lastChild && (c != Classification::Intersecting || next_.back().empty))
+                coarsen<kCount>(fr);
+            i = node.subtreeEnd;
+        }
+    }
+
+    // When next_'s last entry completes its parent's children, all with one OUTSIDE or INSIDE
+    // verdict (empty leaves aside: they have nothing to draw), tests the parent and, when it
+    // agrees, replaces the children by it (and goes on upwards). Called for a group with an entry
+    // decided this frame, and for every group every kCoarsenRetry frames (update()).
+    template <bool kCount>
+    void coarsen(const Frame& fr) {
+        for (;;) {
+            CutEntry& last = next_.back();
+            if (!last.lastChild) return;
+            const auto p = static_cast<uint32_t>(hierarchy_->parent[last.node]);
+            const uint32_t children = childCount_[p];
+            if (next_.size() < children) return;
+            const size_t first = next_.size() - children;
+            if (next_[first].node != p + 1) return;  // a child is refined further: not one entry each
+            CutVerdict v = CutVerdict::Drawn;  // none yet
+            for (size_t k = first; k < next_.size(); ++k) {
+                if (next_[k].empty) continue;
+                if (next_[k].verdict == CutVerdict::Drawn || (v != CutVerdict::Drawn && next_[k].verdict != v)) return;
+                v = next_[k].verdict;
+            }
+            if (v == CutVerdict::Drawn) return;  // only empty leaves: their parent is one too
+            NodeTest t;
+            const Classification c = test<kCount>(p, t);
+            if (c != (v == CutVerdict::Outside ? Classification::Outside : Classification::Inside)) return;
+            next_.resize(first);
+            lastChanged_ = static_cast<int64_t>(first);
+            appendEntry(p, t, fr);
+            if (first == 0) return;
+        }
+    }
+
+    void record(uint32_t node, Classification c) {
+        if (verdicts_) (*verdicts_)[node] = static_cast<uint8_t>(c);
+    }
+
+    struct Counts {
+        uint64_t tested = 0, outside = 0, inside = 0;
+    };
+
+    const bool adaptive_;
+    const CullHierarchy* hierarchy_ = nullptr;
+    HotTopology topology_;
+    CenterExtentData boxes_;
+    std::vector<uint32_t> childCount_;
+    std::vector<uint8_t> lastChild_, emptyLeaf_;
+    TemporalCoherence motion_;
+    std::vector<CutEntry> cut_, next_;
+    size_t freshSize_ = 0;
+    int64_t lastChanged_ = -1;  // index in next_ of the last entry decided this frame
+    bool pendingGroup_ = false;  // an entry was decided since the last group was tried
+    uint64_t tests_ = 0;          // node tests this frame
+    uint64_t walkVisits_ = 0;     // node visits of the last walk
+    uint32_t walkFramesLeft_ = 0, walkPeriod_ = kFirstWalkFrames;
+    uint32_t frame_ = 0;
+    std::vector<LeafRange> ranges_;  // RangeEmitter's buffer
+    Counts counts_;
+    const PlaneLanes* lanes_ = nullptr;
+    std::vector<uint8_t>* verdicts_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Culler> makeFrontierAabbCuller(FrontierPolicy policy) {
+    return std::make_unique<FrontierAabbCuller>(policy);
+}
+
+}  // namespace vfc

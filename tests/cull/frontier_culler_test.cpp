@@ -1,0 +1,148 @@
+// frontier-aabb beyond the sweeps every culler gets (no false negative and INSIDE exact on random
+// pairs and on the 10^4-frame mixed path). With the cut always kept (the registry's culler walks
+// instead while keeping it costs more), it returns a subset of simd-aabb's visible set (it runs
+// simd-aabb's test, and a kept verdict may prove OUTSIDE what a fresh test only calls
+// intersecting) and never less than the exact set, on pure translations and rotations where its
+// cut is kept, and its kept entries really save tests there. The adaptive one stays exact when it
+// switches between its cut and walking.
+#include "cull/baseline_cullers.h"
+#include "cull_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace vfc::test {
+namespace {
+
+std::vector<PathStep> pureMotion(Rng& rng, int frames, bool rotate) {
+    std::vector<PathStep> path;
+    CameraPose pose;
+    pose.position = glm::dvec3(0, 0, 80);
+    const Projection proj = Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, 300);
+    const glm::dvec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    while (static_cast<int>(path.size()) < frames) {
+        const glm::dvec3 step = rng.unitVector() * rng.logUniform(1e-3, 0.5);
+        const double angle = (rng.below(2) ? 1 : -1) * rng.logUniform(1e-4, 0.02);
+        const glm::dvec3 axis = axes[rng.below(3)];
+        for (int s = 0; s < 50 && static_cast<int>(path.size()) < frames; ++s) {
+            if (rotate) pose.orientation = pose.orientation * glm::angleAxis(angle, axis);
+            else pose.position += step;
+            if (glm::length(pose.position) > 150) pose.position *= 0.5;
+            path.push_back({pose, proj});
+        }
+    }
+    return path;
+}
+
+struct Totals {
+    uint64_t frames = 0, frontierTests = 0, simdVisits = 0, kept = 0;
+};
+
+Totals compareAlong(const CullHierarchy& h, const std::vector<PathStep>& path,
+                    FrontierPolicy policy = FrontierPolicy::AlwaysKeepCut) {
+    auto frontier = makeFrontierAabbCuller(policy);
+    auto simd = mustCreate("simd-aabb");
+    frontier->bind(h);
+    simd->bind(h);
+    Totals t;
+    VisibleSet a, b;
+    std::vector<uint8_t> va, vb;
+    frontier->recordVerdicts(&va);
+    simd->recordVerdicts(&vb);
+    for (size_t frame = 0; frame < path.size(); ++frame) {
+        Frustum f;
+        EXPECT_FALSE(makeFrustum(path[frame].pose, path[frame].projection, h.coordinateBound, f));
+        CullStats fs, ss;
+        frontier->cull(f, a, &fs);
+        simd->cull(f, b, &ss);
+        // Empty leaves (groups without children) have nothing to draw: every culler draws one
+        // tested on its own, and prunes it with an OUTSIDE ancestor; the cut may hold either.
+        std::vector<uint32_t> mine = a.leaves(), ref = b.leaves();
+        auto empty = [&](uint32_t leaf) { return h.aabb[h.leafNode[leaf]].empty(); };
+        std::erase_if(mine, empty);
+        std::erase_if(ref, empty);
+        if (!std::includes(ref.begin(), ref.end(), mine.begin(), mine.end())) {
+            ADD_FAILURE() << "frame " << frame << ": a leaf simd-aabb culls is drawn (" << mine.size() << " vs "
+                          << ref.size() << ")";
+            for (uint32_t leaf : mine)
+                if (!std::binary_search(ref.begin(), ref.end(), leaf))
+                    for (int32_t n = int32_t(h.leafNode[leaf]); n >= 0; n = h.parent[n])
+                        std::printf("leaf %u node %d: frontier %d simd %d exact %s\n", leaf, n, va[n], vb[n], toString(exactFor(0, f, h, uint32_t(n))));
+            return t;
+        }
+        for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
+            const uint32_t node = h.leafNode[leaf];
+            if (!h.aabb[node].empty() && exactFor(0, f, h, node) != Classification::Outside &&
+                !std::binary_search(mine.begin(), mine.end(), leaf)) {
+                ADD_FAILURE() << "frame " << frame << ": exactly visible leaf " << leaf << " hidden";
+                return t;
+            }
+        }
+        ++t.frames;
+        t.frontierTests += fs.nodesVisited;
+        t.simdVisits += ss.nodesVisited;
+        t.kept += fs.trEarlyOuts;
+    }
+    return t;
+}
+
+TEST(FrontierCuller, PureTranslationKeepsTheCutAndStaysExact) {
+    Rng rng(31);
+    const CullHierarchy h = randomTree(rng, 2000);
+    const Totals t = compareAlong(h, pureMotion(rng, 3000, false));
+    ASSERT_EQ(t.frames, 3000u);
+    EXPECT_GT(t.kept, t.frames * 10) << "entries kept per frame";
+    EXPECT_LT(t.frontierTests * 2, t.simdVisits) << "the kept cut must save most tests";
+    std::printf("translation: %.1f tests/frame (simd-aabb visits %.1f), %.1f entries kept\n",
+                double(t.frontierTests) / t.frames, double(t.simdVisits) / t.frames, double(t.kept) / t.frames);
+}
+
+TEST(FrontierCuller, PureRotationKeepsTheCutAndStaysExact) {
+    Rng rng(37);
+    const CullHierarchy h = randomTree(rng, 2000);
+    const Totals t = compareAlong(h, pureMotion(rng, 3000, true));
+    ASSERT_EQ(t.frames, 3000u);
+    EXPECT_GT(t.kept, t.frames * 10);
+    EXPECT_LT(t.frontierTests * 2, t.simdVisits);
+    std::printf("rotation: %.1f tests/frame (simd-aabb visits %.1f), %.1f entries kept\n",
+                double(t.frontierTests) / t.frames, double(t.simdVisits) / t.frames, double(t.kept) / t.frames);
+}
+
+TEST(FrontierCuller, MixedMotionStaysASubsetOfSimdAabb) {
+    Rng rng(41);
+    const CullHierarchy h = randomTree(rng, 600);
+    const std::vector<PathStep> path = mixedPath(rng, 5000);
+    for (FrontierPolicy policy : {FrontierPolicy::AlwaysKeepCut, FrontierPolicy::Adaptive}) {
+        const Totals t = compareAlong(h, path, policy);
+        EXPECT_EQ(t.frames, 5000u);
+        EXPECT_GT(t.kept, 0u);
+    }
+}
+
+// A rebind (another scene) or invalidate() (objects moved) drops the cut: the next frames match
+// a new culler's exactly.
+TEST(FrontierCuller, RebindAndInvalidateDropTheCut) {
+    Rng rng(43);
+    const CullHierarchy first = randomTree(rng, 500), second = randomTree(rng, 500);
+    const std::vector<PathStep> path = pureMotion(rng, 200, false);
+    auto reused = makeFrontierAabbCuller(FrontierPolicy::AlwaysKeepCut);
+    reused->bind(first);
+    VisibleSet a, b;
+    for (const PathStep& s : path) reused->cull(mustMakeFrustum(s.pose, s.projection, first.coordinateBound), a, nullptr);
+    for (int round = 0; round < 2; ++round) {
+        if (round == 0) reused->bind(second);
+        else reused->invalidate();
+        auto fresh = makeFrontierAabbCuller(FrontierPolicy::AlwaysKeepCut);
+        fresh->bind(second);
+        for (const PathStep& s : path) {
+            const Frustum f = mustMakeFrustum(s.pose, s.projection, second.coordinateBound);
+            reused->cull(f, a, nullptr);
+            fresh->cull(f, b, nullptr);
+            ASSERT_EQ(a, b) << (round == 0 ? "after bind" : "after invalidate");
+        }
+    }
+}
+
+}  // namespace
+}  // namespace vfc::test
