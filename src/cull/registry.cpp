@@ -46,6 +46,13 @@ const std::vector<CullerInfo>& cullerRegistry() {
          VfcCuller<SphereKind>::kAllowedOptions, makeVfcSphereCuller},
         {"simd-aabb", "beyond the paper: centre/extent AABB test, all six planes at once in SIMD lanes", V::Aabb,
          kOther, 0, [](uint32_t) { return makeSimdAabbCuller(); }},
+        {"simple-sphere", "section 2.4 Simple: view-space spheres, symmetric frustum shortcuts", V::Sphere, kOther, 0,
+         [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Symmetric); }},
+        {"simple-sphere-octant", "section 2.4 Simple + Octant: three outer planes of the centre's octant", V::Sphere,
+         kOther, 0, [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Octant); }},
+        {"simple-sphere-nonsym", "section 2.4 Simple + Non-symmetric: any frustum", V::Sphere, kOther, 0,
+         [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::NonSymmetric); }},
+        // Appended, so that the viewer's keys 1-9 keep their cullers.
         {"wide4-aabb", "beyond the paper: 4-wide tree, a node's children tested per plane in SIMD lanes, masking",
          V::Aabb, kOther, 0, [](uint32_t) { return makeWideAabbCuller(4); }},
         {"wide8-aabb", "beyond the paper: 8-wide tree (AVX2 when the CPU has it), children per plane in lanes, masking",
@@ -54,12 +61,6 @@ const std::vector<CullerInfo>& cullerRegistry() {
          kOther, 0, [](uint32_t) { return makeFlatAabbCuller(); }},
         {"frontier-aabb", "beyond the paper: last frame's cut kept and updated from the motion; walks when that costs more",
          V::Aabb, kOther, 0, [](uint32_t) { return makeFrontierAabbCuller(FrontierPolicy::Adaptive); }},
-        {"simple-sphere", "section 2.4 Simple: view-space spheres, symmetric frustum shortcuts", V::Sphere, kOther, 0,
-         [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Symmetric); }},
-        {"simple-sphere-octant", "section 2.4 Simple + Octant: three outer planes of the centre's octant", V::Sphere,
-         kOther, 0, [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::Octant); }},
-        {"simple-sphere-nonsym", "section 2.4 Simple + Non-symmetric: any frustum", V::Sphere, kOther, 0,
-         [](uint32_t) { return makeSimpleSphereCuller(SimpleSphereVariant::NonSymmetric); }},
     };
     return registry;
 }
