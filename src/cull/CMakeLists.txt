@@ -1,12 +1,15 @@
 # Culler interface, registry, the paper's culler, the baselines and statistics. No GL.
+find_package(Threads REQUIRED)  # simd-aabb-mt's worker threads
 vfc_core_library(cull
     SOURCES
         clip_aabb_culler.cpp
         culler.cpp
         flat_aabb_culler.cpp
         flat_boxes.cpp
+        fork_join_pool.cpp
         frontier_aabb_culler.cpp
         none_culler.cpp
+        parallel_simd_culler.cpp
         registry.cpp
         simd_aabb_culler.cpp
         simd_level.cpp
@@ -22,4 +25,4 @@ vfc_core_library(cull
         wide_kernels_sse2.cpp
         wide_tree.cpp
     PUBLIC_HEADERS cull_stats.h culler.h registry.h simd_level.h vfc_options.h
-    DEPENDS vfc_scene vfc_math)
+    DEPENDS vfc_scene vfc_math Threads::Threads)

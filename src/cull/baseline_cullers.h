@@ -33,6 +33,9 @@ std::unique_ptr<Culler> makeFlatAabbCuller();
 // AlwaysKeepCut: keeps the cut whenever the motion allows (for tests and measurements).
 enum class FrontierPolicy { Adaptive, AlwaysKeepCut };
 std::unique_ptr<Culler> makeFrontierAabbCuller(FrontierPolicy policy);
+// Beyond the paper: simd-aabb's traversal with subtrees walked in parallel (one thread below
+// a size found by measurement).
+std::unique_ptr<Culler> makeParallelSimdAabbCuller();
 // Everything visible.
 std::unique_ptr<Culler> makeNoneCuller();
 

@@ -4,9 +4,14 @@
 // plane when s + dOut > r, inside it when s + dIn + r <= 0.
 
 #include "cull/bv_kinds.h"
+#include "vfc/math/exact_classify.h"
 
 #include <cmath>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace vfc {
 
@@ -52,5 +57,53 @@ inline PlaneLanes planeLanes(const Frustum& f) {
     }
     return l;
 }
+
+// simd-aabb's node test: the planes loaded into registers once per view, then per box all six
+// planes in two SSE lanes of four, no branch per plane (scalar where SSE2 is missing).
+class CenterExtentTest {
+public:
+    explicit CenterExtentTest(const PlaneLanes& l) : l_(l) {
+#if defined(__SSE2__)
+        for (int g = 0; g < 2; ++g) {
+            nx_[g] = _mm_load_ps(l.nx + 4 * g), ny_[g] = _mm_load_ps(l.ny + 4 * g), nz_[g] = _mm_load_ps(l.nz + 4 * g);
+            ax_[g] = _mm_load_ps(l.ax + 4 * g), ay_[g] = _mm_load_ps(l.ay + 4 * g), az_[g] = _mm_load_ps(l.az + 4 * g);
+            dOut_[g] = _mm_load_ps(l.dOut + 4 * g), dIn_[g] = _mm_load_ps(l.dIn + 4 * g);
+        }
+#endif
+    }
+
+    [[nodiscard]] Classification classify(const CenterExtent& b) const {
+#if defined(__SSE2__)
+        const __m128 c = _mm_load_ps(b.c), e = _mm_load_ps(b.e);
+        const __m128 cx = _mm_shuffle_ps(c, c, 0x00), cy = _mm_shuffle_ps(c, c, 0x55), cz = _mm_shuffle_ps(c, c, 0xaa);
+        const __m128 ex = _mm_shuffle_ps(e, e, 0x00), ey = _mm_shuffle_ps(e, e, 0x55), ez = _mm_shuffle_ps(e, e, 0xaa);
+        int outside = 0, inside = 0;
+        for (int g = 0; g < 2; ++g) {
+            const __m128 s = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx_[g], cx), _mm_mul_ps(ny_[g], cy)), _mm_mul_ps(nz_[g], cz));
+            const __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ax_[g], ex), _mm_mul_ps(ay_[g], ey)), _mm_mul_ps(az_[g], ez));
+            // OUTSIDE a plane: s + dOut > r. Inside it: s + dIn + r <= 0 (false for NaN).
+            outside |= _mm_movemask_ps(_mm_cmpgt_ps(_mm_add_ps(s, dOut_[g]), r)) << (4 * g);
+            inside |= _mm_movemask_ps(_mm_cmple_ps(_mm_add_ps(_mm_add_ps(s, dIn_[g]), r), _mm_setzero_ps())) << (4 * g);
+        }
+        if (outside) return Classification::Outside;
+        return inside == 0xff ? Classification::Inside : Classification::Intersecting;
+#else
+        bool straddles = false;
+        for (int p = 0; p < kPlaneCount; ++p) {
+            const float s = l_.nx[p] * b.c[0] + l_.ny[p] * b.c[1] + l_.nz[p] * b.c[2];
+            const float r = l_.ax[p] * b.e[0] + l_.ay[p] * b.e[1] + l_.az[p] * b.e[2];
+            if (s + l_.dOut[p] > r) return Classification::Outside;
+            if (!(s + l_.dIn[p] + r <= 0.0f)) straddles = true;
+        }
+        return straddles ? Classification::Intersecting : Classification::Inside;
+#endif
+    }
+
+private:
+    const PlaneLanes& l_;
+#if defined(__SSE2__)
+    __m128 nx_[2], ny_[2], nz_[2], ax_[2], ay_[2], az_[2], dOut_[2], dIn_[2];
+#endif
+};
 
 }  // namespace vfc

@@ -96,8 +96,6 @@ struct NodeTest {
     float lo[8], hi[8];
 };
 
-// kValues: also store lo and hi (a walk needs the verdict only).
-template <bool kValues>
 inline void testNode(const PlaneLanes& l, const CenterExtent& b, NodeTest& t) {
 #if defined(__SSE2__)
     const __m128 c = _mm_load_ps(b.c), e = _mm_load_ps(b.e);
@@ -113,11 +111,9 @@ inline void testNode(const PlaneLanes& l, const CenterExtent& b, NodeTest& t) {
         // The verdict exactly as simd-aabb computes it.
         outside |= _mm_movemask_ps(_mm_cmpgt_ps(_mm_add_ps(s, _mm_load_ps(l.dOut + o)), r)) << o;
         inside |= _mm_movemask_ps(_mm_cmple_ps(_mm_add_ps(_mm_add_ps(s, _mm_load_ps(l.dIn + o)), r), _mm_setzero_ps())) << o;
-        if constexpr (kValues) {
-            const __m128 sd = _mm_add_ps(s, _mm_load_ps(l.d + o));
-            _mm_storeu_ps(t.lo + o, _mm_sub_ps(sd, r));
-            _mm_storeu_ps(t.hi + o, _mm_add_ps(sd, r));
-        }
+        const __m128 sd = _mm_add_ps(s, _mm_load_ps(l.d + o));
+        _mm_storeu_ps(t.lo + o, _mm_sub_ps(sd, r));
+        _mm_storeu_ps(t.hi + o, _mm_add_ps(sd, r));
     }
     t.outsidePlane = outside ? std::countr_zero(static_cast<unsigned>(outside)) : -1;
     t.verdict = outside ? Classification::Outside : inside == 0xff ? Classification::Inside : Classification::Intersecting;
@@ -244,8 +240,13 @@ private:
 
     template <bool kCount>
     void walk(VisibleSet& out) {
-        NodeTest t;
-        auto test = [&](uint32_t i, uint8_t, uint8_t&) { return this->test<kCount, false>(i, t); };
+        const CenterExtentTest boxTest(*lanes_);
+        auto test = [&](uint32_t i, uint8_t, uint8_t&) {
+            ++tests_;
+            const Classification c = boxTest.classify(boxes_.box[i]);
+            if constexpr (kCount) countTest(i, c);
+            return c;
+        };
         traverseHierarchy<false, false>(topology_, test, out, nullptr);
     }
 
@@ -382,17 +383,18 @@ private:
         return roundedUp((glm::length(c - eye) + glm::length(glm::dvec3(b.e[0], b.e[1], b.e[2]))) * (1.0 + 1e-6));
     }
 
-    template <bool kCount, bool kValues = true>
+    template <bool kCount>
     Classification test(uint32_t i, NodeTest& t) {
-        testNode<kValues>(*lanes_, boxes_.box[i], t);
+        testNode(*lanes_, boxes_.box[i], t);
         ++tests_;
-        if constexpr (kCount) {
-            ++counts_.tested;
-            counts_.outside += t.verdict == Classification::Outside;
-            counts_.inside += t.verdict == Classification::Inside;
-            record(i, t.verdict);
-        }
+        if constexpr (kCount) countTest(i, t.verdict);
         return t.verdict;
+    }
+    void countTest(uint32_t i, Classification c) {
+        ++counts_.tested;
+        counts_.outside += c == Classification::Outside;
+        counts_.inside += c == Classification::Inside;
+        record(i, c);
     }
 
     // Tests `n` and, while it intersects, its subtree, appending the new cut entries.

@@ -61,6 +61,8 @@ const std::vector<CullerInfo>& cullerRegistry() {
          kOther, 0, [](uint32_t) { return makeFlatAabbCuller(); }},
         {"frontier-aabb", "beyond the paper: last frame's cut kept and updated from the motion; walks when that costs more",
          V::Aabb, kOther, 0, [](uint32_t) { return makeFrontierAabbCuller(FrontierPolicy::Adaptive); }},
+        {"simd-aabb-mt", "beyond the paper: simd-aabb with subtrees walked on all cores, merged in leaf order",
+         V::Aabb, kOther, 0, [](uint32_t) { return makeParallelSimdAabbCuller(); }},
     };
     return registry;
 }

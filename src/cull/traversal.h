@@ -32,25 +32,28 @@ struct HotTopology {
     void build(const CullHierarchy& h);
 };
 
-// `test(node, parentMask, childMask)` classifies node `node`; `childMask` starts as the parent's
-// mask and the test adds the planes the node is inside. kMasking enables the mask stack.
-template <bool kMasking, bool kCount, class Test>
-inline void traverseHierarchy(HotTopology& topo, Test&& test, VisibleSet& out, CullStats* stats) {
-    out.clear();
-    const uint32_t n = static_cast<uint32_t>(topo.nodes.size());
-    const NodeTopology* nodes = topo.nodes.data();
-    uint8_t* masks = topo.maskStack.data();
-    if constexpr (kMasking) masks[0] = 0;
+// What one traversal counted, added to CullStats by the caller.
+struct TraversalCounts {
     uint64_t outside = 0, inside = 0, intersecting = 0;
-    uint8_t* verdicts = nullptr;
-    if constexpr (kCount) {
-        if (topo.verdicts) {
-            topo.verdicts->assign(n, kNotVisited);
-            verdicts = topo.verdicts->data();
-        }
+    void addTo(CullStats& stats) const {
+        stats.outside += outside;
+        stats.inside += inside;
+        stats.intersecting += intersecting;
+        stats.nodesVisited += outside + inside + intersecting;
     }
-    uint32_t i = 0;
-    while (i < n) {
+};
+
+// Traverses the nodes [begin, end), a run of whole subtrees in depth-first order, appending to
+// `out` (not cleared). `test(node, parentMask, childMask)` classifies node `node`; `childMask`
+// starts as the parent's mask and the test adds the planes the node is inside. kMasking uses
+// `masks` (one entry per depth; masks[depth of begin] is the run's parent mask). `verdicts`, when
+// set, receives each visited node's Classification (counting runs only).
+template <bool kMasking, bool kCount, class Test>
+inline void traverseRange(const NodeTopology* nodes, const uint32_t* leafEnd, uint8_t* masks, uint32_t begin,
+                          uint32_t end, Test&& test, VisibleSet& out, uint8_t* verdicts, TraversalCounts& counts) {
+    uint64_t outside = 0, inside = 0, intersecting = 0;
+    uint32_t i = begin;
+    while (i < end) {
         const NodeTopology t = nodes[i];
         const uint8_t mask = kMasking ? masks[t.depth] : 0;
         uint8_t childMask = mask;
@@ -63,7 +66,7 @@ inline void traverseHierarchy(HotTopology& topo, Test&& test, VisibleSet& out, C
             i = t.subtreeEnd;
         } else if (r == Classification::Inside) {
             if constexpr (kCount) ++inside;
-            out.addRange(t.leafBegin, topo.leafEnd[i]);
+            out.addRange(t.leafBegin, leafEnd[i]);
             i = t.subtreeEnd;
         } else {
             if constexpr (kCount) ++intersecting;
@@ -76,11 +79,30 @@ inline void traverseHierarchy(HotTopology& topo, Test&& test, VisibleSet& out, C
         }
     }
     if constexpr (kCount) {
-        stats->outside += outside;
-        stats->inside += inside;
-        stats->intersecting += intersecting;
-        stats->nodesVisited += outside + inside + intersecting;
+        counts.outside += outside;
+        counts.inside += inside;
+        counts.intersecting += intersecting;
     }
+}
+
+// The whole hierarchy: clears `out`, and with kCount adds the counters to *stats and records the
+// verdicts when topo.verdicts is set (kNotVisited elsewhere).
+template <bool kMasking, bool kCount, class Test>
+inline void traverseHierarchy(HotTopology& topo, Test&& test, VisibleSet& out, CullStats* stats) {
+    out.clear();
+    const uint32_t n = static_cast<uint32_t>(topo.nodes.size());
+    uint8_t* masks = topo.maskStack.data();
+    if constexpr (kMasking) masks[0] = 0;
+    uint8_t* verdicts = nullptr;
+    if constexpr (kCount) {
+        if (topo.verdicts) {
+            topo.verdicts->assign(n, kNotVisited);
+            verdicts = topo.verdicts->data();
+        }
+    }
+    TraversalCounts counts;
+    traverseRange<kMasking, kCount>(topo.nodes.data(), topo.leafEnd.data(), masks, 0, n, test, out, verdicts, counts);
+    if constexpr (kCount) counts.addTo(*stats);
 }
 
 // Fills visibleLeaves and visibleTriangles from the visible set.

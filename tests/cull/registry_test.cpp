@@ -12,7 +12,7 @@ namespace {
 
 TEST(Registry, EveryConfigurationIsCreatableAndNamesItself) {
     const auto specs = allCullerConfigs();
-    EXPECT_EQ(specs.size(), 12u + 32u + 16u + 16u);
+    EXPECT_EQ(specs.size(), 13u + 32u + 16u + 16u);
     for (const auto& spec : specs) {
         std::string error;
         auto c = createCuller(spec, error);
@@ -34,6 +34,7 @@ TEST(Registry, EveryEntryKnowsItsVolumeKindAndFamily) {
         {"vfc-sphere", VolumeKind::Sphere, true},    {"simd-aabb", VolumeKind::Aabb, false},
         {"wide4-aabb", VolumeKind::Aabb, false},      {"wide8-aabb", VolumeKind::Aabb, false},
         {"flat-aabb", VolumeKind::Aabb, false},       {"frontier-aabb", VolumeKind::Aabb, false},
+        {"simd-aabb-mt", VolumeKind::Aabb, false},
         {"simple-sphere", VolumeKind::Sphere, false}, {"simple-sphere-octant", VolumeKind::Sphere, false},
         {"simple-sphere-nonsym", VolumeKind::Sphere, false},
     };

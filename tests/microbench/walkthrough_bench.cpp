@@ -65,6 +65,12 @@ const int kRegistered = [] {
                 benchmark::RegisterBenchmark(("Walkthrough/" + std::string(scene) + "/" +
                                               std::string(navigationKindName(kind)) + "/" + spec).c_str(),
                                              cullPath, std::string(scene), kind, std::string(spec));
+    // The million-node city, for the cullers meant for large scenes.
+    for (NavigationKind kind : {NavigationKind::General, NavigationKind::Translation})
+        for (const char* spec : {"simd-aabb", "simd-aabb-mt", "wide8-aabb", "flat-aabb", "frontier-aabb"})
+            benchmark::RegisterBenchmark(
+                ("Walkthrough/city/" + std::string(navigationKindName(kind)) + "/" + spec).c_str(), cullPath,
+                std::string("city"), kind, std::string(spec));
     return 0;
 }();
 

@@ -33,6 +33,7 @@ const std::vector<BenchRow>& benchRows() {
         {G::Aabb, "8-wide tree, a node's children in SIMD lanes, masking", "wide8-aabb", false},
         {G::Aabb, "Flat batch: every leaf in SIMD lanes, no hierarchy", "flat-aabb", false},
         {G::Aabb, "Temporal frontier: last frame's cut updated from the motion", "frontier-aabb", false},
+        {G::Aabb, "SIMD centre/extent test, subtrees on all cores", "simd-aabb-mt", false},
         // Tables 4-6 (spheres, against Cosmo3D's exact sphere culler).
         {G::Sphere, "only Basic intersection test", "vfc-sphere", true},
         {G::Sphere, "Plane-coherency test", "vfc-sphere:pc", true},

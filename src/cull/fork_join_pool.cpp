@@ -1,0 +1,96 @@
+#include "cull/fork_join_pool.h"
+
+#include <algorithm>
+
+namespace vfc {
+
+ForkJoinPool& ForkJoinPool::shared() {
+    static ForkJoinPool pool(std::max(1u, std::thread::hardware_concurrency()) - 1);
+    return pool;
+}
+
+ForkJoinPool::ForkJoinPool(unsigned workers) {
+    for (unsigned w = 0; w < workers; ++w) workers_.emplace_back([this] { workerLoop(); });
+}
+
+ForkJoinPool::~ForkJoinPool() {
+    {
+        std::lock_guard lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : workers_) t.join();
+}
+
+void ForkJoinPool::work(const Loop& loop) {
+    // An index is taken only while the ticket still belongs to this loop: a worker that wakes
+    // after its loop ended (and the next began) takes nothing with the old loop's function.
+    // Completed indices are counted once at the end: an atomic shared between cores costs about
+    // a hundred nanoseconds a touch.
+    uint32_t completed = 0;
+    uint64_t ticket = ticket_.load(std::memory_order_acquire);
+    for (;;) {
+        if ((ticket >> 32) != loop.generation || static_cast<uint32_t>(ticket) >= loop.count) break;
+        if (!ticket_.compare_exchange_weak(ticket, ticket + 1, std::memory_order_acq_rel)) continue;
+        loop.function(loop.context, static_cast<uint32_t>(ticket));
+        ++completed;
+        ticket = ticket_.load(std::memory_order_acquire);
+    }
+    if (completed && done_.fetch_add(completed, std::memory_order_acq_rel) + completed == loop.count) {
+        std::lock_guard lock(mutex_);
+        finished_.notify_all();
+    }
+}
+
+namespace {
+
+// How long a thread spins before it sleeps, in reads of an atomic (some 100 us): a sleeping
+// thread takes tens of microseconds to wake on a loaded machine, more than a whole cull of a
+// large scene, and cullers fork once a frame. Counted, not timed: reading the clock can be a
+// system call in a virtual machine. No pause instruction: a hypervisor takes a loop of them for
+// a spinning lock and deschedules the virtual CPU (measured: the fork cost 20 us a frame).
+constexpr int kSpinReads = 1 << 17;
+
+}  // namespace
+
+void ForkJoinPool::workerLoop() {
+    uint32_t seen = 0;
+    for (;;) {
+        // Spin a while for the next loop (its ticket carries its generation), then sleep.
+        for (int i = 0; i < kSpinReads && (ticket_.load(std::memory_order_relaxed) >> 32) == seen; ++i) {
+        }
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || loop_.generation != seen; });
+        if (stop_) return;
+        const Loop loop = loop_;
+        seen = loop.generation;
+        lock.unlock();
+        work(loop);
+    }
+}
+
+void ForkJoinPool::run(uint32_t count, Function function, void* context) {
+    if (count == 0) return;
+    std::lock_guard serial(runMutex_);
+    if (workers_.empty() || count == 1) {
+        for (uint32_t i = 0; i < count; ++i) function(context, i);
+        return;
+    }
+    Loop loop;
+    {
+        std::lock_guard lock(mutex_);
+        loop = Loop{function, context, count, loop_.generation + 1 == 0 ? 1u : loop_.generation + 1};
+        loop_ = loop;
+        done_.store(0, std::memory_order_relaxed);
+        ticket_.store(uint64_t{loop.generation} << 32, std::memory_order_release);
+    }
+    wake_.notify_all();
+    work(loop);
+    // The last indices may still run on workers: spin for them a while, then sleep.
+    for (int i = 0; i < kSpinReads && done_.load(std::memory_order_acquire) != count; ++i) {
+    }
+    std::unique_lock lock(mutex_);
+    finished_.wait(lock, [&] { return done_.load(std::memory_order_acquire) == count; });
+}
+
+}  // namespace vfc

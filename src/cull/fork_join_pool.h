@@ -1,0 +1,61 @@
+#pragma once
+// A process-wide pool of worker threads for fork-join loops: forEach(count, task) runs task(i)
+// for every i in [0, count) on the workers and the calling thread, taking indices one at a time
+// (so uneven tasks balance), and returns when all are done. The standard library's threads, a
+// mutex and condition variables, and a short spin before sleeping: a fork costs about 2 us, so
+// callers fork only work of tens of microseconds or more (docs/culling.md "Threads").
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace vfc {
+
+class ForkJoinPool {
+public:
+    // hardware_concurrency() - 1 workers (none on a single core).
+    static ForkJoinPool& shared();
+
+    explicit ForkJoinPool(unsigned workers);
+    ~ForkJoinPool();
+    ForkJoinPool(const ForkJoinPool&) = delete;
+    ForkJoinPool& operator=(const ForkJoinPool&) = delete;
+
+    // Threads a loop runs on, the caller included.
+    [[nodiscard]] unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
+
+    // One loop at a time: a second caller waits for the first.
+    template <class Task>
+    void forEach(uint32_t count, Task& task) {
+        run(count, [](void* context, uint32_t i) { (*static_cast<Task*>(context))(i); }, &task);
+    }
+
+private:
+    using Function = void (*)(void* context, uint32_t index);
+    struct Loop {
+        Function function = nullptr;
+        void* context = nullptr;
+        uint32_t count = 0;
+        uint32_t generation = 0;  // 0: none yet
+    };
+    void run(uint32_t count, Function function, void* context);
+    void work(const Loop& loop);  // takes the loop's indices until none is left
+    void workerLoop();
+
+    std::vector<std::thread> workers_;
+    std::mutex runMutex_;  // serializes callers
+    std::mutex mutex_;
+    std::condition_variable wake_, finished_;
+    bool stop_ = false;
+    Loop loop_;  // the current loop (under mutex_)
+    // The loop's generation (high 32 bits) and its next index (low 32 bits).
+    // Each on a cache line of its own: the workers' spinning reads of the ticket must not slow
+    // the counting of done indices.
+    alignas(64) std::atomic<uint64_t> ticket_{0};
+    alignas(64) std::atomic<uint32_t> done_{0};
+};
+
+}  // namespace vfc

@@ -1,0 +1,74 @@
+// simd-aabb-mt: on a hierarchy large enough to be cut into pieces, every frame's visible set,
+// counters and verdicts equal simd-aabb's (the same test on the same nodes, only walked on
+// several threads and merged); and the fork-join pool it runs on.
+#include "cull/fork_join_pool.h"
+#include "cull_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+namespace vfc::test {
+namespace {
+
+TEST(ParallelCuller, EqualsSimdAabbFrameByFrameOnALargeHierarchy) {
+    Rng rng(47);
+    const CullHierarchy h = randomTree(rng, 48000);
+    ASSERT_GT(h.nodeCount(), 40000u) << "too small to be cut into pieces: the test would prove little";
+    auto parallel = mustCreate("simd-aabb-mt");
+    auto single = mustCreate("simd-aabb");
+    parallel->bind(h);
+    single->bind(h);
+    std::vector<uint8_t> va, vb;
+    VisibleSet a, b, fast;
+    uint64_t culled = 0, inside = 0;
+    for (const PathStep& s : mixedPath(rng, 200)) {
+        const Frustum f = mustMakeFrustum(s.pose, s.projection, h.coordinateBound);
+        CullStats sa, sb;
+        parallel->recordVerdicts(&va);
+        single->recordVerdicts(&vb);
+        parallel->cull(f, a, &sa);
+        single->cull(f, b, &sb);
+        parallel->recordVerdicts(nullptr);
+        parallel->cull(f, fast, nullptr);
+        ASSERT_EQ(a, b);
+        ASSERT_EQ(fast, b) << "the non-counting run";
+        ASSERT_EQ(va, vb);
+        for (const CullCounterColumn& c : kCullCounterColumns) ASSERT_EQ(sa.*c.field, sb.*c.field) << c.name;
+        culled += sb.outside;
+        inside += sb.inside;
+    }
+    EXPECT_GT(culled, 0u);
+    EXPECT_GT(inside, 0u);
+}
+
+TEST(ForkJoinPool, RunsEveryIndexOnceLoopAfterLoop) {
+    ForkJoinPool pool(3);
+    EXPECT_EQ(pool.threads(), 4u);
+    for (uint32_t count : {0u, 1u, 2u, 7u, 64u, 1000u}) {
+        for (int round = 0; round < 50; ++round) {
+            std::vector<std::atomic<int>> hits(count);
+            auto task = [&](uint32_t i) { hits[i].fetch_add(1); };
+            pool.forEach(count, task);
+            for (uint32_t i = 0; i < count; ++i) ASSERT_EQ(hits[i].load(), 1) << "count " << count << " index " << i;
+        }
+    }
+}
+
+TEST(ForkJoinPool, CallersFromSeveralThreadsTakeTurns) {
+    ForkJoinPool pool(2);
+    std::atomic<uint64_t> sum{0};
+    auto caller = [&] {
+        for (int round = 0; round < 200; ++round) {
+            auto task = [&](uint32_t i) { sum.fetch_add(i + 1); };
+            pool.forEach(10, task);
+        }
+    };
+    std::thread a(caller), b(caller);
+    a.join();
+    b.join();
+    EXPECT_EQ(sum.load(), 2u * 200u * 55u);
+}
+
+}  // namespace
+}  // namespace vfc::test
