@@ -67,12 +67,24 @@ public:
         for (int g = 0; g < 2; ++g) {
             nx_[g] = _mm_load_ps(l.nx + 4 * g), ny_[g] = _mm_load_ps(l.ny + 4 * g), nz_[g] = _mm_load_ps(l.nz + 4 * g);
             ax_[g] = _mm_load_ps(l.ax + 4 * g), ay_[g] = _mm_load_ps(l.ay + 4 * g), az_[g] = _mm_load_ps(l.az + 4 * g);
-            dOut_[g] = _mm_load_ps(l.dOut + 4 * g), dIn_[g] = _mm_load_ps(l.dIn + 4 * g);
+            dOut_[g] = _mm_load_ps(l.dOut + 4 * g), dIn_[g] = _mm_load_ps(l.dIn + 4 * g), d_[g] = _mm_load_ps(l.d + 4 * g);
         }
 #endif
     }
 
     [[nodiscard]] Classification classify(const CenterExtent& b) const {
+        int outsideMask;
+        return run<false>(b, outsideMask, nullptr, nullptr);
+    }
+    // The same verdict, with the planes the box is OUTSIDE of (bit p) and, per plane (8 lanes,
+    // 6 and 7 padding), lo = s + d - r and hi = s + d + r: the box's least and greatest distance.
+    Classification classify(const CenterExtent& b, int& outsideMask, float* lo, float* hi) const {
+        return run<true>(b, outsideMask, lo, hi);
+    }
+
+private:
+    template <bool kDistances>
+    Classification run(const CenterExtent& b, int& outsideMask, float* lo, float* hi) const {
 #if defined(__SSE2__)
         const __m128 c = _mm_load_ps(b.c), e = _mm_load_ps(b.e);
         const __m128 cx = _mm_shuffle_ps(c, c, 0x00), cy = _mm_shuffle_ps(c, c, 0x55), cz = _mm_shuffle_ps(c, c, 0xaa);
@@ -84,25 +96,37 @@ public:
             // OUTSIDE a plane: s + dOut > r. Inside it: s + dIn + r <= 0 (false for NaN).
             outside |= _mm_movemask_ps(_mm_cmpgt_ps(_mm_add_ps(s, dOut_[g]), r)) << (4 * g);
             inside |= _mm_movemask_ps(_mm_cmple_ps(_mm_add_ps(_mm_add_ps(s, dIn_[g]), r), _mm_setzero_ps())) << (4 * g);
+            if constexpr (kDistances) {
+                const __m128 sd = _mm_add_ps(s, d_[g]);
+                _mm_storeu_ps(lo + 4 * g, _mm_sub_ps(sd, r));
+                _mm_storeu_ps(hi + 4 * g, _mm_add_ps(sd, r));
+            }
         }
+        outsideMask = outside;
         if (outside) return Classification::Outside;
         return inside == 0xff ? Classification::Inside : Classification::Intersecting;
 #else
         bool straddles = false;
+        int outside = 0;
         for (int p = 0; p < kPlaneCount; ++p) {
             const float s = l_.nx[p] * b.c[0] + l_.ny[p] * b.c[1] + l_.nz[p] * b.c[2];
             const float r = l_.ax[p] * b.e[0] + l_.ay[p] * b.e[1] + l_.az[p] * b.e[2];
-            if (s + l_.dOut[p] > r) return Classification::Outside;
+            if constexpr (kDistances) lo[p] = s + l_.d[p] - r, hi[p] = s + l_.d[p] + r;
+            if (s + l_.dOut[p] > r) {
+                outside |= 1 << p;
+                if constexpr (!kDistances) break;
+            }
             if (!(s + l_.dIn[p] + r <= 0.0f)) straddles = true;
         }
+        outsideMask = outside;
+        if (outside) return Classification::Outside;
         return straddles ? Classification::Intersecting : Classification::Inside;
 #endif
     }
 
-private:
     const PlaneLanes& l_;
 #if defined(__SSE2__)
-    __m128 nx_[2], ny_[2], nz_[2], ax_[2], ay_[2], az_[2], dOut_[2], dIn_[2];
+    __m128 nx_[2], ny_[2], nz_[2], ax_[2], ay_[2], az_[2], dOut_[2], dIn_[2], d_[2];
 #endif
 };
 

@@ -21,10 +21,6 @@
 #include <limits>
 #include <utility>
 
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
-
 namespace vfc {
 namespace {
 
@@ -88,51 +84,13 @@ struct RangeEmitter {
     }
 };
 
-// One node's test: simd-aabb's verdict, and per plane lo = s + d - r and hi = s + d + r for the
-// cached distances and margins.
+// One node's test (CenterExtentTest): simd-aabb's verdict, and per plane lo = s + d - r and
+// hi = s + d + r for the cached distances and margins.
 struct NodeTest {
     Classification verdict;
     int outsidePlane;  // the first plane the node is OUTSIDE of
     float lo[8], hi[8];
 };
-
-inline void testNode(const PlaneLanes& l, const CenterExtent& b, NodeTest& t) {
-#if defined(__SSE2__)
-    const __m128 c = _mm_load_ps(b.c), e = _mm_load_ps(b.e);
-    const __m128 cx = _mm_shuffle_ps(c, c, 0x00), cy = _mm_shuffle_ps(c, c, 0x55), cz = _mm_shuffle_ps(c, c, 0xaa);
-    const __m128 ex = _mm_shuffle_ps(e, e, 0x00), ey = _mm_shuffle_ps(e, e, 0x55), ez = _mm_shuffle_ps(e, e, 0xaa);
-    int outside = 0, inside = 0;
-    for (int g = 0; g < 2; ++g) {
-        const int o = 4 * g;
-        const __m128 s = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_load_ps(l.nx + o), cx), _mm_mul_ps(_mm_load_ps(l.ny + o), cy)),
-                                    _mm_mul_ps(_mm_load_ps(l.nz + o), cz));
-        const __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_load_ps(l.ax + o), ex), _mm_mul_ps(_mm_load_ps(l.ay + o), ey)),
-                                    _mm_mul_ps(_mm_load_ps(l.az + o), ez));
-        // The verdict exactly as simd-aabb computes it.
-        outside |= _mm_movemask_ps(_mm_cmpgt_ps(_mm_add_ps(s, _mm_load_ps(l.dOut + o)), r)) << o;
-        inside |= _mm_movemask_ps(_mm_cmple_ps(_mm_add_ps(_mm_add_ps(s, _mm_load_ps(l.dIn + o)), r), _mm_setzero_ps())) << o;
-        const __m128 sd = _mm_add_ps(s, _mm_load_ps(l.d + o));
-        _mm_storeu_ps(t.lo + o, _mm_sub_ps(sd, r));
-        _mm_storeu_ps(t.hi + o, _mm_add_ps(sd, r));
-    }
-    t.outsidePlane = outside ? std::countr_zero(static_cast<unsigned>(outside)) : -1;
-    t.verdict = outside ? Classification::Outside : inside == 0xff ? Classification::Inside : Classification::Intersecting;
-#else
-    bool straddles = false;
-    t.outsidePlane = -1;
-    for (int p = 0; p < 8; ++p) {
-        const float s = l.nx[p] * b.c[0] + l.ny[p] * b.c[1] + l.nz[p] * b.c[2];
-        const float r = l.ax[p] * b.e[0] + l.ay[p] * b.e[1] + l.az[p] * b.e[2];
-        t.lo[p] = s + l.d[p] - r;
-        t.hi[p] = s + l.d[p] + r;
-        if (t.outsidePlane < 0 && s + l.dOut[p] > r) t.outsidePlane = p;
-        if (!(s + l.dIn[p] + r <= 0.0f)) straddles = true;
-    }
-    t.verdict = t.outsidePlane >= 0 ? Classification::Outside
-                : straddles         ? Classification::Intersecting
-                                    : Classification::Inside;
-#endif
-}
 
 // `x` in float, rounded toward minus (plus) infinity. The neighbouring float is found on the
 // bits (std::nextafter is a library call, and this runs per entry and per frame).
@@ -197,7 +155,8 @@ private:
             fr.motion = motion_.update(f);
             cut_.clear();
         }
-        lanes_ = &fr.lanes;
+        const CenterExtentTest boxTest(fr.lanes);
+        boxTest_ = &boxTest;
         if (stats) {
             if (verdicts_) verdicts_->assign(hierarchy_->nodeCount(), kNotVisited);
             run<true>(fr, out, stats);
@@ -240,10 +199,9 @@ private:
 
     template <bool kCount>
     void walk(VisibleSet& out) {
-        const CenterExtentTest boxTest(*lanes_);
         auto test = [&](uint32_t i, uint8_t, uint8_t&) {
             ++tests_;
-            const Classification c = boxTest.classify(boxes_.box[i]);
+            const Classification c = boxTest_->classify(boxes_.box[i]);
             if constexpr (kCount) countTest(i, c);
             return c;
         };
@@ -385,7 +343,9 @@ private:
 
     template <bool kCount>
     Classification test(uint32_t i, NodeTest& t) {
-        testNode(*lanes_, boxes_.box[i], t);
+        int outside;
+        t.verdict = boxTest_->classify(boxes_.box[i], outside, t.lo, t.hi);
+        t.outsidePlane = outside ? std::countr_zero(static_cast<unsigned>(outside)) : -1;
         ++tests_;
         if constexpr (kCount) countTest(i, t.verdict);
         return t.verdict;
@@ -478,7 +438,7 @@ private:
     uint32_t frame_ = 0;
     std::vector<LeafRange> ranges_;  // RangeEmitter's buffer
     Counts counts_;
-    const PlaneLanes* lanes_ = nullptr;
+    const CenterExtentTest* boxTest_ = nullptr;  // this frame's, set by cullView
     std::vector<uint8_t>* verdicts_ = nullptr;
 };
 
