@@ -19,6 +19,7 @@
 #include "test_scene.h"
 #include "vfc/cull/registry.h"
 #include "vfc/math/exact_classify.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <gtest/gtest.h>
 
@@ -167,11 +168,45 @@ TEST_F(GpuCull, CubeGridsTexturedOrNotMatchPerLeaf) {
     EXPECT_GT(checkScene(plain, plain.authored, "cube grid"), 0u);
     const Scene textured = texturedCubeGrid();
     EXPECT_GT(checkScene(textured, textured.authored, "textured cube grid"), 0u);
+    // The texture runs pass's branch for a texture change inside one leaf's items.
+    const SceneHierarchy paired = pairedLeaves(textured.authored);
+    ASSERT_FALSE(paired.bvh.validate()) << *paired.bvh.validate();
+    auto texture = [&](uint32_t item) { return textured.materials[textured.drawItems[item].material].texture; };
+    int changesInside = 0;
+    for (uint32_t leaf = 0; leaf < paired.bvh.leafCount(); ++leaf)
+        for (uint32_t k = paired.leafDrawBegin[leaf] + 1; k < paired.leafDrawBegin[leaf + 1]; ++k)
+            changesInside += texture(paired.leafDrawItems[k]) != texture(paired.leafDrawItems[k - 1]);
+    ASSERT_GT(changesInside, 0) << "no leaf changes texture inside: the case is not exercised";
+    EXPECT_GT(checkScene(textured, paired, "textured cube grid, two items a leaf"), 0u);
 }
 
+// The same leaves as `a` under one root, in reverse leaf order: leaf ordinal j of the result is
+// leaf count - 1 - j of `a`, drawing its items.
+SceneHierarchy reversedLeaves(const SceneHierarchy& a) {
+    const CullHierarchy& h = a.bvh;
+    HierarchyBuilder b;
+    const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
+    for (uint32_t j = h.leafCount(); j-- > 0;) {
+        const uint32_t node = h.leafNode[j];
+        b.addLeafVolumes(root, h.aabb[node], h.obb[node], h.sphere[node], h.leafTriangles[j], j);
+    }
+    SceneHierarchy r;
+    r.bvh = b.build();
+    for (uint32_t leaf = 0; leaf < r.bvh.leafCount(); ++leaf) {
+        const uint32_t from = r.bvh.nodePayload[r.bvh.leafNode[leaf]];
+        r.leafDrawBegin.push_back(static_cast<uint32_t>(r.leafDrawItems.size()));
+        for (uint32_t k = a.leafDrawBegin[from]; k < a.leafDrawBegin[from + 1]; ++k) r.leafDrawItems.push_back(a.leafDrawItems[k]);
+    }
+    r.leafDrawBegin.push_back(static_cast<uint32_t>(r.leafDrawItems.size()));
+    return r;
+}
+
+// Two hierarchies whose leaf ordinals name different items: drawing the same ordinals through
+// each, alternately, must draw each one's items (a table kept from the other would not).
 TEST_F(GpuCull, SwitchingHierarchiesKeepsEachOnesTables) {
     Scene scene = makeCubeGridScene(12, 9);
-    scene.rebuilt = scene.authored;  // a second hierarchy: the same leaves at another address
+    scene.rebuilt = reversedLeaves(scene.authored);
+    ASSERT_FALSE(scene.rebuilt.bvh.validate()) << *scene.rebuilt.bvh.validate();
     std::string error;
     RenderTarget target;
     ASSERT_TRUE(target.create(kWidth, kHeight, error)) << error;
@@ -179,12 +214,15 @@ TEST_F(GpuCull, SwitchingHierarchiesKeepsEachOnesTables) {
     ASSERT_TRUE(perLeaf.init(scene, SubmitMode::PerLeaf, error)) << error;
     ASSERT_TRUE(gpu.init(scene, SubmitMode::Gpu, error)) << error;
     const Viewpoint& vp = scene.viewpoints[0];
-    VisibleSet all;
-    all.addRange(0, scene.authored.bvh.leafCount());
-    const Drawn reference = draw(perLeaf, target, scene.authored, all, vp.pose, vp.fovY);
+    VisibleSet firstLeaves;  // the same ordinals, other items in each hierarchy
+    firstLeaves.addRange(0, scene.authored.bvh.leafCount() * 2 / 5);
+    const Drawn authored = draw(perLeaf, target, scene.authored, firstLeaves, vp.pose, vp.fovY);
+    const Drawn rebuilt = draw(perLeaf, target, scene.rebuilt, firstLeaves, vp.pose, vp.fovY);
+    ASSERT_FALSE(authored.image.rgba == rebuilt.image.rgba) << "the hierarchies must draw differently";
     for (const SceneHierarchy* h : {&scene.authored, &scene.rebuilt, &scene.authored, &scene.rebuilt}) {
-        const Drawn d = draw(gpu, target, *h, all, vp.pose, vp.fovY);
-        EXPECT_TRUE(d.image.rgba == reference.image.rgba);
+        const Drawn d = draw(gpu, target, *h, firstLeaves, vp.pose, vp.fovY);
+        EXPECT_TRUE(d.image.rgba == (h == &scene.authored ? authored : rebuilt).image.rgba)
+            << (h == &scene.authored ? "authored" : "rebuilt");
         EXPECT_FALSE(d.survivors.empty());
     }
 }

@@ -1,6 +1,6 @@
 // The batched submission (docs/drawing.md) draws the same pixels and depths as one draw call per
 // draw item, on the built-in scenes, a textured scene whose batches split at texture changes, a
-// visible set spanning several stream-buffer chunks, and with the cut-away clip plane; the depth
+// visible set spanning several stream-buffer chunks, leaves whose items change texture inside them, and with the cut-away clip plane; the depth
 // pass of the occluders matches too. Refusals are tested GL-free (tests/draw).
 #include <gtest/gtest.h>
 
@@ -57,6 +57,13 @@ TEST_F(IndirectSubmit, TexturedBatchesSplitAtTextureChangesAndMatchPerLeaf) {
     // fewer than the per-leaf calls.
     EXPECT_GT(indirect.drawCalls, 2u);
     EXPECT_LT(indirect.drawCalls, scene.drawItems.size());
+    // Leaves of two items each, many changing texture inside the leaf: a batch splits inside a
+    // leaf's items.
+    Scene paired = texturedCubeGrid();
+    paired.authored = pairedLeaves(paired.authored);
+    RenderedFrame pairedIndirect;
+    expectSamePixels(paired, paired.viewpoints[0], "none", pairedIndirect);
+    EXPECT_EQ(pairedIndirect.drawCalls, indirect.drawCalls) << "the same texture runs, whatever the leaves";
 }
 
 TEST_F(IndirectSubmit, AVisibleSetSpanningSeveralChunksIsDrawnWhole) {

@@ -7,8 +7,11 @@
 #include "gl/render_target.h"
 #include "gl/renderer.h"
 #include "vfc/math/frustum.h"
+#include "vfc/scene/hierarchy_builder.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace vfc::test {
 
@@ -56,6 +59,28 @@ Scene texturedCubeGrid() {
         else if (phase >= 5) s.drawItems[i].material = striped + 1;
     }
     return s;
+}
+
+SceneHierarchy pairedLeaves(const SceneHierarchy& a) {
+    const CullHierarchy& h = a.bvh;
+    HierarchyBuilder b;
+    const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
+    SceneHierarchy r;
+    for (uint32_t j = 0; j < h.leafCount(); j += 2) {
+        const uint32_t last = std::min(j + 2, h.leafCount());
+        Aabb box;
+        uint32_t triangles = 0;
+        r.leafDrawBegin.push_back(static_cast<uint32_t>(r.leafDrawItems.size()));
+        for (uint32_t l = j; l < last; ++l) {
+            box.expand(h.aabb[h.leafNode[l]]);
+            triangles += h.leafTriangles[l];
+            for (uint32_t k = a.leafDrawBegin[l]; k < a.leafDrawBegin[l + 1]; ++k) r.leafDrawItems.push_back(a.leafDrawItems[k]);
+        }
+        b.addLeafBox(root, box, triangles);
+    }
+    r.leafDrawBegin.push_back(static_cast<uint32_t>(r.leafDrawItems.size()));
+    r.bvh = b.build();
+    return r;
 }
 
 }  // namespace vfc::test

@@ -40,5 +40,8 @@ struct RenderedFrame {
 // The cube grid with two textured materials and an untextured one in runs along the leaf order
 // (3 striped, 2 untextured, 3 checkered, ...), so batches split at texture changes.
 [[nodiscard]] Scene texturedCubeGrid();
+// Leaves that each draw two neighbouring leaves' items of `a` (the last one alone when the count
+// is odd), under one root: in texturedCubeGrid(), leaves whose items change texture inside them.
+[[nodiscard]] SceneHierarchy pairedLeaves(const SceneHierarchy& a);
 
 }  // namespace vfc::test
