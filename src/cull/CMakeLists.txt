@@ -26,3 +26,6 @@ vfc_core_library(cull
         wide_tree.cpp
     PUBLIC_HEADERS cull_stats.h culler.h registry.h simd_level.h vfc_options.h
     DEPENDS vfc_scene vfc_math Threads::Threads)
+# The SIMD kernels and their scalar twins must round alike: no fused multiply-add, whatever
+# -march a consumer builds with (docs/culling.md "Wide hierarchies and the flat batch").
+target_compile_options(vfc_cull PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

@@ -5,8 +5,9 @@
 namespace vfc {
 
 ForkJoinPool& ForkJoinPool::shared() {
-    static ForkJoinPool pool(std::max(1u, std::thread::hardware_concurrency()) - 1);
-    return pool;
+    // Never destroyed: a loop still running on another thread at exit must not find it gone.
+    static ForkJoinPool* const pool = new ForkJoinPool(std::max(1u, std::thread::hardware_concurrency()) - 1);
+    return *pool;
 }
 
 ForkJoinPool::ForkJoinPool(unsigned workers) {

@@ -16,7 +16,7 @@ namespace vfc {
 
 class ForkJoinPool {
 public:
-    // hardware_concurrency() - 1 workers (none on a single core).
+    // hardware_concurrency() - 1 workers (none on a single core); never destroyed.
     static ForkJoinPool& shared();
 
     explicit ForkJoinPool(unsigned workers);
@@ -27,7 +27,8 @@ public:
     // Threads a loop runs on, the caller included.
     [[nodiscard]] unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
-    // One loop at a time: a second caller waits for the first.
+    // One loop at a time: a second caller waits for the first (so a task must not call forEach:
+    // it would wait for itself). Tasks must not throw.
     template <class Task>
     void forEach(uint32_t count, Task& task) {
         run(count, [](void* context, uint32_t i) { (*static_cast<Task*>(context))(i); }, &task);

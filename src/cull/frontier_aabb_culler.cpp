@@ -149,6 +149,11 @@ private:
     };
 
     void cullView(const Frustum& f, VisibleSet& out, CullStats* stats) override {
+        if (hierarchy_->nodeCount() == 0) {  // nothing to cull, and no root to refine
+            out.clear();
+            if (stats && verdicts_) verdicts_->clear();
+            return;
+        }
         Frame fr{planeLanes(f), motion_.update(f), f.pose.position, {}};
         if (fr.motion.epoch >= (1u << 30)) {  // wrapped epochs would let stale entries match
             motion_ = TemporalCoherence{};
@@ -216,7 +221,6 @@ private:
         ranges_.resize(hierarchy_->nodeCount() + 2);  // an entry per node at most
         RangeEmitter emitter{ranges_.data()};
         const bool rebuilding = cut_.size() == 1 && cut_[0].epoch == 0;
-        lastChanged_ = -1;
         pendingGroup_ = false;
         // Unchanged sibling groups are tried for coarsening every kCoarsenRetry frames: their
         // parent may have come to agree with them while they kept their verdicts.
@@ -334,11 +338,12 @@ private:
         }
     }
 
-    // |c - eye| + |e| bounds the distance of every point of the box from the eye.
+    // |c - eye| + |e| bounds the distance of every point of the box from the eye, computed in
+    // double from the hierarchy's own box (the float centre/extent may miss it by an ulp).
     float reachOf(uint32_t i, const glm::dvec3& eye) const {
-        const CenterExtent& b = boxes_.box[i];
-        const glm::dvec3 c(b.c[0], b.c[1], b.c[2]);
-        return roundedUp((glm::length(c - eye) + glm::length(glm::dvec3(b.e[0], b.e[1], b.e[2]))) * (1.0 + 1e-6));
+        const Aabb& b = hierarchy_->aabb[i];
+        const glm::dvec3 lo(b.min), hi(b.max);
+        return roundedUp((glm::length((lo + hi) * 0.5 - eye) + glm::length((hi - lo) * 0.5)) * (1.0 + 1e-9));
     }
 
     template <bool kCount>
@@ -370,7 +375,6 @@ private:
                 ++i;
                 continue;
             }
-            lastChanged_ = static_cast<int64_t>(next_.size());
             pendingGroup_ = true;
             appendEntry(i, t, fr);
             if (c != Classification::Outside) emitter.emit(next_.back().leafBegin, next_.back().leafEnd);
@@ -407,7 +411,6 @@ private:
             const Classification c = test<kCount>(p, t);
             if (c != (v == CutVerdict::Outside ? Classification::Outside : Classification::Inside)) return;
             next_.resize(first);
-            lastChanged_ = static_cast<int64_t>(first);
             appendEntry(p, t, fr);
             if (first == 0) return;
         }
@@ -430,7 +433,6 @@ private:
     TemporalCoherence motion_;
     std::vector<CutEntry> cut_, next_;
     size_t freshSize_ = 0;
-    int64_t lastChanged_ = -1;  // index in next_ of the last entry decided this frame
     bool pendingGroup_ = false;  // an entry was decided since the last group was tried
     uint64_t tests_ = 0;          // node tests this frame
     uint64_t walkVisits_ = 0;     // node visits of the last walk

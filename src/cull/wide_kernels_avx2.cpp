@@ -1,7 +1,7 @@
 // The AVX2 kernels: the 8-wide node test and the flat batch test, eight boxes per instruction.
 //
 // Only the code between the target pragmas is compiled for AVX2. Every header but the
-// traversal's is included before them, so that no inline function shared with other files
+// traversal's (which holds only its template) is included before them, so that no inline function shared with other files
 // (std::vector's, VisibleSet's) is emitted here in an AVX2 version the linker could pick for the
 // whole program. The traversal template is included inside, so that its instantiation with the
 // AVX2 kernel is compiled for AVX2 and inlines the kernel; the kernel type lives in an unnamed
@@ -9,14 +9,21 @@
 // when detectedSimdLevel() is Avx2.
 #include "cull/flat_boxes.h"
 #include "cull/traversal.h"
+#include "cull/wide_lanes.h"
 #include "cull/wide_planes.h"
 #include "cull/wide_tree.h"
 
 #include <bit>
+
+#if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 
 #include "cull/wide_kernels.h"
 
@@ -86,4 +93,19 @@ void flatCullAvx2(const FlatBoxes& boxes, const WidePlanes& pl, uint64_t* visibl
 
 }  // namespace vfc
 
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
+
+#else  // not x86: detectedSimdLevel() never says Avx2; these only keep the program linking.
+#include "cull/wide_kernels.h"
+
+namespace vfc {
+
+WideCullFns<8> wideCullAvx2() { return wideCullScalar<8>(); }
+void flatCullAvx2(const FlatBoxes& boxes, const WidePlanes& pl, uint64_t* visible) { flatCullScalar(boxes, pl, visible); }
+
+}  // namespace vfc
+#endif

@@ -1,53 +1,17 @@
 #pragma once
-// The traversal of a WideTree, templated on the node kernel (scalar, SSE2, AVX2), and the scalar
-// kernel every SIMD kernel must agree with. The AVX2 instantiation lives in its own file compiled
-// for that target alone (wide_kernels_avx2.cpp), which is why this header holds only templates.
+// The traversal of a WideTree, templated on the node kernel (scalar, SSE2, AVX2). The AVX2
+// instantiation lives in its own file compiled for that target alone (wide_kernels_avx2.cpp),
+// which includes this header inside its target pragmas: so it holds the traversal template only,
+// and everything with an inline function of its own (the lanes' types, the scalar kernel) is in
+// wide_lanes.h, included before them.
 
 #include "cull/traversal.h"
-#include "cull/wide_planes.h"
+#include "cull/wide_lanes.h"
 #include "cull/wide_tree.h"
 
 #include <bit>
 
 namespace vfc {
-
-// What a kernel answers for one node: per lane, OUTSIDE any plane; per plane, the lanes inside
-// it (a masked plane counts as inside for every lane).
-struct LaneVerdicts {
-    uint32_t outside = 0;
-    uint32_t insidePlane[kPlaneCount] = {};
-};
-
-// Pending work of the traversal: visit a wide node (with the planes its slots are all inside of),
-// or append a leaf range that must come after the subtrees pushed before it.
-struct WideStackEntry {
-    uint32_t a;     // visit: the wide node; emit: the first leaf
-    uint32_t b;     // emit: the end of the range; visit: kVisit
-    uint32_t mask;  // visit: planes every slot of the node is inside of
-};
-inline constexpr uint32_t kVisitEntry = 0xffffffffu;
-
-struct ScalarWideKernel {
-    template <int W>
-    static void test(const WideNode<W>& n, const WidePlanes& pl, uint32_t mask, LaneVerdicts& v) {
-        for (int p = 0; p < kPlaneCount; ++p) {
-            if (mask & (1u << p)) {
-                v.insidePlane[p] = (1u << W) - 1;
-                continue;
-            }
-            const float *n0 = n.bound[pl.nIndex[p][0]], *n1 = n.bound[pl.nIndex[p][1]], *n2 = n.bound[pl.nIndex[p][2]];
-            const float *p0 = n.bound[pl.pIndex[p][0]], *p1 = n.bound[pl.pIndex[p][1]], *p2 = n.bound[pl.pIndex[p][2]];
-            uint32_t inside = 0;
-            for (int j = 0; j < W; ++j) {
-                const float lo = (pl.nx[p] * n0[j] + pl.ny[p] * n1[j]) + pl.nz[p] * n2[j];
-                const float hi = (pl.nx[p] * p0[j] + pl.ny[p] * p1[j]) + pl.nz[p] * p2[j];
-                if (lo + pl.dOut[p] > 0.0f) v.outside |= 1u << j;
-                if (hi + pl.dIn[p] <= 0.0f) inside |= 1u << j;
-            }
-            v.insidePlane[p] = inside;
-        }
-    }
-};
 
 // `stack` holds at least tree.maxStackDepth entries. `verdicts`, when set (counting runs only),
 // receives each tested original node's Classification.

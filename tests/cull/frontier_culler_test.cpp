@@ -36,7 +36,7 @@ std::vector<PathStep> pureMotion(Rng& rng, int frames, bool rotate) {
 }
 
 struct Totals {
-    uint64_t frames = 0, frontierTests = 0, simdVisits = 0, kept = 0;
+    uint64_t frames = 0, frontierTests = 0, simdVisits = 0, kept = 0, inside = 0;
 };
 
 Totals compareAlong(const CullHierarchy& h, const std::vector<PathStep>& path,
@@ -71,6 +71,16 @@ Totals compareAlong(const CullHierarchy& h, const std::vector<PathStep>& path,
                         std::printf("leaf %u node %d: frontier %d simd %d exact %s\n", leaf, n, va[n], vb[n], toString(exactFor(0, f, h, uint32_t(n))));
             return t;
         }
+        // INSIDE, kept or tested, must be exactly inside.
+        for (uint32_t node = 0; node < h.nodeCount(); ++node) {
+            if (va[node] == uint8_t(Classification::Inside) && !h.aabb[node].empty() &&
+                exactFor(0, f, h, node) != Classification::Inside) {
+                ADD_FAILURE() << "frame " << frame << ": node " << node << " said INSIDE, exactly "
+                              << toString(exactFor(0, f, h, node));
+                return t;
+            }
+            t.inside += va[node] == uint8_t(Classification::Inside);
+        }
         for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
             const uint32_t node = h.leafNode[leaf];
             if (!h.aabb[node].empty() && exactFor(0, f, h, node) != Classification::Outside &&
@@ -93,6 +103,7 @@ TEST(FrontierCuller, PureTranslationKeepsTheCutAndStaysExact) {
     const Totals t = compareAlong(h, pureMotion(rng, 3000, false));
     ASSERT_EQ(t.frames, 3000u);
     EXPECT_GT(t.kept, t.frames * 10) << "entries kept per frame";
+    EXPECT_GT(t.inside, t.frames) << "INSIDE verdicts to check";
     EXPECT_LT(t.frontierTests * 2, t.simdVisits) << "the kept cut must save most tests";
     std::printf("translation: %.1f tests/frame (simd-aabb visits %.1f), %.1f entries kept\n",
                 double(t.frontierTests) / t.frames, double(t.simdVisits) / t.frames, double(t.kept) / t.frames);

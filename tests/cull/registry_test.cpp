@@ -104,5 +104,29 @@ TEST(Registry, ListingHasOneLinePerCuller) {
     EXPECT_EQ(list.rfind("none\t", 0), 0u);
 }
 
+// A hierarchy without nodes (an empty glTF scene): every culler binds it and culls nothing,
+// frame after frame, also when the camera keeps still or translates (the temporal cullers' paths).
+TEST(Registry, EveryCullerCullsAnEmptyHierarchyToNothing) {
+    const CullHierarchy empty;
+    CameraPose pose;
+    const Projection proj = Projection::perspective(1.0, 1.5, 0.1, 100.0);
+    for (const std::string& spec : allCullerConfigs()) {
+        auto c = test::mustCreate(spec);
+        c->bind(empty);
+        std::vector<uint8_t> verdicts;
+        c->recordVerdicts(&verdicts);
+        VisibleSet visible;
+        for (int frame = 0; frame < 4; ++frame) {
+            if (frame == 3) pose.position.x += 1.0;
+            Frustum f;
+            ASSERT_FALSE(makeFrustum(pose, proj, 1.0f, f));
+            CullStats stats;
+            c->cull(f, visible, frame % 2 ? nullptr : &stats);
+            EXPECT_TRUE(visible.ranges().empty()) << spec << " frame " << frame;
+            EXPECT_EQ(stats.visibleLeaves, 0u) << spec;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace vfc

@@ -155,7 +155,9 @@ TEST(WideCullers, EverySimdLevelMatchesItsScalarTwin) {
     if (detectedSimdLevel() >= SimdLevel::Sse2) levels.push_back(SimdLevel::Sse2);
     if (detectedSimdLevel() >= SimdLevel::Avx2) levels.push_back(SimdLevel::Avx2);
     else std::printf("note: this CPU has no AVX2: the AVX2 kernels are not compared here\n");
-    const CullHierarchy trees[] = {randomTree(rng, 600), wideRoot(rng, 3000), deepChain(rng, 3000)};
+    // Leaf counts of 64 and 128 (the flat batch's word size) among them.
+    const CullHierarchy trees[] = {randomTree(rng, 600), wideRoot(rng, 3000), deepChain(rng, 3000), wideRoot(rng, 63),
+                                   wideRoot(rng, 127)};
     for (const CullHierarchy& h : trees) {
         std::vector<Frustum> views;
         for (const PathStep& s : mixedPath(rng, 300)) {
