@@ -1,6 +1,7 @@
 // Beyond the paper: the hierarchy collapsed into a 4- or 8-wide tree, one node visit testing all
 // its children's AABBs against each plane in SIMD lanes, with masking per lane (a child inside a
-// plane passes it on) and the INSIDE shortcut. docs/culling.md "Wide hierarchies".
+// plane passes it on) and the INSIDE shortcut. docs/culling.md "Wide hierarchies and the flat
+// batch".
 #include "cull/baseline_cullers.h"
 #include "cull/wide_kernels.h"
 #include "vfc/cull/simd_level.h"

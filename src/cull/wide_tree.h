@@ -1,7 +1,7 @@
 #pragma once
 // The hierarchy collapsed into a W-wide tree (W = 4 or 8) whose nodes hold their children's
 // boxes in structure-of-arrays form, so that one node visit tests all W children against a plane
-// in one SIMD operation (docs/culling.md "Wide hierarchies").
+// in one SIMD operation (docs/culling.md "Wide hierarchies and the flat batch").
 //
 // Collapsing: a wide node's slots start as an original node's children; while they fit, an
 // internal slot is replaced in place by its own children (the one with most leaves first), so

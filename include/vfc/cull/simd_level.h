@@ -2,7 +2,7 @@
 // Which instruction set the wide and flat cullers run on. The default build targets baseline
 // x86-64 (SSE2) so that the binary runs on every Debian amd64 machine; AVX2 kernels are compiled
 // for that target alone and chosen at run time when the CPU has it (docs/culling.md "Wide
-// hierarchies"). Every SIMD kernel has a scalar twin with the same arithmetic in the same order,
+// hierarchies and the flat batch"). Every SIMD kernel has a scalar twin with the same arithmetic in the same order,
 // so all levels return identical visible sets.
 //
 // The level a culler uses is fixed when it binds a hierarchy: the detected level, capped by
