@@ -58,8 +58,8 @@ private:
         if (!stats) return;
         const CullHierarchy& h = *hierarchy_;
         countVisible(h, out, *stats);
-        stats->nodesVisited = stats->planeTests = h.leafCount();
-        stats->planeTests *= kPlaneCount;
+        stats->nodesVisited = h.leafCount();
+        stats->planeTests = uint64_t{h.leafCount()} * kPlaneCount;
         stats->intersecting = stats->visibleLeaves;
         stats->outside = h.leafCount() - stats->visibleLeaves;
         if (verdicts_) {

@@ -71,12 +71,11 @@ void ForkJoinPool::workerLoop() {
 }
 
 void ForkJoinPool::run(uint32_t count, Function function, void* context) {
-    if (count == 0) return;
-    std::lock_guard serial(runMutex_);
-    if (workers_.empty() || count == 1) {
+    if (workers_.empty() || count <= 1) {  // nothing to share: no lock, no wake-up
         for (uint32_t i = 0; i < count; ++i) function(context, i);
         return;
     }
+    std::lock_guard serial(runMutex_);
     Loop loop;
     {
         std::lock_guard lock(mutex_);

@@ -27,8 +27,9 @@ public:
     // Threads a loop runs on, the caller included.
     [[nodiscard]] unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
-    // One loop at a time: a second caller waits for the first (so a task must not call forEach:
-    // it would wait for itself). Tasks must not throw.
+    // One shared loop at a time: a second caller waits for the first (so a task must not call
+    // forEach: it would wait for itself); a loop of one index runs inline on the caller. Tasks
+    // must not throw.
     template <class Task>
     void forEach(uint32_t count, Task& task) {
         run(count, [](void* context, uint32_t i) { (*static_cast<Task*>(context))(i); }, &task);

@@ -3,9 +3,8 @@
 // that uneven visibility balances); each frame the nodes above the pieces are walked first, on
 // the calling thread, and decide which pieces are visited at all; the visited pieces are walked
 // in parallel (ForkJoinPool), each into its own visible set, and the sets are merged in leaf
-// order. Below a size found by measurement
-// the fork costs more than it saves, and the culler walks on one thread. docs/culling.md
-// "Threads".
+// order. Below kMinParallelNodes the fork would cost more than it saves, and the culler walks on
+// one thread. docs/culling.md "Threads".
 #include "cull/baseline_cullers.h"
 #include "cull/center_extent.h"
 #include "cull/fork_join_pool.h"
@@ -129,16 +128,10 @@ private:
                                              pieces_[k].begin, pieces_[k].end, test, piece.visible, verdicts,
                                              piece.counts);
             };
-            const auto pending = static_cast<uint32_t>(pending_.size());
-            if (pending > 1) ForkJoinPool::shared().forEach(pending, walkPiece);
-            else if (pending == 1) walkPiece(0);
+            ForkJoinPool::shared().forEach(static_cast<uint32_t>(pending_.size()), walkPiece);  // one: inline
             merge(out);
             if constexpr (kCount) {
-                for (uint32_t k : pending_) {
-                    counts.outside += pieceOut_[k].counts.outside;
-                    counts.inside += pieceOut_[k].counts.inside;
-                    counts.intersecting += pieceOut_[k].counts.intersecting;
-                }
+                for (uint32_t k : pending_) counts += pieceOut_[k].counts;
             }
         }
         if constexpr (kCount) {

@@ -35,6 +35,10 @@ struct HotTopology {
 // What one traversal counted, added to CullStats by the caller.
 struct TraversalCounts {
     uint64_t outside = 0, inside = 0, intersecting = 0;
+    TraversalCounts& operator+=(const TraversalCounts& o) {
+        outside += o.outside, inside += o.inside, intersecting += o.intersecting;
+        return *this;
+    }
     void addTo(CullStats& stats) const {
         stats.outside += outside;
         stats.inside += inside;
@@ -78,11 +82,7 @@ inline void traverseRange(const NodeTopology* nodes, const uint32_t* leafEnd, ui
             ++i;
         }
     }
-    if constexpr (kCount) {
-        counts.outside += outside;
-        counts.inside += inside;
-        counts.intersecting += intersecting;
-    }
+    if constexpr (kCount) counts += TraversalCounts{outside, inside, intersecting};
 }
 
 // The whole hierarchy: clears `out`, and with kCount adds the counters to *stats and records the
