@@ -12,6 +12,8 @@ add_library(vfc_bench_cmd STATIC
     frame_bench_report.cpp
     frame_bench_runner.cpp
     paper_figures.cpp
+    scaling_bench.cpp
+    scaling_report.cpp
     svg_plot.cpp)
 target_include_directories(vfc_bench_cmd PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vfc_bench_cmd PUBLIC vfc_cull vfc_camera vfc_scene_loader vfc_app_common vfc_headless vfc_gl vfc_occlusion PRIVATE vfc_cli nlohmann_json::nlohmann_json)

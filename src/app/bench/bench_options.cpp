@@ -1,9 +1,12 @@
 #include "app/bench/bench_options.h"
 
+#include "app/bench/scaling_bench.h"
 #include "app/cli/option_values.h"
 #include "camera/path_generator.h"
 #include "occlusion/occluder_registry.h"
 #include "vfc/cull/registry.h"
+
+#include <cmath>
 
 namespace vfc {
 namespace {
@@ -23,6 +26,14 @@ std::vector<std::string> splitCullerList(std::string_view text) {
     return specs;
 }
 
+// A leaf count: "250000" or "1e6" (a whole number either way), 1..kScalingMaxLeaves.
+std::optional<uint64_t> parseLeafCount(const std::string& text) {
+    double v = 0;
+    if (!cli::parseNumber(text, v) || !(v >= 1) || v > double(kScalingMaxLeaves) || v != std::floor(v))
+        return std::nullopt;
+    return static_cast<uint64_t>(v);
+}
+
 }  // namespace
 
 std::optional<std::string> parseBenchOptions(std::span<const std::string_view> args,
@@ -37,8 +48,10 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
                      return cli::badValue(option, "at least one scene", v);
                  return std::nullopt;
              });
+    bool navGiven = false;
     p.option("--nav",
              [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
+                 navGiven = true;
                  o.navigation = cli::splitList(v);
                  for (const std::string& n : o.navigation)
                      if (!parseNavigationKind(n))
@@ -66,12 +79,42 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     });
     p.flag("--spread", o.spread);
     p.option("--resolution", cli::resolution(o.width, o.height));
-    p.option("--output", o.output);
+    bool outputGiven = false, sizesGiven = false;
+    p.option("--output", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
+        outputGiven = true;
+        o.output = v;
+        return std::nullopt;
+    });
+    p.flag("--scaling", o.scaling);
+    p.option("--sizes", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
+        sizesGiven = true;
+        o.sizes.clear();
+        for (const std::string& piece : cli::splitList(v)) {
+            const auto n = parseLeafCount(piece);
+            if (!n) return cli::badValue(option, "a list of leaf counts from 1 to 1e8 (e.g. 1e3,1e6,250000)", v);
+            o.sizes.push_back(*n);
+        }
+        if (o.sizes.empty()) return cli::badValue(option, "a list of leaf counts from 1 to 1e8 (e.g. 1e3,1e6,250000)", v);
+        return std::nullopt;
+    });
+    bool familiesGiven = false;
+    p.option("--families", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
+        familiesGiven = true;
+        o.families.clear();
+        for (const std::string& piece : cli::splitList(v)) {
+            const auto f = parseScalingFamily(piece);
+            if (!f) return cli::badValue(option, "a list of " + std::string(kScalingFamilyList), v);
+            o.families.push_back(*f);
+        }
+        if (o.families.empty()) return cli::badValue(option, "a list of " + std::string(kScalingFamilyList), v);
+        return std::nullopt;
+    });
     p.flag("--frame-counters", o.frameCounters);
     p.flag("--quick", o.quick);
     p.flag("--frames-rendered", o.framesRendered);
+    bool cullersGiven = false;
     p.option("--cullers", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
-        stagesGiven = true;
+        cullersGiven = true;
         o.cullers = splitCullerList(v);
         if (o.cullers.empty()) return cli::badValue(option, "a list of culler specs", v);
         for (const std::string& spec : o.cullers)
@@ -101,8 +144,21 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     const cli::ParseResult r = p.parse(args);
     o.help = r.help;
     if (r.error) return r.error;
+    if (o.scaling && o.framesRendered) return "--scaling and --frames-rendered are two different runs: choose one";
+    if ((sizesGiven || familiesGiven) && !o.scaling) return "--sizes and --families need --scaling";
+    if (cullersGiven && !o.scaling && !o.framesRendered) return "--cullers needs --frames-rendered or --scaling";
     if ((stagesGiven || o.spread) && !o.framesRendered)
-        return "--cullers, --occlusion, --submit and --spread need --frames-rendered";
+        return "--occlusion, --submit and --spread need --frames-rendered";
+    if (o.scaling) {
+        if (scenesGiven || navGiven || !o.cameraPath.empty() || hierarchyGiven)
+            return "--scaling generates its scenes and walk: --scenes, --nav, --camera-path and --hierarchy do not apply";
+        if (!cullersGiven) o.cullers = defaultScalingSpecs();
+        if (o.quick && !sizesGiven) o.sizes = {1'000, 10'000};
+        if (!o.framesGiven) o.frames = o.quick ? kScalingQuickFrames : kScalingFrames;
+        if (!repeatsGiven) o.repeats = o.quick ? 1 : kScalingRepeats;
+        if (!outputGiven) o.output = "out/scaling";
+        return std::nullopt;
+    }
     if (o.framesRendered) {
         // Rendering costs about a thousand times culling: fewer frames and rounds by default, and
         // the city, whose street walk is the case occlusion is for.

@@ -4,6 +4,7 @@
 #include "vfc/scene/scene.h"
 
 #include "draw/submit_mode.h"
+#include "scene/builtin_scenes.h"
 
 #include <optional>
 #include <span>
@@ -39,7 +40,17 @@ struct BenchOptions {
     std::vector<SubmitMode> submits{SubmitMode::Auto};
     std::string pathsDir = "scenes/paths";
     bool spread = false;  // sample the whole path evenly instead of taking its first keyframes
+    // --scaling: generated scenes of these sizes (leaves) and families along one fixed walk
+    // (scaling_bench.h); `cullers` then defaults to defaultScalingSpecs().
+    bool scaling = false;
+    std::vector<uint64_t> sizes{1'000, 10'000, 100'000, 1'000'000, 10'000'000};
+    std::vector<ScalingFamily> families{ScalingFamily::City, ScalingFamily::RandomBoxes};
 };
+
+// --scaling's defaults, where they differ from the culling bench's.
+inline constexpr int kScalingFrames = 120;
+inline constexpr int kScalingRepeats = 5;
+inline constexpr int kScalingQuickFrames = 20;
 
 // --frames-rendered's defaults, where they differ from the culling bench's. 40 frames keep the
 // default run (12 built-in paths and the city street, 3 rounds, 1280x720) under ten minutes on
@@ -91,6 +102,20 @@ of truly visible leaves per frame; writes report.md, frames.csv, results.json an
   --repeats R         interleaved rounds (default 3); --resolution WxH (default 1280x720)
   --hierarchy H       authored or rebuilt (default authored, as the viewer and the capture)
   --quick             4 frames, 1 round: checks the pipeline, not the speed
+
+Scaling study (--scaling): generated scenes from a thousand to ten million leaves, one fixed walk
+(1 km along x through the centre, far plane 2 km), every culler interleaved; per size and culler
+the µs per frame, ns per visited node, bytes per node and bind time, who wins at which size;
+writes report.md, results.csv, results.json and log-log SVG plots.
+  --scaling           switch to this mode
+  --sizes LIST        leaf counts, whole numbers or powers of ten as 1e6 (default 1e3,1e4,1e5,1e6,1e7;
+                      at most 1e8); the city grows in whole blocks of 50 leaves
+  --families LIST     city (the built-in city's blocks, districts of 8 x 8) and boxes (random boxes
+                      under a binary Morton hierarchy) (default city,boxes)
+  --cullers LIST      culler specs (default: every culler, vfc-* with pc,oct,mask,tr)
+  --frames N          frames of the walk (default 120); --repeats R interleaved rounds (default 5)
+  --output DIR        where the report goes (default out/scaling)
+  --quick             sizes 1e3,1e4 (unless --sizes), 20 frames, 1 round: checks the pipeline
 )";
 
 // Parses the arguments after "bench"; returns an error line on bad input.

@@ -15,11 +15,7 @@
 namespace vfc {
 namespace {
 
-std::string num(double v, const char* f = "%.2f") {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+std::string num(double v, const char* f = "%.2f") { return formatNumber(v, f); }
 
 std::string columnTitle(const std::string& path) {
     if (path == "general") return "general navigation";
@@ -246,6 +242,12 @@ std::optional<std::string> writeBenchReport(const std::string& dir, const BenchC
         files.push_back({"frametime_" + scene + "_" + sceneCells.front()->path + ".svg", frameTimePlot(*sceneCells.front())});
     }
     return writeReportFiles(dir, files);
+}
+
+std::string formatNumber(double v, const char* printfFormat) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, printfFormat, v);
+    return buf;
 }
 
 std::string machineLines(const BenchContext& ctx) {

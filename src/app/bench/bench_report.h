@@ -18,6 +18,8 @@ struct BenchContext {
     bool frameCounters = false;  // also write frame_counters.csv
 };
 
+// One number as `printfFormat` (a single double conversion) writes it.
+[[nodiscard]] std::string formatNumber(double v, const char* printfFormat = "%.2f");
 // The report's first lines: CPU, build and revision, as Markdown list items.
 [[nodiscard]] std::string machineLines(const BenchContext& ctx);
 // Writes each (file name, bytes) into `dir` (created if needed). Returns an error line on failure.

@@ -1,9 +1,11 @@
 #include "app/bench/bench_runner.h"
 
+#include "cull/fork_join_pool.h"
 #include "vfc/cull/registry.h"
 
 #include <algorithm>
 #include <chrono>
+#include <malloc.h>
 #include <sched.h>
 #include <stdexcept>
 
@@ -34,7 +36,16 @@ double median(std::vector<double> v) {
     return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
+int64_t heapBytesInUse() {
+    const struct mallinfo2 m = mallinfo2();
+    return static_cast<int64_t>(m.uordblks + m.hblkhd);
+}
+
 std::string pinCurrentThread() {
+    // Threads inherit their creator's CPU set: the multithreaded cullers' pool is started first, so
+    // that its workers keep every core while the measuring thread stays on one (without this,
+    // simd-aabb-mt ran all its threads on the pinned CPU and measured 0.4-0.7x of simd-aabb).
+    (void)ForkJoinPool::shared();
     const int cpu = sched_getcpu();
     if (cpu < 0) return "not pinned (sched_getcpu failed)";
     cpu_set_t set;
@@ -56,9 +67,14 @@ BenchCell measureCell(const CullHierarchy& h, const std::vector<Frustum>& frames
         std::string error;
         auto c = createCuller(spec, error);
         if (!c) throw std::runtime_error(error);
+        VariantMeasurement m{spec, {}, {}, {}, {}};
+        const int64_t heapBefore = heapBytesInUse();
+        const auto t0 = Clock::now();
         c->bind(h);
+        m.bindMillis = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        m.bindBytes = heapBytesInUse() - heapBefore;
         cullers.push_back(std::move(c));
-        cell.variants.push_back(VariantMeasurement{spec, {}, {}, {}, {}});
+        cell.variants.push_back(std::move(m));
     }
     VisibleSet visible;
     // Counting pass (statistics) doubles as the warm-up: caches, branch predictors, page faults.

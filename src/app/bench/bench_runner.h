@@ -18,6 +18,8 @@ struct VariantMeasurement {
     std::vector<double> frameMicros;  // per frame, from one extra round timed frame by frame
     CullStats totals;                 // from one counting pass over the path
     std::vector<CullStats> frameCounters;  // the same pass, frame by frame
+    double bindMillis = 0;   // Culler::bind on this hierarchy: the culler's own build
+    int64_t bindBytes = 0;   // heap the bound culler holds (heapBytesInUse() across bind)
 };
 
 struct BenchCell {
@@ -36,9 +38,13 @@ struct BenchCell {
                                     const std::vector<std::string>& specs, int repeats,
                                     const std::function<void(const std::string&)>& progress);
 
-// Pins the calling thread to the CPU it runs on, where the OS allows it; says what it did.
+// Pins the calling thread to the CPU it runs on, where the OS allows it; says what it did. The
+// cullers' shared thread pool is started before, so its workers are not pinned with it.
 [[nodiscard]] std::string pinCurrentThread();
 
 [[nodiscard]] double median(std::vector<double> v);
+
+// Bytes the allocator has handed out and not had back (small blocks and mmapped ones alike).
+[[nodiscard]] int64_t heapBytesInUse();
 
 }  // namespace vfc

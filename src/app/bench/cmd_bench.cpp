@@ -6,6 +6,8 @@
 #include "app/bench/frame_bench_plan.h"
 #include "app/bench/frame_bench_report.h"
 #include "app/bench/frame_bench_runner.h"
+#include "app/bench/scaling_bench.h"
+#include "app/bench/scaling_report.h"
 #include "app/cli/command_parser.h"
 #include "app/common/scene_source.h"
 #include "camera/default_viewpoint.h"
@@ -15,6 +17,7 @@
 #include "gl/gl_loader.h"
 #include "scene/loader/scene_loader.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -136,6 +139,31 @@ int runFramesRendered(const BenchOptions& o) {
     return 0;
 }
 
+// --scaling: every family at every size, smallest first, each scene freed before the next.
+int runScaling(const BenchOptions& o) {
+    const auto start = std::chrono::steady_clock::now();
+    BenchContext ctx = machineContext(o);
+    ctx.pinning = pinCurrentThread();
+    ctx.seed = o.seed;
+    ctx.projection = "60° vertical fov, 16:9, near 0.1, far " + std::to_string(static_cast<int>(kScalingFarDistance)) + " m";
+    std::vector<uint64_t> sizes = o.sizes;
+    std::sort(sizes.begin(), sizes.end());
+    std::vector<ScalingPoint> points;
+    for (const ScalingFamily family : o.families)
+        for (const uint64_t leaves : sizes) {
+            ScalingPoint p;
+            if (auto e = measureScalingPoint(family, leaves, o.seed, o.frames, o.repeats, o.cullers, p)) return fail(*e);
+            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::fprintf(stderr, "%s: --scaling %s, %u leaves (%u nodes): %zu cullers x %d rounds x %d frames done (%.0f s so far)\n",
+                         kCommand.c_str(), std::string(scalingFamilyName(family)).c_str(), p.cell.leaves, p.cell.nodes,
+                         o.cullers.size(), o.repeats, p.cell.frames, s);
+            points.push_back(std::move(p));
+        }
+    if (auto e = writeScalingReport(o.output, ctx, points)) return fail(*e);
+    std::printf("%s: wrote %s/report.md, results.csv, results.json and plots\n", kCommand.c_str(), o.output.c_str());
+    return 0;
+}
+
 }  // namespace
 
 int runBench(std::span<const std::string_view> args) {
@@ -143,6 +171,7 @@ int runBench(std::span<const std::string_view> args) {
     const auto error = parseBenchOptions(args, o);
     if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
     if (o.framesRendered) return runFramesRendered(o);
+    if (o.scaling) return runScaling(o);
     CameraPath givenPath;
     if (!o.cameraPath.empty()) {
         if (auto e = readCameraPath(o.cameraPath, givenPath)) return fail(*e);

@@ -52,11 +52,16 @@ std::string frame(const std::string& title, const std::string& yLabel, double yM
     return s;
 }
 
-std::string legend(const std::vector<ChartSeries>& series) {
+// One swatch per series; `lines` draws each as its line (dashed past the palette) instead of a box.
+std::string legend(const std::vector<ChartSeries>& series, bool lines = false) {
     std::string s;
     for (size_t i = 0; i < series.size(); ++i) {
         const double x = kLeft + 150.0 * double(i % 6), y = kHeight - 18 - 14.0 * double(i / 6);
-        s += fmt("<rect x=\"%g\" y=\"%g\" width=\"10\" height=\"10\" fill=\"", x, y - 9) + kColors[i % 7] + "\"/>";
+        if (lines)
+            s += fmt("<line x1=\"%g\" x2=\"%g\" y1=\"%g\" y2=\"%g\" stroke-width=\"2\"", x - 4, x + 10, y - 4, y - 4) +
+                 (i >= 7 ? " stroke-dasharray=\"6 3\"" : "") + " stroke=\"" + kColors[i % 7] + "\"/>";
+        else
+            s += fmt("<rect x=\"%g\" y=\"%g\" width=\"10\" height=\"10\" fill=\"", x, y - 9) + kColors[i % 7] + "\"/>";
         s += fmt("<text x=\"%g\" y=\"%g\">", x + 14, y) + escape(series[i].name) + "</text>\n";
     }
     return s;
@@ -118,6 +123,52 @@ std::string svgLineChart(const std::string& title, const std::vector<ChartSeries
     s += fmt("<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">", kLeft + plotW / 2, kTop + plotH + 30) + escape(xLabel) +
          "</text>\n";
     return s + legend(series) + "</svg>\n";
+}
+
+std::string svgLogLogChart(const std::string& title, const std::vector<double>& xs,
+                           const std::vector<ChartSeries>& series, const std::string& xLabel,
+                           const std::string& yLabel) {
+    double xLo = HUGE_VAL, xHi = -HUGE_VAL, yLo = HUGE_VAL, yHi = -HUGE_VAL;
+    for (double x : xs)
+        if (x > 0) xLo = std::min(xLo, x), xHi = std::max(xHi, x);
+    for (const auto& sr : series)
+        for (double v : sr.values)
+            if (v > 0) yLo = std::min(yLo, v), yHi = std::max(yHi, v);
+    if (!(xLo <= xHi)) xLo = 1, xHi = 10;
+    if (!(yLo <= yHi)) yLo = 1, yHi = 10;
+    // Whole decades around the data.
+    const double dx0 = std::floor(std::log10(xLo)), dx1 = std::max(dx0 + 1, std::ceil(std::log10(xHi)));
+    const double dy0 = std::floor(std::log10(yLo)), dy1 = std::max(dy0 + 1, std::ceil(std::log10(yHi)));
+    const double plotW = kWidth - kLeft - kRight, plotH = kHeight - kTop - kBottom;
+    auto px = [&](double x) { return kLeft + (std::log10(x) - dx0) / (dx1 - dx0) * plotW; };
+    auto py = [&](double y) { return kTop + plotH - (std::log10(y) - dy0) / (dy1 - dy0) * plotH; };
+    std::string s = fmt("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" font-family=\"sans-serif\" "
+                        "font-size=\"11\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
+                        kWidth, kHeight);
+    s += fmt("<text x=\"%g\" y=\"22\" font-size=\"14\" text-anchor=\"middle\">", kWidth / 2) + escape(title) + "</text>\n";
+    for (double d = dy0; d <= dy1 + 1e-9; ++d) {
+        const double y = py(std::pow(10.0, d));
+        s += fmt("<line x1=\"%g\" x2=\"%g\" y1=\"%g\" y2=\"%g\" stroke=\"#ddd\"/>", kLeft, kLeft + plotW, y, y);
+        s += fmt("<text x=\"%g\" y=\"%g\" text-anchor=\"end\">%g</text>\n", kLeft - 5, y + 4, std::pow(10.0, d));
+    }
+    for (double d = dx0; d <= dx1 + 1e-9; ++d) {
+        const double x = px(std::pow(10.0, d));
+        s += fmt("<line x1=\"%g\" x2=\"%g\" y1=\"%g\" y2=\"%g\" stroke=\"#ddd\"/>", x, x, kTop, kTop + plotH);
+        s += fmt("<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">1e%g</text>\n", x, kTop + plotH + 14, d);
+    }
+    s += fmt("<text transform=\"translate(16,%g) rotate(-90)\" text-anchor=\"middle\">", kTop + plotH / 2) +
+         escape(yLabel) + "</text>\n";
+    s += fmt("<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">", kLeft + plotW / 2, kTop + plotH + 32) + escape(xLabel) +
+         "</text>\n";
+    for (size_t k = 0; k < series.size(); ++k) {
+        const std::string dash = k >= 7 ? " stroke-dasharray=\"6 3\"" : "";
+        s += "<polyline fill=\"none\" stroke-width=\"1.5\"" + dash + " stroke=\"" + std::string(kColors[k % 7]) +
+             "\" points=\"";
+        for (size_t i = 0; i < series[k].values.size() && i < xs.size(); ++i)
+            if (series[k].values[i] > 0 && xs[i] > 0) s += fmt("%.1f,%.1f ", px(xs[i]), py(series[k].values[i]));
+        s += "\"/>\n";
+    }
+    return s + legend(series, true) + "</svg>\n";
 }
 
 }  // namespace vfc

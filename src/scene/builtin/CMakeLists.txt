@@ -3,6 +3,7 @@ add_library(vfc_builtin STATIC
     builtin_scenes.cpp
     cell_scene.cpp
     city_scene.cpp
+    direct_hierarchy.cpp
     factory_scene.cpp
     hall_layout.cpp
     kit_conveyor.cpp
@@ -13,6 +14,7 @@ add_library(vfc_builtin STATIC
     kit_robot.cpp
     kit_storage.cpp
     mesh_builder.cpp
+    random_boxes_scene.cpp
     scene_assembler.cpp
     shopfloor_scene.cpp)
 target_link_libraries(vfc_builtin PUBLIC vfc_scene)

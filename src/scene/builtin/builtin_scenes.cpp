@@ -1,6 +1,8 @@
 #include "scene/builtin_scenes.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "scene/builtin/builtin_generators.h"
 
@@ -46,6 +48,26 @@ bool makeBuiltinScene(std::string_view name, uint64_t seed, Scene& out) {
             return true;
         }
     return false;
+}
+
+std::optional<ScalingFamily> parseScalingFamily(std::string_view name) {
+    if (name == "city") return ScalingFamily::City;
+    if (name == "boxes") return ScalingFamily::RandomBoxes;
+    return std::nullopt;
+}
+
+std::string_view scalingFamilyName(ScalingFamily f) { return f == ScalingFamily::City ? "city" : "boxes"; }
+
+void makeScalingScene(ScalingFamily family, uint64_t leaves, uint64_t seed, Scene& out) {
+    constexpr uint64_t kMaxLeaves = uint64_t{1} << 30;  // 2n - 1 node indices stay inside uint32
+    const uint64_t n = std::clamp<uint64_t>(leaves, 1, kMaxLeaves);
+    if (family == ScalingFamily::RandomBoxes) {
+        makeRandomBoxesScene(seed, static_cast<uint32_t>(n), out);
+        return;
+    }
+    constexpr double kLeavesPerBlock = 50.0;
+    const int blocks = std::max(1, static_cast<int>(std::lround(std::sqrt(static_cast<double>(n) / kLeavesPerBlock))));
+    makeCityOfBlocks(seed, blocks, out);
 }
 
 }  // namespace vfc

@@ -1,13 +1,11 @@
 // A city for growth measurements: 16 x 16 districts of 8 x 8 blocks, each block a street and a
 // sidewalk tile and 16 buildings of three instanced parts (plinth, tower, roof): 1,097,985
-// hierarchy nodes.
-// A million nodes through HierarchyBuilder would fit PCA boxes to every leaf; here every leaf is
-// a rigidly placed prototype whose box is known, so the arrays are written directly in
-// depth-first order and finalizeHierarchy() fills the rest.
+// hierarchy nodes. The scaling study grows and shrinks it by the number of blocks per side.
+// Every leaf is a rigidly placed prototype whose box is known (direct_hierarchy.h).
 #include "scene/builtin/builtin_generators.h"
+#include "scene/builtin/direct_hierarchy.h"
 #include "scene/builtin/mesh_builder.h"
 #include "scene/builtin/rng.h"
-#include "vfc/scene/hierarchy_builder.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -17,108 +15,18 @@
 namespace vfc {
 namespace {
 
-constexpr int kDistricts = 16, kBlocks = 8, kLots = 4;
+constexpr int kBlocks = 8, kLots = 4;  // blocks per district side, lots per block side
 constexpr float kBlockPitch = 100.0f, kLotPitch = 20.0f;
 constexpr float kFootprints[] = {12.0f, 15.0f, 18.0f};
 constexpr float kHeights[] = {10.0f, 20.0f, 35.0f, 55.0f, 80.0f, 120.0f};
 constexpr int kRoofKinds = 3;
 constexpr float kPlinth = 4.0f;
 
-struct Prototype {
-    uint32_t firstIndex, indexCount, baseVertex, material;
-    Obb local;  // box of the mesh in its own space
-};
-
-class CityBuilder {
-public:
-    explicit CityBuilder(Scene& s) : s_(s) {}
-
-    uint32_t prototype(MeshBuilder&& b, uint32_t material) {
-        MeshData m = b.take();
-        std::vector<glm::vec3> pts(m.vertices.size());
-        for (size_t i = 0; i < pts.size(); ++i) pts[i] = m.vertices[i].position;
-        protos_.push_back(Prototype{static_cast<uint32_t>(s_.indices.size()), static_cast<uint32_t>(m.indices.size()),
-                                    static_cast<uint32_t>(s_.vertices.size()), material, obbFromAabb(aabbFromPoints(pts))});
-        s_.vertices.insert(s_.vertices.end(), m.vertices.begin(), m.vertices.end());
-        s_.indices.insert(s_.indices.end(), m.indices.begin(), m.indices.end());
-        return static_cast<uint32_t>(protos_.size() - 1);
-    }
-
-    uint32_t open(int32_t parent) {
-        const auto i = push(parent);
-        h().nodePayload[i] = 0;
-        return i;
-    }
-    void close(uint32_t group) { h().subtreeEnd[group] = h().nodeCount(); }
-
-    // A leaf drawing prototype `p` with transform `xf` (rigid): its OBB is the prototype's box
-    // moved by the transform, its AABB and sphere enclose that OBB.
-    void leaf(int32_t parent, uint32_t p, uint32_t xf) {
-        const uint32_t i = push(parent);
-        CullHierarchy& hh = h();
-        hh.subtreeEnd[i] = i + 1;
-        const Prototype& pr = protos_[p];
-        const glm::mat4& m = s_.transforms[xf];
-        Obb o;
-        o.center = glm::vec3(m * glm::vec4(pr.local.center, 1.0f));
-        o.axes = glm::mat3(m) * pr.local.axes;
-        const float mag = std::max({std::fabs(o.center.x), std::fabs(o.center.y), std::fabs(o.center.z)});
-        o.half = pr.local.half + glm::vec3(16.0f * FLT_EPSILON * (mag + glm::length(pr.local.half)));
-        hh.obb[i] = o;
-        hh.aabb[i] = aabbAround(o);
-        hh.sphere[i] = sphereAround(o);
-        hh.nodePayload[i] = static_cast<uint32_t>(s_.drawItems.size());
-        hh.leafTriangles.push_back(pr.indexCount / 3);
-        s_.drawItems.push_back(DrawItem{pr.firstIndex, pr.indexCount, pr.baseVertex, pr.material, xf});
-    }
-
-    // Inner volumes bottom-up: children follow their parent, so walking backwards merges every
-    // child before its parent is itself merged upwards.
-    void finish() {
-        CullHierarchy& hh = h();
-        for (uint32_t i = hh.nodeCount(); i-- > 0;) {
-            if (!hh.isLeaf(i)) hh.obb[i] = obbFromAabb(hh.aabb[i]);
-            if (i == 0) break;
-            const auto p = static_cast<uint32_t>(hh.parent[i]);
-            hh.aabb[p].expand(hh.aabb[i]);
-            hh.sphere[p] = merge(hh.sphere[p], hh.sphere[i]);
-        }
-        finalizeHierarchy(hh);
-        SceneHierarchy& sh = s_.authored;
-        sh.leafDrawBegin.resize(hh.leafCount() + 1);
-        sh.leafDrawItems.resize(hh.leafCount());
-        for (uint32_t l = 0; l <= hh.leafCount(); ++l) sh.leafDrawBegin[l] = l;
-        for (uint32_t l = 0; l < hh.leafCount(); ++l) sh.leafDrawItems[l] = hh.nodePayload[hh.leafNode[l]];
-        s_.triangleCount = hh.leafTrianglePrefix.back();
-    }
-
-    void reserve(size_t nodes) {
-        CullHierarchy& hh = h();
-        hh.subtreeEnd.reserve(nodes), hh.parent.reserve(nodes), hh.depth.reserve(nodes), hh.aabb.reserve(nodes);
-        hh.obb.reserve(nodes), hh.sphere.reserve(nodes), hh.nodePayload.reserve(nodes);
-    }
-
-private:
-    CullHierarchy& h() { return s_.authored.bvh; }
-    uint32_t push(int32_t parent) {
-        CullHierarchy& hh = h();
-        const uint32_t i = hh.nodeCount();
-        hh.subtreeEnd.push_back(i + 1);
-        hh.parent.push_back(parent);
-        hh.depth.push_back(parent < 0 ? 0 : static_cast<uint16_t>(hh.depth[parent] + 1));
-        hh.aabb.emplace_back();
-        hh.obb.emplace_back();
-        hh.sphere.emplace_back();
-        hh.nodePayload.push_back(0);
-        return i;
-    }
-    Scene& s_;
-    std::vector<Prototype> protos_;
-};
-
 }  // namespace
 
-void makeCityScene(uint64_t seed, Scene& out) {
+void makeCityScene(uint64_t seed, Scene& out) { makeCityOfBlocks(seed, kCityBlocksPerSide, out); }
+
+void makeCityOfBlocks(uint64_t seed, int blocksPerSide, Scene& out) {
     out = Scene{};
     out.name = "city";
     out.source = "builtin:city";
@@ -131,7 +39,7 @@ void makeCityScene(uint64_t seed, Scene& out) {
                                 material("facade brick", 0.55f, 0.28f, 0.2f)};
     const uint32_t roofMat = material("roof", 0.3f, 0.3f, 0.32f);
 
-    CityBuilder city(out);
+    DirectHierarchyWriter city(out);
     // Prototypes: one street tile; per footprint a plinth, a tower per height and a roof per
     // height and kind (the roof mesh sits on top of its tower, so all three share a transform).
     MeshBuilder street, sidewalk;
@@ -165,17 +73,19 @@ void makeCityScene(uint64_t seed, Scene& out) {
     }
 
     Rng rng(seed);
-    const size_t blocks = static_cast<size_t>(kDistricts) * kDistricts * kBlocks * kBlocks;
-    city.reserve(1 + kDistricts * kDistricts + blocks * (3 + kLots * kLots * 4));
+    const int sideBlocks = std::max(1, blocksPerSide);
+    const int districts = (sideBlocks + kBlocks - 1) / kBlocks;  // the last row and column may be partial
+    const size_t blocks = static_cast<size_t>(sideBlocks) * static_cast<size_t>(sideBlocks);
+    city.reserve(1 + static_cast<size_t>(districts) * static_cast<size_t>(districts) + blocks * (3 + kLots * kLots * 4));
     out.transforms.reserve(blocks * (1 + kLots * kLots));
     out.drawItems.reserve(blocks * (2 + kLots * kLots * 3));
-    const float half = 0.5f * kBlockPitch * kDistricts * kBlocks;  // the city is centred on the origin
+    const float half = 0.5f * kBlockPitch * static_cast<float>(sideBlocks);  // the city is centred on the origin
     const uint32_t root = city.open(-1);
-    for (int dz = 0; dz < kDistricts; ++dz)
-        for (int dx = 0; dx < kDistricts; ++dx) {
+    for (int dz = 0; dz < districts; ++dz)
+        for (int dx = 0; dx < districts; ++dx) {
             const uint32_t district = city.open(static_cast<int32_t>(root));
-            for (int bz = 0; bz < kBlocks; ++bz)
-                for (int bx = 0; bx < kBlocks; ++bx) {
+            for (int bz = 0; bz < std::min(kBlocks, sideBlocks - dz * kBlocks); ++bz)
+                for (int bx = 0; bx < std::min(kBlocks, sideBlocks - dx * kBlocks); ++bx) {
                     const uint32_t block = city.open(static_cast<int32_t>(district));
                     const glm::vec2 corner{-half + kBlockPitch * static_cast<float>(dx * kBlocks + bx),
                                            -half + kBlockPitch * static_cast<float>(dz * kBlocks + bz)};

@@ -1,6 +1,23 @@
 # `vfcview bench --quick` end to end: the report complete and consistent, --camera-path with and
 # without --frames (no GL: the bench culls only).
 vfc_cli_test(quick TIMEOUT 300 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_quick_test.sh $<TARGET_FILE:vfcview>)
+# --scaling: generated scenes of two sizes per family, every culler, the report consistent.
+vfc_cli_test(scaling_quick TIMEOUT 300 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scaling_quick_test.sh $<TARGET_FILE:vfcview>)
+vfc_expect_cli(scaling_bad_size RC 2
+               STDERR "^vfcview bench: --sizes must be a list of leaf counts from 1 to 1e8 \\(e\\.g\\. 1e3,1e6,250000\\), not '1e3,2\\.5'"
+               ARGS bench --scaling --sizes 1e3,2.5)
+vfc_expect_cli(scaling_too_large RC 2 STDERR "^vfcview bench: --sizes must be a list of leaf counts .*not '1e9'"
+               ARGS bench --scaling --sizes 1e9)
+vfc_expect_cli(scaling_bad_family RC 2 STDERR "^vfcview bench: --families must be a list of city, boxes, not 'city,towers'"
+               ARGS bench --scaling --families city,towers)
+vfc_expect_cli(sizes_without_scaling RC 2 STDERR "^vfcview bench: --sizes and --families need --scaling"
+               ARGS bench --sizes 1e3)
+vfc_expect_cli(scaling_with_scenes RC 2 STDERR "^vfcview bench: --scaling generates its scenes and walk"
+               ARGS bench --scaling --scenes factory)
+vfc_expect_cli(scaling_and_frames_rendered RC 2 STDERR "^vfcview bench: --scaling and --frames-rendered are two different runs"
+               ARGS bench --scaling --frames-rendered)
+vfc_expect_cli(cullers_without_mode RC 2 STDERR "^vfcview bench: --cullers needs --frames-rendered or --scaling"
+               ARGS bench --cullers simd-aabb)
 # --frames-rendered: headless rendered frames per culler x occluder, on a 160x90 viewport (a GL
 # context); its counts checked against the frustum culler and the item-id oracle on every frame.
 vfc_cli_test(frames_rendered LABELS gl TIMEOUT 300
@@ -15,7 +32,7 @@ vfc_expect_cli(frames_rendered_unknown_scene RC 2
                STDERR "^vfcview bench: .*no committed camera paths for scene 'x\\.glb'"
                ARGS bench --frames-rendered --scenes x.glb)
 vfc_expect_cli(stages_without_frames_rendered RC 2
-               STDERR "^vfcview bench: --cullers, --occlusion, --submit and --spread need --frames-rendered"
+               STDERR "^vfcview bench: --occlusion, --submit and --spread need --frames-rendered"
                ARGS bench --occlusion hiz)
 vfc_expect_cli(frames_rendered_unknown_submit RC 2
                STDERR "^vfcview bench: --submit must be a list of auto, indirect, per-leaf, gpu, not 'per-leaf,batched'"

@@ -1,5 +1,7 @@
 # The built-in scenes.
 vfc_gtest(SOURCES builtin_scenes_test.cpp LIBRARIES vfc_builtin)
+# The scaling study's generated scenes, at small sizes.
+vfc_gtest(PART scaling SOURCES scaling_scenes_test.cpp LIBRARIES vfc_builtin)
 
 # The million-node city: ~2 s in Release, ~40 s under ASan, where it runs only with -L soak.
 if(VFC_SANITIZE)

@@ -1,6 +1,8 @@
 // The city scale scene: its own executable because generating a million nodes takes ~40 s under
 // AddressSanitizer; the sanitizer build labels it `soak` (see CMakeLists.txt).
+#include "scene/builtin/builtin_generators.h"
 #include "scene/builtin_scenes.h"
+#include "scene_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -17,27 +19,31 @@ TEST(BuiltinScenes, CityHasAMillionInstancedNodes) {
     const Scene s = make("city");
     const CullHierarchy& h = s.authored.bvh;
     EXPECT_GE(h.nodeCount(), 1'000'000u);
-    const auto error = h.validate();
-    EXPECT_FALSE(error.has_value()) << *error;
     EXPECT_GE(h.maxDepth, 4);
-    EXPECT_EQ(h.leafTrianglePrefix.back(), s.triangleCount);
     // Instanced: a few prototype meshes, one transform per building.
     EXPECT_LT(s.vertices.size(), 10'000u);
     EXPECT_LT(s.transforms.size(), s.drawItems.size());
-    ASSERT_EQ(s.authored.leafDrawBegin.size(), h.leafCount() + 1);
-    for (uint32_t l = 0; l < h.leafCount(); l += 997) {
-        const DrawItem& d = s.drawItems[s.authored.leafDrawItems[s.authored.leafDrawBegin[l]]];
-        const glm::mat4& m = s.transforms[d.transform];
-        for (uint32_t k = 0; k < d.indexCount; ++k) {
-            const glm::vec3 p{m * glm::vec4(s.vertices[d.baseVertex + s.indices[d.firstIndex + k]].position, 1.0f)};
-            ASSERT_TRUE(contains(h.obb[h.leafNode[l]], p, 1e-3f)) << "leaf " << l;
-            ASSERT_TRUE(contains(h.sphere[h.leafNode[l]], p, 1e-3f)) << "leaf " << l;
-        }
-    }
+    test::expectLeavesEncloseTheirGeometry(s, 997);
     Scene other;
     makeBuiltinScene("city", 2, other);
     EXPECT_EQ(other.authored.bvh.nodeCount(), h.nodeCount());
     EXPECT_NE(other.triangleCount, s.triangleCount) << "another seed gives other buildings";
+}
+
+// The scaling study's city of 128 blocks a side is the built-in city, box for box.
+TEST(BuiltinScenes, TheScalingCityOfTheBuiltInSizeIsTheCity) {
+    const Scene city = make("city");
+    Scene grown;
+    makeScalingScene(ScalingFamily::City, 50ull * kCityBlocksPerSide * kCityBlocksPerSide, kDefaultSceneSeed, grown);
+    const CullHierarchy &a = city.authored.bvh, &b = grown.authored.bvh;
+    ASSERT_EQ(a.nodeCount(), b.nodeCount());
+    EXPECT_EQ(city.triangleCount, grown.triangleCount);
+    for (uint32_t i = 0; i < a.nodeCount(); i += 1009) {
+        ASSERT_EQ(a.subtreeEnd[i], b.subtreeEnd[i]) << i;
+        ASSERT_EQ(a.aabb[i].min, b.aabb[i].min) << i;
+        ASSERT_EQ(a.aabb[i].max, b.aabb[i].max) << i;
+        ASSERT_EQ(a.obb[i].half, b.obb[i].half) << i;
+    }
 }
 
 }  // namespace
