@@ -3,6 +3,7 @@ find_package(Threads REQUIRED)  # simd-aabb-mt's worker threads
 vfc_core_library(cull
     SOURCES
         clip_aabb_culler.cpp
+        dop_kinds.cpp
         culler.cpp
         flat_aabb_culler.cpp
         flat_boxes.cpp
@@ -17,7 +18,11 @@ vfc_core_library(cull
         sphere_baseline_cullers.cpp
         temporal_coherence.cpp
         traversal.cpp
-        vfc_culler_instances.cpp
+        vfc_culler_aabb.cpp
+        vfc_culler_dop14.cpp
+        vfc_culler_dop18.cpp
+        vfc_culler_obb.cpp
+        vfc_culler_sphere.cpp
         vfc_frame.cpp
         vfc_options.cpp
         wide_aabb_culler.cpp

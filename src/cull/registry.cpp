@@ -10,7 +10,8 @@ namespace vfc {
 namespace {
 
 constexpr std::pair<VolumeKind, std::string_view> kVolumeKindNames[] = {
-    {VolumeKind::None, "none"}, {VolumeKind::Aabb, "aabb"}, {VolumeKind::Obb, "obb"}, {VolumeKind::Sphere, "sphere"}};
+    {VolumeKind::None, "none"},     {VolumeKind::Aabb, "aabb"},   {VolumeKind::Obb, "obb"},
+    {VolumeKind::Sphere, "sphere"}, {VolumeKind::Dop14, "dop14"}, {VolumeKind::Dop18, "dop18"}};
 
 }  // namespace
 
@@ -63,6 +64,10 @@ const std::vector<CullerInfo>& cullerRegistry() {
          V::Aabb, kOther, 0, [](uint32_t) { return makeFrontierAabbCuller(FrontierPolicy::Adaptive); }},
         {"simd-aabb-mt", "beyond the paper: simd-aabb with subtrees walked on all cores, merged in leaf order",
          V::Aabb, kOther, 0, [](uint32_t) { return makeParallelSimdAabbCuller(); }},
+        {"vfc-dop14", "section 5 (future work): the paper's test on 14-DOPs (box and cube-diagonal slabs), own n/p selection",
+         V::Dop14, kPaper, VfcCuller<Dop14Kind>::kAllowedOptions, makeVfcDop14Culler},
+        {"vfc-dop18", "section 5 (future work): the paper's test on 18-DOPs (box and face-diagonal slabs), own n/p selection",
+         V::Dop18, kPaper, VfcCuller<Dop18Kind>::kAllowedOptions, makeVfcDop18Culler},
     };
     return registry;
 }
@@ -83,9 +88,18 @@ std::string_view cullerNameOf(std::string_view spec) { return spec.substr(0, spe
 
 std::vector<std::string> allCullerConfigs() {
     std::vector<std::string> specs;
-    for (const CullerInfo& info : cullerRegistry())
-        for (uint32_t bits = 0; bits <= kAllVfcOptions; ++bits)
-            if (!(bits & ~info.options)) specs.push_back(formatCullerSpec(info.name, bits));
+    for (const CullerInfo& info : cullerRegistry()) {
+        const uint32_t paper = info.options & kPaperVfcOptions;
+        for (uint32_t bits = 0; bits <= kPaperVfcOptions; ++bits)
+            if (!(bits & ~paper)) specs.push_back(formatCullerSpec(info.name, bits));
+        // Section 5's variants: each alone and on top of every paper option (all combinations
+        // would be 2^9 per culler, for options that are independent of each other by design).
+        for (const VfcOptionInfo& o : kVfcOptionInfo)
+            if ((o.bit & kFutureVfcOptions) && (o.bit & info.options)) {
+                specs.push_back(formatCullerSpec(info.name, o.bit));
+                specs.push_back(formatCullerSpec(info.name, paper | o.bit));
+            }
+    }
     return specs;
 }
 

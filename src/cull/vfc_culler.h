@@ -4,6 +4,7 @@
 // its own instantiation of cullWith<>, picked from a table, so a disabled option costs nothing.
 
 #include "cull/bv_kinds.h"
+#include "cull/dop_kinds.h"
 #include "vfc/cull/culler.h"
 #include "cull/traversal.h"
 #include "vfc/cull/vfc_options.h"
@@ -57,5 +58,7 @@ private:
 std::unique_ptr<Culler> makeVfcAabbCuller(uint32_t options);
 std::unique_ptr<Culler> makeVfcObbCuller(uint32_t options);
 std::unique_ptr<Culler> makeVfcSphereCuller(uint32_t options);
+std::unique_ptr<Culler> makeVfcDop14Culler(uint32_t options);
+std::unique_ptr<Culler> makeVfcDop18Culler(uint32_t options);
 
 }  // namespace vfc

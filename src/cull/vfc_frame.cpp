@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 
 namespace vfc {
 namespace {
@@ -25,6 +26,25 @@ OctantFrame prepareOctantFrame(const Frustum& f) {
     const double slope = std::min(th / (1 + th), tv / (1 + tv));
     o.radiusSlope = static_cast<float>(slope * (1.0 - 1e-5));  // shaved for rounding
     return o;
+}
+
+ConeFrame prepareConeFrame(const Frustum& f) {
+    const glm::dvec3 eye = f.pose.position;
+    glm::dvec3 dirs[4], axis(0.0);
+    for (int k = 0; k < 4; ++k) axis += dirs[k] = glm::normalize(f.exactCorners[4 + k] - eye);
+    axis = glm::normalize(axis);
+    double cosHalf = 1.0;
+    for (const glm::dvec3& d : dirs) cosHalf = std::min(cosHalf, glm::dot(axis, d));
+    // Opened by a hair for the float evaluation of the axis and the angle.
+    const double angle = std::acos(std::clamp(cosHalf, -1.0, 1.0)) + 1e-5;
+    ConeFrame c;
+    c.apex = glm::vec3(eye);
+    c.axis = glm::vec3(axis);
+    c.cosHalf = static_cast<float>(std::cos(angle));
+    c.sinHalf = static_cast<float>(std::sin(angle));
+    c.slack = 2.0f * f.slack;  // the plane tests' rounding slack, twice: the cone's few more operations
+    c.usable = angle <= kMaxConeHalfAngle;
+    return c;
 }
 
 float paperOctantRadius(const Frustum& f) {
@@ -52,6 +72,7 @@ void prepareVfcFrame(const Frustum& f, const std::array<uint8_t, kPlaneCount>& b
         r.id = static_cast<uint8_t>(p);
         r.bit = static_cast<uint8_t>(1u << p);
         fr.d[p] = r.d;
+        fr.byId[p] = r;
     }
     for (int cached = 0; cached <= kPlaneCount; ++cached) {
         int k = 0;

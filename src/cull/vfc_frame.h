@@ -41,6 +41,20 @@ struct OctantFrame {
     float radiusSlope = 0.0f;
 };
 
+// The cone around the frustum (Shene), apex at the eye: a bounding sphere (c, r) is outside it,
+// and so outside the frustum, when |v x axis| cos - (v . axis) sin > r + slack, v = c - apex. That
+// expression is the distance to the cone's side, and no more than the true distance behind the
+// apex, so the test is conservative everywhere (docs/culling.md "Section 5's variants").
+// Only a convex cone has that property: a frustum wider than kMaxConeHalfAngle from its axis (a
+// far off-axis projection) gets no cone, and the pre-test is skipped.
+struct ConeFrame {
+    glm::vec3 apex{0.0f}, axis{0.0f};
+    float cosHalf = 0.0f, sinHalf = 1.0f;
+    float slack = 0.0f;
+    bool usable = false;
+};
+inline constexpr double kMaxConeHalfAngle = 85.0 * 3.14159265358979323846 / 180.0;
+
 struct VfcFrame {
     // ordered[cached] = the cached plane first, then the base order without it.
     std::array<std::array<PlaneRecord, kPlaneCount>, kPlaneCount + 1> ordered{};
@@ -52,10 +66,17 @@ struct VfcFrame {
     std::array<std::array<uint8_t, kPlaneCount + 1>, 8> octantCount{};
     OctantFrame octant;  // filled only when octantUsable
     MotionFrame motion;
+    std::array<PlaneRecord, kPlaneCount> byId{};  // the records by plane id (the near/far partner)
+    ConeFrame cone;  // filled only with the `cone` option
 };
 
 // Performer's recommended order (section 2.1.2): left, right, near, far, top, bottom.
 inline constexpr std::array<uint8_t, kPlaneCount> kPerformerPlaneOrder = {kLeft, kRight, kNear, kFar, kTop, kBottom};
+// The frustum's own order (the `io` option): left, right, bottom, top, near, far.
+inline constexpr std::array<uint8_t, kPlaneCount> kIndexPlaneOrder = {kLeft, kRight, kBottom, kTop, kNear, kFar};
+
+// The smallest cone from the eye that holds the frustum's four far corners.
+[[nodiscard]] ConeFrame prepareConeFrame(const Frustum& f);
 
 // For a symmetric frustum.
 [[nodiscard]] OctantFrame prepareOctantFrame(const Frustum& f);

@@ -25,7 +25,8 @@ void drawVolumeKind(const std::string& cullerName, CommandQueue& out) {
     for (const CullerInfo& c : cullerRegistry()) {
         if (!c.paperFamily) continue;
         const std::string kind(volumeKindName(c.volume));
-        ImGui::SameLine();
+        // Five kinds do not fit one line of a narrow side bar: they flow onto the next.
+        sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(kind.c_str()).x);
         if (ImGui::RadioButton(kind.c_str(), c.name == cullerName)) out.push_back(cmd::BvKind{kind});
     }
 }
@@ -34,7 +35,8 @@ void drawVolumeKind(const std::string& cullerName, CommandQueue& out) {
 std::string shortOptionName(std::string_view key) {
     constexpr std::pair<std::string_view, std::string_view> kShort[] = {
         {"pc", "plane coherency"}, {"oct", "octant"},           {"mask", "masking"},
-        {"tr", "TR coherency"},    {"np", "n/p precomputed"}};
+        {"tr", "TR coherency"},    {"np", "n/p precomputed"}, {"nf", "near/far pair"},
+        {"ic", "straddle cache"},  {"io", "index order"},      {"cone", "view cone"}};
     for (const auto& [k, name] : kShort)
         if (k == key) return std::string(name);
     return "";

@@ -2,6 +2,7 @@
 
 #include "ui/history_plot.h"
 #include "ui/plot_colours.h"
+#include "vfc/cull/vfc_options.h"
 
 #include <imgui.h>
 
@@ -124,6 +125,9 @@ void drawStatsPanel(const UiModel& m, CommandQueue&) {
         row("masked planes", s.maskedPlanes);
         row("TR early outs", s.trEarlyOuts);
         row("exact tests", s.exactTests);
+        // Section 5's counters only with their option on: otherwise they stay zero.
+        if (m.options & kNearFarPair) row("paired planes", s.pairedPlanes);
+        if (m.options & kViewCone) row("cone rejects", s.coneRejects);
         ImGui::EndTable();
     }
     drawOcclusionTable(m);

@@ -2,5 +2,5 @@
 # against the exact reference on random pairs, and the relations between options along paths).
 vfc_gtest(SOURCES cull_paths_test.cpp cull_random_pairs_test.cpp registry_test.cpp temporal_coherence_test.cpp
                   frontier_culler_test.cpp parallel_culler_test.cpp wide_cullers_test.cpp
-                  vfc_frame_test.cpp
+                  vfc_frame_test.cpp dop_kinds_test.cpp
           LIBRARIES vfc_cull TIMEOUT 600)

@@ -6,7 +6,8 @@
 //   plane-coherency, masking, n/p indices: identical; octant test on boxes: a superset (it skips
 //   the inner planes); octant test on spheres: identical; TR coherency: a subset of the same
 //   configuration without TR (it may prove OUTSIDE what the basic test only calls intersecting),
-//   never smaller than the exact set.
+//   never smaller than the exact set; section 5's variants: near/far pair, intersecting-plane
+//   cache and index order identical, the view cone a subset, against the paper options alone.
 #include "cull_test_support.h"
 
 #include <gtest/gtest.h>
@@ -21,6 +22,7 @@ struct Configuration {
     std::string spec;
     std::unique_ptr<Culler> culler;
     int kind;
+    bool fromLeaves;  // volumesFromLeaves(spec)
     uint32_t options;
     std::string reference;  // spec whose visible set this one is compared with
     enum class Relation { Equal, Superset, Subset, None } relation;
@@ -30,14 +32,24 @@ struct Configuration {
 std::vector<Configuration> configurations() {
     std::vector<Configuration> out;
     for (const std::string& spec : allCullerConfigs()) {
-        Configuration c{spec, mustCreate(spec), volumeKindOf(spec), 0, "", Configuration::Relation::None, {}};
+        Configuration c{spec, mustCreate(spec), volumeKindOf(spec), volumesFromLeaves(spec), 0, "",
+                        Configuration::Relation::None, {}};
         const size_t colon = spec.find(':');
         const std::string name(cullerNameOf(spec));
         const CullerInfo* info = findCuller(name);
         if (info->paperFamily) {
             std::string error;
             c.options = colon == std::string::npos ? 0 : *parseVfcOptions(spec.substr(colon + 1), info->options, error);
-            if (c.options & kTrCoherency) {
+            const uint32_t paper = c.options & kPaperVfcOptions;
+            if (c.options & kFutureVfcOptions) {
+                // Section 5's variants against the same paper options without them (and without TR,
+                // whose caches depend on which plane rejects first): nf, ic and io only change how
+                // or in which order the same planes are tested, so the set is the same; the cone and
+                // TR may prove OUTSIDE what the planes only call intersecting, so a subset.
+                c.reference = formatCullerSpec(name, paper & ~kTrCoherency);
+                c.relation = (c.options & (kViewCone | kTrCoherency)) ? Configuration::Relation::Subset
+                                                                       : Configuration::Relation::Equal;
+            } else if (c.options & kTrCoherency) {
                 c.reference = formatCullerSpec(name, c.options & ~kTrCoherency);
                 c.relation = Configuration::Relation::Subset;
             } else if ((c.options & kOctant) && info->volume != VolumeKind::Sphere) {
@@ -88,7 +100,7 @@ TEST(CullPaths, TemporalOptimizationsKeepTheirDocumentedRelation) {
             // whose planes are all masked is vacuously inside: it has no geometry.)
             for (uint32_t node = 0; node < h.nodeCount(); ++node) {
                 if (verdicts[node] == uint8_t(Classification::Inside) && !h.aabb[node].empty() &&
-                    exactFor(c.kind, f, h, node) != Classification::Inside && failures++ < 10)
+                    !exactlyInside(c.kind, c.fromLeaves, f, h, node) && failures++ < 10)
                     ADD_FAILURE() << c.spec << " said INSIDE for node " << node << " at frame " << frame;
             }
             const auto& v = visible[c.spec];
@@ -127,6 +139,15 @@ TEST(CullPaths, TemporalOptimizationsKeepTheirDocumentedRelation) {
         }
         if (c.options & kTrCoherency) {
             EXPECT_GT(c.total.trEarlyOuts, 0u) << c.spec;
+        }
+        if (c.options & kIntersectCache) {
+            EXPECT_GT(c.total.coherencyHits, 0u) << c.spec << ": the cached straddled plane never rejected";
+        }
+        if ((c.options & kNearFarPair) && !(c.options & kOctant)) {
+            EXPECT_GT(c.total.pairedPlanes, 0u) << c.spec;
+        }
+        if (c.options & kViewCone) {
+            EXPECT_GT(c.total.coneRejects, 0u) << c.spec;
         }
     }
     for (const char* spec : {"vfc-aabb", "vfc-aabb:pc,tr", "vfc-aabb:pc,oct,mask,tr,np", "vfc-sphere:pc,oct"}) {

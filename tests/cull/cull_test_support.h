@@ -116,13 +116,16 @@ inline std::unique_ptr<Culler> mustCreate(const std::string& spec) {
     return c;
 }
 
-// Which BV kind a culler reads, from the registry, as exactFor's index: 0 AABB, 1 OBB, 2 sphere,
-// -1 none.
+// Which BV kind a culler reads, from the registry, as exactFor's index: 0 AABB, 1 OBB (also for
+// the k-DOPs, built around the OBBs), 2 sphere, -1 none.
 inline int volumeKindOf(const std::string& spec) {
     switch (findCuller(cullerNameOf(spec))->volume) {
         case VolumeKind::Aabb: return 0;
         case VolumeKind::Obb: return 1;
         case VolumeKind::Sphere: return 2;
+        // A k-DOP encloses the leaf's OBB: every leaf whose OBB the frustum meets must be drawn.
+        case VolumeKind::Dop14:
+        case VolumeKind::Dop18: return 1;
         case VolumeKind::None: break;
     }
     return -1;
@@ -134,6 +137,21 @@ inline Classification exactFor(int kind, const Frustum& f, const CullHierarchy& 
         case 1: return classifyExact(f, h.obb[node]);
         default: return classifyExact(f, h.sphere[node]);
     }
+}
+
+// A k-DOP culler's inner volumes are the unions of their children's, not the node's own OBB: its
+// INSIDE verdicts are checked on the leaves below (the kinds of one culler's volume are here).
+inline bool volumesFromLeaves(const std::string& spec) {
+    const VolumeKind v = findCuller(cullerNameOf(spec))->volume;
+    return v == VolumeKind::Dop14 || v == VolumeKind::Dop18;
+}
+
+// INSIDE for `node` is exactly true: its own volume, or with `fromLeaves` every leaf below it.
+inline bool exactlyInside(int kind, bool fromLeaves, const Frustum& f, const CullHierarchy& h, uint32_t node) {
+    if (!fromLeaves || h.isLeaf(node)) return exactFor(kind, f, h, node) == Classification::Inside;
+    for (uint32_t l = h.leafBegin[node]; l < h.leafEnd[node]; ++l)
+        if (!h.aabb[h.leafNode[l]].empty() && exactFor(kind, f, h, h.leafNode[l]) != Classification::Inside) return false;
+    return true;
 }
 
 // A random hierarchy of nested clusters (about leaves / 4 groups) with leaves of 8 random points.

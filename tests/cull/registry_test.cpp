@@ -12,7 +12,9 @@ namespace {
 
 TEST(Registry, EveryConfigurationIsCreatableAndNamesItself) {
     const auto specs = allCullerConfigs();
-    EXPECT_EQ(specs.size(), 13u + 32u + 16u + 16u);
+    // The other cullers, vfc-aabb's 32 paper combinations and vfc-obb's, -sphere's, -dop14's and
+    // -dop18's 16 each, and for each of those five section 5's four variants, alone and with all.
+    EXPECT_EQ(specs.size(), 13u + 32u + 4 * 16u + 5 * 4 * 2u);
     for (const auto& spec : specs) {
         std::string error;
         auto c = createCuller(spec, error);
@@ -37,6 +39,7 @@ TEST(Registry, EveryEntryKnowsItsVolumeKindAndFamily) {
         {"simd-aabb-mt", VolumeKind::Aabb, false},
         {"simple-sphere", VolumeKind::Sphere, false}, {"simple-sphere-octant", VolumeKind::Sphere, false},
         {"simple-sphere-nonsym", VolumeKind::Sphere, false},
+        {"vfc-dop14", VolumeKind::Dop14, true},       {"vfc-dop18", VolumeKind::Dop18, true},
     };
     // A new culler must be added here, with the volume it reads.
     ASSERT_EQ(cullerRegistry().size(), std::size(kExpected));
@@ -54,29 +57,36 @@ TEST(Registry, OnePaperCullerPerVolumeKind) {
     EXPECT_EQ(findPaperCuller(VolumeKind::Aabb)->name, "vfc-aabb");
     EXPECT_EQ(findPaperCuller(VolumeKind::Obb)->name, "vfc-obb");
     EXPECT_EQ(findPaperCuller(VolumeKind::Sphere)->name, "vfc-sphere");
+    EXPECT_EQ(findPaperCuller(VolumeKind::Dop14)->name, "vfc-dop14");
+    EXPECT_EQ(findPaperCuller(VolumeKind::Dop18)->name, "vfc-dop18");
     EXPECT_EQ(findPaperCuller(VolumeKind::None), nullptr);
-    for (VolumeKind k : {VolumeKind::None, VolumeKind::Aabb, VolumeKind::Obb, VolumeKind::Sphere})
+    for (VolumeKind k : {VolumeKind::None, VolumeKind::Aabb, VolumeKind::Obb, VolumeKind::Sphere, VolumeKind::Dop14,
+                         VolumeKind::Dop18})
         EXPECT_EQ(parseVolumeKind(volumeKindName(k)), k);
     EXPECT_FALSE(parseVolumeKind("box"));
 }
 
-// The configuration list is exactly what createCuller accepts: every name with every subset of
-// every option (accepted or not) is tried, and the accepted ones, spelled as the culler spells
-// itself, are the list, each once.
+// Every name with every subset of every option (accepted or not) is tried: exactly the subsets of
+// the culler's options are accepted. The configuration list holds, each once, every accepted
+// combination of the paper's options, and each of section 5's variants alone and with all of them.
 TEST(Registry, ConfigurationsAreExactlyTheAcceptedSpecs) {
     const std::vector<std::string> configs = allCullerConfigs();
     const std::set<std::string> listed(configs.begin(), configs.end());
     EXPECT_EQ(listed.size(), configs.size()) << "duplicates";
-    std::set<std::string> accepted;
+    std::set<std::string> expected;
     for (const CullerInfo& info : cullerRegistry()) {
         for (uint32_t bits = 0; bits <= kAllVfcOptions; ++bits) {
             std::string error;
             auto c = createCuller(formatCullerSpec(info.name, bits), error);
             EXPECT_EQ(c != nullptr, (bits & ~info.options) == 0) << info.name << " " << bits << ": " << error;
-            if (c) accepted.insert(c->spec());
+            if (!c) continue;
+            const uint32_t future = bits & kFutureVfcOptions, paper = bits & kPaperVfcOptions;
+            const bool single = future != 0 && (future & (future - 1)) == 0;
+            if (future == 0 || (single && (paper == 0 || paper == (info.options & kPaperVfcOptions))))
+                expected.insert(c->spec());
         }
     }
-    EXPECT_EQ(accepted, listed);
+    EXPECT_EQ(expected, listed);
     EXPECT_EQ(configs.front(), "none");
     EXPECT_EQ(cullerNameOf("vfc-aabb:pc,oct"), "vfc-aabb");
     EXPECT_EQ(cullerNameOf("simd-aabb"), "simd-aabb");
@@ -92,7 +102,7 @@ TEST(Registry, BadSpecsAreRefusedWithAReason) {
     EXPECT_FALSE(createCuller("vfc-aabb:pc,,oct", error));
     auto all = createCuller("vfc-aabb:all", error);
     ASSERT_TRUE(all);
-    EXPECT_EQ(all->spec(), "vfc-aabb:pc,oct,mask,tr,np");
+    EXPECT_EQ(all->spec(), "vfc-aabb:pc,oct,mask,tr,np,nf,ic,io,cone");
     EXPECT_EQ(createCuller("vfc-sphere:none", error)->spec(), "vfc-sphere");
 }
 

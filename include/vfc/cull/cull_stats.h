@@ -23,6 +23,8 @@ struct CullStats {
     uint64_t maskedPlanes = 0;    // plane tests skipped because the parent was inside that plane
     uint64_t trEarlyOuts = 0;     // OUTSIDE verdicts from TR coherency without a plane test
     uint64_t exactTests = 0;      // exact-sphere: corner/edge distance computations
+    uint64_t pairedPlanes = 0;    // nf: near or far verdicts read off the partner's extent (no test of their own)
+    uint64_t coneRejects = 0;     // cone: OUTSIDE verdicts from the enclosing cone, before any plane
     double cullMicros = 0.0;      // wall time of the cull call, filled by timedCull()
 
     CullStats& operator+=(const CullStats& o);
@@ -41,6 +43,7 @@ inline constexpr CullCounterColumn kCullCounterColumns[] = {
     {"visible_triangles", &CullStats::visibleTriangles}, {"coherency_hits", &CullStats::coherencyHits},
     {"octant_uses", &CullStats::octantUses},             {"masked_planes", &CullStats::maskedPlanes},
     {"tr_early_outs", &CullStats::trEarlyOuts},          {"exact_tests", &CullStats::exactTests},
+    {"paired_planes", &CullStats::pairedPlanes},         {"cone_rejects", &CullStats::coneRejects},
 };
 
 }  // namespace vfc

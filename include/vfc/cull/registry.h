@@ -16,8 +16,9 @@
 namespace vfc {
 
 // The hierarchy's bounding volume a culler tests (None: it tests nothing).
-enum class VolumeKind : uint8_t { None, Aabb, Obb, Sphere };
-[[nodiscard]] std::string_view volumeKindName(VolumeKind kind);  // "none", "aabb", "obb", "sphere"
+enum class VolumeKind : uint8_t { None, Aabb, Obb, Sphere, Dop14, Dop18 };
+// "none", "aabb", "obb", "sphere", "dop14", "dop18"
+[[nodiscard]] std::string_view volumeKindName(VolumeKind kind);
 [[nodiscard]] std::optional<VolumeKind> parseVolumeKind(std::string_view name);
 
 struct CullerInfo {
@@ -38,8 +39,10 @@ struct CullerInfo {
 // The registry name of a spec: NAME or NAME:OPTIONS.
 [[nodiscard]] std::string_view cullerNameOf(std::string_view spec);
 
-// Every valid configuration, in registry order: each culler, and for one with options every
-// combination of them (in increasing option bits), each spelled as its culler's spec() spells it.
+// The configurations the tests sweep, in registry order: each culler, and for one with options every
+// combination of the paper's options (in increasing option bits), then each of section 5's
+// variants alone and with all the paper's options; each spelled as its culler's spec() spells it.
+// (Any other combination is valid too: createCuller takes it.)
 [[nodiscard]] std::vector<std::string> allCullerConfigs();
 
 // Creates the culler for `spec`; on failure returns null and sets `error` (one line, naming the

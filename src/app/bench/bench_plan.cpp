@@ -34,6 +34,17 @@ const std::vector<BenchRow>& benchRows() {
         {G::Aabb, "Flat batch: every leaf in SIMD lanes, no hierarchy", "flat-aabb", false},
         {G::Aabb, "Temporal frontier: last frame's cut updated from the motion", "frontier-aabb", false},
         {G::Aabb, "SIMD centre/extent test, subtrees on all cores", "simd-aabb-mt", false},
+        // Section 5's future work, and Performer's plane order (2.1.2) against the index order.
+        {G::Aabb, "Plane-coherency test, planes in index order instead of Performer's", "vfc-aabb:pc,io", false},
+        {G::Aabb, "Plane-coherency test + near/far as one parallel pair (5)", "vfc-aabb:pc,nf", false},
+        {G::Aabb, "Intersecting plane cached per node (5)", "vfc-aabb:ic", false},
+        {G::Aabb, "Plane-coherency test + intersecting plane cached (5)", "vfc-aabb:pc,ic", false},
+        {G::Aabb, "View cone pre-test (Shene, 5)", "vfc-aabb:cone", false},
+        {G::Aabb, "All the paper's options + nf + ic", "vfc-aabb:pc,oct,mask,tr,np,nf,ic", false},
+        {G::Aabb, "14-DOP, the paper's test with the DOP's n/p selection (5)", "vfc-dop14", false},
+        {G::Aabb, "14-DOP + plane-coherency + octant + masking + TR coherency", "vfc-dop14:pc,oct,mask,tr", false},
+        {G::Aabb, "18-DOP, the paper's test with the DOP's n/p selection (5)", "vfc-dop18", false},
+        {G::Aabb, "18-DOP + plane-coherency + octant + masking + TR coherency", "vfc-dop18:pc,oct,mask,tr", false},
         // Tables 4-6 (spheres, against Cosmo3D's exact sphere culler).
         {G::Sphere, "only Basic intersection test", "vfc-sphere", true},
         {G::Sphere, "Plane-coherency test", "vfc-sphere:pc", true},
@@ -47,6 +58,8 @@ const std::vector<BenchRow>& benchRows() {
         {G::Sphere, "Plane-coherency test + octant test + TR coherency", "vfc-sphere:pc,oct,tr", true},
         {G::Sphere, "Plane-coherency test + octant test + masking + TR coherency", "vfc-sphere:pc,oct,mask,tr", true},
         {G::Sphere, "Performer's plane loop (section 4)", "plane-sphere", false},
+        {G::Sphere, "View cone pre-test (Shene, 5)", "vfc-sphere:cone", false},
+        {G::Sphere, "Plane-coherency test + near/far as one parallel pair (5)", "vfc-sphere:pc,nf", false},
         // Tables 7-9 (Simple sphere variants, against Cosmo3D).
         {G::Simple, "Simple", "simple-sphere", true},
         {G::Simple, "Simple + Octant Test", "simple-sphere-octant", true},

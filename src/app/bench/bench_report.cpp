@@ -71,7 +71,8 @@ std::string speedupTable(const std::string& scene, const std::vector<const Bench
 std::string counterTable(const BenchCell& c) {
     std::string s =
         "| spec | µs/frame | nodes visited | plane tests | outside | inside | pc hits | octant uses | masked planes | "
-        "TR early-outs | visible leaves |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "TR early-outs | paired planes | cone rejects | visible leaves |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const VariantMeasurement& v : c.variants) {
         const CullStats& t = v.totals;
         s += "| `" + v.spec + "` | " + num(microsPerFrame(c, v.spec).median) + " | " +
@@ -79,6 +80,7 @@ std::string counterTable(const BenchCell& c) {
              num(perFrame(c, t.outside), "%.0f") + " | " + num(perFrame(c, t.inside), "%.0f") + " | " +
              num(perFrame(c, t.coherencyHits), "%.0f") + " | " + num(perFrame(c, t.octantUses), "%.0f") + " | " +
              num(perFrame(c, t.maskedPlanes), "%.0f") + " | " + num(perFrame(c, t.trEarlyOuts), "%.0f") + " | " +
+             num(perFrame(c, t.pairedPlanes), "%.0f") + " | " + num(perFrame(c, t.coneRejects), "%.0f") + " | " +
              num(perFrame(c, t.visibleLeaves), "%.0f") + " |\n";
     }
     return s;
@@ -135,7 +137,7 @@ std::string markdown(const BenchContext& ctx, const std::vector<BenchCell>& cell
 std::string csv(const std::vector<BenchCell>& cells) {
     std::string s = "scene,path,group,spec,label,frames,rounds,us_per_frame_median,us_per_frame_min,us_per_frame_max,"
                     "speedup_median,speedup_min,speedup_max,paper_speedup,nodes_visited,plane_tests,outside,inside,"
-                    "coherency_hits,octant_uses,masked_planes,tr_early_outs,visible_leaves\n";
+                    "coherency_hits,octant_uses,masked_planes,tr_early_outs,paired_planes,cone_rejects,visible_leaves\n";
     const char* groups[] = {"aabb", "sphere", "simple"};
     for (const BenchCell& c : cells) {
         for (const BenchRow& r : benchRows()) {
@@ -153,7 +155,7 @@ std::string csv(const std::vector<BenchCell>& cells) {
                  "," + num(t.median, "%.4f") + "," + num(t.min, "%.4f") + "," + num(t.max, "%.4f") + "," +
                  num(sp.median, "%.4f") + "," + num(sp.min, "%.4f") + "," + num(sp.max, "%.4f") + "," + paper;
             for (uint64_t n : {k.nodesVisited, k.planeTests, k.outside, k.inside, k.coherencyHits, k.octantUses,
-                               k.maskedPlanes, k.trEarlyOuts, k.visibleLeaves})
+                               k.maskedPlanes, k.trEarlyOuts, k.pairedPlanes, k.coneRejects, k.visibleLeaves})
                 s += "," + num(perFrame(c, n), "%.2f");
             s += "\n";
         }
@@ -181,7 +183,8 @@ nlohmann::json json(const BenchContext& ctx, const std::vector<BenchCell>& cells
                                           {"outside", k.outside}, {"inside", k.inside},
                                           {"intersecting", k.intersecting}, {"coherency_hits", k.coherencyHits},
                                           {"octant_uses", k.octantUses}, {"masked_planes", k.maskedPlanes},
-                                          {"tr_early_outs", k.trEarlyOuts}, {"visible_leaves", k.visibleLeaves},
+                                          {"tr_early_outs", k.trEarlyOuts}, {"paired_planes", k.pairedPlanes},
+                                          {"cone_rejects", k.coneRejects}, {"visible_leaves", k.visibleLeaves},
                                           {"visible_triangles", k.visibleTriangles}}}});
         }
         j["cells"].push_back(cell);

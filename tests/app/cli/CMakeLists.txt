@@ -12,7 +12,7 @@ vfc_expect_cli(list_occluders RC 0 STDERR "^$" STDOUT "^none\n    [^\n]+\nhiz \\
                ARGS --list-occluders)
 # Every valid --culler spec, one per line, registry order first; the image tests render each.
 vfc_expect_cli(list_culler_configs RC 0 STDERR "^$"
-               STDOUT "^none\nclip-aabb\n.*\nvfc-aabb:pc,oct,mask,tr,np\n.*\nsimple-sphere-nonsym\n.*\nsimd-aabb-mt\n$"
+               STDOUT "^none\nclip-aabb\n.*\nvfc-aabb:pc,oct,mask,tr,np\n.*\nsimple-sphere-nonsym\n.*\nsimd-aabb-mt\nvfc-dop14\n.*\nvfc-dop18:pc,oct,mask,tr,cone\n$"
                ARGS --list-culler-configs)
 vfc_expect_cli(help_keys RC 0 STDERR "^$" STDOUT "\n  F1 +this help\n.*\n  1 +culler " ARGS --help-keys)
 vfc_expect_cli(help_lists_top_level_flags RC 0 STDERR "^$" STDOUT "vfcview --list-scenes .*vfcview --help-keys "

@@ -50,7 +50,8 @@ done
 import csv, glob, sys
 frames, compare, occlusion, cullers = int(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4:]
 counters = ["nodes_visited", "plane_tests", "outside", "inside", "intersecting", "visible_leaves",
-            "visible_triangles", "coherency_hits", "octant_uses", "masked_planes", "tr_early_outs", "exact_tests"]
+            "visible_triangles", "coherency_hits", "octant_uses", "masked_planes", "tr_early_outs", "exact_tests",
+            "paired_planes", "cone_rejects"]
 pose = ["px", "py", "pz", "qx", "qy", "qz", "qw"]
 
 def table(rows):

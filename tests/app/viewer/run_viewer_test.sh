@@ -119,8 +119,8 @@ cutaway)
     ;;
 plots)
     # The Stats and Compare plots show their curves (a window tall enough for all panels).
-    xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp" \
-        "$vfcview" factory --resolution 800x1000 --script "$src/plots.vfcs" --no-vsync
+    xvfb-run -a -s "-screen 0 1280x1200x24 -nolisten tcp" \
+        "$vfcview" factory --resolution 800x1100 --script "$src/plots.vfcs" --no-vsync
     "$check" plots plots.png plots.txt
     for p in frame_ms cull_us frame_stages compare_cull_us; do
         grep -q "^plot\.$p " plots.txt || fail "plot $p missing from the layout"
