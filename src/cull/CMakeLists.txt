@@ -34,3 +34,10 @@ vfc_core_library(cull
 # The SIMD kernels and their scalar twins must round alike: no fused multiply-add, whatever
 # -march a consumer builds with (docs/culling.md "Wide hierarchies and the flat batch").
 target_compile_options(vfc_cull PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# The paper's culler is instantiated for every combination of its options (2^8-2^9 functions per
+# volume kind). Under the sanitizers at -O2 -g each of those files takes about four minutes; at -O1
+# with line tables only, a third of that, and the reports still name file and line.
+if(VFC_SANITIZE)
+    set_source_files_properties(vfc_culler_aabb.cpp vfc_culler_obb.cpp vfc_culler_sphere.cpp vfc_culler_dop14.cpp
+                                vfc_culler_dop18.cpp PROPERTIES COMPILE_OPTIONS "-O1;-g1")
+endif()

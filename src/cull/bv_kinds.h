@@ -38,6 +38,18 @@ std::vector<glm::vec4> buildCircumscribedSpheres(const std::vector<Box>& boxes) 
     return out;
 }
 
+// The paper's basic box test along n: the n- and p-vertex from the signs of the normal, for a box
+// stored as its minimum at b[0..2] and its maximum at b[kMax..kMax + 2]. AabbKind and the k-DOPs'
+// box part share it, so that their bounds agree bit for bit.
+template <int kMax>
+inline void basicBoxRange(const float* b, const glm::vec3& n, float& lo, float& hi) {
+    const float nx = n.x >= 0 ? b[0] : b[kMax], px = n.x >= 0 ? b[kMax] : b[0];
+    const float ny = n.y >= 0 ? b[1] : b[kMax + 1], py = n.y >= 0 ? b[kMax + 1] : b[1];
+    const float nz = n.z >= 0 ? b[2] : b[kMax + 2], pz = n.z >= 0 ? b[kMax + 2] : b[2];
+    lo = n.x * nx + n.y * ny + n.z * nz;
+    hi = n.x * px + n.y * py + n.z * pz;
+}
+
 struct AabbKind {
     static constexpr const char* kName = "vfc-aabb";
     static constexpr bool kOctantNeedsRadiusCheck = true;
@@ -64,12 +76,7 @@ struct AabbKind {
             lo = n.x * b[ni[0]] + n.y * b[ni[1]] + n.z * b[ni[2]];
             hi = n.x * b[pi[0]] + n.y * b[pi[1]] + n.z * b[pi[2]];
         } else {
-            // The paper's basic test: pick the n- and p-vertex from the signs of the normal.
-            const float nx = n.x >= 0 ? b[0] : b[3], px = n.x >= 0 ? b[3] : b[0];
-            const float ny = n.y >= 0 ? b[1] : b[4], py = n.y >= 0 ? b[4] : b[1];
-            const float nz = n.z >= 0 ? b[2] : b[5], pz = n.z >= 0 ? b[5] : b[2];
-            lo = n.x * nx + n.y * ny + n.z * nz;
-            hi = n.x * px + n.y * py + n.z * pz;
+            basicBoxRange<3>(b, n, lo, hi);
         }
     }
     static inline glm::vec4 boundingSphere(const Data& d, uint32_t i) { return d.sphere[i]; }

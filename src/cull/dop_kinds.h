@@ -14,7 +14,9 @@
 //
 // Volumes: a leaf's DOP encloses its OBB (from the box's corners, rounded outwards); an inner
 // node's is the slab-wise union of its children's. Empty or non-finite volumes are NaN, as in
-// bv_kinds.h, and NaN reaches every ancestor: such a node is never culled.
+// bv_kinds.h, so that such a leaf is never culled; a non-finite one's NaN reaches every ancestor,
+// while an empty leaf (nothing to draw) is left out of its ancestors' unions, as HierarchyBuilder
+// leaves it out of their boxes. A node whose union stays empty is NaN too.
 
 #include "cull/bv_kinds.h"
 
@@ -81,12 +83,8 @@ struct DopKind {
     static inline void extent(const Data& d, uint32_t i, const PlaneRecord& pl, float& lo, float& hi) {
         const float* v = d.dop[i].data();
         const glm::vec3& n = pl.n;
-        // The box part, written as AabbKind's basic test.
-        const float nx = n.x >= 0 ? v[0] : v[kSlabs], px = n.x >= 0 ? v[kSlabs] : v[0];
-        const float ny = n.y >= 0 ? v[1] : v[kSlabs + 1], py = n.y >= 0 ? v[kSlabs + 1] : v[1];
-        const float nz = n.z >= 0 ? v[2] : v[kSlabs + 2], pz = n.z >= 0 ? v[kSlabs + 2] : v[2];
-        const float boxLo = n.x * nx + n.y * ny + n.z * nz;
-        const float boxHi = n.x * px + n.y * py + n.z * pz;
+        float boxLo, boxHi;
+        basicBoxRange<kSlabs>(v, n, boxLo, boxHi);
         const Plane& p = d.planes[pl.id];
         const float dopLo = p.coef[0] * v[p.lo[0]] + p.coef[1] * v[p.lo[1]] + p.coef[2] * v[p.lo[2]];
         const float dopHi = p.coef[0] * v[p.hi[0]] + p.coef[1] * v[p.hi[1]] + p.coef[2] * v[p.hi[2]];
@@ -108,11 +106,13 @@ void DopKind<Axes>::Data::build(const CullHierarchy& h) {
     dop.assign(count, none);
     std::array<float, 2 * kSlabs> nan;
     nan.fill(kHotNaN);
+    std::vector<uint8_t> emptyLeaf(count, 0);  // left out of the unions
     for (uint32_t i = 0; i < count; ++i) {
         if (!h.isLeaf(i)) continue;
         const Obb& b = h.obb[i];
         if (b.empty() || !isFinite(b)) {
             dop[i] = nan;
+            emptyLeaf[i] = b.empty() && isFinite(b);
             continue;
         }
         // u.x over the box: u.c +- sum |u.(axis_j half_j)|, in double, then rounded outwards.
@@ -130,6 +130,7 @@ void DopKind<Axes>::Data::build(const CullHierarchy& h) {
     }
     // Children follow their parent: walking backwards merges each node before its parent reads it.
     for (uint32_t i = count; i-- > 1;) {
+        if (emptyLeaf[i]) continue;
         auto& parent = dop[static_cast<uint32_t>(h.parent[i])];
         const auto& child = dop[i];
         for (int k = 0; k < kSlabs; ++k) {
@@ -141,6 +142,7 @@ void DopKind<Axes>::Data::build(const CullHierarchy& h) {
     }
     sphere.resize(count);
     for (uint32_t i = 0; i < count; ++i) {
+        if (!(dop[i][0] <= dop[i][kSlabs])) dop[i] = nan;  // nothing below it to enclose (or NaN)
         const auto& v = dop[i];
         const Aabb box{glm::vec3(v[0], v[1], v[2]), glm::vec3(v[kSlabs], v[kSlabs + 1], v[kSlabs + 2])};
         sphere[i] = (box.empty() || !isFinite(box)) ? glm::vec4(kHotNaN) : hotSphere(sphereAround(box));

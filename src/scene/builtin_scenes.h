@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -29,7 +30,9 @@ bool makeBuiltinScene(std::string_view name, uint64_t seed, Scene& out);
 // in whole blocks of 50 leaves (a square of round(sqrt(leaves / 50)) blocks a side; the built-in
 // city is 128), or that many random boxes as densely spread under a binary Morton hierarchy.
 enum class ScalingFamily : uint8_t { City, RandomBoxes };
-inline constexpr std::string_view kScalingFamilyList = "city, boxes";
+inline constexpr std::pair<ScalingFamily, std::string_view> kScalingFamilyNames[] = {
+    {ScalingFamily::City, "city"}, {ScalingFamily::RandomBoxes, "boxes"}};
+inline constexpr std::string_view kScalingFamilyList = "city, boxes";  // kScalingFamilyNames, for messages
 [[nodiscard]] std::optional<ScalingFamily> parseScalingFamily(std::string_view name);
 [[nodiscard]] std::string_view scalingFamilyName(ScalingFamily f);
 void makeScalingScene(ScalingFamily family, uint64_t leaves, uint64_t seed, Scene& out);

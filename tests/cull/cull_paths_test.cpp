@@ -41,14 +41,22 @@ std::vector<Configuration> configurations() {
             std::string error;
             c.options = colon == std::string::npos ? 0 : *parseVfcOptions(spec.substr(colon + 1), info->options, error);
             const uint32_t paper = c.options & kPaperVfcOptions;
-            if (c.options & kFutureVfcOptions) {
+            if ((c.options & kFutureVfcOptions) && !(c.options & kOctant)) {
                 // Section 5's variants against the same paper options without them (and without TR,
                 // whose caches depend on which plane rejects first): nf, ic and io only change how
-                // or in which order the same planes are tested, so the set is the same; the cone and
+                // or in which order all six planes are tested, so the set is the same; the cone and
                 // TR may prove OUTSIDE what the planes only call intersecting, so a subset.
                 c.reference = formatCullerSpec(name, paper & ~kTrCoherency);
                 c.relation = (c.options & (kViewCone | kTrCoherency)) ? Configuration::Relation::Subset
                                                                        : Configuration::Relation::Equal;
+            } else if (c.options & kFutureVfcOptions) {
+                // With the octant test the cached plane joins the three outer ones, so whatever
+                // changes the cached plane (ic, nf's partner, the cone's early exits) changes which
+                // planes are tested. Without the cone or TR every test is still one of the six
+                // planes: a superset of the basic test. With them only the exact checks apply.
+                c.reference = name;
+                c.relation = (c.options & (kViewCone | kTrCoherency)) ? Configuration::Relation::None
+                                                                       : Configuration::Relation::Superset;
             } else if (c.options & kTrCoherency) {
                 c.reference = formatCullerSpec(name, c.options & ~kTrCoherency);
                 c.relation = Configuration::Relation::Subset;

@@ -128,21 +128,77 @@ TEST(DopKinds, NeverLooserThanTheBoxAndTighterForATurnedBox) {
     expectNeverLooserThanTheBoxAndTighterWhenTurned<Dop18Kind>();
 }
 
-TEST(DopKinds, AnEmptyOrNonFiniteLeafMakesEveryAncestorNaN) {
-    HierarchyBuilder hb;
-    const int32_t root = hb.addGroup(HierarchyBuilder::kNoParent);
-    const int32_t group = hb.addGroup(root);
+// A non-finite leaf makes every ancestor NaN (never culled); an empty one is itself NaN (never
+// culled) but left out of its ancestors' unions, as HierarchyBuilder leaves it out of their boxes;
+// a group with nothing but an empty leaf below it is NaN.
+TEST(DopKinds, NonFiniteLeavesReachTheRootAndEmptyOnesAreLeftOut) {
     const Obb unit{glm::vec3(0), glm::mat3(1.0f), glm::vec3(1)};
-    hb.addLeafVolumes(root, aabbAround(unit), unit, sphereAround(unit), 12);
-    hb.addLeafVolumes(group, Aabb{}, Obb{}, Sphere{}, 12);  // empty
-    const CullHierarchy h = hb.build();
-    Dop18Kind::Data d;
-    d.build(h);
-    for (uint32_t node = 0; node < h.nodeCount(); ++node) {
-        const bool containsEmpty = h.isLeaf(node) ? h.obb[node].empty() : true;  // root and group hold it
-        EXPECT_EQ(std::isnan(d.dop[node][0]), containsEmpty) << "node " << node;
-        EXPECT_EQ(std::isnan(d.sphere[node].w), containsEmpty) << "node " << node;
+    for (const bool nonFinite : {false, true}) {
+        HierarchyBuilder hb;
+        const int32_t root = hb.addGroup(HierarchyBuilder::kNoParent);
+        const int32_t group = hb.addGroup(root);
+        hb.addLeafVolumes(root, aabbAround(unit), unit, sphereAround(unit), 12);
+        if (nonFinite)
+            hb.addLeafVolumes(group, Aabb{glm::vec3(NAN), glm::vec3(NAN)}, Obb{glm::vec3(NAN), glm::mat3(1), glm::vec3(1)},
+                              Sphere{glm::vec3(NAN), 1}, 12);
+        else
+            hb.addLeafVolumes(group, Aabb{}, Obb{}, Sphere{}, 12);
+        const CullHierarchy h = hb.build();
+        Dop18Kind::Data d;
+        d.build(h);
+        for (uint32_t node = 0; node < h.nodeCount(); ++node) {
+            const bool unitLeaf = h.isLeaf(node) && h.obb[node].center == unit.center && !h.obb[node].empty();
+            const bool isRoot = node == 0;
+            // NaN: the odd leaf itself and its group always; the root only for a non-finite leaf.
+            const bool expectNaN = !unitLeaf && (!isRoot || nonFinite);
+            EXPECT_EQ(std::isnan(d.dop[node][0]), expectNaN) << "node " << node << (nonFinite ? " non-finite" : " empty");
+            EXPECT_EQ(std::isnan(d.sphere[node].w), expectNaN) << "node " << node;
+        }
+        if (!nonFinite) {  // the root encloses the unit box, and no more
+            EXPECT_NEAR(d.dop[0][0], -1.0f, 1e-5f);
+            EXPECT_NEAR(d.dop[0][Dop18Kind::kSlabs], 1.0f, 1e-5f);
+        }
     }
+}
+
+// The bound holds the box: lo <= min n.x and hi >= max n.x over the leaf's OBB corners (in double),
+// up to float rounding, for random boxes and planes. Swapped slab ends would fail it at once.
+template <class Kind>
+void expectBoundsHoldTheBox() {
+    Rng rng(14);
+    for (int t = 0; t < 300; ++t) {
+        const Obb o{glm::vec3(rng.unitVector() * rng.logUniform(1e-2, 1e3)), glm::mat3(glm::mat3_cast(rng.rotation())),
+                    glm::vec3(float(rng.logUniform(1e-2, 50)), float(rng.logUniform(1e-2, 50)), float(rng.logUniform(1e-2, 50)))};
+        const CullHierarchy h = twoLeaves(o, Obb{glm::vec3(5000), glm::mat3(1.0f), glm::vec3(1)});
+        typename Kind::Data d;
+        d.build(h);
+        const Frustum f = randomFrustum(rng, h.coordinateBound, false);
+        d.prepareFrame(f);
+        VfcFrame fr;
+        prepareVfcFrame(f, kPerformerPlaneOrder, false, fr);
+        const uint32_t leaf = h.leafNode[0];
+        const Obb& b = h.obb[leaf];
+        for (const PlaneRecord& pl : fr.ordered[kNoPlane]) {
+            double lo = INFINITY, hi = -INFINITY;
+            for (int corner = 0; corner < 8; ++corner) {
+                const glm::dvec3 p = glm::dvec3(b.center) + glm::dvec3(b.axes[0]) * double((corner & 1) ? b.half.x : -b.half.x) +
+                                     glm::dvec3(b.axes[1]) * double((corner & 2) ? b.half.y : -b.half.y) +
+                                     glm::dvec3(b.axes[2]) * double((corner & 4) ? b.half.z : -b.half.z);
+                const double x = glm::dot(glm::dvec3(pl.n), p);
+                lo = std::min(lo, x), hi = std::max(hi, x);
+            }
+            float dopLo, dopHi;
+            Kind::template extent<false>(d, leaf, pl, dopLo, dopHi);
+            const double rounding = 1e-5 * (1.0 + std::fabs(lo) + std::fabs(hi));
+            ASSERT_LE(dopLo, lo + rounding) << Kind::kName << " t=" << t << " plane " << int(pl.id);
+            ASSERT_GE(dopHi, hi - rounding) << Kind::kName << " t=" << t << " plane " << int(pl.id);
+        }
+    }
+}
+
+TEST(DopKinds, BoundsHoldTheBoxTheyEnclose) {
+    expectBoundsHoldTheBox<Dop14Kind>();
+    expectBoundsHoldTheBox<Dop18Kind>();
 }
 
 }  // namespace

@@ -11,6 +11,15 @@ endfunction()
 
 # One bounding-volume test per culler (the GL-free core only).
 vfc_microbench(cull bv_test_bench.cpp vfc_cull)
+# The threaded culler's fork-join pool against oneTBB's parallel_for (docs/culling.md "Threads").
+# TBB is a Debian package third_party/install-deps.sh installs; without it this one is skipped.
+find_package(TBB CONFIG QUIET)
+if(TBB_FOUND)
+    vfc_microbench(pool pool_bench.cpp vfc_cull TBB::tbb)
+    target_include_directories(vfc_pool_microbench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+else()
+    message(STATUS "oneTBB not found: vfc_pool_microbench is not built (third_party/install-deps.sh installs libtbb-dev)")
+endif()
 if(NOT VFC_CORE_ONLY)
     # A full cull per frame along a generated path: the built-in scenes and the path generators.
     vfc_microbench(walkthrough walkthrough_bench.cpp vfc_cull vfc_builtin vfc_camera)

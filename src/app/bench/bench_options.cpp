@@ -6,6 +6,7 @@
 #include "occlusion/occluder_registry.h"
 #include "vfc/cull/registry.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vfc {
@@ -78,7 +79,12 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         return hierarchy(option, v);
     });
     p.flag("--spread", o.spread);
-    p.option("--resolution", cli::resolution(o.width, o.height));
+    bool resolutionGiven = false;
+    const cli::Setter resolution = cli::resolution(o.width, o.height);
+    p.option("--resolution", [&](std::string_view option, const std::string& v) {
+        resolutionGiven = true;
+        return resolution(option, v);
+    });
     bool outputGiven = false, sizesGiven = false;
     p.option("--output", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
         outputGiven = true;
@@ -91,10 +97,13 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         o.sizes.clear();
         for (const std::string& piece : cli::splitList(v)) {
             const auto n = parseLeafCount(piece);
-            if (!n) return cli::badValue(option, "a list of leaf counts from 1 to 1e8 (e.g. 1e3,1e6,250000)", v);
+            if (!n) return cli::badValue(option, "a list of leaf counts from 1 to 1e7 (e.g. 1e3,1e6,250000)", v);
             o.sizes.push_back(*n);
         }
-        if (o.sizes.empty()) return cli::badValue(option, "a list of leaf counts from 1 to 1e8 (e.g. 1e3,1e6,250000)", v);
+        if (o.sizes.empty()) return cli::badValue(option, "a list of leaf counts from 1 to 1e7 (e.g. 1e3,1e6,250000)", v);
+        // Smallest first, each once: a plot over the sizes.
+        std::sort(o.sizes.begin(), o.sizes.end());
+        o.sizes.erase(std::unique(o.sizes.begin(), o.sizes.end()), o.sizes.end());
         return std::nullopt;
     });
     bool familiesGiven = false;
@@ -104,7 +113,7 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         for (const std::string& piece : cli::splitList(v)) {
             const auto f = parseScalingFamily(piece);
             if (!f) return cli::badValue(option, "a list of " + std::string(kScalingFamilyList), v);
-            o.families.push_back(*f);
+            if (std::find(o.families.begin(), o.families.end(), *f) == o.families.end()) o.families.push_back(*f);
         }
         if (o.families.empty()) return cli::badValue(option, "a list of " + std::string(kScalingFamilyList), v);
         return std::nullopt;
@@ -116,6 +125,11 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     p.option("--cullers", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
         cullersGiven = true;
         o.cullers = splitCullerList(v);
+        // Each once: a report row per culler.
+        std::vector<std::string> unique;
+        for (const std::string& c : o.cullers)
+            if (std::find(unique.begin(), unique.end(), c) == unique.end()) unique.push_back(c);
+        o.cullers = std::move(unique);
         if (o.cullers.empty()) return cli::badValue(option, "a list of culler specs", v);
         for (const std::string& spec : o.cullers)
             if (auto e = cli::cullerSpecError(spec)) return std::string(option) + ": " + *e;
@@ -150,8 +164,9 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     if ((stagesGiven || o.spread) && !o.framesRendered)
         return "--occlusion, --submit and --spread need --frames-rendered";
     if (o.scaling) {
-        if (scenesGiven || navGiven || !o.cameraPath.empty() || hierarchyGiven)
-            return "--scaling generates its scenes and walk: --scenes, --nav, --camera-path and --hierarchy do not apply";
+        if (scenesGiven || navGiven || !o.cameraPath.empty() || hierarchyGiven || resolutionGiven || o.frameCounters)
+            return "--scaling generates its scenes and walk: --scenes, --nav, --camera-path, --hierarchy, --resolution "
+                   "and --frame-counters do not apply";
         if (!cullersGiven) o.cullers = defaultScalingSpecs();
         if (o.quick && !sizesGiven) o.sizes = {1'000, 10'000};
         if (!o.framesGiven) o.frames = o.quick ? kScalingQuickFrames : kScalingFrames;

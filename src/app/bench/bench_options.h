@@ -109,10 +109,11 @@ the µs per frame, ns per visited node, bytes per node and bind time, who wins a
 writes report.md, results.csv, results.json and log-log SVG plots.
   --scaling           switch to this mode
   --sizes LIST        leaf counts, whole numbers or powers of ten as 1e6 (default 1e3,1e4,1e5,1e6,1e7;
-                      at most 1e8); the city grows in whole blocks of 50 leaves
+                      at most 1e7); the city grows in whole blocks of 50 leaves
   --families LIST     city (the built-in city's blocks, districts of 8 x 8) and boxes (random boxes
                       under a binary Morton hierarchy) (default city,boxes)
-  --cullers LIST      culler specs (default: every culler, vfc-* with pc,oct,mask,tr)
+  --cullers LIST      culler specs (default: every culler, vfc-* with pc,oct,mask,tr); above 4 million
+                      nodes they are bound six at a time (memory), each group with simd-aabb
   --frames N          frames of the walk (default 120); --repeats R interleaved rounds (default 5)
   --output DIR        where the report goes (default out/scaling)
   --quick             sizes 1e3,1e4 (unless --sizes), 20 frames, 1 round: checks the pipeline

@@ -36,6 +36,15 @@ std::vector<std::pair<ScalingFamily, std::vector<const ScalingPoint*>>> byFamily
     return out;
 }
 
+// Whose visible set the scene table quotes: simd-aabb's (the exact box test), else the first culler
+// that culls at all.
+const VariantMeasurement* visibilityReference(const ScalingPoint& p) {
+    if (const VariantMeasurement* v = p.cell.find("simd-aabb")) return v;
+    for (const VariantMeasurement& v : p.cell.variants)
+        if (v.spec != "none") return &v;
+    return nullptr;
+}
+
 std::vector<std::string> specsOf(const std::vector<const ScalingPoint*>& pts) {
     std::vector<std::string> specs;
     if (!pts.empty())
@@ -104,14 +113,20 @@ std::string markdown(const BenchContext& ctx, const std::vector<ScalingPoint>& p
         const std::string name(scalingFamilyName(family));
         const std::vector<std::string> specs = specsOf(pts);
         s += "## " + name + "\n\n";
-        s += "| leaves | nodes | scene build (ms) | scene bytes per node | visible leaves per frame |\n| ---: | ---: | ---: | ---: | ---: |\n";
+        const VariantMeasurement* ref = visibilityReference(*pts.front());
+        s += "| leaves | nodes | scene build (ms) | scene bytes per node | visible leaves per frame" +
+             (ref ? " (`" + ref->spec + "`)" : std::string()) + " |\n| ---: | ---: | ---: | ---: | ---: |\n";
         for (const ScalingPoint* p : pts) {
-            const VariantMeasurement* any = p->cell.variants.empty() ? nullptr : &p->cell.variants.back();
+            const VariantMeasurement* r = ref ? p->cell.find(ref->spec) : nullptr;
             s += "| " + withThousands(p->cell.leaves) + " | " + withThousands(p->cell.nodes) + " | " +
                  num(p->sceneMillis, "%.1f") + " | " +
                  num(p->cell.nodes ? double(p->sceneBytes) / p->cell.nodes : 0, "%.0f") + " | " +
-                 (any ? sig3(scalingFigures(*p, *any).visibleLeavesPerFrame) : "") + " |\n";
+                 (r ? sig3(scalingFigures(*p, *r).visibleLeavesPerFrame) : "") + " |\n";
         }
+        for (const ScalingPoint* p : pts)
+            if (p->groups > 1)
+                s += "\nAt " + withThousands(p->cell.leaves) + " leaves the cullers were bound in " + std::to_string(p->groups) +
+                     " groups, one after the other (memory), each group interleaved with `" + kScalingReference + "`.\n";
         s += "\n### Cull time, µs per frame\n\n" +
              sizeTable(pts, specs, [](const ScalingPoint& p, const VariantMeasurement& v) { return scalingFigures(p, v).microsPerFrame; }, true);
         s += "\n### Who wins\n\n" + winnersTable(pts);
@@ -154,7 +169,8 @@ nlohmann::json json(const BenchContext& ctx, const std::vector<ScalingPoint>& po
     for (const ScalingPoint& p : points) {
         nlohmann::json point = {{"family", scalingFamilyName(p.family)}, {"requested_leaves", p.requestedLeaves},
                                 {"leaves", p.cell.leaves},  {"nodes", p.cell.nodes},
-                                {"scene_ms", p.sceneMillis}, {"scene_bytes", p.sceneBytes}};
+                                {"scene_ms", p.sceneMillis}, {"scene_bytes", p.sceneBytes},
+                                {"culler_groups", p.groups}};
         for (const VariantMeasurement& v : p.cell.variants) {
             const ScalingFigures f = scalingFigures(p, v);
             point["cullers"].push_back({{"spec", v.spec},

@@ -9,6 +9,11 @@ namespace {
 
 constexpr const char* kColors[] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1"};
 constexpr double kWidth = 960, kHeight = 420, kLeft = 70, kRight = 20, kTop = 40, kBottom = 150;
+// Line series past the palette: solid, dashed, then dotted (21 distinct styles).
+std::string dashOf(size_t series) {
+    const size_t round = series / 7;
+    return round == 0 ? "" : round == 1 ? " stroke-dasharray=\"6 3\"" : " stroke-dasharray=\"1.5 2.5\"";
+}
 
 std::string escape(const std::string& s) {
     std::string out;
@@ -59,7 +64,7 @@ std::string legend(const std::vector<ChartSeries>& series, bool lines = false) {
         const double x = kLeft + 150.0 * double(i % 6), y = kHeight - 18 - 14.0 * double(i / 6);
         if (lines)
             s += fmt("<line x1=\"%g\" x2=\"%g\" y1=\"%g\" y2=\"%g\" stroke-width=\"2\"", x - 4, x + 10, y - 4, y - 4) +
-                 (i >= 7 ? " stroke-dasharray=\"6 3\"" : "") + " stroke=\"" + kColors[i % 7] + "\"/>";
+                 dashOf(i) + " stroke=\"" + kColors[i % 7] + "\"/>";
         else
             s += fmt("<rect x=\"%g\" y=\"%g\" width=\"10\" height=\"10\" fill=\"", x, y - 9) + kColors[i % 7] + "\"/>";
         s += fmt("<text x=\"%g\" y=\"%g\">", x + 14, y) + escape(series[i].name) + "</text>\n";
@@ -161,8 +166,7 @@ std::string svgLogLogChart(const std::string& title, const std::vector<double>& 
     s += fmt("<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">", kLeft + plotW / 2, kTop + plotH + 32) + escape(xLabel) +
          "</text>\n";
     for (size_t k = 0; k < series.size(); ++k) {
-        const std::string dash = k >= 7 ? " stroke-dasharray=\"6 3\"" : "";
-        s += "<polyline fill=\"none\" stroke-width=\"1.5\"" + dash + " stroke=\"" + std::string(kColors[k % 7]) +
+        s += "<polyline fill=\"none\" stroke-width=\"1.5\"" + dashOf(k) + " stroke=\"" + std::string(kColors[k % 7]) +
              "\" points=\"";
         for (size_t i = 0; i < series[k].values.size() && i < xs.size(); ++i)
             if (series[k].values[i] > 0 && xs[i] > 0) s += fmt("%.1f,%.1f ", px(xs[i]), py(series[k].values[i]));

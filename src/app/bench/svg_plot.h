@@ -19,7 +19,7 @@ struct ChartSeries {
                                        const std::string& xLabel, const std::string& yLabel);
 
 // Log-log line chart of each series over `xs` (decade grid on both axes); values <= 0 are left out.
-// Series past the seventh colour are drawn dashed.
+// Series past the seventh colour are drawn dashed, past the fourteenth dotted.
 [[nodiscard]] std::string svgLogLogChart(const std::string& title, const std::vector<double>& xs,
                                          const std::vector<ChartSeries>& series, const std::string& xLabel,
                                          const std::string& yLabel);

@@ -51,12 +51,16 @@ bool makeBuiltinScene(std::string_view name, uint64_t seed, Scene& out) {
 }
 
 std::optional<ScalingFamily> parseScalingFamily(std::string_view name) {
-    if (name == "city") return ScalingFamily::City;
-    if (name == "boxes") return ScalingFamily::RandomBoxes;
+    for (const auto& [family, n] : kScalingFamilyNames)
+        if (n == name) return family;
     return std::nullopt;
 }
 
-std::string_view scalingFamilyName(ScalingFamily f) { return f == ScalingFamily::City ? "city" : "boxes"; }
+std::string_view scalingFamilyName(ScalingFamily f) {
+    for (const auto& [family, n] : kScalingFamilyNames)
+        if (family == f) return n;
+    return "city";
+}
 
 void makeScalingScene(ScalingFamily family, uint64_t leaves, uint64_t seed, Scene& out) {
     constexpr uint64_t kMaxLeaves = uint64_t{1} << 30;  // 2n - 1 node indices stay inside uint32

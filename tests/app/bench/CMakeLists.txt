@@ -1,10 +1,12 @@
+# The scaling study's measurement, grouped binding included (no GL).
+vfc_gtest(SOURCES scaling_bench_test.cpp LIBRARIES vfc_bench_cmd vfc_builtin)
 # `vfcview bench --quick` end to end: the report complete and consistent, --camera-path with and
 # without --frames (no GL: the bench culls only).
 vfc_cli_test(quick TIMEOUT 300 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_quick_test.sh $<TARGET_FILE:vfcview>)
 # --scaling: generated scenes of two sizes per family, every culler, the report consistent.
 vfc_cli_test(scaling_quick TIMEOUT 300 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scaling_quick_test.sh $<TARGET_FILE:vfcview>)
 vfc_expect_cli(scaling_bad_size RC 2
-               STDERR "^vfcview bench: --sizes must be a list of leaf counts from 1 to 1e8 \\(e\\.g\\. 1e3,1e6,250000\\), not '1e3,2\\.5'"
+               STDERR "^vfcview bench: --sizes must be a list of leaf counts from 1 to 1e7 \\(e\\.g\\. 1e3,1e6,250000\\), not '1e3,2\\.5'"
                ARGS bench --scaling --sizes 1e3,2.5)
 vfc_expect_cli(scaling_too_large RC 2 STDERR "^vfcview bench: --sizes must be a list of leaf counts .*not '1e9'"
                ARGS bench --scaling --sizes 1e9)

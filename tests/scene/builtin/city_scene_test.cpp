@@ -30,20 +30,13 @@ TEST(BuiltinScenes, CityHasAMillionInstancedNodes) {
     EXPECT_NE(other.triangleCount, s.triangleCount) << "another seed gives other buildings";
 }
 
-// The scaling study's city of 128 blocks a side is the built-in city, box for box.
-TEST(BuiltinScenes, TheScalingCityOfTheBuiltInSizeIsTheCity) {
-    const Scene city = make("city");
+// The scaling study's city at the built-in size has the built-in city's counts (as documented
+// in city_scene.cpp before the two shared a generator).
+TEST(BuiltinScenes, TheScalingCityOfTheBuiltInSizeHasTheCitysCounts) {
     Scene grown;
     makeScalingScene(ScalingFamily::City, 50ull * kCityBlocksPerSide * kCityBlocksPerSide, kDefaultSceneSeed, grown);
-    const CullHierarchy &a = city.authored.bvh, &b = grown.authored.bvh;
-    ASSERT_EQ(a.nodeCount(), b.nodeCount());
-    EXPECT_EQ(city.triangleCount, grown.triangleCount);
-    for (uint32_t i = 0; i < a.nodeCount(); i += 1009) {
-        ASSERT_EQ(a.subtreeEnd[i], b.subtreeEnd[i]) << i;
-        ASSERT_EQ(a.aabb[i].min, b.aabb[i].min) << i;
-        ASSERT_EQ(a.aabb[i].max, b.aabb[i].max) << i;
-        ASSERT_EQ(a.obb[i].half, b.obb[i].half) << i;
-    }
+    EXPECT_EQ(grown.authored.bvh.nodeCount(), 1'097'985u);
+    EXPECT_EQ(grown.authored.bvh.leafCount(), 819'200u);
 }
 
 }  // namespace

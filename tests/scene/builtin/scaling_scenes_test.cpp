@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace vfc {
 namespace {
@@ -84,6 +85,9 @@ TEST(ScalingScenes, FamilyNamesRoundTrip) {
     for (const ScalingFamily f : {ScalingFamily::City, ScalingFamily::RandomBoxes})
         EXPECT_EQ(parseScalingFamily(scalingFamilyName(f)), f);
     EXPECT_FALSE(parseScalingFamily("towers"));
+    std::string list;  // what the messages say is what the parser takes
+    for (const auto& [family, name] : kScalingFamilyNames) list += (list.empty() ? "" : ", ") + std::string(name);
+    EXPECT_EQ(list, kScalingFamilyList);
 }
 
 }  // namespace
