@@ -6,6 +6,12 @@
 #include <algorithm>
 #include <chrono>
 #include <malloc.h>
+
+#if defined(__SANITIZE_ADDRESS__)
+// The sanitizer runtime's own count (sanitizer/allocator_interface.h, which Debian ships with clang
+// only, not with g++).
+extern "C" size_t __sanitizer_get_current_allocated_bytes();
+#endif
 #include <sched.h>
 #include <stdexcept>
 
@@ -37,8 +43,13 @@ double median(std::vector<double> v) {
 }
 
 int64_t heapBytesInUse() {
+#if defined(__SANITIZE_ADDRESS__)
+    // Under AddressSanitizer its own allocator serves every malloc and glibc's statistics stay empty.
+    return static_cast<int64_t>(__sanitizer_get_current_allocated_bytes());
+#else
     const struct mallinfo2 m = mallinfo2();
     return static_cast<int64_t>(m.uordblks + m.hblkhd);
+#endif
 }
 
 std::string pinCurrentThread() {
