@@ -23,12 +23,12 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
     constexpr bool kNf = (kOpts & kNearFarPair) != 0;
     constexpr bool kIc = (kOpts & kIntersectCache) != 0;
     constexpr bool kCone = (kOpts & kViewCone) != 0;
-    uint8_t* cachedPlane = (kPc || kIc) ? st.cachedPlane.data() : nullptr;
+    constexpr bool kReadCache = kPc || kIc;  // the per-node plane slot: pc's rejecting plane, ic's straddled one
+    uint8_t* cachedPlane = kReadCache ? st.cachedPlane.data() : nullptr;
     TrEntry* tr = kTr ? st.tr.data() : nullptr;
     const uint32_t epoch = fr.motion.epoch;
     const MotionMode mode = fr.motion.mode;
     const bool octant = kOct && fr.octantUsable;
-    constexpr bool kReadCache = kPc || kIc;
     uint64_t planeTests = 0, coherencyHits = 0, octantUses = 0, masked = 0, trEarlyOuts = 0;
     uint64_t pairedPlanes = 0, coneRejects = 0;
 
@@ -131,7 +131,8 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
             return false;
         };
         // `nf` pairs near and far only when the list holds both (not under the octant test).
-        bool pairDone = !(kNf && count == kPlaneCount);
+        const bool pairing = kNf && count == kPlaneCount;
+        bool pairDone = false;
         for (uint32_t j = 0; j < count; ++j) {
             const PlaneRecord& pl = planes[j];
             if constexpr (kMask) {
@@ -140,7 +141,7 @@ void cullWith(typename VfcCuller<Kind>::State& st, VisibleSet& out, CullStats* s
                     continue;
                 }
             }
-            const bool pairs = kNf && pl.id >= kNear && count == kPlaneCount;
+            const bool pairs = pairing && pl.id >= kNear;
             if (pairs && pairDone) continue;  // its partner answered for it
             float lo, hi;
             Kind::template extent<kNp>(data, i, pl, lo, hi);
