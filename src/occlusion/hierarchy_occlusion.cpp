@@ -20,6 +20,39 @@ bool hiddenBehind(const ScreenBox& s, const DepthPyramid& pyramid, float margin)
            stopAt;
 }
 
+// Whether `grown` (a box already grown for rounding) is hidden piece by piece: its two halves
+// along its longest axis each cover no pixel or are hidden, split again up to `splitsLeft` times.
+// One nearest depth bounds a whole box from in front, so a long box seen along its length (a
+// building down the street) is judged by its near end even where occluders hide its far end;
+// each half has its own nearer bound and rectangle. The halves share the middle plane, so
+// together they cover the box: geometry the GPU rasterizes from it lies in one of them.
+bool hiddenInPieces(const Aabb& grown, const DepthPyramid& pyramid, const glm::dmat4& viewProjection, float margin,
+                    int splitsLeft, uint64_t& piecesTested) {
+    const glm::vec3 size = grown.max - grown.min;
+    const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
+    const float middle = grown.min[axis] + 0.5f * size[axis];
+    Aabb halves[2] = {grown, grown};
+    halves[0].max[axis] = middle;
+    halves[1].min[axis] = middle;
+    for (const Aabb& half : halves) {
+        ++piecesTested;
+        const ScreenBox s = projectGrownBox(half, viewProjection, pyramid.width(), pyramid.height());
+        if (s.noPixels) continue;
+        if (!s.bounded) return false;
+        if (hiddenBehind(s, pyramid, margin)) continue;
+        if (splitsLeft == 0 || !hiddenInPieces(half, pyramid, viewProjection, margin, splitsLeft - 1, piecesTested))
+            return false;
+    }
+    return true;
+}
+
+// Splitting pays only for a box that covers a fair stretch of the image; a small one's halves
+// read the same few texels.
+bool worthSplitting(const ScreenBox& s) {
+    constexpr int kMinSpanPixels = 8;
+    return s.bounded && (s.x1 - s.x0 >= kMinSpanPixels || s.y1 - s.y0 >= kMinSpanPixels);
+}
+
 }  // namespace
 
 void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, const DepthPyramid& pyramid,
@@ -44,7 +77,12 @@ void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, cons
         }
         ++counts.nodesTested;
         const ScreenBox s = projectBox(h.aabb[node], viewProjection, pyramid.width(), pyramid.height());
-        if (s.noPixels || (s.bounded && hiddenBehind(s, pyramid, depthMargin))) {
+        // An inner node that fails is split by its children; a leaf, by halving its box.
+        constexpr int kLeafSplits = 3;  // four halvings, up to 30 pieces; a visible leaf stops at its first visible one
+        if (s.noPixels || (s.bounded && hiddenBehind(s, pyramid, depthMargin)) ||
+            (h.isLeaf(node) && worthSplitting(s) &&
+             hiddenInPieces(grownForRounding(h.aabb[node]), pyramid, viewProjection, depthMargin, kLeafSplits,
+                            counts.piecesTested))) {
             ++counts.nodesOccluded;
             node = h.subtreeEnd[node];
             continue;

@@ -74,6 +74,7 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
                      out, counts);
     stats.nodesTested = counts.nodesTested;
     stats.nodesOccluded = counts.nodesOccluded;
+    stats.piecesTested = counts.piecesTested;
     stats.testMs = msSince(t);
     previous_ = out;
     return true;

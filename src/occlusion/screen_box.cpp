@@ -14,9 +14,13 @@ Aabb grownForRounding(const Aabb& b) {
 }
 
 ScreenBox projectBox(const Aabb& unrounded, const glm::dmat4& viewProjection, int width, int height) {
+    if (unrounded.empty()) return {};
+    return projectGrownBox(grownForRounding(unrounded), viewProjection, width, height);
+}
+
+ScreenBox projectGrownBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height) {
     ScreenBox s;
-    if (unrounded.empty() || width <= 0 || height <= 0) return s;
-    const Aabb box = grownForRounding(unrounded);
+    if (box.empty() || width <= 0 || height <= 0) return s;
     double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY, minZ = INFINITY;
     bool bounded = true, allBeforeNear = true, allBeyondFar = true;
     for (int corner = 0; corner < 8; ++corner) {

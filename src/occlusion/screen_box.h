@@ -35,6 +35,9 @@ struct ScreenBox {
 // width x height pixels at the origin. The box is grown (grownForRounding) before it is
 // projected, and the rectangle by one pixel on every side.
 [[nodiscard]] ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height);
+// The same for a box that is already grown: a piece of a grown box (the pieces together cover
+// it, so whatever the GPU rasterizes of the original box's geometry lies in one of them).
+[[nodiscard]] ScreenBox projectGrownBox(const Aabb& grown, const glm::dmat4& viewProjection, int width, int height);
 
 // Whether the pixels [x0, x1] x [y0, y1] (inclusive) may hold a pixel the box covers: false only
 // when one edge of the convex hull of its projected corners, moved out by one pixel (the

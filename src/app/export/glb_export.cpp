@@ -39,7 +39,11 @@ public:
         return m->second;
     }
 
+    // glTF's top-level arrays must be absent or non-empty (glTF-Validator: EMPTY_ENTITY).
+    [[nodiscard]] bool empty() const { return meshes_.empty(); }
+
     void writeMeshes(JsonWriter& w) const {
+        if (meshes_.empty()) return;
         w.key("meshes").beginArray();
         for (const auto& [geo, material] : meshes_) {
             const uint32_t a = geometries_[geo];  // first of its four accessors
@@ -54,6 +58,7 @@ public:
     }
 
     void writeAccessors(JsonWriter& w) const {
+        if (accessors_.empty()) return;
         w.key("accessors").beginArray();
         for (const Accessor& a : accessors_) {
             w.newline().beginObject().key("bufferView").value(a.view).key("byteOffset").value(a.byteOffset);
@@ -113,7 +118,9 @@ void meshNode(JsonWriter& w, MeshTable& meshes, const Scene& s, uint32_t item) {
     w.endObject();
 }
 
+// A node without children has no "children" at all: glTF forbids the empty array.
 void childList(JsonWriter& w, uint32_t first, uint32_t count) {
+    if (count == 0) return;
     w.key("children").beginArray();
     for (uint32_t k = 0; k < count; ++k) w.value(first + k);
     w.endArray();
@@ -174,25 +181,30 @@ std::string sceneToGlb(const Scene& s) {
     w.endArray();
 
     meshes.writeMeshes(w);
-    w.newline().key("materials").beginArray();
-    for (const Material& m : s.materials) {
-        w.newline().beginObject().key("name").value(m.name).key("pbrMetallicRoughness").beginObject();
-        w.key("baseColorFactor").floats(&m.baseColor.x, 4).key("metallicFactor").value(0.0f);
-        w.key("roughnessFactor").value(0.8f).endObject().endObject();
+    if (!s.materials.empty()) {
+        w.newline().key("materials").beginArray();
+        for (const Material& m : s.materials) {
+            w.newline().beginObject().key("name").value(m.name).key("pbrMetallicRoughness").beginObject();
+            w.key("baseColorFactor").floats(&m.baseColor.x, 4).key("metallicFactor").value(0.0f);
+            w.key("roughnessFactor").value(0.8f).endObject().endObject();
+        }
+        w.endArray();
     }
-    w.endArray();
     meshes.writeAccessors(w);
 
-    const size_t vertexBytes = s.vertices.size() * sizeof(Vertex);
+    // A scene that draws nothing has no buffer: glTF forbids empty buffers and views.
+    const size_t vertexBytes = meshes.empty() ? 0 : s.vertices.size() * sizeof(Vertex);
     const size_t indexBytes = meshes.indices().size() * 4;
-    w.newline().key("bufferViews").beginArray();
-    w.beginObject().key("buffer").value(0).key("byteOffset").value(0).key("byteLength").value(uint64_t{vertexBytes});
-    w.key("byteStride").value(32).key("target").value(kArrayBuffer).endObject();
-    w.beginObject().key("buffer").value(0).key("byteOffset").value(uint64_t{vertexBytes});
-    w.key("byteLength").value(uint64_t{indexBytes}).key("target").value(kElementArrayBuffer).endObject();
-    w.endArray();
-    w.key("buffers").beginArray().beginObject().key("byteLength").value(uint64_t{vertexBytes + indexBytes});
-    w.endObject().endArray();
+    if (vertexBytes > 0) {
+        w.newline().key("bufferViews").beginArray();
+        w.beginObject().key("buffer").value(0).key("byteOffset").value(0).key("byteLength").value(uint64_t{vertexBytes});
+        w.key("byteStride").value(32).key("target").value(kArrayBuffer).endObject();
+        w.beginObject().key("buffer").value(0).key("byteOffset").value(uint64_t{vertexBytes});
+        w.key("byteLength").value(uint64_t{indexBytes}).key("target").value(kElementArrayBuffer).endObject();
+        w.endArray();
+        w.key("buffers").beginArray().beginObject().key("byteLength").value(uint64_t{vertexBytes + indexBytes});
+        w.endObject().endArray();
+    }
     w.endObject();
 
     std::string bin(vertexBytes + indexBytes, '\0');
@@ -201,7 +213,7 @@ std::string sceneToGlb(const Scene& s) {
 
     std::string out(12, '\0');
     appendChunk(out, w.text(), 0x4E4F534Au, ' ');  // "JSON", padded with spaces as the spec asks
-    appendChunk(out, bin, 0x004E4942u, '\0');       // "BIN"
+    if (!bin.empty()) appendChunk(out, bin, 0x004E4942u, '\0');  // "BIN"
     const uint32_t header[3] = {0x46546C67u, 2u, static_cast<uint32_t>(out.size())};  // "glTF", version 2
     std::memcpy(out.data(), header, sizeof header);
     return out;
