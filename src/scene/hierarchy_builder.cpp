@@ -69,12 +69,24 @@ int32_t HierarchyBuilder::addLeafVolumes(int32_t parent, const Aabb& aabb, const
 CullHierarchy HierarchyBuilder::build() const {
     CullHierarchy h;
     if (nodes_.empty()) return h;
-    std::vector<std::vector<int32_t>> children(nodes_.size());
-    for (size_t i = 1; i < nodes_.size(); ++i) {
-        assert(nodes_[i].parent >= 0 && nodes_[i].parent < static_cast<int32_t>(i));
-        children[nodes_[i].parent].push_back(static_cast<int32_t>(i));
-    }
     const size_t n = nodes_.size();
+    // Each handle's children, in the order they were added, as one table (a vector per node cost
+    // a heap block per node: a tenth of a 2-million-node import's peak memory).
+    std::vector<uint32_t> childBegin(n + 1, 0);
+    for (size_t i = 1; i < n; ++i) {
+        assert(nodes_[i].parent >= 0 && nodes_[i].parent < static_cast<int32_t>(i));
+        ++childBegin[static_cast<size_t>(nodes_[i].parent) + 1];
+    }
+    for (size_t i = 0; i < n; ++i) childBegin[i + 1] += childBegin[i];
+    std::vector<int32_t> childList(n > 0 ? n - 1 : 0);
+    {
+        std::vector<uint32_t> fill(childBegin.begin(), childBegin.end() - 1);
+        for (size_t i = 1; i < n; ++i) childList[fill[static_cast<size_t>(nodes_[i].parent)]++] = static_cast<int32_t>(i);
+    }
+    auto childrenOf = [&](int32_t handle) {
+        return std::span<const int32_t>(childList.data() + childBegin[static_cast<size_t>(handle)],
+                                        childList.data() + childBegin[static_cast<size_t>(handle) + 1]);
+    };
     h.subtreeEnd.resize(n);
     h.parent.resize(n);
     h.depth.resize(n);
@@ -94,15 +106,16 @@ CullHierarchy HierarchyBuilder::build() const {
         order.push_back(handle);
         h.parent[pos] = parentPos;
         h.depth[pos] = parentPos < 0 ? 0 : static_cast<uint16_t>(h.depth[parentPos] + 1);
-        const auto& kids = children[handle];
+        const auto kids = childrenOf(handle);
         for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.push_back({*it, pos});
     }
     // Subtree ends and volumes bottom-up: in pre-order, children follow their parent, so walking
     // positions backwards sees every child before its parent.
+    std::vector<glm::vec3> points;  // the children's OBB corners, reused from node to node
     for (int32_t pos = static_cast<int32_t>(n) - 1; pos >= 0; --pos) {
         const Node& node = nodes_[order[pos]];
         h.nodePayload[pos] = node.payload;
-        if (children[order[pos]].empty()) {
+        if (childrenOf(order[pos]).empty()) {
             h.subtreeEnd[pos] = pos + 1;
             h.aabb[pos] = node.aabb;
             h.obb[pos] = node.obb;
@@ -117,7 +130,7 @@ CullHierarchy HierarchyBuilder::build() const {
         Aabb box;
         Sphere sphere;
         bool poisoned = false;
-        std::vector<glm::vec3> points;
+        points.clear();
         const Obb* largestChild = nullptr;
         // Children of `pos` are the nodes at pos + 1, then at each child's subtree end.
         for (uint32_t c = pos + 1; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) {

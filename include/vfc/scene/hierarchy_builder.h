@@ -25,6 +25,8 @@ public:
                            uint32_t payload = 0);
 
     [[nodiscard]] size_t size() const { return nodes_.size(); }
+    // Room for `nodes` nodes in all, so that a large tree is not copied while it grows.
+    void reserve(size_t nodes) { nodes_.reserve(nodes); }
 
     // Lays the tree out depth-first (children in insertion order) and computes the inner volumes.
     // Requires exactly one root (handle 0's tree); groups without children become empty leaves.

@@ -24,32 +24,112 @@ struct Split {
     float cost = std::numeric_limits<float>::infinity();
 };
 
-// The best SAH split of `ids` (sorted copies per axis); cost = area(L) * n(L) + area(R) * n(R).
-// Flat boxes have zero area, so a tiny term in the count keeps splits balanced then.
-Split bestSplit(std::span<const BvhItem> items, std::span<const uint32_t> ids, std::vector<uint32_t>& sorted) {
+// Ranges up to this size get the exact sweep; larger ones are binned. The exact sweep sorts
+// the range three times per node, O(n log^2 n) over the tree: a flat file of 2 million nodes
+// spent most of its import there.
+constexpr size_t kExactSweepMax = 2048;
+constexpr int kBins = 32;
+
+float splitCost(const Aabb& left, size_t nLeft, const Aabb& right, size_t nRight) {
+    // Flat boxes have zero area, so a tiny term in the count keeps splits balanced then.
+    const float balance = 1e-6f * std::fabs(float(nLeft) - float(nRight));
+    return halfArea(left) * float(nLeft) + halfArea(right) * float(nRight) + balance;
+}
+
+// The best SAH split of `ids` over every boundary between centroid-sorted items, on all three
+// axes (sorted copies); cost = area(L) * n(L) + area(R) * n(R).
+Split exactSplit(std::span<const BvhItem> items, std::span<const glm::vec3> centers, std::span<const uint32_t> ids,
+                 std::vector<uint32_t>& sorted) {
     Split best;
     const size_t n = ids.size();
-    std::vector<float> rightArea(n);
+    std::vector<Aabb> rightBox(n);
     for (int axis = 0; axis < 3; ++axis) {
         sorted.assign(ids.begin(), ids.end());
         std::sort(sorted.begin(), sorted.end(), [&](uint32_t a, uint32_t b) {
-            const float ca = items[a].aabb.center()[axis], cb = items[b].aabb.center()[axis];
+            const float ca = centers[a][axis], cb = centers[b][axis];
             return ca < cb || (ca == cb && a < b);
         });
         Aabb box;
         for (size_t i = n; i-- > 1;) {
             box.expand(items[sorted[i]].aabb);
-            rightArea[i] = halfArea(box);
+            rightBox[i] = box;
         }
         box = Aabb{};
         for (size_t i = 1; i < n; ++i) {
             box.expand(items[sorted[i - 1]].aabb);
-            const float balance = 1e-6f * std::fabs(float(i) - float(n - i));
-            const float cost = halfArea(box) * float(i) + rightArea[i] * float(n - i) + balance;
+            const float cost = splitCost(box, i, rightBox[i], n - i);
             if (cost < best.cost) best = Split{axis, i, cost};
         }
     }
     return best;
+}
+
+// Which of kBins equal slabs of [lo, lo + extent] along `axis` a centroid falls in.
+int binOf(float c, float lo, float scale) {
+    return std::clamp(static_cast<int>((c - lo) * scale), 0, kBins - 1);
+}
+
+// The best SAH split of `ids` between kBins equal slabs of the centroids' extent, per axis
+// (Wald's binning): linear in the range. `left` is the number of items in the bins below the
+// boundary; the caller partitions by bin. No axis with an extent (all centroids equal): none.
+Split binnedSplit(std::span<const BvhItem> items, std::span<const glm::vec3> centers, std::span<const uint32_t> ids,
+                  Aabb& centroidBounds) {
+    centroidBounds = Aabb{};
+    for (const uint32_t id : ids) centroidBounds.expand(centers[id]);
+    Split best;
+    for (int axis = 0; axis < 3; ++axis) {
+        const float lo = centroidBounds.min[axis], extent = centroidBounds.max[axis] - lo;
+        if (!(extent > 0.0f)) continue;
+        const float scale = float(kBins) / extent;
+        Aabb binBox[kBins];
+        size_t binCount[kBins] = {};
+        for (const uint32_t id : ids) {
+            const int b = binOf(centers[id][axis], lo, scale);
+            binBox[b].expand(items[id].aabb);
+            ++binCount[b];
+        }
+        Aabb rightBox[kBins];
+        size_t rightCount[kBins] = {};
+        Aabb box;
+        size_t count = 0;
+        for (int b = kBins; b-- > 1;) {
+            box.expand(binBox[b]);
+            count += binCount[b];
+            rightBox[b] = box;
+            rightCount[b] = count;
+        }
+        box = Aabb{};
+        count = 0;
+        for (int b = 1; b < kBins; ++b) {  // boundary below bin b
+            box.expand(binBox[b - 1]);
+            count += binCount[b - 1];
+            if (count == 0 || rightCount[b] == 0) continue;
+            const float cost = splitCost(box, count, rightBox[b], rightCount[b]);
+            if (cost < best.cost) best = Split{axis, static_cast<size_t>(b), cost};  // left: a bin, for now
+        }
+    }
+    return best;
+}
+
+// Orders `range` so that the split's left child is its first part; returns that part's size.
+size_t applySplit(std::span<const BvhItem> items, std::span<const glm::vec3> centers, std::span<uint32_t> range,
+                  std::vector<uint32_t>& sorted) {
+    if (range.size() <= kExactSweepMax) {
+        const Split split = exactSplit(items, centers, range, sorted);
+        std::sort(range.begin(), range.end(), [&](uint32_t a, uint32_t b) {
+            const float ca = centers[a][split.axis], cb = centers[b][split.axis];
+            return ca < cb || (ca == cb && a < b);
+        });
+        return split.left;
+    }
+    Aabb bounds;
+    const Split split = binnedSplit(items, centers, range, bounds);
+    if (split.axis < 0) return range.size() / 2;  // every centroid in one point: halve
+    const float lo = bounds.min[split.axis], scale = float(kBins) / (bounds.max[split.axis] - lo);
+    const auto middle = std::stable_partition(range.begin(), range.end(), [&](uint32_t id) {
+        return binOf(centers[id][split.axis], lo, scale) < static_cast<int>(split.left);
+    });
+    return static_cast<size_t>(middle - range.begin());
 }
 
 }  // namespace
@@ -60,8 +140,11 @@ CullHierarchy buildItemBvh(std::span<const BvhItem> items) {
         builder.addGroup(HierarchyBuilder::kNoParent, kInner);
         return builder.build();
     }
+    builder.reserve(2 * items.size() - 1);  // a binary tree over the items
     std::vector<uint32_t> ids(items.size());
     std::iota(ids.begin(), ids.end(), 0u);
+    std::vector<glm::vec3> centers(items.size());
+    for (size_t i = 0; i < items.size(); ++i) centers[i] = items[i].aabb.center();
     std::vector<uint32_t> sorted;
     struct Task {
         size_t begin, end;
@@ -77,16 +160,11 @@ CullHierarchy buildItemBvh(std::span<const BvhItem> items) {
             continue;
         }
         const auto range = std::span<uint32_t>(ids).subspan(t.begin, t.end - t.begin);
-        const Split split = bestSplit(items, range, sorted);
-        // Reorder this range by the winning axis (the last sort was along z).
-        std::sort(range.begin(), range.end(), [&](uint32_t a, uint32_t b) {
-            const float ca = items[a].aabb.center()[split.axis], cb = items[b].aabb.center()[split.axis];
-            return ca < cb || (ca == cb && a < b);
-        });
+        const size_t left = applySplit(items, centers, range, sorted);
         const int32_t group = builder.addGroup(t.parent, kInner);
         // Right pushed first so the left child is laid out first.
-        stack.push_back({t.begin + split.left, t.end, group});
-        stack.push_back({t.begin, t.begin + split.left, group});
+        stack.push_back({t.begin + left, t.end, group});
+        stack.push_back({t.begin, t.begin + left, group});
     }
     return builder.build();
 }

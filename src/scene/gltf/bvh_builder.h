@@ -1,8 +1,9 @@
 #pragma once
 // A bounding-volume hierarchy over independent items (mesh chunks placed in world space), for
 // scenes whose authored hierarchy is flat or arbitrary. Top-down, splitting each node where the
-// surface area heuristic (evaluated exactly over centroid-sorted items on all three axes) is
-// lowest; every item becomes one leaf.
+// surface area heuristic is lowest: evaluated exactly over centroid-sorted items on all three
+// axes for up to 2,048 items, over 32 centroid bins per axis above that (linear per node, so the
+// build stays O(n log n) for millions of items); every item becomes one leaf.
 
 #include "vfc/scene/cull_hierarchy.h"
 

@@ -116,6 +116,8 @@ std::optional<std::string> importBytes(const fs::path& file, std::span<const uin
     out.name = file.filename().string();
     out.source = file.string();
     const uint32_t defaultMaterial = importMaterials(model, out, warnings);
+    // Meshes and images are decoded: the file's buffers are no longer needed.
+    for (auto& buffer : model.buffers) std::vector<unsigned char>().swap(buffer.data);
     return assembleScene(model, meshes, defaultMaterial, out, warnings, stats);
 }
 

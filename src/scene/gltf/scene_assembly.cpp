@@ -43,7 +43,7 @@ bool finite(const glm::dmat4& m) {
 
 class Assembler {
 public:
-    Assembler(const tinygltf::Model& model, std::vector<DecodedMesh>& meshes, uint32_t defaultMaterial, Scene& out,
+    Assembler(tinygltf::Model& model, std::vector<DecodedMesh>& meshes, uint32_t defaultMaterial, Scene& out,
               std::vector<std::string>& warnings, GltfImportStats& stats)
         : model_(model), meshes_(meshes), defaultMaterial_(defaultMaterial), out_(out), warnings_(warnings),
           stats_(stats), uploaded_(meshes.size()), isUploaded_(meshes.size(), false) {}
@@ -60,10 +60,14 @@ public:
         int32_t top = HierarchyBuilder::kNoParent;
         if (roots.size() != 1) top = addAuthored(HierarchyBuilder::kNoParent, AuthoredNode{});
         if (auto err = placeNodes(roots, top)) return err;
+        // Placed: the file's nodes are no longer needed, and a file of millions of nodes holds
+        // hundreds of bytes each in tinygltf's tree while the hierarchies are built.
+        std::vector<tinygltf::Node>().swap(model_.nodes);
         for (const auto& d : out_.drawItems) out_.triangleCount += d.indexCount / 3;
         if (out_.triangleCount == 0) warnings_.push_back("the shown scene has no triangles to draw");
         stats_.instancedTriangles = out_.triangleCount;
         finishAuthored();
+        authored_ = HierarchyBuilder{};  // built: its nodes go before the rebuilt tree's come
         finishRebuilt();
         return std::nullopt;
     }
@@ -236,7 +240,7 @@ private:
         }
     }
 
-    const tinygltf::Model& model_;
+    tinygltf::Model& model_;
     std::vector<DecodedMesh>& meshes_;
     uint32_t defaultMaterial_;
     Scene& out_;
@@ -252,7 +256,7 @@ private:
 
 }  // namespace
 
-std::optional<std::string> assembleScene(const tinygltf::Model& model, std::vector<DecodedMesh>& meshes,
+std::optional<std::string> assembleScene(tinygltf::Model& model, std::vector<DecodedMesh>& meshes,
                                          uint32_t defaultMaterial, Scene& out, std::vector<std::string>& warnings,
                                          GltfImportStats& stats) {
     return Assembler(model, meshes, defaultMaterial, out, warnings, stats).run();

@@ -17,8 +17,9 @@ class Model;
 namespace vfc {
 
 // Requires validateModel() to have passed and materials to be imported (`defaultMaterial` is
-// the Scene material for primitives without one). Consumes the decoded meshes' buffers.
-[[nodiscard]] std::optional<std::string> assembleScene(const tinygltf::Model& model, std::vector<DecodedMesh>& meshes,
+// the Scene material for primitives without one). Consumes the decoded meshes' buffers and the
+// model's nodes (emptied once they are placed).
+[[nodiscard]] std::optional<std::string> assembleScene(tinygltf::Model& model, std::vector<DecodedMesh>& meshes,
                                                        uint32_t defaultMaterial, Scene& out,
                                                        std::vector<std::string>& warnings, GltfImportStats& stats);
 
