@@ -6,12 +6,12 @@ vfc_gtest(SOURCES depth_pyramid_test.cpp hierarchy_occlusion_test.cpp leaf_piece
           LIBRARIES vfc_occlusion_core vfc_test_scene)
 vfc_gtest(PART gl GL SOURCES occluder_test.cpp
           LIBRARIES vfc_occlusion vfc_cull vfc_builtin vfc_camera vfc_test_scene TIMEOUT 900)
-# Imported glTF models from ../shared/models (skipped when absent): the differing-pixel count of
-# every frame of every occluder against `none`, printed; any difference fails.
-if(TARGET vfc_image_compare)
-    vfc_cli_test(gltf_occluders LABELS gl nosan TIMEOUT 900
+# Imported glTF models from ../shared/models (label shared, registered only where it exists): the
+# differing-pixel count of every frame of every occluder against `none`, printed; any difference
+# fails.
+if(TARGET vfc_image_compare AND EXISTS ${PROJECT_SOURCE_DIR}/../shared/models)
+    vfc_cli_test(gltf_occluders LABELS gl nosan shared TIMEOUT 900
                  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gltf_occluders_test.sh $<TARGET_FILE:vfcview>
                          $<TARGET_FILE:vfc_image_compare> ${PROJECT_SOURCE_DIR}/../shared/models
                          ${CMAKE_CURRENT_BINARY_DIR}/gltf)
-    set_tests_properties(occlusion.gltf_occluders PROPERTIES SKIP_RETURN_CODE 77)
 endif()

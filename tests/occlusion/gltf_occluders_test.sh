@@ -1,15 +1,12 @@
 #!/bin/sh
 # Occlusion on imported glTF models (../shared/models, not ours): along a generated walk, each
 # occluder's frames against those of `--occlusion none`, with the differing-pixel count of every
-# frame printed (an exact occluder differs in none; the count is reported, not hidden). Exits 77
-# (skipped) when the models are not there.
+# frame printed (an exact occluder differs in none; the count is reported, not hidden). CMake
+# registers it only where the models are there; a missing one fails.
 # Usage: gltf_occluders_test.sh VFCVIEW IMAGE_COMPARE MODELS_DIR WORKDIR
 set -eu
 vfcview=$1 compare=$2 models=$3 dir=$4
-if [ ! -d "$models" ]; then
-    echo "skipped: $models not found"
-    exit 77
-fi
+[ -d "$models" ] || { echo "$models not found" >&2; exit 1; }
 rm -rf "$dir" && mkdir -p "$dir"
 failed=0
 for model in 2CylinderEngine/2CylinderEngine.gltf VC/VC.gltf dream-apartment/dream-apartment.gltf Duck/Duck.gltf; do

@@ -4,6 +4,7 @@
 // folder, directories, and loadScene's errors.
 
 #include "gltf_test_support.h"
+#include "handmade_model.h"
 
 #include "scene/gltf/gltf_importer.h"
 #include "scene/loader/scene_loader.h"
@@ -17,76 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string base64(const std::vector<uint8_t>& data) {
-    static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < data.size(); i += 3) {
-        const uint32_t n = (uint32_t(data[i]) << 16) | (i + 1 < data.size() ? uint32_t(data[i + 1]) << 8 : 0) |
-                           (i + 2 < data.size() ? data[i + 2] : 0);
-        out += kAlphabet[(n >> 18) & 63];
-        out += kAlphabet[(n >> 12) & 63];
-        out += i + 1 < data.size() ? kAlphabet[(n >> 6) & 63] : '=';
-        out += i + 2 < data.size() ? kAlphabet[n & 63] : '=';
-    }
-    return out;
-}
-
-template <typename T>
-void put(std::vector<uint8_t>& buf, std::initializer_list<T> values) {
-    for (T v : values) {
-        uint8_t bytes[sizeof(T)];
-        std::memcpy(bytes, &v, sizeof(T));
-        buf.insert(buf.end(), bytes, bytes + sizeof(T));
-    }
-}
-
-// Layout: 0 positions (36) | 36 u16 indices (6 + 2 pad) | 44 sparse index u8 (1 + 3 pad) |
-// 48 sparse value (12) | 60 non-indexed positions (36) | 96 line positions (24) = 120 bytes.
-std::vector<uint8_t> bufferBytes() {
-    std::vector<uint8_t> b;
-    put<float>(b, {0, 0, 0, 1, 0, 0, 0, 1, 0});
-    put<uint16_t>(b, {0, 1, 2, 0});
-    put<uint8_t>(b, {1, 0, 0, 0});
-    put<float>(b, {5, 0, 0});
-    put<float>(b, {0, 0, 1, 1, 0, 1, 0, 1, 1});
-    put<float>(b, {0, 0, 0, 1, 1, 1});
-    return b;
-}
-
-std::string modelJson(const std::string& bufferUri) {
-    const std::string uri = bufferUri.empty() ? "" : R"("uri":")" + bufferUri + R"(",)";
-    return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
-"nodes":[{"name":"matrix","matrix":[1,0,0,0, 0,1,0,0, 0,0,1,0, 10,0,0,1],"mesh":0,"children":[1,2]},
-         {"name":"trs","translation":[0,2,0],"rotation":[0,0,0.70710678118654752,0.70710678118654752],"scale":[2,2,2],"mesh":1},
-         {"name":"plain","mesh":2}],
-"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]},
-          {"primitives":[{"attributes":{"POSITION":2},"indices":1}]},
-          {"primitives":[{"attributes":{"POSITION":3}},{"attributes":{"POSITION":4},"mode":1}]}],
-"buffers":[{)" + uri + R"("byteLength":120}],
-"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6},
-               {"buffer":0,"byteOffset":44,"byteLength":1},{"buffer":0,"byteOffset":48,"byteLength":12},
-               {"buffer":0,"byteOffset":60,"byteLength":36},{"buffer":0,"byteOffset":96,"byteLength":24}],
-"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
-             {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"},
-             {"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[5,1,0],
-              "sparse":{"count":1,"indices":{"bufferView":2,"componentType":5121},"values":{"bufferView":3}}},
-             {"bufferView":4,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,1],"max":[1,1,1]},
-             {"bufferView":5,"componentType":5126,"count":2,"type":"VEC3","min":[0,0,0],"max":[1,1,1]}]})";
-}
-
-std::vector<uint8_t> glbBytes() {
-    std::string json = modelJson("");
-    while (json.size() % 4) json += ' ';
-    const auto bin = bufferBytes();  // 120 bytes, already a multiple of 4
-    std::vector<uint8_t> out;
-    put<uint32_t>(out, {0x46546C67, 2, uint32_t(12 + 8 + json.size() + 8 + bin.size())});
-    put<uint32_t>(out, {uint32_t(json.size()), 0x4E4F534A});
-    out.insert(out.end(), json.begin(), json.end());
-    put<uint32_t>(out, {uint32_t(bin.size()), 0x004E4942});
-    out.insert(out.end(), bin.begin(), bin.end());
-    return out;
-}
-
+using test::bufferBytes;
+using test::glbBytes;
+using test::modelJson;
 using test::TempDir;
 
 using Triangle = std::array<glm::vec3, 3>;
@@ -126,7 +60,7 @@ void expectHandmadeGeometry(const Scene& s, const std::vector<std::string>& warn
 
 TEST(HandmadeGltf, EmbeddedBufferGivesExactWorldPositions) {
     TempDir dir;
-    const auto file = dir.write("model.gltf", modelJson("data:application/octet-stream;base64," + base64(bufferBytes())));
+    const auto file = dir.write("model.gltf", test::embeddedModelJson());
     Scene scene;
     std::vector<std::string> warnings;
     const auto err = importGltf(file, scene, warnings);
@@ -209,7 +143,7 @@ TEST(HandmadeGltf, CorruptionsAreRefused) {
          "requires extension EXT_meshopt_compression"},
     };
     TempDir dir;
-    const std::string good = modelJson("data:application/octet-stream;base64," + base64(bufferBytes()));
+    const std::string good = test::embeddedModelJson();
     for (const auto& e : edits) {
         SCOPED_TRACE(e.reason);
         std::string json = good;

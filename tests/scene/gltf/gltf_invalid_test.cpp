@@ -2,6 +2,7 @@
 // manifest.csv) is either refused with a one-line reason or loaded with a warning, as decided
 // per row below. Under the sanitizer build this also proves no out-of-bounds read on any.
 
+#include "generated_corpus.h"
 #include "gltf_test_support.h"
 
 #include "scene/loader/scene_loader.h"
@@ -11,7 +12,7 @@
 namespace vfc {
 namespace {
 
-enum class Outcome { Fatal, Recoverable };
+using test::Outcome;
 constexpr Outcome F = Outcome::Fatal;
 constexpr Outcome R = Outcome::Recoverable;
 
@@ -87,22 +88,7 @@ class InvalidFile : public testing::TestWithParam<InvalidCase> {};
 TEST_P(InvalidFile, BehavesAsDecided) {
     const InvalidCase& c = GetParam();
     VFC_REQUIRE_SHARED(std::string("gltf-invalid/") + c.file);
-    const std::string file = (test::sharedDir() / "gltf-invalid" / c.file).string();
-    Scene scene;
-    std::vector<std::string> warnings;
-    const auto err = loadScene(file, {}, scene, warnings);
-    if (c.outcome == Outcome::Fatal) {
-        ASSERT_TRUE(err.has_value()) << "expected a refusal; warnings: " << testing::PrintToString(warnings);
-        EXPECT_EQ(err->rfind(file + ": ", 0), 0u) << "names the file: " << *err;
-        EXPECT_EQ(err->find('\n'), std::string::npos) << "one line: " << *err;
-        EXPECT_NE(err->find(c.reason), std::string::npos) << *err;
-    } else {
-        ASSERT_FALSE(err.has_value()) << *err;
-        bool found = false;
-        for (const auto& w : warnings) found = found || w.find(c.reason) != std::string::npos;
-        EXPECT_TRUE(found) << "no warning contains '" << c.reason << "': " << testing::PrintToString(warnings);
-        test::expectConsistentScene(scene);
-    }
+    test::expectLoadOutcome((test::sharedDir() / "gltf-invalid" / c.file).string(), c.outcome, c.reason);
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, InvalidFile, testing::ValuesIn(kCases), [](const auto& info) {
@@ -134,6 +120,17 @@ TEST(InvalidCorpus, TableMatchesManifest) {
     std::sort(table.begin(), table.end());
     EXPECT_EQ(files, table);
     EXPECT_EQ(table.size(), 51u);
+}
+
+// The generated corpus stands for this one where ../shared is absent: each file here has a
+// generated counterpart with the same outcome.
+TEST(InvalidCorpus, EveryFileHasAGeneratedCounterpart) {
+    const auto generated = test::generatedCorpus();
+    for (const InvalidCase& c : kCases) {
+        const auto it = std::find_if(generated.begin(), generated.end(), [&](const auto& g) { return g.name == c.file; });
+        ASSERT_NE(it, generated.end()) << c.file << " has no generated counterpart (generated_corpus.cpp)";
+        EXPECT_EQ(it->outcome, c.outcome) << c.file;
+    }
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "gltf_test_support.h"
 
+#include "scene/loader/scene_loader.h"
+
 #include <unistd.h>
 
 #include <fstream>
@@ -46,8 +48,6 @@ void expectConsistentHierarchy(const Scene& scene, const SceneHierarchy& h, cons
 
 }  // namespace
 
-std::filesystem::path sharedDir() { return std::filesystem::path(VFC_SHARED_DIR); }
-
 TempDir::TempDir()
     : path_(std::filesystem::temp_directory_path() / ("vfc_gltf_test_" + std::to_string(::getpid()) + "_" +
                                                       testing::UnitTest::GetInstance()->current_test_info()->name())) {
@@ -92,6 +92,24 @@ void expectConsistentScene(const Scene& scene) {
     for (const Texture& t : scene.textures) EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
     expectConsistentHierarchy(scene, scene.authored, "authored");
     expectConsistentHierarchy(scene, scene.rebuilt, "rebuilt");
+}
+
+void expectLoadOutcome(const std::string& file, Outcome outcome, const std::string& reason) {
+    Scene scene;
+    std::vector<std::string> warnings;
+    const auto err = loadScene(file, {}, scene, warnings);
+    if (outcome == Outcome::Fatal) {
+        ASSERT_TRUE(err.has_value()) << "expected a refusal; warnings: " << testing::PrintToString(warnings);
+        EXPECT_EQ(err->rfind(file + ": ", 0), 0u) << "names the file: " << *err;
+        EXPECT_EQ(err->find('\n'), std::string::npos) << "one line: " << *err;
+        EXPECT_NE(err->find(reason), std::string::npos) << *err;
+    } else {
+        ASSERT_FALSE(err.has_value()) << *err;
+        bool found = false;
+        for (const auto& w : warnings) found = found || w.find(reason) != std::string::npos;
+        EXPECT_TRUE(found) << "no warning contains '" << reason << "': " << testing::PrintToString(warnings);
+        expectConsistentScene(scene);
+    }
 }
 
 }  // namespace vfc::test

@@ -12,8 +12,10 @@
 
 namespace vfc::test {
 
-// ../shared next to the repository (VFC_SHARED_DIR from CMake).
-[[nodiscard]] std::filesystem::path sharedDir();
+#ifdef VFC_SHARED_DIR
+// ../shared next to the repository (VFC_SHARED_DIR from CMake, defined only for the tests of
+// label shared).
+[[nodiscard]] inline std::filesystem::path sharedDir() { return std::filesystem::path(VFC_SHARED_DIR); }
 
 // Skips the calling test, saying so, when ../shared/<sub> is missing.
 #define VFC_REQUIRE_SHARED(sub)                                                                        \
@@ -22,6 +24,7 @@ namespace vfc::test {
             GTEST_SKIP() << "skipped: " << (::vfc::test::sharedDir() / (sub)).string()                 \
                          << " not found (these tests read the shared models next to the repository)"; \
     } while (0)
+#endif
 
 // A fresh folder under the system temp dir, named after the running test, removed afterwards.
 class TempDir {
@@ -46,5 +49,10 @@ private:
 // lists cover every draw item exactly once with the leaf's triangle count; every draw item's
 // geometry (transformed) lies inside its leaf's volumes; draw items reference valid data.
 void expectConsistentScene(const Scene& scene);
+
+// What loading a damaged file must do: refuse it (one line naming the file, containing
+// `reason`), or load it with a warning containing `reason` and a consistent scene.
+enum class Outcome { Fatal, Recoverable };
+void expectLoadOutcome(const std::string& file, Outcome outcome, const std::string& reason);
 
 }  // namespace vfc::test
