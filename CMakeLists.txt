@@ -20,8 +20,19 @@ option(VFC_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 # for embedding the cullers elsewhere.
 option(VFC_CORE_ONLY "Build only the GL-free culling core and its tests" OFF)
 
+# The fuzz tree (docs/testing.md "Fuzzing"): every library instrumented for libFuzzer and built
+# with AddressSanitizer + UBSan; only the fuzz targets and their tests are built there.
+option(VFC_FUZZ "Build the libFuzzer targets (clang), with AddressSanitizer + UBSan" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
-if(VFC_SANITIZE)
+if(VFC_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "VFC_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
+    endif()
+    add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+elseif(VFC_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()

@@ -4,12 +4,13 @@
 #   - any other test is <folder>.<what> ('/' as '.');
 #   - labels: unit (needs nothing: no GL context, no vfcview run), cli (runs vfcview end to end),
 #     gl (makes a GL context), viewer (the window under Xvfb), soak (minutes; left out of CI),
-#     and nosan where the sanitizer tree leaves a test out. tests.labels fails on a test without one.
+#     fuzz (the libFuzzer runs, in the fuzz tree only), and nosan where the sanitizer tree leaves
+#     a test out. tests.labels fails on a test without one.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(VFC_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-set(VFC_TEST_LABELS unit cli gl viewer soak)
+set(VFC_TEST_LABELS unit cli gl viewer soak fuzz)
 
 # The current folder under tests/ with '/' replaced by `separator` ("app.headless", "app_headless").
 function(vfc_test_folder out separator)
@@ -188,6 +189,9 @@ if(NOT VFC_CORE_ONLY)
 endif()
 if(VFC_BUILD_BENCHMARKS)
     add_subdirectory(microbench)
+endif()
+if(VFC_FUZZ)
+    add_subdirectory(fuzz)
 endif()
 
 # Every test carries one of the labels above. `ctest -N` only lists (it runs nothing, so the check

@@ -37,7 +37,7 @@ target_compile_options(vfc_cull PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-cont
 # The paper's culler is instantiated for every combination of its options (2^8-2^9 functions per
 # volume kind). Under the sanitizers at -O2 -g each of those files takes about four minutes; at -O1
 # with line tables only, a third of that, and the reports still name file and line.
-if(VFC_SANITIZE)
+if(VFC_SANITIZE OR VFC_FUZZ)
     set_source_files_properties(vfc_culler_aabb.cpp vfc_culler_obb.cpp vfc_culler_sphere.cpp vfc_culler_dop14.cpp
                                 vfc_culler_dop18.cpp PROPERTIES COMPILE_OPTIONS "-O1;-g1")
 endif()

@@ -119,9 +119,30 @@ ParseResult CommandParser::parse(std::span<const std::string_view> args) {
     }
 }
 
+std::string oneLine(std::string_view message) {
+    std::string out;
+    out.reserve(message.size());
+    for (const char c : message) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u >= 0x20 && u != 0x7F) {
+            out += c;
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else {
+            static const char kHex[] = "0123456789abcdef";
+            ((out += "\\x") += kHex[u >> 4]) += kHex[u & 15];
+        }
+    }
+    return out;
+}
+
 int fail(std::string_view command, std::string_view message) {
-    std::fprintf(stderr, "%.*s: %.*s\n", static_cast<int>(command.size()), command.data(),
-                 static_cast<int>(message.size()), message.data());
+    const std::string line = oneLine(message);
+    std::fprintf(stderr, "%.*s: %s\n", static_cast<int>(command.size()), command.data(), line.c_str());
     return 2;
 }
 

@@ -1,4 +1,5 @@
 #include "app/export/export_command.h"
+#include "app/cli/command_parser.h"
 
 #include "app/common/atomic_file.h"
 #include "app/cli/option_values.h"
@@ -15,7 +16,7 @@ std::optional<std::string> load(const std::string& command, const ExportRequest&
     SceneLoadOptions options;
     options.seed = r.seed;
     if (auto error = loadScene(r.scene, options, scene, warnings)) return error;
-    for (const std::string& w : warnings) std::fprintf(stderr, "%s: warning: %s\n", command.c_str(), w.c_str());
+    for (const std::string& w : warnings) std::fprintf(stderr, "%s: warning: %s\n", command.c_str(), cli::oneLine(w).c_str());
     return std::nullopt;
 }
 

@@ -1,4 +1,5 @@
 // `vfcview gen-path`: write a camera path for one of the paper's navigation kinds (the command
+#include "app/cli/command_parser.h"
 // line: gen_path_options.h).
 #include <cstdio>
 #include <span>
@@ -22,7 +23,7 @@ std::optional<std::string> sceneBoundsFor(const std::string& scene, PathRequest&
     std::vector<std::string> warnings;
     if (auto e = loadCliScene(scene, s, warnings)) return e;
     for (const std::string& w : warnings)
-        std::fprintf(stderr, "%s: warning: %s\n", kCommand.c_str(), w.c_str());
+        std::fprintf(stderr, "%s: warning: %s\n", kCommand.c_str(), cli::oneLine(w).c_str());
     const CullHierarchy& h = s.hierarchy(HierarchyKind::Authored).bvh;
     if (h.nodeCount() == 0 || h.aabb[0].empty())
         return scene + ": scene has no geometry to walk through";

@@ -95,7 +95,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
         std::vector<std::string> warnings;
         if (auto e = loadCliScene(o.scene.empty() ? std::string_view(kDefaultSceneName) : o.scene, loaded, warnings))
             return inputError(*e);
-        for (const std::string& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
+        for (const std::string& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", cli::oneLine(w).c_str());
     }
     const Scene& scene = givenScene ? *givenScene : loaded;
     const SceneHierarchy& h = scene.hierarchy(o.hierarchy);
@@ -121,7 +121,19 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
 
     CaptureResult result;
     const int rc = runCapture(o, scene, views, ctx, result);
-    if (rc == 2) return inputError(result.error);
+    if (rc == 2) {
+        // A run stopped part-way (a full disk, a vanished output folder) keeps the timings of
+        // the frames it rendered; the summary describes whole runs only.
+        std::string message = result.error;
+        if (!o.timings.empty() && !result.records.empty()) {
+            if (auto e = writeFileAtomically(o.timings, timingsCsv(ctx, result.records)))
+                message += " (the timings could not be kept either: " + *e + ")";
+            else
+                message += " (the timings of the frames rendered, " + std::to_string(result.records.size()) +
+                           " rows, are in " + o.timings + ")";
+        }
+        return inputError(message);
+    }
     ctx.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ctx.peakRssMib = static_cast<double>(peakResidentBytes()) / (1024.0 * 1024.0);
     if (!o.reference.empty()) ctx.referenceMismatches = result.referenceMismatches;

@@ -1,4 +1,5 @@
 #include "app/viewer/viewer_app.h"
+#include "app/cli/command_parser.h"
 
 #include "app/common/atomic_file.h"
 #include "app/common/scene_source.h"
@@ -107,7 +108,7 @@ UiLayout frameLayout(const UiLayout& panels, int fbw, int fbh, const SceneViewpo
 
 int runViewer(const ViewerOptions& o) {
     auto fail = [](const std::string& why) {
-        std::fprintf(stderr, "vfcview: %s\n", why.c_str());
+        std::fprintf(stderr, "vfcview: %s\n", cli::oneLine(why).c_str());
         return 2;
     };
     std::vector<ScriptStep> steps;
@@ -118,7 +119,7 @@ int runViewer(const ViewerOptions& o) {
     std::vector<std::string> warnings;
     const std::string sceneName = o.scene.empty() ? std::string(kDefaultSceneName) : o.scene;
     if (auto e = loadCliScene(sceneName, scene, warnings)) return fail(*e);
-    for (const auto& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
+    for (const auto& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", cli::oneLine(w).c_str());
 
     std::string error;
     auto window = GlfwWindowContext::create(o.width, o.height, windowTitle(scene), !o.hidden, error);
@@ -208,9 +209,9 @@ int runViewer(const ViewerOptions& o) {
         // the failure is reported (one line on stderr, the panel and the load notice) and the old
         // scene stays. A failed open is no script error: the run goes on (exit code 0).
         auto finishLoad = [&](SceneLoadResult r) {
-            for (const auto& w : r.warnings) std::fprintf(stderr, "vfcview: warning: %s\n", w.c_str());
+            for (const auto& w : r.warnings) std::fprintf(stderr, "vfcview: warning: %s\n", cli::oneLine(w).c_str());
             auto refuse = [&](const std::string& why) {
-                std::fprintf(stderr, "vfcview: %s (the current scene is kept)\n", why.c_str());
+                std::fprintf(stderr, "vfcview: %s (the current scene is kept)\n", cli::oneLine(why).c_str());
                 session.loadFailed(why);
             };
             if (r.error) return refuse(*r.error);

@@ -12,16 +12,18 @@ namespace {
 
 constexpr uint32_t kInner = std::numeric_limits<uint32_t>::max();
 
-float halfArea(const Aabb& b) {
-    if (b.empty()) return 0.0f;
-    const glm::vec3 d = b.max - b.min;
+// In double: float coordinates up to 3.4e38 give products a float cannot hold, and a split whose
+// cost is infinite on both sides could never be chosen (a fuzzed file built such boxes).
+double halfArea(const Aabb& b) {
+    if (b.empty()) return 0.0;
+    const glm::dvec3 d = glm::dvec3(b.max) - glm::dvec3(b.min);
     return d.x * d.y + d.y * d.z + d.z * d.x;
 }
 
 struct Split {
     int axis = -1;
     size_t left = 0;  // items in the left child
-    float cost = std::numeric_limits<float>::infinity();
+    double cost = std::numeric_limits<double>::infinity();
 };
 
 // Ranges up to this size get the exact sweep; larger ones are binned. The exact sweep sorts
@@ -30,10 +32,10 @@ struct Split {
 constexpr size_t kExactSweepMax = 2048;
 constexpr int kBins = 32;
 
-float splitCost(const Aabb& left, size_t nLeft, const Aabb& right, size_t nRight) {
+double splitCost(const Aabb& left, size_t nLeft, const Aabb& right, size_t nRight) {
     // Flat boxes have zero area, so a tiny term in the count keeps splits balanced then.
-    const float balance = 1e-6f * std::fabs(float(nLeft) - float(nRight));
-    return halfArea(left) * float(nLeft) + halfArea(right) * float(nRight) + balance;
+    const double balance = 1e-6 * std::fabs(double(nLeft) - double(nRight));
+    return halfArea(left) * double(nLeft) + halfArea(right) * double(nRight) + balance;
 }
 
 // The best SAH split of `ids` over every boundary between centroid-sorted items, on all three
@@ -57,7 +59,7 @@ Split exactSplit(std::span<const BvhItem> items, std::span<const glm::vec3> cent
         box = Aabb{};
         for (size_t i = 1; i < n; ++i) {
             box.expand(items[sorted[i - 1]].aabb);
-            const float cost = splitCost(box, i, rightBox[i], n - i);
+            const double cost = splitCost(box, i, rightBox[i], n - i);
             if (cost < best.cost) best = Split{axis, i, cost};
         }
     }
@@ -65,8 +67,11 @@ Split exactSplit(std::span<const BvhItem> items, std::span<const glm::vec3> cent
 }
 
 // Which of kBins equal slabs of [lo, lo + extent] along `axis` a centroid falls in.
-int binOf(float c, float lo, float scale) {
-    return std::clamp(static_cast<int>((c - lo) * scale), 0, kBins - 1);
+// In double, and total: a centroid at infinity (float overflow of a huge box) lands in an end bin.
+int binOf(float c, double lo, double scale) {
+    const double t = (double(c) - lo) * scale;
+    if (!(t >= 0.0)) return 0;
+    return t >= double(kBins - 1) ? kBins - 1 : static_cast<int>(t);
 }
 
 // The best SAH split of `ids` between kBins equal slabs of the centroids' extent, per axis
@@ -78,9 +83,9 @@ Split binnedSplit(std::span<const BvhItem> items, std::span<const glm::vec3> cen
     for (const uint32_t id : ids) centroidBounds.expand(centers[id]);
     Split best;
     for (int axis = 0; axis < 3; ++axis) {
-        const float lo = centroidBounds.min[axis], extent = centroidBounds.max[axis] - lo;
-        if (!(extent > 0.0f)) continue;
-        const float scale = float(kBins) / extent;
+        const double lo = centroidBounds.min[axis], extent = double(centroidBounds.max[axis]) - lo;
+        if (!(extent > 0.0) || !std::isfinite(extent)) continue;
+        const double scale = double(kBins) / extent;
         Aabb binBox[kBins];
         size_t binCount[kBins] = {};
         for (const uint32_t id : ids) {
@@ -104,7 +109,7 @@ Split binnedSplit(std::span<const BvhItem> items, std::span<const glm::vec3> cen
             box.expand(binBox[b - 1]);
             count += binCount[b - 1];
             if (count == 0 || rightCount[b] == 0) continue;
-            const float cost = splitCost(box, count, rightBox[b], rightCount[b]);
+            const double cost = splitCost(box, count, rightBox[b], rightCount[b]);
             if (cost < best.cost) best = Split{axis, static_cast<size_t>(b), cost};  // left: a bin, for now
         }
     }
@@ -116,6 +121,7 @@ size_t applySplit(std::span<const BvhItem> items, std::span<const glm::vec3> cen
                   std::vector<uint32_t>& sorted) {
     if (range.size() <= kExactSweepMax) {
         const Split split = exactSplit(items, centers, range, sorted);
+        if (split.axis < 0) return range.size() / 2;  // no finite cost: halve, so the build ends
         std::sort(range.begin(), range.end(), [&](uint32_t a, uint32_t b) {
             const float ca = centers[a][split.axis], cb = centers[b][split.axis];
             return ca < cb || (ca == cb && a < b);
@@ -125,7 +131,7 @@ size_t applySplit(std::span<const BvhItem> items, std::span<const glm::vec3> cen
     Aabb bounds;
     const Split split = binnedSplit(items, centers, range, bounds);
     if (split.axis < 0) return range.size() / 2;  // every centroid in one point: halve
-    const float lo = bounds.min[split.axis], scale = float(kBins) / (bounds.max[split.axis] - lo);
+    const double lo = bounds.min[split.axis], scale = double(kBins) / (double(bounds.max[split.axis]) - lo);
     const auto middle = std::stable_partition(range.begin(), range.end(), [&](uint32_t id) {
         return binOf(centers[id][split.axis], lo, scale) < static_cast<int>(split.left);
     });

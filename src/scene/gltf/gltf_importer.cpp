@@ -123,15 +123,13 @@ std::optional<std::string> importBytes(const fs::path& file, std::span<const uin
 
 }  // namespace
 
-std::optional<std::string> importGltf(const fs::path& file, Scene& out, std::vector<std::string>& warnings,
-                                      GltfImportStats* stats) {
+std::optional<std::string> importGltfBytes(const fs::path& file, std::span<const uint8_t> bytes, Scene& out,
+                                           std::vector<std::string>& warnings, GltfImportStats* stats) {
     out = Scene{};
     GltfImportStats local;
     std::optional<std::string> err;
     try {
-        std::vector<uint8_t> bytes;
-        err = readFile(file, bytes);
-        if (!err) err = importBytes(file, bytes, out, warnings, local);
+        err = importBytes(file, bytes, out, warnings, local);
     } catch (const std::bad_alloc&) {
         err = "out of memory while importing";
     } catch (const std::exception& e) {
@@ -140,6 +138,19 @@ std::optional<std::string> importGltf(const fs::path& file, Scene& out, std::vec
     if (err) out = Scene{};
     if (stats) *stats = local;
     return err;
+}
+
+std::optional<std::string> importGltf(const fs::path& file, Scene& out, std::vector<std::string>& warnings,
+                                      GltfImportStats* stats) {
+    out = Scene{};
+    if (stats) *stats = GltfImportStats{};
+    std::vector<uint8_t> bytes;
+    try {
+        if (auto err = readFile(file, bytes)) return err;
+    } catch (const std::bad_alloc&) {
+        return std::string("out of memory while reading the file");
+    }
+    return importGltfBytes(file, bytes, out, warnings, stats);
 }
 
 }  // namespace vfc

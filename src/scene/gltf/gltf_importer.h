@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,5 +46,11 @@ struct GltfImportStats {
 [[nodiscard]] std::optional<std::string> importGltf(const std::filesystem::path& file, Scene& out,
                                                     std::vector<std::string>& warnings,
                                                     GltfImportStats* stats = nullptr);
+// The same for a file's bytes already in memory (the fuzzer's entry point): `file` names it in
+// messages, and its folder is where external URIs are looked for.
+[[nodiscard]] std::optional<std::string> importGltfBytes(const std::filesystem::path& file,
+                                                         std::span<const uint8_t> bytes, Scene& out,
+                                                         std::vector<std::string>& warnings,
+                                                         GltfImportStats* stats = nullptr);
 
 }  // namespace vfc

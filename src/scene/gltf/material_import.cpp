@@ -14,7 +14,12 @@ namespace {
 
 using std::to_string;
 
+// Decoded images are capped before anything is allocated (stb reads the size from the header):
+// a file that declares a 60000x60000 texture, or hundreds of large ones, loads untextured with a
+// warning instead of exhausting memory. 16384 is the largest side GL 4.x guarantees.
 constexpr int kMaxImageSide = 16384;
+constexpr uint64_t kMaxImagePixels = uint64_t(1) << 26;  // 64 Mpixel: 256 MiB as RGBA
+constexpr uint64_t kMaxTextureBytes = uint64_t(1) << 30;  // all decoded images together
 
 // The encoded bytes of image `i`, or empty when tinygltf could not read its file.
 std::span<const uint8_t> encodedBytes(const tinygltf::Model& model, size_t i) {
@@ -27,8 +32,25 @@ std::span<const uint8_t> encodedBytes(const tinygltf::Model& model, size_t i) {
     return img.as_is ? std::span<const uint8_t>(img.image) : std::span<const uint8_t>();
 }
 
-// Decodes image `i` into a Scene texture; false (with a warning) when it cannot.
-bool decodeImage(const tinygltf::Model& model, size_t i, Texture& out, std::vector<std::string>& warnings) {
+}  // namespace
+
+std::optional<std::string> imageRefusal(int w, int h, uint64_t decodedBytes) {
+    if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide)
+        return "has unsupported dimensions " + to_string(w) + "x" + to_string(h);
+    const uint64_t pixels = uint64_t(w) * uint64_t(h);
+    if (pixels > kMaxImagePixels)
+        return "(" + to_string(w) + "x" + to_string(h) + ") has more than " + to_string(kMaxImagePixels >> 20) + " Mpixel";
+    if (decodedBytes + 4 * pixels > kMaxTextureBytes)
+        return "would take the decoded images past " + to_string(kMaxTextureBytes >> 20) + " MiB";
+    return std::nullopt;
+}
+
+namespace {
+
+// Decodes image `i` into a Scene texture; false (with a warning) when it cannot. `decodedBytes`:
+// what the images decoded so far take, counted against kMaxTextureBytes.
+bool decodeImage(const tinygltf::Model& model, size_t i, Texture& out, uint64_t& decodedBytes,
+                 std::vector<std::string>& warnings) {
     const auto& img = model.images[i];
     const std::string name = "image " + to_string(i) + (img.uri.empty() || img.uri.starts_with("data:") ? "" : " ('" + img.uri + "')");
     const auto bytes = encodedBytes(model, i);
@@ -46,20 +68,21 @@ bool decodeImage(const tinygltf::Model& model, size_t i, Texture& out, std::vect
         warnings.push_back(name + " is not a decodable image (" + stbi_failure_reason() + "); its materials are untextured");
         return false;
     }
-    if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide) {
-        warnings.push_back(name + " has unsupported dimensions " + to_string(w) + "x" + to_string(h));
+    if (const auto why = imageRefusal(w, h, decodedBytes)) {
+        warnings.push_back(name + " " + *why + "; its materials are untextured");
         return false;
     }
-    stbi_uc* pixels = stbi_load_from_memory(bytes.data(), size, &w, &h, &comp, 4);
-    if (!pixels) {
+    stbi_uc* rgba = stbi_load_from_memory(bytes.data(), size, &w, &h, &comp, 4);
+    if (!rgba) {
         warnings.push_back(name + " could not be decoded (" + stbi_failure_reason() + "); its materials are untextured");
         return false;
     }
     out.name = img.name.empty() ? (img.uri.starts_with("data:") ? "image " + to_string(i) : img.uri) : img.name;
     out.width = static_cast<uint32_t>(w);
     out.height = static_cast<uint32_t>(h);
-    out.rgba.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
-    stbi_image_free(pixels);
+    out.rgba.assign(rgba, rgba + size_t(w) * size_t(h) * 4);
+    stbi_image_free(rgba);
+    decodedBytes += out.rgba.size();
     return true;
 }
 
@@ -88,7 +111,8 @@ uint32_t importMaterials(const tinygltf::Model& model, Scene& out, std::vector<s
     std::vector<int32_t> imageTexture(model.images.size(), -1);
     std::vector<Texture> decoded(model.images.size());
     std::vector<bool> ok(model.images.size());
-    for (size_t i = 0; i < model.images.size(); ++i) ok[i] = decodeImage(model, i, decoded[i], warnings);
+    uint64_t decodedBytes = 0;
+    for (size_t i = 0; i < model.images.size(); ++i) ok[i] = decodeImage(model, i, decoded[i], decodedBytes, warnings);
 
     for (size_t i = 0; i < model.materials.size(); ++i) {
         const auto& m = model.materials[i];

@@ -5,6 +5,8 @@
 
 #include "vfc/scene/scene.h"
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,5 +28,12 @@ bool storeEncodedImage(tinygltf::Image* image, const int index, std::string* err
 // Scene material i is glTF material i, so `out` must have no materials yet. Requires
 // validateModel() to have passed.
 uint32_t importMaterials(const tinygltf::Model& model, Scene& out, std::vector<std::string>& warnings);
+
+// Why a `width` x `height` image is not decoded when the images decoded before it take
+// `decodedBytes` as RGBA (the end of a warning: "has unsupported dimensions ...", "has more than
+// 64 Mpixel", "would take the decoded images past 1024 MiB"), or nothing. Decided from the
+// image's header, before anything is allocated: at most 16384 a side, 2^26 pixels an image and
+// 1 GiB for all images of a file.
+[[nodiscard]] std::optional<std::string> imageRefusal(int width, int height, uint64_t decodedBytes);
 
 }  // namespace vfc

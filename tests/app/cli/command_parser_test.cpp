@@ -41,6 +41,14 @@ std::string errorOf(std::vector<std::string_view> args) {
     return parse(std::move(args)).result.error.value_or("(none)");
 }
 
+// What the commands print is one line whatever a message quotes (a fuzzed --culler held a newline).
+TEST(OneLine, WritesControlCharactersAsEscapes) {
+    EXPECT_EQ(oneLine("plain 'text' ok"), "plain 'text' ok");
+    EXPECT_EQ(oneLine("unknown culler 'a\nb'"), "unknown culler 'a\\nb'");
+    EXPECT_EQ(oneLine(std::string("x\0y\r\t\x7f\x1b", 7)), "x\\x00y\\r\\t\\x7f\\x1b");
+    EXPECT_EQ(oneLine("caf\xc3\xa9"), "caf\xc3\xa9") << "UTF-8 stays as it is";
+}
+
 TEST(CommandParser, TakesValuesAfterASpaceOrAnEqualsSign) {
     const Parsed a = parse({"hall", "--frames", "5", "--name", "x"});
     const Parsed b = parse({"hall", "--frames=5", "--name=x"});

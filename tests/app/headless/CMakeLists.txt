@@ -30,6 +30,11 @@ vfc_bad_input(malformed_path "^vfcview: .*malformed\\.csv:2" --camera-path malfo
 vfc_bad_input(unwritable_output "^vfcview: cannot .*not-a-folder" --output not-a-folder/{frame}.png)
 vfc_bad_input(unwritable_timings "^vfcview: cannot .*not-a-folder" --timings not-a-folder/t.csv)
 
+# Faults part-way through a capture: SIGKILL leaves only complete files under final names; a
+# vanished output folder stops it with one line and keeps the timings of the frames rendered.
+vfc_cli_test(faults LABELS gl TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/faults)
+
 # No arguments and no display: a headless capture of the default scene that says so.
 vfc_expect_cli(no_display_default_capture RC 0 LABELS gl
                STDOUT "no display found; rendered a headless capture of 'factory' to out/vfcview-default.png")

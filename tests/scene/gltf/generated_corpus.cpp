@@ -98,6 +98,12 @@ std::vector<GeneratedCase> generatedCorpus() {
     add("buffer/wrong_bytelength.glb", F, "byteLength",
         text(glbOf(edited(modelJson(""), {{R"("byteLength":120})", R"("byteLength":240})"}}), bufferBytes())));
     add("buffer/no_bin_chunk.glb", F, "BIN chunk", text(glbOf(modelJson(""), {})));
+    {
+        // Not in the validator's corpus: an external .bin shorter than the buffer's byteLength.
+        const auto b = bufferBytes();
+        add("buffer/short_external_bin.gltf", F, "requestedBytes 120, but got 100", modelJson("short.bin"),
+            {{"short.bin", std::string(b.begin(), b.begin() + 100)}});
+    }
     add("buffer/non_relative_uri.gltf", F, "URI 'http://example.com/buffer.bin' is not a relative file reference",
         modelJson("http://example.com/buffer.bin"));
 

@@ -5,13 +5,14 @@
 // without ../shared. The shared corpus test checks that every one of its files has a
 // counterpart here.
 
-#include "gltf_test_support.h"
-
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace vfc::test {
+
+// What loading a damaged file must do (gltf_test_support.h checks it).
+enum class Outcome { Fatal, Recoverable };
 
 struct GeneratedCase {
     std::string name;  // the corpus file it stands for ("node/node_loop.gltf")

@@ -8,8 +8,10 @@
 #include "handmade_model.h"
 
 #include "scene/gltf/gltf_importer.h"
+#include "scene/gltf/material_import.h"
 
 #include <set>
+#include <tuple>
 
 namespace vfc {
 namespace {
@@ -60,6 +62,54 @@ TEST(GeneratedCorpus, AnImageThatIsThereIsDecoded) {
     ASSERT_GE(scene.materials.size(), 1u);
     EXPECT_EQ(scene.materials[0].texture, 0);
     test::expectConsistentScene(scene);
+}
+
+// A PNG signature and header chunk declaring `width` x `height`, and no image data: enough for the
+// importer to read the size (stb does not check the CRC), never enough to decode.
+std::string pngHeader(uint32_t width, uint32_t height) {
+    std::string png = "\x89PNG\r\n\x1a\n";
+    auto be32 = [&](uint32_t v) {
+        for (int shift = 24; shift >= 0; shift -= 8) png += static_cast<char>((v >> shift) & 0xFF);
+    };
+    be32(13);
+    png += "IHDR";
+    be32(width);
+    be32(height);
+    png += std::string("\x08\x06\x00\x00\x00", 5);  // 8-bit RGBA
+    be32(0);                                        // CRC
+    return png;
+}
+
+// A texture declaring 60000x60000 (stb itself refuses past 2^30 bytes), 20000 pixels across or
+// 9000x9000 loads untextured with a warning, without the allocation its size would need.
+TEST(GeneratedCorpus, HugeImagesAreRefusedFromTheirHeader) {
+    const std::tuple<uint32_t, uint32_t, std::string> cases[] = {
+        {60000, 60000, "is not a decodable image"},
+        {20000, 100, "has unsupported dimensions 20000x100"},
+        {9000, 9000, "(9000x9000) has more than 64 Mpixel"},
+    };
+    for (const auto& [width, height, reason] : cases) {
+        SCOPED_TRACE(reason);
+        test::TempDir dir;
+        dir.write("huge.png", pngHeader(width, height));
+        const auto file = dir.write("textured.gltf", test::texturedModelJson("huge.png"));
+        test::expectLoadOutcome(file.string(), test::Outcome::Recoverable, reason);
+    }
+}
+
+TEST(ImageRefusal, CapsTheSideThePixelsAndAllImagesTogether) {
+    EXPECT_FALSE(imageRefusal(2, 2, 0));
+    EXPECT_FALSE(imageRefusal(8192, 8192, 0)) << "2^26 pixels is the limit, not over it";
+    EXPECT_TRUE(imageRefusal(8192, 8193, 0));
+    EXPECT_TRUE(imageRefusal(16385, 1, 0));
+    EXPECT_TRUE(imageRefusal(0, 4, 0));
+    EXPECT_TRUE(imageRefusal(4, -1, 0));
+    // 1 GiB for all images of a file: three of 256 MiB and one more fit, a fifth does not.
+    const uint64_t quarter = uint64_t(256) << 20;
+    EXPECT_FALSE(imageRefusal(8192, 8192, 3 * quarter));
+    const auto past = imageRefusal(8192, 8192, 4 * quarter);
+    ASSERT_TRUE(past);
+    EXPECT_NE(past->find("past 1024 MiB"), std::string::npos) << *past;
 }
 
 }  // namespace

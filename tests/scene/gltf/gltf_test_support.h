@@ -2,6 +2,7 @@
 // Shared helpers for the glTF tests: where ../shared is, and the invariants every imported
 // scene must satisfy.
 
+#include "generated_corpus.h"
 #include "vfc/scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -52,7 +53,6 @@ void expectConsistentScene(const Scene& scene);
 
 // What loading a damaged file must do: refuse it (one line naming the file, containing
 // `reason`), or load it with a warning containing `reason` and a consistent scene.
-enum class Outcome { Fatal, Recoverable };
 void expectLoadOutcome(const std::string& file, Outcome outcome, const std::string& reason);
 
 }  // namespace vfc::test

@@ -65,6 +65,23 @@ TEST(ItemBvh, OneLeafPerItemAndValid) {
     EXPECT_LE(h.maxDepth, 12) << "SAH splits of a grid stay shallow";
 }
 
+// Boxes so large that their areas overflow a float (a fuzzed file made them): every split's cost
+// was infinite, none was chosen, and the build never ended. Now it ends, valid, exact or binned.
+TEST(ItemBvh, BoxesTooLargeForAFloatAreaStillBuild) {
+    for (const uint32_t count : {3u, 5000u}) {
+        SCOPED_TRACE(count);
+        std::vector<BvhItem> items;
+        for (uint32_t i = 0; i < count; ++i) {
+            const float big = i % 2 ? 3.0e38f : 8.3e35f;
+            Aabb box{glm::vec3(-big, 0.0f, float(i)), glm::vec3(big, 1.8e25f, float(i) + 1.0f)};
+            items.push_back(BvhItem{box, obbFromAabb(box), sphereAround(box), 1, i});
+        }
+        const CullHierarchy h = buildItemBvh(items);
+        ASSERT_EQ(h.leafCount(), count);
+        EXPECT_EQ(h.nodeCount(), 2 * count - 1);
+    }
+}
+
 TEST(ItemBvh, NoItemsGivesAnEmptyRoot) {
     const CullHierarchy h = buildItemBvh({});
     ASSERT_EQ(h.nodeCount(), 1u);
