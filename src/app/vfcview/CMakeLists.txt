@@ -2,6 +2,7 @@
 add_executable(vfcview
     main.cpp
     cli.cpp
+    memory_limit.cpp
     subcommands.cpp)
 # The binary sits at the top of the build tree: build/vfcview.
 set_target_properties(vfcview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -9,6 +9,7 @@
 #include "app/cli/command_parser.h"
 #include "app/headless/headless_capture.h"
 #include "app/headless/headless_options.h"
+#include "app/vfcview/memory_limit.h"
 #include "app/vfcview/subcommands.h"
 #include "app/viewer/key_map.h"
 #include "app/viewer/viewer_app.h"
@@ -40,6 +41,9 @@ SCENE is a .gltf/.glb path or a built-in scene name (--list-scenes); `--` ends t
 Culler options (vfc-* cullers): pc (plane coherency), oct (octant test), mask (masking),
 tr (TR coherency), np (precomputed n/p indices, vfc-aabb only), or all / none,
 e.g. --culler vfc-aabb:pc,oct,np
+
+--max-memory SIZE (any mode or subcommand, e.g. 4G): limits the process's data size, so that
+a scene or file that would exceed it stops with "out of memory" (exit 2) instead of swapping.
 
 Exit codes: 0 ok, 1 a check failed, 2 bad input or usage.
 )";
@@ -119,7 +123,8 @@ int printUsage() {
 }  // namespace
 
 int runCli(int argc, char** argv) {
-    const std::vector<std::string_view> args(argv + 1, argv + argc);
+    std::vector<std::string_view> args(argv + 1, argv + argc);
+    if (auto e = takeMemoryLimit(args)) return cli::usageError(cli::commandName(), *e);
     if (!args.empty()) {
         for (const Subcommand& sub : subcommands())
             if (args[0] == sub.name)

@@ -3,6 +3,9 @@
 
 #include <malloc.h>
 
+#include <cstdio>
+#include <new>
+
 int main(int argc, char** argv) {
     // glibc raises its mmap threshold each time a large block is freed, after which blocks of that
     // size come from the heap, where the freed ones stay resident: over a long walk the resident set
@@ -16,5 +19,12 @@ int main(int argc, char** argv) {
     // cost the city's indirect frame three times its draw time (docs/drawing.md). 32 MiB of free
     // heap top may stay resident instead: a fixed amount, not growth.
     mallopt(M_TRIM_THRESHOLD, 32 << 20);
-    return vfc::runCli(argc, argv);
+    // Memory that runs out anywhere outside an import (which reports it itself), for instance
+    // under --max-memory: one line and exit 2, not an abort.
+    try {
+        return vfc::runCli(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fputs("vfcview: out of memory (see --max-memory)\n", stderr);
+        return 2;
+    }
 }

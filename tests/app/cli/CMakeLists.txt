@@ -58,3 +58,8 @@ foreach(part paths small)
     vfc_cli_test(scenes_${part} TIMEOUT 120
                  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_test.sh $<TARGET_FILE:vfcview> ${PROJECT_SOURCE_DIR} ${part})
 endforeach()
+
+# --max-memory: a large glTF stops with one line under a small limit and loads under a large one.
+# Not in the sanitizer tree: AddressSanitizer's shadow mappings count against RLIMIT_DATA.
+vfc_cli_test(max_memory LABELS nosan TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/max_memory_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/max-memory)
