@@ -1,6 +1,9 @@
 # Long runs, label soak (`ctest -L soak`): the resident set of the headless capture and of the
-# viewer must not grow over a 10,000-frame street walk through the city with occlusion culling
-# (issue 11); each prints its peak. Minutes each on software GL, so never in the default run.
+# viewer must not grow over a 10,000-frame street walk through the city with occlusion culling;
+# over 100,000 frames of a factory walk with two cullers and hiz (within 2 %); nor in the viewer
+# over 10,000 factory frames that switch culler, options, hierarchy, compare culler and occlusion
+# every 100 frames and reload the scene every 1,000. Each prints its peak. Minutes to an hour each
+# on software GL, so never in the default run.
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${work})
 set(walk ${work}/city-walk-10000.csv)
@@ -24,4 +27,33 @@ if(VFC_SOAK_XVFB_RUN)
                      --frames 10000 --resolution 640x360 --occlusion hiz --culler simd-aabb --no-vsync)
     vfc_test_properties(soak.viewer_rss_hiz LABELS gl viewer soak nosan TIMEOUT 5400)
     set_tests_properties(soak.viewer_rss_hiz PROPERTIES FIXTURES_REQUIRED city_walk)
+endif()
+
+# 10^5 factory frames: two cullers behind hiz, the watchdog armed (a frame over 60 s fails).
+set(factory_walk ${work}/factory-walk-100000.csv)
+add_test(NAME soak.factory_walk_path
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/soak_paths.sh $<TARGET_FILE:vfcview> ${factory_walk} 100000 factory)
+vfc_test_properties(soak.factory_walk_path LABELS cli soak nosan TIMEOUT 300)
+set_tests_properties(soak.factory_walk_path PROPERTIES FIXTURES_SETUP factory_walk)
+add_test(NAME soak.capture_rss_factory_100k
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rss_soak_test.sh capture-factory-100k 2%
+                 $<TARGET_FILE:vfcview> factory --headless --backend osmesa --camera-path ${factory_walk}
+                 --resolution 160x90 --culler vfc-aabb:pc,mask,np --culler simd-aabb --occlusion hiz
+                 --frame-timeout 60 --quiet)
+vfc_test_properties(soak.capture_rss_factory_100k LABELS cli gl soak nosan TIMEOUT 10800)
+set_tests_properties(soak.capture_rss_factory_100k PROPERTIES FIXTURES_REQUIRED factory_walk)
+# The viewer switching everything: RSS flat here; in the sanitizer tree (where `ctest -L soak`
+# runs it too) LeakSanitizer checks the exit.
+if(VFC_SOAK_XVFB_RUN)
+    set(script ${work}/viewer-switching-10000.vfcs)
+    add_test(NAME soak.viewer_switching_script
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/viewer_switching_script.sh ${script} 10000 factory)
+    vfc_test_properties(soak.viewer_switching_script LABELS cli soak TIMEOUT 60)
+    set_tests_properties(soak.viewer_switching_script PROPERTIES FIXTURES_SETUP viewer_switching)
+    add_test(NAME soak.viewer_rss_switching
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rss_soak_test.sh viewer-switching 16 ${VFC_SOAK_XVFB_RUN} -a
+                     -s "-screen 0 640x400x24" $<TARGET_FILE:vfcview> factory --script ${script}
+                     --resolution 640x360 --no-vsync)
+    vfc_test_properties(soak.viewer_rss_switching LABELS gl viewer soak TIMEOUT 7200)
+    set_tests_properties(soak.viewer_rss_switching PROPERTIES FIXTURES_REQUIRED viewer_switching)
 endif()

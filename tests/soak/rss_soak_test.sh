@@ -6,7 +6,8 @@
 # a cache that fills once does not. File-backed pages are left out of the judgement: VmRSS also
 # grows as code of the shared libraries (LLVM's, tens of MiB) is first executed, which is no leak. Prints the peak, which the
 # docs report. The process measured is the vfcview one: COMMAND itself, or its descendant of that
-# name when COMMAND is a wrapper (xvfb-run). Usage: rss_soak_test.sh NAME TOLERANCE_MIB COMMAND...
+# name when COMMAND is a wrapper (xvfb-run). TOLERANCE is MiB ("16") or a share of the early
+# value ("2%"). Usage: rss_soak_test.sh NAME TOLERANCE COMMAND...
 set -eu
 name=$1 tolerance=$2
 shift 2
@@ -43,5 +44,9 @@ late=$(awk -v n="$n" 'NR > 4 * n / 5 {print $1}' "$samples" | sort -n | tail -1)
 peak=$(awk '{if ($2 > m) m = $2} END {print m}' "$samples")
 rss=$(awk -v n="$n" 'NR > 4 * n / 5 {if ($3 > m) m = $3} END {print m}' "$samples")
 echo "$name: anonymous memory $((early / 1024)) MiB after the first fifth, $((late / 1024)) MiB at most in the last fifth; resident set at most $((rss / 1024)) MiB in the last fifth, peak $((peak / 1024)) MiB ($n samples)"
-[ $((late - early)) -le $((tolerance * 1024)) ] ||
-    { echo "$name: anonymous memory grew by $(((late - early) / 1024)) MiB (more than $tolerance MiB)"; exit 1; }
+case $tolerance in
+    *%) limit=$((early * ${tolerance%\%} / 100)) ;;
+    *) limit=$((tolerance * 1024)) ;;
+esac
+[ $((late - early)) -le "$limit" ] ||
+    { echo "$name: anonymous memory grew by $(((late - early) / 1024)) MiB (more than $((limit / 1024)) MiB, $tolerance)"; exit 1; }
