@@ -11,8 +11,10 @@ rm -rf "$work"
 mkdir -p "$work/corpus"
 seeds=""
 for s in "$@"; do [ -d "$s" ] && seeds="$seeds $s"; done
-set -- -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix="$work/"
+# A fixed seed: the suite explores the same inputs each time (as far as the time allows), so a run
+# that passed keeps passing until the code changes; long runs on purpose vary it.
+set -- -seed="${VFC_FUZZ_SEED:-20261221}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$work/"
 [ "$dict" = - ] || set -- "$@" -dict="$dict"
 # shellcheck disable=SC2086
 "$fuzzer" "$@" "$work/corpus" $seeds 2> "$work/log.txt"

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include <malloc.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -55,8 +56,17 @@ std::filesystem::path flatFile(int children) {
             R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],)"
             R"("buffers":[{"byteLength":44,"uri":"data:application/octet-stream;base64,)"
             R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA="}]})";
-    std::ofstream(file, std::ios::binary) << json;
+    // Under a temporary name first: an interrupted run must not leave a truncated file to reuse.
+    const auto temp = file.string() + ".tmp-" + std::to_string(::getpid());
+    std::ofstream(temp, std::ios::binary) << json;
+    std::filesystem::rename(temp, file);
     return file;
+}
+
+// Heap in use: small blocks and the large ones glibc maps on their own.
+size_t heapInUse() {
+    const struct mallinfo2 m = mallinfo2();
+    return m.uordblks + m.hblkhd;
 }
 
 void BM_ImportFlatNodes(benchmark::State& state) {
@@ -64,14 +74,14 @@ void BM_ImportFlatNodes(benchmark::State& state) {
     const auto file = flatFile(children);
     double retained = 0.0;
     for (auto _ : state) {
-        const size_t before = mallinfo2().uordblks;
+        const size_t before = heapInUse();
         vfc::Scene scene;
         std::vector<std::string> warnings;
         if (auto err = vfc::importGltf(file, scene, warnings)) {
             state.SkipWithError(err->c_str());
             return;
         }
-        retained = static_cast<double>(mallinfo2().uordblks - before);
+        retained = static_cast<double>(heapInUse() - before);
         benchmark::DoNotOptimize(scene.rebuilt.bvh.nodeCount());
     }
     state.counters["time_per_node"] = benchmark::Counter(children, benchmark::Counter::kIsIterationInvariantRate |

@@ -1,8 +1,8 @@
 #include "app/export/export_command.h"
-#include "app/cli/command_parser.h"
 
-#include "app/common/atomic_file.h"
+#include "app/cli/command_parser.h"
 #include "app/cli/option_values.h"
+#include "app/common/atomic_file.h"
 #include "scene/loader/scene_loader.h"
 
 #include <cstdio>

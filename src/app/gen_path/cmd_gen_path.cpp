@@ -1,11 +1,11 @@
 // `vfcview gen-path`: write a camera path for one of the paper's navigation kinds (the command
-#include "app/cli/command_parser.h"
 // line: gen_path_options.h).
 #include <cstdio>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "app/cli/command_parser.h"
 #include "app/common/atomic_file.h"
 #include "app/gen_path/gen_path_options.h"
 #include "app/common/scene_source.h"

@@ -1,5 +1,6 @@
 #include "app/headless/capture_run.h"
 
+#include "app/cli/command_parser.h"
 #include "app/common/atomic_file.h"
 #include "app/common/process_memory.h"
 #include "app/headless/frame_watchdog.h"
@@ -57,7 +58,7 @@ bool checkReference(const HeadlessOptions& o, const std::string& path, const Ima
     const auto expected = readPng(baseline.string(), error);
     if (!expected) {
         std::fprintf(stderr, "vfcview: reference mismatch: %s (baseline missing or unreadable; frame written to %s)\n",
-                     error.c_str(), path.c_str());
+                     cli::oneLine(error).c_str(), cli::oneLine(path).c_str());
         return false;
     }
     const ImageDiff d = compareImages(frame, *expected, o.referenceTolerance);
@@ -67,12 +68,12 @@ bool checkReference(const HeadlessOptions& o, const std::string& path, const Ima
     const auto writeError =
         writeFileAtomically(diffPath.string(), std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
     if (!d.sameSize)
-        std::fprintf(stderr, "vfcview: reference mismatch: %s is %dx%d, %s is %dx%d\n", path.c_str(), frame.width,
-                     frame.height, baseline.c_str(), expected->width, expected->height);
+        std::fprintf(stderr, "vfcview: reference mismatch: %s is %dx%d, %s is %dx%d\n", cli::oneLine(path).c_str(),
+                     frame.width, frame.height, cli::oneLine(baseline.string()).c_str(), expected->width, expected->height);
     else
         std::fprintf(stderr, "vfcview: reference mismatch: %s differs from %s in %.4f%% of pixels (max delta %d)%s%s\n",
-                     path.c_str(), baseline.c_str(), 100.0 * d.fraction(), d.maxChannelDelta,
-                     writeError ? "" : ", diff: ", writeError ? "" : diffPath.c_str());
+                     cli::oneLine(path).c_str(), cli::oneLine(baseline.string()).c_str(), 100.0 * d.fraction(),
+                     d.maxChannelDelta, writeError ? "" : ", diff: ", writeError ? "" : cli::oneLine(diffPath.string()).c_str());
     return false;
 }
 

@@ -146,7 +146,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
         if (auto e = writeFileAtomically(o.dumpVisible, result.visible.text())) return inputError(*e);
     if (!o.quiet)
         std::fprintf(stderr, "vfcview: %d frame(s) of '%s' rendered with %s (%s) in %.2f s\n", ctx.frames,
-                     scene.name.c_str(), ctx.backend.c_str(), ctx.glRenderer.c_str(), ctx.wallSeconds);
+                     cli::oneLine(scene.name).c_str(), ctx.backend.c_str(), ctx.glRenderer.c_str(), ctx.wallSeconds);
     if (rc == 1)
         std::fprintf(stderr, "vfcview: %d frame(s) differ from the references in %s\n", result.referenceMismatches,
                      o.reference.c_str());

@@ -1,5 +1,6 @@
 // vfcview entry point: parses the command line and hands over to the chosen mode.
 #include "app/vfcview/cli.h"
+#include "app/vfcview/memory_limit.h"
 
 #include <malloc.h>
 
@@ -19,12 +20,17 @@ int main(int argc, char** argv) {
     // cost the city's indirect frame three times its draw time (docs/drawing.md). 32 MiB of free
     // heap top may stay resident instead: a fixed amount, not growth.
     mallopt(M_TRIM_THRESHOLD, 32 << 20);
-    // Memory that runs out anywhere outside an import (which reports it itself), for instance
-    // under --max-memory: one line and exit 2, not an abort.
+    // Memory that runs out on the main thread outside an import (which reports it itself), for
+    // instance under --max-memory: one line and exit 2, not an abort. (A worker thread that runs
+    // out still ends the process as std::terminate does.)
     try {
         return vfc::runCli(argc, argv);
     } catch (const std::bad_alloc&) {
-        std::fputs("vfcview: out of memory (see --max-memory)\n", stderr);
+        if (const uint64_t limit = vfc::memoryLimit())
+            std::fprintf(stderr, "vfcview: out of memory (--max-memory %llu MiB)\n",
+                         static_cast<unsigned long long>(limit >> 20));
+        else
+            std::fputs("vfcview: out of memory\n", stderr);
         return 2;
     }
 }

@@ -12,6 +12,7 @@ namespace {
 
 constexpr std::string_view kOption = "--max-memory";
 constexpr uint64_t kMinimum = uint64_t(16) << 20;
+uint64_t applied = 0;
 
 std::string badSize(std::string_view value) {
     return std::string(kOption) + " must be a size such as 512M or 4G (at least 16M), not '" + std::string(value) + "'";
@@ -64,7 +65,10 @@ std::optional<std::string> takeMemoryLimit(std::vector<std::string_view>& args) 
     const rlimit r{static_cast<rlim_t>(*limit), static_cast<rlim_t>(*limit)};
     if (setrlimit(RLIMIT_DATA, &r) != 0)
         return std::string(kOption) + ": the system refuses the limit (" + std::strerror(errno) + ")";
+    applied = *limit;
     return std::nullopt;
 }
+
+uint64_t memoryLimit() { return applied; }
 
 }  // namespace vfc

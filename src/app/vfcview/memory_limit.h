@@ -17,7 +17,11 @@ namespace vfc {
 
 // Removes every `--max-memory SIZE` / `--max-memory=SIZE` before `--` from `args` and applies
 // the last one. Returns the usage error, if any (a missing or bad size, or a limit the system
-// refuses).
+// refuses). Any argument spelled so is taken, even where it would be another option's value
+// (`-o --max-memory`): name such a file `./--max-memory`.
 [[nodiscard]] std::optional<std::string> takeMemoryLimit(std::vector<std::string_view>& args);
+
+// The limit applied, or 0 when there is none.
+[[nodiscard]] uint64_t memoryLimit();
 
 }  // namespace vfc

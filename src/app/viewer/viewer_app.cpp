@@ -229,7 +229,7 @@ int runViewer(const ViewerOptions& o) {
             }
             session.setSubmitMode(renderer.submitMode());
             glfwSetWindowTitle(win, windowTitle(session.scene()).c_str());
-            std::fprintf(stderr, "vfcview: opened %s (%llu triangles) in %.2f s\n", r.file.c_str(),
+            std::fprintf(stderr, "vfcview: opened %s (%llu triangles) in %.2f s\n", cli::oneLine(r.file).c_str(),
                          static_cast<unsigned long long>(session.scene().triangleCount), r.seconds);
         };
 

@@ -129,7 +129,10 @@ std::optional<std::string> importGltfBytes(const fs::path& file, std::span<const
     GltfImportStats local;
     std::optional<std::string> err;
     try {
-        err = importBytes(file, bytes, out, warnings, local);
+        if (bytes.size() > kMaxFileBytes)
+            err = "file is too large (" + std::to_string(bytes.size()) + " bytes)";
+        else
+            err = importBytes(file, bytes, out, warnings, local);
     } catch (const std::bad_alloc&) {
         err = "out of memory while importing";
     } catch (const std::exception& e) {

@@ -23,7 +23,8 @@ wait_frames() {
 capture() {  # folder, then more options
     folder=$1
     shift
-    "$vfcview" factory --headless --backend osmesa --camera-path path.csv --resolution 160x90 --quiet \
+    # exec: the background job's pid is vfcview's own, so that kill -9 reaches it.
+    exec "$vfcview" factory --headless --backend osmesa --camera-path path.csv --resolution 160x90 --quiet \
         --output "$folder/f{frame}.png" "$@"
 }
 
@@ -34,7 +35,7 @@ capture killed --timings killed/t.csv --summary killed/s.json 2> killed.err &
 pid=$!
 wait_frames killed "$kill_after"
 kill -9 $pid
-wait $pid 2> /dev/null && { echo "the capture was not killed" >&2; exit 1; } || true
+if wait $pid 2> /dev/null; then echo "the capture was not killed" >&2; exit 1; fi
 python3 - killed <<'EOF'
 import json, os, struct, sys, zlib
 folder = sys.argv[1]
@@ -64,18 +65,14 @@ for name in sorted(os.listdir(folder)):
             print("incomplete frame under its final name:", name)
             bad += 1
     elif name in ("t.csv", "s.json"):
-        # Written at the end of a whole run: a killed run must not have them, or whole ones.
-        text = open(path).read()
-        if name == "s.json":
-            json.loads(text)
-        elif not text.endswith("\n"):
-            print("incomplete", name)
-            bad += 1
+        # Written at the end of a whole run: a run killed after a few of its 600 frames has none.
+        print("a killed run wrote", name)
+        bad += 1
     else:
         print("unexpected file", name)
         bad += 1
 print(f"killed: {frames} complete frames, {bad} bad files")
-sys.exit(1 if bad or frames < 3 else 0)
+sys.exit(1 if bad or frames < 3 or frames >= 600 else 0)
 EOF
 
 # 2. The output folder vanishes after a few frames.
@@ -84,7 +81,9 @@ set +e
 capture vanishing --timings timings.csv 2> vanishing.err &
 pid=$!
 wait_frames vanishing 4
-rm -rf vanishing
+# A rename is atomic: every later write into vanishing/ fails (rm -rf alone can race a new file).
+mv vanishing vanished
+rm -rf vanished
 wait $pid
 rc=$?
 set -e

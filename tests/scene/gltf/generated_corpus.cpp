@@ -3,6 +3,7 @@
 #include "handmade_model.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
