@@ -34,7 +34,9 @@ function(vfc_test_environment out)
             set(env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
         endif()
     elseif("gl" IN_LIST ARGN)
-        set(env "LSAN_OPTIONS=suppressions=${VFC_TESTS_DIR}/lsan.supp")
+        # Quiet about the suppressions it used: their table on stderr would break the tests that
+        # hold a failing run to one line of stderr.
+        set(env "LSAN_OPTIONS=suppressions=${VFC_TESTS_DIR}/lsan.supp:print_suppressions=0")
     endif()
     set(${out} "${env}" PARENT_SCOPE)
 endfunction()
