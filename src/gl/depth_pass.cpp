@@ -166,15 +166,29 @@ void DepthPass::draw(const SceneHierarchy& h, const VisibleSet& leaves, const gl
     counters.submitMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+void DepthPass::drawMore(const SceneHierarchy& h, const VisibleSet& leaves, const glm::mat4& viewProjection,
+                         DrawCounters& counters) {
+    const auto t0 = std::chrono::steady_clock::now();
+    bindTarget(viewProjection);
+    bindForDrawing();
+    drawRanges(h, leaves.ranges(), counters);
+    end();
+    counters.submitMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void DepthPass::begin(const glm::mat4& viewProjection) {
+    bindTarget(viewProjection);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    bindForDrawing();
+}
+
+void DepthPass::bindTarget(const glm::mat4& viewProjection) {
     saved_ = std::make_unique<SavedTargetState>();
     viewProjection_ = viewProjection;
     glBindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
     glViewport(0, 0, width_, height_);
     SavedTargetState::setPassState();  // Renderer::draw's depth state, and nothing else on
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    bindForDrawing();
 }
 
 void DepthPass::bindForDrawing() {
@@ -215,12 +229,15 @@ void DepthPass::end() {
     saved_.reset();
 }
 
-void DepthPass::readDepth(std::vector<float>& out) const {
+void DepthPass::readDepth(std::vector<float>& out) const { readDepth(0, 0, width_ - 1, height_ - 1, out); }
+
+void DepthPass::readDepth(int x0, int y0, int x1, int y1, std::vector<float>& out) const {
     const SavedTargetState saved;
-    out.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_));
+    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+    out.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, depthFbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, out.data());
+    glReadPixels(x0, y0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, out.data());
 }
 
 bool DepthPass::reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error) {

@@ -42,6 +42,10 @@ public:
     // Clears depth to the far plane and draws the depth of `leaves` (of `h`).
     void draw(const SceneHierarchy& h, const VisibleSet& leaves, const glm::mat4& viewProjection,
               DrawCounters& counters);
+    // Draws the depth of more leaves over what the depth buffer holds (no clear), adding to
+    // `counters`.
+    void drawMore(const SceneHierarchy& h, const VisibleSet& leaves, const glm::mat4& viewProjection,
+                  DrawCounters& counters);
 
     // The same in steps, for occluders that interleave drawing with queries (chc++): begin()
     // saves the caller's state, binds and clears the depth buffer; bindForDrawing() (again after
@@ -54,6 +58,8 @@ public:
     void end();
     // The whole depth image, width x height window depths, row 0 at the bottom.
     void readDepth(std::vector<float>& out) const;
+    // Its pixels [x0, x1] x [y0, y1] (inclusive, inside the image), rows bottom first.
+    void readDepth(int x0, int y0, int x1, int y1, std::vector<float>& out) const;
     // Reduces the depth image on the GPU into every pyramid level and reads back the levels from
     // `firstLevel` (>= 1) up: out[k] is level firstLevel + k. False with `error` on a GL error.
     bool reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error);
@@ -61,6 +67,7 @@ public:
 private:
     class SavedTargetState;
     void destroyTargets();
+    void bindTarget(const glm::mat4& viewProjection);  // begin() without the clear
     std::unique_ptr<SavedTargetState> saved_;  // between begin() and end()
     glm::mat4 viewProjection_{1.0f};
     uint32_t lastTransform_ = 0;

@@ -50,18 +50,38 @@ void DepthPyramid::reduceFrom(size_t level) {
     dst.width = (src.width + 1) / 2;
     dst.height = (src.height + 1) / 2;
     dst.depth.resize(static_cast<size_t>(dst.width) * static_cast<size_t>(dst.height));
-    for (int y = 0; y < dst.height; ++y) {
+    levels_.push_back(std::move(dst));
+    reduceTexels(level, 0, 0, levels_.back().width - 1, levels_.back().height - 1);
+}
+
+void DepthPyramid::reduceTexels(size_t level, int tx0, int ty0, int tx1, int ty1) {
+    const Level& src = levels_[level];
+    Level& dst = levels_[level + 1];
+    for (int y = ty0; y <= ty1; ++y) {
         // An odd last row or column has no partner: it is its own maximum.
         const int y0 = 2 * y, y1 = std::min(2 * y + 1, src.height - 1);
         const float* r0 = src.depth.data() + static_cast<size_t>(y0) * static_cast<size_t>(src.width);
         const float* r1 = src.depth.data() + static_cast<size_t>(y1) * static_cast<size_t>(src.width);
         float* out = dst.depth.data() + static_cast<size_t>(y) * static_cast<size_t>(dst.width);
-        for (int x = 0; x < dst.width; ++x) {
+        for (int x = tx0; x <= tx1; ++x) {
             const int x0 = 2 * x, x1 = std::min(2 * x + 1, src.width - 1);
             out[x] = std::max(std::max(r0[x0], r0[x1]), std::max(r1[x0], r1[x1]));
         }
     }
-    levels_.push_back(std::move(dst));
+}
+
+void DepthPyramid::update(const float* depth, int x0, int y0, int x1, int y1) {
+    assert(!levels_.empty() && firstLevel_ == 0);
+    assert(0 <= x0 && x0 <= x1 && x1 < width_ && 0 <= y0 && y0 <= y1 && y1 < height_);
+    Level& base = levels_[0];
+    const size_t rowLength = static_cast<size_t>(x1 - x0 + 1);
+    for (int y = y0; y <= y1; ++y)
+        std::copy_n(depth + static_cast<size_t>(y - y0) * rowLength, rowLength,
+                    base.depth.data() + static_cast<size_t>(y) * static_cast<size_t>(base.width) + static_cast<size_t>(x0));
+    for (size_t level = 0; level + 1 < levels_.size(); ++level) {
+        x0 >>= 1, y0 >>= 1, x1 >>= 1, y1 >>= 1;
+        reduceTexels(level, x0, y0, x1, y1);
+    }
 }
 
 const DepthPyramid::Level& DepthPyramid::levelFor(int x0, int y0, int x1, int y1, int maxSpan) const {

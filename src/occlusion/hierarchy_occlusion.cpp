@@ -1,5 +1,9 @@
 #include "occlusion/hierarchy_occlusion.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "occlusion/box_depth_bound.h"
 #include "occlusion/screen_box.h"
 
 namespace vfc {
@@ -20,43 +24,39 @@ bool hiddenBehind(const ScreenBox& s, const DepthPyramid& pyramid, float margin)
            stopAt;
 }
 
-// Whether `grown` (a box already grown for rounding) is hidden piece by piece: its two halves
-// along its longest axis each cover no pixel or are hidden, split again up to `splitsLeft` times.
-// One nearest depth bounds a whole box from in front, so a long box seen along its length (a
-// building down the street) is judged by its near end even where occluders hide its far end;
-// each half has its own nearer bound and rectangle. The halves share the middle plane, so
-// together they cover the box: geometry the GPU rasterizes from it lies in one of them.
-bool hiddenInPieces(const Aabb& grown, const DepthPyramid& pyramid, const glm::dmat4& viewProjection, float margin,
-                    int splitsLeft, uint64_t& piecesTested) {
-    const glm::vec3 size = grown.max - grown.min;
-    const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
-    const float middle = grown.min[axis] + 0.5f * size[axis];
-    Aabb halves[2] = {grown, grown};
-    halves[0].max[axis] = middle;
-    halves[1].min[axis] = middle;
-    for (const Aabb& half : halves) {
-        ++piecesTested;
-        const ScreenBox s = projectGrownBox(half, viewProjection, pyramid.width(), pyramid.height());
-        if (s.noPixels) continue;
-        if (!s.bounded) return false;
-        if (hiddenBehind(s, pyramid, margin)) continue;
-        if (splitsLeft == 0 || !hiddenInPieces(half, pyramid, viewProjection, margin, splitsLeft - 1, piecesTested))
-            return false;
-    }
-    return true;
+// Where the box's nearest depth does not clear the pyramid, texel by texel with the depth of the
+// box's front faces over each texel (box_depth_bound.h), descending to finer texels where one fails.
+bool hiddenTexelByTexel(const ScreenBox& s, const Aabb& grown, const DepthPyramid& pyramid, const DepthBoundView& view,
+                        float margin, uint64_t& texelsTested) {
+    constexpr int kStartSpan = 4;  // texels across at the first level tried
+    constexpr int kBudget = 256;   // texel reads before the box is given up as unproven
+    const BoxDepthBound bound(grown, view, s.sampleSpread);
+    const SilhouetteTest silhouette(s);
+    return pyramid.behindEverywhere(
+        s.x0, s.y0, s.x1, s.y1, kStartSpan, margin,
+        [&](int x0, int y0, int x1, int y1) {
+            ++texelsTested;
+            const double d = std::clamp(bound.lowerBound(x0, y0, x1, y1), 0.0, 1.0);
+            return std::max(s.nearDepth, std::nextafter(static_cast<float>(d), 0.0f));  // rounded down
+        },
+        [&](int x0, int y0, int x1, int y1) { return silhouette.touches(x0, y0, x1, y1); }, kBudget);
 }
 
-// Splitting pays only for a box that covers a fair stretch of the image; a small one's halves
-// read the same few texels.
-bool worthSplitting(const ScreenBox& s) {
-    constexpr int kMinSpanPixels = 8;
-    return s.bounded && (s.x1 - s.x0 >= kMinSpanPixels || s.y1 - s.y0 >= kMinSpanPixels);
+// One box (not yet grown) hidden: it covers no pixel, or its nearest depth or its faces' depths
+// lie behind the pyramid.
+bool boxHidden(const Aabb& box, const DepthPyramid& pyramid, const glm::dmat4& viewProjection,
+               const DepthBoundView& view, const OcclusionTolerances& tolerances, HierarchyOcclusionCounts& counts) {
+    const float margin = tolerances.depthMargin;
+    const ScreenBox s = projectBox(box, viewProjection, pyramid.width(), pyramid.height(), tolerances.sampleSpread);
+    return s.noPixels || (s.bounded && (hiddenBehind(s, pyramid, margin) ||
+                                        hiddenTexelByTexel(s, grownForRounding(box), pyramid, view, margin,
+                                                           counts.texelsTested)));
 }
 
 }  // namespace
 
 void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, const DepthPyramid& pyramid,
-                      const glm::dmat4& viewProjection, float depthMargin, VisibleSet& out,
+                      const glm::dmat4& viewProjection, const OcclusionTolerances& tolerances, VisibleSet& out,
                       HierarchyOcclusionCounts& counts) {
     out.clear();
     if (pyramid.empty()) {
@@ -65,6 +65,7 @@ void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, cons
     }
     const auto& ranges = candidates.ranges();
     size_t r = 0;  // the first candidate range that may still meet the node being visited
+    const DepthBoundView view = DepthBoundView::of(viewProjection, pyramid.width(), pyramid.height());
     const uint32_t nodeCount = h.nodeCount();
     uint32_t node = 0;
     while (node < nodeCount) {
@@ -76,13 +77,8 @@ void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, cons
             continue;
         }
         ++counts.nodesTested;
-        const ScreenBox s = projectBox(h.aabb[node], viewProjection, pyramid.width(), pyramid.height());
-        // An inner node that fails is split by its children; a leaf, by halving its box.
-        constexpr int kLeafSplits = 3;  // four halvings, up to 30 pieces; a visible leaf stops at its first visible one
-        if (s.noPixels || (s.bounded && hiddenBehind(s, pyramid, depthMargin)) ||
-            (h.isLeaf(node) && worthSplitting(s) &&
-             hiddenInPieces(grownForRounding(h.aabb[node]), pyramid, viewProjection, depthMargin, kLeafSplits,
-                            counts.piecesTested))) {
+        // An inner node that is not hidden is split by its children.
+        if (boxHidden(h.aabb[node], pyramid, viewProjection, view, tolerances, counts)) {
             ++counts.nodesOccluded;
             node = h.subtreeEnd[node];
             continue;

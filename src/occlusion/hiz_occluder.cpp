@@ -1,10 +1,12 @@
 #include "occlusion/hiz_occluder.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "gl/gl_loader.h"
 #include "occlusion/hierarchy_occlusion.h"
 #include "occlusion/occluder_selection.h"
+#include "occlusion/screen_box.h"
 
 namespace vfc {
 namespace {
@@ -19,6 +21,9 @@ bool HizOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
     invalidate();
     if (build_ == PyramidBuild::Auto)
         build_ = currentGlInfo().softwareRenderer() ? PyramidBuild::Cpu : PyramidBuild::Gpu;
+    GLint subpixelBits = 4;
+    glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
+    sampleSpread_ = sampleSpreadFor(subpixelBits);
     if (!depthPass_.init(scene, gpu, error)) {
         error = "occluder '" + spec() + "': " + error;
         return false;
@@ -28,6 +33,55 @@ bool HizOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
 
 void HizOccluder::invalidate() {
     previous_.clear();
+}
+
+bool HizOccluder::buildPyramid(const OcclusionView& view, OcclusionStats& stats, std::string& error) {
+    const auto t = std::chrono::steady_clock::now();
+    if (build_ == PyramidBuild::Cpu) {
+        depthPass_.readDepth(depth_);
+        pyramid_.build(depth_.data(), view.width, view.height);
+    } else {
+        std::vector<std::vector<float>> levels;
+        if (!depthPass_.reduceAndRead(1, levels, error)) return false;
+        pyramid_.adopt(std::move(levels), 1, view.width, view.height);
+    }
+    stats.pyramidMs += msSince(t);
+    return true;
+}
+
+bool HizOccluder::updatePyramid(const OcclusionView& view, const VisibleSet& added, const glm::dmat4& viewProjection,
+                                OcclusionStats& stats, std::string& error) {
+    if (build_ != PyramidBuild::Cpu) return buildPyramid(view, stats, error);
+    // Only the pixels the added leaves may cover changed: read those back (their rectangles'
+    // bounding rectangle) and reduce the texels above them.
+    const auto t = std::chrono::steady_clock::now();
+    const CullHierarchy& h = view.hierarchy->bvh;
+    int x0 = view.width, y0 = view.height, x1 = -1, y1 = -1;
+    for (const LeafRange& r : added.ranges())
+        for (uint32_t leaf = r.begin; leaf < r.end; ++leaf) {
+            const ScreenBox s = projectBox(h.aabb[h.leafNode[leaf]], viewProjection, view.width, view.height, sampleSpread_);
+            if (s.noPixels) continue;
+            if (!s.bounded) {  // its projection is unbounded: it may have written anywhere
+                x0 = y0 = 0, x1 = view.width - 1, y1 = view.height - 1;
+                continue;
+            }
+            x0 = std::min(x0, s.x0), y0 = std::min(y0, s.y0), x1 = std::max(x1, s.x1), y1 = std::max(y1, s.y1);
+        }
+    if (x1 >= x0 && y1 >= y0) {
+        depthPass_.readDepth(x0, y0, x1, y1, depth_);
+        pyramid_.update(depth_.data(), x0, y0, x1, y1);
+    }
+    stats.pyramidMs += msSince(t);
+    return true;
+}
+
+void HizOccluder::testHierarchy(const OcclusionView& view, const VisibleSet& candidates,
+                                const glm::mat4& viewProjection, VisibleSet& out, HierarchyOcclusionCounts& counts,
+                                OcclusionStats& stats) const {
+    const auto t = std::chrono::steady_clock::now();
+    occludeHierarchy(view.hierarchy->bvh, candidates, pyramid_, glm::dmat4(viewProjection),
+                     OcclusionTolerances{kOcclusionDepthMargin, sampleSpread_}, out, counts);
+    stats.testMs += msSince(t);
 }
 
 bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
@@ -50,32 +104,34 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     auto t = std::chrono::steady_clock::now();
     DrawCounters depthCounters;
     depthPass_.draw(*view.hierarchy, occluders, viewProjection, depthCounters);
-    stats.occluderLeaves = occluders.leafCount();
-    stats.occluderDrawCalls = depthCounters.drawCalls;
-    stats.occluderTriangles = depthCounters.triangles;
     stats.depthPassMs = msSince(t);
 
-    t = std::chrono::steady_clock::now();
-    if (build_ == PyramidBuild::Cpu) {
-        depthPass_.readDepth(depth_);
-        pyramid_.build(depth_.data(), view.width, view.height);
-    } else {
-        std::vector<std::vector<float>> levels;
-        if (!depthPass_.reduceAndRead(1, levels, error)) return false;
-        pyramid_.adopt(std::move(levels), 1, view.width, view.height);
-    }
-    stats.pyramidMs = msSince(t);
+    if (!buildPyramid(view, stats, error)) return false;
 
-    // Phase two: every node over the frustum's leaves (occluders included: one hidden behind the
-    // others drops out) against the pyramid.
-    t = std::chrono::steady_clock::now();
+    // Every node over the frustum's leaves (occluders included: one hidden behind the others drops
+    // out) against the pyramid.
     HierarchyOcclusionCounts counts;
-    occludeHierarchy(view.hierarchy->bvh, frustumVisible, pyramid_, glm::dmat4(viewProjection), kOcclusionDepthMargin,
-                     out, counts);
+    testHierarchy(view, frustumVisible, viewProjection, out, counts, stats);
+
+    // Phase two: what the test kept that was no occluder (it came into view, or out from behind
+    // something) adds its depth, and what was kept is tested again against the fuller pyramid: a
+    // leaf that last frame's set could not hide may lie behind one that just appeared. Any drawn
+    // set is a valid occluder set (docs/occlusion.md), so the second test is as exact as the first.
+    const VisibleSet added = difference(out, occluders);
+    if (!added.ranges().empty()) {
+        t = std::chrono::steady_clock::now();
+        depthPass_.drawMore(*view.hierarchy, added, viewProjection, depthCounters);
+        stats.depthPassMs += msSince(t);
+        if (!updatePyramid(view, added, glm::dmat4(viewProjection), stats, error)) return false;
+        const VisibleSet kept = out;
+        testHierarchy(view, kept, viewProjection, out, counts, stats);
+    }
+    stats.occluderLeaves = occluders.leafCount() + added.leafCount();
+    stats.occluderDrawCalls = depthCounters.drawCalls;
+    stats.occluderTriangles = depthCounters.triangles;
     stats.nodesTested = counts.nodesTested;
     stats.nodesOccluded = counts.nodesOccluded;
-    stats.piecesTested = counts.piecesTested;
-    stats.testMs = msSince(t);
+    stats.texelsTested = counts.texelsTested;
     previous_ = out;
     return true;
 }

@@ -8,6 +8,7 @@
 
 #include "gl/depth_pass.h"
 #include "occlusion/depth_pyramid.h"
+#include "occlusion/hierarchy_occlusion.h"
 #include "occlusion/occluder.h"
 
 namespace vfc {
@@ -31,9 +32,20 @@ private:
     bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                      OcclusionStats& stats, std::string& error) override;
 
+    // Reads the depth pass back (or reduces it on the GPU) into pyramid_, adding the time to stats.
+    bool buildPyramid(const OcclusionView& view, OcclusionStats& stats, std::string& error);
+    // The same after `added` was drawn over the depth pass: on the CPU, only where those leaves
+    // may have written.
+    bool updatePyramid(const OcclusionView& view, const VisibleSet& added, const glm::dmat4& viewProjection,
+                       OcclusionStats& stats, std::string& error);
+    // occludeHierarchy of `candidates` against pyramid_, adding the time to stats.
+    void testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const glm::mat4& viewProjection,
+                       VisibleSet& out, HierarchyOcclusionCounts& counts, OcclusionStats& stats) const;
+
     PyramidBuild build_;
     DepthPass depthPass_;
     DepthPyramid pyramid_;
+    double sampleSpread_ = kWorstSampleSpread;  // from the context's sub-pixel bits (screen_box.h)
     std::vector<float> depth_;
     // Temporal state: last frame's drawn leaves.
     VisibleSet previous_;

@@ -12,7 +12,7 @@ namespace vfc {
 struct OcclusionStats {
     uint64_t nodesTested = 0;        // hierarchy nodes compared with the depth pyramid (or queried)
     uint64_t nodesOccluded = 0;      // of those, proven hidden (their subtrees are skipped)
-    uint64_t piecesTested = 0;       // pieces of leaf boxes compared with the pyramid (hiz: a leaf not hidden whole is halved)
+    uint64_t texelsTested = 0;       // pyramid texels compared one by one with a box's face depths (hiz)
     uint64_t leavesRemoved = 0;      // frustum-visible leaves the stage removed
     uint64_t trianglesRemoved = 0;   // their triangles
     uint64_t occluderLeaves = 0;     // leaves drawn into the stage's own depth pass
@@ -33,7 +33,7 @@ struct OcclusionCounterColumn {
 inline constexpr OcclusionCounterColumn kOcclusionCounterColumns[] = {
     {"occ_nodes_tested", &OcclusionStats::nodesTested},
     {"occ_nodes_occluded", &OcclusionStats::nodesOccluded},
-    {"occ_pieces_tested", &OcclusionStats::piecesTested},
+    {"occ_texels_tested", &OcclusionStats::texelsTested},
     {"occ_leaves_removed", &OcclusionStats::leavesRemoved},
     {"occ_triangles_removed", &OcclusionStats::trianglesRemoved},
     {"occ_occluder_leaves", &OcclusionStats::occluderLeaves},

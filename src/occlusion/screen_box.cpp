@@ -13,13 +13,18 @@ Aabb grownForRounding(const Aabb& b) {
     return {b.min - grow, b.max + grow};
 }
 
-ScreenBox projectBox(const Aabb& unrounded, const glm::dmat4& viewProjection, int width, int height) {
+double sampleSpreadFor(int subpixelBits) { return std::ldexp(1.0, 1 - std::clamp(subpixelBits, 4, 8)); }
+
+ScreenBox projectBox(const Aabb& unrounded, const glm::dmat4& viewProjection, int width, int height,
+                     double sampleSpread) {
     if (unrounded.empty()) return {};
-    return projectGrownBox(grownForRounding(unrounded), viewProjection, width, height);
+    return projectGrownBox(grownForRounding(unrounded), viewProjection, width, height, sampleSpread);
 }
 
-ScreenBox projectGrownBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height) {
+ScreenBox projectGrownBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height,
+                          double sampleSpread) {
     ScreenBox s;
+    s.sampleSpread = sampleSpread;
     if (box.empty() || width <= 0 || height <= 0) return s;
     double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY, minZ = INFINITY;
     bool bounded = true, allBeforeNear = true, allBeyondFar = true;
@@ -49,11 +54,15 @@ ScreenBox projectGrownBox(const Aabb& box, const glm::dmat4& viewProjection, int
         return s;
     }
     if (!bounded) return s;
-    // NDC -> window: x_w = (x + 1) / 2 * width; pixel i covers [i, i + 1). One pixel of margin.
-    auto pixel = [](double ndc, int size) { return std::floor((ndc + 1.0) * 0.5 * size); };
-    const double px0 = pixel(minX, width) - 1.0, px1 = pixel(maxX, width) + 1.0;
-    const double py0 = pixel(minY, height) - 1.0, py1 = pixel(maxY, height) + 1.0;
-    if (px1 < 0.0 || py1 < 0.0 || px0 > width - 1.0 || py0 > height - 1.0) {  // wholly off the image
+    // NDC -> window: x_w = (x + 1) / 2 * width. Pixel i is rasterized where its centre i + 1/2
+    // lies inside a primitive; a centre further than the sample spread outside the box's
+    // projection cannot be.
+    auto first = [&](double ndc, int size) { return std::ceil((ndc + 1.0) * 0.5 * size - 0.5 - sampleSpread); };
+    auto last = [&](double ndc, int size) { return std::floor((ndc + 1.0) * 0.5 * size - 0.5 + sampleSpread); };
+    const double px0 = first(minX, width), px1 = last(maxX, width);
+    const double py0 = first(minY, height), py1 = last(maxY, height);
+    // No pixel centre inside, or the rectangle wholly off the image.
+    if (px0 > px1 || py0 > py1 || px1 < 0.0 || py1 < 0.0 || px0 > width - 1.0 || py0 > height - 1.0) {
         s.noPixels = true;
         return s;
     }
@@ -94,7 +103,7 @@ SilhouetteTest::SilhouetteTest(const ScreenBox& s) {
         const double len = std::sqrt(d.x * d.x + d.y * d.y);
         if (len < 1e-9) continue;
         const glm::dvec2 normal{d.y / len, -d.x / len};  // outward for a counter-clockwise hull
-        edges_[static_cast<size_t>(edgeCount_++)] = {normal, glm::dot(normal, hull[i]) + 1.0};
+        edges_[static_cast<size_t>(edgeCount_++)] = {normal, glm::dot(normal, hull[i]) + s.sampleSpread};
     }
 }
 

@@ -15,6 +15,16 @@
 
 namespace vfc {
 
+// The sample spread: how far (window pixels, any direction) the centre of a pixel that geometry
+// inside a box rasterizes may lie from the box's exact projection. The GPU snaps vertices to its
+// sub-pixel grid, 2^-bits of a pixel (GL_SUBPIXEL_BITS: at least 4 by the GL's rules, 8 on
+// llvmpipe and common GPUs), after a float transform whose error the box's growth
+// (grownForRounding) already covers; snapping moves a vertex by at most 2^-bits each way, under
+// 1.5 * 2^-bits across. The spread is twice the grid step: 2^(1 - bits), with bits taken between 4
+// and 8, so 1/8 pixel at worst and 1/128 at best. docs/occlusion.md.
+[[nodiscard]] double sampleSpreadFor(int subpixelBits);
+inline constexpr double kWorstSampleSpread = 0.125;  // 4 sub-pixel bits, the least the GL allows
+
 struct ScreenBox {
     bool bounded = false;   // the rectangle and depth below hold (in front of the near plane, on the image)
     bool noPixels = false;  // wholly off the image or clipped away: nothing inside can cover a pixel
@@ -23,6 +33,7 @@ struct ScreenBox {
     // When bounded: the projected corners in window pixels (x right, y up), whose convex hull holds
     // the box's silhouette.
     std::array<glm::dvec2, 8> corners{};
+    double sampleSpread = kWorstSampleSpread;  // the spread the rectangle was made with
 };
 
 // `box` grown for the GPU's single-precision transforms: by 10^-4 of its size and 10^-5 of its
@@ -33,15 +44,17 @@ struct ScreenBox {
 
 // `viewProjection` maps world to clip space exactly as the vertex shader does; the viewport is
 // width x height pixels at the origin. The box is grown (grownForRounding) before it is
-// projected, and the rectangle by one pixel on every side.
-[[nodiscard]] ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height);
-// The same for a box that is already grown: a piece of a grown box (the pieces together cover
-// it, so whatever the GPU rasterizes of the original box's geometry lies in one of them).
-[[nodiscard]] ScreenBox projectGrownBox(const Aabb& grown, const glm::dmat4& viewProjection, int width, int height);
+// projected; the rectangle holds the pixels whose centres lie within `sampleSpread` of the
+// projection (none: noPixels).
+[[nodiscard]] ScreenBox projectBox(const Aabb& box, const glm::dmat4& viewProjection, int width, int height,
+                                   double sampleSpread = kWorstSampleSpread);
+// The same for a box that is already grown.
+[[nodiscard]] ScreenBox projectGrownBox(const Aabb& grown, const glm::dmat4& viewProjection, int width, int height,
+                                        double sampleSpread = kWorstSampleSpread);
 
 // Whether the pixels [x0, x1] x [y0, y1] (inclusive) may hold a pixel the box covers: false only
-// when one edge of the convex hull of its projected corners, moved out by one pixel (the
-// rectangle's margin), separates the square from the hull. `s` must be bounded.
+// when one edge of the convex hull of its projected corners, moved out by the sample spread, separates
+// the square's pixel centres from the hull. `s` must be bounded.
 class SilhouetteTest {
 public:
     explicit SilhouetteTest(const ScreenBox& s);

@@ -50,4 +50,20 @@ VisibleSet intersection(const VisibleSet& a, const VisibleSet& b) {
     return out;
 }
 
+VisibleSet difference(const VisibleSet& a, const VisibleSet& b) {
+    VisibleSet out;
+    const auto& rb = b.ranges();
+    size_t j = 0;  // the first range of b that may still meet a's current range
+    for (const LeafRange& r : a.ranges()) {
+        while (j < rb.size() && rb[j].end <= r.begin) ++j;
+        uint32_t begin = r.begin;  // what of r is not yet written or removed
+        for (size_t k = j; k < rb.size() && rb[k].begin < r.end; ++k) {
+            if (rb[k].begin > begin) out.addRange(begin, rb[k].begin);
+            begin = std::max(begin, rb[k].end);
+        }
+        if (begin < r.end) out.addRange(begin, r.end);
+    }
+    return out;
+}
+
 }  // namespace vfc

@@ -1,8 +1,8 @@
 # The occlusion stage. GL-free: the depth pyramid, the conservative screen box, the hierarchical
-# test (leaf boxes halved where whole boxes fail). With a context: every occluder is exact (pixel-identical to `none`, never culls a leaf the
+# test (texel by texel where a whole box fails). With a context: every occluder is exact (pixel-identical to `none`, never culls a leaf the
 # item-id oracle sees) behind every frustum culler, across resizes, hierarchy switches, cameras
 # inside boxes and boxes through the near plane.
-vfc_gtest(SOURCES depth_pyramid_test.cpp hierarchy_occlusion_test.cpp leaf_pieces_test.cpp screen_box_test.cpp
+vfc_gtest(SOURCES depth_pyramid_test.cpp hierarchy_occlusion_test.cpp screen_box_test.cpp texel_test_test.cpp
           LIBRARIES vfc_occlusion_core vfc_test_scene)
 vfc_gtest(PART gl GL SOURCES occluder_test.cpp
           LIBRARIES vfc_occlusion vfc_cull vfc_builtin vfc_camera vfc_test_scene TIMEOUT 900)

@@ -26,7 +26,7 @@ float bruteMax(const std::vector<float>& depth, int width, int x0, int y0, int x
 
 TEST(DepthPyramid, BoundsEveryRectangleFromAboveOnOddSizes) {
     std::mt19937 rng(7);
-    for (const auto [w, h] : {std::pair{1, 1}, {2, 1}, {7, 5}, {33, 17}, {160, 90}, {257, 129}}) {
+    for (const auto& [w, h] : {std::pair{1, 1}, {2, 1}, {7, 5}, {33, 17}, {160, 90}, {257, 129}}) {
         const auto depth = randomDepth(w, h, rng);
         DepthPyramid p;
         p.build(depth.data(), w, h);
@@ -42,6 +42,35 @@ TEST(DepthPyramid, BoundsEveryRectangleFromAboveOnOddSizes) {
         for (int i = 0; i < 200; ++i) {  // a single pixel is read from level 0 itself
             const int x = px(rng), y = py(rng);
             ASSERT_EQ(p.maxDepth(x, y, x, y), depth[static_cast<size_t>(y) * w + x]);
+        }
+    }
+}
+
+TEST(DepthPyramid, UpdatingARectangleAnswersLikeRebuildingTheWholeImage) {
+    std::mt19937 rng(13);
+    for (const auto& [w, h] : {std::pair{1, 1}, {7, 5}, {33, 17}, {160, 90}}) {
+        auto depth = randomDepth(w, h, rng);
+        DepthPyramid updated;
+        updated.build(depth.data(), w, h);
+        std::uniform_int_distribution<int> px(0, w - 1), py(0, h - 1);
+        for (int round = 0; round < 20; ++round) {
+            int x0 = px(rng), x1 = px(rng), y0 = py(rng), y1 = py(rng);
+            if (x0 > x1) std::swap(x0, x1);
+            if (y0 > y1) std::swap(y0, y1);
+            // New depths in the rectangle, nearer or further than before.
+            auto patch = randomDepth(x1 - x0 + 1, y1 - y0 + 1, rng);
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) depth[size_t(y) * w + x] = patch[size_t(y - y0) * (x1 - x0 + 1) + (x - x0)];
+            updated.update(patch.data(), x0, y0, x1, y1);
+            DepthPyramid rebuilt;
+            rebuilt.build(depth.data(), w, h);
+            for (int i = 0; i < 200; ++i) {
+                int a0 = px(rng), a1 = px(rng), b0 = py(rng), b1 = py(rng);
+                if (a0 > a1) std::swap(a0, a1);
+                if (b0 > b1) std::swap(b0, b1);
+                ASSERT_EQ(updated.maxDepth(a0, b0, a1, b1), rebuilt.maxDepth(a0, b0, a1, b1))
+                    << w << "x" << h << " round " << round << " rect " << a0 << "," << b0 << " - " << a1 << "," << b1;
+            }
         }
     }
 }

@@ -52,7 +52,7 @@ TEST(HierarchyOcclusion, DropsTheBoxBehindAWallAndKeepsTheOthers) {
     VisibleSet out;
     HierarchyOcclusionCounts counts;
     // Between the front box (z in [-1, 1]) and the hidden one (z in [-4.5, -3.5]).
-    occludeHierarchy(h, v.allLeaves(), v.wallAt(-2.5), v.viewProjection, 0.0f, out, counts);
+    occludeHierarchy(h, v.allLeaves(), v.wallAt(-2.5), v.viewProjection, OcclusionTolerances{0.0f}, out, counts);
     const uint32_t hidden = v.leafOf(test::OccludedBoxes::hiddenDrawItem);
     EXPECT_FALSE(out.contains(hidden));
     EXPECT_TRUE(out.contains(v.leafOf(test::OccludedBoxes::frontDrawItem)));
@@ -64,7 +64,7 @@ TEST(HierarchyOcclusion, DropsTheBoxBehindAWallAndKeepsTheOthers) {
     // A wall in front of everything hides the root: one test removes the whole scene, the
     // off-screen box with it.
     counts = {};
-    occludeHierarchy(h, v.allLeaves(), v.wallAt(3.0), v.viewProjection, 0.0f, out, counts);
+    occludeHierarchy(h, v.allLeaves(), v.wallAt(3.0), v.viewProjection, OcclusionTolerances{0.0f}, out, counts);
     EXPECT_TRUE(out.ranges().empty());
     EXPECT_EQ(counts.nodesTested, 1u);
     EXPECT_EQ(counts.nodesOccluded, 1u);
@@ -76,7 +76,7 @@ TEST(HierarchyOcclusion, NeverAddsALeafThatWasNotACandidate) {
     candidates.addLeaf(v.leafOf(test::OccludedBoxes::frontDrawItem));
     VisibleSet out;
     HierarchyOcclusionCounts counts;
-    occludeHierarchy(v.scene.authored.bvh, candidates, v.wallAt(-90.0), v.viewProjection, 0.0f, out, counts);
+    occludeHierarchy(v.scene.authored.bvh, candidates, v.wallAt(-90.0), v.viewProjection, OcclusionTolerances{0.0f}, out, counts);
     EXPECT_EQ(out, candidates);
 }
 
@@ -84,14 +84,14 @@ TEST(HierarchyOcclusion, AnEmptyPyramidOrAWallWithinTheMarginHidesNothing) {
     const WallView v;
     VisibleSet out;
     HierarchyOcclusionCounts counts;
-    occludeHierarchy(v.scene.authored.bvh, v.allLeaves(), DepthPyramid{}, v.viewProjection, 0.0f, out, counts);
+    occludeHierarchy(v.scene.authored.bvh, v.allLeaves(), DepthPyramid{}, v.viewProjection, OcclusionTolerances{0.0f}, out, counts);
     EXPECT_EQ(out, v.allLeaves());
     EXPECT_EQ(counts.nodesTested, 0u);
     // The hidden box's front face is at z = -3.5: a wall just in front of it hides it, but not
     // with a margin larger than the depth gap.
-    occludeHierarchy(v.scene.authored.bvh, v.allLeaves(), v.wallAt(-3.4), v.viewProjection, 0.0f, out, counts);
+    occludeHierarchy(v.scene.authored.bvh, v.allLeaves(), v.wallAt(-3.4), v.viewProjection, OcclusionTolerances{0.0f}, out, counts);
     EXPECT_FALSE(out.contains(v.leafOf(test::OccludedBoxes::hiddenDrawItem)));
-    occludeHierarchy(v.scene.authored.bvh, v.allLeaves(), v.wallAt(-3.4), v.viewProjection, 0.01f, out, counts);
+    occludeHierarchy(v.scene.authored.bvh, v.allLeaves(), v.wallAt(-3.4), v.viewProjection, OcclusionTolerances{0.01f}, out, counts);
     EXPECT_TRUE(out.contains(v.leafOf(test::OccludedBoxes::hiddenDrawItem)));
 }
 

@@ -27,7 +27,7 @@ TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
     CameraPose pose;
     pose.position = {0.0, 1.0, 30.0};
     const glm::dmat4 vp = viewProjection(pose);
-    int bounded = 0;
+    int bounded = 0, centred = 0;
     for (int i = 0; i < 3000; ++i) {
         Aabb box;
         const glm::vec3 centre{c(rng), c(rng), c(rng)}, extent{e(rng), e(rng), e(rng)};
@@ -37,7 +37,7 @@ TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
         if (!s.bounded) continue;
         ++bounded;
         const SilhouetteTest silhouette(s);
-        for (int k = 0; k < 50; ++k) {
+        for (int k = 0; k < 400; ++k) {
             const glm::dvec3 p =
                 glm::dvec3(box.min) + glm::dvec3(u(rng), u(rng), u(rng)) * glm::dvec3(box.max - box.min);
             const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
@@ -45,17 +45,23 @@ TEST(ScreenBox, ContainsTheProjectionOfEveryPointInsideTheBox) {
             const double x = (clip.x / clip.w + 1.0) * 0.5 * kWidth, y = (clip.y / clip.w + 1.0) * 0.5 * kHeight;
             const double depth = clip.z / clip.w * 0.5 + 0.5;
             ASSERT_LE(s.nearDepth, depth);
-            // Points off the image are not its business; those on it lie in the rectangle.
+            // Points off the image are not its business. A pixel is rasterized where its centre is
+            // covered: one whose centre lies within kWorstSampleSpread of a point inside the box is in
+            // the rectangle and the silhouette.
             if (x < 0 || y < 0 || x >= kWidth || y >= kHeight) continue;
-            ASSERT_TRUE(silhouette.touches(int(std::floor(x)), int(std::floor(y)), int(std::floor(x)), int(std::floor(y))))
+            const int px = int(std::floor(x)), py = int(std::floor(y));
+            if (std::hypot(px + 0.5 - x, py + 0.5 - y) > kWorstSampleSpread) continue;
+            ++centred;
+            ASSERT_TRUE(silhouette.touches(px, py, px, py))
                 << "pixel " << x << "," << y << " of a point inside the box is outside its silhouette";
-            ASSERT_GE(int(std::floor(x)), s.x0);
-            ASSERT_LE(int(std::floor(x)), s.x1);
-            ASSERT_GE(int(std::floor(y)), s.y0);
-            ASSERT_LE(int(std::floor(y)), s.y1);
+            ASSERT_GE(px, s.x0);
+            ASSERT_LE(px, s.x1);
+            ASSERT_GE(py, s.y0);
+            ASSERT_LE(py, s.y1);
         }
     }
     EXPECT_GT(bounded, 500);  // most of the boxes are in front of the camera and on the image
+    EXPECT_GT(centred, 8000);
 }
 
 TEST(ScreenBox, TheSilhouetteOfAnObliqueBoxLeavesOutMostOfItsRectangle) {
@@ -101,6 +107,39 @@ TEST(ScreenBox, ABoxThroughTheNearPlaneIsUnboundedAndOneBehindItOrOffTheImageCov
     EXPECT_GT(s.nearDepth, 0.0f);
     EXPECT_LT(s.nearDepth, 1.0f);
     EXPECT_FALSE(projectBox(Aabb{}, vp, kWidth, kHeight).bounded);  // empty
+}
+
+TEST(ScreenBox, TheSampleSpreadIsTwiceTheSubpixelGrid) {
+    EXPECT_EQ(sampleSpreadFor(4), 0.125);
+    EXPECT_EQ(sampleSpreadFor(8), 1.0 / 128);
+    EXPECT_EQ(sampleSpreadFor(0), 0.125);     // a context claiming fewer than the GL's least: the least
+    EXPECT_EQ(sampleSpreadFor(12), 1.0 / 128);  // finer grids are not trusted further
+}
+
+TEST(ScreenBox, ABoxBetweenPixelCentresCoversNoPixelAndOneOverACentreCoversThatPixel) {
+    // The camera at the origin looking down -z; boxes 10 units away whose projection spans
+    // window columns [a, b] and rows [50.4, 50.6] (holding the centre of row 50).
+    const glm::dmat4 vp = viewProjection(CameraPose{});
+    auto boxOverColumns = [&](double a, double b) {
+        auto worldX = [&](double windowX) { return (2.0 * windowX / kWidth - 1.0) * 10.0 / vp[0][0]; };
+        auto worldY = [&](double windowY) { return (2.0 * windowY / kHeight - 1.0) * 10.0 / vp[1][1]; };
+        return Aabb{{float(worldX(a)), float(worldY(50.4)), -10.0f}, {float(worldX(b)), float(worldY(50.6)), -10.0f}};
+    };
+    // Centres at 100.5 and 101.5, each 0.2 away: further than kWorstSampleSpread.
+    const ScreenBox between = projectBox(boxOverColumns(100.7, 101.3), vp, kWidth, kHeight);
+    EXPECT_TRUE(between.noPixels);
+    EXPECT_FALSE(between.bounded);
+    const ScreenBox over = projectBox(boxOverColumns(101.4, 101.6), vp, kWidth, kHeight);
+    ASSERT_TRUE(over.bounded);
+    EXPECT_EQ(over.x0, 101);
+    EXPECT_EQ(over.x1, 101);
+    EXPECT_EQ(over.y0, 50);
+    EXPECT_EQ(over.y1, 50);
+    // Within kWorstSampleSpread of a centre counts as covering it.
+    const ScreenBox near = projectBox(boxOverColumns(100.6, 101.3), vp, kWidth, kHeight);
+    ASSERT_TRUE(near.bounded);
+    EXPECT_EQ(near.x0, 100);
+    EXPECT_EQ(near.x1, 100);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace vfc {
@@ -24,6 +25,40 @@ TEST(VisibleSet, IntersectionKeepsTheLeavesInBoth) {
     EXPECT_EQ(intersection(b, a), both);
     EXPECT_TRUE(intersection(a, VisibleSet{}).ranges().empty());
     EXPECT_EQ(intersection(a, a), a);
+}
+
+TEST(VisibleSet, DifferenceKeepsTheLeavesOfTheFirstNotInTheSecond) {
+    VisibleSet a, b;
+    a.addRange(0, 10);
+    a.addRange(20, 30);
+    a.addLeaf(40);
+    b.addRange(5, 25);
+    b.addRange(29, 41);
+    EXPECT_EQ(difference(a, b).leaves(), (std::vector<uint32_t>{0, 1, 2, 3, 4, 25, 26, 27, 28}));
+    EXPECT_EQ(difference(b, a).leaves(), (std::vector<uint32_t>{10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 30, 31, 32,
+                                                                33, 34, 35, 36, 37, 38, 39}));
+    EXPECT_EQ(difference(a, VisibleSet{}), a);
+    EXPECT_TRUE(difference(a, a).ranges().empty());
+    EXPECT_TRUE(difference(VisibleSet{}, a).ranges().empty());
+    // Random sets against a per-leaf reference; the result's ranges stay sorted and disjoint.
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 500; ++trial) {
+        VisibleSet x, y;
+        std::vector<char> inX(200, 0), inY(200, 0);
+        for (VisibleSet* v : {&x, &y})
+            for (uint32_t at = rng() % 8; at < 200; at += 1 + rng() % 12) {
+                const uint32_t end = std::min<uint32_t>(200, at + 1 + rng() % 9);
+                v->addRange(at, end);
+                for (uint32_t l = at; l < end; ++l) (v == &x ? inX : inY)[l] = 1;
+                at = end;
+            }
+        std::vector<uint32_t> expected;
+        for (uint32_t l = 0; l < 200; ++l)
+            if (inX[l] && !inY[l]) expected.push_back(l);
+        const VisibleSet d = difference(x, y);
+        ASSERT_EQ(d.leaves(), expected) << "trial " << trial;
+        for (size_t r = 1; r < d.ranges().size(); ++r) ASSERT_LT(d.ranges()[r - 1].end, d.ranges()[r].begin);
+    }
 }
 
 TEST(VisibleSet, RangesMergeAndExpand) {

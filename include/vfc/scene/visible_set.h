@@ -41,5 +41,7 @@ private:
 
 // The leaves in both `a` and `b` (linear in their range counts).
 [[nodiscard]] VisibleSet intersection(const VisibleSet& a, const VisibleSet& b);
+// The leaves of `a` that are not in `b` (linear in their range counts).
+[[nodiscard]] VisibleSet difference(const VisibleSet& a, const VisibleSet& b);
 
 }  // namespace vfc
