@@ -107,11 +107,12 @@ function(vfc_cli_test what)
     vfc_test_properties(${folder}.${what} LABELS cli ${arg_LABELS} TIMEOUT ${arg_TIMEOUT})
 endfunction()
 
-# vfc_expect_cli(WHAT RC rc [STDERR regex] [STDOUT regex] [LABELS ...] [TIMEOUT s] [ARGS ...]):
+# vfc_expect_cli(WHAT RC rc [STDERR regex] [STDOUT regex] [LABELS ...] [TIMEOUT s] [ENV VAR=value...] [ARGS ...]):
 # vfcview ARGS, without a display, in <build folder>/work, must exit with rc, print at most one
-# line on stderr matching STDERR and print stdout matching STDOUT (app/cli/expect_cli.cmake).
+# line on stderr matching STDERR and print stdout matching STDOUT (app/cli/expect_cli.cmake), with
+# the ENV variables set.
 function(vfc_expect_cli what)
-    cmake_parse_arguments(PARSE_ARGV 1 arg "" "RC;STDERR;STDOUT;TIMEOUT" "LABELS;ARGS")
+    cmake_parse_arguments(PARSE_ARGV 1 arg "" "RC;STDERR;STDOUT;TIMEOUT" "LABELS;ARGS;ENV")
     if(NOT arg_TIMEOUT)
         set(arg_TIMEOUT 120)
     endif()
@@ -125,7 +126,7 @@ function(vfc_expect_cli what)
     file(MAKE_DIRECTORY ${work})
     vfc_test_folder(folder .)
     add_test(NAME ${folder}.${what}
-             COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND} -DVFCVIEW=$<TARGET_FILE:vfcview>
+             COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${arg_ENV} ${CMAKE_COMMAND} -DVFCVIEW=$<TARGET_FILE:vfcview>
                      "-DARGS=${arg_ARGS}" -DEXPECT_RC=${arg_RC} ${expect} -DWORKDIR=${work}
                      -P ${VFC_TESTS_DIR}/app/cli/expect_cli.cmake)
     vfc_test_properties(${folder}.${what} LABELS cli ${arg_LABELS} TIMEOUT ${arg_TIMEOUT})

@@ -1,5 +1,6 @@
 // EGL backend without a window system: the device platform (GPU servers, where there is no
-// OSMesa) or Mesa's surfaceless platform, 4.5 core, rendering into an FBO.
+// OSMesa) or Mesa's surfaceless platform, 3.3 core or newer (the driver gives the newest it
+// has), rendering into an FBO.
 #include "gl/gl_context.h"
 #include "gl/gl_loader.h"
 
@@ -120,10 +121,10 @@ std::unique_ptr<GlContext> createEglContext(bool requireHardware, std::string& e
     const bool haveConfig = eglChooseConfig(dpy, configAttribs, &config, 1, &configs) && configs > 0;
     const bool noConfig = hasExtension(eglQueryString(dpy, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
     if (!haveConfig && !noConfig) return fail("no EGL config renders OpenGL");
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     EGLContext ctx = eglCreateContext(dpy, haveConfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttribs);
-    if (ctx == EGL_NO_CONTEXT) return fail("eglCreateContext refused a 4.5 core context");
+    if (ctx == EGL_NO_CONTEXT) return fail("eglCreateContext refused a 3.3 core context");
     auto c = std::make_unique<EglContext>(dpy, ctx, choice.name);
     if (!c->makeCurrent()) {
         error = "egl: the context could not be made current or lacks GL 3.3 core entry points";

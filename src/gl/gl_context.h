@@ -25,8 +25,9 @@ enum class HeadlessBackend { Auto, OsMesa, Egl };
 
 [[nodiscard]] std::optional<HeadlessBackend> parseHeadlessBackend(std::string_view name);
 
-// Creates and makes current a headless 4.5 core context. `Auto` takes EGL on a hardware device
-// (a GPU server), else OSMesa, else EGL on Mesa's surfaceless software platform. On failure
+// Creates and makes current a headless core context, GL 3.3 or newer (the newest the driver
+// gives). `Auto` takes EGL on a hardware device (a GPU server), else OSMesa, else EGL on Mesa's
+// surfaceless software platform. On failure
 // returns null and sets `error` to one line naming the backend and the reason.
 [[nodiscard]] std::unique_ptr<GlContext> createHeadlessContext(HeadlessBackend backend, std::string& error);
 

@@ -1,5 +1,6 @@
-// OSMesa backend: Mesa's off-screen software context (llvmpipe), 4.5 core. libOSMesa is opened
-// at run time so that machines without it (GPU servers) still run the EGL backend.
+// OSMesa backend: Mesa's off-screen software context (llvmpipe), 3.3 core or newer (Mesa gives
+// the newest it has). libOSMesa is opened at run time so that machines without it (GPU servers)
+// still run the EGL backend.
 #include "gl/gl_context.h"
 #include "gl/gl_loader.h"
 
@@ -73,11 +74,11 @@ std::unique_ptr<GlContext> createOsMesaContext(std::string& error) {
     const OsMesaApi* api = OsMesaApi::get(error);
     if (!api) return nullptr;
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                           OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                           OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
     OSMesaContext ctx = api->createContextAttribs(attribs, nullptr);
     if (!ctx) {
-        error = "osmesa: OSMesaCreateContextAttribs refused a 4.5 core context";
+        error = "osmesa: OSMesaCreateContextAttribs refused a 3.3 core context";
         return nullptr;
     }
     auto c = std::make_unique<OsMesaContext>(*api, ctx);

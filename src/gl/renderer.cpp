@@ -52,6 +52,9 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
     glDepthFunc(GL_LESS);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
+    // Coverage at pixel centres even where a driver gives the window multisampled storage: the
+    // occluders' depth pass and their test assume it (docs/occlusion.md, "Why it is exact").
+    glDisable(GL_MULTISAMPLE);
     glClearColor(0.62f, 0.68f, 0.75f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 

@@ -6,7 +6,7 @@
 // so at every pixel the box covers, its depth is at least each front plane's depth there, and the
 // minimum of an affine function over a rectangle lies at a corner. A box seen obliquely (a facade
 // down a street) thus gets a bound that recedes with it instead of its near end's everywhere.
-// GL-free; docs/occlusion.md ("Per-texel test") says why it is conservative.
+// GL-free; docs/occlusion.md ("Why it is exact") says why it is conservative.
 
 #include <array>
 

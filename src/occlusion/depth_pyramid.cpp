@@ -70,9 +70,9 @@ void DepthPyramid::reduceTexels(size_t level, int tx0, int ty0, int tx1, int ty1
     }
 }
 
-void DepthPyramid::update(const float* depth, int x0, int y0, int x1, int y1) {
-    assert(!levels_.empty() && firstLevel_ == 0);
-    assert(0 <= x0 && x0 <= x1 && x1 < width_ && 0 <= y0 && y0 <= y1 && y1 < height_);
+bool DepthPyramid::update(const float* depth, int x0, int y0, int x1, int y1) {
+    if (levels_.empty() || firstLevel_ != 0 || x0 < 0 || y0 < 0 || x0 > x1 || y0 > y1 || x1 >= width_ || y1 >= height_)
+        return false;
     Level& base = levels_[0];
     const size_t rowLength = static_cast<size_t>(x1 - x0 + 1);
     for (int y = y0; y <= y1; ++y)
@@ -82,6 +82,7 @@ void DepthPyramid::update(const float* depth, int x0, int y0, int x1, int y1) {
         x0 >>= 1, y0 >>= 1, x1 >>= 1, y1 >>= 1;
         reduceTexels(level, x0, y0, x1, y1);
     }
+    return true;
 }
 
 const DepthPyramid::Level& DepthPyramid::levelFor(int x0, int y0, int x1, int y1, int maxSpan) const {

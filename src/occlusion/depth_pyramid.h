@@ -17,10 +17,10 @@ class DepthPyramid {
 public:
     // Builds every level from a width x height depth image (window depths in [0, 1]).
     void build(const float* depth, int width, int height);
-    // Replaces level 0's pixels [x0, x1] x [y0, y1] (inclusive, inside the image) by `depth` (that
-    // rectangle's rows, bottom first) and reduces again the texels above them. The pyramid must
-    // have been built (not adopted: it needs level 0).
-    void update(const float* depth, int x0, int y0, int x1, int y1);
+    // Replaces level 0's pixels [x0, x1] x [y0, y1] (inclusive) by `depth` (that rectangle's rows,
+    // bottom first) and reduces again the texels above them. False, changing nothing, when the
+    // pyramid has no level 0 (empty or adopted) or the rectangle is not inside the image.
+    [[nodiscard]] bool update(const float* depth, int x0, int y0, int x1, int y1);
     // Adopts levels reduced elsewhere (a GPU reduction): `levels[k]` is level `firstLevel + k` of a
     // pyramid whose level 0 is width x height; each must have the size the halving gives. The levels
     // below firstLevel are absent, so queries use firstLevel or coarser.

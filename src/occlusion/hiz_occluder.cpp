@@ -69,7 +69,7 @@ bool HizOccluder::updatePyramid(const OcclusionView& view, const VisibleSet& add
         }
     if (x1 >= x0 && y1 >= y0) {
         depthPass_.readDepth(x0, y0, x1, y1, depth_);
-        pyramid_.update(depth_.data(), x0, y0, x1, y1);
+        if (!pyramid_.update(depth_.data(), x0, y0, x1, y1)) return buildPyramid(view, stats, error);
     }
     stats.pyramidMs += msSince(t);
     return true;

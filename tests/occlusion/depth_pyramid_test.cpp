@@ -61,7 +61,7 @@ TEST(DepthPyramid, UpdatingARectangleAnswersLikeRebuildingTheWholeImage) {
             auto patch = randomDepth(x1 - x0 + 1, y1 - y0 + 1, rng);
             for (int y = y0; y <= y1; ++y)
                 for (int x = x0; x <= x1; ++x) depth[size_t(y) * w + x] = patch[size_t(y - y0) * (x1 - x0 + 1) + (x - x0)];
-            updated.update(patch.data(), x0, y0, x1, y1);
+            ASSERT_TRUE(updated.update(patch.data(), x0, y0, x1, y1));
             DepthPyramid rebuilt;
             rebuilt.build(depth.data(), w, h);
             for (int i = 0; i < 200; ++i) {
@@ -73,6 +73,23 @@ TEST(DepthPyramid, UpdatingARectangleAnswersLikeRebuildingTheWholeImage) {
             }
         }
     }
+}
+
+TEST(DepthPyramid, AnUpdateOutsideTheImageOrOfAnAdoptedPyramidChangesNothing) {
+    std::mt19937 rng(17);
+    const auto depth = randomDepth(9, 7, rng);
+    DepthPyramid p;
+    const float patch[4] = {0, 0, 0, 0};
+    EXPECT_FALSE(p.update(patch, 0, 0, 1, 1));  // empty
+    p.build(depth.data(), 9, 7);
+    const float before = p.maxDepth(0, 0, 8, 6);
+    EXPECT_FALSE(p.update(patch, 8, 6, 9, 7));   // past the last column and row
+    EXPECT_FALSE(p.update(patch, -1, 0, 0, 1));  // before the first column
+    EXPECT_FALSE(p.update(patch, 2, 2, 1, 3));   // inverted
+    EXPECT_EQ(p.maxDepth(0, 0, 8, 6), before);
+    DepthPyramid adopted;
+    adopted.adopt({std::vector<float>(20, 0.5f)}, 1, 9, 7);  // level 1 of 9x7 is 5x4
+    EXPECT_FALSE(adopted.update(patch, 0, 0, 1, 1));
 }
 
 TEST(DepthPyramid, ALowRegionIsSeenAsLowAtTheCoarseLevels) {
@@ -112,6 +129,16 @@ TEST(DepthPyramid, AdoptedLevelsAnswerLikeABuiltPyramidOrMoreConservatively) {
         if (y0 > y1) std::swap(y0, y1);
         ASSERT_GE(adopted.maxDepth(x0, y0, x1, y1), built.maxDepth(x0, y0, x1, y1));
         ASSERT_GE(adopted.maxDepth(x0, y0, x1, y1), bruteMax(depth, w, x0, y0, x1, y1));
+        // The texel-by-texel descent stops at level 1 there: it proves no more than at level 0,
+        // and what it proves holds pixel by pixel. A bound rising to the right.
+        const float base = std::uniform_real_distribution<float>(0.0f, 1.0f)(rng);
+        auto bound = [&](int bx0, int, int, int) { return base + 0.01f * float(bx0); };
+        auto all = [](int, int, int, int) { return true; };
+        if (adopted.behindEverywhere(x0, y0, x1, y1, 4, 0.0f, bound, all, 1 << 20)) {
+            ASSERT_TRUE(built.behindEverywhere(x0, y0, x1, y1, 4, 0.0f, bound, all, 1 << 20));
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) ASSERT_GT(bound(x, y, x, y), depth[static_cast<size_t>(y) * w + x]);
+        }
     }
 }
 

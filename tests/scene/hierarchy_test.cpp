@@ -13,13 +13,20 @@
 namespace vfc {
 namespace {
 
-TEST(VisibleSet, IntersectionKeepsTheLeavesInBoth) {
+// Two overlapping sets: a = [0, 10) [20, 30) {40}, b = [5, 25) [29, 41).
+struct TwoSets {
     VisibleSet a, b;
-    a.addRange(0, 10);
-    a.addRange(20, 30);
-    a.addLeaf(40);
-    b.addRange(5, 25);
-    b.addRange(29, 41);
+    TwoSets() {
+        a.addRange(0, 10);
+        a.addRange(20, 30);
+        a.addLeaf(40);
+        b.addRange(5, 25);
+        b.addRange(29, 41);
+    }
+};
+
+TEST(VisibleSet, IntersectionKeepsTheLeavesInBoth) {
+    const auto [a, b] = TwoSets{};
     const VisibleSet both = intersection(a, b);
     EXPECT_EQ(both.leaves(), (std::vector<uint32_t>{5, 6, 7, 8, 9, 20, 21, 22, 23, 24, 29, 40}));
     EXPECT_EQ(intersection(b, a), both);
@@ -28,12 +35,7 @@ TEST(VisibleSet, IntersectionKeepsTheLeavesInBoth) {
 }
 
 TEST(VisibleSet, DifferenceKeepsTheLeavesOfTheFirstNotInTheSecond) {
-    VisibleSet a, b;
-    a.addRange(0, 10);
-    a.addRange(20, 30);
-    a.addLeaf(40);
-    b.addRange(5, 25);
-    b.addRange(29, 41);
+    const auto [a, b] = TwoSets{};
     EXPECT_EQ(difference(a, b).leaves(), (std::vector<uint32_t>{0, 1, 2, 3, 4, 25, 26, 27, 28}));
     EXPECT_EQ(difference(b, a).leaves(), (std::vector<uint32_t>{10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 30, 31, 32,
                                                                 33, 34, 35, 36, 37, 38, 39}));

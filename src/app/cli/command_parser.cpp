@@ -146,6 +146,11 @@ int fail(std::string_view command, std::string_view message) {
     return 2;
 }
 
+void warn(std::string_view command, std::span<const std::string> warnings) {
+    for (const std::string& w : warnings)
+        std::fprintf(stderr, "%.*s: warning: %s\n", static_cast<int>(command.size()), command.data(), oneLine(w).c_str());
+}
+
 int usageError(std::string_view command, std::string_view message) {
     return fail(command, std::string(message) + " (try " + std::string(command) + " --help)");
 }

@@ -66,6 +66,8 @@ private:
 // Prints "COMMAND: MESSAGE" on stderr and returns 2 (bad input). COMMAND: "vfcview" or
 // "vfcview bench", see commandName().
 int fail(std::string_view command, std::string_view message);
+// Prints each of `warnings` as "COMMAND: warning: WARNING" on stderr, one line each (oneLine).
+void warn(std::string_view command, std::span<const std::string> warnings);
 // `message` as one line of text: control characters (a newline or a NUL in a file name, a URI or
 // an option's value that a message quotes) written as \n, \r, \t or \xNN. fail() and every
 // error or warning the commands print go through it, so that a message is always one line.

@@ -16,7 +16,7 @@ std::optional<std::string> load(const std::string& command, const ExportRequest&
     SceneLoadOptions options;
     options.seed = r.seed;
     if (auto error = loadScene(r.scene, options, scene, warnings)) return error;
-    for (const std::string& w : warnings) std::fprintf(stderr, "%s: warning: %s\n", command.c_str(), cli::oneLine(w).c_str());
+    cli::warn(command, warnings);
     return std::nullopt;
 }
 

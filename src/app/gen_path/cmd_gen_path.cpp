@@ -22,8 +22,7 @@ std::optional<std::string> sceneBoundsFor(const std::string& scene, PathRequest&
     Scene s;
     std::vector<std::string> warnings;
     if (auto e = loadCliScene(scene, s, warnings)) return e;
-    for (const std::string& w : warnings)
-        std::fprintf(stderr, "%s: warning: %s\n", kCommand.c_str(), cli::oneLine(w).c_str());
+    cli::warn(kCommand, warnings);
     const CullHierarchy& h = s.hierarchy(HierarchyKind::Authored).bvh;
     if (h.nodeCount() == 0 || h.aabb[0].empty())
         return scene + ": scene has no geometry to walk through";

@@ -95,7 +95,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
         std::vector<std::string> warnings;
         if (auto e = loadCliScene(o.scene.empty() ? std::string_view(kDefaultSceneName) : o.scene, loaded, warnings))
             return inputError(*e);
-        for (const std::string& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", cli::oneLine(w).c_str());
+        cli::warn("vfcview", warnings);
     }
     const Scene& scene = givenScene ? *givenScene : loaded;
     const SceneHierarchy& h = scene.hierarchy(o.hierarchy);

@@ -12,6 +12,7 @@
 #include "app/viewer/window_input.h"
 #include "gl/gl_loader.h"
 #include "gl/glfw_context.h"
+#include "gl/render_target.h"
 #include "draw/submit_support.h"
 #include "gl/renderer.h"
 #include "gl/submit_caps.h"
@@ -119,7 +120,7 @@ int runViewer(const ViewerOptions& o) {
     std::vector<std::string> warnings;
     const std::string sceneName = o.scene.empty() ? std::string(kDefaultSceneName) : o.scene;
     if (auto e = loadCliScene(sceneName, scene, warnings)) return fail(*e);
-    for (const auto& w : warnings) std::fprintf(stderr, "vfcview: warning: %s\n", cli::oneLine(w).c_str());
+    cli::warn("vfcview", warnings);
 
     std::string error;
     auto window = GlfwWindowContext::create(o.width, o.height, windowTitle(scene), !o.hidden, error);
@@ -132,6 +133,10 @@ int runViewer(const ViewerOptions& o) {
     if (!renderer.init(session.scene(), o.submit, error)) return fail(error);
     session.setSubmitMode(renderer.submitMode());
     LineRenderer lines;
+    // The scene view is drawn at the origin of a target of its own and copied into the window
+    // beside the side bar: every pass of a frame, the occluders' depth pass included, then
+    // rasterizes through the same viewport transform (docs/occlusion.md, "Why it is exact").
+    RenderTarget sceneTarget;
     if (!lines.init(error)) return fail(error);
 
     int rc = 0;
@@ -209,7 +214,7 @@ int runViewer(const ViewerOptions& o) {
         // the failure is reported (one line on stderr, the panel and the load notice) and the old
         // scene stays. A failed open is no script error: the run goes on (exit code 0).
         auto finishLoad = [&](SceneLoadResult r) {
-            for (const auto& w : r.warnings) std::fprintf(stderr, "vfcview: warning: %s\n", cli::oneLine(w).c_str());
+            cli::warn("vfcview", r.warnings);
             auto refuse = [&](const std::string& why) {
                 std::fprintf(stderr, "vfcview: %s (the current scene is kept)\n", cli::oneLine(why).c_str());
                 session.loadFailed(why);
@@ -287,9 +292,15 @@ int runViewer(const ViewerOptions& o) {
             if (culled && !session.occlude(renderer.gpu(), view.width, view.height, error)) session.setStatus(error);
             const double occlusionMs = (glfwGetTime() - occlusionStart) * 1000.0;
 
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            // The clear still covers the whole window: the side bar's columns show the clear colour.
-            glViewport(view.x, view.y, view.width, view.height);
+            const bool offscreen = (sceneTarget.width() == view.width && sceneTarget.height() == view.height) ||
+                                   sceneTarget.create(view.width, view.height, error);
+            if (offscreen) {
+                sceneTarget.bind();
+            } else {  // the window's framebuffer at the side bar's offset, as before the target
+                session.setStatus(error);
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                glViewport(view.x, view.y, view.width, view.height);
+            }
             DrawCounters counters;
             const CameraPose pose = session.viewPose();
             renderer.setClipPlane(session.cutawayPlane());
@@ -302,6 +313,17 @@ int runViewer(const ViewerOptions& o) {
             }
             if (session.showFrustum()) appendFrustumLines(session.cullFrustum(), glm::vec4(1, 1, 1, 1), lineVertices);
             lines.draw(lineVertices, glm::mat4(session.viewProjection().matrix() * pose.viewMatrix()));
+            if (offscreen) {
+                // The whole window in the renderer's clear colour (the side bar's columns show it),
+                // then the scene view copied pixel for pixel.
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                glViewport(0, 0, fbw, fbh);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                glBindFramebuffer(GL_READ_FRAMEBUFFER, sceneTarget.framebuffer());
+                glBlitFramebuffer(0, 0, view.width, view.height, view.x, view.y, view.x + view.width,
+                                  view.y + view.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            }
 
             // Screenshots without overlays are read before the HUD is drawn over the frame.
             glReadBuffer(GL_BACK);

@@ -30,6 +30,20 @@ vfc_bad_input(malformed_path "^vfcview: .*malformed\\.csv:2" --camera-path malfo
 vfc_bad_input(unwritable_output "^vfcview: cannot .*not-a-folder" --output not-a-folder/{frame}.png)
 vfc_bad_input(unwritable_timings "^vfcview: cannot .*not-a-folder" --timings not-a-folder/t.csv)
 
+# An old context (Mesa's version override): GL 3.3, the floor, runs every occluder exactly and
+# refuses by name what needs GL 4.3; below 3.3 the capture is refused with one line.
+vfc_cli_test(old_context LABELS gl TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/old_context_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/old_context)
+set(gl33 MESA_GL_VERSION_OVERRIDE=3.3 MESA_GLSL_VERSION_OVERRIDE=330)
+vfc_expect_cli(gl33_refuses_indirect RC 2 LABELS gl ENV ${gl33}
+               STDERR "^vfcview: --submit indirect: needs GL 4.3 \\(multi-draw indirect, storage buffers\\); the context is GL 3.3"
+               ARGS factory --headless --backend osmesa --submit indirect)
+vfc_expect_cli(gl33_refuses_gpu_culling RC 2 LABELS gl ENV ${gl33}
+               STDERR "^vfcview: --submit gpu: needs GL 4.3" ARGS factory --headless --backend osmesa --submit gpu)
+vfc_expect_cli(gl31_refused RC 2 LABELS gl ENV MESA_GL_VERSION_OVERRIDE=3.1 MESA_GLSL_VERSION_OVERRIDE=140
+               STDERR "^vfcview: osmesa: OSMesaCreateContextAttribs refused a 3.3 core context$"
+               ARGS factory --headless --backend osmesa)
+
 # Faults part-way through a capture: SIGKILL leaves only complete files under final names; a
 # vanished output folder stops it with one line and keeps the timings of the frames rendered.
 vfc_cli_test(faults LABELS gl TIMEOUT 300
