@@ -1,7 +1,8 @@
 // EGL backend without a window system: the device platform (GPU servers, where there is no
-// OSMesa) or Mesa's surfaceless platform, 3.3 core or newer (the driver gives the newest it
-// has), rendering into an FBO.
+// OSMesa) or Mesa's surfaceless platform, the newest core version the driver gives
+// (core_versions.h), rendering into an FBO.
 #include "gl/gl_context.h"
+#include "gl/core_versions.h"
 #include "gl/gl_loader.h"
 
 #include <EGL/egl.h>
@@ -121,10 +122,14 @@ std::unique_ptr<GlContext> createEglContext(bool requireHardware, std::string& e
     const bool haveConfig = eglChooseConfig(dpy, configAttribs, &config, 1, &configs) && configs > 0;
     const bool noConfig = hasExtension(eglQueryString(dpy, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
     if (!haveConfig && !noConfig) return fail("no EGL config renders OpenGL");
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-    EGLContext ctx = eglCreateContext(dpy, haveConfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttribs);
-    if (ctx == EGL_NO_CONTEXT) return fail("eglCreateContext refused a 3.3 core context");
+    EGLContext ctx = EGL_NO_CONTEXT;
+    for (const GlCoreVersion v : kCoreVersions) {
+        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, v.major, EGL_CONTEXT_MINOR_VERSION, v.minor,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+        ctx = eglCreateContext(dpy, haveConfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttribs);
+        if (ctx != EGL_NO_CONTEXT) break;
+    }
+    if (ctx == EGL_NO_CONTEXT) return fail("eglCreateContext refused every core context from 4.6 down to 3.3");
     auto c = std::make_unique<EglContext>(dpy, ctx, choice.name);
     if (!c->makeCurrent()) {
         error = "egl: the context could not be made current or lacks GL 3.3 core entry points";

@@ -1,5 +1,6 @@
 #include "gl/glfw_context.h"
 
+#include "gl/core_versions.h"
 #include "gl/gl_loader.h"
 
 #define GLFW_INCLUDE_NONE
@@ -19,16 +20,20 @@ std::unique_ptr<GlfwWindowContext> GlfwWindowContext::create(int width, int heig
                 " (no display? use --headless)";
         return nullptr;
     }
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
-    GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    GLFWwindow* w = nullptr;
+    const char* why = nullptr;
+    for (const GlCoreVersion v : kCoreVersions) {
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, v.major);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, v.minor);
+        if ((w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr))) break;
+        glfwGetError(&why);  // the last refusal's reason
+    }
     if (!w) {
-        const char* why = nullptr;
-        glfwGetError(&why);
-        error = std::string("cannot create a 3.3 core window: ") + (why ? why : "unknown reason");
+        error = std::string("cannot create a window with a core context from 4.6 down to 3.3: ") +
+                (why ? why : "unknown reason");
         glfwTerminate();
         return nullptr;
     }

@@ -1,7 +1,8 @@
-// OSMesa backend: Mesa's off-screen software context (llvmpipe), 3.3 core or newer (Mesa gives
-// the newest it has). libOSMesa is opened at run time so that machines without it (GPU servers)
+// OSMesa backend: Mesa's off-screen software context (llvmpipe), the newest core version it gives
+// (core_versions.h). libOSMesa is opened at run time so that machines without it (GPU servers)
 // still run the EGL backend.
 #include "gl/gl_context.h"
+#include "gl/core_versions.h"
 #include "gl/gl_loader.h"
 
 #include <GL/osmesa.h>
@@ -73,12 +74,15 @@ private:
 std::unique_ptr<GlContext> createOsMesaContext(std::string& error) {
     const OsMesaApi* api = OsMesaApi::get(error);
     if (!api) return nullptr;
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    OSMesaContext ctx = api->createContextAttribs(attribs, nullptr);
+    OSMesaContext ctx = nullptr;
+    for (const GlCoreVersion v : kCoreVersions) {
+        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
+                               OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, v.major,
+                               OSMESA_CONTEXT_MINOR_VERSION, v.minor, 0};
+        if ((ctx = api->createContextAttribs(attribs, nullptr))) break;
+    }
     if (!ctx) {
-        error = "osmesa: OSMesaCreateContextAttribs refused a 3.3 core context";
+        error = "osmesa: OSMesaCreateContextAttribs refused every core context from 4.6 down to 3.3";
         return nullptr;
     }
     auto c = std::make_unique<OsMesaContext>(*api, ctx);

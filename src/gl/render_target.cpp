@@ -11,10 +11,12 @@ void RenderTarget::destroy() {
     if (color_) glDeleteRenderbuffers(1, &color_);
     if (depth_) glDeleteRenderbuffers(1, &depth_);
     fbo_ = color_ = depth_ = 0;
+    width_ = height_ = 0;
 }
 
 bool RenderTarget::create(int width, int height, std::string& error, ColorFormat format) {
     destroy();
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {}  // only this call's errors count below
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {

@@ -11,18 +11,28 @@ int DepthPyramid::levelSize(int size, int level) {
 }
 
 void DepthPyramid::build(const float* depth, int width, int height) {
-    levels_.clear();
     firstLevel_ = 0;
     width_ = width;
     height_ = height;
-    if (width <= 0 || height <= 0) return;
-    Level base;
-    base.width = width;
-    base.height = height;
-    base.shift = 0;
-    base.depth.assign(depth, depth + static_cast<size_t>(width) * static_cast<size_t>(height));
-    levels_.push_back(std::move(base));
-    while (levels_.back().width > 1 || levels_.back().height > 1) reduceFrom(levels_.size() - 1);
+    if (width <= 0 || height <= 0) {
+        levels_.clear();
+        return;
+    }
+    // The levels' storage is kept from the previous build: a pyramid rebuilt every frame at the
+    // same size touches no fresh memory (at 1280x720, first-touch page faults cost more than the
+    // reduction itself).
+    size_t count = 1;
+    while (levelSize(width, static_cast<int>(count) - 1) > 1 || levelSize(height, static_cast<int>(count) - 1) > 1) ++count;
+    levels_.resize(count);
+    for (size_t k = 0; k < count; ++k) {
+        Level& l = levels_[k];
+        l.shift = static_cast<int>(k);
+        l.width = levelSize(width, l.shift);
+        l.height = levelSize(height, l.shift);
+        l.depth.resize(static_cast<size_t>(l.width) * static_cast<size_t>(l.height));
+    }
+    std::copy_n(depth, levels_[0].depth.size(), levels_[0].depth.data());
+    for (size_t k = 0; k + 1 < count; ++k) reduceTexels(k, 0, 0, levels_[k + 1].width - 1, levels_[k + 1].height - 1);
 }
 
 void DepthPyramid::adopt(std::vector<std::vector<float>> levels, int firstLevel, int width, int height) {

@@ -137,6 +137,12 @@ int runViewer(const ViewerOptions& o) {
     // beside the side bar: every pass of a frame, the occluders' depth pass included, then
     // rasterizes through the same viewport transform (docs/occlusion.md, "Why it is exact").
     RenderTarget sceneTarget;
+    int targetWidth = 0, targetHeight = 0;  // the size sceneTarget was last made for
+    // A blit into a multisampled window needs the same formats on both sides: such a window (a
+    // driver's forced antialiasing) gets the scene drawn into it directly.
+    GLint windowSampleBuffers = 0;
+    glGetIntegerv(GL_SAMPLE_BUFFERS, &windowSampleBuffers);
+    const bool offscreenAllowed = windowSampleBuffers == 0;
     if (!lines.init(error)) return fail(error);
 
     int rc = 0;
@@ -292,12 +298,18 @@ int runViewer(const ViewerOptions& o) {
             if (culled && !session.occlude(renderer.gpu(), view.width, view.height, error)) session.setStatus(error);
             const double occlusionMs = (glfwGetTime() - occlusionStart) * 1000.0;
 
-            const bool offscreen = (sceneTarget.width() == view.width && sceneTarget.height() == view.height) ||
-                                   sceneTarget.create(view.width, view.height, error);
+            // (Re)made when the view's size changes; a size that failed is not tried again, and its
+            // frames are drawn into the window at the side bar's offset.
+            if (offscreenAllowed && (view.width != targetWidth || view.height != targetHeight)) {
+                targetWidth = view.width;
+                targetHeight = view.height;
+                if (!sceneTarget.create(view.width, view.height, error))
+                    session.setStatus("scene view drawn without its own target: " + error);
+            }
+            const bool offscreen = offscreenAllowed && sceneTarget.framebuffer() != 0;
             if (offscreen) {
                 sceneTarget.bind();
-            } else {  // the window's framebuffer at the side bar's offset, as before the target
-                session.setStatus(error);
+            } else {
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 glViewport(view.x, view.y, view.width, view.height);
             }
@@ -318,7 +330,7 @@ int runViewer(const ViewerOptions& o) {
                 // then the scene view copied pixel for pixel.
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 glViewport(0, 0, fbw, fbh);
-                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                glClear(GL_COLOR_BUFFER_BIT);
                 glBindFramebuffer(GL_READ_FRAMEBUFFER, sceneTarget.framebuffer());
                 glBlitFramebuffer(0, 0, view.width, view.height, view.x, view.y, view.x + view.width,
                                   view.y + view.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -36,12 +36,12 @@ vfc_cli_test(old_context LABELS gl TIMEOUT 300
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/old_context_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/old_context)
 set(gl33 MESA_GL_VERSION_OVERRIDE=3.3 MESA_GLSL_VERSION_OVERRIDE=330)
 vfc_expect_cli(gl33_refuses_indirect RC 2 LABELS gl ENV ${gl33}
-               STDERR "^vfcview: --submit indirect: needs GL 4.3 \\(multi-draw indirect, storage buffers\\); the context is GL 3.3"
+               STDERR "^vfcview: --submit indirect: needs GL 4.3 \\(multi-draw indirect, storage buffers\\). the context is GL 3\\.3$"
                ARGS factory --headless --backend osmesa --submit indirect)
 vfc_expect_cli(gl33_refuses_gpu_culling RC 2 LABELS gl ENV ${gl33}
                STDERR "^vfcview: --submit gpu: needs GL 4.3" ARGS factory --headless --backend osmesa --submit gpu)
 vfc_expect_cli(gl31_refused RC 2 LABELS gl ENV MESA_GL_VERSION_OVERRIDE=3.1 MESA_GLSL_VERSION_OVERRIDE=140
-               STDERR "^vfcview: osmesa: OSMesaCreateContextAttribs refused a 3.3 core context$"
+               STDERR "^vfcview: osmesa: OSMesaCreateContextAttribs refused every core context from 4\\.6 down to 3\\.3$"
                ARGS factory --headless --backend osmesa)
 
 # Faults part-way through a capture: SIGKILL leaves only complete files under final names; a
@@ -51,7 +51,7 @@ vfc_cli_test(faults LABELS gl TIMEOUT 300
 
 # No arguments and no display: a headless capture of the default scene that says so.
 vfc_expect_cli(no_display_default_capture RC 0 LABELS gl
-               STDOUT "no display found; rendered a headless capture of 'factory' to out/vfcview-default.png")
+               STDOUT "no display found. rendered a headless capture of 'factory' to out/vfcview-default\\.png")
 # --hud draws the overlay into frames; without it frames show the scene only.
 vfc_cli_test(hud LABELS gl TIMEOUT 300
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hud_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/hud)
