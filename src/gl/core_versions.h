@@ -11,5 +11,10 @@ struct GlCoreVersion {
     int major, minor;
 };
 inline constexpr GlCoreVersion kCoreVersions[] = {{4, 6}, {4, 5}, {4, 3}, {3, 3}};
+// "4.6 down to 3.3": what the refusal messages say was asked for.
+inline constexpr const char* kCoreVersionRange = "4.6 down to 3.3";
+static_assert(kCoreVersions[0].major == 4 && kCoreVersions[0].minor == 6 && kCoreVersions[3].major == 3 &&
+                  kCoreVersions[3].minor == 3,
+              "kCoreVersionRange names the first and the last of kCoreVersions");
 
 }  // namespace vfc

@@ -129,7 +129,7 @@ std::unique_ptr<GlContext> createEglContext(bool requireHardware, std::string& e
         ctx = eglCreateContext(dpy, haveConfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttribs);
         if (ctx != EGL_NO_CONTEXT) break;
     }
-    if (ctx == EGL_NO_CONTEXT) return fail("eglCreateContext refused every core context from 4.6 down to 3.3");
+    if (ctx == EGL_NO_CONTEXT) return fail((std::string("eglCreateContext refused every core context from ") + kCoreVersionRange).c_str());
     auto c = std::make_unique<EglContext>(dpy, ctx, choice.name);
     if (!c->makeCurrent()) {
         error = "egl: the context could not be made current or lacks GL 3.3 core entry points";

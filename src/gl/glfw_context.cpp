@@ -32,7 +32,7 @@ std::unique_ptr<GlfwWindowContext> GlfwWindowContext::create(int width, int heig
         glfwGetError(&why);  // the last refusal's reason
     }
     if (!w) {
-        error = std::string("cannot create a window with a core context from 4.6 down to 3.3: ") +
+        error = std::string("cannot create a window with a core context from ") + kCoreVersionRange + ": " +
                 (why ? why : "unknown reason");
         glfwTerminate();
         return nullptr;

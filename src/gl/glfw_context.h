@@ -1,6 +1,6 @@
 #pragma once
-// The viewer's window: GLFW (X11), OpenGL 3.3 core requested (llvmpipe gives 4.5). Rendering goes
-// to the default framebuffer.
+// The viewer's window: GLFW (X11), the newest core version the driver gives (core_versions.h).
+// Rendering goes to the default framebuffer.
 
 #include "gl/gl_context.h"
 

@@ -82,7 +82,7 @@ std::unique_ptr<GlContext> createOsMesaContext(std::string& error) {
         if ((ctx = api->createContextAttribs(attribs, nullptr))) break;
     }
     if (!ctx) {
-        error = "osmesa: OSMesaCreateContextAttribs refused every core context from 4.6 down to 3.3";
+        error = std::string("osmesa: OSMesaCreateContextAttribs refused every core context from ") + kCoreVersionRange;
         return nullptr;
     }
     auto c = std::make_unique<OsMesaContext>(*api, ctx);

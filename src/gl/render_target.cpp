@@ -16,10 +16,15 @@ void RenderTarget::destroy() {
 
 bool RenderTarget::create(int width, int height, std::string& error, ColorFormat format) {
     destroy();
-    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {}  // only this call's errors count below
+    // Only this call's errors count below (earlier ones are dropped: callers check their own).
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {}
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-    if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
+    if (width <= 0 || height <= 0) {
+        error = "resolution " + std::to_string(width) + "x" + std::to_string(height) + " is empty";
+        return false;
+    }
+    if (width > maxSize || height > maxSize) {
         error = "resolution " + std::to_string(width) + "x" + std::to_string(height) + " exceeds the driver's limit of " +
                 std::to_string(maxSize);
         return false;

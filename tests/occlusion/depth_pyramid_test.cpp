@@ -92,6 +92,27 @@ TEST(DepthPyramid, AnUpdateOutsideTheImageOrOfAnAdoptedPyramidChangesNothing) {
     EXPECT_FALSE(adopted.update(patch, 0, 0, 1, 1));
 }
 
+TEST(DepthPyramid, ARebuiltPyramidAnswersAsAFreshOneWhateverItHeldBefore) {
+    // Its storage is kept between builds: at other sizes, and after levels were adopted.
+    std::mt19937 rng(19);
+    DepthPyramid reused;
+    reused.adopt({std::vector<float>(20, 0.5f)}, 1, 9, 7);
+    for (const auto& [w, h] : {std::pair{160, 90}, {7, 5}, {257, 129}, {1, 1}, {160, 90}}) {
+        const auto depth = randomDepth(w, h, rng);
+        reused.build(depth.data(), w, h);
+        DepthPyramid fresh;
+        fresh.build(depth.data(), w, h);
+        ASSERT_EQ(reused.levelCount(), fresh.levelCount()) << w << "x" << h;
+        std::uniform_int_distribution<int> px(0, w - 1), py(0, h - 1);
+        for (int i = 0; i < 300; ++i) {
+            int x0 = px(rng), x1 = px(rng), y0 = py(rng), y1 = py(rng);
+            if (x0 > x1) std::swap(x0, x1);
+            if (y0 > y1) std::swap(y0, y1);
+            ASSERT_EQ(reused.maxDepth(x0, y0, x1, y1), fresh.maxDepth(x0, y0, x1, y1)) << w << "x" << h;
+        }
+    }
+}
+
 TEST(DepthPyramid, ALowRegionIsSeenAsLowAtTheCoarseLevels) {
     // Near geometry (0.2) over the left half, far (1.0) elsewhere: a rectangle inside the left half
     // is bounded by 0.2 however large it is, so occlusion works for big boxes too.

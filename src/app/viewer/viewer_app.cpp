@@ -142,7 +142,8 @@ int runViewer(const ViewerOptions& o) {
     // driver's forced antialiasing) gets the scene drawn into it directly.
     GLint windowSampleBuffers = 0;
     glGetIntegerv(GL_SAMPLE_BUFFERS, &windowSampleBuffers);
-    const bool offscreenAllowed = windowSampleBuffers == 0;
+    bool offscreenAllowed = windowSampleBuffers == 0;
+    bool blitChecked = false;  // whether a copy into the window has been seen to work
     if (!lines.init(error)) return fail(error);
 
     int rc = 0;
@@ -332,9 +333,17 @@ int runViewer(const ViewerOptions& o) {
                 glViewport(0, 0, fbw, fbh);
                 glClear(GL_COLOR_BUFFER_BIT);
                 glBindFramebuffer(GL_READ_FRAMEBUFFER, sceneTarget.framebuffer());
+                if (!blitChecked) for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {}
                 glBlitFramebuffer(0, 0, view.width, view.height, view.x, view.y, view.x + view.width,
                                   view.y + view.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                // A window that cannot take the copy (one a driver multisamples without saying so)
+                // gets its scene view drawn into it directly from the next frame on.
+                if (!blitChecked && glGetError() != GL_NO_ERROR) {
+                    offscreenAllowed = false;
+                    session.setStatus("the window cannot take a copy of the scene view: drawn into it directly");
+                }
+                blitChecked = true;
             }
 
             // Screenshots without overlays are read before the HUD is drawn over the frame.
