@@ -9,16 +9,14 @@
 namespace vfc {
 namespace {
 
-// The box's nearest depth against the pyramid's maximum over its rectangle; where that fails,
-// against the maximum over just the texels its silhouette (the hull of its projected corners) may
+// Where the box's nearest depth does not clear the pyramid's maximum over its rectangle: against
+// the maximum over just the texels its silhouette (the hull of its projected corners) may
 // touch: an oblique box's rectangle reaches far past its silhouette, into sky or distant depth
 // that the box itself could never cover.
-bool hiddenBehind(const ScreenBox& s, const DepthPyramid& pyramid, float margin) {
-    if (s.nearDepth > pyramid.maxDepth(s.x0, s.y0, s.x1, s.y1) + margin) return true;
+bool hiddenBehind(const ScreenBox& s, const SilhouetteTest& silhouette, const DepthPyramid& pyramid, float margin) {
     const float stopAt = s.nearDepth - margin;  // a texel this deep or deeper: not hidden
     if (stopAt <= 0.0f) return false;
     constexpr int kSilhouetteSpan = 16;  // texels across: up to 16^2 reads, each with up to 8 edge tests
-    const SilhouetteTest silhouette(s);
     return pyramid.maxDepthWhere(s.x0, s.y0, s.x1, s.y1, kSilhouetteSpan, stopAt,
                                  [&](int x0, int y0, int x1, int y1) { return silhouette.touches(x0, y0, x1, y1); }) <
            stopAt;
@@ -26,12 +24,11 @@ bool hiddenBehind(const ScreenBox& s, const DepthPyramid& pyramid, float margin)
 
 // Where the box's nearest depth does not clear the pyramid, texel by texel with the depth of the
 // box's front faces over each texel (box_depth_bound.h), descending to finer texels where one fails.
-bool hiddenTexelByTexel(const ScreenBox& s, const Aabb& grown, const DepthPyramid& pyramid, const DepthBoundView& view,
-                        float margin, uint64_t& texelsTested) {
+bool hiddenTexelByTexel(const ScreenBox& s, const SilhouetteTest& silhouette, const Aabb& grown,
+                        const DepthPyramid& pyramid, const DepthBoundView& view, float margin, uint64_t& texelsTested) {
     constexpr int kStartSpan = 4;  // texels across at the first level tried
     constexpr int kBudget = 256;   // texel reads before the box is given up as unproven
     const BoxDepthBound bound(grown, view, s.sampleSpread);
-    const SilhouetteTest silhouette(s);
     return pyramid.behindEverywhere(
         s.x0, s.y0, s.x1, s.y1, kStartSpan, margin,
         [&](int x0, int y0, int x1, int y1) {
@@ -46,11 +43,17 @@ bool hiddenTexelByTexel(const ScreenBox& s, const Aabb& grown, const DepthPyrami
 // lie behind the pyramid.
 bool boxHidden(const Aabb& box, const DepthPyramid& pyramid, const glm::dmat4& viewProjection,
                const DepthBoundView& view, const OcclusionTolerances& tolerances, HierarchyOcclusionCounts& counts) {
+    if (box.empty()) return false;  // as projectBox: no bound, kept
     const float margin = tolerances.depthMargin;
-    const ScreenBox s = projectBox(box, viewProjection, pyramid.width(), pyramid.height(), tolerances.sampleSpread);
-    return s.noPixels || (s.bounded && (hiddenBehind(s, pyramid, margin) ||
-                                        hiddenTexelByTexel(s, grownForRounding(box), pyramid, view, margin,
-                                                           counts.texelsTested)));
+    const Aabb grown = grownForRounding(box);
+    const ScreenBox s = projectGrownBox(grown, viewProjection, pyramid.width(), pyramid.height(), tolerances.sampleSpread);
+    if (s.noPixels) return true;
+    if (!s.bounded) return false;
+    if (s.nearDepth > pyramid.maxDepth(s.x0, s.y0, s.x1, s.y1) + margin) return true;
+    // The silhouette, built once for both finer tests.
+    const SilhouetteTest silhouette(s);
+    return hiddenBehind(s, silhouette, pyramid, margin) ||
+           hiddenTexelByTexel(s, silhouette, grown, pyramid, view, margin, counts.texelsTested);
 }
 
 }  // namespace
