@@ -1,5 +1,6 @@
 # Long runs, label soak (`ctest -L soak`): the resident set of the headless capture and of the
-# viewer must not grow over a 10,000-frame street walk through the city with occlusion culling;
+# viewer must not grow over 10,000 frames of a street walk through the city with occlusion culling
+# (a 2,000-frame walk played five times: what a frame needs is reached on the first lap);
 # over 100,000 frames of a factory walk with two cullers and hiz (within 2 %); nor in the viewer
 # over 10,000 factory frames that switch culler, options, hierarchy, compare culler and occlusion
 # every 100 frames and reload the scene every 1,000. Each prints its peak. Minutes to an hour each
@@ -7,7 +8,8 @@
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${work})
 set(walk ${work}/city-walk-10000.csv)
-add_test(NAME soak.city_walk_path COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/soak_paths.sh $<TARGET_FILE:vfcview> ${walk} 10000)
+add_test(NAME soak.city_walk_path
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/soak_paths.sh $<TARGET_FILE:vfcview> ${walk} 10000 city 2000)
 vfc_test_properties(soak.city_walk_path LABELS cli soak nosan TIMEOUT 300)
 set_tests_properties(soak.city_walk_path PROPERTIES FIXTURES_SETUP city_walk)
 foreach(occluder hiz chc++)
