@@ -9,6 +9,7 @@ add_library(vfc_gltf STATIC
     material_import.cpp
     mesh_decoder.cpp
     model_validation.cpp
+    node_reader.cpp
     node_transform.cpp
     scene_assembly.cpp
     triangle_chunks.cpp)

@@ -5,6 +5,7 @@
 #include "scene/gltf/material_import.h"
 #include "scene/gltf/mesh_decoder.h"
 #include "scene/gltf/model_validation.h"
+#include "scene/gltf/node_reader.h"
 #include "scene/gltf/scene_assembly.h"
 
 #include <tiny_gltf.h>
@@ -87,7 +88,18 @@ std::optional<std::string> parse(std::span<const uint8_t> bytes, bool binary, Co
     return std::nullopt;
 }
 
-std::optional<std::string> importBytes(const fs::path& file, std::span<const uint8_t> bytes, Scene& out,
+// The JSON text inside the file's bytes: all of them, or a GLB's first chunk (the container has
+// been checked: it is there and fits).
+std::span<char> jsonText(std::vector<uint8_t>& bytes, bool binary) {
+    char* data = reinterpret_cast<char*>(bytes.data());
+    if (!binary) return {data, bytes.size()};
+    uint32_t length = 0;
+    std::memcpy(&length, data + 12, 4);
+    return {data + 20, length};
+}
+
+// `bytes` are the file's, and are changed (the nodes blanked out of the JSON) and released.
+std::optional<std::string> importBytes(const fs::path& file, std::vector<uint8_t>& bytes, Scene& out,
                                        std::vector<std::string>& warnings, GltfImportStats& stats) {
     const bool binary = looksLikeGlb(bytes);
     if (binary) {
@@ -99,14 +111,21 @@ std::optional<std::string> importBytes(const fs::path& file, std::span<const uin
         if (bytes.size() >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF)
             return std::string("JSON starts with a byte order mark, which glTF forbids");
     }
+    // The nodes first, by our own reader: tinygltf then parses a text without them.
+    GltfNodes nodes;
+    const NodeReadResult read = readNodes(jsonText(bytes, binary), nodes);
+    if (read.error) return read.error;
     ConfinedFileSystem files(file.parent_path().empty() ? fs::path(".") : file.parent_path());
     tinygltf::Model model;
     if (auto err = parse(bytes, binary, files, model, warnings)) return err;
-    if (auto err = validateModel(model, warnings)) return err;
+    // tinygltf accepted a text that is not one JSON object by our reading: its nodes are unknown.
+    if (!read.scanned) return std::string("invalid glTF: the JSON text could not be read");
+    std::vector<uint8_t>().swap(bytes);  // tinygltf's model holds the buffers it decoded
+    if (auto err = validateModel(model, nodes, warnings)) return err;
     std::vector<DecodedMesh> meshes;
     if (auto err = decodeMeshes(model, meshes, warnings)) return err;
 
-    stats.nodes = static_cast<uint32_t>(model.nodes.size());
+    stats.nodes = static_cast<uint32_t>(nodes.size());
     stats.meshes = static_cast<uint32_t>(model.meshes.size());
     for (size_t m = 0; m < meshes.size(); ++m) {
         stats.primitives += static_cast<uint32_t>(model.meshes[m].primitives.size());
@@ -118,13 +137,11 @@ std::optional<std::string> importBytes(const fs::path& file, std::span<const uin
     const uint32_t defaultMaterial = importMaterials(model, out, warnings);
     // Meshes and images are decoded: the file's buffers are no longer needed.
     for (auto& buffer : model.buffers) std::vector<unsigned char>().swap(buffer.data);
-    return assembleScene(model, meshes, defaultMaterial, out, warnings, stats);
+    return assembleScene(model, nodes, meshes, defaultMaterial, out, warnings, stats);
 }
 
-}  // namespace
-
-std::optional<std::string> importGltfBytes(const fs::path& file, std::span<const uint8_t> bytes, Scene& out,
-                                           std::vector<std::string>& warnings, GltfImportStats* stats) {
+std::optional<std::string> importOwnedBytes(const fs::path& file, std::vector<uint8_t>& bytes, Scene& out,
+                                            std::vector<std::string>& warnings, GltfImportStats* stats) {
     out = Scene{};
     GltfImportStats local;
     std::optional<std::string> err;
@@ -143,6 +160,21 @@ std::optional<std::string> importGltfBytes(const fs::path& file, std::span<const
     return err;
 }
 
+}  // namespace
+
+std::optional<std::string> importGltfBytes(const fs::path& file, std::span<const uint8_t> bytes, Scene& out,
+                                           std::vector<std::string>& warnings, GltfImportStats* stats) {
+    std::vector<uint8_t> owned;
+    try {
+        owned.assign(bytes.begin(), bytes.end());
+    } catch (const std::bad_alloc&) {
+        out = Scene{};
+        if (stats) *stats = GltfImportStats{};
+        return std::string("out of memory while reading the file");
+    }
+    return importOwnedBytes(file, owned, out, warnings, stats);
+}
+
 std::optional<std::string> importGltf(const fs::path& file, Scene& out, std::vector<std::string>& warnings,
                                       GltfImportStats* stats) {
     out = Scene{};
@@ -153,7 +185,7 @@ std::optional<std::string> importGltf(const fs::path& file, Scene& out, std::vec
     } catch (const std::bad_alloc&) {
         return std::string("out of memory while reading the file");
     }
-    return importGltfBytes(file, bytes, out, warnings, stats);
+    return importOwnedBytes(file, bytes, out, warnings, stats);
 }
 
 }  // namespace vfc

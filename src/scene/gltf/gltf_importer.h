@@ -1,7 +1,8 @@
 #pragma once
 // glTF 2.0 import (.gltf with external or embedded buffers, .glb) into a Scene, for files of any
-// quality: tinygltf 2.7 parses, and our own checks (container, URIs, bounds, references, node
-// graph) stand between it and every byte we read.
+// quality: our own reader takes the nodes out of the JSON (node_reader.h: millions of them cost
+// tinygltf 600 bytes each), tinygltf 2.7 parses the rest, and our own checks (container, URIs,
+// bounds, references, node graph) stand between it and every byte we read.
 //
 // The Scene it produces:
 // - vertices/indices: each decoded primitive once (instances share it), its triangles reordered

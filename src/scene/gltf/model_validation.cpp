@@ -1,7 +1,6 @@
 #include "scene/gltf/model_validation.h"
 
 #include "scene/gltf/accessor_view.h"
-#include "scene/gltf/node_transform.h"
 
 #include <tiny_gltf.h>
 
@@ -110,20 +109,19 @@ std::optional<std::string> checkAccessors(const tinygltf::Model& m, std::vector<
     return std::nullopt;
 }
 
-std::optional<std::string> checkNodes(const tinygltf::Model& m) {
-    const size_t n = m.nodes.size();
+std::optional<std::string> checkNodes(const tinygltf::Model& m, const GltfNodes& nodes) {
+    const size_t n = nodes.size();
     std::vector<int32_t> parent(n, -1);
     for (size_t i = 0; i < n; ++i) {
-        const auto& node = m.nodes[i];
-        const std::string name = "node " + to_string(i);
-        if (auto err = nodeTransformError(node)) return name + ": " + *err;
+        const GltfNode& node = nodes.nodes[i];
+        auto name = [&] { return "node " + to_string(i); };
         if (node.mesh != -1 && !validIndex(node.mesh, m.meshes.size()))
-            return name + ": unresolved reference to mesh " + to_string(node.mesh);
+            return name() + ": unresolved reference to mesh " + to_string(node.mesh);
         if (node.camera != -1 && !validIndex(node.camera, m.cameras.size()))
-            return name + ": unresolved reference to camera " + to_string(node.camera);
-        for (int c : node.children) {
-            if (!validIndex(c, n)) return name + ": unresolved reference to child node " + to_string(c);
-            if (static_cast<size_t>(c) == i) return name + " is part of a node loop (it is its own child)";
+            return name() + ": unresolved reference to camera " + to_string(node.camera);
+        for (int c : nodes.childrenOf(i)) {
+            if (!validIndex(c, n)) return name() + ": unresolved reference to child node " + to_string(c);
+            if (static_cast<size_t>(c) == i) return name() + " is part of a node loop (it is its own child)";
             if (parent[static_cast<size_t>(c)] != -1)
                 return "node " + to_string(c) + " has several parents (nodes " +
                        to_string(parent[static_cast<size_t>(c)]) + " and " + to_string(i) + ")";
@@ -147,10 +145,10 @@ std::optional<std::string> checkNodes(const tinygltf::Model& m) {
     return std::nullopt;
 }
 
-std::optional<std::string> checkScenes(const tinygltf::Model& m) {
+std::optional<std::string> checkScenes(const tinygltf::Model& m, const GltfNodes& nodes) {
     for (size_t s = 0; s < m.scenes.size(); ++s)
         for (int node : m.scenes[s].nodes)
-            if (!validIndex(node, m.nodes.size()))
+            if (!validIndex(node, nodes.size()))
                 return "scene " + to_string(s) + ": unresolved reference to node " + to_string(node);
     if (m.defaultScene != -1 && !validIndex(m.defaultScene, m.scenes.size()))
         return "unresolved reference to default scene " + to_string(m.defaultScene);
@@ -190,21 +188,22 @@ std::optional<std::string> checkRequirements(const tinygltf::Model& m, std::vect
     return checkExtensions(m, warnings);
 }
 
-std::optional<std::string> validateModel(const tinygltf::Model& m, std::vector<std::string>& warnings) {
+std::optional<std::string> validateModel(const tinygltf::Model& m, const GltfNodes& nodes,
+                                         std::vector<std::string>& warnings) {
     if (auto err = checkRequirements(m, warnings)) return err;
     if (auto err = checkBufferViews(m)) return err;
     if (auto err = checkAccessors(m, warnings)) return err;
-    if (auto err = checkNodes(m)) return err;
-    if (auto err = checkScenes(m)) return err;
+    if (auto err = checkNodes(m, nodes)) return err;
+    if (auto err = checkScenes(m, nodes)) return err;
     if (auto err = checkMaterialsAndTextures(m)) return err;
     return std::nullopt;
 }
 
-std::vector<int32_t> nodeParents(const tinygltf::Model& m) {
-    std::vector<int32_t> parent(m.nodes.size(), -1);
-    for (size_t i = 0; i < m.nodes.size(); ++i)
-        for (int c : m.nodes[i].children)
-            if (validIndex(c, m.nodes.size())) parent[static_cast<size_t>(c)] = static_cast<int32_t>(i);
+std::vector<int32_t> nodeParents(const GltfNodes& nodes) {
+    std::vector<int32_t> parent(nodes.size(), -1);
+    for (size_t i = 0; i < nodes.size(); ++i)
+        for (int c : nodes.childrenOf(i))
+            if (validIndex(c, nodes.size())) parent[static_cast<size_t>(c)] = static_cast<int32_t>(i);
     return parent;
 }
 

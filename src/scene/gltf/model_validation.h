@@ -5,6 +5,8 @@
 // are returned; recoverable ones (min/max mismatches, non-finite accessor values, ...) are
 // appended to `warnings`.
 
+#include "scene/gltf/node_table.h"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -26,11 +28,12 @@ namespace vfc {
 [[nodiscard]] std::optional<std::string> checkRequirements(const tinygltf::Model& model,
                                                            std::vector<std::string>& warnings);
 
-[[nodiscard]] std::optional<std::string> validateModel(const tinygltf::Model& model,
+// `nodes`: the file's nodes (node_reader.h), which tinygltf's model does not hold.
+[[nodiscard]] std::optional<std::string> validateModel(const tinygltf::Model& model, const GltfNodes& nodes,
                                                        std::vector<std::string>& warnings);
 
 // Parent of every node (-1 for roots). Only meaningful once validateModel() has passed, which
 // guarantees each node at most one parent and no loops.
-[[nodiscard]] std::vector<int32_t> nodeParents(const tinygltf::Model& model);
+[[nodiscard]] std::vector<int32_t> nodeParents(const GltfNodes& nodes);
 
 }  // namespace vfc

@@ -43,9 +43,9 @@ bool finite(const glm::dmat4& m) {
 
 class Assembler {
 public:
-    Assembler(tinygltf::Model& model, std::vector<DecodedMesh>& meshes, uint32_t defaultMaterial, Scene& out,
-              std::vector<std::string>& warnings, GltfImportStats& stats)
-        : model_(model), meshes_(meshes), defaultMaterial_(defaultMaterial), out_(out), warnings_(warnings),
+    Assembler(const tinygltf::Model& model, GltfNodes& nodes, std::vector<DecodedMesh>& meshes, uint32_t defaultMaterial,
+              Scene& out, std::vector<std::string>& warnings, GltfImportStats& stats)
+        : model_(model), nodes_(nodes), meshes_(meshes), defaultMaterial_(defaultMaterial), out_(out), warnings_(warnings),
           stats_(stats), uploaded_(meshes.size()), isUploaded_(meshes.size(), false) {}
 
     std::optional<std::string> run() {
@@ -60,9 +60,8 @@ public:
         int32_t top = HierarchyBuilder::kNoParent;
         if (roots.size() != 1) top = addAuthored(HierarchyBuilder::kNoParent, AuthoredNode{});
         if (auto err = placeNodes(roots, top)) return err;
-        // Placed: the file's nodes are no longer needed, and a file of millions of nodes holds
-        // hundreds of bytes each in tinygltf's tree while the hierarchies are built.
-        std::vector<tinygltf::Node>().swap(model_.nodes);
+        // Placed: the file's nodes are no longer needed while the hierarchies are built.
+        nodes_ = GltfNodes{};
         for (const auto& d : out_.drawItems) out_.triangleCount += d.indexCount / 3;
         if (out_.triangleCount == 0) warnings_.push_back("the shown scene has no triangles to draw");
         stats_.instancedTriangles = out_.triangleCount;
@@ -76,7 +75,7 @@ private:
     // The root nodes of the default scene (or scene 0; or every parentless node when the file
     // has no scenes at all).
     std::vector<int> shownRoots() {
-        const auto parents = nodeParents(model_);
+        const auto parents = nodeParents(nodes_);
         std::vector<int> roots;
         if (model_.scenes.empty()) {
             for (size_t i = 0; i < parents.size(); ++i)
@@ -113,32 +112,33 @@ private:
         while (!stack.empty()) {
             const Visit v = stack.back();
             stack.pop_back();
-            const auto& node = model_.nodes[static_cast<size_t>(v.node)];
-            const std::string name = "node " + to_string(v.node);
-            if (v.depth > kMaxNodeDepth) return name + ": the node hierarchy is deeper than " + to_string(kMaxNodeDepth);
-            const glm::dmat4 world = v.parentWorld * nodeLocalMatrix(node, v.node, warnings_);
-            if (!finite(world)) return name + ": world transform is not finite";
+            const GltfNode& node = nodes_.nodes[static_cast<size_t>(v.node)];
+            auto name = [&] { return "node " + to_string(v.node); };
+            if (v.depth > kMaxNodeDepth) return name() + ": the node hierarchy is deeper than " + to_string(kMaxNodeDepth);
+            const glm::dmat4 world = v.parentWorld * nodeLocalMatrix(nodes_, static_cast<size_t>(v.node), warnings_);
+            if (!finite(world)) return name() + ": world transform is not finite";
             if (node.camera >= 0 && cameraUsable_[static_cast<size_t>(node.camera)]) {
                 const auto& cam = model_.cameras[static_cast<size_t>(node.camera)];
                 if (auto vp = cameraViewpoint(cam, node.camera, world))
                     out_.viewpoints.push_back(*vp);
                 else
-                    warnings_.push_back(name + ": camera transform has no orientation; camera skipped");
+                    warnings_.push_back(name() + ": camera transform has no orientation; camera skipped");
             }
             if (node.mesh >= 0)
-                if (auto err = upload(node.mesh)) return name + ": " + *err;
+                if (auto err = upload(node.mesh)) return name() + ": " + *err;
             // A childless node drawing one primitive is a leaf itself, so that a file written by
             // `export-gltf` (one node per hierarchy node) comes back with the same tree. Any other
             // node is a group; its own primitives become leaves under it.
             const size_t primitives = node.mesh >= 0 ? uploaded_[static_cast<size_t>(node.mesh)].size() : 0;
-            if (node.children.empty() && primitives == 1) {
-                if (auto err = placeMesh(node.mesh, world, v.parentHandle)) return name + ": " + *err;
+            const auto children = nodes_.childrenOf(static_cast<size_t>(v.node));
+            if (children.empty() && primitives == 1) {
+                if (auto err = placeMesh(node.mesh, world, v.parentHandle)) return name() + ": " + *err;
                 continue;
             }
             const int32_t group = addAuthored(v.parentHandle, AuthoredNode{static_cast<uint32_t>(v.node)});
             if (primitives > 0)
-                if (auto err = placeMesh(node.mesh, world, group)) return name + ": " + *err;
-            for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
+                if (auto err = placeMesh(node.mesh, world, group)) return name() + ": " + *err;
+            for (auto it = children.rbegin(); it != children.rend(); ++it)
                 stack.push_back({*it, group, world, v.depth + 1});
         }
         return std::nullopt;
@@ -207,7 +207,13 @@ private:
             leaf.drawEnd = static_cast<uint32_t>(out_.drawItems.size());
             const auto handle = static_cast<uint32_t>(authoredNodes_.size());
             authoredNodes_.push_back(leaf);
-            authored_.addLeaf(parent, primitivePoints, static_cast<uint32_t>(primitivePoints.size() / 3), handle);
+            const auto triangles = static_cast<uint32_t>(primitivePoints.size() / 3);
+            if (u.chunks.size() == 2) {  // one chunk: its item's volumes are the leaf's, fitted to the same points
+                const BvhItem& only = chunkItems_.back();
+                authored_.addLeafVolumes(parent, only.aabb, only.obb, only.sphere, triangles, handle);
+            } else {
+                authored_.addLeaf(parent, primitivePoints, triangles, handle);
+            }
         }
         return std::nullopt;
     }
@@ -240,7 +246,8 @@ private:
         }
     }
 
-    tinygltf::Model& model_;
+    const tinygltf::Model& model_;
+    GltfNodes& nodes_;
     std::vector<DecodedMesh>& meshes_;
     uint32_t defaultMaterial_;
     Scene& out_;
@@ -256,10 +263,10 @@ private:
 
 }  // namespace
 
-std::optional<std::string> assembleScene(tinygltf::Model& model, std::vector<DecodedMesh>& meshes,
+std::optional<std::string> assembleScene(const tinygltf::Model& model, GltfNodes& nodes, std::vector<DecodedMesh>& meshes,
                                          uint32_t defaultMaterial, Scene& out, std::vector<std::string>& warnings,
                                          GltfImportStats& stats) {
-    return Assembler(model, meshes, defaultMaterial, out, warnings, stats).run();
+    return Assembler(model, nodes, meshes, defaultMaterial, out, warnings, stats).run();
 }
 
 }  // namespace vfc

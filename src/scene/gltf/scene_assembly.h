@@ -5,6 +5,7 @@
 
 #include "scene/gltf/gltf_importer.h"
 #include "scene/gltf/mesh_decoder.h"
+#include "scene/gltf/node_table.h"
 
 #include <optional>
 #include <string>
@@ -18,8 +19,9 @@ namespace vfc {
 
 // Requires validateModel() to have passed and materials to be imported (`defaultMaterial` is
 // the Scene material for primitives without one). Consumes the decoded meshes' buffers and the
-// model's nodes (emptied once they are placed).
-[[nodiscard]] std::optional<std::string> assembleScene(tinygltf::Model& model, std::vector<DecodedMesh>& meshes,
+// file's nodes (emptied once they are placed).
+[[nodiscard]] std::optional<std::string> assembleScene(const tinygltf::Model& model, GltfNodes& nodes,
+                                                       std::vector<DecodedMesh>& meshes,
                                                        uint32_t defaultMaterial, Scene& out,
                                                        std::vector<std::string>& warnings, GltfImportStats& stats);
 

@@ -7,6 +7,8 @@ set(support gltf_test_support.cpp handmade_model.cpp generated_corpus.cpp)
 vfc_gtest(SOURCES gltf_handmade_test.cpp generated_corpus_test.cpp gltf_roundtrip_test.cpp hierarchy_parts_test.cpp
                   ${support}
           LIBRARIES vfc_gltf vfc_scene_loader vfc_export)
+# The nodes reader against tinygltf's own parse of the same texts.
+vfc_gtest(PART node_reader SOURCES node_reader_test.cpp LIBRARIES vfc_gltf vfc_tinygltf)
 if(EXISTS ${PROJECT_SOURCE_DIR}/../shared)
     vfc_gtest(PART shared LABELS shared SOURCES gltf_invalid_test.cpp gltf_models_test.cpp ${support}
               LIBRARIES vfc_gltf vfc_scene_loader
