@@ -9,6 +9,7 @@
 #include "app/bench/scaling_bench.h"
 #include "app/bench/scaling_report.h"
 #include "app/cli/command_parser.h"
+#include "app/common/atomic_file.h"
 #include "app/common/scene_source.h"
 #include "camera/default_viewpoint.h"
 #include "camera/path_generator.h"
@@ -170,6 +171,8 @@ int runBench(std::span<const std::string_view> args) {
     BenchOptions o;
     const auto error = parseBenchOptions(args, o);
     if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
+    // Before minutes of measuring, not after them.
+    if (auto e = prepareOutputFolder(o.output + "/report.md")) return fail(*e);
     if (o.framesRendered) return runFramesRendered(o);
     if (o.scaling) return runScaling(o);
     CameraPath givenPath;

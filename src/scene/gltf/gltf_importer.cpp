@@ -111,13 +111,19 @@ std::optional<std::string> importBytes(const fs::path& file, std::vector<uint8_t
         if (bytes.size() >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF)
             return std::string("JSON starts with a byte order mark, which glTF forbids");
     }
-    // The nodes first, by our own reader: tinygltf then parses a text without them.
+    // The nodes first, by our own reader: tinygltf then parses a text without them (or, when
+    // they are refused, the whole text, so that a broken file or one that is no glTF 2.0 gets
+    // tinygltf's reason and the version and extension checks come first, as they always did).
     GltfNodes nodes;
     const NodeReadResult read = readNodes(jsonText(bytes, binary), nodes);
-    if (read.error) return read.error;
     ConfinedFileSystem files(file.parent_path().empty() ? fs::path(".") : file.parent_path());
     tinygltf::Model model;
     if (auto err = parse(bytes, binary, files, model, warnings)) return err;
+    if (read.error) {
+        std::vector<std::string> ignored;
+        if (auto err = checkRequirements(model, ignored)) return err;
+        return read.error;
+    }
     // tinygltf accepted a text that is not one JSON object by our reading: its nodes are unknown.
     if (!read.scanned) return std::string("invalid glTF: the JSON text could not be read");
     std::vector<uint8_t>().swap(bytes);  // tinygltf's model holds the buffers it decoded
@@ -164,6 +170,11 @@ std::optional<std::string> importOwnedBytes(const fs::path& file, std::vector<ui
 
 std::optional<std::string> importGltfBytes(const fs::path& file, std::span<const uint8_t> bytes, Scene& out,
                                            std::vector<std::string>& warnings, GltfImportStats* stats) {
+    if (bytes.size() > kMaxFileBytes) {
+        out = Scene{};
+        if (stats) *stats = GltfImportStats{};
+        return "file is too large (" + std::to_string(bytes.size()) + " bytes)";
+    }
     std::vector<uint8_t> owned;
     try {
         owned.assign(bytes.begin(), bytes.end());

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -11,6 +10,54 @@ namespace vfc {
 namespace {
 
 using std::to_string;
+
+// The decimal exponent of a number token's leading digit ("120" 2, "0.05" -2, "3e-7" -7),
+// saturating far beyond a double's range. Only its sign is used: to tell an overflow from an
+// underflow, both of which lie hundreds of decades out.
+int64_t decimalExponent(std::span<const char> token) {
+    size_t i = token[0] == '-' ? 1 : 0;
+    int64_t position = 0;  // of the next mantissa digit: 10^position
+    int64_t leading = std::numeric_limits<int64_t>::min();
+    size_t digitsBeforePoint = 0;
+    for (size_t j = i; j < token.size() && token[j] >= '0' && token[j] <= '9'; ++j) ++digitsBeforePoint;
+    position = static_cast<int64_t>(digitsBeforePoint) - 1;
+    for (; i < token.size() && token[i] != 'e' && token[i] != 'E'; ++i) {
+        if (token[i] == '.') continue;
+        if (token[i] != '0' && leading == std::numeric_limits<int64_t>::min()) leading = position;
+        --position;
+    }
+    if (leading == std::numeric_limits<int64_t>::min()) return 0;  // zero
+    int64_t exponent = 0;
+    if (i < token.size()) {
+        ++i;  // the 'e'
+        const bool negative = token[i] == '-';
+        if (token[i] == '+' || token[i] == '-') ++i;
+        for (; i < token.size(); ++i) exponent = std::min<int64_t>(exponent * 10 + (token[i] - '0'), 1'000'000'000);
+        if (negative) exponent = -exponent;
+    }
+    return leading + exponent;
+}
+
+// The value of a number token (its grammar checked), as the JSON parser behind tinygltf reads
+// it: nothing when it overflows a double (that parser refuses it), zero when it underflows, and
+// an integer zero as +0 (it reads "-0" as the integer 0).
+std::optional<double> numberValue(std::span<const char> token, bool isInteger) {
+    double v = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
+    if (ec == std::errc::result_out_of_range) {
+        if (decimalExponent(token) > 0) return std::nullopt;
+        return token[0] == '-' ? -0.0 : 0.0;
+    }
+    if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;  // not reached: grammar checked
+    return isInteger && v == 0.0 ? 0.0 : v;
+}
+
+// A number's text for a message, cut short: a file may hold a number of a million digits.
+std::string excerpt(std::span<const char> token) {
+    constexpr size_t kMax = 40;
+    return token.size() <= kMax ? std::string(token.begin(), token.end())
+                                : std::string(token.begin(), token.begin() + kMax) + "...";
+}
 
 // A JSON reader over the text, RFC 8259 strict. Each step returns false on an error and leaves
 // the reason and its byte offset in error()/errorAt().
@@ -25,9 +72,13 @@ public:
     void skipWhitespace() {
         while (pos_ < t_.size() && (t_[pos_] == ' ' || t_[pos_] == '\t' || t_[pos_] == '\n' || t_[pos_] == '\r')) ++pos_;
     }
-    [[nodiscard]] bool atEnd() {
+    [[nodiscard]] bool atEndOrNul() {
         skipWhitespace();
-        return pos_ >= t_.size();
+        return pos_ >= t_.size() || t_[pos_] == '\0';
+    }
+    // A UTF-8 byte order mark, which the JSON parser behind tinygltf skips at the start.
+    void skipByteOrderMark() {
+        if (pos_ == 0 && t_.size() >= 3 && std::memcmp(t_.data(), "\xEF\xBB\xBF", 3) == 0) pos_ = 3;
     }
     // The next character after whitespace ('\0' at the end of the text).
     [[nodiscard]] char peek() {
@@ -117,6 +168,7 @@ public:
                 std::span<const char> token;
                 bool integer = false;
                 if (!number(token, integer)) return false;
+                if (!numberValue(token, integer)) return fail("number overflow");
             } else if (!literal()) {
                 return false;
             }
@@ -334,9 +386,9 @@ private:
         int64_t v = 0;
         const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
         if (!isInteger || ec != std::errc() || end != token.data() + token.size())
-            return name() + ": " + what + " is not an integer (" + std::string(token.begin(), token.end()) + ")";
+            return name() + ": " + what + " is not an integer (" + excerpt(token) + ")";
         if (v < std::numeric_limits<int32_t>::min() || v > std::numeric_limits<int32_t>::max())
-            return name() + ": " + what + " " + std::string(token.begin(), token.end()) + " is out of range";
+            return name() + ": " + what + " " + excerpt(token) + " is out of range";
         out = static_cast<int32_t>(v);
         return std::nullopt;
     }
@@ -374,15 +426,9 @@ private:
         std::span<const char> token;
         bool isInteger = false;
         if (auto err = numberText(key, "an array of numbers", token, isInteger)) return err;
-        const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), out);
-        if (ec == std::errc::result_out_of_range) {
-            // Too large (JSON's parser refuses it) or too small (it becomes 0 or a subnormal).
-            const std::string text(token.begin(), token.end());
-            out = std::strtod(text.c_str(), nullptr);
-            if (std::isinf(out)) return name() + ": " + key + ": number overflow (" + text + ")";
-        } else if (ec != std::errc() || end != token.data() + token.size()) {
-            return name() + ": " + key + " has a number that cannot be read";
-        }
+        const std::optional<double> value = numberValue(token, isInteger);
+        if (!value) return name() + ": " + key + ": number overflow (" + excerpt(token) + ")";
+        out = *value;
         return std::nullopt;
     }
 
@@ -424,6 +470,7 @@ NodeReadResult readNodes(std::span<char> json, GltfNodes& out) {
         end = in.pos();
         return std::nullopt;
     };
+    in.skipByteOrderMark();
     if (in.peek() != '{') return unscanned();
     if (auto err = in.members("", value)) {
         if (err->empty()) return unscanned();
@@ -432,7 +479,8 @@ NodeReadResult readNodes(std::span<char> json, GltfNodes& out) {
         result.error = *err;
         return result;
     }
-    if (!in.atEnd()) return unscanned();
+    // The JSON parser behind tinygltf stops at a NUL byte (a GLB chunk padded with zeros).
+    if (!in.atEndOrNul()) return unscanned();
     if (found) {
         // "[]" in place of the array, spaces after it; line breaks stay, so that tinygltf's
         // messages about the rest of the text give the same lines.

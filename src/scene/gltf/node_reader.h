@@ -5,8 +5,9 @@
 // file needed 2.2 GB (docs/benchmarks.md, "Large glTF files").
 //
 // The array is parsed as strictly as the JSON parser behind tinygltf would (RFC 8259: grammar,
-// string escapes, UTF-8, number overflow), and each node's properties are type-checked: an error
-// names the node and the reason. Members a node may have that culling does not use (name, skin,
+// string escapes, UTF-8, number overflow; like it, a byte order mark before the text and NUL
+// bytes after it are accepted), and each node's properties are type-checked: an error names the
+// node and the reason. A refused array leaves the text as it was. Members a node may have that culling does not use (name, skin,
 // weights, extensions, extras) are checked as JSON and skipped.
 
 #include "scene/gltf/node_table.h"
@@ -19,7 +20,8 @@ namespace vfc {
 
 struct NodeReadResult {
     // The top level was scanned to its end. When false the text is left as it was (it is not one
-    // JSON object: tinygltf's parse, which must then fail, reports why) and `out` is empty.
+    // JSON object: tinygltf's parse reports why; should it accept the text all the same, the
+    // importer refuses it, since its nodes are unknown) and `out` is empty.
     bool scanned = false;
     std::optional<std::string> error;  // a malformed "nodes" array: the import fails with this
 };

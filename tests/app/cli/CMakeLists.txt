@@ -63,3 +63,9 @@ endforeach()
 # Not in the sanitizer tree: AddressSanitizer's shadow mappings count against RLIMIT_DATA.
 vfc_cli_test(max_memory LABELS nosan TIMEOUT 300
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/max_memory_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/max-memory)
+
+# A read-only output folder: one line and exit 2 from every command that writes, before its work.
+vfc_cli_test(read_only_output LABELS gl TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/read_only_output_test.sh $<TARGET_FILE:vfcview>
+                     ${CMAKE_CURRENT_BINARY_DIR}/read-only)
+set_tests_properties(app.cli.read_only_output PROPERTIES SKIP_RETURN_CODE 77)

@@ -88,9 +88,16 @@ TEST(ExportCommands, BadInputExitsTwoAndLeavesNoFile) {
     EXPECT_EQ(run(runExportGltf, {"cell", "-o", file, "--bogus"}), 2);
     EXPECT_EQ(run(runExportBounds, {"cell", "-o", file, "--seed", "x1"}), 2);
     EXPECT_FALSE(fs::exists(file));
-    const std::string unwritable = (dir / "missing-folder" / "out.glb").string();
-    EXPECT_EQ(run(runExportGltf, {"cell", "-o", unwritable}), 2);
-    EXPECT_TRUE(fs::is_empty(dir)) << "no temporary left behind";
+    EXPECT_TRUE(fs::is_empty(dir));
+    // A folder that cannot be made (a file is in its way): refused before the scene is loaded,
+    // nothing left behind.
+    const fs::path blocker = dir / "a-file";
+    std::ofstream(blocker) << "x";
+    EXPECT_EQ(run(runExportGltf, {"cell", "-o", (blocker / "out.glb").string()}), 2);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "no temporary left behind";
+    // A missing folder is made, as a capture makes its own.
+    EXPECT_EQ(run(runExportGltf, {"cell", "-o", (dir / "new-folder" / "out.glb").string()}), 0);
+    EXPECT_TRUE(fs::exists(dir / "new-folder" / "out.glb"));
     EXPECT_EQ(run(runExportGltf, {"--help"}), 0);
 }
 

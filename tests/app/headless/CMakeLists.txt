@@ -49,6 +49,14 @@ vfc_expect_cli(gl31_refused RC 2 LABELS gl ENV MESA_GL_VERSION_OVERRIDE=3.1 MESA
 vfc_cli_test(faults LABELS gl TIMEOUT 300
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.sh $<TARGET_FILE:vfcview> ${CMAKE_CURRENT_BINARY_DIR}/faults)
 
+# A camera path that changes while it is read: one line and exit 2 (the change comes from a
+# preloaded read(2): not in the sanitizer tree, whose runtime must be the first library loaded).
+add_library(vfc_append_on_read MODULE ${VFC_TESTS_DIR}/tools/append_on_read.c)
+target_link_libraries(vfc_append_on_read PRIVATE ${CMAKE_DL_LIBS})
+vfc_cli_test(path_changes_while_read LABELS gl nosan TIMEOUT 120
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/path_changes_test.sh $<TARGET_FILE:vfcview>
+                     $<TARGET_FILE:vfc_append_on_read> ${CMAKE_CURRENT_BINARY_DIR}/path-changes)
+
 # No arguments and no display: a headless capture of the default scene that says so.
 vfc_expect_cli(no_display_default_capture RC 0 LABELS gl
                STDOUT "no display found. rendered a headless capture of 'factory' to out/vfcview-default\\.png")

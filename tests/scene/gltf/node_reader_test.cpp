@@ -4,11 +4,14 @@
 // tinygltf refuses, with the node and the reason.
 
 #include "scene/gltf/node_reader.h"
+#include "scene/gltf/gltf_importer.h"
 
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 namespace vfc {
 namespace {
@@ -153,11 +156,46 @@ TEST(NodeReader, RefusesWhatJsonRefusesWithItsPlace) {
 TEST(NodeReader, TruncatedArraysAreRefusedWithoutReadingPastTheEnd) {
     const std::string whole = R"({"nodes":[{"name":"ab\u00e9","mesh":12,"translation":[1.5e3,2,3],"extras":[{"k":true}]}]})";
     for (size_t n = std::string(R"({"nodes":)").size() + 1; n < whole.size() - 2; ++n) {
-        std::string text = whole.substr(0, n);  // its own allocation: ASan sees a read past it
+        // Exactly n bytes in their own allocation (a string's would hold its NUL as well): ASan
+        // sees a read past them.
+        std::vector<char> text(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(n));
         GltfNodes nodes;
         const NodeReadResult r = readNodes({text.data(), text.size()}, nodes);
-        EXPECT_TRUE(r.error.has_value()) << text;
+        EXPECT_TRUE(r.error.has_value()) << std::string(text.begin(), text.end());
         EXPECT_EQ(nodes.size(), 0u);
+    }
+}
+
+TEST(NodeReader, ReadsNumbersAsTinygltfsParserDoes) {
+    std::string text = withNodes(R"([{"translation":[-0,-0.0,1e-400],"rotation":[-1e-400,0,0,1],"scale":[1E+2,2e-2,4.9e-324]}])");
+    GltfNodes nodes;
+    ASSERT_FALSE(read(text, nodes).error);
+    const GltfNodeTransform t = nodes.transformOf(0);
+    EXPECT_FALSE(std::signbit(t.translation[0])) << "the integer -0 is 0";
+    EXPECT_TRUE(std::signbit(t.translation[1])) << "the float -0.0 keeps its sign";
+    EXPECT_EQ(t.translation[2], 0.0) << "underflow is 0";
+    EXPECT_TRUE(std::signbit(t.rotation[0]));
+    EXPECT_EQ(values(t.scale), (std::vector<double>{100.0, 0.02, 4.9e-324}));
+    // An overflow is refused wherever it is, also in members culling skips (the JSON parser
+    // behind tinygltf refuses the whole file).
+    EXPECT_TRUE(contains(refusal(R"([{"extras":{"a":[1e999]}}])"), "nodes: number overflow at line 1"));
+    EXPECT_TRUE(contains(refusal(R"([{"weights":[-1e400]}])"), "number overflow"));
+    EXPECT_TRUE(contains(refusal("[{\"extras\":" + std::string(400, '9') + "}]"), "number overflow"));
+    EXPECT_TRUE(contains(refusal("[{\"matrix\":[" + std::string(5000, '9') + "]}]"),
+                         "node 0: matrix: number overflow (" + std::string(40, '9') + "...)"))
+        << "the message quotes the start of a long number only";
+}
+
+TEST(NodeReader, AcceptsWhatTinygltfsParserAcceptsAroundTheObject) {
+    // A byte order mark before it (a GLB's JSON chunk may have one), NUL padding after it.
+    for (const std::string& text : {"\xEF\xBB\xBF" + withNodes("[{\"mesh\":3}]"), withNodes("[{\"mesh\":3}]") + "  " + std::string(3, '\0'),
+                                    withNodes("[{\"mesh\":3}]") + std::string(1, '\0') + "anything"}) {
+        std::string copy = text;
+        GltfNodes nodes;
+        const NodeReadResult r = read(copy, nodes);
+        EXPECT_TRUE(r.scanned);
+        ASSERT_EQ(nodes.size(), 1u);
+        EXPECT_EQ(nodes.nodes[0].mesh, 3);
     }
 }
 
@@ -174,6 +212,49 @@ TEST(NodeReader, LeavesATextThatIsNotOneObjectAsItWas) {
     std::string twice = withNodes("[]", R"("nodes":[{}],)");
     GltfNodes nodes;
     EXPECT_EQ(read(twice, nodes).error.value_or(""), "invalid glTF: the top-level object has \"nodes\" twice");
+}
+
+}  // namespace
+}  // namespace vfc
+
+namespace vfc {
+namespace {
+
+// The reader inside the importer: the reasons it gave before the nodes were its own still come
+// first, and what tinygltf loaded around the JSON still loads.
+std::optional<std::string> import(const std::string& bytes, const char* name, GltfImportStats* stats = nullptr) {
+    Scene scene;
+    std::vector<std::string> warnings;
+    return importGltfBytes(name, std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), scene,
+                           warnings, stats);
+}
+
+std::string glb(std::string json, char pad) {
+    while (json.size() % 4) json += pad;
+    auto u32 = [](uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    return "glTF" + u32(2) + u32(static_cast<uint32_t>(20 + json.size())) + u32(static_cast<uint32_t>(json.size())) +
+           "JSON" + json;
+}
+
+TEST(NodeReaderInImporter, VersionAndExtensionsAreStillJudgedFirst) {
+    EXPECT_TRUE(contains(import(R"({"asset":{"version":"1.0"},"nodes":{"a":{}}})", "v1.gltf").value_or(""),
+                         "glTF version 1.0 is not supported"));
+    const std::string draco =
+        R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_draco_mesh_compression"],)"
+        R"("extensionsRequired":["KHR_draco_mesh_compression"],"nodes":[{"matrix":[1]}]})";
+    EXPECT_TRUE(contains(import(draco, "draco.gltf").value_or(""), "KHR_draco_mesh_compression"));
+    EXPECT_TRUE(contains(import(R"({"asset":{"version":"2.0"},"nodes":[{"matrix":[1]}]})", "m.gltf").value_or(""),
+                         "invalid glTF: node 0: matrix has 1 values, expected 16"));
+}
+
+TEST(NodeReaderInImporter, GlbJsonWithZeroPaddingOrAByteOrderMarkLoads) {
+    const std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"children":[1]},{}]})";
+    for (const std::string& bytes : {glb(json + " ", '\0'), glb(json, '\0'), glb("\xEF\xBB\xBF" + json, ' ')}) {
+        GltfImportStats stats;
+        const auto err = import(bytes, "padded.glb", &stats);
+        EXPECT_FALSE(err) << *err;
+        EXPECT_EQ(stats.nodes, 2u);
+    }
 }
 
 }  // namespace
