@@ -1,6 +1,7 @@
 #include "cull/fork_join_pool.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace vfc {
 
@@ -33,7 +34,15 @@ void ForkJoinPool::work(const Loop& loop) {
     for (;;) {
         if ((ticket >> 32) != loop.generation || static_cast<uint32_t>(ticket) >= loop.count) break;
         if (!ticket_.compare_exchange_weak(ticket, ticket + 1, std::memory_order_acq_rel)) continue;
-        loop.function(loop.context, static_cast<uint32_t>(ticket));
+        // A task that throws (out of memory on a worker) must not end the process from a thread
+        // nobody waits on: the first exception is kept and rethrown to the caller, and the index
+        // counts as done so that the loop still ends.
+        try {
+            loop.function(loop.context, static_cast<uint32_t>(ticket));
+        } catch (...) {
+            std::lock_guard lock(mutex_);
+            if (!failure_) failure_ = std::current_exception();
+        }
         ++completed;
         ticket = ticket_.load(std::memory_order_acquire);
     }
@@ -91,6 +100,7 @@ void ForkJoinPool::run(uint32_t count, Function function, void* context) {
     }
     std::unique_lock lock(mutex_);
     finished_.wait(lock, [&] { return done_.load(std::memory_order_acquire) == count; });
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
 }  // namespace vfc

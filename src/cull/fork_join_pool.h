@@ -8,6 +8,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -28,8 +29,9 @@ public:
     [[nodiscard]] unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
     // One shared loop at a time: a second caller waits for the first (so a task must not call
-    // forEach: it would wait for itself); a loop of one index runs inline on the caller. Tasks
-    // must not throw.
+    // forEach: it would wait for itself); a loop of one index runs inline on the caller. A task
+    // that throws (std::bad_alloc on a worker) does not end the process: the loop's other indices
+    // still run, and the first exception is rethrown here once all are done.
     template <class Task>
     void forEach(uint32_t count, Task& task) {
         run(count, [](void* context, uint32_t i) { (*static_cast<Task*>(context))(i); }, &task);
@@ -52,7 +54,8 @@ private:
     std::mutex mutex_;
     std::condition_variable wake_, finished_;
     bool stop_ = false;
-    Loop loop_;  // the current loop (under mutex_)
+    Loop loop_;                    // the current loop (under mutex_)
+    std::exception_ptr failure_;   // the current loop's first exception (under mutex_)
     // The loop's generation (high 32 bits) and its next index (low 32 bits).
     // Each on a cache line of its own: the workers' spinning reads of the ticket must not slow
     // the counting of done indices.

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <new>
 #include <thread>
 
 namespace vfc::test {
@@ -68,6 +69,36 @@ TEST(ForkJoinPool, CallersFromSeveralThreadsTakeTurns) {
     a.join();
     b.join();
     EXPECT_EQ(sum.load(), 2u * 200u * 55u);
+}
+
+TEST(ForkJoinPool, ATaskThatThrowsOnAWorkerReachesTheCaller) {
+    ForkJoinPool pool(3);
+    const std::thread::id caller = std::this_thread::get_id();
+    for (int round = 0; round < 20; ++round) {
+        std::vector<std::atomic<int>> hits(64);
+        std::atomic<int> thrownOnWorkers{0};
+        // Every index on a worker thread throws, as an allocation failing there would.
+        auto task = [&](uint32_t i) {
+            hits[i].fetch_add(1);
+            if (std::this_thread::get_id() != caller) {
+                thrownOnWorkers.fetch_add(1);
+                throw std::bad_alloc();
+            }
+        };
+        bool caught = false;
+        try {
+            pool.forEach(64, task);
+        } catch (const std::bad_alloc&) {
+            caught = true;
+        }
+        EXPECT_EQ(caught, thrownOnWorkers.load() > 0) << "round " << round;
+        for (uint32_t i = 0; i < 64; ++i) ASSERT_EQ(hits[i].load(), 1) << "every index still runs once";
+    }
+    // The pool goes on working, and a loop that throws nowhere throws nothing.
+    std::atomic<int> sum{0};
+    auto add = [&](uint32_t i) { sum.fetch_add(static_cast<int>(i)); };
+    EXPECT_NO_THROW(pool.forEach(100, add));
+    EXPECT_EQ(sum.load(), 4950);
 }
 
 }  // namespace

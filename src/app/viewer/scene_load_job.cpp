@@ -3,6 +3,8 @@
 #include "app/common/scene_source.h"
 #include "gl/scene_gpu.h"
 
+#include <new>
+
 namespace vfc {
 namespace {
 
@@ -17,6 +19,9 @@ SceneLoadResult load(const std::string& file) {
         // file never replaces the scene being shown.
         if (!r.error)
             if (const std::string e = validateSceneGeometry(r.scene); !e.empty()) r.error = file + ": " + e;
+    } catch (const std::bad_alloc&) {
+        r.scene = Scene{};
+        r.error = file + ": out of memory while loading";
     } catch (const std::exception& e) {
         r.error = file + ": " + e.what();
         r.scene = Scene{};
