@@ -20,6 +20,19 @@ if(TBB_FOUND)
 else()
     message(STATUS "oneTBB not found: vfc_pool_microbench is not built (third_party/install-deps.sh installs libtbb-dev)")
 endif()
+# Run-time dispatch both ways: the project's function-attribute kernels against Google Highway's
+# dynamic dispatch on the flat batch (docs/culling.md "Run-time dispatch"). Highway is a Debian
+# package third_party/install-deps.sh installs; without it this one is skipped.
+find_package(hwy CONFIG QUIET)
+if(hwy_FOUND)
+    vfc_microbench(dispatch dispatch_bench.cpp vfc_cull hwy::hwy)
+    target_sources(vfc_dispatch_microbench PRIVATE flat_cull_hwy.cpp)
+    target_include_directories(vfc_dispatch_microbench PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+    # As vfc_cull: no fused multiply-add in any target, so every kernel gives the scalar's bits.
+    target_compile_options(vfc_dispatch_microbench PRIVATE -ffp-contract=off)
+else()
+    message(STATUS "Highway not found: vfc_dispatch_microbench is not built (third_party/install-deps.sh installs libhwy-dev)")
+endif()
 if(NOT VFC_CORE_ONLY)
     # A full cull per frame along a generated path: the built-in scenes and the path generators.
     vfc_microbench(walkthrough walkthrough_bench.cpp vfc_cull vfc_builtin vfc_camera)
