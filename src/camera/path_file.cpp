@@ -37,7 +37,7 @@ bool sameVersion(const FileVersion& a, const FileVersion& b) {
 
 }  // namespace
 
-std::optional<std::string> readCameraPath(const std::string& fileName, CameraPath& out) {
+std::optional<std::string> readCameraPath(const std::string& fileName, CameraPath& out, std::string* bytes) {
     std::error_code ec;
     if (std::filesystem::is_directory(fileName, ec))
         return fileName + ": is a folder, not a camera path";
@@ -60,10 +60,13 @@ std::optional<std::string> readCameraPath(const std::string& fileName, CameraPat
     const std::optional<FileVersion> after = versionOf(fd);
     ::close(fd);
     if (n < 0) return fileName + ": read error (" + std::strerror(readErrno) + ")";
-    if (before && (!after || !sameVersion(*before, *after) || text.size() != static_cast<size_t>(before->size)))
+    if (before && !after) return fileName + ": cannot check the camera path after reading it (" + std::strerror(errno) + ")";
+    if (before && (!sameVersion(*before, *after) || text.size() != static_cast<size_t>(before->size)))
         return fileName + ": the camera path changed while it was read (" + std::to_string(before->size) + " bytes when opened, " +
                std::to_string(text.size()) + " read); write it under another name and rename it into place";
-    return hasOsgExtension(fileName) ? parseOsgPath(text, fileName, out) : parseCsvPath(text, fileName, out);
+    auto error = hasOsgExtension(fileName) ? parseOsgPath(text, fileName, out) : parseCsvPath(text, fileName, out);
+    if (bytes) *bytes = std::move(text);
+    return error;
 }
 
 }  // namespace vfc

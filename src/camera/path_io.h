@@ -33,8 +33,10 @@ namespace vfc {
 // read back. (Files are written by the app with writeFileAtomically, app/common/atomic_file.h.)
 [[nodiscard]] std::string formatCsvPath(const CameraPath& path);
 
-// Reads a file: `.path` (any case) as OSG, everything else as CSV.
-[[nodiscard]] std::optional<std::string> readCameraPath(const std::string& fileName,
-                                                        CameraPath& out);
+// Reads a file: `.path` (any case) as OSG, everything else as CSV. A regular file that changes
+// while it is read is refused. `bytes`, when given, receives the text that was parsed (for a
+// fingerprint of exactly that version: a pipe cannot be read twice).
+[[nodiscard]] std::optional<std::string> readCameraPath(const std::string& fileName, CameraPath& out,
+                                                        std::string* bytes = nullptr);
 
 }  // namespace vfc

@@ -81,7 +81,15 @@ void ForkJoinPool::workerLoop() {
 
 void ForkJoinPool::run(uint32_t count, Function function, void* context) {
     if (workers_.empty() || count <= 1) {  // nothing to share: no lock, no wake-up
-        for (uint32_t i = 0; i < count; ++i) function(context, i);
+        std::exception_ptr failure;        // as on the workers: every index runs, the first throw is rethrown
+        for (uint32_t i = 0; i < count; ++i) {
+            try {
+                function(context, i);
+            } catch (...) {
+                if (!failure) failure = std::current_exception();
+            }
+        }
+        if (failure) std::rethrow_exception(failure);
         return;
     }
     std::lock_guard serial(runMutex_);

@@ -31,7 +31,7 @@ public:
     // One shared loop at a time: a second caller waits for the first (so a task must not call
     // forEach: it would wait for itself); a loop of one index runs inline on the caller. A task
     // that throws (std::bad_alloc on a worker) does not end the process: the loop's other indices
-    // still run, and the first exception is rethrown here once all are done.
+    // still run, and the first exception is rethrown here once all are done (inline too).
     template <class Task>
     void forEach(uint32_t count, Task& task) {
         run(count, [](void* context, uint32_t i) { (*static_cast<Task*>(context))(i); }, &task);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <new>
 #include <thread>
 
@@ -74,26 +75,28 @@ TEST(ForkJoinPool, CallersFromSeveralThreadsTakeTurns) {
 TEST(ForkJoinPool, ATaskThatThrowsOnAWorkerReachesTheCaller) {
     ForkJoinPool pool(3);
     const std::thread::id caller = std::this_thread::get_id();
-    for (int round = 0; round < 20; ++round) {
+    for (const bool callerThrows : {false, true}) {
         std::vector<std::atomic<int>> hits(64);
         std::atomic<int> thrownOnWorkers{0};
-        // Every index on a worker thread throws, as an allocation failing there would.
+        // Every index a worker takes throws, as an allocation failing there would. The caller's
+        // indices wait (a bounded while) for a worker to have thrown, so that one surely has.
         auto task = [&](uint32_t i) {
             hits[i].fetch_add(1);
             if (std::this_thread::get_id() != caller) {
                 thrownOnWorkers.fetch_add(1);
                 throw std::bad_alloc();
             }
+            for (int spin = 0; spin < 50000 && thrownOnWorkers.load() == 0; ++spin)  // up to 5 s
+                std::this_thread::sleep_for(std::chrono::microseconds(100));
+            if (callerThrows) throw std::bad_alloc();
         };
-        bool caught = false;
-        try {
-            pool.forEach(64, task);
-        } catch (const std::bad_alloc&) {
-            caught = true;
-        }
-        EXPECT_EQ(caught, thrownOnWorkers.load() > 0) << "round " << round;
+        EXPECT_THROW(pool.forEach(64, task), std::bad_alloc) << (callerThrows ? "caller throws too" : "workers throw");
+        EXPECT_GT(thrownOnWorkers.load(), 0) << "no worker took an index: the test proved nothing";
         for (uint32_t i = 0; i < 64; ++i) ASSERT_EQ(hits[i].load(), 1) << "every index still runs once";
     }
+    // A loop of one index runs inline, and still rethrows.
+    auto one = [](uint32_t) { throw std::bad_alloc(); };
+    EXPECT_THROW(pool.forEach(1, one), std::bad_alloc);
     // The pool goes on working, and a loop that throws nowhere throws nothing.
     std::atomic<int> sum{0};
     auto add = [&](uint32_t i) { sum.fetch_add(static_cast<int>(i)); };

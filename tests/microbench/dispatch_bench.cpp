@@ -10,6 +10,7 @@
 #include "cull/wide_planes.h"
 #include "vfc/cull/simd_level.h"
 
+#include <map>
 #include <vector>
 
 namespace vfc::bench {
@@ -22,9 +23,8 @@ struct Batch {
 
 // `count` boxes scattered around a frustum, about half outside it (as bv_test_bench.cpp's).
 const Batch& batch(uint32_t count) {
-    static std::vector<std::pair<uint32_t, Batch>> made;
-    for (const auto& [n, b] : made)
-        if (n == count) return b;
+    static std::map<uint32_t, Batch> made;  // node-based: a reference stays valid as it grows
+    if (const auto it = made.find(count); it != made.end()) return it->second;
     Batch b;
     Rng rng(42);
     b.boxes.count = count;
@@ -37,8 +37,7 @@ const Batch& batch(uint32_t count) {
     }
     b.planes = makeWidePlanes(
         makeOrThrow(CameraPose{}, Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, 100), 200.0f));
-    made.emplace_back(count, std::move(b));
-    return made.back().second;
+    return made.emplace(count, std::move(b)).first->second;
 }
 
 using Kernel = void (*)(const FlatBoxes&, const WidePlanes&, uint64_t*);
@@ -67,13 +66,16 @@ void perBox(benchmark::State& state, Kernel kernel, bool needsAvx2) {
 }
 
 void highwayAvx2(const FlatBoxes& boxes, const WidePlanes& planes, uint64_t* visible) {
-    if (!flatCullHighwayAvx2(boxes, planes, visible)) flatCullScalar(boxes, planes, visible);
+    // Where the build has no AVX2 target (off x86) the result stays all-visible, which the check
+    // against the scalar twin refuses: never a silent scalar measurement under this name.
+    if (!flatCullHighwayAvx2(boxes, planes, visible))
+        for (size_t w = 0; w < boxes.paddedCount / 64; ++w) visible[w] = ~uint64_t{0};
 }
 
 // Grouped by size; run with --benchmark_repetitions=N --benchmark_enable_random_interleaving=true
 // to interleave the variants (docs/benchmarks.md).
 const int kRegistered = [] {
-    const std::string highway = "Flat/highway-" + highwayTargetName();
+    const std::string highway = "Flat/highway-dispatch-" + highwayTargetName();
     for (const int64_t n : {4096, 65536, 819200}) {
         benchmark::RegisterBenchmark("Flat/scalar", perBox, &flatCullScalar, false)->Arg(n);
         benchmark::RegisterBenchmark("Flat/sse2", perBox, &flatCullSse2, false)->Arg(n);

@@ -172,7 +172,7 @@ int runBench(std::span<const std::string_view> args) {
     const auto error = parseBenchOptions(args, o);
     if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
     // Before minutes of measuring, not after them.
-    if (auto e = prepareOutputFolder(o.output + "/report.md")) return fail(*e);
+    if (auto e = checkOutputFolder(o.output + "/report.md")) return fail(*e);
     if (o.framesRendered) return runFramesRendered(o);
     if (o.scaling) return runScaling(o);
     CameraPath givenPath;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace vfc {
@@ -47,6 +48,22 @@ std::optional<std::string> prepareOutputFolder(const std::string& path) {
                    std::strerror(errno);
     std::fclose(f);
     std::remove(probe.c_str());
+    return std::nullopt;
+}
+
+std::optional<std::string> checkOutputFolder(const std::string& path) {
+    fs::path folder = fs::path(path).parent_path();
+    if (folder.empty()) folder = ".";
+    std::error_code ec;
+    fs::path existing = folder;
+    while (!fs::exists(existing, ec) && existing.has_parent_path() && existing.parent_path() != existing)
+        existing = existing.parent_path();
+    if (!fs::exists(existing, ec)) existing = ".";  // a relative path: the current folder
+    const bool missing = existing != folder;
+    const std::string what = (missing ? "cannot create the output folder " : "cannot write to the output folder ") + folder.string();
+    if (!fs::is_directory(existing, ec)) return what + ": " + existing.string() + " is not a folder";
+    // The effective ids, as the open or mkdir that follows will be judged.
+    if (::faccessat(AT_FDCWD, existing.c_str(), W_OK | X_OK, AT_EACCESS) != 0) return what + ": " + std::strerror(errno);
     return std::nullopt;
 }
 

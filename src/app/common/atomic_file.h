@@ -16,4 +16,10 @@ namespace vfc {
 // created there, so that a run fails before its first frame rather than after its last.
 [[nodiscard]] std::optional<std::string> prepareOutputFolder(const std::string& path);
 
+// Whether `path` could be written, judged without creating anything: its folder takes files, or
+// the nearest folder above it that exists lets the missing ones be made. For commands that work
+// a while before they write (a load, a benchmark): they fail first, and a failed run leaves no
+// empty folder behind. The write itself still goes through prepareOutputFolder.
+[[nodiscard]] std::optional<std::string> checkOutputFolder(const std::string& path);
+
 }  // namespace vfc

@@ -45,10 +45,11 @@ int runExport(std::string_view subcommand, std::string_view usage,
     ExportRequest r;
     if (auto exit = cli::finishParse(parseExportRequest(args, usage, r), command, usage))
         return *exit;
-    // Before a load that may take seconds, not after it.
-    if (auto error = prepareOutputFolder(r.output)) return cli::fail(command, *error);
+    // Before a load that may take seconds, not after it; the folder is made only to write.
+    if (auto error = checkOutputFolder(r.output)) return cli::fail(command, *error);
     Scene scene;
     if (auto error = load(command, r, scene)) return cli::fail(command, *error);
+    if (auto error = prepareOutputFolder(r.output)) return cli::fail(command, *error);
     if (auto error = writeFileAtomically(r.output, encode(scene, r)))
         return cli::fail(command, *error);
     return 0;

@@ -23,8 +23,8 @@ struct ExportRequest {
 [[nodiscard]] cli::ParseResult parseExportRequest(std::span<const std::string_view> args,
                                                   std::string_view usage, ExportRequest& out);
 
-// Parses the arguments, checks that the output's folder takes a file (creating it), loads the
-// scene, calls `encode` and writes its bytes to the output.
+// Parses the arguments, checks that the output could be written (making no folder yet), loads
+// the scene, calls `encode` and writes its bytes to the output (making its folder if missing).
 // Returns the exit code (0 ok, 2 bad input, usage or I/O, with one line on stderr); --help prints
 // `usage` and returns 0.
 int runExport(std::string_view subcommand, std::string_view usage,

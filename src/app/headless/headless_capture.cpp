@@ -17,21 +17,11 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 
 namespace vfc {
 namespace {
 
 int inputError(const std::string& message) { return cli::fail(cli::commandName(), message); }
-
-std::optional<std::string> fileHash(const std::string& path, std::string& hash) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return "cannot read " + path;
-    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    hash = hashHex(fnv1a({reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()}));
-    return std::nullopt;
-}
 
 // Fixed-step views: the path sampled at evenly spaced times (one per keyframe by default), or
 // the default viewpoint repeated.
@@ -83,8 +73,11 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     CaptureContext ctx;
     if (!o.cameraPath.empty()) {
         path.emplace();
-        if (auto e = readCameraPath(o.cameraPath, *path)) return inputError(*e);
-        if (auto e = fileHash(o.cameraPath, ctx.cameraPathHash)) return inputError(*e);
+        // The fingerprint of the text that was parsed: read once (a pipe cannot be read again,
+        // and a file may have changed since).
+        std::string bytes;
+        if (auto e = readCameraPath(o.cameraPath, *path, &bytes)) return inputError(*e);
+        ctx.cameraPathHash = hashHex(fnv1a({reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()}));
         ctx.cameraPath = o.cameraPath;
     }
     const int frames = o.frames.value_or(path ? static_cast<int>(path->keys.size()) : 1);

@@ -20,9 +20,9 @@ int main(int argc, char** argv) {
     // cost the city's indirect frame three times its draw time (docs/drawing.md). 32 MiB of free
     // heap top may stay resident instead: a fixed amount, not growth.
     mallopt(M_TRIM_THRESHOLD, 32 << 20);
-    // Memory that runs out on the main thread outside an import (which reports it itself), for
-    // instance under --max-memory: one line and exit 2, not an abort. (A worker thread that runs
-    // out still ends the process as std::terminate does.)
+    // Memory that runs out outside an import (which reports it itself), for instance under
+    // --max-memory: one line and exit 2, not an abort. The fork-join pool brings a worker's
+    // failure here too, and the viewer's loader thread reports its own.
     try {
         return vfc::runCli(argc, argv);
     } catch (const std::bad_alloc&) {

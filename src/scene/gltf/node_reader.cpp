@@ -66,6 +66,7 @@ public:
     explicit JsonCursor(std::span<const char> text) : t_(text) {}
 
     [[nodiscard]] size_t pos() const { return pos_; }
+    void seek(size_t pos) { pos_ = pos; }
     [[nodiscard]] const char* error() const { return error_; }
     [[nodiscard]] size_t errorAt() const { return errorAt_; }
 
@@ -452,6 +453,7 @@ NodeReadResult readNodes(std::span<char> json, GltfNodes& out) {
     JsonCursor in(json);
     size_t begin = 0, end = 0;
     bool found = false;
+    std::optional<std::string> nodeError;
     auto unscanned = [&] {
         out = GltfNodes{};
         return NodeReadResult{};
@@ -464,9 +466,18 @@ NodeReadResult readNodes(std::span<char> json, GltfNodes& out) {
         found = true;
         in.skipWhitespace();
         begin = in.pos();
-        if (auto err = NodeArrayReader(in, out).read())
-            return err->empty() ? "invalid glTF: nodes: " + std::string(in.error()) + " at " + lineAndColumn(json, in.errorAt())
-                                : "invalid glTF: " + *err;
+        if (auto err = NodeArrayReader(in, out).read()) {
+            if (err->empty())  // a syntax error: the text stays as it is, tinygltf's parse meets it too
+                return "invalid glTF: nodes: " + std::string(in.error()) + " at " + lineAndColumn(json, in.errorAt());
+            // A node refused for its content: the array is well-formed JSON all the same (skipped
+            // to its end here), so it is blanked and tinygltf parses only the rest before the
+            // importer reports this; without that, a refused file of millions of nodes would cost
+            // what this reader saves.
+            nodeError = "invalid glTF: " + *err;
+            out = GltfNodes{};
+            in.seek(begin);
+            if (!in.skipValue()) return nodeError;  // it is not: the node's own reason says more
+        }
         end = in.pos();
         return std::nullopt;
     };
@@ -490,6 +501,7 @@ NodeReadResult readNodes(std::span<char> json, GltfNodes& out) {
             if (json[i] != '\n') json[i] = ' ';
     }
     result.scanned = true;
+    result.error = nodeError;
     return result;
 }
 

@@ -7,7 +7,9 @@
 // The array is parsed as strictly as the JSON parser behind tinygltf would (RFC 8259: grammar,
 // string escapes, UTF-8, number overflow; like it, a byte order mark before the text and NUL
 // bytes after it are accepted), and each node's properties are type-checked: an error names the
-// node and the reason. A refused array leaves the text as it was. Members a node may have that culling does not use (name, skin,
+// node and the reason. An array that is not well-formed JSON leaves the text as it was; one
+// that is, but holds a refused node, is blanked all the same (with `error` set), so that tinygltf
+// parses only the rest and the importer's version and extension checks still come first. Members a node may have that culling does not use (name, skin,
 // weights, extensions, extras) are checked as JSON and skipped.
 
 #include "scene/gltf/node_table.h"
@@ -23,7 +25,7 @@ struct NodeReadResult {
     // JSON object: tinygltf's parse reports why; should it accept the text all the same, the
     // importer refuses it, since its nodes are unknown) and `out` is empty.
     bool scanned = false;
-    std::optional<std::string> error;  // a malformed "nodes" array: the import fails with this
+    std::optional<std::string> error;  // a refused "nodes" array: the import fails with this
 };
 
 [[nodiscard]] NodeReadResult readNodes(std::span<char> json, GltfNodes& out);

@@ -1,23 +1,33 @@
 #!/bin/sh
 # A read-only output folder: every command that writes (a capture's frames and timings,
 # export-gltf, export-bounds, gen-path, bench) stops with one line naming the folder and exit 2,
-# before its work (bench: before its first measurement). Permissions do not bind root, so as
-# root the commands run as `nobody` in a user namespace (unshare); where that is refused too the
-# test says so and is skipped (exit 77). Usage: read_only_output_test.sh VFCVIEW WORKDIR
+# before its work (bench: before its first measurement), and leaves nothing behind. Permissions
+# do not bind root's CAP_DAC_OVERRIDE, so as root the commands run without it (setpriv: a
+# container's root may drop its own capabilities), or else in a user namespace where they own
+# the folder and have no capabilities over it (unshare); where neither is allowed the test says
+# so and is skipped (exit 77). Usage: read_only_output_test.sh VFCVIEW WORKDIR
 set -u
 vfcview=$1 work=$2
 rm -rf "$work" && mkdir -p "$work/ro" && cd "$work" || exit 1
 chmod 555 ro
 fail() { echo "$*" >&2; exit 1; }
-if [ "$(id -u)" -eq 0 ]; then
-    unshare --user --map-user=65534 true 2> /dev/null ||
-        { echo "skipped: running as root and 'unshare --user' is refused, so no folder is read-only to this test"; exit 77; }
+drop="--inh-caps=-all --bounding-set=-dac_override,-dac_read_search,-fowner"
+if [ "$(id -u)" -ne 0 ]; then
+    as_user() { "$@"; }
+elif setpriv $drop true 2> /dev/null; then
+    as_user() { setpriv $drop "$@"; }
+elif unshare --user --map-user=65534 true 2> /dev/null; then
     as_user() { unshare --user --map-user=65534 "$@"; }
 else
-    as_user() { "$@"; }
+    echo "skipped: running as root, and neither setpriv nor 'unshare --user' may drop the right to write anywhere"
+    exit 77
 fi
-# A check that the folder really is read-only to the commands.
-as_user sh -c ': > ro/probe' 2> /dev/null && fail "ro/ is writable: the test cannot run"
+# The folder must really be read-only to the commands (a file system may ignore modes).
+if as_user sh -c ': > ro/probe' 2> /dev/null; then
+    rm -f ro/probe
+    echo "skipped: ro/ is writable even with mode 555 here"
+    exit 77
+fi
 
 # expect NAME MESSAGE-REGEX COMMAND...: exit 2, exactly one line on stderr, matching.
 expect() {
@@ -46,5 +56,10 @@ expect gen_path "^vfcview gen-path: cannot write ro/p.csv: $denied$" \
 # One line: it stopped before its first progress line.
 expect bench "^vfcview bench: cannot create the output folder ro/bench: $denied$" \
     "$vfcview" bench --quick --output ro/bench
-[ -z "$(ls ro)" ] || fail "something was written into ro/: $(ls ro)"
+[ -z "$(ls -A ro)" ] || fail "something was written into ro/: $(ls -A ro)"
+# A command that fails after its check (the scene or the path is missing) makes no folder.
+"$vfcview" export-gltf no-such-scene.glb -o made/sub/x.glb 2> /dev/null
+[ ! -e made ] || fail "a failed export left made/ behind"
+"$vfcview" bench --quick --camera-path no-such-path.csv --output made/bench 2> /dev/null
+[ ! -e made ] || fail "a failed bench left made/ behind"
 echo "ok: every command refused the read-only folder with one line"

@@ -93,6 +93,24 @@ TEST(NodeReader, BlanksTheArrayAndKeepsLineBreaks) {
     EXPECT_EQ(text, withNodes("[]" + std::string(10, ' ') + "\n" + std::string(10, ' ') + "\n ", "", ",\"x\":1"));
 }
 
+TEST(NodeReader, ARefusedNodeStillBlanksAWellFormedArray) {
+    // So that tinygltf parses only the rest before the importer reports the node (millions of
+    // nodes would otherwise cost what the reader saves).
+    std::string text = withNodes(R"([{"mesh":"x"},{"extras":[1,{"a":2}]}])");
+    GltfNodes nodes;
+    const NodeReadResult r = read(text, nodes);
+    EXPECT_TRUE(r.scanned);
+    EXPECT_EQ(r.error.value_or(""), "invalid glTF: node 0: mesh is not an integer");
+    EXPECT_EQ(nodes.size(), 0u);
+    EXPECT_NE(text.find(R"("nodes":[]  )"), std::string::npos) << text;
+    // A syntax error after the refused node: nothing to blank by, the text stays, and the node's
+    // reason is the one given.
+    const std::string broken = withNodes(R"([{"mesh":"x"},{]])");
+    std::string copy = broken;
+    EXPECT_EQ(read(copy, nodes).error.value_or(""), "invalid glTF: node 0: mesh is not an integer");
+    EXPECT_EQ(copy, broken);
+}
+
 TEST(NodeReader, DeepExtrasDoNotOverflowTheStack) {
     const size_t depth = 200000;
     std::string text = withNodes("[{\"extras\":" + std::string(depth, '[') + std::string(depth, ']') + ",\"mesh\":4}]");
