@@ -58,9 +58,10 @@ std::optional<std::string> readCameraPath(const std::string& fileName, CameraPat
     }
     const int readErrno = errno;
     const std::optional<FileVersion> after = versionOf(fd);
+    const int statErrno = errno;
     ::close(fd);
     if (n < 0) return fileName + ": read error (" + std::strerror(readErrno) + ")";
-    if (before && !after) return fileName + ": cannot check the camera path after reading it (" + std::strerror(errno) + ")";
+    if (before && !after) return fileName + ": cannot check the camera path after reading it (" + std::strerror(statErrno) + ")";
     if (before && (!sameVersion(*before, *after) || text.size() != static_cast<size_t>(before->size)))
         return fileName + ": the camera path changed while it was read (" + std::to_string(before->size) + " bytes when opened, " +
                std::to_string(text.size()) + " read); write it under another name and rename it into place";
