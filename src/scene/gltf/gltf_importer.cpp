@@ -146,16 +146,14 @@ std::optional<std::string> importBytes(const fs::path& file, std::vector<uint8_t
     return assembleScene(model, nodes, meshes, defaultMaterial, out, warnings, stats);
 }
 
+// `bytes` are at most kMaxFileBytes (both callers check before they hold them).
 std::optional<std::string> importOwnedBytes(const fs::path& file, std::vector<uint8_t>& bytes, Scene& out,
                                             std::vector<std::string>& warnings, GltfImportStats* stats) {
     out = Scene{};
     GltfImportStats local;
     std::optional<std::string> err;
     try {
-        if (bytes.size() > kMaxFileBytes)
-            err = "file is too large (" + std::to_string(bytes.size()) + " bytes)";
-        else
-            err = importBytes(file, bytes, out, warnings, local);
+        err = importBytes(file, bytes, out, warnings, local);
     } catch (const std::bad_alloc&) {
         err = "out of memory while importing";
     } catch (const std::exception& e) {
@@ -170,17 +168,14 @@ std::optional<std::string> importOwnedBytes(const fs::path& file, std::vector<ui
 
 std::optional<std::string> importGltfBytes(const fs::path& file, std::span<const uint8_t> bytes, Scene& out,
                                            std::vector<std::string>& warnings, GltfImportStats* stats) {
-    if (bytes.size() > kMaxFileBytes) {
-        out = Scene{};
-        if (stats) *stats = GltfImportStats{};
-        return "file is too large (" + std::to_string(bytes.size()) + " bytes)";
-    }
+    out = Scene{};
+    if (stats) *stats = GltfImportStats{};
+    // Checked before the copy, as readFile checks a file before reading it.
+    if (bytes.size() > kMaxFileBytes) return "file is too large (" + std::to_string(bytes.size()) + " bytes)";
     std::vector<uint8_t> owned;
     try {
         owned.assign(bytes.begin(), bytes.end());
     } catch (const std::bad_alloc&) {
-        out = Scene{};
-        if (stats) *stats = GltfImportStats{};
         return std::string("out of memory while reading the file");
     }
     return importOwnedBytes(file, owned, out, warnings, stats);
