@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 namespace vfc {
@@ -30,13 +31,7 @@ inline std::vector<glm::vec4> buildHotSpheres(const CullHierarchy& h) {
 }
 
 // The octant test needs a sphere around the volume actually tested (the node's own sphere need
-// not contain its box): the circumscribed sphere of each node's box.
-template <class Box>
-std::vector<glm::vec4> buildCircumscribedSpheres(const std::vector<Box>& boxes) {
-    std::vector<glm::vec4> out(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i) out[i] = hotSphere(sphereAround(boxes[i]));
-    return out;
-}
+// not contain its box): each box kind keeps the circumscribed sphere of each node's box.
 
 // The paper's basic box test along n: the n- and p-vertex from the signs of the normal, for a box
 // stored as its minimum at b[0..2] and its maximum at b[kMax..kMax + 2]. AabbKind and the k-DOPs'
@@ -58,12 +53,17 @@ struct AabbKind {
         std::vector<glm::vec4> sphere;
         void build(const CullHierarchy& h) {
             box.resize(h.nodeCount());
-            for (uint32_t i = 0; i < h.nodeCount(); ++i) {
-                const Aabb& b = h.aabb[i];
-                if (b.empty() || !isFinite(b)) box[i].fill(kHotNaN);
-                else box[i] = {b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z};
-            }
-            sphere = buildCircumscribedSpheres(h.aabb);
+            sphere.resize(h.nodeCount());
+            for (uint32_t i = 0; i < h.nodeCount(); ++i) set(h, i);
+        }
+        void update(const CullHierarchy& h, std::span<const uint32_t> changed) {
+            for (const uint32_t i : changed) set(h, i);
+        }
+        void set(const CullHierarchy& h, uint32_t i) {
+            const Aabb& b = h.aabb[i];
+            if (b.empty() || !isFinite(b)) box[i].fill(kHotNaN);
+            else box[i] = {b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z};
+            sphere[i] = hotSphere(sphereAround(b));
         }
     };
     template <bool kPrecomputedNp>
@@ -94,15 +94,20 @@ struct ObbKind {
         std::vector<glm::vec4> sphere;
         void build(const CullHierarchy& h) {
             box.resize(h.nodeCount());
-            for (uint32_t i = 0; i < h.nodeCount(); ++i) {
-                const Obb& b = h.obb[i];
-                if (b.empty() || !isFinite(b)) {
-                    box[i] = Box{glm::vec3(kHotNaN), {glm::vec3(kHotNaN), glm::vec3(kHotNaN), glm::vec3(kHotNaN)}};
-                } else {
-                    box[i] = Box{b.center, {b.axes[0] * b.half.x, b.axes[1] * b.half.y, b.axes[2] * b.half.z}};
-                }
+            sphere.resize(h.nodeCount());
+            for (uint32_t i = 0; i < h.nodeCount(); ++i) set(h, i);
+        }
+        void update(const CullHierarchy& h, std::span<const uint32_t> changed) {
+            for (const uint32_t i : changed) set(h, i);
+        }
+        void set(const CullHierarchy& h, uint32_t i) {
+            const Obb& b = h.obb[i];
+            if (b.empty() || !isFinite(b)) {
+                box[i] = Box{glm::vec3(kHotNaN), {glm::vec3(kHotNaN), glm::vec3(kHotNaN), glm::vec3(kHotNaN)}};
+            } else {
+                box[i] = Box{b.center, {b.axes[0] * b.half.x, b.axes[1] * b.half.y, b.axes[2] * b.half.z}};
             }
-            sphere = buildCircumscribedSpheres(h.obb);
+            sphere[i] = hotSphere(sphereAround(b));
         }
     };
     template <bool>
@@ -126,6 +131,9 @@ struct SphereKind {
     struct Data {
         std::vector<glm::vec4> sphere;
         void build(const CullHierarchy& h) { sphere = buildHotSpheres(h); }
+        void update(const CullHierarchy& h, std::span<const uint32_t> changed) {
+            for (const uint32_t i : changed) sphere[i] = hotSphere(h.sphere[i]);
+        }
     };
     template <bool>
     static inline void extent(const Data& d, uint32_t i, const PlaneRecord& pl, float& lo, float& hi) {

@@ -26,12 +26,16 @@ struct CenterExtentData {
     std::vector<CenterExtent> box;
     void build(const CullHierarchy& h) {
         box.resize(h.nodeCount());
-        for (uint32_t i = 0; i < h.nodeCount(); ++i) {
-            const Aabb& b = h.aabb[i];
-            const bool bad = b.empty() || !isFinite(b);
-            const glm::vec3 c = bad ? glm::vec3(kHotNaN) : b.center(), e = bad ? glm::vec3(kHotNaN) : b.extent();
-            box[i] = CenterExtent{{c.x, c.y, c.z, 0}, {e.x, e.y, e.z, 0}};
-        }
+        for (uint32_t i = 0; i < h.nodeCount(); ++i) set(h, i);
+    }
+    void update(const CullHierarchy& h, std::span<const uint32_t> changed) {
+        for (const uint32_t i : changed) set(h, i);
+    }
+    void set(const CullHierarchy& h, uint32_t i) {
+        const Aabb& b = h.aabb[i];
+        const bool bad = b.empty() || !isFinite(b);
+        const glm::vec3 c = bad ? glm::vec3(kHotNaN) : b.center(), e = bad ? glm::vec3(kHotNaN) : b.extent();
+        box[i] = CenterExtent{{c.x, c.y, c.z, 0}, {e.x, e.y, e.z, 0}};
     }
 };
 

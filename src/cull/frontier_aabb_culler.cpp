@@ -120,6 +120,7 @@ public:
         lastChild_.assign(h.nodeCount(), 0);
         emptyLeaf_.assign(h.nodeCount(), 0);
         for (uint32_t i = 0; i < h.nodeCount(); ++i) emptyLeaf_[i] = h.isLeaf(i) && h.aabb[i].empty();
+        moved_.assign(h.nodeCount(), 0);
         for (uint32_t i = 1; i < h.nodeCount(); ++i) {
             const auto p = static_cast<uint32_t>(h.parent[i]);
             ++childCount_[p];
@@ -132,6 +133,22 @@ public:
         cut_.clear();
         walkFramesLeft_ = 0;
         walkPeriod_ = kFirstWalkFrames;
+    }
+    // A cut entry on a moved node is tested again (and refined or coarsened) on the next frame; the
+    // rest of the cut stays trusted. A moved leaf's ancestors moved too, so an entry that stands
+    // for a moved leaf below it is always among the moved.
+    void volumesChanged(const CullHierarchy& h, std::span<const uint32_t> changed) override {
+        boxes_.update(h, changed);
+        for (const uint32_t i : changed) {
+            moved_[i] = 1;
+            emptyLeaf_[i] = h.isLeaf(i) && h.aabb[i].empty();
+        }
+        for (CutEntry& e : cut_)
+            if (moved_[e.node]) {
+                e.epoch = 0;
+                e.reach = -1.0f;
+            }
+        for (const uint32_t i : changed) moved_[i] = 0;
     }
     [[nodiscard]] std::string spec() const override { return "frontier-aabb"; }
     void recordVerdicts(std::vector<uint8_t>* v) override { verdicts_ = v; }
@@ -430,6 +447,7 @@ private:
     CenterExtentData boxes_;
     std::vector<uint32_t> childCount_;
     std::vector<uint8_t> lastChild_, emptyLeaf_;
+    std::vector<uint8_t> moved_;  // volumesChanged()'s marks, all 0 between calls
     TemporalCoherence motion_;
     std::vector<CutEntry> cut_, next_;
     size_t freshSize_ = 0;

@@ -16,6 +16,11 @@ public:
         data_.build(h);
     }
     void invalidate() override {}
+    // Nothing temporal to forget: only the moved volumes are copied again, where the data can.
+    void volumesChanged(const CullHierarchy& h, std::span<const uint32_t> changed) override {
+        if constexpr (requires { data_.update(h, changed); }) data_.update(h, changed);
+        else data_.build(h);
+    }
     void recordVerdicts(std::vector<uint8_t>* v) override { topology_.verdicts = v; }
     [[nodiscard]] std::string spec() const override { return name_; }
 

@@ -28,6 +28,7 @@ public:
     explicit VfcCuller(uint32_t options);
     void bind(const CullHierarchy& h) override;
     void invalidate() override;
+    void volumesChanged(const CullHierarchy& h, std::span<const uint32_t> changed) override;
     [[nodiscard]] std::string spec() const override;
     void recordVerdicts(std::vector<uint8_t>* v) override { state_.topology.verdicts = v; }
     // Which options this kind supports (n/p indices only make sense for AABBs).

@@ -217,6 +217,19 @@ void VfcCuller<Kind>::invalidate() {
 }
 
 template <class Kind>
+void VfcCuller<Kind>::volumesChanged(const CullHierarchy& h, std::span<const uint32_t> changed) {
+    // The k-DOPs derive every node's slabs from the leaves' boxes in one pass: rebuilt whole.
+    if constexpr (requires { state_.data.update(h, changed); }) state_.data.update(h, changed);
+    else state_.data.build(h);
+    // A moved node's cached verdict and rejecting plane say nothing of where it is now; every
+    // other node's still hold (the camera's motion epoch goes on).
+    for (const uint32_t i : changed) {
+        state_.cachedPlane[i] = kNoPlane;
+        state_.tr[i] = TrEntry{0.0f, 0u};
+    }
+}
+
+template <class Kind>
 std::string VfcCuller<Kind>::spec() const {
     return formatCullerSpec(Kind::kName, options_);
 }

@@ -8,13 +8,17 @@ glm::mat3 normalMatrix(const glm::mat4& model) {
     return glm::transpose(glm::inverse(glm::mat3(model)));
 }
 
+TransformRecord transformRecord(const glm::mat4& model) {
+    TransformRecord r;
+    const glm::mat3 n = normalMatrix(model);
+    r.model = model;
+    for (int c = 0; c < 3; ++c) r.normal[c] = glm::vec4(n[c], 0.0f);
+    return r;
+}
+
 std::vector<TransformRecord> transformRecords(const Scene& scene) {
     std::vector<TransformRecord> out(scene.transforms.size());
-    for (size_t i = 0; i < out.size(); ++i) {
-        const glm::mat3 n = normalMatrix(scene.transforms[i]);
-        out[i].model = scene.transforms[i];
-        for (int c = 0; c < 3; ++c) out[i].normal[c] = glm::vec4(n[c], 0.0f);
-    }
+    for (size_t i = 0; i < out.size(); ++i) out[i] = transformRecord(scene.transforms[i]);
     return out;
 }
 

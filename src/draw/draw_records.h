@@ -32,6 +32,7 @@ static_assert(sizeof(TransformRecord) == 112 && sizeof(MaterialRecord) == 32 && 
 // The normal matrix both paths use: computed once on the CPU, never in a shader.
 [[nodiscard]] glm::mat3 normalMatrix(const glm::mat4& model);
 
+[[nodiscard]] TransformRecord transformRecord(const glm::mat4& model);
 [[nodiscard]] std::vector<TransformRecord> transformRecords(const Scene& scene);
 [[nodiscard]] std::vector<MaterialRecord> materialRecords(const Scene& scene);
 [[nodiscard]] std::vector<DrawRecord> drawRecords(const Scene& scene);

@@ -4,6 +4,11 @@
 
 namespace vfc {
 
+GpuLeafBox gpuLeafBox(const Aabb& b) {
+    const float keep = b.empty() || !isFinite(b) ? 1.0f : 0.0f;
+    return {{b.min.x, b.min.y, b.min.z, keep}, {b.max.x, b.max.y, b.max.z, 0.0f}};
+}
+
 GpuCullTables buildGpuCullTables(const Scene& scene, const SceneHierarchy& h, bool splitByTexture) {
     GpuCullTables t;
     const uint32_t leaves = h.bvh.leafCount();
@@ -11,9 +16,7 @@ GpuCullTables buildGpuCullTables(const Scene& scene, const SceneHierarchy& h, bo
     t.leafEntryBegin.reserve(size_t{leaves} + 1);
     t.leafTriangles.reserve(leaves);
     for (uint32_t leaf = 0; leaf < leaves; ++leaf) {
-        const Aabb& b = h.bvh.aabb[h.bvh.leafNode[leaf]];
-        const float keep = b.empty() || !isFinite(b) ? 1.0f : 0.0f;
-        t.leafBoxes.push_back({{b.min.x, b.min.y, b.min.z, keep}, {b.max.x, b.max.y, b.max.z, 0.0f}});
+        t.leafBoxes.push_back(gpuLeafBox(h.bvh.aabb[h.bvh.leafNode[leaf]]));
         t.leafEntryBegin.push_back(static_cast<uint32_t>(t.entries.size()));
         uint32_t triangles = 0;
         forEachLeafDrawItem(scene, h, leaf, leaf + 1, [&](uint32_t, const DrawItem& d) {

@@ -50,6 +50,9 @@ struct GpuCullTables {
     std::vector<GpuCullRun> runs;            // at least one, in entry order
 };
 
+// The record of a leaf whose box is `b` (also when objects moved: GpuCuller::leafBoxesChanged).
+[[nodiscard]] GpuLeafBox gpuLeafBox(const Aabb& b);
+
 // With splitByTexture, runs split exactly where CommandListBuilder splits batches over all leaves
 // (a textured entry whose texture differs from the run's; untextured entries join any run); else
 // one run. Culling only removes entries from runs, so drawing each run's survivors in run order

@@ -153,6 +153,20 @@ void GpuCuller::dispatch(const Tables& t, std::span<const LeafRange> ranges, con
                     GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 
+void GpuCuller::leafBoxesChanged(const SceneHierarchy& h, std::span<const uint32_t> changed) {
+    for (auto& t : tables_) {
+        if (!t || t->h != &h) continue;
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, t->boxes);
+        for (const uint32_t node : changed) {
+            if (!h.bvh.isLeaf(node)) continue;
+            const GpuLeafBox box = gpuLeafBox(h.bvh.aabb[node]);
+            glBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(h.bvh.leafBegin[node] * sizeof(GpuLeafBox)),
+                            sizeof box, &box);
+        }
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    }
+}
+
 void GpuCuller::cull(const Scene& scene, const SceneHierarchy& h, std::span<const LeafRange> ranges,
                      const Frustum& frustum, bool splitByTexture) {
     const Tables& t = tablesFor(scene, h, splitByTexture);

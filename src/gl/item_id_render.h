@@ -31,7 +31,11 @@ public:
     // renderer. False with a one-line `error`.
     bool init(const Scene& scene, std::string& error);
 
-    // Draws all leaves of `h` (one of the scene's hierarchies) as seen from `pose` through
+    // Objects moved (--animate): the transforms `moved` are now `transforms`' (SceneMotion).
+    void objectsMoved(const std::vector<glm::mat4>& transforms, std::span<const uint32_t> moved) {
+        gpu_.updateTransforms(transforms, moved);
+    }
+    // Draws all leaves of `h` (one of the scene's hierarchies, or a SceneMotion's copy) as seen from `pose` through
     // `projection` into an off-screen width x height target, reads the ids back and counts them.
     // Leaves the bound framebuffer unspecified. False with `error` when the target cannot be made.
     bool render(const SceneHierarchy& h, const CameraPose& pose, const Projection& projection, int width, int height,

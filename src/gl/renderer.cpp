@@ -38,6 +38,12 @@ size_t Renderer::streamBufferBytes() const {
     return gpuCuller_ ? static_cast<size_t>(gpuCuller_->bufferBytes()) : submitter_.bufferBytes();
 }
 
+void Renderer::objectsMoved(const SceneHierarchy& h, const std::vector<glm::mat4>& transforms,
+                            std::span<const uint32_t> moved, std::span<const uint32_t> changed) {
+    gpu_.updateTransforms(transforms, moved);
+    if (gpuCuller_) gpuCuller_->leafBoxesChanged(h, changed);
+}
+
 void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
                     const Projection& projection, DrawCounters& counters) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -38,8 +38,13 @@ public:
     // The scene's buffers, for passes that draw the same geometry (an occluder's depth pass).
     [[nodiscard]] const SceneGpu& gpu() const { return gpu_; }
 
-    // Clears the bound framebuffer and draws the leaves of `visible` (leaf ordinals of `h`, which
-    // must be one of the scene's hierarchies) as seen from `pose` through `projection`.
+    // Objects moved (--animate, SceneMotion): the transforms `moved` are now `transforms`' and the
+    // volumes of the nodes `changed` of `h` were refit. Updates the matrices every pass draws with
+    // (the occluders' depth passes share them) and, under gpu, the compute culler's leaf boxes.
+    void objectsMoved(const SceneHierarchy& h, const std::vector<glm::mat4>& transforms,
+                      std::span<const uint32_t> moved, std::span<const uint32_t> changed);
+    // Clears the bound framebuffer and draws the leaves of `visible` (leaf ordinals of `h`, one of
+    // the scene's hierarchies or a SceneMotion's copy of one) as seen from `pose` through `projection`.
     void draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
               const Projection& projection, DrawCounters& counters);
     // A world-space plane (a, b, c, d): geometry where a x + b y + c z + d < 0 is not drawn, until

@@ -88,6 +88,25 @@ GLuint storageBuffer(const std::vector<T>& records, uint64_t& bytes) {
 
 }  // namespace
 
+void SceneGpu::updateTransforms(const std::vector<glm::mat4>& transforms, std::span<const uint32_t> changed) {
+    if (!hasIndirectRecords()) {
+        for (const uint32_t i : changed) transforms_[i] = {transforms[i], normalMatrix(transforms[i])};
+        return;
+    }
+    // One upload per run of consecutive indices (a robot's six transforms are one run).
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, records_[1]);
+    for (size_t k = 0; k < changed.size();) {
+        size_t end = k + 1;
+        while (end < changed.size() && changed[end] == changed[end - 1] + 1) ++end;
+        recordScratch_.clear();
+        for (size_t j = k; j < end; ++j) recordScratch_.push_back(transformRecord(transforms[changed[j]]));
+        glBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(changed[k] * sizeof(TransformRecord)),
+                        static_cast<GLsizeiptr>(recordScratch_.size() * sizeof(TransformRecord)), recordScratch_.data());
+        k = end;
+    }
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
 void SceneGpu::uploadRecords(const Scene& scene) {
     records_[0] = storageBuffer(drawRecords(scene), bufferBytes_);
     records_[1] = storageBuffer(transformRecords(scene), bufferBytes_);

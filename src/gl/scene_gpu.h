@@ -4,10 +4,12 @@
 // per-leaf, the model and normal matrices the passes set as uniforms (kept on the CPU); indirect and
 // gpu, the draw, transform and material records in storage buffers (docs/drawing.md).
 
+#include "draw/draw_records.h"
 #include "draw/submit_mode.h"
 #include "vfc/scene/scene.h"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,9 @@ public:
     // Indirect or gpu: binds the instanced vertex array, with the draw-item indices read from
     // `instanceBuffer` at `offset`, and the record storage buffers at bindings 0-2.
     void bindIndirect(uint32_t instanceBuffer, size_t offset) const;
+    // Objects moved (--animate): the matrices of the transforms `changed` (ascending) are now
+    // `transforms`' (all of the scene's), in the CPU copy or the storage buffer.
+    void updateTransforms(const std::vector<glm::mat4>& transforms, std::span<const uint32_t> changed);
     // Bytes uploaded: vertices, indices, textures (base level) and per-draw records.
     [[nodiscard]] uint64_t bufferBytes() const { return bufferBytes_; }
 
@@ -56,6 +61,7 @@ private:
     uint64_t bufferBytes_ = 0;
     std::vector<uint32_t> textures_;
     std::vector<TransformGpu> transforms_;
+    std::vector<TransformRecord> recordScratch_;  // updateTransforms' upload of one run
 };
 
 // Empty when every draw item's indices, vertices, material, texture and transform references are

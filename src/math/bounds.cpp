@@ -161,6 +161,71 @@ Aabb transformAabb(const glm::mat4& m, const Aabb& b) {
     return Aabb{c - r - pad, c + r + pad};
 }
 
+void ObbInAxes::add(const Obb& b) {
+    if (b.empty()) return;
+    const glm::dvec3 c = glm::transpose(axes_) * glm::dvec3(b.center);
+    const glm::dvec3 half{b.half};
+    glm::dvec3 reach{0.0};
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) reach[j] += std::fabs(glm::dot(axes_[j], glm::dvec3(b.axes[i]))) * half[i];
+    lo_ = any_ ? glm::min(lo_, c - reach) : c - reach;
+    hi_ = any_ ? glm::max(hi_, c + reach) : c + reach;
+    any_ = true;
+}
+
+Obb ObbInAxes::result() const {
+    if (!any_) return {};
+    Obb b;
+    b.axes = glm::mat3(axes_);
+    b.center = glm::vec3(axes_ * ((lo_ + hi_) * 0.5));
+    const glm::vec3 half = glm::vec3((hi_ - lo_) * 0.5);
+    b.half = half + glm::vec3(roundingPad(maxAbs(b.center) + maxAbs(half)));
+    return b;
+}
+
+Obb transformObb(const glm::mat4& m, const Obb& b) {
+    if (b.empty()) return {};
+    if (!isFinite(b)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};
+    const glm::dmat3 l{glm::dmat4(m)};
+    const glm::dvec3 image[3] = {l * glm::dvec3(b.axes[0]), l * glm::dvec3(b.axes[1]), l * glm::dvec3(b.axes[2])};
+    // Gram-Schmidt on the images: for a rigid motion they are already orthonormal, and the box
+    // below is the image itself; for a singular matrix the world axes serve.
+    glm::dmat3 axes{1.0};
+    const double l0 = glm::length(image[0]);
+    const glm::dvec3 e1 = image[1] - glm::dot(image[1], image[0]) / (l0 * l0) * image[0];
+    if (l0 > 0.0 && glm::length(e1) > 0.0) {
+        axes[0] = image[0] / l0;
+        axes[1] = glm::normalize(e1);
+        axes[2] = glm::cross(axes[0], axes[1]);
+    }
+    // The transformed box is the parallelepiped centre + sum_i t_i * image_i * half_i, |t_i| <= 1;
+    // its reach along a unit axis e is sum_i |image_i . e| * half_i.
+    const glm::dvec3 half{b.half};
+    glm::dvec3 reach{0.0};
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) reach[j] += std::fabs(glm::dot(image[i], axes[j])) * half[i];
+    Obb out;
+    out.center = glm::vec3(glm::dvec3(glm::dmat4(m) * glm::dvec4(glm::dvec3(b.center), 1.0)));
+    out.axes = glm::mat3(axes);
+    const glm::vec3 h = glm::vec3(reach);
+    out.half = h + glm::vec3(roundingPad(maxAbs(out.center) + maxAbs(h)));
+    return out;
+}
+
+Sphere transformSphere(const glm::mat4& m, const Sphere& s) {
+    if (s.empty()) return {};
+    if (!isFinite(s)) return Sphere{glm::vec3(NAN), NAN};
+    // The largest stretch of l is the square root of l^T l's largest eigenvalue, which no row sum
+    // of |l^T l| is below (Gershgorin); for a rigid motion l^T l is the identity and the bound 1.
+    const glm::dmat3 l{glm::dmat4(m)};
+    const glm::dmat3 g = glm::transpose(l) * l;
+    double rowSum = 0.0;
+    for (int r = 0; r < 3; ++r) rowSum = std::max(rowSum, std::fabs(g[0][r]) + std::fabs(g[1][r]) + std::fabs(g[2][r]));
+    const glm::vec3 c = glm::vec3(glm::dvec3(glm::dmat4(m) * glm::dvec4(glm::dvec3(s.center), 1.0)));
+    const auto r = static_cast<float>(double(s.radius) * std::sqrt(rowSum));
+    return Sphere{c, r + roundingPad(maxAbs(c) + r)};
+}
+
 Sphere merge(const Sphere& a, const Sphere& b) {
     if (a.empty()) return b;
     if (b.empty()) return a;

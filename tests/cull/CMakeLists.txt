@@ -4,3 +4,5 @@ vfc_gtest(SOURCES cull_paths_test.cpp cull_random_pairs_test.cpp registry_test.c
                   frontier_culler_test.cpp parallel_culler_test.cpp wide_cullers_test.cpp
                   vfc_frame_test.cpp dop_kinds_test.cpp
           LIBRARIES vfc_cull TIMEOUT 600)
+# Cullers on the factory with its objects moving (--animate): refit, volumesChanged, exactness.
+vfc_gtest(PART moving SOURCES moving_objects_test.cpp LIBRARIES vfc_cull vfc_builtin TIMEOUT 600)

@@ -9,6 +9,7 @@
 #include "vfc/scene/visible_set.h"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,13 @@ public:
         if (stats) *stats = CullStats{};
         cullView(f, out, stats);
     }
-    // Drops temporal caches (TR coherency, plane coherency): call when objects moved.
+    // Drops every temporal cache (TR coherency, plane coherency, the frontier's cut).
     virtual void invalidate() = 0;
+    // Objects moved: the volumes of the nodes `changed` (ascending) were refit in the bound
+    // hierarchy `h`, whose topology is unchanged (HierarchyRefitter). Updates the culler's copy of
+    // those volumes and forgets what its temporal caches knew of exactly those nodes, keeping the
+    // rest. The default rebuilds all per-scene state (bind), which is always right, and slow.
+    virtual void volumesChanged(const CullHierarchy& h, std::span<const uint32_t> /*changed*/) { bind(h); }
     // "vfc-aabb:pc,oct" style: the registry name plus the enabled options.
     [[nodiscard]] virtual std::string spec() const = 0;
     // When `verdicts` is set, every cull with stats writes each visited node's Classification

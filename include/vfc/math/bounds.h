@@ -73,6 +73,28 @@ struct Sphere {
 [[nodiscard]] Aabb aabbAround(const Sphere& s);
 // The AABB of `b` transformed by an affine matrix (Arvo's method, exact for the transformed box).
 [[nodiscard]] Aabb transformAabb(const glm::mat4& m, const Aabb& b);
+// The oriented box with fixed orthonormal axes around boxes added one by one: each box's reach
+// along the axes comes from its centre and axes (a support function, no corners), so that a
+// parent's box around K children costs 12 K dot products. Padded for rounding like the fits above.
+class ObbInAxes {
+public:
+    explicit ObbInAxes(const glm::mat3& axes) : axes_(axes) {}
+    void add(const Obb& b);  // an empty box adds nothing
+    [[nodiscard]] Obb result() const;
+
+private:
+    glm::dmat3 axes_;
+    glm::dvec3 lo_{1.0}, hi_{-1.0};
+    bool any_ = false;
+};
+
+// The oriented box around `b` transformed by an affine matrix: axes along the images of b's axes
+// (made orthonormal), extents the transformed box's exact reach along them. Exact (the image
+// itself) for rigid motions and uniform scales; a containing box for any other matrix.
+[[nodiscard]] Obb transformObb(const glm::mat4& m, const Obb& b);
+// The sphere around `s` transformed by an affine matrix: the centre's image, the radius times a
+// bound of the matrix's largest stretch (exact for rigid motions and uniform scales).
+[[nodiscard]] Sphere transformSphere(const glm::mat4& m, const Sphere& s);
 
 // Smallest-effort enclosing sphere of two spheres (exact for two).
 [[nodiscard]] Sphere merge(const Sphere& a, const Sphere& b);

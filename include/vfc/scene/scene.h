@@ -6,6 +6,7 @@
 
 #include "vfc/math/camera_pose.h"
 #include "vfc/scene/cull_hierarchy.h"
+#include "vfc/scene/scene_animation.h"
 
 #include <cstdint>
 #include <string>
@@ -75,6 +76,9 @@ struct Scene {
     SceneHierarchy rebuilt;
     std::vector<Viewpoint> viewpoints;
     uint64_t triangleCount = 0;  // over all draw items
+    // What moves under --animate (empty for a static scene). The transforms and the hierarchies
+    // above hold the scene at rest; an animated run poses and refits copies of them.
+    SceneAnimation animation;
 
     [[nodiscard]] const SceneHierarchy& hierarchy(HierarchyKind k) const {
         return (k == HierarchyKind::Rebuilt && rebuilt.bvh.nodeCount() > 0) ? rebuilt : authored;

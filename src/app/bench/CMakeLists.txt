@@ -2,6 +2,8 @@
 # (headless rendered frames per culler x occluder, which needs the capture's GL pieces).
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 add_library(vfc_bench_cmd STATIC
+    animation_bench.cpp
+    animation_report.cpp
     bench_options.cpp
     bench_plan.cpp
     bench_report.cpp

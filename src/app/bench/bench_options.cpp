@@ -1,5 +1,6 @@
 #include "app/bench/bench_options.h"
 
+#include "app/bench/animation_bench.h"
 #include "app/bench/scaling_bench.h"
 #include "app/cli/option_values.h"
 #include "camera/path_generator.h"
@@ -92,6 +93,7 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         return std::nullopt;
     });
     p.flag("--scaling", o.scaling);
+    p.flag("--animate", o.animate);
     p.option("--sizes", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
         sizesGiven = true;
         o.sizes.clear();
@@ -158,9 +160,11 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     const cli::ParseResult r = p.parse(args);
     o.help = r.help;
     if (r.error) return r.error;
-    if (o.scaling && o.framesRendered) return "--scaling and --frames-rendered are two different runs: choose one";
+    if (int(o.scaling) + int(o.framesRendered) + int(o.animate) > 1)
+        return "--scaling, --frames-rendered and --animate are different runs: choose one";
     if ((sizesGiven || familiesGiven) && !o.scaling) return "--sizes and --families need --scaling";
-    if (cullersGiven && !o.scaling && !o.framesRendered) return "--cullers needs --frames-rendered or --scaling";
+    if (cullersGiven && !o.scaling && !o.framesRendered && !o.animate)
+        return "--cullers needs --frames-rendered, --scaling or --animate";
     if ((stagesGiven || o.spread) && !o.framesRendered)
         return "--occlusion, --submit and --spread need --frames-rendered";
     if (o.scaling) {
@@ -172,6 +176,16 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         if (!o.framesGiven) o.frames = o.quick ? kScalingQuickFrames : kScalingFrames;
         if (!repeatsGiven) o.repeats = o.quick ? 1 : kScalingRepeats;
         if (!outputGiven) o.output = "out/scaling";
+        return std::nullopt;
+    }
+    if (o.animate) {
+        if (!o.cameraPath.empty() || hierarchyGiven || resolutionGiven || o.frameCounters)
+            return "--animate culls the generated paths of the authored hierarchies: --camera-path, --hierarchy, "
+                   "--resolution and --frame-counters do not apply";
+        if (!cullersGiven) o.cullers = defaultAnimationSpecs();
+        if (o.quick && !o.framesGiven) o.frames = 60;
+        if (!repeatsGiven) o.repeats = o.quick ? 1 : kAnimationRepeats;
+        if (!outputGiven) o.output = "out/animation";
         return std::nullopt;
     }
     if (o.framesRendered) {

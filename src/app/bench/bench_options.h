@@ -45,7 +45,13 @@ struct BenchOptions {
     bool scaling = false;
     std::vector<uint64_t> sizes{1'000, 10'000, 100'000, 1'000'000, 10'000'000};
     std::vector<ScalingFamily> families{ScalingFamily::City, ScalingFamily::RandomBoxes};
+    // --animate: the scenes' objects move, every culler refits and culls (animation_bench.h);
+    // `cullers` then defaults to defaultAnimationSpecs().
+    bool animate = false;
 };
+
+// --animate's defaults, where they differ from the culling bench's.
+inline constexpr int kAnimationRepeats = 5;
 
 // --scaling's defaults, where they differ from the culling bench's.
 inline constexpr int kScalingFrames = 120;
@@ -117,6 +123,19 @@ writes report.md, results.csv, results.json and log-log SVG plots.
   --frames N          frames of the walk (default 120); --repeats R interleaved rounds (default 5)
   --output DIR        where the report goes (default out/scaling)
   --quick             sizes 1e3,1e4 (unless --sizes), 20 frames, 1 round: checks the pipeline
+
+Moving objects (--animate): the paper's section 5 conjecture on OBBs for moving objects. The
+scenes' robots, forklifts and conveyor loads move; every frame the volumes each culler reads are
+refit (AABBs from the vertices and from the local box, OBBs and spheres transformed), the culler
+is told which nodes moved, and the view is culled; per culler and refit the µs per frame of the
+refit, the update and the cull, and the visible leaves and triangles; writes report.md, results.csv.
+  --animate           switch to this mode
+  --scenes LIST       built-in scenes with moving parts (default factory,cell,shopfloor)
+  --nav LIST          the generated paths, as above (default: all four); --frames N (default 600)
+  --cullers LIST      culler specs (default vfc-aabb:pc,oct,mask,tr,vfc-obb:pc,oct,mask,tr,simd-aabb,
+                      frontier-aabb)
+  --repeats R         interleaved rounds (default 5); --output DIR (default out/animation)
+  --quick             60 frames, 1 round: checks the pipeline
 )";
 
 // Parses the arguments after "bench"; returns an error line on bad input.

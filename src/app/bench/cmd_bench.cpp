@@ -1,4 +1,6 @@
 // `vfcview bench`: reproduce the paper's Tables 1-9 on this machine (see bench_options.h).
+#include "app/bench/animation_bench.h"
+#include "app/bench/animation_report.h"
 #include "app/bench/bench_options.h"
 #include "app/bench/bench_plan.h"
 #include "app/bench/bench_report.h"
@@ -165,6 +167,64 @@ int runScaling(const BenchOptions& o) {
     return 0;
 }
 
+// The generated path of navigation kind `nav` through the scene's hierarchy `h`.
+std::optional<std::string> generatedPath(const BenchOptions& o, const Scene& scene, const CullHierarchy& h,
+                                         const std::string& nav, CameraPath& out) {
+    PathRequest req;
+    req.sceneMin = glm::dvec3(h.aabb[0].min);
+    req.sceneMax = glm::dvec3(h.aabb[0].max);
+    req.frames = o.frames;
+    req.seed = o.seed;
+    if (!scene.viewpoints.empty()) req.start = scene.viewpoints.front().pose;
+    if (auto e = pathRequestError(req)) return e;
+    out = generatePath(*parseNavigationKind(nav), req);
+    return std::nullopt;
+}
+
+// --animate: every scene's objects moving along every generated path, each culler with its refits.
+int runAnimation(const BenchOptions& o) {
+    std::vector<AnimatedVariant> variants;
+    if (auto e = animatedVariants(o.cullers, variants)) return fail(*e);
+    BenchContext ctx = machineContext(o);
+    ctx.pinning = pinCurrentThread();
+    ctx.seed = o.seed;
+    ctx.projection = "60° vertical fov, 16:9, near 0.1, far 2 × scene diagonal (≥ 100)";
+    std::vector<AnimatedCell> cells;
+    const auto start = std::chrono::steady_clock::now();
+    for (const std::string& sceneName : o.scenes) {
+        Scene scene;
+        std::vector<std::string> warnings;
+        if (auto e = loadScene(sceneName, SceneLoadOptions{}, scene, warnings)) return fail(*e);
+        if (scene.animation.empty())
+            return fail(sceneName + ": nothing in it moves (--animate moves the robots, forklifts and conveyor loads "
+                                    "of the built-in factory, cell and shopfloor)");
+        const SceneHierarchy& sh = scene.authored;
+        const Projection proj = benchProjection(sh.bvh.aabb[0]);
+        const float bound = animatedCoordinateBound(scene, sh, o.frames);
+        for (const std::string& nav : o.navigation) {
+            CameraPath path;
+            if (auto e = generatedPath(o, scene, sh.bvh, nav, path)) return fail(sceneName + ": " + *e);
+            std::vector<Frustum> frames;
+            for (const Keyframe& k : path.keys) {
+                Frustum f;
+                if (auto e = makeFrustum(k.pose, proj, bound, f)) return fail(nav + ": " + *e);
+                frames.push_back(f);
+            }
+            AnimatedCell cell = measureAnimatedCell(scene, sh, frames, variants, o.repeats);
+            cell.scene = displayName(sceneName);
+            cell.path = nav;
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::fprintf(stderr, "%s: --animate %s/%s: %zu variants x %d rounds x %zu frames done (%.0f s so far)\n",
+                         kCommand.c_str(), cell.scene.c_str(), nav.c_str(), variants.size(), o.repeats, frames.size(),
+                         elapsed);
+            cells.push_back(std::move(cell));
+        }
+    }
+    if (auto e = writeAnimationReport(o.output, ctx, cells)) return fail(*e);
+    std::printf("%s: wrote %s/report.md and results.csv\n", kCommand.c_str(), o.output.c_str());
+    return 0;
+}
+
 }  // namespace
 
 int runBench(std::span<const std::string_view> args) {
@@ -175,6 +235,7 @@ int runBench(std::span<const std::string_view> args) {
     if (auto e = checkOutputFolder(o.output + "/report.md")) return fail(*e);
     if (o.framesRendered) return runFramesRendered(o);
     if (o.scaling) return runScaling(o);
+    if (o.animate) return runAnimation(o);
     CameraPath givenPath;
     if (!o.cameraPath.empty()) {
         if (auto e = readCameraPath(o.cameraPath, givenPath)) return fail(*e);
@@ -206,14 +267,9 @@ int runBench(std::span<const std::string_view> args) {
             paths.push_back({std::filesystem::path(o.cameraPath).filename().string(), givenPath});
         } else {
             for (const std::string& nav : o.navigation) {
-                PathRequest req;
-                req.sceneMin = glm::dvec3(h.aabb[0].min);
-                req.sceneMax = glm::dvec3(h.aabb[0].max);
-                req.frames = o.frames;
-                req.seed = o.seed;
-                if (!scene.viewpoints.empty()) req.start = scene.viewpoints.front().pose;
-                if (auto e = pathRequestError(req)) return fail(sceneName + ": " + *e);
-                paths.push_back({nav, generatePath(*parseNavigationKind(nav), req)});
+                CameraPath generated;
+                if (auto e = generatedPath(o, scene, h, nav, generated)) return fail(sceneName + ": " + *e);
+                paths.push_back({nav, std::move(generated)});
             }
         }
         for (const auto& [pathName, path] : paths) {

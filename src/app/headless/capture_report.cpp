@@ -49,7 +49,7 @@ Distribution distributionOf(std::vector<double> v) {
 
 std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
     std::string out = std::string("frame,culler,occlusion,t,") + kPoseCsvHeader +
-                      ",fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,write_ms,rss_mib,draw_calls,"
+                      ",fov_y_deg,cull_us,refit_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,write_ms,rss_mib,draw_calls,"
                       "draw_commands,gpu_culled_leaves,triangles_submitted";
     appendCounterCsvHeader(out);
     appendOcclusionCsvHeader(out);
@@ -58,8 +58,8 @@ std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>
         appendf(out, "%d,%s,%s,%.9g,", r.frame, csvField(ctx.cullers[r.culler]).c_str(),
                 csvField(ctx.occluders[r.occluder]).c_str(), r.t);
         appendPoseCsv(out, r.pose);
-        appendf(out, ",%.9g,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.drawMs, r.frameMs,
-                r.draw.submitMs);
+        appendf(out, ",%.9g,%.3f,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.refitMicros, r.drawMs,
+                r.frameMs, r.draw.submitMs);
         if (r.gpuMs) appendf(out, "%.4f", *r.gpuMs);
         appendf(out, ",%.4f,%.4f,%.1f,%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs,
                 r.rssMib, r.draw.drawCalls, r.draw.commands, r.draw.gpuCulledLeaves, r.draw.triangles);
@@ -96,7 +96,8 @@ std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord
           {"draw_items", ctx.sceneDrawItems},
           {"hierarchy", ctx.hierarchy},
           {"hierarchy_nodes", ctx.hierarchyNodes},
-          {"hierarchy_leaves", ctx.hierarchyLeaves}}},
+          {"hierarchy_leaves", ctx.hierarchyLeaves},
+          {"animated", ctx.animate}}},
         {"camera_path", ctx.cameraPath.empty() ? json(nullptr)
                                                : json{{"file", ctx.cameraPath}, {"hash_fnv1a64", ctx.cameraPathHash}}},
         {"frames", ctx.frames},

@@ -23,10 +23,11 @@ struct FrameRecord {
     CameraPose pose;
     double fovY = 0.0;
     CullStats cull;           // counters and cullMicros
+    double refitMicros = 0.0; // --animate: posing the joints, refitting, telling the culler and renderer
     OcclusionStats occlusion; // the occlusion stage's counters and times
     DrawCounters draw;        // draw calls, triangles, submit time
     double drawMs = 0.0;      // submit + waiting for the GL to finish
-    double frameMs = 0.0;     // frustum + cull + occlusion + draw (what a viewer frame would cost)
+    double frameMs = 0.0;     // refit + frustum + cull + occlusion + draw (what a viewer frame would cost)
     std::optional<double> gpuMs;
     double readbackMs = 0.0;  // glReadPixels + row flip
     // Handing the frame to the background PNG writer, including any wait for one of its queue's
@@ -54,6 +55,7 @@ struct CaptureContext {
     std::string sceneName, sceneSource, sceneHash, hierarchy;
     uint64_t sceneTriangles = 0, sceneDrawItems = 0, hierarchyNodes = 0, hierarchyLeaves = 0;
     std::string cameraPath, cameraPathHash;  // empty: the scene's first viewpoint
+    bool animate = false;                    // --animate: objects moved with the path's time
     int frames = 0, warmup = 0;
     std::vector<std::string> cullers;
     std::vector<std::string> occluders{"none"};

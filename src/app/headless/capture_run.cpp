@@ -15,6 +15,7 @@
 #include "app/headless/headless_hud.h"
 #include "occlusion/occluder_registry.h"
 #include "vfc/math/frustum.h"
+#include "vfc/scene/scene_motion.h"
 
 #include <optional>
 
@@ -101,7 +102,10 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
     ctx.submit = std::string(submitModeName(renderer.submitMode()));
     ctx.gpuTimer = renderer.gpuTimingAvailable() ? "GL_TIME_ELAPSED" : "unavailable (software renderer)";
 
-    const SceneHierarchy& h = scene.hierarchy(o.hierarchy);
+    // --animate: the cullers, occluders and renderer see a copy of the hierarchy, refit each frame.
+    std::optional<SceneMotion> motion;
+    if (o.animate) motion.emplace(scene, o.hierarchy);
+    const SceneHierarchy& h = motion ? motion->hierarchy() : scene.hierarchy(o.hierarchy);
     std::vector<std::unique_ptr<Culler>> cullers;
     for (const std::string& spec : o.cullers) {
         cullers.push_back(createCuller(spec, error));
@@ -139,6 +143,14 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
     VisibleSet visible, drawn;
     Frustum frustum;
     auto occlusionView = [&](const CaptureView& v) { return OcclusionView{&h, v.pose, v.projection, o.width, o.height}; };
+    // Poses what moves at `v`'s time, for every stage: matrices, the cullers' volumes.
+    auto moveObjects = [&](const CaptureView& v) {
+        if (!motion) return;
+        const auto changed = motion->poseAt(v.t);
+        renderer.objectsMoved(h, motion->transforms(), motion->movedTransforms(), changed);
+        for (auto& c : cullers) c->volumesChanged(h.bvh, changed);
+    };
+    if (!views.empty()) moveObjects(views[0]);
     // Warm-up: first-use shader compiles and cold caches (OpenSceneGraph#1068) stay out of the
     // numbers; the cullers' and occluders' temporal state is dropped afterwards so warm-up changes
     // no count.
@@ -172,6 +184,9 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
         const CaptureView& view = views[f];
         const int frame = static_cast<int>(f);
         watchdog.arm(frame);
+        const auto tMove = Clock::now();
+        moveObjects(view);
+        const double refitMs = msSince(tMove);
         for (size_t c = 0; c < cullers.size(); ++c) {
             // Culled once per frame and culler (its temporal state sees each frame once); each
             // occluder then works on the same frustum-visible set.
@@ -190,6 +205,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 r.pose = view.pose;
                 r.fovY = view.projection.fovY();
                 r.cull = cullStats;
+                r.refitMicros = refitMs * 1000.0;
                 const auto t1 = Clock::now();
                 target.bind();
                 if (!occluders[c][k]->occlude(occlusionView(view), visible, drawn, &r.occlusion, error))
@@ -201,7 +217,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 r.drawMs = msSince(t2);
                 // gpu: the compute passes' counts, 16 bytes, once the frame is done anyway.
                 renderer.readGpuCounters(r.draw);
-                r.frameMs = cullMs + msSince(t1);
+                r.frameMs = refitMs + cullMs + msSince(t1);
                 r.gpuMs = renderer.gpuMs(true);
                 const std::string label = frustumOnly ? o.cullers[c] : o.cullers[c] + "+" + o.occluders[k];
                 if (hud)

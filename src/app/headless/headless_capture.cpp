@@ -32,6 +32,9 @@ std::vector<CaptureView> captureViews(const HeadlessOptions& o, const std::optio
     if (!path) {
         views.assign(static_cast<size_t>(o.frames.value_or(1)),
                      CaptureView{0.0, vp.pose, Projection::perspective(vp.fovY, aspect, vp.nearDist, vp.farDist)});
+        // A still camera's frames still pass in time for what moves: the animation clock's step.
+        if (o.animate)
+            for (size_t k = 0; k < views.size(); ++k) views[k].t = static_cast<double>(k) * kAnimationStepSeconds;
         return views;
     }
     const CameraPath sampled = samplePath(*path, o.frames.value_or(static_cast<int>(path->keys.size())));
@@ -91,6 +94,9 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
         cli::warn("vfcview", warnings);
     }
     const Scene& scene = givenScene ? *givenScene : loaded;
+    if (o.animate && scene.animation.empty())
+        return inputError(scene.source + ": nothing in it moves (--animate moves the robots, forklifts and conveyor "
+                                         "loads of the built-in factory, cell and shopfloor)");
     const SceneHierarchy& h = scene.hierarchy(o.hierarchy);
     const double aspect = static_cast<double>(o.width) / o.height;
     const std::vector<CaptureView> views = captureViews(o, path, defaultViewpoint(scene, o.hierarchy, aspect));
@@ -106,6 +112,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     ctx.hierarchy = &h == &scene.rebuilt ? "rebuilt" : "authored";
     ctx.hierarchyNodes = h.bvh.nodeCount();
     ctx.hierarchyLeaves = h.bvh.leafCount();
+    ctx.animate = o.animate;
     ctx.sceneCpuBytes = sceneMemory(scene).total();
     ctx.frames = static_cast<int>(views.size());
     ctx.warmup = o.warmup;

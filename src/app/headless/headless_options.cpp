@@ -13,7 +13,7 @@ std::string_view headlessUsage() {
           [--output 'dir/{frame:05}.png'] [--timings run.csv] [--summary run.json]
           [--dump-visible vis.csv] [--resolution WxH] [--frames N] [--warmup N]
           [--reference DIR [--reference-threshold T] [--reference-tolerance C]]
-          [--frame-timeout SECONDS] [--hud] [--quiet]
+          [--frame-timeout SECONDS] [--animate] [--hud] [--quiet]
   --backend        auto (default): EGL on a GPU, else OSMesa, else EGL's software platform
   --camera-path    CSV (t,px,py,pz,qx,qy,qz,qw[,fov_y]) or OSG .path; sampled at --frames
                    evenly spaced times (default: one frame per keyframe). Without a path the
@@ -36,6 +36,9 @@ std::string_view headlessUsage() {
                    when more than --reference-threshold (default 0) of its pixels differ.
   --warmup         frames rendered (from the first pose) before timing (default 2)
   --frame-timeout  a frame that takes longer is an error, exit 2 (default 60)
+  --animate        the scene's robots, forklifts and conveyor loads move (built-in factory, cell,
+                   shopfloor): each frame is posed at its path time (without a path, frame k at
+                   k/30 s) and every culler and occluder sees the refit hierarchy
   --hud            draw the stats overlay (times, counters, culler) into the captured frames;
                    without it frames show the scene only
 )";
@@ -50,6 +53,7 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
     p.flag("--headless", [] {});
     p.flag("--quiet", o.quiet);
     p.flag("--hud", o.hud);
+    p.flag("--animate", o.animate);
     p.option("--backend",
              [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
                  const auto b = parseHeadlessBackend(v);

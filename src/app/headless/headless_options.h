@@ -34,6 +34,7 @@ struct HeadlessOptions {
     double frameTimeoutSeconds = 60.0;   // watchdog
     bool quiet = false;                  // no progress lines
     bool hud = false;                    // draw the stats overlay into the frames
+    bool animate = false;                // the scene's objects move (SceneMotion) at each frame's time
 };
 
 // Parses the arguments (the whole command line after the program name, `--headless` included).

@@ -41,15 +41,18 @@ public:
     int32_t hallSection(int32_t parent, float x0, float x1, float width, float height, float bay, bool closeStart,
                         bool closeEnd);
 
-    // Six-axis robot arm; `scale` 1 is a 2.5 m reach. The pose comes from `rng`.
+    // Six-axis robot arm; `scale` 1 is a 2.5 m reach. The pose comes from `rng`; under --animate
+    // every axis swings about it (a joint each).
     int32_t robot(int32_t parent, const glm::mat4& place, float scale, Rng& rng);
     // Belt conveyor of `segments` 3 m sections along +X starting at the origin.
     int32_t conveyor(int32_t parent, const glm::mat4& place, int segments);
-    // Car body (lofted shell, glazing); with wheels once it reaches assembly.
-    int32_t car(int32_t parent, const glm::mat4& place, uint32_t paint, bool wheels);
+    // Car body (lofted shell, glazing); with wheels once it reaches assembly. `motion`, when given,
+    // is the joint that moves it (its `transform` is filled in here).
+    int32_t car(int32_t parent, const glm::mat4& place, uint32_t paint, bool wheels, const Joint* motion = nullptr);
     // Pallet rack of `bays` x `levels` slots along +X, every slot loaded.
     int32_t rack(int32_t parent, const glm::mat4& place, int bays, int levels, Rng& rng);
-    int32_t forklift(int32_t parent, const glm::mat4& place);
+    // A forklift; `motion` as for car().
+    int32_t forklift(int32_t parent, const glm::mat4& place, const Joint* motion = nullptr);
     int32_t cncMachine(int32_t parent, const glm::mat4& place);
     int32_t lathe(int32_t parent, const glm::mat4& place);
     int32_t press(int32_t parent, const glm::mat4& place);
@@ -57,6 +60,10 @@ public:
     int32_t cabinet(int32_t parent, const glm::mat4& place);
     // Safety fence of `panels` 2 m panels along +X.
     int32_t fence(int32_t parent, const glm::mat4& place, int panels);
+
+    // A swing of `amplitude` radians about `rest`, its speed and phase drawn from `key` (never from
+    // a scene's generator, so that the scene at rest is the same with and without animation).
+    static JointMotion swing(float rest, float amplitude, uint64_t key);
 
     // Material for a random car paint.
     uint32_t randomPaint(Rng& rng) const { return pal_.car[rng.below(6)]; }

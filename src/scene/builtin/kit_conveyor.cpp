@@ -53,10 +53,15 @@ int32_t FactoryKit::conveyor(int32_t parent, const glm::mat4& place, int segment
     return g;
 }
 
-int32_t FactoryKit::car(int32_t parent, const glm::mat4& place, uint32_t paint, bool wheels) {
+int32_t FactoryKit::car(int32_t parent, const glm::mat4& place, uint32_t paint, bool wheels, const Joint* motion) {
     const int32_t g = a_.group(parent);
     const float length = 4.4f;
     const uint32_t xf = a_.transform(place);
+    if (motion) {
+        Joint j = *motion;
+        j.transform = static_cast<int32_t>(xf);
+        a_.joint(j);
+    }
     part(g, xf, key("car-body"), paint, [&](MeshBuilder& b) {
         b.loft(
             glm::mat4(1.0f), length,

@@ -1,5 +1,7 @@
 #include "scene/builtin/factory_kit.h"
 
+#include "math/splitmix64.h"
+
 #include <cstring>
 
 namespace vfc {
@@ -34,6 +36,16 @@ FactoryKit::FactoryKit(SceneAssembler& a, const KitDetail& detail) : a_(a), deta
     const float paints[6][3] = {{0.75f, 0.08f, 0.08f}, {0.10f, 0.25f, 0.65f}, {0.80f, 0.81f, 0.83f},
                                 {0.95f, 0.95f, 0.95f}, {0.07f, 0.07f, 0.08f}, {0.20f, 0.45f, 0.25f}};
     for (int i = 0; i < 6; ++i) pal_.car[i] = m("car paint", paints[i][0], paints[i][1], paints[i][2]);
+}
+
+JointMotion FactoryKit::swing(float rest, float amplitude, uint64_t key) {
+    SplitMix64 hash(key * 0x2545F4914F6CDD1Dull + 1);
+    JointMotion m;
+    m.offset = rest;
+    m.amplitude = amplitude;
+    m.omega = static_cast<float>(hash.uniform(0.4, 1.4));
+    m.phase = static_cast<float>(hash.uniform(0.0, 6.283185307179586));
+    return m;
 }
 
 std::string FactoryKit::key(std::string_view name, float size) const {

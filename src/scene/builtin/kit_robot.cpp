@@ -28,6 +28,25 @@ int32_t FactoryKit::robot(int32_t parent, const glm::mat4& place, float s, Rng& 
     const glm::mat4 tool = wrist * rotationZ(a5);
     const uint32_t xBase = a_.transform(place), xTurret = a_.transform(turret), xLower = a_.transform(lower),
                    xUpper = a_.transform(upper), xWrist = a_.transform(wrist), xTool = a_.transform(tool);
+    // The same chain as joints, each axis swinging about the pose drawn above: turret about Y,
+    // shoulder and elbow about Z, wrist roll about X, wrist bend about Z.
+    {
+        auto axis = [&](int32_t parentJoint, const glm::mat4& at, const glm::vec3& about, float rest, float amplitude,
+                        uint32_t xf) {
+            Joint j;
+            j.parent = parentJoint;
+            j.place = at;
+            j.turnAxis = about;
+            j.turn = swing(rest, amplitude, xf);
+            j.transform = static_cast<int32_t>(xf);
+            return a_.joint(j);
+        };
+        const int32_t jTurret = axis(-1, place, {0, 1, 0}, a1, 0.6f, xTurret);
+        const int32_t jLower = axis(jTurret, translation({0.15f * s, 0.9f * s, 0}), {0, 0, 1}, a2, 0.3f, xLower);
+        const int32_t jUpper = axis(jLower, translation({0, l1, 0}), {0, 0, 1}, a3, 0.35f, xUpper);
+        const int32_t jWrist = axis(jUpper, translation({l2 + 0.2f * s, 0, 0}), {1, 0, 0}, a4, 1.2f, xWrist);
+        axis(jWrist, glm::mat4(1.0f), {0, 0, 1}, a5, 0.5f, xTool);
+    }
 
     part(g, xBase, key("robot-plate", s), pal_.robotDark,
          [&](MeshBuilder& b) { b.box(translation({0, 0.04f * s, 0}), glm::vec3(1.0f, 0.08f, 1.0f) * s); });

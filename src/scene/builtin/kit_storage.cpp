@@ -55,9 +55,14 @@ int32_t FactoryKit::rack(int32_t parent, const glm::mat4& place, int bays, int l
     return g;
 }
 
-int32_t FactoryKit::forklift(int32_t parent, const glm::mat4& place) {
+int32_t FactoryKit::forklift(int32_t parent, const glm::mat4& place, const Joint* motion) {
     const int32_t g = a_.group(parent);
     const uint32_t xf = a_.transform(place);
+    if (motion) {
+        Joint j = *motion;
+        j.transform = static_cast<int32_t>(xf);
+        a_.joint(j);
+    }
     part(g, xf, key("forklift-chassis"), pal_.forklift, [&](MeshBuilder& b) {
         b.box(translation({0, 0.55f, 0}), {2.0f, 0.7f, 1.1f});
         b.box(translation({-0.85f, 0.95f, 0}), {0.4f, 0.6f, 1.05f});  // counterweight

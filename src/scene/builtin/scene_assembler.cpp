@@ -52,6 +52,11 @@ void SceneAssembler::part(int32_t parent, MeshId meshId, uint32_t materialIndex,
     builder_.addLeaf(parent, scratch_, r.indexCount / 3, item);
 }
 
+int32_t SceneAssembler::joint(const Joint& j) {
+    scene_.animation.joints.push_back(j);
+    return static_cast<int32_t>(scene_.animation.joints.size() - 1);
+}
+
 void SceneAssembler::viewpoint(std::string name, const glm::vec3& eye, const glm::vec3& target, double farDist) {
     Viewpoint v;
     v.name = std::move(name);

@@ -28,6 +28,8 @@ public:
     uint32_t transform(const glm::mat4& localToWorld);
     int32_t group(int32_t parent);
     void part(int32_t parent, MeshId mesh, uint32_t material, uint32_t transform);
+    // A joint of the scene's animation (parents first); returns its index, for children's `parent`.
+    int32_t joint(const Joint& j);
     // A camera at `eye` looking towards `target` with +Y up.
     void viewpoint(std::string name, const glm::vec3& eye, const glm::vec3& target, double farDist);
 

@@ -16,10 +16,19 @@ vfc_expect_cli(sizes_without_scaling RC 2 STDERR "^vfcview bench: --sizes and --
                ARGS bench --sizes 1e3)
 vfc_expect_cli(scaling_with_scenes RC 2 STDERR "^vfcview bench: --scaling generates its scenes and walk"
                ARGS bench --scaling --scenes factory)
-vfc_expect_cli(scaling_and_frames_rendered RC 2 STDERR "^vfcview bench: --scaling and --frames-rendered are two different runs"
+vfc_expect_cli(scaling_and_frames_rendered RC 2
+               STDERR "^vfcview bench: --scaling, --frames-rendered and --animate are different runs"
                ARGS bench --scaling --frames-rendered)
-vfc_expect_cli(cullers_without_mode RC 2 STDERR "^vfcview bench: --cullers needs --frames-rendered or --scaling"
+vfc_expect_cli(cullers_without_mode RC 2 STDERR "^vfcview bench: --cullers needs --frames-rendered, --scaling or --animate"
                ARGS bench --cullers simd-aabb)
+# --animate: moving objects, refit + cull per frame (no GL).
+vfc_cli_test(animation_quick TIMEOUT 300 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/animation_quick_test.sh $<TARGET_FILE:vfcview>)
+vfc_expect_cli(animate_static_scene RC 2 STDERR "^vfcview bench: city: nothing in it moves"
+               ARGS bench --animate --quick --scenes city)
+vfc_expect_cli(animate_no_volume RC 2 STDERR "^vfcview bench: --animate: none reads no volume"
+               ARGS bench --animate --cullers simd-aabb,none)
+vfc_expect_cli(animate_camera_path RC 2 STDERR "^vfcview bench: --animate culls the generated paths"
+               ARGS bench --animate --camera-path x.csv)
 # --frames-rendered: headless rendered frames per culler x occluder, on a 160x90 viewport (a GL
 # context); its counts checked against the frustum culler and the item-id oracle on every frame.
 vfc_cli_test(frames_rendered LABELS gl TIMEOUT 300

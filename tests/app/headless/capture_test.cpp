@@ -108,7 +108,7 @@ TEST_F(Capture, WritesTimingsSummaryVisibleSetsAndFrames) {
     const auto rows = lines(readText(dir / "run.csv"));
     ASSERT_EQ(rows.size(), 1u + 5 * 2);
     EXPECT_EQ(rows[0],
-              "frame,culler,occlusion,t,px,py,pz,qx,qy,qz,qw,fov_y_deg,cull_us,draw_ms,frame_ms,submit_ms,gpu_ms,"
+              "frame,culler,occlusion,t,px,py,pz,qx,qy,qz,qw,fov_y_deg,cull_us,refit_us,draw_ms,frame_ms,submit_ms,gpu_ms,"
               "readback_ms,write_ms,rss_mib,draw_calls,draw_commands,gpu_culled_leaves,triangles_submitted,nodes_visited,plane_tests,outside,inside,"
               "intersecting,visible_leaves,visible_triangles,coherency_hits,octant_uses,masked_planes,tr_early_outs,"
               "exact_tests,paired_planes,cone_rejects,occ_nodes_tested,occ_nodes_occluded,occ_texels_tested,occ_leaves_removed,occ_triangles_removed,"

@@ -1,5 +1,7 @@
 # The built-in scenes.
 vfc_gtest(SOURCES builtin_scenes_test.cpp LIBRARIES vfc_builtin)
+# Their animation (--animate) and the hierarchy refit that follows it.
+vfc_gtest(PART animation SOURCES animation_test.cpp LIBRARIES vfc_builtin)
 # The scaling study's generated scenes, at small sizes.
 vfc_gtest(PART scaling SOURCES scaling_scenes_test.cpp LIBRARIES vfc_builtin)
 

@@ -1,0 +1,185 @@
+#include "vfc/scene/hierarchy_refit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vfc {
+namespace {
+
+constexpr int32_t kMixed = -2;  // a subtree moved by more than one transform
+constexpr int32_t kNone = -1;   // a subtree with nothing to draw
+
+float maxAbsCoordinate(const Aabb& b) {
+    if (b.empty() || !isFinite(b)) return 0.0f;
+    return std::max({std::fabs(b.min.x), std::fabs(b.min.y), std::fabs(b.min.z), std::fabs(b.max.x),
+                     std::fabs(b.max.y), std::fabs(b.max.z)});
+}
+
+// Orthonormal axes along the images of `axes` under the linear part of `m` (Gram-Schmidt).
+glm::mat3 turnedAxes(const glm::mat4& m, const glm::mat3& axes) {
+    const glm::mat3 l{m};
+    const glm::vec3 a0 = glm::normalize(l * axes[0]);
+    const glm::vec3 a1 = glm::normalize(l * axes[1] - glm::dot(l * axes[1], a0) * a0);
+    const glm::mat3 out{a0, a1, glm::cross(a0, a1)};
+    return std::isfinite(out[2].x) && std::isfinite(out[2].y) && std::isfinite(out[2].z) ? out : glm::mat3(1.0f);
+}
+
+}  // namespace
+
+HierarchyRefitter::HierarchyRefitter(const Scene& scene, const SceneHierarchy& h, std::span<const uint32_t> moving) {
+    const CullHierarchy& bvh = h.bvh;
+    const uint32_t n = bvh.nodeCount();
+    auto isMoving = [&](uint32_t transform) { return std::binary_search(moving.begin(), moving.end(), transform); };
+    // The transform that moves each subtree: bottom-up, a leaf's is its items' one transform, an
+    // inner node's its children's when they agree.
+    std::vector<int32_t> subtreeTransform(n, kNone);
+    std::vector<uint8_t> moves(n, 0);
+    for (uint32_t l = 0; l < bvh.leafCount(); ++l) {
+        const uint32_t node = bvh.leafNode[l];
+        int32_t t = kNone;
+        for (uint32_t k = h.leafDrawBegin[l]; k < h.leafDrawBegin[l + 1]; ++k) {
+            const uint32_t xf = scene.drawItems[h.leafDrawItems[k]].transform;
+            t = (t == kNone || t == static_cast<int32_t>(xf)) ? static_cast<int32_t>(xf) : kMixed;
+            moves[node] |= isMoving(xf) ? 1 : 0;
+        }
+        subtreeTransform[node] = t;
+    }
+    for (uint32_t i = n; i-- > 1;) {
+        const auto p = static_cast<uint32_t>(bvh.parent[i]);
+        moves[p] |= moves[i];
+        const int32_t c = subtreeTransform[i], pt = subtreeTransform[p];
+        if (c == kNone) continue;
+        subtreeTransform[p] = (pt == kNone || pt == c) ? c : kMixed;
+    }
+    // The moving leaves' pieces: their items' referenced vertices, grouped by transform.
+    std::vector<uint32_t> refs;
+    for (uint32_t l = 0; l < bvh.leafCount(); ++l) {
+        const uint32_t node = bvh.leafNode[l];
+        if (!moves[node]) continue;
+        MovingLeaf leaf{node, static_cast<uint32_t>(pieces_.size()), 0, bvh.obb[node].axes};
+        std::vector<uint32_t> transforms;
+        for (uint32_t k = h.leafDrawBegin[l]; k < h.leafDrawBegin[l + 1]; ++k)
+            transforms.push_back(scene.drawItems[h.leafDrawItems[k]].transform);
+        std::sort(transforms.begin(), transforms.end());
+        transforms.erase(std::unique(transforms.begin(), transforms.end()), transforms.end());
+        for (const uint32_t xf : transforms) {
+            refs.clear();
+            for (uint32_t k = h.leafDrawBegin[l]; k < h.leafDrawBegin[l + 1]; ++k) {
+                const DrawItem& d = scene.drawItems[h.leafDrawItems[k]];
+                if (d.transform != xf) continue;
+                for (uint32_t i = 0; i < d.indexCount; ++i) refs.push_back(d.baseVertex + scene.indices[d.firstIndex + i]);
+            }
+            std::sort(refs.begin(), refs.end());
+            refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
+            Piece piece{xf, static_cast<uint32_t>(points_.size()), 0, {}, {}, {}};
+            for (const uint32_t v : refs) points_.push_back(scene.vertices[v].position);
+            piece.pointEnd = static_cast<uint32_t>(points_.size());
+            const std::span<const glm::vec3> local(points_.data() + piece.pointBegin, piece.pointEnd - piece.pointBegin);
+            piece.box = aabbFromPoints(local);
+            piece.obb = obbFromPoints(local);
+            piece.sphere = sphereFromPoints(local);
+            pieces_.push_back(piece);
+        }
+        leaf.pieceEnd = static_cast<uint32_t>(pieces_.size());
+        leaves_.push_back(leaf);
+    }
+    // The moving leaves' ancestors, children first; a rigid one keeps its axes in its transform's
+    // space, so that they turn with it.
+    for (uint32_t i = n; i-- > 0;) {
+        if (!moves[i] || bvh.isLeaf(i)) continue;
+        MovingInner inner{i, subtreeTransform[i] >= 0 ? subtreeTransform[i] : -1, bvh.obb[i].axes};
+        if (inner.rigid >= 0) {
+            const glm::mat3 toLocal = glm::inverse(glm::mat3(scene.transforms[static_cast<size_t>(inner.rigid)]));
+            inner.axes = turnedAxes(glm::mat4(toLocal), bvh.obb[i].axes);
+        }
+        inner_.push_back(inner);
+    }
+    for (uint32_t i = 0; i < n; ++i)
+        if (moves[i]) changed_.push_back(i);
+}
+
+void HierarchyRefitter::refitLeaf(const MovingLeaf& leaf, std::span<const glm::mat4> transforms, CullHierarchy& bvh,
+                                  const RefitVolumes& v) {
+    const uint32_t i = leaf.node;
+    Aabb box;
+    Sphere sphere;
+    ObbInAxes pieces(leaf.axes);
+    const bool single = leaf.pieceEnd - leaf.pieceBegin == 1;
+    for (uint32_t k = leaf.pieceBegin; k < leaf.pieceEnd; ++k) {
+        const Piece& piece = pieces_[k];
+        const glm::mat4& m = transforms[piece.transform];
+        if (v.aabb) {
+            if (v.aabbMethod == AabbRefit::LocalBox) {
+                box.expand(transformAabb(m, piece.box));
+            } else {
+                // The expression the scene assembler fits its leaves with: the same bits at rest.
+                Aabb b;
+                for (uint32_t p = piece.pointBegin; p < piece.pointEnd; ++p) b.expand(glm::vec3(m * glm::vec4(points_[p], 1.0f)));
+                box.expand(b);
+            }
+        }
+        if (v.sphere) sphere = merge(sphere, transformSphere(m, piece.sphere));
+        if (v.obb) {
+            const Obb o = transformObb(m, piece.obb);
+            if (single) bvh.obb[i] = o;
+            else pieces.add(o);
+        }
+    }
+    if (v.aabb) bvh.aabb[i] = box;
+    if (v.sphere) bvh.sphere[i] = sphere;
+    if (v.obb && !single) bvh.obb[i] = pieces.result();
+}
+
+void HierarchyRefitter::refitInner(const MovingInner& inner, std::span<const glm::mat4> transforms,
+                                   CullHierarchy& bvh, const RefitVolumes& v) {
+    const uint32_t i = inner.node;
+    Aabb box;
+    Sphere sphere;
+    bool poisoned = false;
+    ObbInAxes obb(inner.rigid >= 0 ? turnedAxes(transforms[static_cast<size_t>(inner.rigid)], inner.axes) : inner.axes);
+    // Like HierarchyBuilder::build: empty children add nothing, a non-finite one poisons.
+    for (uint32_t c = i + 1; c < bvh.subtreeEnd[i]; c = bvh.subtreeEnd[c]) {
+        if ((v.aabb && !isFinite(bvh.aabb[c])) || (v.sphere && !isFinite(bvh.sphere[c])) ||
+            (v.obb && !isFinite(bvh.obb[c]))) {
+            poisoned = true;
+            continue;
+        }
+        if (v.aabb) box.expand(bvh.aabb[c]);
+        if (v.sphere) sphere = merge(sphere, bvh.sphere[c]);
+        if (v.obb) obb.add(bvh.obb[c]);
+    }
+    constexpr float nan = std::numeric_limits<float>::quiet_NaN();
+    if (v.aabb) bvh.aabb[i] = poisoned ? Aabb{glm::vec3(nan), glm::vec3(nan)} : box;
+    if (v.sphere) bvh.sphere[i] = poisoned ? Sphere{glm::vec3(nan), nan} : sphere;
+    if (v.obb) bvh.obb[i] = poisoned ? Obb{glm::vec3(nan), glm::mat3(1.0f), glm::vec3(nan)} : obb.result();
+}
+
+std::span<const uint32_t> HierarchyRefitter::refit(std::span<const glm::mat4> transforms, CullHierarchy& bvh,
+                                                   const RefitVolumes& volumes) {
+    refitLeaves(transforms, bvh, volumes);
+    return refitAncestors(transforms, bvh, volumes);
+}
+
+void HierarchyRefitter::refitLeaves(std::span<const glm::mat4> transforms, CullHierarchy& bvh,
+                                    const RefitVolumes& volumes) {
+    for (const MovingLeaf& leaf : leaves_) refitLeaf(leaf, transforms, bvh, volumes);
+}
+
+std::span<const uint32_t> HierarchyRefitter::refitAncestors(std::span<const glm::mat4> transforms, CullHierarchy& bvh,
+                                                            const RefitVolumes& volumes) {
+    for (const MovingInner& inner : inner_) refitInner(inner, transforms, bvh, volumes);
+    // A frustum must be made with a coordinateBound at least the hierarchy's (culler.h); here the
+    // bound only grows, by what the moved volumes reach.
+    float bound = bvh.coordinateBound;
+    for (const uint32_t i : changed_) {
+        if (volumes.aabb) bound = std::max(bound, maxAbsCoordinate(bvh.aabb[i]));
+        if (volumes.obb && isFinite(bvh.obb[i])) bound = std::max(bound, maxAbsCoordinate(aabbAround(bvh.obb[i])));
+        if (volumes.sphere && isFinite(bvh.sphere[i]))
+            bound = std::max(bound, maxAbsCoordinate(aabbAround(bvh.sphere[i])));
+    }
+    bvh.coordinateBound = bound;
+    return changed_;
+}
+
+}  // namespace vfc
