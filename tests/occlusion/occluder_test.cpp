@@ -1,7 +1,8 @@
 // Every occluder is exact: along a walk through the factory, behind several frustum cullers, its
 // frames are byte-identical to those of `--occlusion none`, and it never removes a leaf that owns
 // a pixel of the item-id oracle's frame. Also across a resize, a hierarchy switch and a minimised
-// (zero-area) view between frames; and it does remove what is hidden.
+// (zero-area) view between frames, and with the factory's objects moving (--animate); and it
+// does remove what is hidden.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -19,6 +20,7 @@
 #include "scene/test_scene.h"
 #include "vfc/cull/registry.h"
 #include "vfc/math/frustum.h"
+#include "vfc/scene/scene_motion.h"
 
 namespace vfc::test {
 namespace {
@@ -161,6 +163,26 @@ TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) 
     }
 }
 
+// A regression: from the second pose of a 12-frame walk a workbench part 107 m away owns one
+// pixel through a fragment snapped onto a centre just outside its box's outline, with a depth
+// in front of the box's faces' planes there; hiz:cpu's texel test used those planes and hid it.
+TEST(Occluders, KeepAFarPartThatOwnsOnePixelNearItsOutline) {
+    Rig rig(factory());
+    const SceneHierarchy& h = rig.scene.authored;
+    const CameraPose pose = walk(rig.scene, 12)[1];
+    auto none = rig.occluder("none");
+    auto all = culler("none", h);
+    VisibleSet drawn, frustum;
+    const Image reference = rig.frame(h, pose, kWidth, kHeight, *all, *none, drawn, frustum);
+    const auto oracle = rig.oracle(h, pose, kWidth, kHeight);
+    for (const char* spec : {"hiz:cpu", "hiz:gpu"}) {
+        auto occluder = rig.occluder(spec);
+        const Image image = rig.frame(h, pose, kWidth, kHeight, *all, *occluder, drawn, frustum);
+        EXPECT_TRUE(image.rgba == reference.rgba) << spec;
+        for (const uint32_t leaf : oracle) EXPECT_TRUE(drawn.contains(leaf)) << spec << " culls leaf " << leaf;
+    }
+}
+
 uint32_t hiddenLeaf(const SceneHierarchy& h) {
     for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf)
         if (h.leafDrawItems[h.leafDrawBegin[leaf]] == OccludedBoxes::hiddenDrawItem) return leaf;
@@ -271,6 +293,64 @@ TEST(Occluders, StayExactAcrossResizesHierarchySwitchesAndAZeroAreaView) {
             ASSERT_TRUE(got.rgba == expected.rgba) << spec << " changes pixels at step " << f;
             for (const uint32_t leaf : rig.oracle(*s.h, poses[f], s.width, s.height))
                 ASSERT_TRUE(drawn.contains(leaf)) << spec << " step " << f << " culls leaf " << leaf;
+        }
+    }
+}
+
+// With the robots, forklifts and conveyor loads moving (a pose every half second of animation, so
+// that parts move visibly between frames): every culler told what moved and every occluder behind
+// it still give none's frames, keep every leaf the oracle sees, and the motion shows in the frames.
+TEST(Occluders, StayExactWithMovingObjects) {
+    Rig rig(factory());
+    SceneMotion motion(rig.scene, HierarchyKind::Authored);
+    const SceneHierarchy& h = motion.hierarchy();
+    const auto poses = walk(rig.scene, 12);
+    auto poseFrame = [&](size_t f) {
+        const auto changed = motion.poseAt(0.5 * static_cast<double>(f));
+        rig.renderer.objectsMoved(h, motion.transforms(), motion.movedTransforms(), changed);
+        rig.ids.objectsMoved(motion.transforms(), motion.movedTransforms());
+        return changed;
+    };
+    std::vector<uint8_t> moving(h.bvh.leafCount(), 0);
+    for (const uint32_t node : motion.changedNodes())
+        if (h.bvh.isLeaf(node)) moving[h.bvh.leafBegin[node]] = 1;
+    std::vector<Image> reference;
+    std::vector<std::vector<uint32_t>> oracle;
+    size_t movingSeen = 0, framesChangedByMotion = 0;
+    {
+        auto none = rig.occluder("none");
+        auto all = culler("none", h);
+        VisibleSet drawn, frustum;
+        for (size_t f = 0; f < poses.size(); ++f) {
+            poseFrame(f);
+            reference.push_back(rig.frame(h, poses[f], kWidth, kHeight, *all, *none, drawn, frustum));
+            oracle.push_back(rig.oracle(h, poses[f], kWidth, kHeight));
+            for (const uint32_t leaf : oracle.back()) movingSeen += moving[leaf];
+        }
+        // The same walk with everything at rest: the motion must change what is seen.
+        rig.renderer.objectsMoved(h, rig.scene.transforms, motion.movedTransforms(), {});
+        for (size_t f = 0; f < poses.size(); ++f)
+            framesChangedByMotion +=
+                rig.frame(rig.scene.authored, poses[f], kWidth, kHeight, *all, *none, drawn, frustum).rgba !=
+                reference[f].rgba;
+    }
+    EXPECT_GT(movingSeen, 0u) << "no moving part owns a pixel: the walk proves nothing about motion";
+    EXPECT_GT(framesChangedByMotion, poses.size() / 2);
+    for (const std::string& occluderSpec : allOccluderSpecs()) {
+        for (const char* cullerSpec : {"vfc-aabb:all", "simd-aabb", "vfc-obb:pc,mask,tr", "frontier-aabb", "vfc-aabb:tr"}) {
+            auto occluder = rig.occluder(occluderSpec);
+            auto c = culler(cullerSpec, h);
+            VisibleSet drawn, frustum;
+            for (size_t f = 0; f < poses.size(); ++f) {
+                c->volumesChanged(h.bvh, poseFrame(f));
+                const Image image = rig.frame(h, poses[f], kWidth, kHeight, *c, *occluder, drawn, frustum);
+                ASSERT_TRUE(image.rgba == reference[f].rgba)
+                    << occluderSpec << " behind " << cullerSpec << " changes pixels of frame " << f;
+                for (const uint32_t leaf : oracle[f])
+                    ASSERT_TRUE(drawn.contains(leaf)) << occluderSpec << " behind " << cullerSpec << " frame " << f
+                                                      << " culls leaf " << leaf << (moving[leaf] ? " (moving)" : "")
+                                                      << ", which owns pixels";
+            }
         }
     }
 }
