@@ -142,7 +142,7 @@ endfunction()
 # pixels, and frame 0 must match REFERENCE (a path relative to this folder) on all but THRESHOLD
 # of its pixels (app/headless/image_test.sh). Everything is written in the build tree.
 function(vfc_image_test)
-    cmake_parse_arguments(PARSE_ARGV 0 arg ""
+    cmake_parse_arguments(PARSE_ARGV 0 arg "ANIMATE"
                           "NAME;SCENE;REFERENCE;THRESHOLD;FRAMES;SEED;RESOLUTION;FRAME_TIMEOUT;TIMEOUT"
                           "CULLERS;OCCLUSION;LABELS")
     # Defaults: small and few frames, the suite runs on two cores.
@@ -162,11 +162,15 @@ function(vfc_image_test)
     if(arg_OCCLUSION)
         string(REPLACE ";" " " occluders "${arg_OCCLUSION}")
     endif()
+    set(motion -)
+    if(arg_ANIMATE)
+        set(motion animate)
+    endif()
     vfc_test_folder(folder .)
     add_test(NAME ${folder}.${arg_NAME}
              COMMAND sh ${VFC_TESTS_DIR}/app/headless/image_test.sh $<TARGET_FILE:vfcview>
                      ${CMAKE_CURRENT_BINARY_DIR}/images/${arg_NAME} ${arg_SCENE} "${cullers}" ${arg_FRAMES}
-                     ${arg_SEED} ${arg_RESOLUTION} ${arg_FRAME_TIMEOUT} ${reference} ${arg_THRESHOLD} "${occluders}")
+                     ${arg_SEED} ${arg_RESOLUTION} ${arg_FRAME_TIMEOUT} ${reference} ${arg_THRESHOLD} "${occluders}" ${motion})
     vfc_test_properties(${folder}.${arg_NAME} LABELS cli gl ${arg_LABELS} TIMEOUT ${arg_TIMEOUT})
 endfunction()
 

@@ -153,6 +153,11 @@ void GpuCuller::dispatch(const Tables& t, std::span<const LeafRange> ranges, con
                     GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 
+void GpuCuller::dropTables() {
+    latest_ = nullptr;
+    for (auto& t : tables_) t.reset();
+}
+
 void GpuCuller::leafBoxesChanged(const SceneHierarchy& h, std::span<const uint32_t> changed) {
     for (auto& t : tables_) {
         if (!t || t->h != &h) continue;

@@ -42,6 +42,8 @@ public:
     // Objects moved (--animate): the boxes of the leaves among `changed` (ascending node indices of
     // `h`, refit in place) are uploaded again, where `h`'s tables exist.
     void leafBoxesChanged(const SceneHierarchy& h, std::span<const uint32_t> changed);
+    // Forgets every hierarchy's tables (they are built again on first use).
+    void dropTables();
     // Draws what the latest cull kept from `gpu` (uploaded with the indirect records) with the bound
     // VFC_INDIRECT program, one multi-draw call per non-empty run, calling `bindTexture` (if any)
     // with each run's scene texture index (-1: none) first. Adds the calls to counters.drawCalls;

@@ -44,6 +44,11 @@ void Renderer::objectsMoved(const SceneHierarchy& h, const std::vector<glm::mat4
     if (gpuCuller_) gpuCuller_->leafBoxesChanged(h, changed);
 }
 
+void Renderer::motionReset() {
+    gpu_.updateTransforms(scene_->transforms, scene_->animation.animatedTransforms());
+    if (gpuCuller_) gpuCuller_->dropTables();
+}
+
 void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
                     const Projection& projection, DrawCounters& counters) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -43,6 +43,10 @@ public:
     // (the occluders' depth passes share them) and, under gpu, the compute culler's leaf boxes.
     void objectsMoved(const SceneHierarchy& h, const std::vector<glm::mat4>& transforms,
                       std::span<const uint32_t> moved, std::span<const uint32_t> changed);
+    // The objects stopped moving, or the moving hierarchy was replaced: the matrices go back to
+    // the scene's own and the GPU culler forgets its per-hierarchy tables (a new motion's copy of
+    // a hierarchy may sit where the old one did).
+    void motionReset();
     // Clears the bound framebuffer and draws the leaves of `visible` (leaf ordinals of `h`, one of
     // the scene's hierarchies or a SceneMotion's copy of one) as seen from `pose` through `projection`.
     void draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,

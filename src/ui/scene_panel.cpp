@@ -37,6 +37,14 @@ void drawScenePanel(const UiModel& m, CommandQueue& out) {
         ImGui::Text("rebuilt:  %u nodes, %u leaves, depth %u", s.rebuilt.nodes, s.rebuilt.leaves, s.rebuilt.maxDepth);
     else
         ImGui::TextDisabled("rebuilt: none (the authored tree is used)");
+    if (m.canAnimate) {
+        bool animating = m.animating;
+        if (ImGui::Checkbox("move robots, forklifts, conveyors (M)", &animating))
+            out.push_back(cmd::Flag{ViewFlag::Animate, animating});
+        if (m.animating) ImGui::Text("t = %.1f s, refit %.1f us a frame", m.animationSeconds, m.refitMicros);
+    } else {
+        ImGui::TextDisabled("nothing in this scene moves");
+    }
 
     // Open another scene: a .gltf/.glb path (or drop the file on the window) or a built-in name.
     const bool loading = !m.loadingFile.empty();

@@ -67,6 +67,10 @@ struct UiModel {
     const StatsHistory* compareHistory = nullptr;  // us of the second culler
 
     SceneInfo scene;
+    // Moving objects (M, --animate): whether the scene has any, whether they move, the animation's
+    // clock and this frame's refit (posing, refitting, the cullers' updates).
+    bool canAnimate = false, animating = false;
+    double animationSeconds = 0.0, refitMicros = 0.0;
 
     // Camera
     CameraPose pose;

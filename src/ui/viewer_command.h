@@ -19,7 +19,7 @@ enum class OverlayMode : uint8_t { Off, Fps, Timings, Counts };
 inline constexpr int kOverlayModeCount = 4;
 
 // On/off view settings; a command sets one (value) or toggles it (no value).
-enum class ViewFlag : uint8_t { Panels, Help, Bounds, Freeze, Frustum, Vsync, Pause, Record, Cutaway };
+enum class ViewFlag : uint8_t { Panels, Help, Bounds, Freeze, Frustum, Vsync, Pause, Record, Cutaway, Animate };
 
 namespace cmd {
 struct Culler { std::string spec; };               // NAME[:OPTIONS]

@@ -20,6 +20,7 @@
 #include "vfc/cull/registry.h"
 #include "vfc/math/exact_classify.h"
 #include "vfc/scene/hierarchy_builder.h"
+#include "vfc/scene/scene_motion.h"
 
 #include <gtest/gtest.h>
 
@@ -224,6 +225,47 @@ TEST_F(GpuCull, SwitchingHierarchiesKeepsEachOnesTables) {
         EXPECT_TRUE(d.image.rgba == (h == &scene.authored ? authored : rebuilt).image.rgba)
             << (h == &scene.authored ? "authored" : "rebuilt");
         EXPECT_FALSE(d.survivors.empty());
+    }
+}
+
+// Objects moving (--animate): a cube that starts 200 units aside and slides back into the view.
+// The compute pass must cull it at first and keep it once it is back (its box uploaded again:
+// Renderer::objectsMoved), drawing the per-leaf path's frames both times.
+TEST_F(GpuCull, ACubeThatMovesIntoViewIsKeptByTheComputePass) {
+    Scene scene = makeCubeGridScene(12, 9);
+    const Viewpoint& vp = scene.viewpoints[0];
+    // A cube wholly in view at its place.
+    Frustum f;
+    ASSERT_FALSE(makeFrustum(vp.pose, projectionFor(vp.fovY), scene.authored.bvh.coordinateBound, f));
+    uint32_t leaf = 0;
+    while (leaf < scene.authored.bvh.leafCount() &&
+           classifyExact(f, scene.authored.bvh.aabb[scene.authored.bvh.leafNode[leaf]]) != Classification::Inside)
+        ++leaf;
+    ASSERT_LT(leaf, scene.authored.bvh.leafCount());
+    const uint32_t item = scene.authored.leafDrawItems[scene.authored.leafDrawBegin[leaf]];
+    Joint slide;
+    slide.transform = static_cast<int32_t>(scene.drawItems[item].transform);
+    slide.place = scene.transforms[scene.drawItems[item].transform];
+    slide.slide = JointMotion{JointMotion::Wave::Sine, -200.0f, 200.0f, 1.0f, 0.0f};  // x - 200 + 200 sin(t)
+    scene.animation.joints.push_back(slide);
+    std::string error;
+    RenderTarget target;
+    ASSERT_TRUE(target.create(kWidth, kHeight, error)) << error;
+    Renderer perLeaf, gpu;
+    ASSERT_TRUE(perLeaf.init(scene, SubmitMode::PerLeaf, error)) << error;
+    ASSERT_TRUE(gpu.init(scene, SubmitMode::Gpu, error)) << error;
+    SceneMotion motion(scene, HierarchyKind::Authored);
+    const SceneHierarchy& h = motion.hierarchy();
+    VisibleSet all;
+    all.addRange(0, h.bvh.leafCount());
+    for (const double t : {0.0, M_PI / 2}) {
+        const auto changed = motion.poseAt(t);
+        for (Renderer* r : {&perLeaf, &gpu}) r->objectsMoved(h, motion.transforms(), motion.movedTransforms(), changed);
+        const Drawn reference = draw(perLeaf, target, h, all, vp.pose, vp.fovY);
+        const Drawn culled = draw(gpu, target, h, all, vp.pose, vp.fovY);
+        EXPECT_TRUE(culled.image.rgba == reference.image.rgba) << "t = " << t;
+        const bool kept = std::binary_search(culled.survivors.begin(), culled.survivors.end(), leaf);
+        EXPECT_EQ(kept, t > 0.0) << "t = " << t << ": the moving cube " << (kept ? "kept" : "culled");
     }
 }
 

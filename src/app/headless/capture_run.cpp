@@ -186,7 +186,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
         watchdog.arm(frame);
         const auto tMove = Clock::now();
         moveObjects(view);
-        const double refitMs = msSince(tMove);
+        const double refitMs = motion ? msSince(tMove) : 0.0;
         for (size_t c = 0; c < cullers.size(); ++c) {
             // Culled once per frame and culler (its temporal state sees each frame once); each
             // occluder then works on the same frustum-visible set.

@@ -23,6 +23,7 @@ struct FrameLogRow {
     OcclusionStats occlusionStats;
     double frameMs = 0.0;
     DrawCounters draw;  // calls, commands, triangles, submit time
+    double refitMicros = 0.0;  // objects moving: posing, refit, the cullers' updates
 };
 
 class FrameLog {

@@ -286,11 +286,15 @@ int runViewer(const ViewerOptions& o) {
                 glfwWaitEventsTimeout(0.1);
                 continue;
             }
+            if (std::exchange(session.effects.motionRestarted, false)) renderer.motionReset();
             session.update(input.poll(dt, io.WantCaptureMouse, io.WantCaptureKeyboard), now);
             const SceneViewport view = session.sceneViewport(fbw, fbh);
             const double cullStart = glfwGetTime();
             const bool culled = session.cull(view.aspect(), error);
             if (!culled) session.setStatus(error);
+            // What moved this frame, for every pass that draws (the occluder's depth pass too).
+            if (const SceneMotion* m = session.motion())
+                renderer.objectsMoved(session.hierarchy(), m->transforms(), m->movedTransforms(), m->changedNodes());
             const double cullMs = (glfwGetTime() - cullStart) * 1000.0;
             // Before the frame's own framebuffer state is set: the occluder draws into its own
             // buffers and restores the framebuffer state (gl/depth_pass.h says which); the
@@ -400,12 +404,14 @@ int runViewer(const ViewerOptions& o) {
             session.recordStageTimes({frameMs, cullMs, occlusionMs, counters.submitMs, uiMs, swapMs, gpuMs});
             if (!o.timings.empty()) {
                 log.add(FrameLogRow{frame, session.cullerSpec(), session.occluderSpec(), session.cullPose(),
-                                    session.stats(), session.occlusionStats(), frameMs, counters});
+                                    session.stats(), session.occlusionStats(), frameMs, counters,
+                                    session.refitMicros()});
                 // The compared culler's row, like a headless capture's row per culler (it draws
                 // nothing, and no occlusion stage runs behind it).
                 if (!session.compareSpec().empty())
                     log.add(FrameLogRow{frame, session.compareSpec(), "none", session.cullPose(),
-                                        session.compareStats(), OcclusionStats{}, frameMs, DrawCounters{}});
+                                        session.compareStats(), OcclusionStats{}, frameMs, DrawCounters{},
+                                        session.refitMicros()});
             }
             ++frame;
         }

@@ -9,7 +9,8 @@ std::string_view viewerUsage() {
     return R"(Interactive viewer (needs a display; F1 in the window lists the keys):
   vfcview [SCENE] [--culler NAME[:OPTIONS]] [--occlusion NAME[:OPTION]] [--hierarchy authored|rebuilt]
           [--resolution WxH] [--camera-path FILE [--step-path]] [--frames N [--screenshot FILE.png]]
-          [--submit auto|indirect|per-leaf|gpu] [--script FILE] [--timings FILE.csv] [--no-vsync] [--hidden]
+          [--submit auto|indirect|per-leaf|gpu] [--script FILE] [--timings FILE.csv] [--animate]
+          [--no-vsync] [--hidden]
   --culler       the culler at start (default vfc-aabb:pc,mask,np); 1-9 and the Culling panel
                  switch it live
   --occlusion    the occlusion stage behind the culler (--list-occluders; default none); O and
@@ -29,7 +30,10 @@ std::string_view viewerUsage() {
   --script       run a command script, one command per line (docs/viewer.md, Script commands);
                  the viewer exits at its end. An error names the line (exit 2). `open FILE`
                  loads another scene as dropping it on the window or the Scene panel does.
-  --timings      CSV, one row per frame: culler, occlusion, culling pose, cull us, frame and
+  --animate      start with the robots, forklifts and conveyor loads moving (built-in factory,
+                 cell, shopfloor; M and the Scene panel toggle it, Space pauses it with
+                 playback); while a path plays the objects move with the path's time
+  --timings      CSV, one row per frame: culler, occlusion, culling pose, cull us, refit us, frame and
                  submit ms, draw calls and commands, every culling and occlusion counter and the occlusion
                  times (the headless --timings column names)
   --no-vsync     do not wait for the display's refresh (V toggles it)
@@ -44,6 +48,7 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
     p.positional("SCENE", o.scene);
     p.flag("--no-vsync", [&] { o.vsync = false; });
     p.flag("--step-path", o.stepPath);
+    p.flag("--animate", o.animate);
     p.flag("--hidden", o.hidden);
     p.option("--culler", cli::cullerSpec(o.culler));
     p.option("--occlusion", [&](std::string_view, const std::string& v) -> std::optional<std::string> {

@@ -28,6 +28,7 @@ struct ViewerOptions {
     std::string script;         // command script, see viewer_script.h
     std::string cameraPath;     // played from the start (and looped)
     bool stepPath = false;      // the path advances one keyframe per frame, not in real time
+    bool animate = false;       // start with the scene's objects moving (M toggles)
     std::string timings;        // CSV, one row per frame, written at exit
     bool vsync = true;
     bool hidden = false;        // an invisible window (tests on a real display)

@@ -47,7 +47,7 @@ constexpr FlagName kFlags[] = {{"panels", ViewFlag::Panels}, {"help", ViewFlag::
                                {"bounds", ViewFlag::Bounds}, {"freeze", ViewFlag::Freeze},
                                {"frustum", ViewFlag::Frustum}, {"vsync", ViewFlag::Vsync},
                                {"pause", ViewFlag::Pause}, {"recording", ViewFlag::Record},
-                               {"cutaway", ViewFlag::Cutaway}};
+                               {"cutaway", ViewFlag::Cutaway}, {"animate", ViewFlag::Animate}};
 
 }  // namespace
 

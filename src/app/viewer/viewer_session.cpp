@@ -13,6 +13,7 @@
 #include "vfc/cull/vfc_options.h"
 
 #include <algorithm>
+#include <chrono>
 #include <numbers>
 
 namespace vfc {
@@ -73,6 +74,12 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std
     if (auto e = setOccluder(o.occlusion)) {
         error = *e;
         return false;
+    }
+    if (o.animate) {
+        if (auto e = setFlag(ViewFlag::Animate, true)) {
+            error = "--animate: " + *e;
+            return false;
+        }
     }
     return true;
 }
@@ -146,6 +153,13 @@ void ViewerSession::submissionChanged(SubmitMode mode) {
     if (auto e = setOccluder(occluder_->spec())) status_ = *e;
 }
 
+void ViewerSession::restartMotion() {
+    motion_.reset();
+    if (animate_) motion_.emplace(scene_, hierarchyKind_);
+    effects.motionRestarted = true;
+    rebind();
+}
+
 void ViewerSession::rebind() {
     if (auto e = setCuller(formatCullerSpec(cullerName_, options_))) status_ = *e;
     if (compare_) (void)setCompare(compareSpec_);
@@ -154,6 +168,7 @@ void ViewerSession::rebind() {
 }
 
 Scene ViewerSession::replaceScene(Scene scene, double aspect) {
+    motion_.reset();  // it points into the scene being replaced
     std::swap(scene_, scene);
     // The path, recording and frozen view were in the old scene's coordinates.
     player_.reset();
@@ -169,10 +184,12 @@ Scene ViewerSession::replaceScene(Scene scene, double aspect) {
     initError_.reset();
     frameHistory_.clear();
     stageHistory_.clear();
-    rebind();
+    const bool stopped = animate_ && scene_.animation.empty();
+    if (stopped) animate_ = false;
+    restartMotion();
     goToDefaultView(aspect);
     loadError_.clear();
-    status_ = "opened " + scene_.source;
+    status_ = "opened " + scene_.source + (stopped ? " (nothing in it moves: animation off)" : "");
     return scene;
 }
 
@@ -198,6 +215,16 @@ std::optional<std::string> ViewerSession::setFlag(ViewFlag f, std::optional<bool
         case ViewFlag::Frustum: set(showFrustum_); break;
         case ViewFlag::Cutaway: set(cutaway_); break;
         case ViewFlag::Pause: set(paused_); break;
+        case ViewFlag::Animate: {
+            const bool on = value.value_or(!animate_);
+            if (on && scene_.animation.empty())
+                return "nothing in " + scene_.name + " moves (the built-in factory, cell and shopfloor do)";
+            if (on != animate_) {
+                animate_ = on;
+                restartMotion();
+            }
+            break;
+        }
         case ViewFlag::Vsync:
             set(vsync_);
             effects.vsyncChanged = true;
@@ -243,7 +270,7 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
             },
             [&](const cmd::Hierarchy& c) -> std::optional<std::string> {
                 hierarchyKind_ = c.kind;
-                rebind();
+                restartMotion();
                 return std::nullopt;
             },
             [&](const cmd::Compare& c) { return setCompare(c.spec); },
@@ -373,6 +400,8 @@ void ViewerSession::update(const InputState& in, double now) {
         player_->update(in.dt);
         const Keyframe k = player_->current();
         playedPose_ = k.pose;
+        // Objects move with the path's time: a stepped path poses them as a capture of it does.
+        animationSeconds_ = k.t;
         // The rig follows, to take over where playback ends.
         rig_.setPose(k.pose);
         if (k.fovY) fovY_ = *k.fovY;
@@ -380,6 +409,7 @@ void ViewerSession::update(const InputState& in, double now) {
     } else {
         playedPose_.reset();
         rig_.update(in);
+        if (!paused_) animationSeconds_ += in.dt;
     }
     if (recording_) recorder_.record(now, viewPose(), fovY_);
 }
@@ -388,6 +418,14 @@ bool ViewerSession::cull(double aspect, std::string& error) {
     projection_ = Projection::perspective(fovY_, aspect, near_, far_);
     const CameraPose pose = cullPose();
     const Projection& proj = frozen_ ? frozenProjection_ : projection_;
+    refitMicros_ = 0.0;
+    if (motion_) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto changed = motion_->poseAt(animationSeconds_);
+        culler_->volumesChanged(motion_->hierarchy().bvh, changed);
+        if (compare_) compare_->volumesChanged(motion_->hierarchy().bvh, changed);
+        refitMicros_ = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    }
     const CullHierarchy& h = hierarchy().bvh;
     if (auto e = makeFrustum(pose, proj, h.coordinateBound, frustum_)) {
         error = *e;
@@ -471,6 +509,10 @@ void ViewerSession::fillModel(UiModel& m) {
     m.scene.triangles = scene_.triangleCount;
     m.scene.authored = treeInfo(scene_.authored);
     m.scene.rebuilt = treeInfo(scene_.rebuilt);
+    m.canAnimate = !scene_.animation.empty();
+    m.animating = motion_.has_value();
+    m.animationSeconds = animationSeconds_;
+    m.refitMicros = refitMicros_;
     m.pose = viewPose();
     m.orbit = rig_.mode() == NavigationMode::Orbit;
     m.speed = rig_.fly().speed();

@@ -16,6 +16,7 @@
 #include "vfc/math/frustum.h"
 #include "app/viewer/scene_viewport.h"
 #include "vfc/scene/scene.h"
+#include "vfc/scene/scene_motion.h"
 #include "ui/frame_stages.h"
 #include "ui/panels.h"
 #include "ui/stats_history.h"
@@ -78,7 +79,15 @@ public:
     }
 
     [[nodiscard]] const Scene& scene() const { return scene_; }
-    [[nodiscard]] const SceneHierarchy& hierarchy() const { return scene_.hierarchy(hierarchyKind_); }
+    // The hierarchy culled, occluded and drawn: the scene's, or while its objects move (M,
+    // --animate) the motion's copy, refit to this frame's pose.
+    [[nodiscard]] const SceneHierarchy& hierarchy() const {
+        return motion_ ? motion_->hierarchy() : scene_.hierarchy(hierarchyKind_);
+    }
+    // While objects move: this frame's pose of them (after cull()); null otherwise.
+    [[nodiscard]] const SceneMotion* motion() const { return motion_ ? &*motion_ : nullptr; }
+    // This frame's posing, refit and culler updates, µs (0 when nothing moves).
+    [[nodiscard]] double refitMicros() const { return refitMicros_; }
     // The culler's leaves, and what the occlusion stage left of them: what the renderer draws.
     [[nodiscard]] const VisibleSet& visible() const { return visible_; }
     [[nodiscard]] const VisibleSet& drawn() const { return drawn_; }
@@ -115,6 +124,9 @@ public:
         // A submission to switch the renderer to: the loop re-uploads the scene for it, then calls
         // submissionChanged().
         std::optional<SubmitMode> submit;
+        // Objects started or stopped moving, or the moving hierarchy was replaced: the renderer's
+        // per-hierarchy GPU tables and (when stopped) its matrices go back to the scene's.
+        bool motionRestarted = false;
         bool vsyncChanged = false, quit = false;
     } effects;
 
@@ -125,6 +137,8 @@ private:
     std::optional<std::string> setOccluder(const std::string& spec);
     std::optional<std::string> setFlag(ViewFlag f, std::optional<bool> value);
     void rebind();
+    // Makes (or drops) the motion for the current scene and hierarchy, then rebinds.
+    void restartMotion();
     void goToDefaultView(double aspect);
     void applyPose(const glm::dvec3& position, double yaw, double pitch);
 
@@ -151,6 +165,9 @@ private:
     std::optional<PathPlayer> player_;
     std::optional<CameraPose> playedPose_;  // while a path plays
     bool paused_ = false;
+    bool animate_ = false;
+    std::optional<SceneMotion> motion_;  // while animate_ and the scene has joints
+    double animationSeconds_ = 0.0, refitMicros_ = 0.0;
     bool bounds_ = false, showFrustum_ = false, panels_ = true, help_ = false, vsync_ = true, cutaway_ = false;
     OverlayMode overlay_ = OverlayMode::Off;
 

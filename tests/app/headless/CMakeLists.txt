@@ -69,6 +69,14 @@ vfc_cli_test(hud LABELS gl TIMEOUT 300
 vfc_image_test(NAME factory_cullers_agree SCENE factory CULLERS vfc-aabb:all clip-aabb vfc-sphere:all vfc-obb:pc,mask
                OCCLUSION hiz:cpu chc++
                FRAMES 6 SEED 3 RESOLUTION 320x180)
+# The same with the robots, forklifts and conveyor loads moving (--animate): every submission, the
+# cullers told what moved, the occluders behind them, all of them none's frames, which differ from
+# the scene's at rest.
+vfc_image_test(NAME factory_animated_agree SCENE factory
+               CULLERS vfc-aabb:all simd-aabb frontier-aabb vfc-obb:pc,mask,tr wide8-aabb simd-aabb-mt
+               OCCLUSION hiz:cpu hiz:gpu chc++ FRAMES 6 SEED 3 RESOLUTION 320x180 ANIMATE)
+vfc_image_test(NAME cell_animated_agree SCENE cell CULLERS vfc-aabb:all frontier-aabb vfc-sphere:all
+               OCCLUSION hiz:cpu chc++ FRAMES 6 SEED 3 RESOLUTION 320x180 ANIMATE)
 # Every culler configuration on every factory case, and the committed baseline frames. Slow under
 # the sanitizers and adds nothing there (the capture path is covered above): nosan.
 vfc_image_test(NAME factory_all_cullers_agree SCENE factory CULLERS all REFERENCE baselines/factory.png

@@ -10,19 +10,23 @@
 # draw item (--submit per-leaf), everything else batched (--submit indirect): the two submissions
 # must give the same pixels too (docs/drawing.md). One more capture culls on the GPU instead
 # (--culler none --submit gpu, docs/drawing.md, "GPU-driven culling"): its frames too are none's.
+# ANIMATE "animate" runs every capture with --animate (the scene's objects moving, refit each frame);
+# the frames must then also differ from those of the scene at rest.
 # Usage: image_test.sh VFCVIEW WORKDIR SCENE CULLERS FRAMES SEED WxH FRAME_TIMEOUT REFERENCE THRESHOLD
-#        [OCCLUSION]
+#        [OCCLUSION [ANIMATE]]
 # Everything is written under WORKDIR, in the build tree: a missing REFERENCE fails the test and
 # says where the candidate frame is, it is never written into the source tree.
 set -eu
 vfcview=$1 dir=$2 scene=$3 cullers=$4 frames=$5 seed=$6 size=$7 timeout=$8 reference=$9 threshold=${10}
 occluders=${11:--}
+motion=""
+[ "${12:-}" = animate ] && motion=--animate
 fail() { echo "$scene: $*"; exit 1; }
 rm -rf "$dir" && mkdir -p "$dir"
 "$vfcview" gen-path general --scene "$scene" --frames "$frames" --seed "$seed" -o "$dir/path.csv"
 capture() {
     "$vfcview" "$scene" --headless --backend osmesa --camera-path "$dir/path.csv" --resolution "$size" \
-        --frame-timeout "$timeout" --quiet "$@"
+        --frame-timeout "$timeout" --quiet $motion "$@"
 }
 if [ "$cullers" = all ]; then
     # Every culler configuration: each registry name, and for those with options every combination.
@@ -83,6 +87,15 @@ if [ "$reference" != - ]; then
         --reference-threshold "$threshold" ||
         fail "frame 0 differs from $reference on more than $threshold of its pixels (frames in $dir/check)"
 fi
+moving=""
+if [ -n "$motion" ]; then
+    motion=""
+    capture --warmup 0 --culler none --output "$dir/rest/{frame:03}.png"
+    changed=0
+    for f in "$dir/none"/*.png; do cmp -s "$f" "$dir/rest/$(basename "$f")" || changed=$((changed + 1)); done
+    [ "$changed" -gt 0 ] || fail "--animate changed no frame: nothing moved in view"
+    moving=", with the objects moving ($changed of $frames frames differ from the scene at rest)"
+fi
 matched=""
 [ "$reference" = - ] || matched="; frame 0 matches $(basename "$reference")"
-echo "$scene: none (per-leaf), GPU-driven culling and $n culler configurations (indirect) agree pixel for pixel on $frames frames$occluded$matched"
+echo "$scene: none (per-leaf), GPU-driven culling and $n culler configurations (indirect) agree pixel for pixel on $frames frames$occluded$moving$matched"

@@ -18,6 +18,10 @@ foreach(case frames script baseline bad_script_line no_display culling_identical
                          $<TARGET_FILE:vfc_image_compare> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
                          $<TARGET_FILE:vfc_ui_check>)
 endforeach()
+# With the factory's objects moving: viewer and capture report the same counters, frame for frame.
+vfc_cli_test(animated_agree LABELS gl viewer TIMEOUT 300
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animated_agree_test.sh $<TARGET_FILE:vfcview>
+                     ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/scenes/small/small.gltf)
 # Viewer, headless capture and bench report the same per-frame counters.
 vfc_cli_test(counters_agree LABELS gl viewer TIMEOUT 300
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/counters_agree_test.sh $<TARGET_FILE:vfcview>
