@@ -152,6 +152,8 @@ Aabb aabbAround(const Sphere& s) {
 }
 
 Aabb transformAabb(const glm::mat4& m, const Aabb& b) {
+    // Non-finite first: NaN also reads as empty, and a NaN volume must stay one (never culled).
+    if (!isFinite(b)) return Aabb{glm::vec3(NAN), glm::vec3(NAN)};
     if (b.empty()) return {};
     const glm::vec3 c = glm::vec3(m * glm::vec4(b.center(), 1.0f));
     const glm::vec3 e = b.extent();
@@ -184,8 +186,8 @@ Obb ObbInAxes::result() const {
 }
 
 Obb transformObb(const glm::mat4& m, const Obb& b) {
+    if (!isFinite(b)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};  // before empty(): NaN reads as empty
     if (b.empty()) return {};
-    if (!isFinite(b)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};
     const glm::dmat3 l{glm::dmat4(m)};
     const glm::dvec3 image[3] = {l * glm::dvec3(b.axes[0]), l * glm::dvec3(b.axes[1]), l * glm::dvec3(b.axes[2])};
     // Gram-Schmidt on the images: for a rigid motion they are already orthonormal, and the box
@@ -213,8 +215,8 @@ Obb transformObb(const glm::mat4& m, const Obb& b) {
 }
 
 Sphere transformSphere(const glm::mat4& m, const Sphere& s) {
+    if (!isFinite(s)) return Sphere{glm::vec3(NAN), NAN};  // before empty(): NaN reads as empty
     if (s.empty()) return {};
-    if (!isFinite(s)) return Sphere{glm::vec3(NAN), NAN};
     // The largest stretch of l is the square root of l^T l's largest eigenvalue, which no row sum
     // of |l^T l| is below (Gershgorin); for a rigid motion l^T l is the identity and the bound 1.
     const glm::dmat3 l{glm::dmat4(m)};

@@ -19,17 +19,14 @@ DepthBoundView DepthBoundView::of(const glm::dmat4& viewProjection, int width, i
     return v;
 }
 
-BoxDepthBound::BoxDepthBound(const Aabb& grown, const DepthBoundView& view, std::span<const glm::dvec2> outline,
-                             double sampleSpread)
+BoxDepthBound::BoxDepthBound(const Aabb& grown, const DepthBoundView& view, double sampleSpread)
     : spread_(sampleSpread) {
-    for (const glm::dvec2& p : outline)
-        if (outlineCount_ < 8) outline_[static_cast<size_t>(outlineCount_++)] = p;
     const glm::dmat4& m = view.inverseViewProjection;
     const glm::dvec3 lo(grown.min), hi(grown.max);
     farthest_ = 0.0;
     for (int k = 0; k < 8; ++k) {
         const glm::dvec4 clip = view.viewProjection * glm::dvec4(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z, 1.0);
-        farthest_ = std::max(farthest_, clip.z / clip.w * 0.5 + 0.5);  // the box is in front of the eye
+        farthest_ = std::max(farthest_, clip.z / clip.w * 0.5 + 0.5);  // the box lies in front of the eye
     }
     for (int axis = 0; axis < 3; ++axis) {
         // The face that faces the eye along this axis, if the eye is outside the box's slab.
@@ -60,38 +57,11 @@ double BoxDepthBound::lowerBound(int x0, int y0, int x1, int y1) const {
     // Fragments sample pixel centres; one may lie up to spread_ from the exact projection.
     const double lx = x0 + 0.5 - spread_, hx = x1 + 0.5 + spread_;
     const double ly = y0 + 0.5 - spread_, hy = y1 + 0.5 + spread_;
-    // The outline clipped to that area (Sutherland-Hodgman, four sides): an affine function's least
-    // over the convex piece is at one of its vertices.
-    std::array<glm::dvec2, 16> piece{}, next{};
-    int count = outlineCount_;
-    std::copy_n(outline_.begin(), count, piece.begin());
-    auto clip = [&](auto inside, auto cross) {
-        int n = 0;
-        for (int i = 0; i < count && n < 15; ++i) {
-            const glm::dvec2 a = piece[static_cast<size_t>(i)], b = piece[static_cast<size_t>((i + 1) % count)];
-            if (inside(a)) next[static_cast<size_t>(n++)] = a;
-            if (inside(a) != inside(b) && n < 16) next[static_cast<size_t>(n++)] = cross(a, b);
-        }
-        count = n;
-        piece = next;
-    };
-    auto atX = [](double x) {
-        return [x](const glm::dvec2& a, const glm::dvec2& b) { return glm::dvec2(x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)); };
-    };
-    auto atY = [](double y) {
-        return [y](const glm::dvec2& a, const glm::dvec2& b) { return glm::dvec2(a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y); };
-    };
-    clip([&](const glm::dvec2& p) { return p.x >= lx; }, atX(lx));
-    clip([&](const glm::dvec2& p) { return p.x <= hx; }, atX(hx));
-    clip([&](const glm::dvec2& p) { return p.y >= ly; }, atY(ly));
-    clip([&](const glm::dvec2& p) { return p.y <= hy; }, atY(hy));
-    if (count == 0) return 0.0;  // nothing of the box there: claim nothing (the caller keeps its other bounds)
     double bound = 0.0;
     for (int i = 0; i < planeCount_; ++i) {
         const Plane& p = planes_[static_cast<size_t>(i)];
-        double least = INFINITY;
-        for (int k = 0; k < count; ++k) least = std::min(least, p.a * piece[static_cast<size_t>(k)].x + p.b * piece[static_cast<size_t>(k)].y + p.c);
-        bound = std::max(bound, least);
+        const double d = p.c + std::min(p.a * lx, p.a * hx) + std::min(p.b * ly, p.b * hy);
+        bound = std::max(bound, d);
     }
     return std::min(bound, farthest_);
 }

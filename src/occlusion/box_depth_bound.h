@@ -9,9 +9,6 @@
 // GL-free; docs/occlusion.md ("Why it is exact") says why it is conservative.
 
 #include <array>
-#include <span>
-
-#include <glm/vec2.hpp>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -33,17 +30,13 @@ struct DepthBoundView {
 class BoxDepthBound {
 public:
     // `grown` is a box already grown for the GPU's rounding (screen_box.h), wholly in front of the
-    // near plane, `outline` the convex hull of its projected corners (SilhouetteTest::outline);
-    // `sampleSpread` is how far (pixels) a fragment's sample may lie from the box's exact projection.
-    BoxDepthBound(const Aabb& grown, const DepthBoundView& view, std::span<const glm::dvec2> outline, double sampleSpread);
+    // near plane; `sampleSpread` is how far (pixels) a fragment's sample may lie from the box's
+    // exact projection.
+    BoxDepthBound(const Aabb& grown, const DepthBoundView& view, double sampleSpread);
 
     // A lower bound, in window depth, of every fragment the box's geometry can produce at the
-    // pixels [x0, x1] x [y0, y1] (inclusive), or 0 where the box has no usable front face. Each
-    // face's plane is taken at its least over the part of the pixels' sample area (their centres,
-    // spread) that lies inside the outline, never beyond it: a fragment snapped onto a centre just
-    // off the outline comes from a point of the box near it, while a face seen nearly edge on has
-    // a steep plane that, carried past the outline, claims depths no point of the box has (a far
-    // part owning one pixel there was hidden that way). Never more than the farthest corner's.
+    // pixels [x0, x1] x [y0, y1] (inclusive), or 0 where the box has no usable front face; never
+    // more than the depth of the box's farthest corner, which no point of the box lies beyond.
     [[nodiscard]] double lowerBound(int x0, int y0, int x1, int y1) const;
 
 private:
@@ -52,8 +45,6 @@ private:
     };
     std::array<Plane, 3> planes_{};
     int planeCount_ = 0;
-    std::array<glm::dvec2, 8> outline_{};
-    int outlineCount_ = 0;
     double spread_ = 0.0;
     double farthest_ = 1.0;  // window depth of the box's farthest corner
 };

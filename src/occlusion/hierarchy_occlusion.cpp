@@ -28,7 +28,7 @@ bool hiddenTexelByTexel(const ScreenBox& s, const SilhouetteTest& silhouette, co
                         const DepthPyramid& pyramid, const DepthBoundView& view, float margin, uint64_t& texelsTested) {
     constexpr int kStartSpan = 4;  // texels across at the first level tried
     constexpr int kBudget = 256;   // texel reads before the box is given up as unproven
-    const BoxDepthBound bound(grown, view, silhouette.outline(), s.sampleSpread);
+    const BoxDepthBound bound(grown, view, s.sampleSpread);
     return pyramid.behindEverywhere(
         s.x0, s.y0, s.x1, s.y1, kStartSpan, margin,
         [&](int x0, int y0, int x1, int y1) {

@@ -98,7 +98,6 @@ SilhouetteTest::SilhouetteTest(const ScreenBox& s) {
         hull[k++] = p[i];
     }
     const int n = k - 1;  // the last point repeats the first
-    for (int i = 0; i < n && i < 8; ++i) hull_[static_cast<size_t>(hullCount_++)] = hull[i];
     for (int i = 0; i < n && edgeCount_ < 8; ++i) {
         const glm::dvec2 d = hull[i + 1] - hull[i];
         const double len = std::sqrt(d.x * d.x + d.y * d.y);

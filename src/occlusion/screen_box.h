@@ -10,7 +10,6 @@
 #include <glm/vec2.hpp>
 
 #include <array>
-#include <span>
 
 #include "vfc/math/bounds.h"
 
@@ -60,8 +59,6 @@ class SilhouetteTest {
 public:
     explicit SilhouetteTest(const ScreenBox& s);
     [[nodiscard]] bool touches(int x0, int y0, int x1, int y1) const;
-    // The convex hull of the projected corners, counter-clockwise (no margin): the box's outline.
-    [[nodiscard]] std::span<const glm::dvec2> outline() const { return {hull_.data(), static_cast<size_t>(hullCount_)}; }
 
 private:
     struct Edge {
@@ -70,8 +67,6 @@ private:
     };
     std::array<Edge, 8> edges_{};
     int edgeCount_ = 0;
-    std::array<glm::dvec2, 8> hull_{};
-    int hullCount_ = 0;
 };
 
 }  // namespace vfc

@@ -101,34 +101,53 @@ HierarchyRefitter::HierarchyRefitter(const Scene& scene, const SceneHierarchy& h
 
 void HierarchyRefitter::refitLeaf(const MovingLeaf& leaf, std::span<const glm::mat4> transforms, CullHierarchy& bvh,
                                   const RefitVolumes& v) {
+    constexpr float nan = std::numeric_limits<float>::quiet_NaN();
     const uint32_t i = leaf.node;
     Aabb box;
     Sphere sphere;
     ObbInAxes pieces(leaf.axes);
+    // A piece whose geometry or transform is not finite makes the leaf's volume NaN, as the
+    // builder does: where it is cannot be known, so it is never culled (and poisons the ancestors).
+    bool badBox = false, badObb = false, badSphere = false;
     const bool single = leaf.pieceEnd - leaf.pieceBegin == 1;
     for (uint32_t k = leaf.pieceBegin; k < leaf.pieceEnd; ++k) {
         const Piece& piece = pieces_[k];
         const glm::mat4& m = transforms[piece.transform];
         if (v.aabb) {
+            Aabb b;
             if (v.aabbMethod == AabbRefit::LocalBox) {
-                box.expand(transformAabb(m, piece.box));
+                b = transformAabb(m, piece.box);
             } else {
                 // The expression the scene assembler fits its leaves with: the same bits at rest.
-                Aabb b;
-                for (uint32_t p = piece.pointBegin; p < piece.pointEnd; ++p) b.expand(glm::vec3(m * glm::vec4(points_[p], 1.0f)));
-                box.expand(b);
+                bool finite = true;
+                for (uint32_t p = piece.pointBegin; p < piece.pointEnd; ++p) {
+                    const glm::vec3 q{m * glm::vec4(points_[p], 1.0f)};
+                    finite = finite && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+                    b.expand(q);
+                }
+                if (!finite) b = Aabb{glm::vec3(nan), glm::vec3(nan)};
             }
+            if (isFinite(b)) box.expand(b);
+            else badBox = true;
         }
-        if (v.sphere) sphere = merge(sphere, transformSphere(m, piece.sphere));
+        if (v.sphere) {
+            const Sphere s = transformSphere(m, piece.sphere);
+            if (isFinite(s)) sphere = merge(sphere, s);
+            else badSphere = true;
+        }
         if (v.obb) {
             const Obb o = transformObb(m, piece.obb);
-            if (single) bvh.obb[i] = o;
+            if (!isFinite(o)) badObb = true;
+            else if (single) bvh.obb[i] = o;
             else pieces.add(o);
         }
     }
-    if (v.aabb) bvh.aabb[i] = box;
-    if (v.sphere) bvh.sphere[i] = sphere;
-    if (v.obb && !single) bvh.obb[i] = pieces.result();
+    if (v.aabb) bvh.aabb[i] = badBox ? Aabb{glm::vec3(nan), glm::vec3(nan)} : box;
+    if (v.sphere) bvh.sphere[i] = badSphere ? Sphere{glm::vec3(nan), nan} : sphere;
+    if (v.obb) {
+        if (badObb) bvh.obb[i] = Obb{glm::vec3(nan), glm::mat3(1.0f), glm::vec3(nan)};
+        else if (!single) bvh.obb[i] = pieces.result();
+    }
 }
 
 void HierarchyRefitter::refitInner(const MovingInner& inner, std::span<const glm::mat4> transforms,

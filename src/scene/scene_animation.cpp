@@ -26,8 +26,12 @@ void SceneAnimation::pose(double seconds, std::vector<glm::mat4>& transforms, st
     for (size_t j = 0; j < joints.size(); ++j) {
         const Joint& joint = joints[j];
         const glm::mat4 local = joint.local(seconds);
-        frames[j] = joint.parent < 0 ? local : frames[static_cast<size_t>(joint.parent)] * local;
-        if (joint.transform >= 0) transforms[static_cast<size_t>(joint.transform)] = frames[j];
+        // A joint validate() would refuse (a parent not before it, a transform out of range) is
+        // posed as a root and writes nothing: never a read or write out of bounds.
+        const bool hasParent = joint.parent >= 0 && static_cast<size_t>(joint.parent) < j;
+        frames[j] = hasParent ? frames[static_cast<size_t>(joint.parent)] * local : local;
+        if (joint.transform >= 0 && static_cast<size_t>(joint.transform) < transforms.size())
+            transforms[static_cast<size_t>(joint.transform)] = frames[j];
     }
 }
 

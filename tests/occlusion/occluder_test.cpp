@@ -5,6 +5,7 @@
 // does remove what is hidden.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -175,6 +176,8 @@ TEST(Occluders, KeepAFarPartThatOwnsOnePixelNearItsOutline) {
     VisibleSet drawn, frustum;
     const Image reference = rig.frame(h, pose, kWidth, kHeight, *all, *none, drawn, frustum);
     const auto oracle = rig.oracle(h, pose, kWidth, kHeight);
+    // The premise, on llvmpipe: the part (leaf 1853) owns a pixel. Elsewhere this proves less.
+    EXPECT_TRUE(std::binary_search(oracle.begin(), oracle.end(), 1853u)) << "the far part owns no pixel here";
     for (const char* spec : {"hiz:cpu", "hiz:gpu"}) {
         auto occluder = rig.occluder(spec);
         const Image image = rig.frame(h, pose, kWidth, kHeight, *all, *occluder, drawn, frustum);

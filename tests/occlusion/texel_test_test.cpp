@@ -119,7 +119,7 @@ TEST(BoxDepthBound, BoundsFromBelowTheDepthOfEveryRayThatMeetsTheBox) {
             const ScreenBox s = projectBox(box, vp, kWidth, kHeight);
             if (!s.bounded) continue;
             const Aabb grown = grownForRounding(box);
-            const BoxDepthBound bound(grown, view, SilhouetteTest(s).outline(), kWorstSampleSpread);
+            const BoxDepthBound bound(grown, view, kWorstSampleSpread);
             for (int r = 0; r < 20; ++r) {
                 // A random sub-rectangle of the box's rectangle, and a random sample point in it
                 // (its pixels' centres, spread by up to kWorstSampleSpread).

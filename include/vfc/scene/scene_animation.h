@@ -49,6 +49,7 @@ struct SceneAnimation {
     [[nodiscard]] bool empty() const { return joints.empty(); }
     // Writes the frame of every joint that has a transform into `transforms` at time `seconds`.
     // `frames` is scratch (one matrix per joint), kept by the caller to avoid an allocation a frame.
+    // Joints that validate() refuses are posed as roots and write nothing.
     void pose(double seconds, std::vector<glm::mat4>& transforms, std::vector<glm::mat4>& frames) const;
     // The transforms some joint writes, ascending and without repeats.
     [[nodiscard]] std::vector<uint32_t> animatedTransforms() const;

@@ -2,6 +2,7 @@
 
 #include "vfc/cull/registry.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <stdexcept>
@@ -62,13 +63,19 @@ std::optional<std::string> animatedVariants(const std::vector<std::string>& spec
 
 float animatedCoordinateBound(const Scene& scene, const SceneHierarchy& h, int frames) {
     HierarchyRefitter refitter(scene, h, scene.animation.animatedTransforms());
-    CullHierarchy copy = h.bvh;
+    // Every refit a variant may run: all volumes with the AABBs from the vertices, and the AABBs
+    // from the local boxes, which reach further once a part has turned.
+    RefitVolumes localBoxes;
+    localBoxes.obb = localBoxes.sphere = false;
+    localBoxes.aabbMethod = AabbRefit::LocalBox;
+    CullHierarchy tight = h.bvh, loose = h.bvh;
     std::vector<glm::mat4> transforms = scene.transforms, scratch;
     for (int k = 0; k < frames; ++k) {
         scene.animation.pose(k * kAnimationStepSeconds, transforms, scratch);
-        refitter.refit(transforms, copy);
+        refitter.refit(transforms, tight);
+        refitter.refit(transforms, loose, localBoxes);
     }
-    return copy.coordinateBound;  // refit() only grows it
+    return std::max(tight.coordinateBound, loose.coordinateBound);  // refit() only grows them
 }
 
 AnimatedCell measureAnimatedCell(const Scene& scene, const SceneHierarchy& sh, const std::vector<Frustum>& frames,

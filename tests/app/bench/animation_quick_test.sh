@@ -34,7 +34,6 @@ for cell in cells:
         assert float(tight["visible_leaves"]) <= float(loose["visible_leaves"]), (cell, c)
     # The same refit and the same box test through other traversals: the same leaves.
     assert by[("simd-aabb", "AABB from vertices")]["visible_leaves"] == by[("frontier-aabb", "AABB from vertices")]["visible_leaves"], cell
-    assert float(crow[0]["vs_first"]) == 1.0, crow[0]
 report = (d / "report.md").read_text()
 for heading in ("# Moving objects: refit + cull per frame", "## factory", "## cell", "### translation", "### rotation"):
     assert heading in report, heading

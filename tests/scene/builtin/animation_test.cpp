@@ -3,12 +3,14 @@
 // moved geometry, an AABB from the vertices is the box a fresh fit gives, and only moved subtrees
 // change.
 #include "scene/builtin_scenes.h"
+#include "vfc/scene/hierarchy_builder.h"
 #include "vfc/scene/hierarchy_refit.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 
 namespace vfc {
 namespace {
@@ -109,12 +111,16 @@ TEST_P(AnimatedCase, RefitHierarchiesAreValidAndHoldTheMovedGeometry) {
             if (isChanged[i]) {
                 EXPECT_TRUE(isChanged[static_cast<uint32_t>(h.parent[i])]) << "node " << i;
             }
-        // Frusta made with the hierarchy's bound cover every volume.
+        // Frusta made with the hierarchy's bound cover every volume, of every kind.
+        auto reach = [](const Aabb& b) {
+            return std::max({std::fabs(b.min.x), std::fabs(b.min.y), std::fabs(b.min.z), std::fabs(b.max.x),
+                             std::fabs(b.max.y), std::fabs(b.max.z)});
+        };
         for (uint32_t i = 0; i < h.nodeCount(); ++i) {
-            const Aabb& b = h.aabb[i];
-            if (b.empty()) continue;
-            EXPECT_LE(std::max({std::fabs(b.min.x), std::fabs(b.max.x), std::fabs(b.min.z), std::fabs(b.max.z)}),
-                      h.coordinateBound);
+            if (h.aabb[i].empty()) continue;
+            EXPECT_LE(reach(h.aabb[i]), h.coordinateBound) << "node " << i;
+            EXPECT_LE(reach(aabbAround(h.obb[i])), h.coordinateBound) << "node " << i;
+            EXPECT_LE(reach(aabbAround(h.sphere[i])), h.coordinateBound) << "node " << i;
         }
     }
 }
@@ -133,6 +139,52 @@ TEST_P(AnimatedCase, RefitAtRestGivesTheBuiltBoxes) {
 
 INSTANTIATE_TEST_SUITE_P(FactoryCases, AnimatedCase, ::testing::Values("factory", "cell", "shopfloor"),
                          [](const auto& info) { return std::string(info.param); });
+
+// A moving part with a vertex that is not a number: its leaf's volumes stay NaN after every refit
+// (never culled, as the builder makes them), and so do its ancestors'; NaN also reads as "empty",
+// which must not turn it into a volume that adds nothing.
+TEST(HierarchyRefit, AMovingPartWithANaNVertexStaysNeverCulled) {
+    Scene s;
+    for (int i = 0; i < 8; ++i)
+        s.vertices.push_back(Vertex{glm::vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1), {0, 0, 1}, {0, 0}});
+    s.vertices[3].position.y = std::numeric_limits<float>::quiet_NaN();
+    s.indices = {0, 1, 3, 0, 3, 2, 4, 5, 7, 4, 7, 6};
+    s.transforms = {glm::mat4(1.0f), glm::mat4(1.0f)};
+    s.drawItems = {DrawItem{0, 12, 0, 0, 0}, DrawItem{6, 6, 0, 0, 1}};  // the second never reads vertex 3
+    HierarchyBuilder b;
+    const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
+    const int32_t group = b.addGroup(root);
+    for (uint32_t item = 0; item < 2; ++item) {
+        std::vector<glm::vec3> points;
+        const DrawItem& d = s.drawItems[item];
+        for (uint32_t k = 0; k < d.indexCount; ++k) points.push_back(s.vertices[s.indices[d.firstIndex + k]].position);
+        b.addLeaf(item == 0 ? group : root, points, d.indexCount / 3, item);
+    }
+    s.authored.bvh = b.build();
+    s.authored.leafDrawBegin = {0, 1, 2};
+    s.authored.leafDrawItems = {0, 1};
+    Joint slide;
+    slide.slide = JointMotion{JointMotion::Wave::Sine, 0.0f, 5.0f, 1.0f, 0.0f};
+    slide.transform = 0;
+    s.animation.joints.push_back(slide);
+    ASSERT_FALSE(isFinite(s.authored.bvh.aabb[0])) << "the builder poisons the root";
+    for (const AabbRefit method : {AabbRefit::Vertices, AabbRefit::LocalBox}) {
+        HierarchyRefitter refitter(s, s.authored, s.animation.animatedTransforms());
+        CullHierarchy h = s.authored.bvh;
+        std::vector<glm::mat4> transforms = s.transforms, frames;
+        RefitVolumes v;
+        v.aabbMethod = method;
+        s.animation.pose(1.0, transforms, frames);
+        refitter.refit(transforms, h, v);
+        const uint32_t leaf = h.leafNode[0];
+        for (const uint32_t node : {leaf, static_cast<uint32_t>(h.parent[leaf]), 0u}) {
+            EXPECT_FALSE(isFinite(h.aabb[node])) << "node " << node;
+            EXPECT_FALSE(isFinite(h.obb[node])) << "node " << node;
+            EXPECT_FALSE(isFinite(h.sphere[node])) << "node " << node;
+        }
+        EXPECT_TRUE(isFinite(h.aabb[h.leafNode[1]])) << "the other part is unaffected";
+    }
+}
 
 TEST(Animation, TheCityHasNothingToAnimate) { EXPECT_TRUE(make("city").animation.empty()); }
 
