@@ -42,9 +42,9 @@ bool hiddenTexelByTexel(const ScreenBox& s, const SilhouetteTest& silhouette, co
 // One box (not yet grown) hidden: it covers no pixel, or its nearest depth or its faces' depths
 // lie behind the pyramid.
 bool boxHidden(const Aabb& box, const DepthPyramid& pyramid, const glm::dmat4& viewProjection,
-               const DepthBoundView& view, const OcclusionTolerances& tolerances, HierarchyOcclusionCounts& counts) {
+               const DepthBoundView& view, const OcclusionTolerances& tolerances, float margin,
+               HierarchyOcclusionCounts& counts) {
     if (box.empty()) return false;  // as projectBox: no bound, kept
-    const float margin = tolerances.depthMargin;
     const Aabb grown = grownForRounding(box);
     const ScreenBox s = projectGrownBox(grown, viewProjection, pyramid.width(), pyramid.height(), tolerances.sampleSpread);
     if (s.noPixels) return true;
@@ -68,6 +68,9 @@ void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, cons
     }
     const auto& ranges = candidates.ranges();
     size_t r = 0;  // the first candidate range that may still meet the node being visited
+    static const std::vector<LeafRange> kNone;
+    const auto& own = tolerances.inPyramid ? tolerances.inPyramid->ranges() : kNone;
+    size_t o = 0;  // likewise for the leaves whose depth the pyramid holds
     const DepthBoundView view = DepthBoundView::of(viewProjection, pyramid.width(), pyramid.height());
     const uint32_t nodeCount = h.nodeCount();
     uint32_t node = 0;
@@ -80,8 +83,11 @@ void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, cons
             continue;
         }
         ++counts.nodesTested;
+        while (o < own.size() && own[o].end <= h.leafBegin[node]) ++o;
+        const bool overOwnDepth = o < own.size() && own[o].begin < h.leafEnd[node];
+        const float margin = overOwnDepth ? std::max(tolerances.depthMargin, tolerances.ownDepthMargin) : tolerances.depthMargin;
         // An inner node that is not hidden is split by its children.
-        if (boxHidden(h.aabb[node], pyramid, viewProjection, view, tolerances, counts)) {
+        if (boxHidden(h.aabb[node], pyramid, viewProjection, view, tolerances, margin, counts)) {
             ++counts.nodesOccluded;
             node = h.subtreeEnd[node];
             continue;

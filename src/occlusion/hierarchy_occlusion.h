@@ -25,6 +25,11 @@ struct HierarchyOcclusionCounts {
 struct OcclusionTolerances {
     float depthMargin = 0.0f;
     double sampleSpread = kWorstSampleSpread;
+    // The leaves whose own depth the pyramid holds (its occluders; null: none), and the margin a
+    // node over any of them needs instead: a fragment snapped onto a pixel centre can lie in front
+    // of its box's bound, so such a node could be hidden by its own depth (docs/occlusion.md).
+    const VisibleSet* inPyramid = nullptr;
+    float ownDepthMargin = 0.0f;
 };
 
 // Writes to `out` the leaves of `candidates` (sorted ranges of leaf ordinals of `h`) that are not

@@ -75,12 +75,13 @@ bool HizOccluder::updatePyramid(const OcclusionView& view, const VisibleSet& add
     return true;
 }
 
-void HizOccluder::testHierarchy(const OcclusionView& view, const VisibleSet& candidates,
+void HizOccluder::testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const VisibleSet& inPyramid,
                                 const glm::mat4& viewProjection, VisibleSet& out, HierarchyOcclusionCounts& counts,
                                 OcclusionStats& stats) const {
     const auto t = std::chrono::steady_clock::now();
     occludeHierarchy(view.hierarchy->bvh, candidates, pyramid_, glm::dmat4(viewProjection),
-                     OcclusionTolerances{kOcclusionDepthMargin, sampleSpread_}, out, counts);
+                     OcclusionTolerances{kOcclusionDepthMargin, sampleSpread_, &inPyramid, kOcclusionOwnDepthMargin},
+                     out, counts);
     stats.testMs += msSince(t);
 }
 
@@ -111,7 +112,7 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     // Every node over the frustum's leaves (occluders included: one hidden behind the others drops
     // out) against the pyramid.
     HierarchyOcclusionCounts counts;
-    testHierarchy(view, frustumVisible, viewProjection, out, counts, stats);
+    testHierarchy(view, frustumVisible, occluders, viewProjection, out, counts, stats);
 
     // Phase two: what the test kept that was no occluder (it came into view, or out from behind
     // something) adds its depth, and what was kept is tested again against the fuller pyramid: a
@@ -124,7 +125,7 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
         stats.depthPassMs += msSince(t);
         if (!updatePyramid(view, added, glm::dmat4(viewProjection), stats, error)) return false;
         const VisibleSet kept = out;
-        testHierarchy(view, kept, viewProjection, out, counts, stats);
+        testHierarchy(view, kept, kept, viewProjection, out, counts, stats);  // every kept leaf is in the depth now
     }
     stats.occluderLeaves = occluders.leafCount() + added.leafCount();
     stats.occluderDrawCalls = depthCounters.drawCalls;

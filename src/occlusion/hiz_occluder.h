@@ -39,7 +39,8 @@ private:
     bool updatePyramid(const OcclusionView& view, const VisibleSet& added, const glm::dmat4& viewProjection,
                        OcclusionStats& stats, std::string& error);
     // occludeHierarchy of `candidates` against pyramid_, adding the time to stats.
-    void testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const glm::mat4& viewProjection,
+    void testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const VisibleSet& inPyramid,
+                       const glm::mat4& viewProjection,
                        VisibleSet& out, HierarchyOcclusionCounts& counts, OcclusionStats& stats) const;
 
     PyramidBuild build_;

@@ -20,15 +20,19 @@
 namespace vfc {
 
 // An occluder hides a node only when it lies more than this (window depth) behind depth that real
-// geometry wrote: 64 steps of the frames' 24-bit depth buffers (RenderTarget, the viewer's window),
-// so that "strictly behind" survives the frame's own depth quantization (two steps), the float
-// rounding of window depth (a step or so near 1), and a fragment that a triangle's snapping puts on
-// a pixel centre just off it, whose depth its plane extrapolates in front of its box (1.1e-6 was
-// seen: 2^-20 let a far part hide itself behind its own depth), and never becomes a tie that the
-// canonical draw order would resolve differently (docs/occlusion.md, "Why it is exact"). Far from
-// the eye window depth is compressed: a larger margin would stop culling there (2^-16 kept four in
-// five of the city street's far leaves).
-inline constexpr float kOcclusionDepthMargin = 1.0f / 262144.0f;  // 2^-18
+// geometry wrote: 16 steps of the frames' 24-bit depth buffers (RenderTarget, the viewer's window),
+// so that "strictly behind" survives the frame's own depth quantization (two steps) and the float
+// rounding of window depth (a step or so near 1) and never becomes a tie that the canonical draw
+// order would resolve differently (docs/occlusion.md, "Why it is exact"). Far from the eye window
+// depth is compressed: a larger margin would stop culling there (2^-16 kept four in five of the
+// city street's far leaves, 2^-18 three in eight).
+inline constexpr float kOcclusionDepthMargin = 1.0f / 1048576.0f;  // 2^-20
+// The margin of a node over a leaf whose own depth is in the pyramid (an occluder): a fragment
+// that a triangle's snapping puts on a pixel centre just off it takes a depth its plane
+// extrapolates, in front of the box's bound (1.1e-6 was seen, and a far part owning one pixel hid
+// itself behind its own depth with 2^-20). Only occluders get it: another leaf's fragments are not
+// in the depth it is judged by.
+inline constexpr float kOcclusionOwnDepthMargin = 1.0f / 262144.0f;  // 2^-18
 
 // One view of a frame, as the renderer will draw it.
 struct OcclusionView {

@@ -178,11 +178,15 @@ TEST(Occluders, KeepAFarPartThatOwnsOnePixelNearItsOutline) {
     const auto oracle = rig.oracle(h, pose, kWidth, kHeight);
     // The premise, on llvmpipe: the part (leaf 1853) owns a pixel. Elsewhere this proves less.
     EXPECT_TRUE(std::binary_search(oracle.begin(), oracle.end(), 1853u)) << "the far part owns no pixel here";
-    for (const char* spec : {"hiz:cpu", "hiz:gpu"}) {
+    for (const std::string& spec : allOccluderSpecs()) {
         auto occluder = rig.occluder(spec);
-        const Image image = rig.frame(h, pose, kWidth, kHeight, *all, *occluder, drawn, frustum);
-        EXPECT_TRUE(image.rgba == reference.rgba) << spec;
-        for (const uint32_t leaf : oracle) EXPECT_TRUE(drawn.contains(leaf)) << spec << " culls leaf " << leaf;
+        // Several frames at the pose: the occluders' own depth (last frame's leaves) comes in.
+        for (int frame = 0; frame < 6; ++frame) {
+            const Image image = rig.frame(h, pose, kWidth, kHeight, *all, *occluder, drawn, frustum);
+            EXPECT_TRUE(image.rgba == reference.rgba) << spec << " frame " << frame;
+            for (const uint32_t leaf : oracle)
+                EXPECT_TRUE(drawn.contains(leaf)) << spec << " frame " << frame << " culls leaf " << leaf;
+        }
     }
 }
 
