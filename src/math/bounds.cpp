@@ -24,6 +24,16 @@ float roundingPad(float magnitude) { return 8.0f * FLT_EPSILON * (magnitude + 1e
 
 float maxAbs(const glm::vec3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
 
+// The box with orthonormal `axes` over the coordinate range [lo, hi] along them, padded.
+Obb boxOverRange(const glm::dmat3& axes, const glm::dvec3& lo, const glm::dvec3& hi) {
+    Obb b;
+    b.axes = glm::mat3(axes);
+    b.center = glm::vec3(axes * ((lo + hi) * 0.5));
+    const glm::vec3 half = glm::vec3((hi - lo) * 0.5);
+    b.half = half + glm::vec3(roundingPad(maxAbs(b.center) + maxAbs(half)));
+    return b;
+}
+
 }  // namespace
 
 glm::vec3 Obb::corner(int i) const {
@@ -89,12 +99,7 @@ Obb boxWithAxes(std::span<const glm::vec3> points, const glm::dmat3& axes) {
         lo = glm::min(lo, q);
         hi = glm::max(hi, q);
     }
-    Obb b;
-    b.axes = glm::mat3(axes);
-    b.center = glm::vec3(axes * ((lo + hi) * 0.5));
-    const glm::vec3 half = glm::vec3((hi - lo) * 0.5);
-    b.half = half + glm::vec3(roundingPad(maxAbs(b.center) + maxAbs(half)));
-    return b;
+    return boxOverRange(axes, lo, hi);
 }
 
 }  // namespace
@@ -175,15 +180,7 @@ void ObbInAxes::add(const Obb& b) {
     any_ = true;
 }
 
-Obb ObbInAxes::result() const {
-    if (!any_) return {};
-    Obb b;
-    b.axes = glm::mat3(axes_);
-    b.center = glm::vec3(axes_ * ((lo_ + hi_) * 0.5));
-    const glm::vec3 half = glm::vec3((hi_ - lo_) * 0.5);
-    b.half = half + glm::vec3(roundingPad(maxAbs(b.center) + maxAbs(half)));
-    return b;
-}
+Obb ObbInAxes::result() const { return any_ ? boxOverRange(axes_, lo_, hi_) : Obb{}; }
 
 Obb transformObb(const glm::mat4& m, const Obb& b) {
     if (!isFinite(b)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};  // before empty(): NaN reads as empty
