@@ -16,6 +16,22 @@ float maxAbsCoordinate(const Aabb& b) {
                      std::fabs(b.max.y), std::fabs(b.max.z)});
 }
 
+// Local points up to this far, through a matrix whose entries are at most e, land within
+// 4 (e + 1) times it: below FLT_MAX, no overflow.
+constexpr float kNoOverflow = 1e37f;
+
+// The largest |entry| of `m`, NaN if one is not finite (comparisons with it then fail).
+float largestEntry(const glm::mat4& m) {
+    float e = 0.0f;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+            const float a = std::fabs(m[c][r]);
+            if (!(a <= std::numeric_limits<float>::max())) return std::numeric_limits<float>::quiet_NaN();
+            e = std::max(e, a);
+        }
+    return e;
+}
+
 // Orthonormal axes along the images of `axes` under the linear part of `m` (Gram-Schmidt).
 glm::mat3 turnedAxes(const glm::mat4& m, const glm::mat3& axes) {
     const glm::mat3 l{m};
@@ -72,10 +88,19 @@ HierarchyRefitter::HierarchyRefitter(const Scene& scene, const SceneHierarchy& h
             }
             std::sort(refs.begin(), refs.end());
             refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
-            Piece piece{xf, static_cast<uint32_t>(points_.size()), 0, {}, {}, {}};
+            Piece piece{xf, static_cast<uint32_t>(points_.size()), 0, 0.0f, {}, {}, {}};
             for (const uint32_t v : refs) points_.push_back(scene.vertices[v].position);
             piece.pointEnd = static_cast<uint32_t>(points_.size());
             const std::span<const glm::vec3> local(points_.data() + piece.pointBegin, piece.pointEnd - piece.pointBegin);
+            // Not finite (a NaN or infinite vertex): NaN, so the refit keeps the leaf never culled.
+            piece.localReach = 0.0f;
+            for (const glm::vec3& q : local) {
+                if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
+                    piece.localReach = std::numeric_limits<float>::quiet_NaN();
+                    break;
+                }
+                piece.localReach = std::max({piece.localReach, std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
+            }
             piece.box = aabbFromPoints(local);
             piece.obb = obbFromPoints(local);
             piece.sphere = sphereFromPoints(local);
@@ -119,13 +144,22 @@ void HierarchyRefitter::refitLeaf(const MovingLeaf& leaf, std::span<const glm::m
                 b = transformAabb(m, piece.box);
             } else {
                 // The expression the scene assembler fits its leaves with: the same bits at rest.
-                bool finite = true;
-                for (uint32_t p = piece.pointBegin; p < piece.pointEnd; ++p) {
-                    const glm::vec3 q{m * glm::vec4(points_[p], 1.0f)};
-                    finite = finite && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
-                    b.expand(q);
+                // Aabb::expand passes over a NaN coordinate, so finiteness is settled per piece
+                // instead of per point: finite local points through a finite matrix whose entries
+                // cannot overflow them give finite points.
+                // Min and max from the first point on, without Aabb::expand's emptiness test per
+                // point: the same bits for finite points, and a loop without a branch.
+                if (piece.pointEnd > piece.pointBegin) {
+                    glm::vec3 lo{m * glm::vec4(points_[piece.pointBegin], 1.0f)}, hi = lo;
+                    for (uint32_t p = piece.pointBegin + 1; p < piece.pointEnd; ++p) {
+                        const glm::vec3 q{m * glm::vec4(points_[p], 1.0f)};
+                        lo = glm::min(lo, q);
+                        hi = glm::max(hi, q);
+                    }
+                    b = Aabb{lo, hi};
                 }
-                if (!finite) b = Aabb{glm::vec3(nan), glm::vec3(nan)};
+                if (!(piece.localReach < kNoOverflow / (4.0f * (largestEntry(m) + 1.0f))))
+                    b = Aabb{glm::vec3(nan), glm::vec3(nan)};
             }
             if (isFinite(b)) box.expand(b);
             else badBox = true;

@@ -57,6 +57,7 @@ private:
     struct Piece {
         uint32_t transform;
         uint32_t pointBegin, pointEnd;  // into points_
+        float localReach;               // the largest |coordinate| of its points; NaN when one is not finite
         Aabb box;
         Obb obb;
         Sphere sphere;
