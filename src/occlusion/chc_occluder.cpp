@@ -46,7 +46,9 @@ size_t ChcOccluder::multiqueryLength(const std::vector<double>& staysHidden, siz
 
 bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
     invalidate();
-    if (!depthPass_.init(scene, gpu, error) || !queries_.init(kOcclusionDepthMargin, error)) {
+    // The larger margin: a queried node may already be drawn this frame, and its own snapped
+    // fragments could then hide its box (occluder.h, kOcclusionOwnDepthMargin).
+    if (!depthPass_.init(scene, gpu, error) || !queries_.init(kOcclusionOwnDepthMargin, error)) {
         error = "occluder '" + spec() + "': " + error;
         return false;
     }
@@ -139,7 +141,7 @@ private:
     [[nodiscard]] Judgement judge(uint32_t node) const {
         const ScreenBox b = projectBox(s_.h.aabb[node], projection_, s_.width, s_.height);  // grows it too
         if (b.noPixels) return Judgement::NoPixels;
-        return b.bounded && b.nearDepth > 2.0f * kOcclusionDepthMargin ? Judgement::Queryable : Judgement::Open;
+        return b.bounded && b.nearDepth > 2.0f * kOcclusionOwnDepthMargin ? Judgement::Queryable : Judgement::Open;
     }
     void pullUp(uint32_t node) {
         for (int32_t p = s_.h.parent[node]; p >= 0 && !s_.state[static_cast<uint32_t>(p)].visible;

@@ -16,8 +16,10 @@ float maxAbsCoordinate(const Aabb& b) {
                      std::fabs(b.max.y), std::fabs(b.max.z)});
 }
 
-// Local points up to this far, through a matrix whose entries are at most e, land within
-// 4 (e + 1) times it: below FLT_MAX, no overflow.
+// The refit's guard against a non-finite result: a piece whose local reach r and matrix entries e
+// give 4 (e + 1) r >= this is given NaN volumes outright; below it a transformed coordinate may
+// still overflow (through a huge translation), but only to +-inf, which the box's isFinite check
+// catches. Either way the leaf is never culled.
 constexpr float kNoOverflow = 1e37f;
 
 // The largest |entry| of `m`, NaN if one is not finite (comparisons with it then fail).

@@ -161,6 +161,9 @@ void ViewerSession::restartMotion() {
 }
 
 void ViewerSession::rebind() {
+    // The last frame's leaf sets name leaves of the hierarchy (or scene) being replaced.
+    visible_ = compareVisible_ = drawn_ = VisibleSet{};
+    verdicts_.clear();
     if (auto e = setCuller(formatCullerSpec(cullerName_, options_))) status_ = *e;
     if (compare_) (void)setCompare(compareSpec_);
     // Last frame's leaves belong to the other hierarchy (or scene): judge the next frame afresh.

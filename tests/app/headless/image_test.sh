@@ -90,7 +90,8 @@ fi
 moving=""
 if [ -n "$motion" ]; then
     motion=""
-    capture --warmup 0 --culler none --output "$dir/rest/{frame:03}.png"
+    capture --warmup 1 --culler none --submit per-leaf --output "$dir/rest/{frame:03}.png"
+    [ "$(find "$dir/rest" -name '*.png' | wc -l)" -eq "$frames" ] || fail "the capture at rest wrote too few frames"
     changed=0
     for f in "$dir/none"/*.png; do cmp -s "$f" "$dir/rest/$(basename "$f")" || changed=$((changed + 1)); done
     [ "$changed" -gt 0 ] || fail "--animate changed no frame: nothing moved in view"
