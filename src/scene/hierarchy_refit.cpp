@@ -192,7 +192,9 @@ void HierarchyRefitter::refitInner(const MovingInner& inner, std::span<const glm
     Aabb box;
     Sphere sphere;
     bool poisoned = false;
-    ObbInAxes obb(inner.rigid >= 0 ? turnedAxes(transforms[static_cast<size_t>(inner.rigid)], inner.axes) : inner.axes);
+    // The axes only when OBBs are refit: an AABB-only refit (the bench's AABB rows) pays nothing for them.
+    const bool turned = v.obb && inner.rigid >= 0;
+    ObbInAxes obb(turned ? turnedAxes(transforms[static_cast<size_t>(inner.rigid)], inner.axes) : inner.axes);
     // Like HierarchyBuilder::build: empty children add nothing, a non-finite one poisons.
     for (uint32_t c = i + 1; c < bvh.subtreeEnd[i]; c = bvh.subtreeEnd[c]) {
         if ((v.aabb && !isFinite(bvh.aabb[c])) || (v.sphere && !isFinite(bvh.sphere[c])) ||
