@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace vfc {
 namespace {
@@ -39,6 +40,58 @@ Obb smallestParentObb(std::span<const glm::vec3> childCorners, const Obb* larges
     consider(obbFromAabb(aabbFromPoints(childCorners)));
     if (largestChild) consider(obbFromPointsWithAxes(childCorners, largestChild->axes));
     return best;
+}
+
+// Subtree ends, the inner volumes and the leaf tables of a hierarchy laid out depth-first whose
+// parent, depth, payload and volumes are set (groups' volumes empty: a group without children is
+// an empty leaf). In depth-first order children follow their parent, so walking positions
+// backwards sees every child before its parent.
+void fitBottomUp(CullHierarchy& h, std::span<const uint32_t> triangles) {
+    const auto n = static_cast<uint32_t>(h.parent.size());
+    h.subtreeEnd.resize(n);
+    std::vector<glm::vec3> points;  // the children's OBB corners, reused from node to node
+    for (int32_t pos = static_cast<int32_t>(n) - 1; pos >= 0; --pos) {
+        const auto first = static_cast<uint32_t>(pos) + 1;
+        if (first >= n || h.parent[first] != pos) {
+            h.subtreeEnd[pos] = first;
+            if (!isFinite(h.aabb[pos]) || !isFinite(h.obb[pos]) || !isFinite(h.sphere[pos]))
+                poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
+            continue;
+        }
+        uint32_t end = first;
+        Aabb box;
+        Sphere sphere;
+        bool poisoned = false;
+        // Children of `pos` are the nodes at pos + 1, then at each child's subtree end. Counted
+        // first: a flat file's root has millions, and growing the corner list copied it over.
+        size_t children = 0;
+        for (uint32_t c = first; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) ++children;
+        points.clear();
+        points.reserve(8 * children);
+        const Obb* largestChild = nullptr;
+        for (uint32_t c = first; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) {
+            end = h.subtreeEnd[c];
+            if (!isFinite(h.aabb[c]) || !isFinite(h.sphere[c]) || !isFinite(h.obb[c])) {
+                poisoned = true;
+                continue;
+            }
+            box.expand(h.aabb[c]);
+            sphere = merge(sphere, h.sphere[c]);
+            if (!h.obb[c].empty()) {
+                for (int k = 0; k < 8; ++k) points.push_back(h.obb[c].corner(k));
+                if (!largestChild || volume(h.obb[c]) > volume(*largestChild)) largestChild = &h.obb[c];
+            }
+        }
+        h.subtreeEnd[pos] = end;
+        h.aabb[pos] = box;
+        h.sphere[pos] = sphere;
+        h.obb[pos] = smallestParentObb(points, largestChild);
+        if (poisoned) poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
+    }
+    h.leafTriangles.clear();
+    for (uint32_t pos = 0; pos < n; ++pos)
+        if (h.subtreeEnd[pos] == pos + 1) h.leafTriangles.push_back(triangles[pos]);
+    finalizeHierarchy(h);
 }
 
 }  // namespace
@@ -87,7 +140,6 @@ CullHierarchy HierarchyBuilder::build() const {
         return std::span<const int32_t>(childList.data() + childBegin[static_cast<size_t>(handle)],
                                         childList.data() + childBegin[static_cast<size_t>(handle) + 1]);
     };
-    h.subtreeEnd.resize(n);
     h.parent.resize(n);
     h.depth.resize(n);
     h.aabb.resize(n);
@@ -95,68 +147,82 @@ CullHierarchy HierarchyBuilder::build() const {
     h.sphere.resize(n);
     h.nodePayload.resize(n);
     std::vector<uint32_t> triangles(n, 0);
-    std::vector<int32_t> order;  // depth-first position -> builder handle
-    order.reserve(n);
     // Iterative pre-order walk (deep trees must not overflow the stack).
     std::vector<std::pair<int32_t, int32_t>> stack{{0, -1}};  // (handle, parent position)
-    while (!stack.empty()) {
+    for (int32_t pos = 0; !stack.empty(); ++pos) {
         auto [handle, parentPos] = stack.back();
         stack.pop_back();
-        const auto pos = static_cast<int32_t>(order.size());
-        order.push_back(handle);
+        const Node& node = nodes_[static_cast<size_t>(handle)];
         h.parent[pos] = parentPos;
         h.depth[pos] = parentPos < 0 ? 0 : static_cast<uint16_t>(h.depth[parentPos] + 1);
+        h.nodePayload[pos] = node.payload;
+        h.aabb[pos] = node.aabb;
+        h.obb[pos] = node.obb;
+        h.sphere[pos] = node.sphere;
+        triangles[pos] = node.triangles;
         const auto kids = childrenOf(handle);
         for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.push_back({*it, pos});
     }
-    // Subtree ends and volumes bottom-up: in pre-order, children follow their parent, so walking
-    // positions backwards sees every child before its parent.
-    std::vector<glm::vec3> points;  // the children's OBB corners, reused from node to node
-    for (int32_t pos = static_cast<int32_t>(n) - 1; pos >= 0; --pos) {
-        const Node& node = nodes_[order[pos]];
-        h.nodePayload[pos] = node.payload;
-        if (childrenOf(order[pos]).empty()) {
-            h.subtreeEnd[pos] = pos + 1;
-            h.aabb[pos] = node.aabb;
-            h.obb[pos] = node.obb;
-            h.sphere[pos] = node.sphere;
-            triangles[pos] = node.triangles;
-            if (!isFinite(node.aabb) || !isFinite(node.obb) || !isFinite(node.sphere)) {
-                poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
-            }
-            continue;
-        }
-        uint32_t end = pos + 1;
-        Aabb box;
-        Sphere sphere;
-        bool poisoned = false;
-        points.clear();
-        const Obb* largestChild = nullptr;
-        // Children of `pos` are the nodes at pos + 1, then at each child's subtree end.
-        for (uint32_t c = pos + 1; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) {
-            end = h.subtreeEnd[c];
-            if (!isFinite(h.aabb[c]) || !isFinite(h.sphere[c]) || !isFinite(h.obb[c])) {
-                poisoned = true;
-                continue;
-            }
-            box.expand(h.aabb[c]);
-            sphere = merge(sphere, h.sphere[c]);
-            if (!h.obb[c].empty()) {
-                for (int k = 0; k < 8; ++k) points.push_back(h.obb[c].corner(k));
-                if (!largestChild || volume(h.obb[c]) > volume(*largestChild)) largestChild = &h.obb[c];
-            }
-        }
-        h.subtreeEnd[pos] = end;
-        h.aabb[pos] = box;
-        h.sphere[pos] = sphere;
-        h.obb[pos] = smallestParentObb(points, largestChild);
-        if (poisoned) poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
+    fitBottomUp(h, triangles);
+    return h;
+}
+
+int32_t DepthFirstHierarchyBuilder::addGroup(int32_t parent, uint32_t payload) {
+    const int32_t i = push(parent, 0, payload);
+    h_.aabb.emplace_back();
+    h_.obb.emplace_back();
+    h_.sphere.emplace_back();
+    return i;
+}
+
+int32_t DepthFirstHierarchyBuilder::addLeaf(int32_t parent, std::span<const glm::vec3> points, uint32_t triangles,
+                                            uint32_t payload) {
+    return addLeafVolumes(parent, aabbFromPoints(points), obbFromPoints(points), sphereFromPoints(points), triangles,
+                          payload);
+}
+
+int32_t DepthFirstHierarchyBuilder::addLeafBox(int32_t parent, const Aabb& box, uint32_t triangles, uint32_t payload) {
+    return addLeafVolumes(parent, box, obbFromAabb(box), sphereAround(box), triangles, payload);
+}
+
+int32_t DepthFirstHierarchyBuilder::addLeafVolumes(int32_t parent, const Aabb& aabb, const Obb& obb,
+                                                   const Sphere& sphere, uint32_t triangles, uint32_t payload) {
+    const int32_t i = push(parent, triangles, payload);
+    h_.aabb.push_back(aabb);
+    h_.obb.push_back(obb);
+    h_.sphere.push_back(sphere);
+    return i;
+}
+
+void DepthFirstHierarchyBuilder::reserve(size_t nodes) {
+    h_.parent.reserve(nodes), h_.depth.reserve(nodes), h_.nodePayload.reserve(nodes), triangles_.reserve(nodes);
+    h_.aabb.reserve(nodes), h_.obb.reserve(nodes), h_.sphere.reserve(nodes);
+}
+
+int32_t DepthFirstHierarchyBuilder::push(int32_t parent, uint32_t triangles, uint32_t payload) {
+    // The parent must be on the path from the root to the node added last; what lies below it on
+    // that path is finished.
+    if (parent == kNoParent) {
+        if (!h_.parent.empty()) throw std::logic_error("DepthFirstHierarchyBuilder: a second root");
+    } else {
+        while (!openPath_.empty() && openPath_.back() != parent) openPath_.pop_back();
+        if (openPath_.empty()) throw std::logic_error("DepthFirstHierarchyBuilder: a node out of depth-first order");
     }
-    // Leaf ordinals and triangle counts.
-    h.leafTriangles.clear();
-    for (uint32_t pos = 0; pos < n; ++pos)
-        if (h.subtreeEnd[pos] == pos + 1) h.leafTriangles.push_back(triangles[pos]);
-    finalizeHierarchy(h);
+    const auto i = static_cast<int32_t>(h_.parent.size());
+    h_.parent.push_back(parent);
+    h_.depth.push_back(parent < 0 ? 0 : static_cast<uint16_t>(h_.depth[static_cast<size_t>(parent)] + 1));
+    h_.nodePayload.push_back(payload);
+    triangles_.push_back(triangles);
+    openPath_.push_back(i);
+    return i;
+}
+
+CullHierarchy DepthFirstHierarchyBuilder::build() {
+    CullHierarchy h = std::move(h_);
+    h_ = CullHierarchy{};
+    if (!h.parent.empty()) fitBottomUp(h, triangles_);
+    std::vector<uint32_t>().swap(triangles_);
+    std::vector<int32_t>().swap(openPath_);
     return h;
 }
 

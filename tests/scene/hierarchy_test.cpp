@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <limits>
+#include <stdexcept>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -124,6 +127,73 @@ TEST(HierarchyBuilder, DeepChainsKeepTheirObbsNearTheirBoxes) {
     float boxBound = 0;
     for (int a = 0; a < 3; ++a) boxBound = std::max({boxBound, std::fabs(h.aabb[0].min[a]), std::fabs(h.aabb[0].max[a])});
     EXPECT_LE(h.coordinateBound, 2 * boxBound);
+}
+
+// Random trees given depth-first (leaves from points and from boxes, empty groups, a NaN leaf,
+// a wide node) come out of both builders the same, bit for bit.
+TEST(DepthFirstHierarchyBuilder, MatchesHierarchyBuilderBitForBit) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-50.0f, 50.0f);
+    for (int trial = 0; trial < 20; ++trial) {
+        SCOPED_TRACE(trial);
+        HierarchyBuilder reference;
+        DepthFirstHierarchyBuilder direct;
+        std::vector<int32_t> path{reference.addGroup(HierarchyBuilder::kNoParent, 7)};
+        ASSERT_EQ(direct.addGroup(DepthFirstHierarchyBuilder::kNoParent, 7), path.back());
+        for (int i = 0; i < 400; ++i) {
+            path.resize(1 + rng() % path.size());  // climb to a random ancestor of the last node
+            const int32_t parent = path.back();
+            const uint32_t payload = rng();
+            const int kind = static_cast<int>(rng() % 8);
+            int32_t a = 0, b = 0;
+            if (kind <= 1) {
+                a = reference.addGroup(parent, payload);
+                b = direct.addGroup(parent, payload);
+                path.push_back(a);
+            } else if (kind == 2 || (kind == 7 && trial % 4)) {
+                const glm::vec3 lo(u(rng), u(rng), u(rng));
+                const Aabb box{lo, lo + glm::vec3(1.0f + std::fabs(u(rng)))};
+                a = reference.addLeafBox(parent, box, payload % 100, payload);
+                b = direct.addLeafVolumes(parent, box, obbFromAabb(box), sphereAround(box), payload % 100, payload);
+            } else {
+                std::vector<glm::vec3> pts(3 + rng() % 5);
+                for (auto& p : pts) p = glm::vec3(u(rng), u(rng), u(rng) * 0.2f);
+                if (kind == 7) pts[0].x = std::numeric_limits<float>::quiet_NaN();
+                a = reference.addLeaf(parent, pts, payload % 100, payload);
+                b = direct.addLeaf(parent, pts, payload % 100, payload);
+            }
+            ASSERT_EQ(a, b) << "handles are depth-first positions in both";
+        }
+        const CullHierarchy x = reference.build(), y = direct.build();
+        if (trial % 4) ASSERT_FALSE(x.validate()) << *x.validate();  // (NaN volumes fail containment)
+        EXPECT_EQ(direct.size(), 0u) << "build() empties the builder";
+        EXPECT_EQ(x.subtreeEnd, y.subtreeEnd);
+        EXPECT_EQ(x.parent, y.parent);
+        EXPECT_EQ(x.depth, y.depth);
+        EXPECT_EQ(x.nodePayload, y.nodePayload);
+        EXPECT_EQ(x.leafTriangles, y.leafTriangles);
+        EXPECT_EQ(x.leafBegin, y.leafBegin);
+        EXPECT_EQ(x.leafEnd, y.leafEnd);
+        EXPECT_EQ(x.maxDepth, y.maxDepth);
+        EXPECT_EQ(std::bit_cast<uint32_t>(x.coordinateBound), std::bit_cast<uint32_t>(y.coordinateBound));
+        auto bytes = [](const auto& v) {
+            const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+            return std::vector<unsigned char>(p, p + v.size() * sizeof(v[0]));
+        };
+        EXPECT_EQ(bytes(x.aabb), bytes(y.aabb));
+        EXPECT_EQ(bytes(x.obb), bytes(y.obb));
+        EXPECT_EQ(bytes(x.sphere), bytes(y.sphere));
+    }
+}
+
+TEST(DepthFirstHierarchyBuilder, RefusesNodesOutOfDepthFirstOrder) {
+    DepthFirstHierarchyBuilder b;
+    const int32_t root = b.addGroup(DepthFirstHierarchyBuilder::kNoParent);
+    const int32_t g1 = b.addGroup(root);
+    b.addLeafBox(g1, Aabb{{0, 0, 0}, {1, 1, 1}}, 1);
+    b.addGroup(root);  // closes g1
+    EXPECT_THROW(b.addLeafBox(g1, Aabb{{0, 0, 0}, {1, 1, 1}}, 1), std::logic_error);
+    EXPECT_THROW(b.addGroup(DepthFirstHierarchyBuilder::kNoParent), std::logic_error) << "a second root";
 }
 
 }  // namespace

@@ -45,6 +45,36 @@ private:
     std::vector<Node> nodes_;
 };
 
+// The same hierarchy as HierarchyBuilder's, bit for bit, for trees whose nodes arrive in
+// depth-first order (each node's parent is the node added last or one of its ancestors: the order
+// a walk of the source tree produces). It writes the hierarchy's arrays as the nodes come, with no
+// table of handles to lay out and copy afterwards: the glTF importer's two hierarchies of millions
+// of nodes (docs/benchmarks.md, "Large glTF files"). Handles are the nodes' depth-first positions.
+// A parent that breaks the order throws std::logic_error.
+class DepthFirstHierarchyBuilder {
+public:
+    static constexpr int32_t kNoParent = HierarchyBuilder::kNoParent;
+
+    int32_t addGroup(int32_t parent, uint32_t payload = 0);
+    int32_t addLeaf(int32_t parent, std::span<const glm::vec3> points, uint32_t triangles, uint32_t payload = 0);
+    int32_t addLeafBox(int32_t parent, const Aabb& box, uint32_t triangles, uint32_t payload = 0);
+    int32_t addLeafVolumes(int32_t parent, const Aabb& aabb, const Obb& obb, const Sphere& sphere, uint32_t triangles,
+                           uint32_t payload = 0);
+
+    [[nodiscard]] size_t size() const { return h_.parent.size(); }
+    void reserve(size_t nodes);
+
+    // Computes the inner volumes and the leaf tables; the builder is empty afterwards.
+    [[nodiscard]] CullHierarchy build();
+
+private:
+    int32_t push(int32_t parent, uint32_t triangles, uint32_t payload);
+
+    CullHierarchy h_;                // parent, depth, payload and the leaves' volumes so far
+    std::vector<uint32_t> triangles_;  // per node (0 for groups)
+    std::vector<int32_t> openPath_;    // the root ... the node added last
+};
+
 // Fills leafBegin/leafEnd, leafNode, triangle prefixes, maxDepth and coordinateBound from the
 // topology and volumes already in `h` (used by build() and by generators that write arrays
 // directly).

@@ -141,9 +141,11 @@ size_t applySplit(std::span<const BvhItem> items, std::span<const glm::vec3> cen
 }  // namespace
 
 CullHierarchy buildItemBvh(std::span<const BvhItem> items) {
-    HierarchyBuilder builder;
+    // The top-down split visits nodes depth-first (left subtree first), so they are written in
+    // their final positions as they are made.
+    DepthFirstHierarchyBuilder builder;
     if (items.empty()) {
-        builder.addGroup(HierarchyBuilder::kNoParent, kInner);
+        builder.addGroup(DepthFirstHierarchyBuilder::kNoParent, kInner);
         return builder.build();
     }
     builder.reserve(2 * items.size() - 1);  // a binary tree over the items
@@ -156,7 +158,7 @@ CullHierarchy buildItemBvh(std::span<const BvhItem> items) {
         size_t begin, end;
         int32_t parent;
     };
-    std::vector<Task> stack{{0, ids.size(), HierarchyBuilder::kNoParent}};
+    std::vector<Task> stack{{0, ids.size(), DepthFirstHierarchyBuilder::kNoParent}};
     while (!stack.empty()) {
         const Task t = stack.back();
         stack.pop_back();

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace vfc {
 namespace {
@@ -57,8 +58,9 @@ public:
         // The authored tree is the glTF tree itself when the scene has one root node; several
         // roots (or none) need a synthetic root, since a CullHierarchy has exactly one.
         const std::vector<int> roots = shownRoots();
-        int32_t top = HierarchyBuilder::kNoParent;
-        if (roots.size() != 1) top = addAuthored(HierarchyBuilder::kNoParent, AuthoredNode{});
+        int32_t top = DepthFirstHierarchyBuilder::kNoParent;
+        reserveFor(roots);
+        if (roots.size() != 1) top = addAuthored(DepthFirstHierarchyBuilder::kNoParent, AuthoredNode{});
         if (auto err = placeNodes(roots, top)) return err;
         // Placed: the file's nodes are no longer needed while the hierarchies are built.
         nodes_ = GltfNodes{};
@@ -66,8 +68,7 @@ public:
         if (out_.triangleCount == 0) warnings_.push_back("the shown scene has no triangles to draw");
         stats_.instancedTriangles = out_.triangleCount;
         finishAuthored();
-        authored_ = HierarchyBuilder{};  // built: its nodes go before the rebuilt tree's come
-        finishRebuilt();
+                finishRebuilt();
         return std::nullopt;
     }
 
@@ -98,24 +99,60 @@ private:
         return roots;
     }
 
-    // Walks the shown node tree below `top` (a builder handle, or kNoParent for the one root).
+    // Room for what placeNodes() will add, counted over the shown tree before anything is placed:
+    // growing these arrays node by node copied each of them about twice over at 2 million nodes,
+    // and the copies and fresh pages were a large part of the import (docs/benchmarks.md).
+    void reserveFor(const std::vector<int>& roots) {
+        size_t placements = 0, authored = roots.size() == 1 ? 0 : 1, leaves = 0;
+        std::vector<int> stack(roots.begin(), roots.end());
+        while (!stack.empty()) {
+            const GltfNode& node = nodes_.nodes[static_cast<size_t>(stack.back())];
+            const auto children = nodes_.childrenOf(static_cast<size_t>(stack.back()));
+            stack.pop_back();
+            size_t primitives = 0;
+            if (node.mesh >= 0) {
+                ++placements;
+                for (const auto& p : meshes_[static_cast<size_t>(node.mesh)].primitives) primitives += !p.indices.empty();
+            }
+            leaves += primitives;
+            authored += primitives + (children.empty() && primitives == 1 ? 0 : 1);  // see placeNodes()
+            stack.insert(stack.end(), children.begin(), children.end());
+        }
+        out_.transforms.reserve(placements);
+        out_.drawItems.reserve(leaves);  // one per chunk: exact when each primitive is one chunk
+        chunkItems_.reserve(leaves);
+        authoredNodes_.reserve(authored);
+        authored_.reserve(authored);
+    }
+
+    // Walks the shown node tree below `top` (a builder handle, or kNoParent for the one root),
+    // depth-first. One frame per level holds the parent's world transform and where its child
+    // list stands: pushing every child with a copy of that transform took 300 MB for a root with
+    // 2 million children.
     std::optional<std::string> placeNodes(const std::vector<int>& roots, int32_t top) {
-        struct Visit {
-            int node;
+        struct Frame {
+            std::span<const int32_t> children;
+            size_t next;
             int32_t parentHandle;
             glm::dmat4 parentWorld;
-            size_t depth;  // in the authored hierarchy
+            size_t depth;  // of the children, in the authored hierarchy
         };
-        std::vector<Visit> stack;
-        const size_t rootDepth = top == HierarchyBuilder::kNoParent ? 0 : 1;
-        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, top, glm::dmat4(1.0), rootDepth});
-        while (!stack.empty()) {
-            const Visit v = stack.back();
-            stack.pop_back();
-            const GltfNode& node = nodes_.nodes[static_cast<size_t>(v.node)];
-            auto name = [&] { return "node " + to_string(v.node); };
-            if (v.depth > kMaxNodeDepth) return name() + ": the node hierarchy is deeper than " + to_string(kMaxNodeDepth);
-            const glm::dmat4 world = v.parentWorld * nodeLocalMatrix(nodes_, static_cast<size_t>(v.node), warnings_);
+        std::vector<Frame> frames;
+        const size_t rootDepth = top == DepthFirstHierarchyBuilder::kNoParent ? 0 : 1;
+        frames.push_back({std::span<const int32_t>(roots.data(), roots.size()), 0, top, glm::dmat4(1.0), rootDepth});
+        while (!frames.empty()) {
+            Frame& f = frames.back();
+            if (f.next == f.children.size()) {
+                frames.pop_back();
+                continue;
+            }
+            const int index = f.children[f.next++];
+            const int32_t parentHandle = f.parentHandle;
+            const size_t depth = f.depth;
+            const GltfNode& node = nodes_.nodes[static_cast<size_t>(index)];
+            auto name = [&] { return "node " + to_string(index); };
+            if (depth > kMaxNodeDepth) return name() + ": the node hierarchy is deeper than " + to_string(kMaxNodeDepth);
+            const glm::dmat4 world = f.parentWorld * nodeLocalMatrix(nodes_, static_cast<size_t>(index), warnings_);
             if (!finite(world)) return name() + ": world transform is not finite";
             if (node.camera >= 0 && cameraUsable_[static_cast<size_t>(node.camera)]) {
                 const auto& cam = model_.cameras[static_cast<size_t>(node.camera)];
@@ -130,16 +167,15 @@ private:
             // `export-gltf` (one node per hierarchy node) comes back with the same tree. Any other
             // node is a group; its own primitives become leaves under it.
             const size_t primitives = node.mesh >= 0 ? uploaded_[static_cast<size_t>(node.mesh)].size() : 0;
-            const auto children = nodes_.childrenOf(static_cast<size_t>(v.node));
+            const auto children = nodes_.childrenOf(static_cast<size_t>(index));
             if (children.empty() && primitives == 1) {
-                if (auto err = placeMesh(node.mesh, world, v.parentHandle)) return name() + ": " + *err;
+                if (auto err = placeMesh(node.mesh, world, parentHandle)) return name() + ": " + *err;
                 continue;
             }
-            const int32_t group = addAuthored(v.parentHandle, AuthoredNode{static_cast<uint32_t>(v.node)});
+            const int32_t group = addAuthored(parentHandle, AuthoredNode{static_cast<uint32_t>(index)});
             if (primitives > 0)
                 if (auto err = placeMesh(node.mesh, world, group)) return name() + ": " + *err;
-            for (auto it = children.rbegin(); it != children.rend(); ++it)
-                stack.push_back({*it, group, world, v.depth + 1});
+            if (!children.empty()) frames.push_back({children, 0, group, world, depth + 1});  // f is stale now
         }
         return std::nullopt;
     }
@@ -256,7 +292,7 @@ private:
     std::vector<std::vector<UploadedPrimitive>> uploaded_;
     std::vector<bool> isUploaded_;
     std::vector<bool> cameraUsable_;
-    HierarchyBuilder authored_;
+    DepthFirstHierarchyBuilder authored_;  // placeNodes() walks the tree depth-first
     std::vector<AuthoredNode> authoredNodes_;  // indexed by the builder payload
     std::vector<BvhItem> chunkItems_;
 };
