@@ -1,6 +1,6 @@
 #include "vfc/math/bounds.h"
 
-#include "math/symmetric_eigen.h"
+#include "math/point_set_fit.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -9,29 +9,16 @@
 namespace vfc {
 namespace {
 
-bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+using point_fit::boxOverRange;
+using point_fit::finite3;
+using point_fit::maxAbs;
+using point_fit::roundingPad;
 
 // Geometry with a non-finite vertex has no known extent: its volumes are NaN, never culled.
 bool allFinite(std::span<const glm::vec3> points) {
     for (const glm::vec3& p : points)
         if (!finite3(p)) return false;
     return true;
-}
-
-// Float rounding in the constructions below is bounded by a few ulps of the largest coordinate
-// involved; growing results by this much keeps every input point inside.
-float roundingPad(float magnitude) { return 8.0f * FLT_EPSILON * (magnitude + 1e-30f); }
-
-float maxAbs(const glm::vec3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
-
-// The box with orthonormal `axes` over the coordinate range [lo, hi] along them, padded.
-Obb boxOverRange(const glm::dmat3& axes, const glm::dvec3& lo, const glm::dvec3& hi) {
-    Obb b;
-    b.axes = glm::mat3(axes);
-    b.center = glm::vec3(axes * ((lo + hi) * 0.5));
-    const glm::vec3 half = glm::vec3((hi - lo) * 0.5);
-    b.half = half + glm::vec3(roundingPad(maxAbs(b.center) + maxAbs(half)));
-    return b;
 }
 
 }  // namespace
@@ -47,12 +34,7 @@ bool isFinite(const Obb& b) {
 }
 bool isFinite(const Sphere& s) { return finite3(s.center) && std::isfinite(s.radius); }
 
-Aabb aabbFromPoints(std::span<const glm::vec3> points) {
-    if (!allFinite(points)) return Aabb{glm::vec3(NAN), glm::vec3(NAN)};
-    Aabb b;
-    for (const glm::vec3& p : points) b.expand(p);
-    return b;
-}
+Aabb aabbFromPoints(std::span<const glm::vec3> points) { return point_fit::aabbOf(point_fit::each(points)); }
 
 Sphere sphereFromPoints(std::span<const glm::vec3> points) {
     if (points.empty()) return {};
@@ -89,39 +71,10 @@ Sphere sphereFromPoints(std::span<const glm::vec3> points) {
     return s;
 }
 
-namespace {
-
-// The box with orthonormal `axes` around finite, non-empty `points`.
-Obb boxWithAxes(std::span<const glm::vec3> points, const glm::dmat3& axes) {
-    glm::dvec3 lo{DBL_MAX}, hi{-DBL_MAX};
-    for (const glm::vec3& p : points) {
-        const glm::dvec3 q = glm::transpose(axes) * glm::dvec3(p);
-        lo = glm::min(lo, q);
-        hi = glm::max(hi, q);
-    }
-    return boxOverRange(axes, lo, hi);
-}
-
-}  // namespace
-
-Obb obbFromPoints(std::span<const glm::vec3> points) {
-    if (points.empty()) return {};
-    if (!allFinite(points)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};
-    glm::dvec3 mean{0.0};
-    for (const glm::vec3& p : points) mean += glm::dvec3(p);
-    mean /= static_cast<double>(points.size());
-    glm::dmat3 cov{0.0};
-    for (const glm::vec3& p : points) {
-        const glm::dvec3 d = glm::dvec3(p) - mean;
-        cov += glm::outerProduct(d, d);
-    }
-    return boxWithAxes(points, symmetricEigenvectors(cov));
-}
+Obb obbFromPoints(std::span<const glm::vec3> points) { return point_fit::obbOf(point_fit::each(points)); }
 
 Obb obbFromPointsWithAxes(std::span<const glm::vec3> points, const glm::mat3& axes) {
-    if (points.empty()) return {};
-    if (!allFinite(points)) return Obb{glm::vec3(NAN), glm::mat3(1.0f), glm::vec3(NAN)};
-    return boxWithAxes(points, glm::dmat3(axes));
+    return point_fit::obbWithAxesOf(point_fit::each(points), axes);
 }
 
 Obb obbFromAabb(const Aabb& b) {

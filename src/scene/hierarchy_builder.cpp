@@ -1,10 +1,14 @@
 #include "vfc/scene/hierarchy_builder.h"
 
+#include "math/point_set_fit.h"
+#include "scene/huge_pages.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace vfc {
 namespace {
@@ -32,15 +36,20 @@ float volume(const Obb& b) { return b.half.x * b.half.y * b.half.z; }
 // child. The last keeps a deep chain of nested groups from growing: boxing a rotated box in
 // other axes grows it by up to sqrt(3), level after level (a 3,000-deep chain reached 1e24),
 // while the largest child's own axes add only what the other children stick out.
-Obb smallestParentObb(std::span<const glm::vec3> childCorners, const Obb* largestChild) {
-    Obb best = obbFromPoints(childCorners);
+template <class EachCorner>
+Obb smallestParentObb(const EachCorner& childCorners, const Obb* largestChild) {
+    Obb best = point_fit::obbOf(childCorners);
     auto consider = [&](const Obb& candidate) {
         if (!candidate.empty() && (best.empty() || volume(candidate) < volume(best))) best = candidate;
     };
-    consider(obbFromAabb(aabbFromPoints(childCorners)));
-    if (largestChild) consider(obbFromPointsWithAxes(childCorners, largestChild->axes));
+    consider(obbFromAabb(point_fit::aabbOf(childCorners)));
+    if (largestChild) consider(point_fit::obbWithAxesOf(childCorners, largestChild->axes));
     return best;
 }
+
+// Whether a child's volumes take part in its parent's (a non-finite one poisons the parent, an
+// empty one adds nothing).
+bool finiteVolumes(const Aabb& a, const Obb& o, const Sphere& s) { return isFinite(a) && isFinite(s) && isFinite(o); }
 
 // Subtree ends, the inner volumes and the leaf tables of a hierarchy laid out depth-first whose
 // parent, depth, payload and volumes are set (groups' volumes empty: a group without children is
@@ -49,7 +58,8 @@ Obb smallestParentObb(std::span<const glm::vec3> childCorners, const Obb* larges
 void fitBottomUp(CullHierarchy& h, std::span<const uint32_t> triangles) {
     const auto n = static_cast<uint32_t>(h.parent.size());
     h.subtreeEnd.resize(n);
-    std::vector<glm::vec3> points;  // the children's OBB corners, reused from node to node
+    constexpr size_t kCopiedCornersMax = 4096;  // children; above, the fits walk the corners again
+    std::vector<glm::vec3> points;              // the children's OBB corners, reused from node to node
     for (int32_t pos = static_cast<int32_t>(n) - 1; pos >= 0; --pos) {
         const auto first = static_cast<uint32_t>(pos) + 1;
         if (first >= n || h.parent[first] != pos) {
@@ -62,30 +72,40 @@ void fitBottomUp(CullHierarchy& h, std::span<const uint32_t> triangles) {
         Aabb box;
         Sphere sphere;
         bool poisoned = false;
-        // Children of `pos` are the nodes at pos + 1, then at each child's subtree end. Counted
-        // first: a flat file's root has millions, and growing the corner list copied it over.
-        size_t children = 0;
-        for (uint32_t c = first; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) ++children;
-        points.clear();
-        points.reserve(8 * children);
+        // Children of `pos` are the nodes at pos + 1, then at each child's subtree end. The OBB
+        // fits walk their corners again instead of copying them: a flat file's root has millions.
+        auto eachChild = [&h, pos, first, n](const auto& f) {
+            for (uint32_t c = first; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) f(c);
+        };
         const Obb* largestChild = nullptr;
-        for (uint32_t c = first; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) {
+        size_t children = 0;
+        eachChild([&](uint32_t c) {
+            ++children;
             end = h.subtreeEnd[c];
-            if (!isFinite(h.aabb[c]) || !isFinite(h.sphere[c]) || !isFinite(h.obb[c])) {
+            if (!finiteVolumes(h.aabb[c], h.obb[c], h.sphere[c])) {
                 poisoned = true;
-                continue;
+                return;
             }
             box.expand(h.aabb[c]);
             sphere = merge(sphere, h.sphere[c]);
-            if (!h.obb[c].empty()) {
-                for (int k = 0; k < 8; ++k) points.push_back(h.obb[c].corner(k));
-                if (!largestChild || volume(h.obb[c]) > volume(*largestChild)) largestChild = &h.obb[c];
-            }
-        }
+            if (!h.obb[c].empty() && (!largestChild || volume(h.obb[c]) > volume(*largestChild))) largestChild = &h.obb[c];
+        });
+        auto corners = [&](const auto& f) {
+            eachChild([&](uint32_t c) {
+                if (h.obb[c].empty() || (poisoned && !finiteVolumes(h.aabb[c], h.obb[c], h.sphere[c]))) return;
+                for (int k = 0; k < 8; ++k) f(h.obb[c].corner(k));
+            });
+        };
         h.subtreeEnd[pos] = end;
         h.aabb[pos] = box;
         h.sphere[pos] = sphere;
-        h.obb[pos] = smallestParentObb(points, largestChild);
+        if (children <= kCopiedCornersMax) {  // most nodes: a few children, corners copied once
+            points.clear();
+            corners([&](const glm::vec3& p) { points.push_back(p); });
+            h.obb[pos] = smallestParentObb(point_fit::each(points), largestChild);
+        } else {
+            h.obb[pos] = smallestParentObb(corners, largestChild);
+        }
         if (poisoned) poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
     }
     h.leafTriangles.clear();
@@ -95,6 +115,29 @@ void fitBottomUp(CullHierarchy& h, std::span<const uint32_t> triangles) {
 }
 
 }  // namespace
+
+BoundingVolumes enclose(std::span<const BoundingVolumes> parts) {
+    BoundingVolumes out;
+    const Obb* largestPart = nullptr;
+    bool poisoned = false;
+    for (const BoundingVolumes& p : parts) {
+        if (!finiteVolumes(p.aabb, p.obb, p.sphere)) {
+            poisoned = true;
+            continue;
+        }
+        out.aabb.expand(p.aabb);
+        out.sphere = merge(out.sphere, p.sphere);
+        if (!p.obb.empty() && (!largestPart || volume(p.obb) > volume(*largestPart))) largestPart = &p.obb;
+    }
+    std::vector<glm::vec3> corners;
+    corners.reserve(8 * parts.size());
+    for (const BoundingVolumes& p : parts)
+        if (finiteVolumes(p.aabb, p.obb, p.sphere) && !p.obb.empty())
+            for (int k = 0; k < 8; ++k) corners.push_back(p.obb.corner(k));
+    out.obb = smallestParentObb(point_fit::each(corners), largestPart);
+    if (poisoned) poison(out.aabb, out.obb, out.sphere);
+    return out;
+}
 
 int32_t HierarchyBuilder::addGroup(int32_t parent, uint32_t payload) {
     assert(parent < static_cast<int32_t>(nodes_.size()));
@@ -194,9 +237,39 @@ int32_t DepthFirstHierarchyBuilder::addLeafVolumes(int32_t parent, const Aabb& a
     return i;
 }
 
+void DepthFirstHierarchyBuilder::appendSubtree(int32_t parent, DepthFirstHierarchyBuilder&& subtree) {
+    CullHierarchy& sub = subtree.h_;
+    if (sub.parent.empty()) return;
+    // Checks `parent` like an added node would, and opens the path to it.
+    const int32_t root = push(parent, subtree.triangles_[0], sub.nodePayload[0]);
+    h_.aabb.push_back(sub.aabb[0]), h_.obb.push_back(sub.obb[0]), h_.sphere.push_back(sub.sphere[0]);
+    const auto offset = static_cast<int32_t>(root);
+    const auto depthOffset = h_.depth[static_cast<size_t>(root)];
+    for (size_t i = 1; i < sub.parent.size(); ++i) {
+        h_.parent.push_back(sub.parent[i] + offset);
+        h_.depth.push_back(static_cast<uint16_t>(sub.depth[i] + depthOffset));
+    }
+    std::vector<int32_t>().swap(sub.parent);
+    std::vector<uint16_t>().swap(sub.depth);
+    // One array at a time, each freed once copied: the copy costs one array's memory at most.
+    auto append = [](auto& to, auto& from) {
+        to.insert(to.end(), from.begin() + 1, from.end());
+        std::remove_reference_t<decltype(from)>().swap(from);
+    };
+    append(h_.nodePayload, sub.nodePayload), append(triangles_, subtree.triangles_);
+    append(h_.aabb, sub.aabb), append(h_.obb, sub.obb), append(h_.sphere, sub.sphere);
+    openPath_.pop_back();  // the subtree's root, pushed above: its own open path follows
+    for (const int32_t node : subtree.openPath_) openPath_.push_back(node + offset);
+    subtree = DepthFirstHierarchyBuilder{};
+}
+
 void DepthFirstHierarchyBuilder::reserve(size_t nodes) {
-    h_.parent.reserve(nodes), h_.depth.reserve(nodes), h_.nodePayload.reserve(nodes), triangles_.reserve(nodes);
-    h_.aabb.reserve(nodes), h_.obb.reserve(nodes), h_.sphere.reserve(nodes);
+    auto room = [nodes](auto& v) {
+        v.reserve(nodes);
+        adviseHugePages(v);
+    };
+    room(h_.parent), room(h_.depth), room(h_.nodePayload), room(triangles_);
+    room(h_.aabb), room(h_.obb), room(h_.sphere);
 }
 
 int32_t DepthFirstHierarchyBuilder::push(int32_t parent, uint32_t triangles, uint32_t payload) {
@@ -220,6 +293,12 @@ int32_t DepthFirstHierarchyBuilder::push(int32_t parent, uint32_t triangles, uin
 CullHierarchy DepthFirstHierarchyBuilder::build() {
     CullHierarchy h = std::move(h_);
     h_ = CullHierarchy{};
+    // A reserve() for the most nodes the caller could add (an item BVH whose small items share
+    // leaves uses about 40 % of it) leaves the rest allocated: give it back, one array at a time.
+    auto fit = [](auto& v) {
+        if (v.capacity() > v.size() + v.size() / 4) v.shrink_to_fit();
+    };
+    fit(h.parent), fit(h.depth), fit(h.nodePayload), fit(h.aabb), fit(h.obb), fit(h.sphere);
     if (!h.parent.empty()) fitBottomUp(h, triangles_);
     std::vector<uint32_t>().swap(triangles_);
     std::vector<int32_t>().swap(openPath_);
@@ -228,9 +307,16 @@ CullHierarchy DepthFirstHierarchyBuilder::build() {
 
 void finalizeHierarchy(CullHierarchy& h) {
     const uint32_t n = h.nodeCount();
+    for (auto* v : {&h.leafBegin, &h.leafEnd}) {
+        v->clear();
+        v->reserve(n);
+        adviseHugePages(*v);
+    }
     h.leafBegin.assign(n, 0);
     h.leafEnd.assign(n, 0);
     h.leafNode.clear();
+    h.leafNode.reserve(h.leafTriangles.size());
+    adviseHugePages(h.leafNode);
     for (uint32_t i = 0; i < n; ++i)
         if (h.isLeaf(i)) h.leafNode.push_back(i);
     if (h.leafTriangles.size() != h.leafNode.size()) h.leafTriangles.resize(h.leafNode.size(), 0);

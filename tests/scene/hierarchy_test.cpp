@@ -1,12 +1,12 @@
 // The scene's culling hierarchy: the builder's depth-first layout and leaf ranges, and the
 // visible set's merged leaf ranges.
+#include "hierarchy_equality.h"
 #include "vfc/scene/hierarchy_builder.h"
 #include "vfc/scene/visible_set.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <limits>
 #include <stdexcept>
 #include <cmath>
@@ -167,22 +167,7 @@ TEST(DepthFirstHierarchyBuilder, MatchesHierarchyBuilderBitForBit) {
         const CullHierarchy x = reference.build(), y = direct.build();
         if (trial % 4) ASSERT_FALSE(x.validate()) << *x.validate();  // (NaN volumes fail containment)
         EXPECT_EQ(direct.size(), 0u) << "build() empties the builder";
-        EXPECT_EQ(x.subtreeEnd, y.subtreeEnd);
-        EXPECT_EQ(x.parent, y.parent);
-        EXPECT_EQ(x.depth, y.depth);
-        EXPECT_EQ(x.nodePayload, y.nodePayload);
-        EXPECT_EQ(x.leafTriangles, y.leafTriangles);
-        EXPECT_EQ(x.leafBegin, y.leafBegin);
-        EXPECT_EQ(x.leafEnd, y.leafEnd);
-        EXPECT_EQ(x.maxDepth, y.maxDepth);
-        EXPECT_EQ(std::bit_cast<uint32_t>(x.coordinateBound), std::bit_cast<uint32_t>(y.coordinateBound));
-        auto bytes = [](const auto& v) {
-            const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-            return std::vector<unsigned char>(p, p + v.size() * sizeof(v[0]));
-        };
-        EXPECT_EQ(bytes(x.aabb), bytes(y.aabb));
-        EXPECT_EQ(bytes(x.obb), bytes(y.obb));
-        EXPECT_EQ(bytes(x.sphere), bytes(y.sphere));
+        test::expectBitIdentical(x, y);
     }
 }
 

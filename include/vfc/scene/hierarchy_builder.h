@@ -61,6 +61,10 @@ public:
     int32_t addLeafVolumes(int32_t parent, const Aabb& aabb, const Obb& obb, const Sphere& sphere, uint32_t triangles,
                            uint32_t payload = 0);
 
+    // Adds the tree `subtree` holds (built on its own, e.g. on another thread) as a child of
+    // `parent`, as if its nodes had been added here one by one; `subtree` is empty afterwards.
+    void appendSubtree(int32_t parent, DepthFirstHierarchyBuilder&& subtree);
+
     [[nodiscard]] size_t size() const { return h_.parent.size(); }
     void reserve(size_t nodes);
 
@@ -74,6 +78,18 @@ private:
     std::vector<uint32_t> triangles_;  // per node (0 for groups)
     std::vector<int32_t> openPath_;    // the root ... the node added last
 };
+
+// A node's three volumes.
+struct BoundingVolumes {
+    Aabb aabb;
+    Obb obb;
+    Sphere sphere;
+};
+
+// The volumes around `parts`, computed as an inner node's are around its children's: the AABB
+// union, the merged sphere and the smallest of three OBBs fitted to the parts' OBB corners. Any
+// part that is not finite makes all three NaN (where its geometry is cannot be known).
+[[nodiscard]] BoundingVolumes enclose(std::span<const BoundingVolumes> parts);
 
 // Fills leafBegin/leafEnd, leafNode, triangle prefixes, maxDepth and coordinateBound from the
 // topology and volumes already in `h` (used by build() and by generators that write arrays

@@ -7,6 +7,7 @@
 #include "scene/gltf/model_validation.h"
 #include "scene/gltf/node_reader.h"
 #include "scene/gltf/scene_assembly.h"
+#include "scene/huge_pages.h"
 
 #include <tiny_gltf.h>
 
@@ -33,6 +34,8 @@ std::optional<std::string> readFile(const fs::path& file, std::vector<uint8_t>& 
     if (size > kMaxFileBytes) return "file is too large (" + std::to_string(size) + " bytes)";
     std::ifstream in(file, std::ios::binary);
     if (!in) return "cannot open (" + std::string(std::strerror(errno)) + ")";
+    out.reserve(static_cast<size_t>(size));
+    adviseHugePages(out);
     out.resize(static_cast<size_t>(size));
     if (!in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(out.size())))
         return "cannot read (" + std::string(std::strerror(errno)) + ")";

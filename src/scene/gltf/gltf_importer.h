@@ -17,8 +17,8 @@
 //   empty leaf (payload = node index, no draw items). The scene's root node is the root; only a
 //   scene with several root nodes (or none) gets a synthetic root (payload UINT32_MAX) above
 //   them. So a file written by `vfcview export-gltf` comes back with the exported tree;
-// - rebuilt: a SAH BVH (bvh_builder.h) whose leaves are the chunks, one draw item each
-//   (nodePayload = the draw item, UINT32_MAX for inner nodes);
+// - rebuilt: a SAH BVH (bvh_builder.h) over the chunks: a leaf draws one chunk, or a few small
+//   ones (nodePayload = its first draw item, UINT32_MAX for inner nodes);
 // - viewpoints: the perspective cameras placed by nodes.
 
 #include "vfc/scene/scene.h"

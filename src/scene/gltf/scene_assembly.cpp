@@ -5,14 +5,17 @@
 #include "scene/gltf/model_validation.h"
 #include "scene/gltf/node_transform.h"
 #include "scene/gltf/triangle_chunks.h"
+#include "scene/huge_pages.h"
 #include "vfc/scene/hierarchy_builder.h"
 
 #include <tiny_gltf.h>
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <span>
+#include <system_error>
 
 namespace vfc {
 namespace {
@@ -20,7 +23,8 @@ namespace {
 using std::to_string;
 
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-constexpr size_t kMaxNodeDepth = 10000;  // CullHierarchy depths are 16-bit; real files are < 100
+constexpr size_t kMaxNodeDepth = 10000;
+constexpr size_t kParallelHierarchiesMin = 100000;  // draw items; see buildHierarchies()  // CullHierarchy depths are 16-bit; real files are < 100
 
 struct UploadedPrimitive {
     uint32_t baseVertex = 0, firstIndex = 0;
@@ -67,8 +71,7 @@ public:
         for (const auto& d : out_.drawItems) out_.triangleCount += d.indexCount / 3;
         if (out_.triangleCount == 0) warnings_.push_back("the shown scene has no triangles to draw");
         stats_.instancedTriangles = out_.triangleCount;
-        finishAuthored();
-                finishRebuilt();
+        buildHierarchies();
         return std::nullopt;
     }
 
@@ -121,6 +124,7 @@ private:
         out_.transforms.reserve(placements);
         out_.drawItems.reserve(leaves);  // one per chunk: exact when each primitive is one chunk
         chunkItems_.reserve(leaves);
+        adviseHugePages(out_.transforms), adviseHugePages(out_.drawItems), adviseHugePages(chunkItems_);
         authoredNodes_.reserve(authored);
         authored_.reserve(authored);
     }
@@ -254,6 +258,27 @@ private:
         return std::nullopt;
     }
 
+    // Once every node is placed the two hierarchies are independent: a large scene finishes the
+    // authored one on a second thread while this one builds the rebuilt BVH (the authored tree
+    // of a 2 M-node file takes 0.9 s; docs/benchmarks.md). Small scenes stay on one thread,
+    // where starting one would cost more than it saves.
+    void buildHierarchies() {
+        auto authored = [this] {
+            finishAuthored();
+            std::vector<AuthoredNode>().swap(authoredNodes_);
+        };
+        std::future<void> done;
+        if (chunkItems_.size() >= kParallelHierarchiesMin) {
+            try {
+                done = std::async(std::launch::async, authored);
+            } catch (const std::system_error&) {  // no thread to be had: one after the other
+            }
+        }
+        if (!done.valid()) authored();
+        finishRebuilt();
+        if (done.valid()) done.get();  // rethrows what the other thread threw (bad_alloc)
+    }
+
     void finishAuthored() {
         SceneHierarchy& h = out_.authored;
         h.bvh = authored_.build();
@@ -270,17 +295,7 @@ private:
         }
     }
 
-    void finishRebuilt() {
-        SceneHierarchy& h = out_.rebuilt;
-        h.bvh = buildItemBvh(chunkItems_);
-        h.leafDrawBegin.assign(1, 0);
-        h.leafDrawItems.clear();
-        for (uint32_t l = 0; l < h.bvh.leafCount(); ++l) {
-            const uint32_t item = h.bvh.nodePayload[h.bvh.leafNode[l]];
-            if (item != kNone) h.leafDrawItems.push_back(item);
-            h.leafDrawBegin.push_back(static_cast<uint32_t>(h.leafDrawItems.size()));
-        }
-    }
+    void finishRebuilt() { out_.rebuilt = buildItemBvh(std::move(chunkItems_)); }
 
     const tinygltf::Model& model_;
     GltfNodes& nodes_;

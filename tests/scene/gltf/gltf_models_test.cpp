@@ -3,8 +3,12 @@
 
 #include "gltf_test_support.h"
 
+#include "scene/gltf/bvh_builder.h"
 #include "scene/gltf/gltf_importer.h"
 #include "scene/loader/scene_loader.h"
+
+#include <algorithm>
+#include <vector>
 
 namespace vfc {
 namespace {
@@ -56,8 +60,14 @@ TEST_P(SharedModel, LoadsWithReadmeCountsAndConsistentHierarchies) {
     EXPECT_EQ(scene.authored.bvh.nodeCount(), c.authoredNodes);
     EXPECT_EQ(scene.authored.bvh.leafCount(), c.authoredLeaves);
     EXPECT_EQ(scene.authored.bvh.maxDepth, c.authoredDepth);
-    // Rebuilt: one leaf per chunk.
-    EXPECT_EQ(scene.rebuilt.bvh.leafCount(), scene.drawItems.size());
+    // Rebuilt: every chunk drawn by exactly one leaf, at most kMaxLeafItems (small ones) per leaf.
+    const SceneHierarchy& r = scene.rebuilt;
+    EXPECT_LE(r.bvh.leafCount(), scene.drawItems.size());
+    EXPECT_GE(r.bvh.leafCount() * kMaxLeafItems, scene.drawItems.size());
+    std::vector<uint32_t> drawn(r.leafDrawItems.begin(), r.leafDrawItems.end());
+    std::sort(drawn.begin(), drawn.end());
+    ASSERT_EQ(drawn.size(), scene.drawItems.size());
+    for (uint32_t i = 0; i < drawn.size(); ++i) ASSERT_EQ(drawn[i], i) << "draw item " << i;
     for (const auto& w : warnings) ADD_FAILURE() << "unexpected warning: " << w;
 }
 
