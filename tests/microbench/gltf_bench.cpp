@@ -94,6 +94,7 @@ void BM_Import2CylinderEngine(benchmark::State& s) { importModel(s, "2CylinderEn
 BENCHMARK(BM_ImportDreamApartment)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Import2CylinderEngine)->Unit(benchmark::kMillisecond);
 // 10^4 to 10^6 for the slope; 2 * 10^6 is the size the load targets are set at (docs/benchmarks.md).
-BENCHMARK(BM_ImportFlatNodes)->RangeMultiplier(10)->Range(10000, 1000000)->Arg(2000000)->Unit(benchmark::kMillisecond);
+// Wall-clock time: large imports build their hierarchies on two threads.
+BENCHMARK(BM_ImportFlatNodes)->RangeMultiplier(10)->Range(10000, 1000000)->Arg(2000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
