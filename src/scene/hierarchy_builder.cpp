@@ -278,8 +278,9 @@ int32_t DepthFirstHierarchyBuilder::push(int32_t parent, uint32_t triangles, uin
     if (parent == kNoParent) {
         if (!h_.parent.empty()) throw std::logic_error("DepthFirstHierarchyBuilder: a second root");
     } else {
-        while (!openPath_.empty() && openPath_.back() != parent) openPath_.pop_back();
-        if (openPath_.empty()) throw std::logic_error("DepthFirstHierarchyBuilder: a node out of depth-first order");
+        const auto at = std::find(openPath_.rbegin(), openPath_.rend(), parent);
+        if (at == openPath_.rend()) throw std::logic_error("DepthFirstHierarchyBuilder: a node out of depth-first order");
+        openPath_.erase(at.base(), openPath_.end());  // a refused node leaves the builder as it was
     }
     const auto i = static_cast<int32_t>(h_.parent.size());
     h_.parent.push_back(parent);

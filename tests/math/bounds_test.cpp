@@ -1,8 +1,13 @@
 #include "vfc/math/bounds.h"
 
+#include "math/point_set_fit.h"
+
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
 #include <random>
+#include <vector>
 
 namespace vfc {
 namespace {
@@ -50,6 +55,35 @@ TEST(Bounds, EmptyAndNonFinite) {
     EXPECT_TRUE(obbFromPoints({}).empty());
     Aabb nan{glm::vec3(NAN), glm::vec3(1.0f)};
     EXPECT_FALSE(isFinite(nan));
+}
+
+// The fits over a visitor (math/point_set_fit.h, for point sets too large to copy) are the array
+// fits, bit for bit: a visitor that walks boxes' corners again gives what copying them gives.
+TEST(PointSetFit, VisitorFitsEqualArrayFitsBitForBit) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-100.0f, 100.0f);
+    auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; };
+    for (int trial = 0; trial < 50; ++trial) {
+        std::vector<Obb> boxes(1 + rng() % 300);
+        for (auto& b : boxes) {
+            const glm::vec3 lo(u(rng), u(rng), u(rng));
+            b = obbFromPoints(std::vector<glm::vec3>{lo, lo + glm::vec3(1, 2, 0.5f), lo + glm::vec3(0.3f, -1, 2), lo + glm::vec3(2, 0, 0)});
+        }
+        if (trial % 10 == 9) boxes[rng() % boxes.size()].center.y = std::numeric_limits<float>::infinity();
+        std::vector<glm::vec3> corners;
+        for (const auto& b : boxes)
+            for (int k = 0; k < 8; ++k) corners.push_back(b.corner(k));
+        auto each = [&boxes](const auto& f) {
+            for (const auto& b : boxes)
+                for (int k = 0; k < 8; ++k) f(b.corner(k));
+        };
+        EXPECT_TRUE(same(point_fit::obbOf(each), obbFromPoints(corners))) << trial;
+        EXPECT_TRUE(same(point_fit::aabbOf(each), aabbFromPoints(corners))) << trial;
+        EXPECT_TRUE(same(point_fit::obbWithAxesOf(each, boxes[0].axes), obbFromPointsWithAxes(corners, boxes[0].axes))) << trial;
+    }
+    auto none = [](const auto&) {};
+    EXPECT_TRUE(point_fit::obbOf(none).empty());
+    EXPECT_TRUE(point_fit::aabbOf(none).empty());
 }
 
 }  // namespace

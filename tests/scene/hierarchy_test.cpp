@@ -171,6 +171,70 @@ TEST(DepthFirstHierarchyBuilder, MatchesHierarchyBuilderBitForBit) {
     }
 }
 
+// A node with more children than the bottom-up pass copies corners for (its OBB fits walk them
+// again) gets the OBB the copying fit gives, and encloses its children.
+TEST(DepthFirstHierarchyBuilder, AWideNodesVolumesEncloseItsChildren) {
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<float> u(-500.0f, 500.0f);
+    DepthFirstHierarchyBuilder b;
+    b.addGroup(DepthFirstHierarchyBuilder::kNoParent);
+    std::vector<glm::vec3> corners;
+    // First a large turned box around all the others: the box in its axes is the smallest.
+    const float c = std::cos(0.5f), s = std::sin(0.5f);
+    const Obb big{glm::vec3(0.0f), glm::mat3(glm::vec3(c, 0, -s), glm::vec3(0, 1, 0), glm::vec3(s, 0, c)), glm::vec3(800, 60, 800)};
+    b.addLeafVolumes(0, aabbAround(big), big, sphereAround(big), 1);
+    for (int k = 0; k < 8; ++k) corners.push_back(big.corner(k));
+    for (int i = 0; i < 5000; ++i) {
+        const glm::vec3 p(u(rng), u(rng) * 0.1f, u(rng));
+        const std::vector<glm::vec3> pts{p, p + glm::vec3(1, 0, 0), p + glm::vec3(0, 1, 0.5f)};
+        const Obb o = obbFromPoints(pts);
+        b.addLeafVolumes(0, aabbFromPoints(pts), o, sphereFromPoints(pts), 1);
+        for (int k = 0; k < 8; ++k) corners.push_back(o.corner(k));
+    }
+    const CullHierarchy h = b.build();
+    ASSERT_FALSE(h.validate()) << *h.validate();
+    // The smallest of the three candidates the pass considers, fitted to a copy of the corners.
+    Obb expected = obbFromPoints(corners);
+    const Obb boxed = obbFromAabb(aabbFromPoints(corners));
+    if (boxed.half.x * boxed.half.y * boxed.half.z < expected.half.x * expected.half.y * expected.half.z) expected = boxed;
+    const Obb& largest = *std::max_element(h.obb.begin() + 1, h.obb.end(), [](const Obb& x, const Obb& y) {
+        return x.half.x * x.half.y * x.half.z < y.half.x * y.half.y * y.half.z;
+    });
+    const Obb own = obbFromPointsWithAxes(corners, largest.axes);
+    if (own.half.x * own.half.y * own.half.z < expected.half.x * expected.half.y * expected.half.z) expected = own;
+    EXPECT_EQ(test::bytesOf(std::vector<Obb>{h.obb[0]}), test::bytesOf(std::vector<Obb>{expected}));
+}
+
+// A subtree built on its own and appended under a node at depth 2 is the tree built in one go.
+TEST(DepthFirstHierarchyBuilder, AnAppendedSubtreeIsTheSameAsOneAddedNodeByNode) {
+    auto box = [](float x) { return Aabb{{x, 0, 0}, {x + 1, 1, 1}}; };
+    auto addSubtree = [&](DepthFirstHierarchyBuilder& b, int32_t parent) {
+        const int32_t s = b.addGroup(parent, 50);
+        b.addLeafBox(s, box(10), 3, 51);
+        const int32_t t = b.addGroup(s, 52);
+        b.addLeafBox(t, box(12), 4, 53);
+        b.addLeafBox(t, box(14), 5, 54);
+        return t;  // the subtree's last open group
+    };
+    DepthFirstHierarchyBuilder direct, spliced, sub;
+    for (DepthFirstHierarchyBuilder* b : {&direct, &spliced}) {
+        const int32_t root = b->addGroup(DepthFirstHierarchyBuilder::kNoParent, 1);
+        b->addLeafBox(root, box(0), 1, 2);
+        b->addGroup(b->addGroup(root, 3), 4);  // depth 2
+    }
+    const int32_t lastDirect = addSubtree(direct, 3);
+    addSubtree(sub, DepthFirstHierarchyBuilder::kNoParent);
+    spliced.appendSubtree(3, std::move(sub));
+    EXPECT_EQ(sub.size(), 0u);
+    // The subtree's open path carries over: both take a leaf under its last group, then the root's.
+    direct.addLeafBox(lastDirect, box(16), 6, 55), spliced.addLeafBox(lastDirect, box(16), 6, 55);
+    direct.addLeafBox(0, box(18), 7, 56), spliced.addLeafBox(0, box(18), 7, 56);
+    const CullHierarchy x = direct.build(), y = spliced.build();
+    ASSERT_FALSE(x.validate()) << *x.validate();
+    EXPECT_EQ(x.maxDepth, 5);
+    test::expectBitIdentical(x, y);
+}
+
 TEST(DepthFirstHierarchyBuilder, RefusesNodesOutOfDepthFirstOrder) {
     DepthFirstHierarchyBuilder b;
     const int32_t root = b.addGroup(DepthFirstHierarchyBuilder::kNoParent);
@@ -179,6 +243,8 @@ TEST(DepthFirstHierarchyBuilder, RefusesNodesOutOfDepthFirstOrder) {
     b.addGroup(root);  // closes g1
     EXPECT_THROW(b.addLeafBox(g1, Aabb{{0, 0, 0}, {1, 1, 1}}, 1), std::logic_error);
     EXPECT_THROW(b.addGroup(DepthFirstHierarchyBuilder::kNoParent), std::logic_error) << "a second root";
+    EXPECT_NO_THROW(b.addLeafBox(root, Aabb{{0, 0, 0}, {1, 1, 1}}, 1)) << "a refused node leaves the builder usable";
+    EXPECT_FALSE(b.build().validate());
 }
 
 }  // namespace

@@ -1,14 +1,14 @@
 #include "scene/gltf/bvh_builder.h"
 
+#include "scene/gltf/in_parallel.h"
+
 #include "scene/huge_pages.h"
 #include "vfc/scene/hierarchy_builder.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <future>
 #include <limits>
-#include <system_error>
 
 namespace vfc {
 namespace {
@@ -208,7 +208,7 @@ public:
     [[nodiscard]] bool staysOneLeaf(size_t begin, size_t end, SplitScratch& scratch) const {
         if (end - begin > kMaxLeafItems) return false;
         Aabb box;
-        uint32_t triangles = 0;
+        uint64_t triangles = 0;  // (four items of 2^30 triangles must not wrap to a few)
         for (size_t i = begin; i < end; ++i) {
             const uint32_t id = ids_[i];
             box.expand(items_[id].aabb);
@@ -309,19 +309,8 @@ SceneHierarchy buildItemBvh(std::vector<BvhItem> items, const ItemBvhOptions& op
             const size_t left = build.applySplit(0, n, sorted, scratch);
             root = tree.nodes.addGroup(DepthFirstHierarchyBuilder::kNoParent, kInner);
             right.nodes.reserve(2 * (n - left) - 1);
-            auto buildRight = [&] {
-                buildRange(build, items, left, n, DepthFirstHierarchyBuilder::kNoParent, false, right);
-            };
-            std::future<void> done;
-            try {
-                done = std::async(std::launch::async, buildRight);
-            } catch (const std::system_error&) {  // no thread to be had: one after the other
-            }
-            buildRange(build, items, 0, left, root, false, tree);
-            if (done.valid())
-                done.get();  // rethrows what the other thread threw (bad_alloc)
-            else
-                buildRight();
+            inParallel([&] { buildRange(build, items, left, n, DepthFirstHierarchyBuilder::kNoParent, false, right); },
+                       [&] { buildRange(build, items, 0, left, root, false, tree); });
         }
     }  // the build's arrays and the items go before the right subtree is copied over
     std::vector<BvhItem>().swap(items);

@@ -7,8 +7,9 @@
 // most kMaxLeafItems items with at most kMaxLeafTriangles triangles in all stays one leaf when the
 // SAH finds no cheaper split, counting the two child tests a split adds as two item draws (a box
 // test and one more draw command cost about the same; drawing a few triangles more is free). A
-// flat file of 2 million one-triangle nodes then has 2.4 M rebuilt nodes instead of 4 M.
+// flat file of 2 million one-triangle nodes then has 1.6 M rebuilt nodes instead of 4 M.
 
+#include "scene/gltf/in_parallel.h"
 #include "vfc/scene/scene.h"
 
 #include <cstdint>
@@ -29,7 +30,7 @@ inline constexpr uint32_t kMaxLeafTriangles = 64;
 
 struct ItemBvhOptions {
     // From this many items on, the root's two subtrees are built on two threads (the same tree).
-    size_t parallelMin = 100000;
+    size_t parallelMin = kParallelImportMinItems;
 };
 
 // The hierarchy over `items`: leaf l draws the payloads leafDrawItems[leafDrawBegin[l] ..

@@ -2,6 +2,7 @@
 
 #include "scene/gltf/bvh_builder.h"
 #include "scene/gltf/camera_import.h"
+#include "scene/gltf/in_parallel.h"
 #include "scene/gltf/model_validation.h"
 #include "scene/gltf/node_transform.h"
 #include "scene/gltf/triangle_chunks.h"
@@ -12,10 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <limits>
 #include <span>
-#include <system_error>
 
 namespace vfc {
 namespace {
@@ -23,8 +22,7 @@ namespace {
 using std::to_string;
 
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-constexpr size_t kMaxNodeDepth = 10000;
-constexpr size_t kParallelHierarchiesMin = 100000;  // draw items; see buildHierarchies()  // CullHierarchy depths are 16-bit; real files are < 100
+constexpr size_t kMaxNodeDepth = 10000;  // CullHierarchy depths are 16-bit; real files are < 100
 
 struct UploadedPrimitive {
     uint32_t baseVertex = 0, firstIndex = 0;
@@ -267,16 +265,13 @@ private:
             finishAuthored();
             std::vector<AuthoredNode>().swap(authoredNodes_);
         };
-        std::future<void> done;
-        if (chunkItems_.size() >= kParallelHierarchiesMin) {
-            try {
-                done = std::async(std::launch::async, authored);
-            } catch (const std::system_error&) {  // no thread to be had: one after the other
-            }
+        auto rebuilt = [this] { finishRebuilt(); };
+        if (chunkItems_.size() >= kParallelImportMinItems) {
+            inParallel(authored, rebuilt);
+        } else {
+            authored();
+            rebuilt();
         }
-        if (!done.valid()) authored();
-        finishRebuilt();
-        if (done.valid()) done.get();  // rethrows what the other thread threw (bad_alloc)
     }
 
     void finishAuthored() {

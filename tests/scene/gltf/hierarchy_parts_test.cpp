@@ -60,7 +60,11 @@ void expectEveryItemOnce(const SceneHierarchy& sh, const std::vector<BvhItem>& i
             drawn.push_back(item);
             triangles += items[item].triangles;
             EXPECT_TRUE(contains(h.aabb[h.leafNode[l]], items[item].aabb)) << "leaf " << l << " item " << item;
-            EXPECT_TRUE(contains(h.sphere[h.leafNode[l]], items[item].sphere, 1e-5f)) << "leaf " << l << " item " << item;
+            // (validate()'s tolerance: a box's own corners, computed in float, stick out of it by
+            // a few ulps of the coordinates)
+            const float tol = 1e-5f * (h.coordinateBound + 1.0f);
+            EXPECT_TRUE(contains(h.sphere[h.leafNode[l]], items[item].sphere, tol)) << "leaf " << l << " item " << item;
+            EXPECT_TRUE(contains(h.obb[h.leafNode[l]], items[item].obb, tol)) << "leaf " << l << " item " << item;
         }
         EXPECT_EQ(h.leafTriangles[l], triangles);
     }
