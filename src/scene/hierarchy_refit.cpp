@@ -94,16 +94,11 @@ HierarchyRefitter::HierarchyRefitter(const Scene& scene, const SceneHierarchy& h
             for (const uint32_t v : refs) points_.push_back(scene.vertices[v].position);
             piece.pointEnd = static_cast<uint32_t>(points_.size());
             const std::span<const glm::vec3> local(points_.data() + piece.pointBegin, piece.pointEnd - piece.pointBegin);
-            // Not finite (a NaN or infinite vertex): NaN, so the refit keeps the leaf never culled.
-            piece.localReach = 0.0f;
-            for (const glm::vec3& q : local) {
-                if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
-                    piece.localReach = std::numeric_limits<float>::quiet_NaN();
-                    break;
-                }
-                piece.localReach = std::max({piece.localReach, std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
-            }
             piece.box = aabbFromPoints(local);
+            // Read off the box (NaN when a vertex is not finite): NaN keeps the leaf never culled.
+            piece.localReach = !isFinite(piece.box) ? std::numeric_limits<float>::quiet_NaN()
+                               : piece.box.empty()  ? 0.0f
+                                                    : maxAbsCoordinate(piece.box);
             piece.obb = obbFromPoints(local);
             piece.sphere = sphereFromPoints(local);
             pieces_.push_back(piece);
