@@ -2,7 +2,8 @@
 // Position-only geometry, for the item-id oracle and the occluders' depth pass: the position exactly
 // as scene.vert.glsl computes it (same inputs, same expression order), with the transform a
 // uniform (per-leaf submission) or, in the batched variant (VFC_INDIRECT, docs/drawing.md), read
-// through the instance's draw item as scene.vert.glsl reads it.
+// through the instance's draw item as scene.vert.glsl reads it. It also hands the draw item's index
+// on, for the occluders' depth pass that records which item owns each pixel (depth_ids.frag.glsl).
 layout(location = 0) in vec3 aPosition;
 
 uniform mat4 uViewProjection;
@@ -15,8 +16,10 @@ struct TransformRecord {
 layout(std430, binding = 0) readonly buffer DrawRecords { uvec2 drawRecords[]; };  // transform, material
 layout(std430, binding = 1) readonly buffer Transforms { TransformRecord transforms[]; };
 #else
-uniform mat4 uModel;  // local -> world
+uniform mat4 uModel;       // local -> world
+uniform uint uDrawItem;    // the draw item's index in the scene
 #endif
+flat out uint vDrawItem;
 // Every pass that draws scene geometry (colour, item ids, occluder depth) declares this: the same
 // expression then gives bit-identical positions, so the passes cover the same pixels at the same
 // depths, which exact occlusion relies on (docs/occlusion.md).
@@ -25,8 +28,10 @@ invariant gl_Position;
 void main() {
 #ifdef VFC_INDIRECT
     mat4 model = transforms[drawRecords[aDrawItem].x].model;
+    vDrawItem = aDrawItem;
 #else
     mat4 model = uModel;
+    vDrawItem = uDrawItem;
 #endif
     vec4 world = model * vec4(aPosition, 1.0);
     gl_Position = uViewProjection * world;

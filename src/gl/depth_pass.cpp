@@ -38,7 +38,8 @@ public:
     }
     // The state a depth pass must have whatever the caller left: a scissor would keep old depth
     // outside its box, a polygon offset or depth clamp would write depth the frame does not have.
-    static void setPassState() {
+    // Colour writes stay off unless the pass records item ids.
+    static void setPassState(bool writeColour = false) {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
@@ -48,7 +49,8 @@ public:
         glDisable(GL_POLYGON_OFFSET_FILL);
         glDisable(GL_DEPTH_CLAMP);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        const GLboolean c = writeColour ? GL_TRUE : GL_FALSE;
+        glColorMask(c, c, c, c);
     }
 
 private:
@@ -64,11 +66,11 @@ private:
 
 namespace {
 
-uint32_t makeTexture(GLenum internalFormat, GLenum format, int width, int height) {
+uint32_t makeTexture(GLenum internalFormat, GLenum format, int width, int height, GLenum type = GL_FLOAT) {
     GLuint t = 0;
     glGenTextures(1, &t);
     glBindTexture(GL_TEXTURE_2D, t);
-    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, format, GL_FLOAT, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internalFormat), width, height, 0, format, type, nullptr);
     // Fetched with texelFetch only; no filtering, no depth comparison, one level.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -95,19 +97,24 @@ void DepthPass::destroyTargets() {
     levels_.clear();
     if (depthFbo_) glDeleteFramebuffers(1, &depthFbo_);
     if (depthTexture_) glDeleteTextures(1, &depthTexture_);
-    depthFbo_ = depthTexture_ = 0;
+    if (idTexture_) glDeleteTextures(1, &idTexture_);
+    depthFbo_ = depthTexture_ = idTexture_ = 0;
     width_ = height_ = 0;
 }
 
-bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
+bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error, DepthPassOutput output) {
     // The program variant and the submission path must agree: both are fixed here, from the
     // upload the pass is built on (an occluder is rebuilt when the renderer re-uploads).
     indirect_ = gpu.hasIndirectRecords();
-    if (!depthProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error, indirect_ ? kIndirectVertexVariant : ""))
+    if (itemIds_ != (output == DepthPassOutput::DepthAndItemIds)) destroyTargets();  // resize() makes the right ones
+    itemIds_ = output == DepthPassOutput::DepthAndItemIds;
+    if (!depthProgram_.build("item_id.vert.glsl", itemIds_ ? "depth_ids.frag.glsl" : "depth_only.frag.glsl", error,
+                             indirect_ ? kIndirectVertexVariant : ""))
         return false;
     if (!reduceProgram_.build("depth_reduce.vert.glsl", "depth_reduce.frag.glsl", error)) return false;
     uViewProjection_ = depthProgram_.uniform("uViewProjection");
     uModel_ = depthProgram_.uniform("uModel");
+    uDrawItem_ = depthProgram_.uniform("uDrawItem");  // -1 when depth only: nothing reads it
     uSource_ = reduceProgram_.uniform("uSource");
     uSourceSize_ = reduceProgram_.uniform("uSourceSize");
     if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
@@ -134,8 +141,15 @@ bool DepthPass::resize(int width, int height, std::string& error) {
     glGenFramebuffers(1, &depthFbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTexture_, 0);
-    glDrawBuffer(GL_NONE);
-    glReadBuffer(GL_NONE);
+    if (itemIds_) {
+        idTexture_ = makeTexture(GL_R32UI, GL_RED_INTEGER, width, height, GL_UNSIGNED_INT);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, idTexture_, 0);
+        glDrawBuffer(GL_COLOR_ATTACHMENT0);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+    } else {
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+    }
     ok = complete(depthFbo_);
     for (int w = width, h = height; ok && (w > 1 || h > 1);) {
         w = (w + 1) / 2, h = (h + 1) / 2;
@@ -180,6 +194,10 @@ void DepthPass::begin(const glm::mat4& viewProjection) {
     bindTarget(viewProjection);
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
+    if (itemIds_) {
+        const GLuint nothing[4] = {0, 0, 0, 0};
+        glClearBufferuiv(GL_COLOR, 0, nothing);
+    }
     bindForDrawing();
 }
 
@@ -188,7 +206,7 @@ void DepthPass::bindTarget(const glm::mat4& viewProjection) {
     viewProjection_ = viewProjection;
     glBindFramebuffer(GL_FRAMEBUFFER, depthFbo_);
     glViewport(0, 0, width_, height_);
-    SavedTargetState::setPassState();  // Renderer::draw's depth state, and nothing else on
+    SavedTargetState::setPassState(itemIds_);  // Renderer::draw's depth state, and nothing else on
 }
 
 void DepthPass::bindForDrawing() {
@@ -216,6 +234,7 @@ void DepthPass::drawRanges(const SceneHierarchy& h, std::span<const LeafRange> r
                 glUniformMatrix4fv(uModel_, 1, GL_FALSE, glm::value_ptr(gpu_->transforms()[d.transform].model));
                 lastTransform_ = d.transform;
             }
+            if (uDrawItem_ >= 0) glUniform1ui(uDrawItem_, static_cast<GLuint>(&d - scene_->drawItems.data()));
             gpu_->draw(d);
             ++counters.drawCalls;
             ++counters.commands;
@@ -238,6 +257,19 @@ void DepthPass::readDepth(int x0, int y0, int x1, int y1, std::vector<float>& ou
     glBindFramebuffer(GL_READ_FRAMEBUFFER, depthFbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(x0, y0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, out.data());
+}
+
+void DepthPass::readItemIds(int x0, int y0, int x1, int y1, std::vector<uint32_t>& out) const {
+    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+    if (!itemIds_) {  // nothing recorded: no pixel has an owner
+        out.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
+        return;
+    }
+    const SavedTargetState saved;
+    out.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, depthFbo_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(x0, y0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, out.data());
 }
 
 bool DepthPass::reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error) {

@@ -1,8 +1,9 @@
 #pragma once
-// An occluder's depth pass: draws the depth (only) of a set of leaves into a private depth texture,
+// An occluder's depth pass: draws the depth of a set of leaves into a private depth texture,
 // through the same vertex transform and draw order as Renderer::draw, and hands the result back to
 // the CPU, either whole (a read-back) or as a max-depth pyramid reduced on the GPU by fragment
-// passes. It saves and restores the caller's framebuffers, viewport, colour and depth masks, polygon
+// passes. Optionally it also records which draw item owns each pixel of that depth (its index + 1,
+// 0 where nothing was drawn), so an occluder can tell which leaves the depth holds the fragments of. It saves and restores the caller's framebuffers, viewport, colour and depth masks, polygon
 // mode, and depth test, blending, face culling, scissor, polygon offset and depth clamp, so it can
 // run between a frustum culler and the frame's own draw (the program, vertex array and texture
 // bindings it leaves changed: the renderer binds its own).
@@ -23,6 +24,9 @@
 
 namespace vfc {
 
+// What the pass writes besides depth.
+enum class DepthPassOutput : uint8_t { DepthOnly, DepthAndItemIds };
+
 class DepthPass {
 public:
     DepthPass();
@@ -33,7 +37,8 @@ public:
     // `gpu` holds `scene`'s buffers (the renderer's); both must outlive the pass, which submits the
     // way `gpu` was uploaded for (per-leaf, or indirect for indirect and gpu: its leaf sets are the
     // CPU's, docs/drawing.md). False with a one-line `error`.
-    bool init(const Scene& scene, const SceneGpu& gpu, std::string& error);
+    bool init(const Scene& scene, const SceneGpu& gpu, std::string& error,
+              DepthPassOutput output = DepthPassOutput::DepthOnly);
     // (Re)creates the depth texture and the pyramid levels for a width x height view.
     bool resize(int width, int height, std::string& error);
     [[nodiscard]] int width() const { return width_; }
@@ -60,6 +65,9 @@ public:
     void readDepth(std::vector<float>& out) const;
     // Its pixels [x0, x1] x [y0, y1] (inclusive, inside the image), rows bottom first.
     void readDepth(int x0, int y0, int x1, int y1, std::vector<float>& out) const;
+    // With DepthAndItemIds: the owning draw items of the same pixels (scene draw-item index + 1;
+    // 0 where nothing was drawn), rows bottom first.
+    void readItemIds(int x0, int y0, int x1, int y1, std::vector<uint32_t>& out) const;
     // Reduces the depth image on the GPU into every pyramid level and reads back the levels from
     // `firstLevel` (>= 1) up: out[k] is level firstLevel + k. False with `error` on a GL error.
     bool reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error);
@@ -74,10 +82,11 @@ private:
     const Scene* scene_ = nullptr;
     const SceneGpu* gpu_ = nullptr;
     bool indirect_ = false;  // built for gpu_'s indirect records (and the VFC_INDIRECT program)
+    bool itemIds_ = false;   // DepthAndItemIds: an R32UI colour attachment beside the depth
     IndirectSubmitter submitter_;
     ShaderProgram depthProgram_, reduceProgram_;
-    int32_t uViewProjection_ = -1, uModel_ = -1, uSource_ = -1, uSourceSize_ = -1;
-    uint32_t depthTexture_ = 0, depthFbo_ = 0, emptyVao_ = 0;
+    int32_t uViewProjection_ = -1, uModel_ = -1, uDrawItem_ = -1, uSource_ = -1, uSourceSize_ = -1;
+    uint32_t depthTexture_ = 0, idTexture_ = 0, depthFbo_ = 0, emptyVao_ = 0;
     struct Level {
         int width, height;
         uint32_t texture, fbo;

@@ -42,8 +42,8 @@ bool hiddenTexelByTexel(const ScreenBox& s, const SilhouetteTest& silhouette, co
 // One box (not yet grown) hidden: it covers no pixel, or its nearest depth or its faces' depths
 // lie behind the pyramid.
 bool boxHidden(const Aabb& box, const DepthPyramid& pyramid, const glm::dmat4& viewProjection,
-               const DepthBoundView& view, const OcclusionTolerances& tolerances, float margin,
-               HierarchyOcclusionCounts& counts) {
+               const DepthBoundView& view, const OcclusionTolerances& tolerances, HierarchyOcclusionCounts& counts) {
+    const float margin = tolerances.depthMargin;
     if (box.empty()) return false;  // as projectBox: no bound, kept
     const Aabb grown = grownForRounding(box);
     const ScreenBox s = projectGrownBox(grown, viewProjection, pyramid.width(), pyramid.height(), tolerances.sampleSpread);
@@ -69,8 +69,8 @@ void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, cons
     const auto& ranges = candidates.ranges();
     size_t r = 0;  // the first candidate range that may still meet the node being visited
     static const std::vector<LeafRange> kNone;
-    const auto& own = tolerances.inPyramid ? tolerances.inPyramid->ranges() : kNone;
-    size_t o = 0;  // likewise for the leaves whose depth the pyramid holds
+    const auto& owners = tolerances.owners ? tolerances.owners->ranges() : kNone;
+    size_t o = 0;  // likewise for the leaves that own a pixel of the pyramid's depth
     const DepthBoundView view = DepthBoundView::of(viewProjection, pyramid.width(), pyramid.height());
     const uint32_t nodeCount = h.nodeCount();
     uint32_t node = 0;
@@ -82,15 +82,17 @@ void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, cons
             node = h.subtreeEnd[node];
             continue;
         }
-        ++counts.nodesTested;
-        while (o < own.size() && own[o].end <= h.leafBegin[node]) ++o;
-        const bool overOwnDepth = o < own.size() && own[o].begin < h.leafEnd[node];
-        const float margin = overOwnDepth ? std::max(tolerances.depthMargin, tolerances.ownDepthMargin) : tolerances.depthMargin;
-        // An inner node that is not hidden is split by its children.
-        if (boxHidden(h.aabb[node], pyramid, viewProjection, view, tolerances, margin, counts)) {
-            ++counts.nodesOccluded;
-            node = h.subtreeEnd[node];
-            continue;
+        while (o < owners.size() && owners[o].end <= h.leafBegin[node]) ++o;
+        const bool overOwner = o < owners.size() && owners[o].begin < h.leafEnd[node];
+        // A node over an owner is split untested: it cannot be hidden. Any other inner node that
+        // is not hidden is split by its children.
+        if (!overOwner) {
+            ++counts.nodesTested;
+            if (boxHidden(h.aabb[node], pyramid, viewProjection, view, tolerances, counts)) {
+                ++counts.nodesOccluded;
+                node = h.subtreeEnd[node];
+                continue;
+            }
         }
         if (h.isLeaf(node)) out.addLeaf(h.leafBegin[node]);
         ++node;

@@ -25,15 +25,15 @@ struct HierarchyOcclusionCounts {
 struct OcclusionTolerances {
     float depthMargin = 0.0f;
     double sampleSpread = kWorstSampleSpread;
-    // The leaves whose own depth the pyramid holds (its occluders; null: none), and the margin a
-    // node over any of them needs instead: a fragment snapped onto a pixel centre can lie in front
-    // of its box's bound, so such a node could be hidden by its own depth (docs/occlusion.md).
-    const VisibleSet* inPyramid = nullptr;
-    float ownDepthMargin = 0.0f;
+    // The leaves that own a pixel of the depth the pyramid was built from (pixel_owners.h; null:
+    // none). Such a leaf is kept untested, and a node over one is not tested but split: the depth
+    // holds that leaf's own fragments, and a fragment snapped onto a pixel centre can lie in front
+    // of its box, so the leaf could be hidden by itself (docs/occlusion.md).
+    const VisibleSet* owners = nullptr;
 };
 
 // Writes to `out` the leaves of `candidates` (sorted ranges of leaf ordinals of `h`) that are not
-// proven hidden: a node is hidden when it covers no pixel (screen_box.h), or when its screen
+// proven hidden: a node over no owner (above) is hidden when it covers no pixel (screen_box.h), or when its screen
 // rectangle is bounded and its nearest depth lies more than the depth margin behind the pyramid's
 // maximum over that rectangle, or over the texels of it that the box's silhouette may touch, or,
 // texel by texel, the depth of its front faces over each texel does (box_depth_bound.h). Every

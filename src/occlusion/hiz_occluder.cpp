@@ -24,7 +24,9 @@ bool HizOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
     GLint subpixelBits = 4;
     glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
     sampleSpread_ = sampleSpreadFor(subpixelBits);
-    if (!depthPass_.init(scene, gpu, error)) {
+    pixelOwners_.forget();
+    scene_ = &scene;
+    if (!depthPass_.init(scene, gpu, error, DepthPassOutput::DepthAndItemIds)) {
         error = "occluder '" + spec() + "': " + error;
         return false;
     }
@@ -33,6 +35,22 @@ bool HizOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
 
 void HizOccluder::invalidate() {
     previous_.clear();
+    pixelOwners_.forget();  // the hierarchy may change with the history
+}
+
+void HizOccluder::readOwners(const OcclusionView& view, int x0, int y0, int x1, int y1) {
+    const auto width = static_cast<size_t>(view.width);
+    ids_.resize(width * static_cast<size_t>(view.height));
+    const bool whole = x0 == 0 && y0 == 0 && x1 == view.width - 1 && y1 == view.height - 1;
+    depthPass_.readItemIds(x0, y0, x1, y1, whole ? ids_ : idRect_);
+    if (!whole) {
+        const auto w = static_cast<size_t>(x1 - x0 + 1);
+        for (int y = y0; y <= y1; ++y)
+            std::copy_n(idRect_.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y - y0) * w), w,
+                        ids_.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y) * width + static_cast<size_t>(x0)));
+    }
+    pixelOwners_.bind(*view.hierarchy, scene_->drawItems.size());
+    pixelOwners_.collect(ids_, owners_);
 }
 
 bool HizOccluder::buildPyramid(const OcclusionView& view, OcclusionStats& stats, std::string& error) {
@@ -45,6 +63,7 @@ bool HizOccluder::buildPyramid(const OcclusionView& view, OcclusionStats& stats,
         if (!depthPass_.reduceAndRead(1, levels, error)) return false;
         pyramid_.adopt(std::move(levels), 1, view.width, view.height);
     }
+    readOwners(view, 0, 0, view.width - 1, view.height - 1);
     stats.pyramidMs += msSince(t);
     return true;
 }
@@ -70,18 +89,17 @@ bool HizOccluder::updatePyramid(const OcclusionView& view, const VisibleSet& add
     if (x1 >= x0 && y1 >= y0) {
         depthPass_.readDepth(x0, y0, x1, y1, depth_);
         if (!pyramid_.update(depth_.data(), x0, y0, x1, y1)) return buildPyramid(view, stats, error);
+        readOwners(view, x0, y0, x1, y1);
     }
     stats.pyramidMs += msSince(t);
     return true;
 }
 
-void HizOccluder::testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const VisibleSet& inPyramid,
-                                const glm::mat4& viewProjection, VisibleSet& out, HierarchyOcclusionCounts& counts,
-                                OcclusionStats& stats) const {
+void HizOccluder::testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const glm::mat4& viewProjection,
+                                VisibleSet& out, HierarchyOcclusionCounts& counts, OcclusionStats& stats) const {
     const auto t = std::chrono::steady_clock::now();
     occludeHierarchy(view.hierarchy->bvh, candidates, pyramid_, glm::dmat4(viewProjection),
-                     OcclusionTolerances{kOcclusionDepthMargin, sampleSpread_, &inPyramid, kOcclusionOwnDepthMargin},
-                     out, counts);
+                     OcclusionTolerances{kOcclusionDepthMargin, sampleSpread_, &owners_}, out, counts);
     stats.testMs += msSince(t);
 }
 
@@ -112,7 +130,7 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     // Every node over the frustum's leaves (occluders included: one hidden behind the others drops
     // out) against the pyramid.
     HierarchyOcclusionCounts counts;
-    testHierarchy(view, frustumVisible, occluders, viewProjection, out, counts, stats);
+    testHierarchy(view, frustumVisible, viewProjection, out, counts, stats);
 
     // Phase two: what the test kept that was no occluder (it came into view, or out from behind
     // something) adds its depth, and what was kept is tested again against the fuller pyramid: a
@@ -125,7 +143,7 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
         stats.depthPassMs += msSince(t);
         if (!updatePyramid(view, added, glm::dmat4(viewProjection), stats, error)) return false;
         const VisibleSet kept = out;
-        testHierarchy(view, kept, kept, viewProjection, out, counts, stats);  // every kept leaf is in the depth now
+        testHierarchy(view, kept, viewProjection, out, counts, stats);
     }
     stats.occluderLeaves = occluders.leafCount() + added.leafCount();
     stats.occluderDrawCalls = depthCounters.drawCalls;

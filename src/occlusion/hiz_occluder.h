@@ -10,6 +10,7 @@
 #include "occlusion/depth_pyramid.h"
 #include "occlusion/hierarchy_occlusion.h"
 #include "occlusion/occluder.h"
+#include "occlusion/pixel_owners.h"
 
 namespace vfc {
 
@@ -32,22 +33,30 @@ private:
     bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                      OcclusionStats& stats, std::string& error) override;
 
-    // Reads the depth pass back (or reduces it on the GPU) into pyramid_, adding the time to stats.
+    // Reads the depth pass back (or reduces it on the GPU) into pyramid_, and its item ids into
+    // ids_ and owners_, adding the time to stats.
     bool buildPyramid(const OcclusionView& view, OcclusionStats& stats, std::string& error);
     // The same after `added` was drawn over the depth pass: on the CPU, only where those leaves
     // may have written.
     bool updatePyramid(const OcclusionView& view, const VisibleSet& added, const glm::dmat4& viewProjection,
                        OcclusionStats& stats, std::string& error);
-    // occludeHierarchy of `candidates` against pyramid_, adding the time to stats.
-    void testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const VisibleSet& inPyramid,
-                       const glm::mat4& viewProjection,
+    // Reads the pass's item ids of pixels [x0, x1] x [y0, y1] into ids_ and finds owners_ again.
+    void readOwners(const OcclusionView& view, int x0, int y0, int x1, int y1);
+    // occludeHierarchy of `candidates` against pyramid_ (owners_ untested), adding the time to stats.
+    void testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const glm::mat4& viewProjection,
                        VisibleSet& out, HierarchyOcclusionCounts& counts, OcclusionStats& stats) const;
 
     PyramidBuild build_;
+    const Scene* scene_ = nullptr;
     DepthPass depthPass_;
     DepthPyramid pyramid_;
     double sampleSpread_ = kWorstSampleSpread;  // from the context's sub-pixel bits (screen_box.h)
     std::vector<float> depth_;
+    // The depth pass's owner of each pixel (draw item + 1; rows bottom first), a rectangle's worth
+    // read back, and the leaves owning any pixel.
+    std::vector<uint32_t> ids_, idRect_;
+    PixelOwners pixelOwners_;
+    VisibleSet owners_;
     // Temporal state: last frame's drawn leaves.
     VisibleSet previous_;
 };

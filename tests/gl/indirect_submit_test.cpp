@@ -8,6 +8,7 @@
 #include "gl/depth_pass.h"
 #include "gl/gl_context.h"
 #include "gl/gl_loader.h"
+#include "gl/item_id_render.h"
 #include "gl/render_target.h"
 #include "gl/renderer.h"
 #include "render_helpers.h"
@@ -130,6 +131,57 @@ TEST_F(IndirectSubmit, TheOccludersDepthPassWritesTheSameDepths) {
     size_t covered = 0;
     for (float d : depths[0]) covered += d < 1.0f;
     EXPECT_GT(covered, depths[0].size() / 2) << "the factory should cover most of the view";
+}
+
+// With item ids, the occluders' depth pass names the owner of every pixel: through either
+// submission, the leaf of the draw item it records is, pixel for pixel, the leaf the item-id oracle
+// finds there (both draw every leaf in the canonical order with the same depth test), and the depth
+// is the one the pass writes without ids.
+TEST_F(IndirectSubmit, TheOccludersDepthPassNamesEveryPixelsOwnerAsTheOracleDoes) {
+    std::string error;
+    std::optional<Scene> scene{Scene{}};
+    ASSERT_TRUE(makeBuiltinScene("factory", kDefaultSceneSeed, *scene));
+    const SceneHierarchy& h = scene->authored;
+    const Viewpoint& vp = scene->viewpoints[0];
+    const Projection projection = Projection::perspective(vp.fovY, double(kWidth) / kHeight, vp.nearDist, vp.farDist);
+    const glm::mat4 viewProjection{projection.matrix() * vp.pose.viewMatrix()};
+    std::vector<uint32_t> leafOfItem(scene->drawItems.size(), ~0u);
+    for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf)
+        for (uint32_t k = h.leafDrawBegin[leaf]; k < h.leafDrawBegin[leaf + 1]; ++k) leafOfItem[h.leafDrawItems[k]] = leaf;
+    ItemIdRenderer oracle;
+    ASSERT_TRUE(oracle.init(*scene, error)) << error;
+    ItemIdFrame truth;
+    ASSERT_TRUE(oracle.render(h, vp.pose, projection, kWidth, kHeight, truth, error)) << error;
+    VisibleSet all;
+    all.addRange(0, h.bvh.leafCount());
+    for (SubmitMode mode : {SubmitMode::PerLeaf, SubmitMode::Indirect}) {
+        SceneGpu gpu;
+        ASSERT_TRUE(gpu.upload(*scene, mode, error)) << error;
+        std::vector<float> depth[2];
+        std::vector<uint32_t> ids;
+        for (const DepthPassOutput output : {DepthPassOutput::DepthOnly, DepthPassOutput::DepthAndItemIds}) {
+            DepthPass pass;
+            ASSERT_TRUE(pass.init(*scene, gpu, error, output)) << error;
+            ASSERT_TRUE(pass.resize(kWidth, kHeight, error)) << error;
+            DrawCounters counters;
+            pass.draw(h, all, viewProjection, counters);
+            pass.readDepth(depth[output == DepthPassOutput::DepthAndItemIds]);
+            pass.readItemIds(0, 0, kWidth - 1, kHeight - 1, ids);
+            EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+        }
+        EXPECT_TRUE(depth[0] == depth[1]) << "recording ids changed the depth";
+        size_t owned = 0, mismatches = 0;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x) {
+                const uint32_t id = ids[static_cast<size_t>(y) * kWidth + x];  // rows bottom first
+                const uint32_t expected = truth.ids[static_cast<size_t>(kHeight - 1 - y) * kWidth + x];  // top first
+                const uint32_t leaf = id == 0 ? 0 : leafOfItem.at(id - 1) + 1;
+                owned += id != 0;
+                mismatches += leaf != expected;
+            }
+        EXPECT_EQ(mismatches, 0u) << (mode == SubmitMode::Indirect ? "indirect" : "per-leaf");
+        EXPECT_GT(owned, ids.size() / 2) << "the factory should cover most of the view";
+    }
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // The hierarchical test drops exactly the subtrees behind the pyramid: behind a wall the hidden
 // box goes, the box in front of it and the one off the image stay, nothing outside the candidates
-// is ever added, and an empty pyramid hides nothing.
+// is ever added, an empty pyramid hides nothing, and a leaf owning a pixel of the depth is never
+// judged by it.
 #include "occlusion/hierarchy_occlusion.h"
 
 #include <gtest/gtest.h>
 
 #include "occlusion/occluder_selection.h"
+#include "occlusion/pixel_owners.h"
 #include "scene/test_scene.h"
 #include "vfc/math/camera_pose.h"
 
@@ -93,6 +95,82 @@ TEST(HierarchyOcclusion, AnEmptyPyramidOrAWallWithinTheMarginHidesNothing) {
     EXPECT_FALSE(out.contains(v.leafOf(test::OccludedBoxes::hiddenDrawItem)));
     occludeHierarchy(v.scene.authored.bvh, v.allLeaves(), v.wallAt(-3.4), v.viewProjection, OcclusionTolerances{0.01f}, out, counts);
     EXPECT_TRUE(out.contains(v.leafOf(test::OccludedBoxes::hiddenDrawItem)));
+}
+
+// A leaf that owns a pixel of the pyramid's depth is never judged by it: the wall in front of
+// everything hides the root, unless a leaf below it is an owner; then the root is split untested,
+// the owner kept untested, and its siblings still judged (and hidden).
+TEST(HierarchyOcclusion, KeepsTheOwnersOfThePyramidsPixelsUntested) {
+    const WallView v;
+    const CullHierarchy& h = v.scene.authored.bvh;
+    const uint32_t front = v.leafOf(test::OccludedBoxes::frontDrawItem);
+    VisibleSet owners;
+    owners.addLeaf(front);
+    OcclusionTolerances t{0.0f};
+    t.owners = &owners;
+    VisibleSet out;
+    HierarchyOcclusionCounts counts;
+    occludeHierarchy(h, v.allLeaves(), v.wallAt(3.0), v.viewProjection, t, out, counts);
+    VisibleSet expected;
+    expected.addLeaf(front);
+    EXPECT_EQ(out, expected);
+    EXPECT_EQ(counts.nodesTested, 2u);  // the two other leaves; not the root, not the owner
+    EXPECT_EQ(counts.nodesOccluded, 2u);
+    // An owner that is no candidate is not added.
+    VisibleSet candidates;
+    candidates.addLeaf(v.leafOf(test::OccludedBoxes::hiddenDrawItem));
+    occludeHierarchy(h, candidates, v.wallAt(3.0), v.viewProjection, t, out, counts);
+    EXPECT_TRUE(out.ranges().empty());
+}
+
+TEST(PixelOwners, FindsEveryLeafThatDrawsAnItemSeenInSomePixel) {
+    // Four leaves over draw items: leaf 0 {2}, leaf 1 {0, 3}, leaf 2 {}, leaf 3 {3, 1}. Item 3 is
+    // drawn by two leaves: both own its pixels.
+    SceneHierarchy h;
+    h.bvh.leafNode.resize(4);  // only the leaf count is read
+    h.leafDrawBegin = {0, 1, 3, 3, 5};
+    h.leafDrawItems = {2, 0, 3, 3, 1};
+    ASSERT_EQ(h.bvh.leafCount(), 4u);
+    PixelOwners owners;
+    owners.bind(h, 4);
+    VisibleSet out;
+    const std::vector<uint32_t> ids{0, 0, 3, 3, 0, 3, 9, 5};  // items 2 and 4 (id 5), and an id past the items
+    owners.collect(ids, out);
+    VisibleSet expected;
+    expected.addLeaf(0);
+    EXPECT_EQ(out, expected);
+    owners.collect(std::vector<uint32_t>{4, 4, 1}, out);  // item 3 (two leaves), item 0 (leaf 1)
+    expected.clear();
+    expected.addRange(1, 2);
+    expected.addLeaf(3);
+    EXPECT_EQ(out, expected);
+    owners.collect(std::vector<uint32_t>{0, 0}, out);  // nothing drawn: no owner, nothing left of the last call
+    EXPECT_TRUE(out.ranges().empty());
+    owners.collect(std::vector<uint32_t>{2}, out);  // item 1: leaf 3
+    expected.clear();
+    expected.addLeaf(3);
+    EXPECT_EQ(out, expected);
+    // A long image (the eight-pixel steps and the tail): runs of ids that change anywhere in a
+    // step, against the owners counted one pixel at a time.
+    std::vector<uint32_t> image(1003, 0);
+    for (size_t i = 0; i < image.size(); ++i) image[i] = static_cast<uint32_t>((i / 13 + i / 7) % 3 == 0 ? 0 : (i % 29 < 20 ? 1 : 3));
+    image[997] = 2;  // only in the tail: item 1, leaf 3
+    image[0] = 4;    // only at the start: item 3, leaves 1 and 3
+    owners.collect(image, out);
+    expected.clear();
+    expected.addRange(0, 2);  // id 3 (item 2, leaf 0) and id 1 (item 0, leaf 1)
+    expected.addLeaf(3);
+    EXPECT_EQ(out, expected);
+    std::fill(image.begin(), image.end(), 1);
+    image[515] = 3;  // one pixel inside a step
+    owners.collect(image, out);
+    expected.clear();
+    expected.addRange(0, 2);
+    EXPECT_EQ(out, expected);
+    // Nothing bound: no id names an item.
+    owners.forget();
+    owners.collect(ids, out);
+    EXPECT_TRUE(out.ranges().empty());
 }
 
 TEST(OccluderSelection, TakesTheLeavesCoveringTheMostPixels) {
