@@ -109,6 +109,12 @@ Aabb aabbAround(const Sphere& s) {
     return Aabb{s.center - glm::vec3(s.radius) - pad, s.center + glm::vec3(s.radius) + pad};
 }
 
+float largestAbsCoordinate(const Aabb& b) {
+    if (b.empty() || !isFinite(b)) return 0.0f;
+    return std::max({std::fabs(b.min.x), std::fabs(b.min.y), std::fabs(b.min.z), std::fabs(b.max.x),
+                     std::fabs(b.max.y), std::fabs(b.max.z)});
+}
+
 Aabb transformAabb(const glm::mat4& m, const Aabb& b) {
     // Non-finite first: NaN also reads as empty, and a NaN volume must stay one (never culled).
     if (!isFinite(b)) return Aabb{glm::vec3(NAN), glm::vec3(NAN)};

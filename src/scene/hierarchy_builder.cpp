@@ -24,11 +24,6 @@ void poison(Aabb& a, Obb& o, Sphere& s) {
     s.radius = kNaN;
 }
 
-float maxAbsCoordinate(const Aabb& b) {
-    return std::max({std::fabs(b.min.x), std::fabs(b.min.y), std::fabs(b.min.z), std::fabs(b.max.x),
-                     std::fabs(b.max.y), std::fabs(b.max.z)});
-}
-
 float volume(const Obb& b) { return b.half.x * b.half.y * b.half.z; }
 
 // The parent OBB must contain the child OBBs: it is fitted to their corners, as the smallest of
@@ -335,11 +330,10 @@ void finalizeHierarchy(CullHierarchy& h) {
     h.coordinateBound = 0;
     for (uint32_t i = 0; i < n; ++i) {
         h.maxDepth = std::max(h.maxDepth, h.depth[i]);
-        if (isFinite(h.aabb[i]) && !h.aabb[i].empty()) h.coordinateBound = std::max(h.coordinateBound, maxAbsCoordinate(h.aabb[i]));
-        if (isFinite(h.sphere[i]) && !h.sphere[i].empty())
-            h.coordinateBound = std::max(h.coordinateBound, maxAbsCoordinate(aabbAround(h.sphere[i])));
-        if (isFinite(h.obb[i]) && !h.obb[i].empty())
-            h.coordinateBound = std::max(h.coordinateBound, maxAbsCoordinate(aabbAround(h.obb[i])));
+        // Non-finite and empty volumes count 0 (largestAbsCoordinate).
+        h.coordinateBound = std::max({h.coordinateBound, largestAbsCoordinate(h.aabb[i]),
+                                      largestAbsCoordinate(aabbAround(h.sphere[i])),
+                                      largestAbsCoordinate(aabbAround(h.obb[i]))});
     }
 }
 

@@ -10,12 +10,6 @@ namespace {
 constexpr int32_t kMixed = -2;  // a subtree moved by more than one transform
 constexpr int32_t kNone = -1;   // a subtree with nothing to draw
 
-float maxAbsCoordinate(const Aabb& b) {
-    if (b.empty() || !isFinite(b)) return 0.0f;
-    return std::max({std::fabs(b.min.x), std::fabs(b.min.y), std::fabs(b.min.z), std::fabs(b.max.x),
-                     std::fabs(b.max.y), std::fabs(b.max.z)});
-}
-
 // The refit's guard against a non-finite result: a piece whose local reach r and matrix entries e
 // give 4 (e + 1) r >= this is given NaN volumes outright; below it a transformed coordinate may
 // still overflow (through a huge translation), but only to +-inf, which the box's isFinite check
@@ -98,7 +92,7 @@ HierarchyRefitter::HierarchyRefitter(const Scene& scene, const SceneHierarchy& h
             // Read off the box (NaN when a vertex is not finite): NaN keeps the leaf never culled.
             piece.localReach = !isFinite(piece.box) ? std::numeric_limits<float>::quiet_NaN()
                                : piece.box.empty()  ? 0.0f
-                                                    : maxAbsCoordinate(piece.box);
+                                                    : largestAbsCoordinate(piece.box);
             piece.obb = obbFromPoints(local);
             piece.sphere = sphereFromPoints(local);
             pieces_.push_back(piece);
@@ -225,10 +219,10 @@ std::span<const uint32_t> HierarchyRefitter::refitAncestors(std::span<const glm:
     // bound only grows, by what the moved volumes reach.
     float bound = bvh.coordinateBound;
     for (const uint32_t i : changed_) {
-        if (volumes.aabb) bound = std::max(bound, maxAbsCoordinate(bvh.aabb[i]));
-        if (volumes.obb && isFinite(bvh.obb[i])) bound = std::max(bound, maxAbsCoordinate(aabbAround(bvh.obb[i])));
+        if (volumes.aabb) bound = std::max(bound, largestAbsCoordinate(bvh.aabb[i]));
+        if (volumes.obb && isFinite(bvh.obb[i])) bound = std::max(bound, largestAbsCoordinate(aabbAround(bvh.obb[i])));
         if (volumes.sphere && isFinite(bvh.sphere[i]))
-            bound = std::max(bound, maxAbsCoordinate(aabbAround(bvh.sphere[i])));
+            bound = std::max(bound, largestAbsCoordinate(aabbAround(bvh.sphere[i])));
     }
     bvh.coordinateBound = bound;
     return changed_;

@@ -71,6 +71,9 @@ struct Sphere {
 [[nodiscard]] Sphere sphereAround(const Obb& b);
 [[nodiscard]] Aabb aabbAround(const Obb& b);
 [[nodiscard]] Aabb aabbAround(const Sphere& s);
+// The largest |coordinate| of the box's corners; 0 for an empty or non-finite box (what a
+// hierarchy's coordinateBound is made of).
+[[nodiscard]] float largestAbsCoordinate(const Aabb& b);
 // The AABB of `b` transformed by an affine matrix (Arvo's method, exact for the transformed box).
 [[nodiscard]] Aabb transformAabb(const glm::mat4& m, const Aabb& b);
 // The oriented box with fixed orthonormal axes around boxes added one by one: each box's reach
