@@ -147,6 +147,7 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     }
     stats.occluderLeaves = occluders.leafCount() + added.leafCount();
     stats.occluderDrawCalls = depthCounters.drawCalls;
+    stats.pixelOwners = owners_.leafCount();  // of the fuller depth when there was a second phase
     stats.occluderTriangles = depthCounters.triangles;
     stats.nodesTested = counts.nodesTested;
     stats.nodesOccluded = counts.nodesOccluded;

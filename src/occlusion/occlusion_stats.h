@@ -18,6 +18,7 @@ struct OcclusionStats {
     uint64_t occluderLeaves = 0;     // leaves drawn into the stage's own depth pass
     uint64_t occluderTriangles = 0;  // their triangles
     uint64_t occluderDrawCalls = 0;  // the depth pass's draw calls
+    uint64_t pixelOwners = 0;        // leaves owning a pixel of the depth pass, kept untested (hiz)
     uint64_t queriesIssued = 0;      // hardware occlusion queries issued
     uint64_t queriesWaited = 0;      // of those, results the CPU had to wait for
     double cpuMs = 0.0;              // wall time of the occlude call (includes waiting for the GL)
@@ -39,6 +40,7 @@ inline constexpr OcclusionCounterColumn kOcclusionCounterColumns[] = {
     {"occ_occluder_leaves", &OcclusionStats::occluderLeaves},
     {"occ_occluder_triangles", &OcclusionStats::occluderTriangles},
     {"occ_occluder_draw_calls", &OcclusionStats::occluderDrawCalls},
+    {"occ_pixel_owners", &OcclusionStats::pixelOwners},
     {"occ_queries_issued", &OcclusionStats::queriesIssued},
     {"occ_queries_waited", &OcclusionStats::queriesWaited},
 };

@@ -215,11 +215,13 @@ TEST(Occluders, HizRemovesTheHiddenBoxFromTheFirstFrameOn) {
         EXPECT_EQ(stats.leavesRemoved, 1u) << spec;
         EXPECT_GT(stats.occluderLeaves, 0u) << spec;
         EXPECT_GT(stats.nodesTested, 0u) << spec;
+        EXPECT_EQ(stats.pixelOwners, 1u) << spec << ": the front box owns every pixel drawn";
         // Invalidated, it starts over, from the largest leaves again.
         occluder->invalidate();
         (void)rig.frame(h, rig.scene.viewpoints[0].pose, kWidth, kHeight, *c, *occluder, drawn, frustum, &stats);
         EXPECT_FALSE(drawn.contains(hidden)) << spec;
         EXPECT_EQ(stats.occluderLeaves, 2u) << spec << ": both boxes in the frustum are drawn as occluders";
+        EXPECT_EQ(stats.pixelOwners, 1u) << spec << ": the hidden box, drawn too, owns no pixel";
     }
 }
 

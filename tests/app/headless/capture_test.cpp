@@ -112,7 +112,7 @@ TEST_F(Capture, WritesTimingsSummaryVisibleSetsAndFrames) {
               "readback_ms,write_ms,rss_mib,draw_calls,draw_commands,gpu_culled_leaves,triangles_submitted,nodes_visited,plane_tests,outside,inside,"
               "intersecting,visible_leaves,visible_triangles,coherency_hits,octant_uses,masked_planes,tr_early_outs,"
               "exact_tests,paired_planes,cone_rejects,occ_nodes_tested,occ_nodes_occluded,occ_texels_tested,occ_leaves_removed,occ_triangles_removed,"
-              "occ_occluder_leaves,occ_occluder_triangles,occ_occluder_draw_calls,occ_queries_issued,"
+              "occ_occluder_leaves,occ_occluder_triangles,occ_occluder_draw_calls,occ_pixel_owners,occ_queries_issued,"
               "occ_queries_waited,occ_ms,occ_depth_pass_ms,occ_pyramid_ms,occ_test_ms");
     EXPECT_TRUE(rows[1].starts_with("0,none,none,0,0,4,10,"));
     EXPECT_TRUE(rows[2].starts_with("0,vfc-aabb:all,none,"));

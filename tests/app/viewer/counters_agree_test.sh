@@ -88,7 +88,7 @@ assert any(int(headless[("vfc-aabb:pc,mask,tr", f)]["coherency_hits"]) > 0 for f
 
 # The occlusion stage's counters (not its times), viewer against capture, row for row.
 occ_counters = ["occ_nodes_tested", "occ_nodes_occluded", "occ_texels_tested", "occ_leaves_removed", "occ_triangles_removed",
-                "occ_occluder_leaves", "occ_occluder_triangles", "occ_occluder_draw_calls", "occ_queries_issued",
+                "occ_occluder_leaves", "occ_occluder_triangles", "occ_occluder_draw_calls", "occ_pixel_owners", "occ_queries_issued",
                 "occ_queries_waited"]
 occ_headless = table(csv.DictReader(open("occ_headless.csv")))
 occ_viewer = {}
