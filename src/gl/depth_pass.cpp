@@ -115,6 +115,10 @@ bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error
     uViewProjection_ = depthProgram_.uniform("uViewProjection");
     uModel_ = depthProgram_.uniform("uModel");
     uDrawItem_ = depthProgram_.uniform("uDrawItem");  // -1 when depth only: nothing reads it
+    if (itemIds_ && !indirect_ && uDrawItem_ < 0) {  // every pixel would name item 0: owners lost
+        error = "item_id.vert.glsl: the depth pass's uDrawItem uniform is missing";
+        return false;
+    }
     uSource_ = reduceProgram_.uniform("uSource");
     uSourceSize_ = reduceProgram_.uniform("uSourceSize");
     if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
@@ -224,7 +228,7 @@ void DepthPass::drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end
 
 void DepthPass::drawRanges(const SceneHierarchy& h, std::span<const LeafRange> ranges, DrawCounters& counters) {
     if (indirect_) {
-        submitter_.draw(*scene_, *gpu_, h, ranges, {}, counters);  // depth only: no texture, one batch
+        submitter_.draw(*scene_, *gpu_, h, ranges, {}, counters);  // no texture sampled: one batch
         return;
     }
     // Per-leaf: the vertex array bindForDrawing() bound (the submitter binds its own).
@@ -251,25 +255,20 @@ void DepthPass::end() {
 void DepthPass::readDepth(std::vector<float>& out) const { readDepth(0, 0, width_ - 1, height_ - 1, out); }
 
 void DepthPass::readDepth(int x0, int y0, int x1, int y1, std::vector<float>& out) const {
-    const SavedTargetState saved;
-    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
-    out.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, depthFbo_);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(x0, y0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, out.data());
+    out.resize(static_cast<size_t>(x1 - x0 + 1) * static_cast<size_t>(y1 - y0 + 1));
+    readPixels(x0, y0, x1, y1, GL_DEPTH_COMPONENT, GL_FLOAT, out.data());
 }
 
 void DepthPass::readItemIds(int x0, int y0, int x1, int y1, std::vector<uint32_t>& out) const {
-    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
-    if (!itemIds_) {  // nothing recorded: no pixel has an owner
-        out.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
-        return;
-    }
+    out.assign(static_cast<size_t>(x1 - x0 + 1) * static_cast<size_t>(y1 - y0 + 1), 0);
+    if (itemIds_) readPixels(x0, y0, x1, y1, GL_RED_INTEGER, GL_UNSIGNED_INT, out.data());  // else no owner anywhere
+}
+
+void DepthPass::readPixels(int x0, int y0, int x1, int y1, uint32_t format, uint32_t type, void* out) const {
     const SavedTargetState saved;
-    out.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, depthFbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(x0, y0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, out.data());
+    glReadPixels(x0, y0, x1 - x0 + 1, y1 - y0 + 1, format, type, out);
 }
 
 bool DepthPass::reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error) {

@@ -3,7 +3,8 @@
 // through the same vertex transform and draw order as Renderer::draw, and hands the result back to
 // the CPU, either whole (a read-back) or as a max-depth pyramid reduced on the GPU by fragment
 // passes. Optionally it also records which draw item owns each pixel of that depth (its index + 1,
-// 0 where nothing was drawn), so an occluder can tell which leaves the depth holds the fragments of. It saves and restores the caller's framebuffers, viewport, colour and depth masks, polygon
+// 0 where nothing was drawn), so an occluder can tell which leaves the depth holds the fragments
+// of. It saves and restores the caller's framebuffers, viewport, colour and depth masks, polygon
 // mode, and depth test, blending, face culling, scissor, polygon offset and depth clamp, so it can
 // run between a frustum culler and the frame's own draw (the program, vertex array and texture
 // bindings it leaves changed: the renderer binds its own).
@@ -39,7 +40,8 @@ public:
     // CPU's, docs/drawing.md). False with a one-line `error`.
     bool init(const Scene& scene, const SceneGpu& gpu, std::string& error,
               DepthPassOutput output = DepthPassOutput::DepthOnly);
-    // (Re)creates the depth texture and the pyramid levels for a width x height view.
+    // (Re)creates the depth texture (and the item-id texture, with DepthAndItemIds) and the
+    // pyramid levels for a width x height view.
     bool resize(int width, int height, std::string& error);
     [[nodiscard]] int width() const { return width_; }
     [[nodiscard]] int height() const { return height_; }
@@ -75,6 +77,8 @@ public:
 private:
     class SavedTargetState;
     void destroyTargets();
+    // glReadPixels of [x0, x1] x [y0, y1] of the pass's framebuffer into `out`, caller state kept.
+    void readPixels(int x0, int y0, int x1, int y1, uint32_t format, uint32_t type, void* out) const;
     void bindTarget(const glm::mat4& viewProjection);  // begin() without the clear
     std::unique_ptr<SavedTargetState> saved_;  // between begin() and end()
     glm::mat4 viewProjection_{1.0f};

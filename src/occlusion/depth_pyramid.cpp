@@ -1,5 +1,7 @@
 #include "occlusion/depth_pyramid.h"
 
+#include "occlusion/image_rect.h"
+
 #include <algorithm>
 #include <cassert>
 
@@ -84,10 +86,7 @@ bool DepthPyramid::update(const float* depth, int x0, int y0, int x1, int y1) {
     if (levels_.empty() || firstLevel_ != 0 || x0 < 0 || y0 < 0 || x0 > x1 || y0 > y1 || x1 >= width_ || y1 >= height_)
         return false;
     Level& base = levels_[0];
-    const size_t rowLength = static_cast<size_t>(x1 - x0 + 1);
-    for (int y = y0; y <= y1; ++y)
-        std::copy_n(depth + static_cast<size_t>(y - y0) * rowLength, rowLength,
-                    base.depth.data() + static_cast<size_t>(y) * static_cast<size_t>(base.width) + static_cast<size_t>(x0));
+    copyRectInto(depth, x0, y0, x1, y1, base.depth.data(), base.width);
     for (size_t level = 0; level + 1 < levels_.size(); ++level) {
         x0 >>= 1, y0 >>= 1, x1 >>= 1, y1 >>= 1;
         reduceTexels(level, x0, y0, x1, y1);

@@ -33,10 +33,11 @@ struct OcclusionTolerances {
 };
 
 // Writes to `out` the leaves of `candidates` (sorted ranges of leaf ordinals of `h`) that are not
-// proven hidden: a node over no owner (above) is hidden when it covers no pixel (screen_box.h), or when its screen
-// rectangle is bounded and its nearest depth lies more than the depth margin behind the pyramid's
-// maximum over that rectangle, or over the texels of it that the box's silhouette may touch, or,
-// texel by texel, the depth of its front faces over each texel does (box_depth_bound.h). Every
+// proven hidden: a node over no owner (above) is hidden when it covers no pixel (screen_box.h), or
+// when its screen rectangle is bounded and its nearest depth lies more than the depth margin
+// behind the pyramid's maximum over that rectangle, or over the texels of it that the box's
+// silhouette may touch, or, texel by texel, the depth of its front faces over each texel does
+// (box_depth_bound.h). Every
 // leaf of a hidden node is hidden too (its box is inside the node's). The pyramid must have been
 // rendered with `viewProjection` at its own width and height. An empty pyramid hides nothing.
 void occludeHierarchy(const CullHierarchy& h, const VisibleSet& candidates, const DepthPyramid& pyramid,

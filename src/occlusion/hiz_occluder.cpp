@@ -5,6 +5,7 @@
 
 #include "gl/gl_loader.h"
 #include "occlusion/hierarchy_occlusion.h"
+#include "occlusion/image_rect.h"
 #include "occlusion/occluder_selection.h"
 #include "occlusion/screen_box.h"
 
@@ -38,59 +39,64 @@ void HizOccluder::invalidate() {
     pixelOwners_.forget();  // the hierarchy may change with the history
 }
 
-void HizOccluder::readOwners(const OcclusionView& view, int x0, int y0, int x1, int y1) {
-    const auto width = static_cast<size_t>(view.width);
-    ids_.resize(width * static_cast<size_t>(view.height));
-    const bool whole = x0 == 0 && y0 == 0 && x1 == view.width - 1 && y1 == view.height - 1;
-    depthPass_.readItemIds(x0, y0, x1, y1, whole ? ids_ : idRect_);
-    if (!whole) {
-        const auto w = static_cast<size_t>(x1 - x0 + 1);
-        for (int y = y0; y <= y1; ++y)
-            std::copy_n(idRect_.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y - y0) * w), w,
-                        ids_.begin() + static_cast<ptrdiff_t>(static_cast<size_t>(y) * width + static_cast<size_t>(x0)));
+void HizOccluder::readOwners(const OcclusionView& view, const PixelRect& r) {
+    ids_.resize(static_cast<size_t>(view.width) * static_cast<size_t>(view.height));
+    if (r.x0 == 0 && r.y0 == 0 && r.x1 == view.width - 1 && r.y1 == view.height - 1) {
+        depthPass_.readItemIds(r.x0, r.y0, r.x1, r.y1, ids_);
+    } else {
+        depthPass_.readItemIds(r.x0, r.y0, r.x1, r.y1, idRect_);
+        copyRectInto(idRect_.data(), r.x0, r.y0, r.x1, r.y1, ids_.data(), view.width);
     }
     pixelOwners_.bind(*view.hierarchy, scene_->drawItems.size());
     pixelOwners_.collect(ids_, owners_);
 }
 
-bool HizOccluder::buildPyramid(const OcclusionView& view, OcclusionStats& stats, std::string& error) {
-    const auto t = std::chrono::steady_clock::now();
+bool HizOccluder::reducePyramid(const OcclusionView& view, std::string& error) {
     if (build_ == PyramidBuild::Cpu) {
         depthPass_.readDepth(depth_);
         pyramid_.build(depth_.data(), view.width, view.height);
-    } else {
-        std::vector<std::vector<float>> levels;
-        if (!depthPass_.reduceAndRead(1, levels, error)) return false;
-        pyramid_.adopt(std::move(levels), 1, view.width, view.height);
+        return true;
     }
-    readOwners(view, 0, 0, view.width - 1, view.height - 1);
+    std::vector<std::vector<float>> levels;
+    if (!depthPass_.reduceAndRead(1, levels, error)) return false;
+    pyramid_.adopt(std::move(levels), 1, view.width, view.height);
+    return true;
+}
+
+bool HizOccluder::buildPyramid(const OcclusionView& view, OcclusionStats& stats, std::string& error) {
+    const auto t = std::chrono::steady_clock::now();
+    if (!reducePyramid(view, error)) return false;
+    readOwners(view, {0, 0, view.width - 1, view.height - 1});
     stats.pyramidMs += msSince(t);
     return true;
 }
 
 bool HizOccluder::updatePyramid(const OcclusionView& view, const VisibleSet& added, const glm::dmat4& viewProjection,
                                 OcclusionStats& stats, std::string& error) {
-    if (build_ != PyramidBuild::Cpu) return buildPyramid(view, stats, error);
-    // Only the pixels the added leaves may cover changed: read those back (their rectangles'
-    // bounding rectangle) and reduce the texels above them.
+    // Only the pixels the added leaves may cover changed: their rectangles' bounding rectangle.
+    // hiz:cpu reads those back and reduces the texels above them; hiz:gpu reduces the whole
+    // image again. Both read back only those pixels' ids.
     const auto t = std::chrono::steady_clock::now();
     const CullHierarchy& h = view.hierarchy->bvh;
-    int x0 = view.width, y0 = view.height, x1 = -1, y1 = -1;
-    for (const LeafRange& r : added.ranges())
-        for (uint32_t leaf = r.begin; leaf < r.end; ++leaf) {
+    PixelRect r{view.width, view.height, -1, -1};
+    for (const LeafRange& range : added.ranges())
+        for (uint32_t leaf = range.begin; leaf < range.end; ++leaf) {
             const ScreenBox s = projectBox(h.aabb[h.leafNode[leaf]], viewProjection, view.width, view.height, sampleSpread_);
             if (s.noPixels) continue;
             if (!s.bounded) {  // its projection is unbounded: it may have written anywhere
-                x0 = y0 = 0, x1 = view.width - 1, y1 = view.height - 1;
+                r = {0, 0, view.width - 1, view.height - 1};
                 continue;
             }
-            x0 = std::min(x0, s.x0), y0 = std::min(y0, s.y0), x1 = std::max(x1, s.x1), y1 = std::max(y1, s.y1);
+            r = {std::min(r.x0, s.x0), std::min(r.y0, s.y0), std::max(r.x1, s.x1), std::max(r.y1, s.y1)};
         }
-    if (x1 >= x0 && y1 >= y0) {
-        depthPass_.readDepth(x0, y0, x1, y1, depth_);
-        if (!pyramid_.update(depth_.data(), x0, y0, x1, y1)) return buildPyramid(view, stats, error);
-        readOwners(view, x0, y0, x1, y1);
+    if (r.x1 < r.x0 || r.y1 < r.y0) return true;  // nothing the added leaves drew can show
+    if (build_ == PyramidBuild::Cpu) {
+        depthPass_.readDepth(r.x0, r.y0, r.x1, r.y1, depth_);
+        if (!pyramid_.update(depth_.data(), r.x0, r.y0, r.x1, r.y1) && !reducePyramid(view, error)) return false;
+    } else if (!reducePyramid(view, error)) {
+        return false;
     }
+    readOwners(view, r);
     stats.pyramidMs += msSince(t);
     return true;
 }

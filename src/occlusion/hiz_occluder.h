@@ -33,15 +33,21 @@ private:
     bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                      OcclusionStats& stats, std::string& error) override;
 
-    // Reads the depth pass back (or reduces it on the GPU) into pyramid_, and its item ids into
-    // ids_ and owners_, adding the time to stats.
+    // Pixels [x0, x1] x [y0, y1], inclusive (empty when x1 < x0).
+    struct PixelRect {
+        int x0, y0, x1, y1;
+    };
+    // Reads the depth pass back into pyramid_ (hiz:cpu), or reduces it on the GPU and reads back
+    // the levels (hiz:gpu).
+    bool reducePyramid(const OcclusionView& view, std::string& error);
+    // reducePyramid, then every pixel's item id into ids_ and owners_, adding the time to stats.
     bool buildPyramid(const OcclusionView& view, OcclusionStats& stats, std::string& error);
-    // The same after `added` was drawn over the depth pass: on the CPU, only where those leaves
-    // may have written.
+    // The same after `added` was drawn over the depth pass, where those leaves may have written:
+    // depth (hiz:cpu) and ids are read back only there.
     bool updatePyramid(const OcclusionView& view, const VisibleSet& added, const glm::dmat4& viewProjection,
                        OcclusionStats& stats, std::string& error);
-    // Reads the pass's item ids of pixels [x0, x1] x [y0, y1] into ids_ and finds owners_ again.
-    void readOwners(const OcclusionView& view, int x0, int y0, int x1, int y1);
+    // Reads the pass's item ids of the pixels `r` into ids_ and finds owners_ again.
+    void readOwners(const OcclusionView& view, const PixelRect& r);
     // occludeHierarchy of `candidates` against pyramid_ (owners_ untested), adding the time to stats.
     void testHierarchy(const OcclusionView& view, const VisibleSet& candidates, const glm::mat4& viewProjection,
                        VisibleSet& out, HierarchyOcclusionCounts& counts, OcclusionStats& stats) const;

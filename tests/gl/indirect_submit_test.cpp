@@ -170,6 +170,30 @@ TEST_F(IndirectSubmit, TheOccludersDepthPassNamesEveryPixelsOwnerAsTheOracleDoes
             EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
         }
         EXPECT_TRUE(depth[0] == depth[1]) << "recording ids changed the depth";
+        {
+            // The same ids from two passes (the first half of the leaves, then the rest drawn over
+            // it, as hiz's second phase does), and a rectangle of them read alone.
+            DepthPass pass;
+            ASSERT_TRUE(pass.init(*scene, gpu, error, DepthPassOutput::DepthAndItemIds)) << error;
+            ASSERT_TRUE(pass.resize(kWidth, kHeight, error)) << error;
+            VisibleSet first, rest;
+            first.addRange(0, h.bvh.leafCount() / 2);
+            rest.addRange(h.bvh.leafCount() / 2, h.bvh.leafCount());
+            DrawCounters counters;
+            pass.draw(h, first, viewProjection, counters);
+            pass.drawMore(h, rest, viewProjection, counters);
+            std::vector<uint32_t> twoPasses, rect;
+            pass.readItemIds(0, 0, kWidth - 1, kHeight - 1, twoPasses);
+            EXPECT_TRUE(twoPasses == ids) << "drawn in two passes, the owners differ";
+            const int x0 = 37, y0 = 21, x1 = 170, y1 = 99;
+            pass.readItemIds(x0, y0, x1, y1, rect);
+            size_t differing = 0;
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x)
+                    differing += rect[static_cast<size_t>(y - y0) * (x1 - x0 + 1) + (x - x0)] !=
+                                 ids[static_cast<size_t>(y) * kWidth + x];
+            EXPECT_EQ(differing, 0u) << "a rectangle of ids read alone differs from the whole image's";
+        }
         size_t owned = 0, mismatches = 0;
         for (int y = 0; y < kHeight; ++y)
             for (int x = 0; x < kWidth; ++x) {

@@ -143,6 +143,12 @@ TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) 
                     ASSERT_TRUE(drawn.contains(leaf)) << occluderSpec << " behind " << cullerSpec << " frame " << f
                                                       << " culls leaf " << leaf << ", which owns pixels";
                 EXPECT_EQ(stats.leavesRemoved, frustum.leafCount() - drawn.leafCount());
+                // hiz's depth holds every leaf it kept (the second phase adds what the first did
+                // not draw), so the leaves owning its pixels are exactly the oracle's: a wrong id,
+                // a misplaced rectangle of the second phase's ids or a stale owner shows here.
+                if (occluderSpec.rfind("hiz", 0) == 0)
+                    EXPECT_EQ(stats.pixelOwners, oracle[f].size())
+                        << occluderSpec << " behind " << cullerSpec << " frame " << f;
                 removed += stats.leavesRemoved;
                 drawnLeaves += drawn.leafCount();
                 oracleLeaves += oracle[f].size();
