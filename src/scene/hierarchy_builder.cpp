@@ -46,6 +46,46 @@ Obb smallestParentObb(const EachCorner& childCorners, const Obb* largestChild) {
 // empty one adds nothing).
 bool finiteVolumes(const Aabb& a, const Obb& o, const Sphere& s) { return isFinite(a) && isFinite(s) && isFinite(o); }
 
+// The volumes around parts, as an inner node's around its children's: the AABB union, the merged
+// sphere and the smallest of three OBBs fitted to the parts' OBB corners; all three NaN when a
+// part is not finite. eachPart(f) calls f(aabb, obb, sphere) for every part, the same references
+// each time (it is called twice). Up to kCopiedCornersMax parts the corners are copied into
+// `points` once; above, the fits walk the parts again instead (a flat file's root has millions of
+// children), with the same result.
+template <class EachPart>
+BoundingVolumes encloseParts(const EachPart& eachPart, std::vector<glm::vec3>& points) {
+    constexpr size_t kCopiedCornersMax = 4096;
+    BoundingVolumes out;
+    const Obb* largestPart = nullptr;
+    bool poisoned = false;
+    size_t parts = 0;
+    eachPart([&](const Aabb& a, const Obb& o, const Sphere& s) {
+        ++parts;
+        if (!finiteVolumes(a, o, s)) {
+            poisoned = true;
+            return;
+        }
+        out.aabb.expand(a);
+        out.sphere = merge(out.sphere, s);
+        if (!o.empty() && (!largestPart || volume(o) > volume(*largestPart))) largestPart = &o;
+    });
+    auto corners = [&](const auto& f) {
+        eachPart([&](const Aabb& a, const Obb& o, const Sphere& s) {
+            if (o.empty() || !finiteVolumes(a, o, s)) return;
+            for (int k = 0; k < 8; ++k) f(o.corner(k));
+        });
+    };
+    if (parts <= kCopiedCornersMax) {  // most nodes: a few children, corners copied once
+        points.clear();
+        corners([&](const glm::vec3& p) { points.push_back(p); });
+        out.obb = smallestParentObb(point_fit::each(points), largestPart);
+    } else {
+        out.obb = smallestParentObb(corners, largestPart);
+    }
+    if (poisoned) poison(out.aabb, out.obb, out.sphere);
+    return out;
+}
+
 // Subtree ends, the inner volumes and the leaf tables of a hierarchy laid out depth-first whose
 // parent, depth, payload and volumes are set (groups' volumes empty: a group without children is
 // an empty leaf). In depth-first order children follow their parent, so walking positions
@@ -53,8 +93,7 @@ bool finiteVolumes(const Aabb& a, const Obb& o, const Sphere& s) { return isFini
 void fitBottomUp(CullHierarchy& h, std::span<const uint32_t> triangles) {
     const auto n = static_cast<uint32_t>(h.parent.size());
     h.subtreeEnd.resize(n);
-    constexpr size_t kCopiedCornersMax = 4096;  // children; above, the fits walk the corners again
-    std::vector<glm::vec3> points;              // the children's OBB corners, reused from node to node
+    std::vector<glm::vec3> points;  // the children's OBB corners, reused from node to node
     for (int32_t pos = static_cast<int32_t>(n) - 1; pos >= 0; --pos) {
         const auto first = static_cast<uint32_t>(pos) + 1;
         if (first >= n || h.parent[first] != pos) {
@@ -63,45 +102,20 @@ void fitBottomUp(CullHierarchy& h, std::span<const uint32_t> triangles) {
                 poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
             continue;
         }
+        // Children of `pos` are the nodes at pos + 1, then at each child's subtree end; the last
+        // one's subtree ends pos's.
         uint32_t end = first;
-        Aabb box;
-        Sphere sphere;
-        bool poisoned = false;
-        // Children of `pos` are the nodes at pos + 1, then at each child's subtree end. The OBB
-        // fits walk their corners again instead of copying them: a flat file's root has millions.
-        auto eachChild = [&h, pos, first, n](const auto& f) {
-            for (uint32_t c = first; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) f(c);
-        };
-        const Obb* largestChild = nullptr;
-        size_t children = 0;
-        eachChild([&](uint32_t c) {
-            ++children;
-            end = h.subtreeEnd[c];
-            if (!finiteVolumes(h.aabb[c], h.obb[c], h.sphere[c])) {
-                poisoned = true;
-                return;
+        const auto eachChild = [&h, &end, pos, first, n](const auto& f) {
+            for (uint32_t c = first; c < n && h.parent[c] == pos; c = h.subtreeEnd[c]) {
+                end = h.subtreeEnd[c];
+                f(h.aabb[c], h.obb[c], h.sphere[c]);
             }
-            box.expand(h.aabb[c]);
-            sphere = merge(sphere, h.sphere[c]);
-            if (!h.obb[c].empty() && (!largestChild || volume(h.obb[c]) > volume(*largestChild))) largestChild = &h.obb[c];
-        });
-        auto corners = [&](const auto& f) {
-            eachChild([&](uint32_t c) {
-                if (h.obb[c].empty() || (poisoned && !finiteVolumes(h.aabb[c], h.obb[c], h.sphere[c]))) return;
-                for (int k = 0; k < 8; ++k) f(h.obb[c].corner(k));
-            });
         };
+        const BoundingVolumes v = encloseParts(eachChild, points);
         h.subtreeEnd[pos] = end;
-        h.aabb[pos] = box;
-        h.sphere[pos] = sphere;
-        if (children <= kCopiedCornersMax) {  // most nodes: a few children, corners copied once
-            points.clear();
-            corners([&](const glm::vec3& p) { points.push_back(p); });
-            h.obb[pos] = smallestParentObb(point_fit::each(points), largestChild);
-        } else {
-            h.obb[pos] = smallestParentObb(corners, largestChild);
-        }
-        if (poisoned) poison(h.aabb[pos], h.obb[pos], h.sphere[pos]);
+        h.aabb[pos] = v.aabb;
+        h.obb[pos] = v.obb;
+        h.sphere[pos] = v.sphere;
     }
     h.leafTriangles.clear();
     for (uint32_t pos = 0; pos < n; ++pos)
@@ -112,26 +126,12 @@ void fitBottomUp(CullHierarchy& h, std::span<const uint32_t> triangles) {
 }  // namespace
 
 BoundingVolumes enclose(std::span<const BoundingVolumes> parts) {
-    BoundingVolumes out;
-    const Obb* largestPart = nullptr;
-    bool poisoned = false;
-    for (const BoundingVolumes& p : parts) {
-        if (!finiteVolumes(p.aabb, p.obb, p.sphere)) {
-            poisoned = true;
-            continue;
-        }
-        out.aabb.expand(p.aabb);
-        out.sphere = merge(out.sphere, p.sphere);
-        if (!p.obb.empty() && (!largestPart || volume(p.obb) > volume(*largestPart))) largestPart = &p.obb;
-    }
-    std::vector<glm::vec3> corners;
-    corners.reserve(8 * parts.size());
-    for (const BoundingVolumes& p : parts)
-        if (finiteVolumes(p.aabb, p.obb, p.sphere) && !p.obb.empty())
-            for (int k = 0; k < 8; ++k) corners.push_back(p.obb.corner(k));
-    out.obb = smallestParentObb(point_fit::each(corners), largestPart);
-    if (poisoned) poison(out.aabb, out.obb, out.sphere);
-    return out;
+    std::vector<glm::vec3> points;
+    return encloseParts(
+        [parts](const auto& f) {
+            for (const BoundingVolumes& p : parts) f(p.aabb, p.obb, p.sphere);
+        },
+        points);
 }
 
 int32_t HierarchyBuilder::addGroup(int32_t parent, uint32_t payload) {
