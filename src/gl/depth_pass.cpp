@@ -260,8 +260,13 @@ void DepthPass::readDepth(int x0, int y0, int x1, int y1, std::vector<float>& ou
 }
 
 void DepthPass::readItemIds(int x0, int y0, int x1, int y1, std::vector<uint32_t>& out) const {
-    out.assign(static_cast<size_t>(x1 - x0 + 1) * static_cast<size_t>(y1 - y0 + 1), 0);
-    if (itemIds_) readPixels(x0, y0, x1, y1, GL_RED_INTEGER, GL_UNSIGNED_INT, out.data());  // else no owner anywhere
+    const size_t pixels = static_cast<size_t>(x1 - x0 + 1) * static_cast<size_t>(y1 - y0 + 1);
+    if (!itemIds_) {  // nothing recorded: no pixel has an owner
+        out.assign(pixels, 0);
+        return;
+    }
+    out.resize(pixels);  // overwritten whole by the read: no fill
+    readPixels(x0, y0, x1, y1, GL_RED_INTEGER, GL_UNSIGNED_INT, out.data());
 }
 
 void DepthPass::readPixels(int x0, int y0, int x1, int y1, uint32_t format, uint32_t type, void* out) const {

@@ -89,7 +89,10 @@ bool HizOccluder::updatePyramid(const OcclusionView& view, const VisibleSet& add
             }
             r = {std::min(r.x0, s.x0), std::min(r.y0, s.y0), std::max(r.x1, s.x1), std::max(r.y1, s.y1)};
         }
-    if (r.x1 < r.x0 || r.y1 < r.y0) return true;  // nothing the added leaves drew can show
+    if (r.x1 < r.x0 || r.y1 < r.y0) {  // nothing the added leaves drew can show
+        stats.pyramidMs += msSince(t);
+        return true;
+    }
     if (build_ == PyramidBuild::Cpu) {
         depthPass_.readDepth(r.x0, r.y0, r.x1, r.y1, depth_);
         if (!pyramid_.update(depth_.data(), r.x0, r.y0, r.x1, r.y1) && !reducePyramid(view, error)) return false;

@@ -69,14 +69,17 @@ BoundingVolumes encloseParts(const EachPart& eachPart, std::vector<glm::vec3>& p
         out.sphere = merge(out.sphere, s);
         if (!o.empty() && (!largestPart || volume(o) > volume(*largestPart))) largestPart = &o;
     });
+    // Unless a part poisoned the result, every part is finite: only then is the check worth its
+    // cost (the fits walk a wide node's parts about eight times).
     auto corners = [&](const auto& f) {
         eachPart([&](const Aabb& a, const Obb& o, const Sphere& s) {
-            if (o.empty() || !finiteVolumes(a, o, s)) return;
+            if (o.empty() || (poisoned && !finiteVolumes(a, o, s))) return;
             for (int k = 0; k < 8; ++k) f(o.corner(k));
         });
     };
     if (parts <= kCopiedCornersMax) {  // most nodes: a few children, corners copied once
         points.clear();
+        points.reserve(8 * parts);
         corners([&](const glm::vec3& p) { points.push_back(p); });
         out.obb = smallestParentObb(point_fit::each(points), largestPart);
     } else {
