@@ -59,3 +59,10 @@ if(VFC_SOAK_XVFB_RUN)
     vfc_test_properties(soak.viewer_rss_switching LABELS gl viewer soak TIMEOUT 7200)
     set_tests_properties(soak.viewer_rss_switching PROPERTIES FIXTURES_REQUIRED viewer_switching)
 endif()
+# The memory soaks judge a process's high-water mark, which depends on what else runs: beside the
+# capture soak the viewer's once reached 372 MiB in its first fifth and 405 in its last (a "growth"
+# of 32), alone 406 and 406. `ctest -j` therefore runs each of them alone.
+set_tests_properties(soak.capture_rss_hiz soak.capture_rss_chcpp soak.capture_rss_factory_100k PROPERTIES RUN_SERIAL TRUE)
+if(VFC_SOAK_XVFB_RUN)
+    set_tests_properties(soak.viewer_rss_hiz soak.viewer_rss_switching PROPERTIES RUN_SERIAL TRUE)
+endif()
