@@ -8,6 +8,8 @@
 
 namespace vfc {
 
+class ForkJoinPool;
+
 // DirectModel: 8 AABB corners to homogeneous clip space, outcodes (AND != 0 -> OUTSIDE,
 // OR == 0 -> INSIDE), never dividing by w.
 std::unique_ptr<Culler> makeClipAabbCuller();
@@ -33,9 +35,9 @@ std::unique_ptr<Culler> makeFlatAabbCuller();
 // AlwaysKeepCut: keeps the cut whenever the motion allows (for tests and measurements).
 enum class FrontierPolicy { Adaptive, AlwaysKeepCut };
 std::unique_ptr<Culler> makeFrontierAabbCuller(FrontierPolicy policy);
-// Beyond the paper: simd-aabb's traversal with subtrees walked in parallel (one thread below
-// a size found by measurement).
-std::unique_ptr<Culler> makeParallelSimdAabbCuller();
+// Beyond the paper: simd-aabb's traversal with subtrees walked in parallel on `pool` (null: the
+// process's shared pool; one thread below a size found by measurement).
+std::unique_ptr<Culler> makeParallelSimdAabbCuller(ForkJoinPool* pool = nullptr);
 // Everything visible.
 std::unique_ptr<Culler> makeNoneCuller();
 

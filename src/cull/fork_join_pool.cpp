@@ -24,7 +24,7 @@ ForkJoinPool::~ForkJoinPool() {
     for (std::thread& t : workers_) t.join();
 }
 
-void ForkJoinPool::work(const Loop& loop) {
+uint32_t ForkJoinPool::work(const Loop& loop) {
     // An index is taken only while the ticket still belongs to this loop: a worker that wakes
     // after its loop ended (and the next began) takes nothing with the old loop's function.
     // Completed indices are counted once at the end: an atomic shared between cores costs about
@@ -50,6 +50,7 @@ void ForkJoinPool::work(const Loop& loop) {
         std::lock_guard lock(mutex_);
         finished_.notify_all();
     }
+    return completed;
 }
 
 namespace {
@@ -79,7 +80,8 @@ void ForkJoinPool::workerLoop() {
     }
 }
 
-void ForkJoinPool::run(uint32_t count, Function function, void* context) {
+uint32_t ForkJoinPool::run(uint32_t count, Function function, void* context) {
+    if (count > 1) loopsStarted_.fetch_add(1, std::memory_order_relaxed);
     if (workers_.empty() || count <= 1) {  // nothing to share: no lock, no wake-up
         std::exception_ptr failure;        // as on the workers: every index runs, the first throw is rethrown
         for (uint32_t i = 0; i < count; ++i) {
@@ -90,7 +92,7 @@ void ForkJoinPool::run(uint32_t count, Function function, void* context) {
             }
         }
         if (failure) std::rethrow_exception(failure);
-        return;
+        return 0;
     }
     std::lock_guard serial(runMutex_);
     Loop loop;
@@ -102,13 +104,14 @@ void ForkJoinPool::run(uint32_t count, Function function, void* context) {
         ticket_.store(uint64_t{loop.generation} << 32, std::memory_order_release);
     }
     wake_.notify_all();
-    work(loop);
+    const uint32_t byCaller = work(loop);
     // The last indices may still run on workers: spin for them a while, then sleep.
     for (int i = 0; i < kSpinReads && done_.load(std::memory_order_acquire) != count; ++i) {
     }
     std::unique_lock lock(mutex_);
     finished_.wait(lock, [&] { return done_.load(std::memory_order_acquire) == count; });
     if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+    return count - byCaller;
 }
 
 }  // namespace vfc

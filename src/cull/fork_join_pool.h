@@ -32,10 +32,16 @@ public:
     // forEach: it would wait for itself); a loop of one index runs inline on the caller. A task
     // that throws (std::bad_alloc on a worker) does not end the process: the loop's other indices
     // still run, and the first exception is rethrown here once all are done (inline too).
+    // Returns how many of the indices ran on workers: 0 when none joined before the caller had
+    // taken them all (a worker that sleeps wakes in tens of microseconds, or milliseconds on a
+    // virtual machine whose idle cores wake slowly), and for an inline loop.
     template <class Task>
-    void forEach(uint32_t count, Task& task) {
-        run(count, [](void* context, uint32_t i) { (*static_cast<Task*>(context))(i); }, &task);
+    uint32_t forEach(uint32_t count, Task& task) {
+        return run(count, [](void* context, uint32_t i) { (*static_cast<Task*>(context))(i); }, &task);
     }
+
+    // Loops of two or more indices started so far (inline ones included).
+    [[nodiscard]] uint64_t loopsStarted() const { return loopsStarted_.load(std::memory_order_relaxed); }
 
 private:
     using Function = void (*)(void* context, uint32_t index);
@@ -45,8 +51,8 @@ private:
         uint32_t count = 0;
         uint32_t generation = 0;  // 0: none yet
     };
-    void run(uint32_t count, Function function, void* context);
-    void work(const Loop& loop);  // takes the loop's indices until none is left
+    uint32_t run(uint32_t count, Function function, void* context);  // indices run on workers
+    uint32_t work(const Loop& loop);  // takes the loop's indices until none is left; how many it ran
     void workerLoop();
 
     std::vector<std::thread> workers_;
@@ -56,6 +62,7 @@ private:
     bool stop_ = false;
     Loop loop_;                    // the current loop (under mutex_)
     std::exception_ptr failure_;   // the current loop's first exception (under mutex_)
+    std::atomic<uint64_t> loopsStarted_{0};
     // The loop's generation (high 32 bits) and its next index (low 32 bits).
     // Each on a cache line of its own: the workers' spinning reads of the ticket must not slow
     // the counting of done indices.

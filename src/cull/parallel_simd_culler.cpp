@@ -4,7 +4,7 @@
 // the calling thread, and decide which pieces are visited at all; the visited pieces are walked
 // in parallel (ForkJoinPool), each into its own visible set, and the sets are merged in leaf
 // order. Below kMinParallelNodes the fork would cost more than it saves, and the culler walks on
-// one thread. docs/culling.md "Threads".
+// one thread; after a fork no worker joined it does so for a while too. docs/culling.md "Threads".
 #include "cull/baseline_cullers.h"
 #include "cull/center_extent.h"
 #include "cull/fork_join_pool.h"
@@ -21,6 +21,14 @@ namespace {
 constexpr uint32_t kMinParallelNodes = 40000;
 constexpr uint32_t kPiecesPerThread = 8;
 constexpr uint32_t kMinPieceNodes = 1024;
+// A fork whose pieces the caller walked alone: the workers were asleep and did not wake before the
+// caller had taken every piece (on the project's virtual machine an idle core takes 5-27 ms to run
+// a thread woken on it, a whole path of city frames). Such a fork only adds its wake-up and merge
+// to a one-thread walk, so the next frames are walked on one thread, and a fork is tried again
+// after 32 of them, twice as many after each next unjoined fork (up to 1024), 32 again once one
+// is joined. In a walkthrough's cadence (a frame every 15-30 ms) the workers sleep at every fork
+// on such a machine, and the fork is then tried about once every half minute.
+constexpr uint32_t kFirstOneThreadFrames = 32, kMaxOneThreadFrames = 1024;
 
 // What one piece's walk writes, a cache line (or more) apart from the next piece's: two threads
 // appending to visible sets whose vector headers share a line slowed the walk down twice over.
@@ -31,6 +39,7 @@ struct alignas(64) PieceOutput {
 
 class ParallelSimdAabbCuller final : public Culler {
 public:
+    explicit ParallelSimdAabbCuller(ForkJoinPool& pool) : pool_(pool) {}
     void bind(const CullHierarchy& h) override {
         hierarchy_ = &h;
         topology_.build(h);
@@ -49,7 +58,7 @@ private:
         pieces_.clear();
         pieceOf_.clear();
         if (h.nodeCount() < kMinParallelNodes) return;
-        const uint32_t wanted = kPiecesPerThread * ForkJoinPool::shared().threads();
+        const uint32_t wanted = kPiecesPerThread * pool_.threads();
         std::vector<uint32_t> roots{0};
         auto size = [&](uint32_t n) { return h.subtreeEnd[n] - n; };
         while (roots.size() < wanted) {
@@ -100,7 +109,9 @@ private:
         }
         TraversalCounts counts;
         out.clear();
-        if (pieces_.empty()) {
+        const bool oneThread = pieces_.empty() || oneThreadFramesLeft_ > 0;
+        if (oneThread) {
+            if (oneThreadFramesLeft_ > 0) --oneThreadFramesLeft_;
             traverseRange<false, kCount>(topology_.nodes.data(), topology_.leafEnd.data(), nullptr, 0, n, test, out,
                                          verdicts, counts);
         } else {
@@ -128,7 +139,12 @@ private:
                                              pieces_[k].begin, pieces_[k].end, test, piece.visible, verdicts,
                                              piece.counts);
             };
-            ForkJoinPool::shared().forEach(static_cast<uint32_t>(pending_.size()), walkPiece);  // one: inline
+            const auto pieces = static_cast<uint32_t>(pending_.size());
+            const bool joined = pool_.forEach(pieces, walkPiece) > 0;
+            if (pieces > 1) {  // one piece runs inline: no help was asked for
+                oneThreadFramesLeft_ = joined ? 0 : oneThreadPeriod_;
+                oneThreadPeriod_ = joined ? kFirstOneThreadFrames : std::min(2 * oneThreadPeriod_, kMaxOneThreadFrames);
+            }
             merge(out);
             if constexpr (kCount) {
                 for (uint32_t k : pending_) counts += pieceOut_[k].counts;
@@ -155,6 +171,8 @@ private:
         for (; t < top.size(); ++t) out.addRange(top[t].begin, top[t].end);
     }
 
+    ForkJoinPool& pool_;
+    uint32_t oneThreadFramesLeft_ = 0, oneThreadPeriod_ = kFirstOneThreadFrames;
     const CullHierarchy* hierarchy_ = nullptr;
     HotTopology topology_;
     CenterExtentData boxes_;
@@ -171,6 +189,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Culler> makeParallelSimdAabbCuller() { return std::make_unique<ParallelSimdAabbCuller>(); }
+std::unique_ptr<Culler> makeParallelSimdAabbCuller(ForkJoinPool* pool) {
+    return std::make_unique<ParallelSimdAabbCuller>(pool ? *pool : ForkJoinPool::shared());
+}
 
 }  // namespace vfc

@@ -1,6 +1,7 @@
 // simd-aabb-mt: on a hierarchy large enough to be cut into pieces, every frame's visible set,
 // counters and verdicts equal simd-aabb's (the same test on the same nodes, only walked on
 // several threads and merged); and the fork-join pool it runs on.
+#include "cull/baseline_cullers.h"
 #include "cull/fork_join_pool.h"
 #include "cull_test_support.h"
 
@@ -42,6 +43,51 @@ TEST(ParallelCuller, EqualsSimdAabbFrameByFrameOnALargeHierarchy) {
     }
     EXPECT_GT(culled, 0u);
     EXPECT_GT(inside, 0u);
+}
+
+// A fork that no worker joins (here: a pool without workers, as when they sleep through it) is
+// followed by one-thread frames, and the frames on either side of the switch equal simd-aabb's.
+TEST(ParallelCuller, WalksOnOneThreadForAWhileAfterAForkNoWorkerJoined) {
+    Rng rng(48);
+    const CullHierarchy h = randomTree(rng, 48000);
+    ASSERT_GT(h.nodeCount(), 40000u);
+    ForkJoinPool noWorkers(0);
+    auto parallel = makeParallelSimdAabbCuller(&noWorkers);
+    auto single = mustCreate("simd-aabb");
+    parallel->bind(h);
+    single->bind(h);
+    VisibleSet a, b;
+    const std::vector<PathStep> path = mixedPath(rng, 100);
+    for (const PathStep& s : path) {
+        const Frustum f = mustMakeFrustum(s.pose, s.projection, h.coordinateBound);
+        CullStats sa, sb;
+        parallel->cull(f, a, &sa);
+        single->cull(f, b, &sb);
+        ASSERT_EQ(a, b);
+        for (const CullCounterColumn& c : kCullCounterColumns) ASSERT_EQ(sa.*c.field, sb.*c.field) << c.name;
+    }
+    // Frames 0, 33 and 98 may fork (when a frame's walk reaches two pieces or more: 32, then 64
+    // one-thread frames after each); the others walk on one thread.
+    EXPECT_GE(noWorkers.loopsStarted(), 1u);
+    EXPECT_LE(noWorkers.loopsStarted(), 3u);
+}
+
+TEST(ForkJoinPool, ReportsTheIndicesItsWorkersRan) {
+    ForkJoinPool none(0);
+    auto task = [](uint32_t) {};
+    EXPECT_EQ(none.forEach(16, task), 0u) << "a pool without workers runs the loop inline";
+    ForkJoinPool one(1);
+    // Tasks long enough that a worker wakes before the caller has taken them all.
+    std::atomic<uint32_t> ran{0};
+    auto slow = [&](uint32_t) {
+        ran.fetch_add(1);
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    };
+    const uint32_t byWorkers = one.forEach(8, slow);
+    EXPECT_EQ(ran.load(), 8u);
+    EXPECT_GE(byWorkers, 1u) << "a worker sleeping through 160 ms of tasks";
+    EXPECT_LE(byWorkers, 7u) << "the caller takes an index before it waits";
+    EXPECT_EQ(one.loopsStarted(), 1u);
 }
 
 TEST(ForkJoinPool, RunsEveryIndexOnceLoopAfterLoop) {
