@@ -36,8 +36,12 @@ std::unique_ptr<Culler> makeFlatAabbCuller();
 enum class FrontierPolicy { Adaptive, AlwaysKeepCut };
 std::unique_ptr<Culler> makeFrontierAabbCuller(FrontierPolicy policy);
 // Beyond the paper: simd-aabb's traversal with subtrees walked in parallel on `pool` (null: the
-// process's shared pool; one thread below a size found by measurement).
-std::unique_ptr<Culler> makeParallelSimdAabbCuller(ForkJoinPool* pool = nullptr);
+// process's shared pool, else one that outlives the culler). One thread below 40,000 nodes (an
+// estimate). Adaptive (the registry's): also for 32-1,024 culls after a fork no worker joined.
+// AlwaysFork: forks whenever a cull reaches two pieces (for tests of the forked walk).
+enum class ForkPolicy { Adaptive, AlwaysFork };
+std::unique_ptr<Culler> makeParallelSimdAabbCuller(ForkJoinPool* pool = nullptr,
+                                                   ForkPolicy policy = ForkPolicy::Adaptive);
 // Everything visible.
 std::unique_ptr<Culler> makeNoneCuller();
 

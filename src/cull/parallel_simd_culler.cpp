@@ -22,12 +22,13 @@ constexpr uint32_t kMinParallelNodes = 40000;
 constexpr uint32_t kPiecesPerThread = 8;
 constexpr uint32_t kMinPieceNodes = 1024;
 // A fork whose pieces the caller walked alone: the workers were asleep and did not wake before the
-// caller had taken every piece (on the project's virtual machine an idle core takes 5-27 ms to run
-// a thread woken on it, a whole path of city frames). Such a fork only adds its wake-up and merge
-// to a one-thread walk, so the next frames are walked on one thread, and a fork is tried again
-// after 32 of them, twice as many after each next unjoined fork (up to 1024), 32 again once one
-// is joined. In a walkthrough's cadence (a frame every 15-30 ms) the workers sleep at every fork
-// on such a machine, and the fork is then tried about once every half minute.
+// caller had taken every piece (on the project's virtual machine an idle core can take 5-27 ms to
+// run a thread woken on it, longer than a whole bench path of city frames). Such a fork only adds
+// its wake-up and merge to a one-thread walk, so the next culls walk on one thread; the next cull
+// that reaches two pieces after 32 of them forks again, after twice as many following each next
+// unjoined fork (up to 1024), after none once one is joined. In a walkthrough's cadence (a cull
+// every 15-30 ms) the workers sleep at every fork, and where they wake too late the fork is then
+// tried every 15-30 s.
 constexpr uint32_t kFirstOneThreadFrames = 32, kMaxOneThreadFrames = 1024;
 
 // What one piece's walk writes, a cache line (or more) apart from the next piece's: two threads
@@ -39,8 +40,11 @@ struct alignas(64) PieceOutput {
 
 class ParallelSimdAabbCuller final : public Culler {
 public:
-    explicit ParallelSimdAabbCuller(ForkJoinPool& pool) : pool_(pool) {}
+    ParallelSimdAabbCuller(ForkJoinPool& pool, ForkPolicy policy) : pool_(pool), alwaysFork_(policy == ForkPolicy::AlwaysFork) {}
     void bind(const CullHierarchy& h) override {
+        // Whether workers join depends on the pieces' size too: a new hierarchy starts afresh.
+        oneThreadFramesLeft_ = 0;
+        oneThreadPeriod_ = kFirstOneThreadFrames;
         hierarchy_ = &h;
         topology_.build(h);
         boxes_.build(h);
@@ -141,7 +145,7 @@ private:
             };
             const auto pieces = static_cast<uint32_t>(pending_.size());
             const bool joined = pool_.forEach(pieces, walkPiece) > 0;
-            if (pieces > 1) {  // one piece runs inline: no help was asked for
+            if (pieces > 1 && !alwaysFork_) {  // one piece runs inline: no help was asked for
                 oneThreadFramesLeft_ = joined ? 0 : oneThreadPeriod_;
                 oneThreadPeriod_ = joined ? kFirstOneThreadFrames : std::min(2 * oneThreadPeriod_, kMaxOneThreadFrames);
             }
@@ -172,6 +176,7 @@ private:
     }
 
     ForkJoinPool& pool_;
+    const bool alwaysFork_;
     uint32_t oneThreadFramesLeft_ = 0, oneThreadPeriod_ = kFirstOneThreadFrames;
     const CullHierarchy* hierarchy_ = nullptr;
     HotTopology topology_;
@@ -189,8 +194,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Culler> makeParallelSimdAabbCuller(ForkJoinPool* pool) {
-    return std::make_unique<ParallelSimdAabbCuller>(pool ? *pool : ForkJoinPool::shared());
+std::unique_ptr<Culler> makeParallelSimdAabbCuller(ForkJoinPool* pool, ForkPolicy policy) {
+    return std::make_unique<ParallelSimdAabbCuller>(pool ? *pool : ForkJoinPool::shared(), policy);
 }
 
 }  // namespace vfc

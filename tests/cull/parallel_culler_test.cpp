@@ -14,11 +14,13 @@
 namespace vfc::test {
 namespace {
 
+// The forked walk (top walk, pieces on the pool, merge) on every frame: the registry's culler
+// forks only while workers join, which on a machine whose idle cores wake slowly is rarely.
 TEST(ParallelCuller, EqualsSimdAabbFrameByFrameOnALargeHierarchy) {
     Rng rng(47);
     const CullHierarchy h = randomTree(rng, 48000);
     ASSERT_GT(h.nodeCount(), 40000u) << "too small to be cut into pieces: the test would prove little";
-    auto parallel = mustCreate("simd-aabb-mt");
+    auto parallel = makeParallelSimdAabbCuller(nullptr, ForkPolicy::AlwaysFork);
     auto single = mustCreate("simd-aabb");
     parallel->bind(h);
     single->bind(h);
@@ -46,28 +48,36 @@ TEST(ParallelCuller, EqualsSimdAabbFrameByFrameOnALargeHierarchy) {
 }
 
 // A fork that no worker joins (here: a pool without workers, as when they sleep through it) is
-// followed by one-thread frames, and the frames on either side of the switch equal simd-aabb's.
+// followed by one-thread culls, and the culls on either side of the switch equal simd-aabb's.
 TEST(ParallelCuller, WalksOnOneThreadForAWhileAfterAForkNoWorkerJoined) {
     Rng rng(48);
     const CullHierarchy h = randomTree(rng, 48000);
     ASSERT_GT(h.nodeCount(), 40000u);
-    ForkJoinPool noWorkers(0);
+    ForkJoinPool noWorkers(0), alwaysForked(0);
     auto parallel = makeParallelSimdAabbCuller(&noWorkers);
+    auto forking = makeParallelSimdAabbCuller(&alwaysForked, ForkPolicy::AlwaysFork);
     auto single = mustCreate("simd-aabb");
     parallel->bind(h);
+    forking->bind(h);
     single->bind(h);
-    VisibleSet a, b;
-    const std::vector<PathStep> path = mixedPath(rng, 100);
-    for (const PathStep& s : path) {
+    std::vector<uint8_t> va, vb;
+    VisibleSet a, b, c;
+    for (const PathStep& s : mixedPath(rng, 100)) {
         const Frustum f = mustMakeFrustum(s.pose, s.projection, h.coordinateBound);
         CullStats sa, sb;
+        parallel->recordVerdicts(&va);
+        single->recordVerdicts(&vb);
         parallel->cull(f, a, &sa);
         single->cull(f, b, &sb);
+        forking->cull(f, c, nullptr);
         ASSERT_EQ(a, b);
-        for (const CullCounterColumn& c : kCullCounterColumns) ASSERT_EQ(sa.*c.field, sb.*c.field) << c.name;
+        ASSERT_EQ(c, b);
+        ASSERT_EQ(va, vb);
+        for (const CullCounterColumn& col : kCullCounterColumns) ASSERT_EQ(sa.*col.field, sb.*col.field) << col.name;
     }
-    // Frames 0, 33 and 98 may fork (when a frame's walk reaches two pieces or more: 32, then 64
-    // one-thread frames after each); the others walk on one thread.
+    // A counted fork (a cull reaching two pieces) is followed by 32 one-thread culls, the next by
+    // 64: within 100 culls at most three, where the culler that always forks forked on many.
+    EXPECT_GT(alwaysForked.loopsStarted(), 3u) << "the path reaches too few pieces to tell";
     EXPECT_GE(noWorkers.loopsStarted(), 1u);
     EXPECT_LE(noWorkers.loopsStarted(), 3u);
 }
@@ -76,17 +86,27 @@ TEST(ForkJoinPool, ReportsTheIndicesItsWorkersRan) {
     ForkJoinPool none(0);
     auto task = [](uint32_t) {};
     EXPECT_EQ(none.forEach(16, task), 0u) << "a pool without workers runs the loop inline";
+    // Each side waits (up to 5 s) in its first task until the other side has run one, so both
+    // run some whatever the scheduling.
     ForkJoinPool one(1);
-    // Tasks long enough that a worker wakes before the caller has taken them all.
-    std::atomic<uint32_t> ran{0};
-    auto slow = [&](uint32_t) {
-        ran.fetch_add(1);
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<uint32_t> byCaller{0}, byWorker{0};
+    auto waitFor = [](const std::atomic<uint32_t>& other) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+        while (other.load() == 0 && std::chrono::steady_clock::now() < deadline) std::this_thread::yield();
     };
-    const uint32_t byWorkers = one.forEach(8, slow);
-    EXPECT_EQ(ran.load(), 8u);
-    EXPECT_GE(byWorkers, 1u) << "a worker sleeping through 160 ms of tasks";
-    EXPECT_LE(byWorkers, 7u) << "the caller takes an index before it waits";
+    auto tasks = [&](uint32_t) {
+        if (std::this_thread::get_id() == caller) {
+            if (byCaller.fetch_add(1) == 0) waitFor(byWorker);
+        } else if (byWorker.fetch_add(1) == 0) {
+            waitFor(byCaller);
+        }
+    };
+    const uint32_t reported = one.forEach(8, tasks);
+    EXPECT_EQ(byCaller.load() + byWorker.load(), 8u);
+    EXPECT_EQ(reported, byWorker.load());
+    EXPECT_GE(reported, 1u);
+    EXPECT_LE(reported, 7u);
     EXPECT_EQ(one.loopsStarted(), 1u);
 }
 
