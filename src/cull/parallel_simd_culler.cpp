@@ -22,14 +22,15 @@ constexpr uint32_t kMinParallelNodes = 40000;
 constexpr uint32_t kPiecesPerThread = 8;
 constexpr uint32_t kMinPieceNodes = 1024;
 // A fork whose pieces the caller walked alone: the workers were asleep and did not wake before the
-// caller had taken every piece (on the project's virtual machine an idle core can take 5-27 ms to
-// run a thread woken on it, longer than a whole bench path of city frames). Such a fork only adds
+// caller had taken every piece (on the project's virtual machine the worker first ran 5-16 ms after
+// the last fork of a 7 ms bench path of city frames, 27 ms after its wake-up in a scheduler trace:
+// it joined none of their forks). Such a fork only adds
 // its wake-up and merge to a one-thread walk, so the next culls walk on one thread; the next cull
 // that reaches two pieces after 32 of them forks again, after twice as many following each next
 // unjoined fork (up to 1024), after none once one is joined. In a walkthrough's cadence (a cull
 // every 15-30 ms) the workers sleep at every fork, and where they wake too late the fork is then
 // tried every 15-30 s.
-constexpr uint32_t kFirstOneThreadFrames = 32, kMaxOneThreadFrames = 1024;
+constexpr uint32_t kFirstOneThreadCulls = 32, kMaxOneThreadCulls = 1024;
 
 // What one piece's walk writes, a cache line (or more) apart from the next piece's: two threads
 // appending to visible sets whose vector headers share a line slowed the walk down twice over.
@@ -43,8 +44,8 @@ public:
     ParallelSimdAabbCuller(ForkJoinPool& pool, ForkPolicy policy) : pool_(pool), alwaysFork_(policy == ForkPolicy::AlwaysFork) {}
     void bind(const CullHierarchy& h) override {
         // Whether workers join depends on the pieces' size too: a new hierarchy starts afresh.
-        oneThreadFramesLeft_ = 0;
-        oneThreadPeriod_ = kFirstOneThreadFrames;
+        oneThreadCullsLeft_ = 0;
+        oneThreadPeriod_ = kFirstOneThreadCulls;
         hierarchy_ = &h;
         topology_.build(h);
         boxes_.build(h);
@@ -113,9 +114,9 @@ private:
         }
         TraversalCounts counts;
         out.clear();
-        const bool oneThread = pieces_.empty() || oneThreadFramesLeft_ > 0;
+        const bool oneThread = pieces_.empty() || oneThreadCullsLeft_ > 0;
         if (oneThread) {
-            if (oneThreadFramesLeft_ > 0) --oneThreadFramesLeft_;
+            if (oneThreadCullsLeft_ > 0) --oneThreadCullsLeft_;
             traverseRange<false, kCount>(topology_.nodes.data(), topology_.leafEnd.data(), nullptr, 0, n, test, out,
                                          verdicts, counts);
         } else {
@@ -146,8 +147,8 @@ private:
             const auto pieces = static_cast<uint32_t>(pending_.size());
             const bool joined = pool_.forEach(pieces, walkPiece) > 0;
             if (pieces > 1 && !alwaysFork_) {  // one piece runs inline: no help was asked for
-                oneThreadFramesLeft_ = joined ? 0 : oneThreadPeriod_;
-                oneThreadPeriod_ = joined ? kFirstOneThreadFrames : std::min(2 * oneThreadPeriod_, kMaxOneThreadFrames);
+                oneThreadCullsLeft_ = joined ? 0 : oneThreadPeriod_;
+                oneThreadPeriod_ = joined ? kFirstOneThreadCulls : std::min(2 * oneThreadPeriod_, kMaxOneThreadCulls);
             }
             merge(out);
             if constexpr (kCount) {
@@ -177,7 +178,7 @@ private:
 
     ForkJoinPool& pool_;
     const bool alwaysFork_;
-    uint32_t oneThreadFramesLeft_ = 0, oneThreadPeriod_ = kFirstOneThreadFrames;
+    uint32_t oneThreadCullsLeft_ = 0, oneThreadPeriod_ = kFirstOneThreadCulls;
     const CullHierarchy* hierarchy_ = nullptr;
     HotTopology topology_;
     CenterExtentData boxes_;

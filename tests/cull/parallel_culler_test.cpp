@@ -20,7 +20,8 @@ TEST(ParallelCuller, EqualsSimdAabbFrameByFrameOnALargeHierarchy) {
     Rng rng(47);
     const CullHierarchy h = randomTree(rng, 48000);
     ASSERT_GT(h.nodeCount(), 40000u) << "too small to be cut into pieces: the test would prove little";
-    auto parallel = makeParallelSimdAabbCuller(nullptr, ForkPolicy::AlwaysFork);
+    ForkJoinPool pool(1);  // 16 pieces and a worker whatever the machine's cores
+    auto parallel = makeParallelSimdAabbCuller(&pool, ForkPolicy::AlwaysFork);
     auto single = mustCreate("simd-aabb");
     parallel->bind(h);
     single->bind(h);
@@ -45,6 +46,7 @@ TEST(ParallelCuller, EqualsSimdAabbFrameByFrameOnALargeHierarchy) {
     }
     EXPECT_GT(culled, 0u);
     EXPECT_GT(inside, 0u);
+    EXPECT_GT(pool.loopsStarted(), 100u) << "too few of the 400 culls reached two pieces: the forked walk went untested";
 }
 
 // A fork that no worker joins (here: a pool without workers, as when they sleep through it) is
@@ -62,7 +64,8 @@ TEST(ParallelCuller, WalksOnOneThreadForAWhileAfterAForkNoWorkerJoined) {
     single->bind(h);
     std::vector<uint8_t> va, vb;
     VisibleSet a, b, c;
-    for (const PathStep& s : mixedPath(rng, 100)) {
+    const std::vector<PathStep> path = mixedPath(rng, 100);
+    for (const PathStep& s : path) {
         const Frustum f = mustMakeFrustum(s.pose, s.projection, h.coordinateBound);
         CullStats sa, sb;
         parallel->recordVerdicts(&va);
@@ -80,6 +83,14 @@ TEST(ParallelCuller, WalksOnOneThreadForAWhileAfterAForkNoWorkerJoined) {
     EXPECT_GT(alwaysForked.loopsStarted(), 3u) << "the path reaches too few pieces to tell";
     EXPECT_GE(noWorkers.loopsStarted(), 1u);
     EXPECT_LE(noWorkers.loopsStarted(), 3u);
+    // A new bind starts afresh: its first cull that reaches two pieces forks again.
+    parallel->bind(h);
+    const uint64_t before = noWorkers.loopsStarted(), forkedBefore = alwaysForked.loopsStarted();
+    const Frustum first = mustMakeFrustum(path.front().pose, path.front().projection, h.coordinateBound);
+    forking->cull(first, c, nullptr);
+    ASSERT_EQ(alwaysForked.loopsStarted(), forkedBefore + 1) << "the path's first view reaches one piece";
+    parallel->cull(first, a, nullptr);
+    EXPECT_EQ(noWorkers.loopsStarted(), before + 1);
 }
 
 TEST(ForkJoinPool, ReportsTheIndicesItsWorkersRan) {
@@ -87,7 +98,7 @@ TEST(ForkJoinPool, ReportsTheIndicesItsWorkersRan) {
     auto task = [](uint32_t) {};
     EXPECT_EQ(none.forEach(16, task), 0u) << "a pool without workers runs the loop inline";
     // Each side waits (up to 5 s) in its first task until the other side has run one, so both
-    // run some whatever the scheduling.
+    // run some unless one goes unscheduled for 5 s.
     ForkJoinPool one(1);
     const std::thread::id caller = std::this_thread::get_id();
     std::atomic<uint32_t> byCaller{0}, byWorker{0};
