@@ -14,6 +14,23 @@
 namespace vfc::test {
 namespace {
 
+// Culls `f` with both, counting, and holds the parallel culler to the single one's visible set,
+// verdicts and counters; returns the single one's counters.
+CullStats cullAlike(Culler& parallel, Culler& single, const Frustum& f, VisibleSet& a, VisibleSet& b) {
+    std::vector<uint8_t> va, vb;
+    CullStats sa, sb;
+    parallel.recordVerdicts(&va);
+    single.recordVerdicts(&vb);
+    parallel.cull(f, a, &sa);
+    single.cull(f, b, &sb);
+    parallel.recordVerdicts(nullptr);
+    single.recordVerdicts(nullptr);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(va, vb);
+    for (const CullCounterColumn& c : kCullCounterColumns) EXPECT_EQ(sa.*c.field, sb.*c.field) << c.name;
+    return sb;
+}
+
 // The forked walk (top walk, pieces on the pool, merge) on every frame: the registry's culler
 // forks only while workers join, which on a machine whose idle cores wake slowly is rarely.
 TEST(ParallelCuller, EqualsSimdAabbFrameByFrameOnALargeHierarchy) {
@@ -25,22 +42,14 @@ TEST(ParallelCuller, EqualsSimdAabbFrameByFrameOnALargeHierarchy) {
     auto single = mustCreate("simd-aabb");
     parallel->bind(h);
     single->bind(h);
-    std::vector<uint8_t> va, vb;
     VisibleSet a, b, fast;
     uint64_t culled = 0, inside = 0;
     for (const PathStep& s : mixedPath(rng, 200)) {
         const Frustum f = mustMakeFrustum(s.pose, s.projection, h.coordinateBound);
-        CullStats sa, sb;
-        parallel->recordVerdicts(&va);
-        single->recordVerdicts(&vb);
-        parallel->cull(f, a, &sa);
-        single->cull(f, b, &sb);
-        parallel->recordVerdicts(nullptr);
+        const CullStats sb = cullAlike(*parallel, *single, f, a, b);
         parallel->cull(f, fast, nullptr);
-        ASSERT_EQ(a, b);
         ASSERT_EQ(fast, b) << "the non-counting run";
-        ASSERT_EQ(va, vb);
-        for (const CullCounterColumn& c : kCullCounterColumns) ASSERT_EQ(sa.*c.field, sb.*c.field) << c.name;
+        if (HasFailure()) return;
         culled += sb.outside;
         inside += sb.inside;
     }
@@ -62,21 +71,14 @@ TEST(ParallelCuller, WalksOnOneThreadForAWhileAfterAForkNoWorkerJoined) {
     parallel->bind(h);
     forking->bind(h);
     single->bind(h);
-    std::vector<uint8_t> va, vb;
     VisibleSet a, b, c;
     const std::vector<PathStep> path = mixedPath(rng, 100);
     for (const PathStep& s : path) {
         const Frustum f = mustMakeFrustum(s.pose, s.projection, h.coordinateBound);
-        CullStats sa, sb;
-        parallel->recordVerdicts(&va);
-        single->recordVerdicts(&vb);
-        parallel->cull(f, a, &sa);
-        single->cull(f, b, &sb);
+        cullAlike(*parallel, *single, f, a, b);
         forking->cull(f, c, nullptr);
-        ASSERT_EQ(a, b);
         ASSERT_EQ(c, b);
-        ASSERT_EQ(va, vb);
-        for (const CullCounterColumn& col : kCullCounterColumns) ASSERT_EQ(sa.*col.field, sb.*col.field) << col.name;
+        if (HasFailure()) return;
     }
     // A counted fork (a cull reaching two pieces) is followed by 32 one-thread culls, the next by
     // 64: within 100 culls at most three, where the culler that always forks forked on many.
