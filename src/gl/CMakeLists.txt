@@ -66,6 +66,7 @@ add_library(vfc_gl STATIC
     image_file.cpp
     box_queries.cpp
     depth_pass.cpp
+    depth_seed.cpp
     item_id_render.cpp
     osmesa_context.cpp
     readback.cpp

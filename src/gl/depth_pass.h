@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "gl/depth_seed.h"
 #include "gl/draw_counters.h"
 #include "gl/indirect_submitter.h"
 #include "gl/scene_gpu.h"
@@ -73,6 +74,10 @@ public:
     // Reduces the depth image on the GPU into every pyramid level and reads back the levels from
     // `firstLevel` (>= 1) up: out[k] is level firstLevel + k. False with `error` on a GL error.
     bool reduceAndRead(int firstLevel, std::vector<std::vector<float>>& out, std::string& error);
+    // The depth image as a seed for the frame's own depth buffer (depth_seed.h), `margin` behind.
+    [[nodiscard]] DepthSeed seed(float margin) const {
+        return {depthTexture_, width_, height_, DepthSeed::Format::Float, margin};
+    }
 
 private:
     class SavedTargetState;

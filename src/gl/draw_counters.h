@@ -12,6 +12,7 @@ struct DrawCounters {
     uint64_t commands = 0;
     uint64_t triangles = 0;        // submitted (gpu: the survivors', also from readGpuCounters)
     uint64_t gpuCulledLeaves = 0;  // gpu: leaves of the given set that the compute pass culled
+    bool depthSeeded = false;  // the scene pass's depth started from an occluder's (depth_seed.h)
     double submitMs = 0.0;   // CPU time issuing the draw calls (building the commands included)
 };
 

@@ -19,6 +19,7 @@ bool Renderer::init(const Scene& scene, SubmitMode mode, std::string& error) {
     const bool indirect = *resolved != SubmitMode::PerLeaf;
     if (!program_.build("scene.vert.glsl", "scene.frag.glsl", error, indirect ? kIndirectVertexVariant : ""))
         return false;
+    if (!seedPass_.init(error)) return false;
     if (!gpu_.upload(scene, *resolved, error)) return false;
     gpuCuller_.reset();
     gpuCulled_ = false;  // no draw of this upload yet: nothing for readGpuCounters
@@ -50,7 +51,7 @@ void Renderer::motionReset() {
 }
 
 void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
-                    const Projection& projection, DrawCounters& counters) {
+                    const Projection& projection, DrawCounters& counters, const DepthSeed* seed) {
     const auto t0 = std::chrono::steady_clock::now();
     timer_.begin();
     // gpu: the compute passes first (they bind programs of their own), against the frustum the CPU
@@ -67,7 +68,10 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
     // occluders' depth pass and their test assume it (docs/occlusion.md, "Why it is exact").
     glDisable(GL_MULTISAMPLE);
     glClearColor(0.62f, 0.68f, 0.75f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT);
+    // The seed knows nothing of a clip plane: what it clips away could be what the seed holds.
+    counters.depthSeeded = seed && !clipPlane_ && seedPass_.apply(*seed) != SeedApplied::No;
+    if (!counters.depthSeeded) glClear(GL_DEPTH_BUFFER_BIT);
 
     program_.use();
     const glm::mat4 viewProjection{projection.matrix() * pose.viewMatrix()};

@@ -7,6 +7,7 @@
 // calls' commands (docs/drawing.md): all give identical pixels.
 
 #include "draw/submit_mode.h"
+#include "gl/depth_seed.h"
 #include "gl/draw_counters.h"
 #include "gl/gpu_culler.h"
 #include "gl/gpu_timer.h"
@@ -49,8 +50,11 @@ public:
     void motionReset();
     // Clears the bound framebuffer and draws the leaves of `visible` (leaf ordinals of `h`, one of
     // the scene's hierarchies or a SceneMotion's copy of one) as seen from `pose` through `projection`.
+    // With a `seed` (the occluder's Occluder::depthSeed() for this very view and set) the depth
+    // starts from it instead of the far plane where it fits the framebuffer and no clip plane is
+    // set: the same pixels, fewer fragments shaded (depth_seed.h).
     void draw(const SceneHierarchy& h, const VisibleSet& visible, const CameraPose& pose,
-              const Projection& projection, DrawCounters& counters);
+              const Projection& projection, DrawCounters& counters, const DepthSeed* seed = nullptr);
     // A world-space plane (a, b, c, d): geometry where a x + b y + c z + d < 0 is not drawn, until
     // cleared with nullopt. For looking into a model from outside (the observer's cut-away).
     void setClipPlane(std::optional<glm::vec4> plane) { clipPlane_ = plane; }
@@ -72,6 +76,7 @@ private:
     std::unique_ptr<GpuCuller> gpuCuller_;  // gpu only
     bool gpuCulled_ = false;                // the latest draw went through gpuCuller_
     ShaderProgram program_;
+    DepthSeedPass seedPass_;
     GpuTimer timer_;
     std::optional<glm::vec4> clipPlane_;
     struct Uniforms {

@@ -68,6 +68,10 @@ public:
                             touches, budget);
     }
 
+    // Level 0, the depth image itself (rows bottom first); null when it is absent (adopted levels).
+    [[nodiscard]] const float* finestLevel() const {
+        return levels_.empty() || firstLevel_ != 0 ? nullptr : levels_.front().depth.data();
+    }
     [[nodiscard]] int width() const { return width_; }
     [[nodiscard]] int height() const { return height_; }
     [[nodiscard]] bool empty() const { return levels_.empty(); }

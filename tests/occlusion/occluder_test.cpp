@@ -51,7 +51,9 @@ public:
         const Viewpoint& vp = scene.viewpoints[0];
         return Projection::perspective(vp.fovY, double(width) / height, vp.nearDist, vp.farDist);
     }
-    // Culls with `culler`, occludes with `occluder`, draws what is left; the frame and the leaves.
+    // Culls with `culler`, occludes with `occluder`, draws what is left over the occluder's depth
+    // seed, as the capture and the viewer do; the frame and the leaves. `seeded` says whether the
+    // seed was used.
     Image frame(const SceneHierarchy& h, const CameraPose& pose, int width, int height, Culler& culler,
                 Occluder& occluder, VisibleSet& drawn, VisibleSet& frustumVisible, OcclusionStats* stats = nullptr) {
         std::string error;
@@ -65,7 +67,8 @@ public:
         target_.bind();
         EXPECT_TRUE(occluder.occlude({&h, pose, p, width, height}, frustumVisible, drawn, stats, error)) << error;
         DrawCounters counters;
-        renderer.draw(h, drawn, pose, p, counters);
+        renderer.draw(h, drawn, pose, p, counters, occluder.depthSeed());
+        seeded = counters.depthSeeded;
         return readPixels(width, height);
     }
     [[nodiscard]] std::vector<uint32_t> oracle(const SceneHierarchy& h, const CameraPose& pose, int width, int height) {
@@ -78,6 +81,7 @@ public:
     Scene scene;
     Renderer renderer;
     ItemIdRenderer ids;
+    bool seeded = false;  // the latest frame()'s depth started from the occluder's seed
 
 private:
     std::unique_ptr<GlContext> context_;
@@ -132,7 +136,7 @@ TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) 
              {"none", "clip-aabb", "vfc-aabb:all", "simd-aabb", "vfc-sphere:all", "vfc-obb:pc,mask", "vfc-aabb:tr"}) {
             auto occluder = rig.occluder(occluderSpec);
             auto c = culler(cullerSpec, h);
-            uint64_t removed = 0, drawnLeaves = 0, oracleLeaves = 0;
+            uint64_t removed = 0, drawnLeaves = 0, oracleLeaves = 0, seededFrames = 0;
             VisibleSet drawn, frustum;
             for (size_t f = 0; f < poses.size(); ++f) {
                 OcclusionStats stats;
@@ -150,9 +154,14 @@ TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) 
                     EXPECT_EQ(stats.pixelOwners, oracle[f].size())
                         << occluderSpec << " behind " << cullerSpec << " frame " << f;
                 removed += stats.leavesRemoved;
+                seededFrames += rig.seeded;
                 drawnLeaves += drawn.leafCount();
                 oracleLeaves += oracle[f].size();
             }
+            // On software GL hiz:cpu and chc++ seed every frame that drew a depth pass (hiz's
+            // first frames too: its largest leaves are drawn), hiz:gpu none (docs/occlusion.md).
+            const bool seeds = occluderSpec != "none" && occluderSpec != "hiz:gpu";
+            EXPECT_EQ(seededFrames, seeds ? poses.size() : 0u) << occluderSpec << " behind " << cullerSpec;
             if (occluderSpec == "none") {
                 EXPECT_EQ(removed, 0u);
             } else if (std::string(cullerSpec) == "none") {

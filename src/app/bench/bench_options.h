@@ -40,6 +40,7 @@ struct BenchOptions {
     std::vector<SubmitMode> submits{SubmitMode::Auto};
     std::string pathsDir = "scenes/paths";
     bool spread = false;  // sample the whole path evenly instead of taking its first keyframes
+    bool depthSeed = true;  // the frames' depth starts from the occluder's (gl/depth_seed.h)
     // --scaling: generated scenes of these sizes (leaves) and families along one fixed walk
     // (scaling_bench.h); `cullers` then defaults to defaultScalingSpecs().
     bool scaling = false;
@@ -107,6 +108,8 @@ of truly visible leaves per frame; writes report.md, frames.csv, results.json an
                       --frames does): frames far apart, so an occluder's last frame is a poorer guess
   --repeats R         interleaved rounds (default 3); --resolution WxH (default 1280x720)
   --hierarchy H       authored or rebuilt (default authored, as the viewer and the capture)
+  --no-depth-seed     start each frame's depth at the far plane, not from the occluder's depth
+                      (as the capture's --no-depth-seed)
   --quick             4 frames, 1 round: checks the pipeline, not the speed
 
 Scaling study (--scaling): generated scenes from a thousand to ten million leaves, one fixed walk

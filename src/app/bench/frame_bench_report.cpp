@@ -221,6 +221,8 @@ std::string markdown(const FrameBenchContext& ctx, const std::vector<FrameBenchC
          "frame), each with its own culler and occluder, invalidated at the start of each round. "
          "The truly visible "
          "leaves are the item-id oracle's (untimed).";
+    s += ctx.depthSeed ? " Each frame's depth starts from the depth its occluder drew (the seed)."
+                       : " Each frame's depth starts at the far plane (--no-depth-seed).";
     appendf(s, " The run took %.0f s.\n\n", ctx.wallSeconds);
     appendf(s,
             "Per combination: **median** over rounds of the round's mean frame time from frame %d on "
@@ -299,6 +301,7 @@ nlohmann::json json(const FrameBenchContext& ctx, const std::vector<FrameBenchCe
                     {"backend", ctx.backend},
                     {"hierarchy", ctx.hierarchy},
                     {"spread", ctx.spread},
+                    {"depth_seed", ctx.depthSeed},
                     {"resolution", {{"width", ctx.width}, {"height", ctx.height}}},
                     {"wall_seconds", ctx.wallSeconds}};
     j["cells"] = nlohmann::json::array();

@@ -17,6 +17,7 @@ struct FrameBenchContext {
     std::string glRenderer, glVersion, backend, hierarchy;
     int width = 0, height = 0;
     bool spread = false;  // frames sampled over the whole path (--spread), not its first keyframes
+    bool depthSeed = true;  // the frames' depth started from the occluder's (gl/depth_seed.h)
     double wallSeconds = 0.0;
 };
 

@@ -31,6 +31,7 @@ struct FrameStep {
     const SceneHierarchy& h;
     RenderTarget& target;
     int width, height;
+    bool depthSeed;
     VisibleSet visible, drawn;
 
     bool run(Pipeline& p, const CaptureView& v, FrameRecord& r, std::string& error) {
@@ -46,7 +47,7 @@ struct FrameStep {
                                  drawn, &r.occlusion, error))
             return false;
         const auto t1 = Clock::now();
-        p.renderer->draw(h, drawn, v.pose, v.projection, r.draw);
+        p.renderer->draw(h, drawn, v.pose, v.projection, r.draw, depthSeed ? p.occluder->depthSeed() : nullptr);
         // Software GL renders asynchronously: the frame is done when glFinish returns.
         glFinish();
         r.drawMs = msSince(t1);
@@ -117,7 +118,7 @@ bool FrameBench::measure(const Scene& scene, HierarchyKind kind,
             return frameError(f);
         cell.trulyVisible.push_back(ids.visibleLeaves.size());
     }
-    FrameStep step{h, target, width, height, {}, {}};
+    FrameStep step{h, target, width, height, depthSeed_, {}, {}};
     FrameRecord r;
     // Warm-up, one frame each: first-use shader compiles and cold caches stay out of the numbers
     // (each round invalidates the state it leaves).

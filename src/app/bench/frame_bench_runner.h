@@ -46,6 +46,8 @@ public:
     // Creates the headless context (auto backend: EGL on a GPU, else OSMesa). False with `error`.
     bool init(std::string& error);
     [[nodiscard]] const GlContext& context() const { return *context_; }
+    // Whether each frame's depth starts from its occluder's (default) or at the far plane.
+    void useDepthSeed(bool on) { depthSeed_ = on; }
 
     // Measures `views` of `scene` (hierarchy `kind`) at width x height. False with a one-line
     // `error`. `progress` receives a line per finished round.
@@ -55,6 +57,7 @@ public:
 
 private:
     std::unique_ptr<GlContext> context_;
+    bool depthSeed_ = true;
 };
 
 }  // namespace vfc

@@ -50,7 +50,7 @@ Distribution distributionOf(std::vector<double> v) {
 std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
     std::string out = std::string("frame,culler,occlusion,t,") + kPoseCsvHeader +
                       ",fov_y_deg,cull_us,refit_us,draw_ms,frame_ms,submit_ms,gpu_ms,readback_ms,write_ms,rss_mib,draw_calls,"
-                      "draw_commands,gpu_culled_leaves,triangles_submitted";
+                      "draw_commands,gpu_culled_leaves,triangles_submitted,depth_seeded";
     appendCounterCsvHeader(out);
     appendOcclusionCsvHeader(out);
     out += '\n';
@@ -61,8 +61,9 @@ std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>
         appendf(out, ",%.9g,%.3f,%.3f,%.4f,%.4f,%.4f,", r.fovY * 180.0 / M_PI, r.cull.cullMicros, r.refitMicros, r.drawMs,
                 r.frameMs, r.draw.submitMs);
         if (r.gpuMs) appendf(out, "%.4f", *r.gpuMs);
-        appendf(out, ",%.4f,%.4f,%.1f,%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64, r.readbackMs, r.writeMs,
-                r.rssMib, r.draw.drawCalls, r.draw.commands, r.draw.gpuCulledLeaves, r.draw.triangles);
+        appendf(out, ",%.4f,%.4f,%.1f,%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%d", r.readbackMs, r.writeMs,
+                r.rssMib, r.draw.drawCalls, r.draw.commands, r.draw.gpuCulledLeaves, r.draw.triangles,
+                r.draw.depthSeeded ? 1 : 0);
         appendCounterCsv(out, r.cull);
         appendOcclusionCsv(out, r.occlusion);
         out += '\n';

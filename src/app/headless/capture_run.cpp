@@ -165,7 +165,8 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 if (!occluder->occlude(occlusionView(views[0]), visible, drawn, nullptr, error))
                     return fail("frame 0: " + error);
                 DrawCounters unused;
-                renderer.draw(h, drawn, views[0].pose, views[0].projection, unused);
+                renderer.draw(h, drawn, views[0].pose, views[0].projection, unused,
+                              o.depthSeed ? occluder->depthSeed() : nullptr);
                 glFinish();
             }
         }
@@ -211,7 +212,8 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                 if (!occluders[c][k]->occlude(occlusionView(view), visible, drawn, &r.occlusion, error))
                     return fail("frame " + std::to_string(frame) + ": " + error);
                 const auto t2 = Clock::now();
-                renderer.draw(h, drawn, view.pose, view.projection, r.draw);
+                renderer.draw(h, drawn, view.pose, view.projection, r.draw,
+                              o.depthSeed ? occluders[c][k]->depthSeed() : nullptr);
                 // Software GL renders asynchronously: the frame is done when glFinish returns.
                 glFinish();
                 r.drawMs = msSince(t2);

@@ -35,6 +35,7 @@ struct HeadlessOptions {
     bool quiet = false;                  // no progress lines
     bool hud = false;                    // draw the stats overlay into the frames
     bool animate = false;                // the scene's objects move (SceneMotion) at each frame's time
+    bool depthSeed = true;               // the frame's depth starts from the occluder's (gl/depth_seed.h)
 };
 
 // Parses the arguments (the whole command line after the program name, `--headless` included).

@@ -321,7 +321,8 @@ int runViewer(const ViewerOptions& o) {
             DrawCounters counters;
             const CameraPose pose = session.viewPose();
             renderer.setClipPlane(session.cutawayPlane());
-            renderer.draw(session.hierarchy(), session.drawn(), pose, session.viewProjection(), counters);
+            renderer.draw(session.hierarchy(), session.drawn(), pose, session.viewProjection(), counters,
+                          o.depthSeed ? session.depthSeed() : nullptr);
             lineVertices.clear();
             if (session.showBounds()) {
                 appendVerdictBoxes(session.hierarchy().bvh, session.verdicts(), 64, lineVertices);

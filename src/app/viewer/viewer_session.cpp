@@ -418,6 +418,7 @@ void ViewerSession::update(const InputState& in, double now) {
 }
 
 bool ViewerSession::cull(double aspect, std::string& error) {
+    occludedThisFrame_ = false;
     projection_ = Projection::perspective(fovY_, aspect, near_, far_);
     const CameraPose pose = cullPose();
     const Projection& proj = frozen_ ? frozenProjection_ : projection_;
@@ -461,7 +462,8 @@ bool ViewerSession::occlude(const SceneGpu& gpu, int width, int height, std::str
     }
     // The culling camera's view, as culled: while frozen the observer sees what was judged there.
     const OcclusionView view{&hierarchy(), cullPose(), frozen_ ? frozenProjection_ : projection_, width, height};
-    return occluder_->occlude(view, visible_, drawn_, &occlusionStats_, error);
+    occludedThisFrame_ = occluder_->occlude(view, visible_, drawn_, &occlusionStats_, error);
+    return occludedThisFrame_;
 }
 
 std::optional<glm::vec4> ViewerSession::cutawayPlane() const {

@@ -52,6 +52,11 @@ public:
     // occluder is (re)initialized here after the scene or the occluder changed. False with
     // `error` when it cannot run: then drawn() is the culled set.
     bool occlude(const SceneGpu& gpu, int width, int height, std::string& error);
+    // The occluder's seed for the frame's depth (Renderer::draw), when this frame's occlude()
+    // succeeded for the view that is drawn: null while frozen (the observer looks from elsewhere).
+    [[nodiscard]] const DepthSeed* depthSeed() const {
+        return occludedThisFrame_ && !frozen_ ? occluder_->depthSeed() : nullptr;
+    }
     // Opening a scene (`open`, a drop, the Scene panel) loads it in the background; the loop
     // takes the finished load and either swaps it in (replaceScene, after which it uploads the
     // new scene) or reports its failure (loadFailed), keeping the scene it has.
@@ -150,6 +155,7 @@ private:
     // Init needs the renderer's buffers, so it waits for the next occlude(); a failed init is not
     // retried until the scene or the occluder changes (initError_ is shown meanwhile).
     bool occluderReady_ = false;
+    bool occludedThisFrame_ = false;  // occlude() succeeded since the frame's cull()
     std::optional<std::string> initError_;
     uint32_t options_ = 0;
     CameraRig rig_;

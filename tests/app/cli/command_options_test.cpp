@@ -30,6 +30,7 @@ TEST(HeadlessOptions, DefaultsAndValues) {
     EXPECT_EQ(d->cullers, std::vector<std::string>{"none"});
     EXPECT_EQ(d->warmup, 2);
     EXPECT_FALSE(d->frames);
+    EXPECT_TRUE(d->depthSeed);
     const auto o = headless({"cell",
                              "--headless",
                              "--backend=osmesa",
@@ -49,6 +50,7 @@ TEST(HeadlessOptions, DefaultsAndValues) {
                              "--frame-timeout",
                              "1.5",
                              "--hud",
+                             "--no-depth-seed",
                              "--quiet"},
                             error);
     ASSERT_TRUE(o) << error;
@@ -63,6 +65,7 @@ TEST(HeadlessOptions, DefaultsAndValues) {
     EXPECT_EQ(o->referenceTolerance, 9);
     EXPECT_EQ(o->frameTimeoutSeconds, 1.5);
     EXPECT_TRUE(o->hud && o->quiet);
+    EXPECT_FALSE(o->depthSeed);
 }
 
 TEST(HeadlessOptions, CullerRepeatsAndReplacesTheDefault) {
@@ -108,15 +111,16 @@ TEST(ViewerOptions, DefaultsValuesAndChecks) {
     ASSERT_TRUE(d) << error;
     EXPECT_EQ(d->culler, kDefaultViewerCuller);
     EXPECT_TRUE(d->vsync);
+    EXPECT_TRUE(d->depthSeed);
     const auto o =
         viewer({"--culler=none", "--culler", "clip-aabb", "--frames=4", "--screenshot", "s.png",
-                "--camera-path", "p.csv", "--step-path", "--no-vsync", "--hidden", "--", "-x.glb"},
+                "--camera-path", "p.csv", "--step-path", "--no-vsync", "--no-depth-seed", "--hidden", "--", "-x.glb"},
                error);
     ASSERT_TRUE(o) << error;
     EXPECT_EQ(o->culler, "clip-aabb") << "the viewer starts with one culler: the last one given";
     EXPECT_EQ(o->frames, 4);
     EXPECT_EQ(o->scene, "-x.glb");
-    EXPECT_TRUE(o->stepPath && o->hidden && !o->vsync);
+    EXPECT_TRUE(o->stepPath && o->hidden && !o->vsync && !o->depthSeed);
     EXPECT_FALSE(viewer({"--screenshot", "s.png"}, error));
     EXPECT_EQ(error, "--screenshot needs --frames N (the frame to capture)");
     EXPECT_FALSE(viewer({"--step-path"}, error));
@@ -178,6 +182,12 @@ TEST(BenchOptions, ValuesAndChecks) {
               "--scenes must be at least one scene, not ''");
     EXPECT_EQ(bench({"--scenes="}, b).value_or(""), "--scenes needs a value");
     EXPECT_EQ(bench({"--quick", "--bogus"}, b).value_or(""), "unknown option '--bogus'");
+    EXPECT_EQ(bench({"--no-depth-seed"}, b).value_or(""),
+              "--occlusion, --submit, --spread and --no-depth-seed need --frames-rendered");
+    BenchOptions rendered;
+    EXPECT_TRUE(rendered.depthSeed);
+    EXPECT_FALSE(bench({"--frames-rendered", "--no-depth-seed"}, rendered));
+    EXPECT_FALSE(rendered.depthSeed);
     BenchOptions help;
     EXPECT_FALSE(bench({"--frames", "7", "-h"}, help));
     EXPECT_TRUE(help.help);

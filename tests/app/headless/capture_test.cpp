@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,6 +27,18 @@ std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;
     std::stringstream ss(text);
     for (std::string line; std::getline(ss, line);) out.push_back(line);
+    return out;
+}
+
+// A CSV row's fields (the tests' rows hold no quoted commas).
+std::vector<std::string> fields(const std::string& row) {
+    std::vector<std::string> out(1);
+    for (char c : row) {
+        if (c == ',')
+            out.emplace_back();
+        else
+            out.back().push_back(c);
+    }
     return out;
 }
 
@@ -54,6 +67,43 @@ protected:
     Scene scene = makeCubeGridScene();
 };
 
+// Behind an occluder each frame's depth starts from the depth the occluder drew (gl/depth_seed.h),
+// unless --no-depth-seed; the timings' depth_seeded column says which, and the frames are the same.
+TEST_F(Capture, SeedsTheFramesDepthFromTheOccluderUnlessToldNotWithTheSameFrames) {
+    o.frames = 3;
+    o.occluders = {"none", "hiz:cpu", "chc++"};
+    auto seededColumn = [&](const fs::path& csv) {
+        const auto rows = lines(readText(csv));
+        const std::vector<std::string> header = fields(rows.at(0));
+        const auto column = size_t(std::find(header.begin(), header.end(), "depth_seeded") - header.begin());
+        EXPECT_LT(column, header.size());
+        std::string seeded;  // per row: occlusion name and the column's value
+        for (size_t i = 1; i < rows.size(); ++i) {
+            const std::vector<std::string> f = fields(rows[i]);
+            seeded += f.at(2) + "=" + f.at(column) + " ";
+        }
+        return seeded;
+    };
+    o.output = (dir / "seeded/{occlusion}-{frame}.png").string();
+    o.timings = (dir / "seeded.csv").string();
+    ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
+    const std::string everyFrame = "none=0 hiz:cpu=1 chc++=1 ";
+    EXPECT_EQ(seededColumn(dir / "seeded.csv"), everyFrame + everyFrame + everyFrame);
+    o.depthSeed = false;
+    o.output = (dir / "cleared/{occlusion}-{frame}.png").string();
+    o.timings = (dir / "cleared.csv").string();
+    ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
+    const std::string never = "none=0 hiz:cpu=0 chc++=0 ";
+    EXPECT_EQ(seededColumn(dir / "cleared.csv"), never + never + never);
+    for (const char* occlusion : {"hiz_cpu", "chc++"})
+        for (int f = 0; f < 3; ++f) {
+            const std::string name = std::string(occlusion) + "-" + std::to_string(f) + ".png";
+            EXPECT_EQ(readText(dir / "seeded" / name), readText(dir / "cleared" / name)) << name;
+            EXPECT_EQ(readText(dir / "seeded" / name), readText(dir / "seeded" / ("none-" + std::to_string(f) + ".png")))
+                << name;
+        }
+}
+
 TEST_F(Capture, IndirectSubmissionDrawsTheSameFramesInOneCallAndReportsItsBuffers) {
     o.frames = 3;
     o.output = (dir / "per-leaf/{frame}.png").string();
@@ -75,16 +125,6 @@ TEST_F(Capture, IndirectSubmissionDrawsTheSameFramesInOneCallAndReportsItsBuffer
     EXPECT_EQ(summary["cullers"]["none"]["mean_draw_calls"].get<double>(), 1.0);
     const auto rows = lines(readText(dir / "indirect.csv"));
     ASSERT_EQ(rows.size(), 4u);
-    auto fields = [](const std::string& row) {
-        std::vector<std::string> out(1);
-        for (char c : row) {
-            if (c == ',')
-                out.emplace_back();
-            else
-                out.back().push_back(c);
-        }
-        return out;
-    };
     const auto header = fields(rows[0]);
     const auto calls = std::find(header.begin(), header.end(), "draw_calls") - header.begin();
     const auto commands = std::find(header.begin(), header.end(), "draw_commands") - header.begin();
@@ -109,7 +149,7 @@ TEST_F(Capture, WritesTimingsSummaryVisibleSetsAndFrames) {
     ASSERT_EQ(rows.size(), 1u + 5 * 2);
     EXPECT_EQ(rows[0],
               "frame,culler,occlusion,t,px,py,pz,qx,qy,qz,qw,fov_y_deg,cull_us,refit_us,draw_ms,frame_ms,submit_ms,gpu_ms,"
-              "readback_ms,write_ms,rss_mib,draw_calls,draw_commands,gpu_culled_leaves,triangles_submitted,nodes_visited,plane_tests,outside,inside,"
+              "readback_ms,write_ms,rss_mib,draw_calls,draw_commands,gpu_culled_leaves,triangles_submitted,depth_seeded,nodes_visited,plane_tests,outside,inside,"
               "intersecting,visible_leaves,visible_triangles,coherency_hits,octant_uses,masked_planes,tr_early_outs,"
               "exact_tests,paired_planes,cone_rejects,occ_nodes_tested,occ_nodes_occluded,occ_texels_tested,occ_leaves_removed,occ_triangles_removed,"
               "occ_occluder_leaves,occ_occluder_triangles,occ_occluder_draw_calls,occ_pixel_owners,occ_queries_issued,"

@@ -103,11 +103,13 @@ for culler in cullers:
         h, v = occ_headless[k], occ_viewer[k]
         if not (h["occlusion"] == v["occlusion"] == occlusion):
             failures.append(f"{k}: occlusion column headless {h['occlusion']}, viewer {v['occlusion']}")
-        for c in pose + counters + occ_counters:
+        # depth_seeded too: the viewer's scene view seeds its depth from the occluder's as the capture does.
+        for c in pose + counters + occ_counters + ["depth_seeded"]:
             if h[c] != v[c]:
                 failures.append(f"{k} {occlusion} {c}: headless {h[c]}, viewer {v[c]}")
 # The stage must remove leaves along the path, or agreeing on its counters proves little.
 assert any(int(r["occ_leaves_removed"]) > 0 for r in occ_headless.values()), "occlusion never removed a leaf"
+assert all(r["depth_seeded"] == "1" for r in occ_headless.values()), "hiz:cpu's frames are not all seeded"
 if failures:
     print("\n".join(failures[:40]))
     sys.exit(f"{len(failures)} disagreements")
