@@ -36,8 +36,11 @@ void PackedDepthSeed::upload(const float* depth, int width, int height, float ma
         width_ = width, height_ = height;
     }
     glBindTexture(GL_TEXTURE_2D, texture_);
+    GLint alignment = 4;
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, packed_.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
     glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
     margin_ = margin;
 }
@@ -59,7 +62,11 @@ SeedApplied DepthSeedPass::apply(const DepthSeed& seed) const {
     if (!program_.id() || !seed.texture) return SeedApplied::No;
     GLint viewport[4] = {};
     glGetIntegerv(GL_VIEWPORT, viewport);
-    if (viewport[2] != seed.width || viewport[3] != seed.height) return SeedApplied::No;
+    // At the origin only: the occluder drew at the origin, and a view drawn elsewhere (the viewer's
+    // scene view beside its side bar in the window) rounds its vertices onto other sub-pixel
+    // steps, so an edge may cover a pixel in one and not the other (docs/occlusion.md).
+    if (viewport[0] != 0 || viewport[1] != 0 || viewport[2] != seed.width || viewport[3] != seed.height)
+        return SeedApplied::No;
     GLint framebuffer = 0, type = GL_NONE, depthBits = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
     // The default framebuffer names its depth buffer GL_DEPTH, a framebuffer object its attachment;
@@ -88,9 +95,17 @@ bool DepthSeedPass::copyPacked(const DepthSeed& seed, const int viewport[4]) con
     GLint previous = 0, format = GL_NONE;
     glGetIntegerv(GL_RENDERBUFFER_BINDING, &previous);
     glBindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(name));
+    GLint width = 0, height = 0, samples = 0;
     glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_INTERNAL_FORMAT, &format);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &width);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_HEIGHT, &height);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples);
     glBindRenderbuffer(GL_RENDERBUFFER, static_cast<GLuint>(previous));
-    if (format != GL_DEPTH24_STENCIL8) return false;  // a copy needs the very same format
+    // What glCopyImageSubData demands, checked rather than left to fail: a copy that failed would
+    // leave the frame over last frame's depth, for the caller skips the clear.
+    if (format != GL_DEPTH24_STENCIL8 || samples != 0 || viewport[0] + seed.width > width ||
+        viewport[1] + seed.height > height)
+        return false;
     glCopyImageSubData(seed.texture, GL_TEXTURE_2D, 0, 0, 0, 0, static_cast<GLuint>(name), GL_RENDERBUFFER, 0,
                        viewport[0], viewport[1], 0, seed.width, seed.height, 1);
     return true;
@@ -106,7 +121,8 @@ void DepthSeedPass::drawFloat(const DepthSeed& seed, const int viewport[4]) cons
     glBindTexture(GL_TEXTURE_2D, seed.texture);
     glUniform1i(uDepth_, 0);
     glUniform2i(uOrigin_, viewport[0], viewport[1]);
-    // A Packed seed's depths already lie behind; sampled, its texture gives them as floats.
+    // A Packed seed's depths already lie the margin behind: sampled, its texture gives them as
+    // floats (the depth of a depth-stencil texture), to be written as they are.
     glUniform1f(uMargin_, seed.format == DepthSeed::Format::Packed ? 0.0f : seed.margin);
     glBindVertexArray(emptyVao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -25,11 +25,13 @@ struct DepthSeed {
     uint32_t texture = 0;
     int width = 0, height = 0;
     Format format = Format::Float;
-    float margin = 0.0f;  // window depth; a few steps of a 24-bit buffer at least
+    // Window depth: for Float what the pass adds, for Packed what was added when packing (a record).
+    float margin = 0.0f;
 };
 
-// Makes a Packed seed on the CPU from a depth image an occluder has read back (hiz:cpu): on
-// software GL the copy costs a tenth of the pass that a Float seed needs (docs/occlusion.md).
+// Makes a Packed seed on the CPU from a depth image an occluder has there or reads back
+// (occlusion/frame_depth_seed.h): on software GL the copy costs a tenth of the pass that a Float
+// seed needs (docs/occlusion.md).
 class PackedDepthSeed {
 public:
     PackedDepthSeed() = default;
@@ -62,11 +64,12 @@ public:
     // Builds the Float seeds' program in the current context. False with a one-line `error`.
     bool init(std::string& error);
     // Writes `seed` into the depth of the current viewport, colour untouched: a Packed seed by a
-    // copy where the framebuffer's depth can take one (a DEPTH24_STENCIL8 renderbuffer, GL 4.3),
-    // else, and a Float seed always, by a pass over the view. Changes nothing and returns No when
-    // the seed does not fit: a size other than the viewport's, or a depth buffer of fewer than 24
-    // bits (it would swallow the margin). Leaves GL_LESS depth testing on, depth and colour
-    // writes enabled.
+    // copy where the framebuffer's depth can take one (a single-sample DEPTH24_STENCIL8
+    // renderbuffer, GL 4.3), else, and a Float seed always, by a pass over the view. Changes
+    // nothing and returns No when the seed does not fit: a viewport not at the origin or of
+    // another size, or a depth buffer of fewer than 24 bits (it would swallow the margin). The
+    // pass leaves GL_LESS depth testing on and depth and colour writes enabled; a copy changes no
+    // state.
     SeedApplied apply(const DepthSeed& seed) const;
 
 private:

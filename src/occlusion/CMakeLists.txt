@@ -6,5 +6,5 @@ add_library(vfc_occlusion_core STATIC box_depth_bound.cpp depth_pyramid.cpp hier
 target_include_directories(vfc_occlusion_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vfc_occlusion_core PUBLIC vfc_scene vfc_math)
 
-add_library(vfc_occlusion STATIC chc_occluder.cpp hiz_occluder.cpp occluder.cpp occluder_registry.cpp)
+add_library(vfc_occlusion STATIC chc_occluder.cpp frame_depth_seed.cpp hiz_occluder.cpp occluder.cpp occluder_registry.cpp)
 target_link_libraries(vfc_occlusion PUBLIC vfc_occlusion_core vfc_gl)

@@ -6,7 +6,6 @@
 #include <deque>
 #include <queue>
 
-#include "gl/gl_loader.h"
 #include "occlusion/screen_box.h"
 
 namespace vfc {
@@ -53,7 +52,6 @@ bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
         error = "occluder '" + spec() + "': " + error;
         return false;
     }
-    softwareGl_ = currentGlInfo().softwareRenderer();
     return true;
 }
 
@@ -305,16 +303,7 @@ bool ChcOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     stats.occluderDrawCalls = counters.drawCalls;
     stats.occluderTriangles = counters.triangles;
     stats.testMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    // The depth holds the fragments of exactly the leaves drawn (queries write none). On software
-    // GL a read-back packed on the CPU seeds the frame for less than the float pass costs there
-    // (docs/occlusion.md, "Seeding the frame's depth").
-    if (softwareGl_) {
-        depthPass_.readDepth(depth_);
-        packedSeed_.upload(depth_.data(), view.width, view.height, kOcclusionDepthMargin);
-        offerDepthSeed(packedSeed_.seed());
-    } else {
-        offerDepthSeed(depthPass_.seed(kOcclusionDepthMargin));
-    }
+    offerDepthSeed(depthPass_);  // it holds the fragments of exactly the leaves drawn (queries write none)
     return true;
 }
 

@@ -55,9 +55,6 @@ private:
                      OcclusionStats& stats, std::string& error) override;
 
     DepthPass depthPass_;
-    std::vector<float> depth_;    // the depth pass read back for the seed (software GL)
-    PackedDepthSeed packedSeed_;
-    bool softwareGl_ = false;     // llvmpipe and the like: the seed is packed on the CPU
     BoxQueries queries_;
     std::vector<ChcNodeState> state_;
     uint32_t frame_ = 0;

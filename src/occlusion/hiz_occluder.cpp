@@ -20,8 +20,8 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 bool HizOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
     invalidate();
-    softwareGl_ = currentGlInfo().softwareRenderer();
-    if (build_ == PyramidBuild::Auto) build_ = softwareGl_ ? PyramidBuild::Cpu : PyramidBuild::Gpu;
+    if (build_ == PyramidBuild::Auto)
+        build_ = currentGlInfo().softwareRenderer() ? PyramidBuild::Cpu : PyramidBuild::Gpu;
     GLint subpixelBits = 4;
     glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
     sampleSpread_ = sampleSpreadFor(subpixelBits);
@@ -162,15 +162,9 @@ bool HizOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     stats.nodesOccluded = counts.nodesOccluded;
     stats.texelsTested = counts.texelsTested;
     previous_ = out;
-    // Each pixel of the depth holds its owner's fragment, and owners are never culled. The CPU has
-    // the depth (hiz:cpu): packed there, the seed is a copy for the renderer; else the float
-    // texture, whose pass pays only on hardware (docs/occlusion.md, "Seeding the frame's depth").
-    if (const float* depth = pyramid_.finestLevel()) {
-        packedSeed_.upload(depth, view.width, view.height, kOcclusionDepthMargin);
-        offerDepthSeed(packedSeed_.seed());
-    } else if (!softwareGl_) {
-        offerDepthSeed(depthPass_.seed(kOcclusionDepthMargin));
-    }
+    // Each pixel of the depth holds its owner's fragment, and owners are never culled. hiz:cpu has
+    // the image on the CPU as the pyramid's finest level.
+    offerDepthSeed(depthPass_, pyramid_.finestLevel());
     return true;
 }
 

@@ -56,8 +56,6 @@ private:
     const Scene* scene_ = nullptr;
     DepthPass depthPass_;
     DepthPyramid pyramid_;
-    PackedDepthSeed packedSeed_;  // hiz:cpu's seed of the frame's depth
-    bool softwareGl_ = false;     // llvmpipe and the like
     double sampleSpread_ = kWorstSampleSpread;  // from the context's sub-pixel bits (screen_box.h)
     std::vector<float> depth_;
     // The depth pass's owner of each pixel (draw item + 1; rows bottom first), a rectangle's worth

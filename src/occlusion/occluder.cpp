@@ -10,7 +10,7 @@ bool Occluder::occlude(const OcclusionView& view, const VisibleSet& frustumVisib
     OcclusionStats local;
     OcclusionStats& s = stats ? *stats : local;
     s = OcclusionStats{};
-    seed_.reset();
+    seed_.withdraw();
     if (view.width <= 0 || view.height <= 0) {  // a minimised window: no pixels, nothing to learn
         invalidate();
         previousView_.reset();
@@ -22,7 +22,7 @@ bool Occluder::occlude(const OcclusionView& view, const VisibleSet& frustumVisib
     previousView_ = key;
     if (!occludeView(view, frustumVisible, out, s, error)) {
         out = frustumVisible;
-        seed_.reset();  // its depth may lack leaves that `out` now has: harmless, but vouched for by nobody
+        seed_.withdraw();  // its depth may lack leaves that `out` now has: harmless, but vouched for by nobody
         return false;
     }
     const CullHierarchy& h = view.hierarchy->bvh;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "gl/depth_seed.h"
+#include "occlusion/frame_depth_seed.h"
 #include "gl/scene_gpu.h"
 #include "occlusion/occlusion_stats.h"
 #include "vfc/math/camera_pose.h"
@@ -64,18 +65,19 @@ public:
     bool occlude(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out, OcclusionStats* stats,
                  std::string& error);
     // After a successful occlude(): depth the stage drew in that view, every texel that of a fragment
-    // of a leaf of `out` (or the far plane), for the renderer to seed the frame's depth with
-    // (Renderer::draw); null when the stage drew none this frame. Valid until the next occlude().
-    [[nodiscard]] const DepthSeed* depthSeed() const { return seed_ ? &*seed_ : nullptr; }
+    // of a leaf of `out` (or the far plane), kOcclusionDepthMargin behind, for the renderer to seed
+    // the frame's depth with (Renderer::draw); null when the stage drew none this frame. Made at
+    // the first call (a frame that is not seeded costs nothing); valid until the next occlude().
+    [[nodiscard]] const DepthSeed* depthSeed() { return seed_.get(kOcclusionDepthMargin); }
 
 protected:
     explicit Occluder(std::string spec) : spec_(std::move(spec)) {}
     // Called by occlude() for a view with pixels, after invalidate() when the view changed.
     virtual bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                              OcclusionStats& stats, std::string& error) = 0;
-    // Called by occludeView() once `out` is final, when its depth image holds only the depth of
-    // fragments of `out`'s leaves.
-    void offerDepthSeed(const DepthSeed& seed) { seed_ = seed; }
+    // Called by occludeView() once `out` is final, when `pass`'s image holds only the depth of
+    // fragments of `out`'s leaves; `cpuDepth` is the same image on the CPU, if the occluder has it.
+    void offerDepthSeed(const DepthPass& pass, const float* cpuDepth = nullptr) { seed_.offer(pass, cpuDepth); }
 
 private:
     // What the temporal state was built for.
@@ -87,7 +89,7 @@ private:
     };
     std::string spec_;
     std::optional<ViewKey> previousView_;
-    std::optional<DepthSeed> seed_;  // this frame's, from offerDepthSeed()
+    FrameDepthSeed seed_;  // this frame's, from offerDepthSeed()
 };
 
 }  // namespace vfc

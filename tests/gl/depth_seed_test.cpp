@@ -94,16 +94,19 @@ TEST_F(SeedPass, PackedCopyAndFullViewPassBothWriteTheDepthPushedBack) {
     glClear(GL_DEPTH_BUFFER_BIT);
     EXPECT_EQ(pass.apply(floatSeed), SeedApplied::Drawn);
     expectPushedBack(readDepth(), depth, "float, drawn");
-    // The window's (here OSMesa's 16x16) default framebuffer takes no copy: the packed seed is drawn,
-    // into a viewport off the corner as the viewer's scene view sits beside its side bar.
+    // The window's (here OSMesa's 16x16) default framebuffer takes no copy: the packed seed is drawn.
     const std::vector<float> small = depthImage(8, 8);
     PackedDepthSeed packedSmall;
     packedSmall.upload(small.data(), 8, 8, kMargin);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(5, 3, 8, 8);
+    glViewport(0, 0, 8, 8);
     glClear(GL_DEPTH_BUFFER_BIT);
     EXPECT_EQ(pass.apply(packedSmall.seed()), SeedApplied::Drawn);
-    expectPushedBack(readDepth(5, 3, 8, 8), small, "packed, drawn into the default framebuffer");
+    expectPushedBack(readDepth(0, 0, 8, 8), small, "packed, drawn into the default framebuffer");
+    // Nor a view off the origin, as the viewer's scene view beside its side bar: the occluder drew
+    // at the origin, and vertices there round onto other sub-pixel steps.
+    glViewport(5, 3, 8, 8);
+    EXPECT_EQ(pass.apply(packedSmall.seed()), SeedApplied::No);
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
     glDeleteTextures(1, &floatTexture);
 }

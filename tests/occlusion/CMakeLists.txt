@@ -5,7 +5,7 @@
 vfc_gtest(SOURCES depth_pyramid_test.cpp hierarchy_occlusion_test.cpp screen_box_test.cpp texel_test_test.cpp
           LIBRARIES vfc_occlusion_core vfc_test_scene)
 vfc_gtest(PART gl GL SOURCES occluder_test.cpp
-          LIBRARIES vfc_occlusion vfc_cull vfc_builtin vfc_camera vfc_test_scene TIMEOUT 900)
+          LIBRARIES vfc_occlusion vfc_cull vfc_builtin vfc_gltf vfc_camera vfc_test_scene TIMEOUT 900)
 # Imported glTF models from ../shared/models (label shared, registered only where it exists): the
 # differing-pixel count of every frame of every occluder against `none`, printed; any difference
 # fails.

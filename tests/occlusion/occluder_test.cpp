@@ -18,6 +18,7 @@
 #include "occlusion/chc_occluder.h"
 #include "occlusion/occluder_registry.h"
 #include "scene/builtin_scenes.h"
+#include "scene/gltf/bvh_builder.h"
 #include "scene/test_scene.h"
 #include "vfc/cull/registry.h"
 #include "vfc/math/frustum.h"
@@ -102,6 +103,24 @@ Scene factory() {
     return s;
 }
 
+// The factory with a second, different hierarchy in `rebuilt` (built-in scenes leave it empty):
+// a BVH over its draw items, each bounded by its authored leaf's volumes, so that switching
+// hierarchies between frames switches to other leaves over the same geometry.
+Scene factoryWithRebuiltHierarchy() {
+    Scene s = factory();
+    const SceneHierarchy& a = s.authored;
+    std::vector<BvhItem> items;
+    for (uint32_t leaf = 0; leaf < a.bvh.leafCount(); ++leaf) {
+        const uint32_t node = a.bvh.leafNode[leaf];
+        for (uint32_t k = a.leafDrawBegin[leaf]; k < a.leafDrawBegin[leaf + 1]; ++k) {
+            const uint32_t item = a.leafDrawItems[k];
+            items.push_back({a.bvh.aabb[node], a.bvh.obb[node], a.bvh.sphere[node], s.drawItems[item].indexCount / 3, item});
+        }
+    }
+    s.rebuilt = buildItemBvh(std::move(items));
+    return s;
+}
+
 std::vector<CameraPose> walk(const Scene& scene, int frames) {
     const Aabb& root = scene.authored.bvh.aabb[0];
     PathRequest r;
@@ -158,10 +177,9 @@ TEST(Occluders, ArePixelIdenticalToNoneAndKeepEveryOracleLeafAlongAFactoryWalk) 
                 drawnLeaves += drawn.leafCount();
                 oracleLeaves += oracle[f].size();
             }
-            // On software GL hiz:cpu and chc++ seed every frame that drew a depth pass (hiz's
-            // first frames too: its largest leaves are drawn), hiz:gpu none (docs/occlusion.md).
-            const bool seeds = occluderSpec != "none" && occluderSpec != "hiz:gpu";
-            EXPECT_EQ(seededFrames, seeds ? poses.size() : 0u) << occluderSpec << " behind " << cullerSpec;
+            // Every occluder but none seeds every frame here: each draws a depth pass (hiz's first
+            // frame its largest leaves).
+            EXPECT_EQ(seededFrames, occluderSpec == "none" ? 0u : poses.size()) << occluderSpec << " behind " << cullerSpec;
             if (occluderSpec == "none") {
                 EXPECT_EQ(removed, 0u);
             } else if (std::string(cullerSpec) == "none") {
@@ -282,7 +300,8 @@ TEST(ChcMultiqueries, GrowWhileTheNodesAreLikelyToStayHidden) {
 // A resize, a hierarchy switch or a minimised window between frames drops the temporal state; the
 // frames stay those of `none` at the same size and hierarchy.
 TEST(Occluders, StayExactAcrossResizesHierarchySwitchesAndAZeroAreaView) {
-    Rig rig(factory());
+    Rig rig(factoryWithRebuiltHierarchy());
+    ASSERT_NE(rig.scene.rebuilt.bvh.leafCount(), rig.scene.authored.bvh.leafCount()) << "the switch must change leaves";
     const auto poses = walk(rig.scene, 9);
     struct Step {
         const SceneHierarchy* h;
@@ -297,6 +316,7 @@ TEST(Occluders, StayExactAcrossResizesHierarchySwitchesAndAZeroAreaView) {
         auto occluder = rig.occluder(spec);
         auto none = rig.occluder("none");
         auto authored = culler("simd-aabb", rig.scene.authored), rebuilt = culler("simd-aabb", rig.scene.rebuilt);
+        size_t seededSteps = 0;
         for (size_t f = 0; f < steps.size(); ++f) {
             const Step& s = steps[f];
             Culler& c = s.h == &rig.scene.authored ? *authored : *rebuilt;
@@ -313,11 +333,17 @@ TEST(Occluders, StayExactAcrossResizesHierarchySwitchesAndAZeroAreaView) {
                 continue;
             }
             const Image expected = rig.frame(*s.h, poses[f], s.width, s.height, c, *none, drawn, frustum);
-            const Image got = rig.frame(*s.h, poses[f], s.width, s.height, c, *occluder, drawn, frustum);
+            OcclusionStats stats;
+            const Image got = rig.frame(*s.h, poses[f], s.width, s.height, c, *occluder, drawn, frustum, &stats);
             ASSERT_TRUE(got.rgba == expected.rgba) << spec << " changes pixels at step " << f;
+            // Seeded whenever the stage drew depth (not when hiz, without history, finds no leaf
+            // bounded on the image to draw as an occluder: then it draws everything).
+            EXPECT_EQ(rig.seeded, stats.occluderLeaves > 0) << spec << " step " << f;
+            seededSteps += rig.seeded;
             for (const uint32_t leaf : rig.oracle(*s.h, poses[f], s.width, s.height))
                 ASSERT_TRUE(drawn.contains(leaf)) << spec << " step " << f << " culls leaf " << leaf;
         }
+        EXPECT_GE(seededSteps, steps.size() - 3) << spec;  // the zero-area step and at most two without history
     }
 }
 
@@ -370,6 +396,7 @@ TEST(Occluders, StayExactWithMovingObjects) {
                 const Image image = rig.frame(h, poses[f], kWidth, kHeight, *c, *occluder, drawn, frustum);
                 ASSERT_TRUE(image.rgba == reference[f].rgba)
                     << occluderSpec << " behind " << cullerSpec << " changes pixels of frame " << f;
+                EXPECT_EQ(rig.seeded, occluderSpec != "none") << occluderSpec << " frame " << f;
                 for (const uint32_t leaf : oracle[f])
                     ASSERT_TRUE(drawn.contains(leaf)) << occluderSpec << " behind " << cullerSpec << " frame " << f
                                                       << " culls leaf " << leaf << (moving[leaf] ? " (moving)" : "")

@@ -54,7 +54,7 @@ public:
     bool occlude(const SceneGpu& gpu, int width, int height, std::string& error);
     // The occluder's seed for the frame's depth (Renderer::draw), when this frame's occlude()
     // succeeded for the view that is drawn: null while frozen (the observer looks from elsewhere).
-    [[nodiscard]] const DepthSeed* depthSeed() const {
+    [[nodiscard]] const DepthSeed* depthSeed() {
         return occludedThisFrame_ && !frozen_ ? occluder_->depthSeed() : nullptr;
     }
     // Opening a scene (`open`, a drop, the Scene panel) loads it in the background; the loop
