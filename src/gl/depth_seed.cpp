@@ -7,6 +7,10 @@
 
 namespace vfc {
 
+bool depthSeedWanted(DepthSeedMode mode) {
+    return mode == DepthSeedMode::On || (mode == DepthSeedMode::Auto && !currentGlInfo().softwareRenderer());
+}
+
 PackedDepthSeed::~PackedDepthSeed() {
     if (texture_) glDeleteTextures(1, &texture_);
 }
@@ -15,7 +19,9 @@ void PackedDepthSeed::upload(const float* depth, int width, int height, float ma
     const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
     packed_.resize(pixels);
     // GL's own conversion of a depth to 24-bit unorm (round to nearest), the stencil byte 0. In
-    // double: in float, 1 * (2^24 - 1) + 0.5 rounds up to 2^24, which wraps to depth 0.
+    // double: in float the product's last step is rounded (its ulp is 1 there), and 1 * (2^24 - 1)
+    // + 0.5 rounds up to 2^24, which wraps to depth 0. Measured no slower: the loop is bound by
+    // memory (about 1 ms for 1280x720 on the project's VM).
     constexpr double kSteps = 16777215.0;  // 2^24 - 1
     for (size_t i = 0; i < pixels; ++i) {
         const double d = std::clamp(static_cast<double>(depth[i]) + margin, 0.0, 1.0);

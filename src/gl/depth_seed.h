@@ -50,6 +50,12 @@ private:
     float margin_ = 0.0f;
 };
 
+// Whether frames start from their occluder's depth: Auto where it pays, on a hardware GPU (on
+// software GL the seed costs about what it saves, docs/occlusion.md); On and Off whatever the GL.
+enum class DepthSeedMode : uint8_t { Auto, On, Off };
+// `mode` resolved for the current context.
+[[nodiscard]] bool depthSeedWanted(DepthSeedMode mode);
+
 // How DepthSeedPass::apply put a seed in: not at all, by a copy, or by a full-view pass.
 enum class SeedApplied : uint8_t { No, Copied, Drawn };
 

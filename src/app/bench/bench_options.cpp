@@ -80,7 +80,8 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         return hierarchy(option, v);
     });
     p.flag("--spread", o.spread);
-    p.flag("--no-depth-seed", [&] { o.depthSeed = false; });
+    p.flag("--depth-seed", [&] { o.depthSeed = DepthSeedMode::On; });
+    p.flag("--no-depth-seed", [&] { o.depthSeed = DepthSeedMode::Off; });
     bool resolutionGiven = false;
     const cli::Setter resolution = cli::resolution(o.width, o.height);
     p.option("--resolution", [&](std::string_view option, const std::string& v) {
@@ -166,8 +167,8 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     if ((sizesGiven || familiesGiven) && !o.scaling) return "--sizes and --families need --scaling";
     if (cullersGiven && !o.scaling && !o.framesRendered && !o.animate)
         return "--cullers needs --frames-rendered, --scaling or --animate";
-    if ((stagesGiven || o.spread || !o.depthSeed) && !o.framesRendered)
-        return "--occlusion, --submit, --spread and --no-depth-seed need --frames-rendered";
+    if ((stagesGiven || o.spread || o.depthSeed != DepthSeedMode::Auto) && !o.framesRendered)
+        return "--occlusion, --submit, --spread and --[no-]depth-seed need --frames-rendered";
     if (o.scaling) {
         if (scenesGiven || navGiven || !o.cameraPath.empty() || hierarchyGiven || resolutionGiven || o.frameCounters)
             return "--scaling generates its scenes and walk: --scenes, --nav, --camera-path, --hierarchy, --resolution "

@@ -1,6 +1,7 @@
 #pragma once
 // Command line of `vfcview bench`.
 
+#include "gl/depth_seed.h"
 #include "vfc/scene/scene.h"
 
 #include "draw/submit_mode.h"
@@ -40,7 +41,7 @@ struct BenchOptions {
     std::vector<SubmitMode> submits{SubmitMode::Auto};
     std::string pathsDir = "scenes/paths";
     bool spread = false;  // sample the whole path evenly instead of taking its first keyframes
-    bool depthSeed = true;  // the frames' depth starts from the occluder's (gl/depth_seed.h)
+    DepthSeedMode depthSeed = DepthSeedMode::Auto;  // frames start from the occluder's depth (gl/depth_seed.h)
     // --scaling: generated scenes of these sizes (leaves) and families along one fixed walk
     // (scaling_bench.h); `cullers` then defaults to defaultScalingSpecs().
     bool scaling = false;
@@ -108,8 +109,9 @@ of truly visible leaves per frame; writes report.md, frames.csv, results.json an
                       --frames does): frames far apart, so an occluder's last frame is a poorer guess
   --repeats R         interleaved rounds (default 3); --resolution WxH (default 1280x720)
   --hierarchy H       authored or rebuilt (default authored, as the viewer and the capture)
-  --no-depth-seed     start each frame's depth at the far plane, not from the occluder's depth
-                      (as the capture's --no-depth-seed)
+  --depth-seed, --no-depth-seed
+                      start each frame's depth from the occluder's depth, or at the far plane
+                      (default: as the capture, seeded on a hardware GPU only)
   --quick             4 frames, 1 round: checks the pipeline, not the speed
 
 Scaling study (--scaling): generated scenes from a thousand to ten million leaves, one fixed walk

@@ -106,7 +106,6 @@ int runFramesRendered(const BenchOptions& o) {
     ctx.height = o.height;
     ctx.hierarchy = o.hierarchy == HierarchyKind::Rebuilt ? "rebuilt" : "authored";
     ctx.spread = o.spread;
-    ctx.depthSeed = o.depthSeed;
     // Every path is checked before the first (slow) frame.
     std::vector<std::vector<FrameBenchPath>> paths(o.scenes.size());
     for (size_t i = 0; i < o.scenes.size(); ++i)
@@ -115,6 +114,7 @@ int runFramesRendered(const BenchOptions& o) {
     FrameBench bench;
     if (!bench.init(error)) return fail(error);
     bench.useDepthSeed(o.depthSeed);
+    ctx.depthSeed = bench.seeding();
     const GlInfo info = currentGlInfo();
     ctx.glRenderer = info.renderer;
     ctx.glVersion = info.version;

@@ -12,6 +12,7 @@
 #include "app/headless/capture_report.h"
 #include "app/headless/capture_run.h"
 #include "draw/submit_mode.h"
+#include "gl/depth_seed.h"
 #include "gl/gl_context.h"
 #include "vfc/scene/scene.h"
 
@@ -46,8 +47,9 @@ public:
     // Creates the headless context (auto backend: EGL on a GPU, else OSMesa). False with `error`.
     bool init(std::string& error);
     [[nodiscard]] const GlContext& context() const { return *context_; }
-    // Whether each frame's depth starts from its occluder's (default) or at the far plane.
-    void useDepthSeed(bool on) { depthSeed_ = on; }
+    // Whether each frame's depth starts from its occluder's or at the far plane (after init()).
+    void useDepthSeed(DepthSeedMode mode) { depthSeed_ = depthSeedWanted(mode); }
+    [[nodiscard]] bool seeding() const { return depthSeed_; }
 
     // Measures `views` of `scene` (hierarchy `kind`) at width x height. False with a one-line
     // `error`. `progress` receives a line per finished round.
@@ -57,7 +59,7 @@ public:
 
 private:
     std::unique_ptr<GlContext> context_;
-    bool depthSeed_ = true;
+    bool depthSeed_ = false;
 };
 
 }  // namespace vfc

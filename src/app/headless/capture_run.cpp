@@ -99,6 +99,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
     if (!target.create(o.width, o.height, error)) return fail(error);
     Renderer renderer;
     if (!renderer.init(scene, o.submit, error)) return fail(error);
+    const bool seeded = depthSeedWanted(o.depthSeed);
     ctx.submit = std::string(submitModeName(renderer.submitMode()));
     ctx.gpuTimer = renderer.gpuTimingAvailable() ? "GL_TIME_ELAPSED" : "unavailable (software renderer)";
 
@@ -166,7 +167,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                     return fail("frame 0: " + error);
                 DrawCounters unused;
                 renderer.draw(h, drawn, views[0].pose, views[0].projection, unused,
-                              o.depthSeed ? occluder->depthSeed() : nullptr);
+                              seeded ? occluder->depthSeed() : nullptr);
                 glFinish();
             }
         }
@@ -213,7 +214,7 @@ int runCapture(const HeadlessOptions& o, const Scene& scene, const std::vector<C
                     return fail("frame " + std::to_string(frame) + ": " + error);
                 const auto t2 = Clock::now();
                 renderer.draw(h, drawn, view.pose, view.projection, r.draw,
-                              o.depthSeed ? occluders[c][k]->depthSeed() : nullptr);
+                              seeded ? occluders[c][k]->depthSeed() : nullptr);
                 // Software GL renders asynchronously: the frame is done when glFinish returns.
                 glFinish();
                 r.drawMs = msSince(t2);

@@ -13,7 +13,7 @@ std::string_view headlessUsage() {
           [--output 'dir/{frame:05}.png'] [--timings run.csv] [--summary run.json]
           [--dump-visible vis.csv] [--resolution WxH] [--frames N] [--warmup N]
           [--reference DIR [--reference-threshold T] [--reference-tolerance C]]
-          [--frame-timeout SECONDS] [--animate] [--no-depth-seed] [--hud] [--quiet]
+          [--frame-timeout SECONDS] [--animate] [--[no-]depth-seed] [--hud] [--quiet]
   --backend        auto (default): EGL on a GPU, else OSMesa, else EGL's software platform
   --camera-path    CSV (t,px,py,pz,qx,qy,qz,qw[,fov_y]) or OSG .path; sampled at --frames
                    evenly spaced times (default: one frame per keyframe). Without a path the
@@ -39,8 +39,10 @@ std::string_view headlessUsage() {
   --animate        the scene's robots, forklifts and conveyor loads move (built-in factory, cell,
                    shopfloor): each frame is posed at its path time (without a path, frame k at
                    k/30 s) and every culler and occluder sees the refit hierarchy
-  --no-depth-seed  start each frame's depth at the far plane, not from the depth the occluder
-                   drew (the same pixels either way; the seed spares shading hidden fragments)
+  --depth-seed     start each frame's depth from the depth the occluder drew, a margin behind,
+                   so hidden fragments are not shaded (the same pixels); --no-depth-seed: at the
+                   far plane. Default: seeded on a hardware GPU, not on software GL, where it
+                   costs about what it saves
   --hud            draw the stats overlay (times, counters, culler) into the captured frames;
                    without it frames show the scene only
 )";
@@ -56,7 +58,8 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
     p.flag("--quiet", o.quiet);
     p.flag("--hud", o.hud);
     p.flag("--animate", o.animate);
-    p.flag("--no-depth-seed", [&] { o.depthSeed = false; });
+    p.flag("--depth-seed", [&] { o.depthSeed = DepthSeedMode::On; });
+    p.flag("--no-depth-seed", [&] { o.depthSeed = DepthSeedMode::Off; });
     p.option("--backend",
              [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
                  const auto b = parseHeadlessBackend(v);

@@ -2,6 +2,7 @@
 // The options of `vfcview SCENE --headless ...` (docs/viewer.md "Command line"), parsed and checked
 // before anything is rendered, so that a bad input fails at once with one line.
 
+#include "gl/depth_seed.h"
 #include "app/common/resolution.h"
 #include "draw/submit_mode.h"
 #include "gl/gl_context.h"
@@ -35,7 +36,7 @@ struct HeadlessOptions {
     bool quiet = false;                  // no progress lines
     bool hud = false;                    // draw the stats overlay into the frames
     bool animate = false;                // the scene's objects move (SceneMotion) at each frame's time
-    bool depthSeed = true;               // the frame's depth starts from the occluder's (gl/depth_seed.h)
+    DepthSeedMode depthSeed = DepthSeedMode::Auto;  // frames start from the occluder's depth (gl/depth_seed.h)
 };
 
 // Parses the arguments (the whole command line after the program name, `--headless` included).

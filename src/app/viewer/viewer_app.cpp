@@ -131,6 +131,7 @@ int runViewer(const ViewerOptions& o) {
     if (!session.init(std::move(scene), o, sceneAspect(win, session), error)) return fail(error);
     Renderer renderer;
     if (!renderer.init(session.scene(), o.submit, error)) return fail(error);
+    const bool seeded = depthSeedWanted(o.depthSeed);
     session.setSubmitMode(renderer.submitMode());
     LineRenderer lines;
     // The scene view is drawn at the origin of a target of its own and copied into the window
@@ -322,7 +323,7 @@ int runViewer(const ViewerOptions& o) {
             const CameraPose pose = session.viewPose();
             renderer.setClipPlane(session.cutawayPlane());
             renderer.draw(session.hierarchy(), session.drawn(), pose, session.viewProjection(), counters,
-                          o.depthSeed ? session.depthSeed() : nullptr);
+                          seeded ? session.depthSeed() : nullptr);
             lineVertices.clear();
             if (session.showBounds()) {
                 appendVerdictBoxes(session.hierarchy().bvh, session.verdicts(), 64, lineVertices);

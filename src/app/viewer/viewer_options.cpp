@@ -10,7 +10,7 @@ std::string_view viewerUsage() {
   vfcview [SCENE] [--culler NAME[:OPTIONS]] [--occlusion NAME[:OPTION]] [--hierarchy authored|rebuilt]
           [--resolution WxH] [--camera-path FILE [--step-path]] [--frames N [--screenshot FILE.png]]
           [--submit auto|indirect|per-leaf|gpu] [--script FILE] [--timings FILE.csv] [--animate]
-          [--no-depth-seed] [--no-vsync] [--hidden]
+          [--[no-]depth-seed] [--no-vsync] [--hidden]
   --culler       the culler at start (default vfc-aabb:pc,mask,np); 1-9 and the Culling panel
                  switch it live
   --occlusion    the occlusion stage behind the culler (--list-occluders; default none); O and
@@ -36,8 +36,9 @@ std::string_view viewerUsage() {
   --timings      CSV, one row per frame: culler, occlusion, culling pose, cull us, refit us, frame and
                  submit ms, draw calls and commands, every culling and occlusion counter and the occlusion
                  times (the headless --timings column names)
-  --no-depth-seed  start each frame's depth at the far plane, not from the depth the occluder
-                 drew (the same pixels either way; the seed spares shading hidden fragments)
+  --depth-seed   start each frame's depth from the depth the occluder drew (the same pixels,
+                 fewer fragments shaded); --no-depth-seed: at the far plane. Default: seeded
+                 on a hardware GPU, not on software GL, where it costs about what it saves
   --no-vsync     do not wait for the display's refresh (V toggles it)
   --hidden       do not show the window (rendering and screenshots still work)
 )";
@@ -51,7 +52,8 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
     p.flag("--no-vsync", [&] { o.vsync = false; });
     p.flag("--step-path", o.stepPath);
     p.flag("--animate", o.animate);
-    p.flag("--no-depth-seed", [&] { o.depthSeed = false; });
+    p.flag("--depth-seed", [&] { o.depthSeed = DepthSeedMode::On; });
+    p.flag("--no-depth-seed", [&] { o.depthSeed = DepthSeedMode::Off; });
     p.flag("--hidden", o.hidden);
     p.option("--culler", cli::cullerSpec(o.culler));
     p.option("--occlusion", [&](std::string_view, const std::string& v) -> std::optional<std::string> {

@@ -2,6 +2,7 @@
 // The options of the interactive viewer, `vfcview [SCENE] ...` with a display. Parsed and checked
 // before a window opens, so a bad input fails at once with one line.
 
+#include "gl/depth_seed.h"
 #include "draw/submit_mode.h"
 #include "vfc/scene/scene.h"
 
@@ -29,7 +30,7 @@ struct ViewerOptions {
     std::string cameraPath;     // played from the start (and looped)
     bool stepPath = false;      // the path advances one keyframe per frame, not in real time
     bool animate = false;       // start with the scene's objects moving (M toggles)
-    bool depthSeed = true;      // the frame's depth starts from the occluder's (gl/depth_seed.h)
+    DepthSeedMode depthSeed = DepthSeedMode::Auto;  // frames start from the occluder's depth (gl/depth_seed.h)
     std::string timings;        // CSV, one row per frame, written at exit
     bool vsync = true;
     bool hidden = false;        // an invisible window (tests on a real display)

@@ -43,7 +43,7 @@ vfc_expect_cli(frames_rendered_unknown_scene RC 2
                STDERR "^vfcview bench: .*no committed camera paths for scene 'x\\.glb'"
                ARGS bench --frames-rendered --scenes x.glb)
 vfc_expect_cli(stages_without_frames_rendered RC 2
-               STDERR "^vfcview bench: --occlusion, --submit, --spread and --no-depth-seed need --frames-rendered"
+               STDERR "^vfcview bench: --occlusion, --submit, --spread and --\\[no-\\]depth-seed need --frames-rendered"
                ARGS bench --occlusion hiz)
 vfc_expect_cli(frames_rendered_unknown_submit RC 2
                STDERR "^vfcview bench: --submit must be a list of auto, indirect, per-leaf, gpu, not 'per-leaf,batched'"

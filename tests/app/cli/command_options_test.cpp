@@ -30,7 +30,7 @@ TEST(HeadlessOptions, DefaultsAndValues) {
     EXPECT_EQ(d->cullers, std::vector<std::string>{"none"});
     EXPECT_EQ(d->warmup, 2);
     EXPECT_FALSE(d->frames);
-    EXPECT_TRUE(d->depthSeed);
+    EXPECT_EQ(d->depthSeed, DepthSeedMode::Auto);
     const auto o = headless({"cell",
                              "--headless",
                              "--backend=osmesa",
@@ -65,7 +65,8 @@ TEST(HeadlessOptions, DefaultsAndValues) {
     EXPECT_EQ(o->referenceTolerance, 9);
     EXPECT_EQ(o->frameTimeoutSeconds, 1.5);
     EXPECT_TRUE(o->hud && o->quiet);
-    EXPECT_FALSE(o->depthSeed);
+    EXPECT_EQ(o->depthSeed, DepthSeedMode::Off);
+    EXPECT_EQ(headless({"--headless", "--depth-seed"}, error)->depthSeed, DepthSeedMode::On);
 }
 
 TEST(HeadlessOptions, CullerRepeatsAndReplacesTheDefault) {
@@ -111,7 +112,7 @@ TEST(ViewerOptions, DefaultsValuesAndChecks) {
     ASSERT_TRUE(d) << error;
     EXPECT_EQ(d->culler, kDefaultViewerCuller);
     EXPECT_TRUE(d->vsync);
-    EXPECT_TRUE(d->depthSeed);
+    EXPECT_EQ(d->depthSeed, DepthSeedMode::Auto);
     const auto o =
         viewer({"--culler=none", "--culler", "clip-aabb", "--frames=4", "--screenshot", "s.png",
                 "--camera-path", "p.csv", "--step-path", "--no-vsync", "--no-depth-seed", "--hidden", "--", "-x.glb"},
@@ -120,7 +121,9 @@ TEST(ViewerOptions, DefaultsValuesAndChecks) {
     EXPECT_EQ(o->culler, "clip-aabb") << "the viewer starts with one culler: the last one given";
     EXPECT_EQ(o->frames, 4);
     EXPECT_EQ(o->scene, "-x.glb");
-    EXPECT_TRUE(o->stepPath && o->hidden && !o->vsync && !o->depthSeed);
+    EXPECT_TRUE(o->stepPath && o->hidden && !o->vsync);
+    EXPECT_EQ(o->depthSeed, DepthSeedMode::Off);
+    EXPECT_EQ(viewer({"--depth-seed"}, error)->depthSeed, DepthSeedMode::On);
     EXPECT_FALSE(viewer({"--screenshot", "s.png"}, error));
     EXPECT_EQ(error, "--screenshot needs --frames N (the frame to capture)");
     EXPECT_FALSE(viewer({"--step-path"}, error));
@@ -183,11 +186,13 @@ TEST(BenchOptions, ValuesAndChecks) {
     EXPECT_EQ(bench({"--scenes="}, b).value_or(""), "--scenes needs a value");
     EXPECT_EQ(bench({"--quick", "--bogus"}, b).value_or(""), "unknown option '--bogus'");
     EXPECT_EQ(bench({"--no-depth-seed"}, b).value_or(""),
-              "--occlusion, --submit, --spread and --no-depth-seed need --frames-rendered");
+              "--occlusion, --submit, --spread and --[no-]depth-seed need --frames-rendered");
     BenchOptions rendered;
-    EXPECT_TRUE(rendered.depthSeed);
+    EXPECT_EQ(rendered.depthSeed, DepthSeedMode::Auto);
     EXPECT_FALSE(bench({"--frames-rendered", "--no-depth-seed"}, rendered));
-    EXPECT_FALSE(rendered.depthSeed);
+    EXPECT_EQ(rendered.depthSeed, DepthSeedMode::Off);
+    EXPECT_FALSE(bench({"--frames-rendered", "--depth-seed"}, rendered));
+    EXPECT_EQ(rendered.depthSeed, DepthSeedMode::On);
     BenchOptions help;
     EXPECT_FALSE(bench({"--frames", "7", "-h"}, help));
     EXPECT_TRUE(help.help);

@@ -67,8 +67,9 @@ protected:
     Scene scene = makeCubeGridScene();
 };
 
-// Behind an occluder each frame's depth starts from the depth the occluder drew (gl/depth_seed.h),
-// unless --no-depth-seed; the timings' depth_seeded column says which, and the frames are the same.
+// Behind an occluder each frame's depth starts from the depth the occluder drew (gl/depth_seed.h)
+// with --depth-seed, at the far plane with --no-depth-seed and by default on software GL (the
+// tests' OSMesa); the timings' depth_seeded column says which, and the frames are the same.
 TEST_F(Capture, SeedsTheFramesDepthFromTheOccluderUnlessToldNotWithTheSameFrames) {
     o.frames = 3;
     o.occluders = {"none", "hiz:cpu", "chc++"};
@@ -84,17 +85,22 @@ TEST_F(Capture, SeedsTheFramesDepthFromTheOccluderUnlessToldNotWithTheSameFrames
         }
         return seeded;
     };
+    o.depthSeed = DepthSeedMode::On;
     o.output = (dir / "seeded/{occlusion}-{frame}.png").string();
     o.timings = (dir / "seeded.csv").string();
     ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
     const std::string everyFrame = "none=0 hiz:cpu=1 chc++=1 ";
     EXPECT_EQ(seededColumn(dir / "seeded.csv"), everyFrame + everyFrame + everyFrame);
-    o.depthSeed = false;
+    o.depthSeed = DepthSeedMode::Off;
     o.output = (dir / "cleared/{occlusion}-{frame}.png").string();
     o.timings = (dir / "cleared.csv").string();
     ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
     const std::string never = "none=0 hiz:cpu=0 chc++=0 ";
     EXPECT_EQ(seededColumn(dir / "cleared.csv"), never + never + never);
+    o.depthSeed = DepthSeedMode::Auto;
+    o.timings = (dir / "auto.csv").string();
+    ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
+    EXPECT_EQ(seededColumn(dir / "auto.csv"), never + never + never) << "software GL: not seeded by default";
     for (const char* occlusion : {"hiz_cpu", "chc++"})
         for (int f = 0; f < 3; ++f) {
             const std::string name = std::string(occlusion) + "-" + std::to_string(f) + ".png";

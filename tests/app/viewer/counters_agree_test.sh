@@ -37,11 +37,11 @@ for i in "${!cullers[@]}"; do
 done
 occlusion="hiz:cpu"
 "$vfcview" factory --headless --camera-path path.csv --resolution 640x360 --quiet "${culler_args[@]}" \
-    --occlusion "$occlusion" --timings occ_headless.csv
+    --occlusion "$occlusion" --depth-seed --timings occ_headless.csv
 printf 'panels off\n' > panels.vfcs
 for i in "${!cullers[@]}"; do
     xrun "$vfcview" factory --resolution 640x360 --no-vsync --camera-path path.csv --step-path --frames $frames \
-        --culler "${cullers[$i]}" --occlusion "$occlusion" --script panels.vfcs --timings "occ_viewer_$i.csv"
+        --culler "${cullers[$i]}" --occlusion "$occlusion" --depth-seed --script panels.vfcs --timings "occ_viewer_$i.csv"
 done
 "$vfcview" bench --quick --scenes factory --camera-path path.csv --hierarchy authored --resolution 640x360 \
     --frame-counters --output bench >/dev/null
@@ -109,7 +109,7 @@ for culler in cullers:
                 failures.append(f"{k} {occlusion} {c}: headless {h[c]}, viewer {v[c]}")
 # The stage must remove leaves along the path, or agreeing on its counters proves little.
 assert any(int(r["occ_leaves_removed"]) > 0 for r in occ_headless.values()), "occlusion never removed a leaf"
-assert all(r["depth_seeded"] == "1" for r in occ_headless.values()), "hiz:cpu's frames are not all seeded"
+assert all(r["depth_seeded"] == "1" for r in occ_headless.values()), "hiz:cpu's frames are not all seeded (--depth-seed)"
 if failures:
     print("\n".join(failures[:40]))
     sys.exit(f"{len(failures)} disagreements")
