@@ -48,7 +48,6 @@ void PackedDepthSeed::upload(const float* depth, int width, int height, float ma
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, packed_.data());
     glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
     glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
-    margin_ = margin;
 }
 
 DepthSeedPass::~DepthSeedPass() {
@@ -83,19 +82,16 @@ SeedApplied DepthSeedPass::apply(const DepthSeed& seed) const {
     glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
                                           &depthBits);
     if (depthBits < 24) return SeedApplied::No;
-    if (seed.format == DepthSeed::Format::Packed && copyPacked(seed, viewport)) return SeedApplied::Copied;
+    if (seed.format == DepthSeed::Format::Packed && copyPacked(seed, viewport, framebuffer, type))
+        return SeedApplied::Copied;
     drawFloat(seed, viewport);
     return SeedApplied::Drawn;
 }
 
-bool DepthSeedPass::copyPacked(const DepthSeed& seed, const int viewport[4]) const {
-    GLint framebuffer = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
-    if (!framebuffer || !GLAD_GL_VERSION_4_3) return false;
-    GLint type = GL_NONE, name = 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
-    if (type != GL_RENDERBUFFER) return false;  // RenderTarget's; a texture attachment is drawn into
+bool DepthSeedPass::copyPacked(const DepthSeed& seed, const int viewport[4], int32_t framebuffer, int32_t type) const {
+    // RenderTarget's renderbuffer; the default framebuffer or a texture attachment is drawn into.
+    if (!framebuffer || type != GL_RENDERBUFFER || !GLAD_GL_VERSION_4_3) return false;
+    GLint name = 0;
     glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
                                           GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
     GLint previous = 0, format = GL_NONE;
@@ -127,11 +123,11 @@ void DepthSeedPass::drawFloat(const DepthSeed& seed, const int viewport[4]) cons
     glBindTexture(GL_TEXTURE_2D, seed.texture);
     glUniform1i(uDepth_, 0);
     glUniform2i(uOrigin_, viewport[0], viewport[1]);
-    // A Packed seed's depths already lie the margin behind: sampled, its texture gives them as
-    // floats (the depth of a depth-stencil texture), to be written as they are.
-    glUniform1f(uMargin_, seed.format == DepthSeed::Format::Packed ? 0.0f : seed.margin);
+    // A Packed seed (margin 0) samples as floats too: the depth of a depth-stencil texture.
+    glUniform1f(uMargin_, seed.margin);
     glBindVertexArray(emptyVao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    // Unbound so that no later pass samples the seed by accident; the renderer's own state back.
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -19,14 +19,13 @@ namespace vfc {
 // or the far plane where none was drawn.
 struct DepthSeed {
     enum class Format : uint8_t {
-        Packed,  // a DEPTH24_STENCIL8 texture whose depths already lie `margin` behind: copied as it is
+        Packed,  // a DEPTH24_STENCIL8 texture whose depths already lie the margin behind: copied as it is
         Float,   // a float depth texture: drawn into the frame's depth with `margin` added
     };
     uint32_t texture = 0;
     int width = 0, height = 0;
     Format format = Format::Float;
-    // Window depth: for Float what the pass adds, for Packed what was added when packing (a record).
-    float margin = 0.0f;
+    float margin = 0.0f;  // window depth still to add (0 for Packed: added when packing)
 };
 
 // Makes a Packed seed on the CPU from a depth image an occluder has there or reads back
@@ -41,13 +40,12 @@ public:
     // Packs width x height window depths (rows bottom first), each `margin` behind (clamped to the
     // far plane), and uploads them into the seed's texture, (re)made at that size.
     void upload(const float* depth, int width, int height, float margin);
-    [[nodiscard]] DepthSeed seed() const { return {texture_, width_, height_, DepthSeed::Format::Packed, margin_}; }
+    [[nodiscard]] DepthSeed seed() const { return {texture_, width_, height_, DepthSeed::Format::Packed, 0.0f}; }
 
 private:
     std::vector<uint32_t> packed_;
     uint32_t texture_ = 0;
     int width_ = 0, height_ = 0;
-    float margin_ = 0.0f;
 };
 
 // Whether frames start from their occluder's depth: Auto where it pays, on a hardware GPU (on
@@ -79,7 +77,9 @@ public:
     SeedApplied apply(const DepthSeed& seed) const;
 
 private:
-    [[nodiscard]] bool copyPacked(const DepthSeed& seed, const int viewport[4]) const;
+    // The copy into the bound draw framebuffer (`framebuffer`, its depth attachment of object type
+    // `type`, as apply() found them), where it can take one.
+    [[nodiscard]] bool copyPacked(const DepthSeed& seed, const int viewport[4], int32_t framebuffer, int32_t type) const;
     void drawFloat(const DepthSeed& seed, const int viewport[4]) const;
     ShaderProgram program_;
     int32_t uDepth_ = -1, uOrigin_ = -1, uMargin_ = -1;

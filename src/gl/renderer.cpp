@@ -68,10 +68,11 @@ void Renderer::draw(const SceneHierarchy& h, const VisibleSet& visible, const Ca
     // occluders' depth pass and their test assume it (docs/occlusion.md, "Why it is exact").
     glDisable(GL_MULTISAMPLE);
     glClearColor(0.62f, 0.68f, 0.75f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
     // The seed knows nothing of a clip plane: what it clips away could be what the seed holds.
-    counters.depthSeeded = seed && !clipPlane_ && seedPass_.apply(*seed) != SeedApplied::No;
-    if (!counters.depthSeeded) glClear(GL_DEPTH_BUFFER_BIT);
+    const bool trySeed = seed && !clipPlane_;
+    glClear(trySeed ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    counters.depthSeeded = trySeed && seedPass_.apply(*seed) != SeedApplied::No;
+    if (trySeed && !counters.depthSeeded) glClear(GL_DEPTH_BUFFER_BIT);
 
     program_.use();
     const glm::mat4 viewProjection{projection.matrix() * pose.viewMatrix()};

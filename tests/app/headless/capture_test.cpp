@@ -85,22 +85,18 @@ TEST_F(Capture, SeedsTheFramesDepthFromTheOccluderUnlessToldNotWithTheSameFrames
         }
         return seeded;
     };
-    o.depthSeed = DepthSeedMode::On;
-    o.output = (dir / "seeded/{occlusion}-{frame}.png").string();
-    o.timings = (dir / "seeded.csv").string();
-    ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
-    const std::string everyFrame = "none=0 hiz:cpu=1 chc++=1 ";
-    EXPECT_EQ(seededColumn(dir / "seeded.csv"), everyFrame + everyFrame + everyFrame);
-    o.depthSeed = DepthSeedMode::Off;
-    o.output = (dir / "cleared/{occlusion}-{frame}.png").string();
-    o.timings = (dir / "cleared.csv").string();
-    ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
-    const std::string never = "none=0 hiz:cpu=0 chc++=0 ";
-    EXPECT_EQ(seededColumn(dir / "cleared.csv"), never + never + never);
-    o.depthSeed = DepthSeedMode::Auto;
-    o.timings = (dir / "auto.csv").string();
-    ASSERT_EQ(runHeadlessCapture(o, &scene), 0);
-    EXPECT_EQ(seededColumn(dir / "auto.csv"), never + never + never) << "software GL: not seeded by default";
+    // Frames into dir/NAME/, timings into dir/NAME.csv; the depth_seeded column of the run.
+    auto capture = [&](DepthSeedMode mode, const std::string& name) {
+        o.depthSeed = mode;
+        o.output = (dir / name / "{occlusion}-{frame}.png").string();
+        o.timings = (dir / (name + ".csv")).string();
+        EXPECT_EQ(runHeadlessCapture(o, &scene), 0);
+        return seededColumn(dir / (name + ".csv"));
+    };
+    const std::string everyFrame = "none=0 hiz:cpu=1 chc++=1 ", never = "none=0 hiz:cpu=0 chc++=0 ";
+    EXPECT_EQ(capture(DepthSeedMode::On, "seeded"), everyFrame + everyFrame + everyFrame);
+    EXPECT_EQ(capture(DepthSeedMode::Off, "cleared"), never + never + never);
+    EXPECT_EQ(capture(DepthSeedMode::Auto, "auto"), never + never + never) << "software GL: not seeded by default";
     for (const char* occlusion : {"hiz_cpu", "chc++"})
         for (int f = 0; f < 3; ++f) {
             const std::string name = std::string(occlusion) + "-" + std::to_string(f) + ".png";
