@@ -11,7 +11,7 @@ BoxQueries::~BoxQueries() {
     if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
-bool BoxQueries::init(float depthMargin, std::string& error) {
+bool BoxQueries::init(std::string& error) {
     if (!GLAD_GL_VERSION_3_3) {
         error = "the context has no GL_ANY_SAMPLES_PASSED occlusion queries (needs OpenGL 3.3)";
         return false;
@@ -23,7 +23,6 @@ bool BoxQueries::init(float depthMargin, std::string& error) {
     uDepthMargin_ = program_.uniform("uDepthMargin");
     if (!vao_) glGenVertexArrays(1, &vao_);
     target_ = GLAD_GL_VERSION_4_3 ? GL_ANY_SAMPLES_PASSED_CONSERVATIVE : GL_ANY_SAMPLES_PASSED;
-    depthMargin_ = depthMargin;
     return true;
 }
 
@@ -31,12 +30,13 @@ bool BoxQueries::conservative() const {
     return target_ == GL_ANY_SAMPLES_PASSED_CONSERVATIVE;
 }
 
-void BoxQueries::bindForQueries(const glm::mat4& viewProjection) {
+void BoxQueries::bindForQueries(const glm::mat4& viewProjection, float depthMargin) {
     program_.use();
     glBindVertexArray(vao_);
     glDepthMask(GL_FALSE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);  // the target may record item ids (DepthPass)
     glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniform1f(uDepthMargin_, depthMargin_);
+    glUniform1f(uDepthMargin_, depthMargin);
 }
 
 uint32_t BoxQueries::issue(std::span<const Aabb> boxes) {

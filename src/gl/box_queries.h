@@ -24,13 +24,14 @@ public:
     ~BoxQueries();
 
     // False with a one-line `error` when the context has no occlusion queries.
-    bool init(float depthMargin, std::string& error);
+    bool init(std::string& error);
     // Whether the queries are GL_ANY_SAMPLES_PASSED_CONSERVATIVE.
     [[nodiscard]] bool conservative() const;
 
-    // Readies box drawing (program, no depth writes) for the frame's view-projection; the caller's
-    // framebuffer and depth buffer are the ones queried.
-    void bindForQueries(const glm::mat4& viewProjection);
+    // Readies box drawing (program, no depth writes) for the frame's view-projection, the boxes
+    // moved towards the viewer by `depthMargin` (window depth); the caller's framebuffer and depth
+    // buffer are the ones queried.
+    void bindForQueries(const glm::mat4& viewProjection, float depthMargin);
     // Issues one query over `boxes`; returns its handle (valid until release()).
     uint32_t issue(std::span<const Aabb> boxes);
     [[nodiscard]] bool available(uint32_t query) const;
@@ -43,7 +44,6 @@ private:
     int32_t uViewProjection_ = -1, uBoxMin_ = -1, uBoxSize_ = -1, uDepthMargin_ = -1;
     uint32_t vao_ = 0;
     uint32_t target_ = 0;
-    float depthMargin_ = 0.0f;
     std::vector<uint32_t> free_, all_;
 };
 

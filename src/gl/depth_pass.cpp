@@ -215,6 +215,8 @@ void DepthPass::bindTarget(const glm::mat4& viewProjection) {
 
 void DepthPass::bindForDrawing() {
     glDepthMask(GL_TRUE);
+    const GLboolean ids = itemIds_ ? GL_TRUE : GL_FALSE;  // box queries in between turn colour off
+    glColorMask(ids, ids, ids, ids);
     depthProgram_.use();
     gpu_->bind();
     glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection_));

@@ -46,9 +46,10 @@ size_t ChcOccluder::multiqueryLength(const std::vector<double>& staysHidden, siz
 
 bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& error) {
     invalidate();
-    // The larger margin: a queried node may already be drawn this frame, and its own snapped
-    // fragments could then hide its box (occluder.h, kOcclusionOwnDepthMargin).
-    if (!depthPass_.init(scene, gpu, error) || !queries_.init(kOcclusionOwnDepthMargin, error)) {
+    scene_ = &scene;
+    const DepthPassOutput output =
+        revisit_ == ChcRevisit::Owners ? DepthPassOutput::DepthAndItemIds : DepthPassOutput::DepthOnly;
+    if (!depthPass_.init(scene, gpu, error, output) || !queries_.init(error)) {
         error = "occluder '" + spec() + "': " + error;
         return false;
     }
@@ -58,6 +59,7 @@ bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
 void ChcOccluder::invalidate() {
     state_.clear();
     frame_ = 0;
+    pixelOwners_.forget();  // the hierarchy may change with the history
 }
 
 namespace {
@@ -79,6 +81,7 @@ public:
         glm::vec3 eye;
         int width, height;
         uint32_t frame;
+        bool requeryVisibleLeaves;  // ChcRevisit::Requery
     };
     explicit ChcFrame(const Setup& s) : s_(s), projection_(glm::dmat4(s.viewProjection)) {}
 
@@ -191,13 +194,19 @@ private:
             return;
         }
         // Visible last frame: drawn at once; a leaf's occasional query decides the next frame.
-        if (s_.h.isLeaf(node) && s_.frame >= st.nextVisibleQuery) visibleQueue_.push_back(node);
+        if (s_.requeryVisibleLeaves && s_.h.isLeaf(node) && s_.frame >= st.nextVisibleQuery)
+            visibleQueue_.push_back(node);
         traverse(node);
     }
-    void bindQueries() {
-        if (drawing_) {
-            s_.queries.bindForQueries(s_.viewProjection);
+    // Queries during the traversal judge nodes none of whose leaves are drawn yet (a node is
+    // visited once, and its leaves only after it was found visible), so the depth holds none of
+    // their own fragments and the margin is hiz's; the re-queries of drawn leaves take the larger
+    // one (occluder.h, kOcclusionOwnDepthMargin).
+    void bindQueries(float depthMargin) {
+        if (drawing_ || depthMargin != boundMargin_) {
+            s_.queries.bindForQueries(s_.viewProjection, depthMargin);
             drawing_ = false;
+            boundMargin_ = depthMargin;
         }
     }
     // The boxes a node is queried with: its leaves' when it has few, else its own.
@@ -209,8 +218,8 @@ private:
             boxes.push_back(queryBox(s_.h.aabb[node]));
         }
     }
-    uint32_t issue(const std::vector<uint32_t>& nodes) {
-        bindQueries();
+    uint32_t issue(const std::vector<uint32_t>& nodes, float depthMargin = kOcclusionDepthMargin) {
+        bindQueries(depthMargin);
         boxes_.clear();
         for (const uint32_t n : nodes) appendQueryBoxes(n, boxes_);
         ++stats_->queriesIssued;
@@ -259,7 +268,7 @@ private:
     // leaf is drawn next frame or queried as hidden.
     void issueVisibleQueries() {
         std::vector<std::pair<uint32_t, uint32_t>> issued;
-        for (const uint32_t n : visibleQueue_) issued.emplace_back(n, issue({n}));
+        for (const uint32_t n : visibleQueue_) issued.emplace_back(n, issue({n}, kOcclusionOwnDepthMargin));
         for (const auto& [n, q] : issued) {
             if (!s_.queries.available(q)) ++stats_->queriesWaited;
             const bool visible = s_.queries.anySamplesPassed(q);
@@ -278,6 +287,7 @@ private:
     OcclusionStats* stats_ = nullptr;
     DrawCounters* counters_ = nullptr;
     bool drawing_ = false;
+    float boundMargin_ = 0.0f;  // the queries' margin since the last bindQueries
     using Entry = std::pair<float, uint32_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> nearest_;
     std::deque<Pending> pending_;
@@ -286,6 +296,29 @@ private:
 };
 
 }  // namespace
+
+void ChcOccluder::reviseByOwners(const OcclusionView& view, const VisibleSet& drawn, OcclusionStats& stats) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ids_.resize(static_cast<size_t>(view.width) * static_cast<size_t>(view.height));
+    depthPass_.readItemIds(0, 0, view.width - 1, view.height - 1, ids_);
+    pixelOwners_.bind(*view.hierarchy, scene_->drawItems.size());
+    pixelOwners_.collect(ids_, owners_);
+    owners_ = intersection(owners_, drawn);  // a draw item shared by several leaves names them all
+    // The traversal marked every drawn leaf and its ancestors visible: unmark them (a walk up stops
+    // where an earlier one passed), then mark the owners and theirs.
+    const CullHierarchy& h = view.hierarchy->bvh;
+    auto markUp = [&](uint32_t leaf, bool visible) {
+        for (int32_t n = static_cast<int32_t>(h.leafNode[leaf]); n >= 0 && state_[static_cast<uint32_t>(n)].visible != visible;
+             n = h.parent[static_cast<uint32_t>(n)])
+            state_[static_cast<uint32_t>(n)].visible = visible;
+    };
+    for (const LeafRange& r : drawn.ranges())
+        for (uint32_t leaf = r.begin; leaf < r.end; ++leaf) markUp(leaf, false);
+    for (const LeafRange& r : owners_.ranges())
+        for (uint32_t leaf = r.begin; leaf < r.end; ++leaf) markUp(leaf, true);
+    stats.pixelOwners = owners_.leafCount();
+    stats.pyramidMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
 
 bool ChcOccluder::occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                               OcclusionStats& stats, std::string& error) {
@@ -296,9 +329,10 @@ bool ChcOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
     const auto t0 = std::chrono::steady_clock::now();
     ChcFrame frame({*view.hierarchy, h, frustumVisible, depthPass_, queries_, state_, rng_,
                     glm::mat4(view.projection.matrix() * view.pose.viewMatrix()), glm::vec3(view.pose.position),
-                    view.width, view.height, frame_});
+                    view.width, view.height, frame_, revisit_ == ChcRevisit::Requery});
     DrawCounters counters;
     frame.run(out, stats, counters);
+    if (revisit_ == ChcRevisit::Owners) reviseByOwners(view, out, stats);
     stats.occluderLeaves = out.leafCount();
     stats.occluderDrawCalls = counters.drawCalls;
     stats.occluderTriangles = counters.triangles;

@@ -6,8 +6,9 @@
 // depth) without waiting, nodes that were not are queried, in batches, several previously hidden
 // nodes per multiquery, and only skipped once a query says that no sample of their box passes
 // against depth already drawn this frame. Visible leaves are re-queried only every few frames, at
-// randomized offsets, and their queries decide only the next frame. docs/occlusion.md has the
-// details and why the result is exact.
+// randomized offsets, and their queries decide only the next frame; `chc++:owners` instead judges
+// every drawn leaf again each frame by whether it owns a pixel of the finished depth (an item-id
+// read-back, as hiz does). docs/occlusion.md has the details and why the result is exact.
 
 #include <vector>
 
@@ -15,8 +16,14 @@
 #include "gl/depth_pass.h"
 #include "math/splitmix64.h"
 #include "occlusion/occluder.h"
+#include "occlusion/pixel_owners.h"
 
 namespace vfc {
+
+// How the leaves drawn this frame are judged for the next: CHC++'s randomized re-queries (each
+// visible leaf is assumed visible for 8 to 15 frames, then queried against the finished depth), or
+// every frame by the pixels they own in it.
+enum class ChcRevisit : uint8_t { Requery, Owners };
 
 // What CHC++ remembers of a node between frames.
 struct ChcNodeState {
@@ -28,7 +35,7 @@ struct ChcNodeState {
 
 class ChcOccluder final : public Occluder {
 public:
-    explicit ChcOccluder(std::string spec) : Occluder(std::move(spec)) {}
+    ChcOccluder(std::string spec, ChcRevisit revisit) : Occluder(std::move(spec)), revisit_(revisit) {}
     bool init(const Scene& scene, const SceneGpu& gpu, std::string& error) override;
     void invalidate() override;
 
@@ -36,8 +43,8 @@ public:
     static constexpr size_t kPollInterval = 64;
     // Previously hidden nodes wait in a queue until this many can be issued together.
     static constexpr size_t kBatchSize = 32;
-    // A visible leaf is assumed visible for this many frames (plus a random offset below it)
-    // before it is queried again.
+    // ChcRevisit::Requery: a visible leaf is assumed visible for this many frames (plus a random
+    // offset below it) before it is queried again.
     static constexpr uint32_t kAssumedVisibleFrames = 8;
     // Interior nodes with at most this many leaves are queried with their leaves' boxes, which
     // cover less of the screen than the node's own box.
@@ -53,12 +60,20 @@ public:
 private:
     bool occludeView(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                      OcclusionStats& stats, std::string& error) override;
+    // ChcRevisit::Owners: the leaves of `drawn` that own a pixel of the finished depth are the
+    // visible ones (and their ancestors), the others hidden, for the next frame.
+    void reviseByOwners(const OcclusionView& view, const VisibleSet& drawn, OcclusionStats& stats);
 
+    ChcRevisit revisit_;
+    const Scene* scene_ = nullptr;
     DepthPass depthPass_;
     BoxQueries queries_;
     std::vector<ChcNodeState> state_;
     uint32_t frame_ = 0;
     SplitMix64 rng_{0x6368632B2B};  // fixed seed: the same frames give the same re-query offsets
+    std::vector<uint32_t> ids_;      // the depth pass's item ids (Owners)
+    PixelOwners pixelOwners_;
+    VisibleSet owners_;
 };
 
 }  // namespace vfc

@@ -54,8 +54,10 @@ const std::vector<OccluderInfo>& occluderInfos() {
         {"chc++",
          "coherent hierarchical culling (CHC++): front-to-back traversal with batched hardware occlusion "
          "queries, multiqueries for hidden nodes, randomized re-queries of visible leaves, tight boxes for "
-         "small subtrees; GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context has it",
-         {}},
+         "small subtrees; GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context has it; owners: the drawn "
+         "leaves judged again every frame by the pixels they own in the finished depth (an item-id "
+         "read-back) instead of by randomized re-queries",
+         {"owners"}},
     };
     return infos;
 }
@@ -70,7 +72,9 @@ std::unique_ptr<Occluder> createOccluder(std::string_view spec, std::string& err
     const auto p = parse(spec, error);
     if (!p) return nullptr;
     if (p->info->name == "none") return std::make_unique<NoneOccluder>();
-    if (p->info->name == "chc++") return std::make_unique<ChcOccluder>(std::string(spec));
+    if (p->info->name == "chc++")
+        return std::make_unique<ChcOccluder>(std::string(spec),
+                                             p->option == "owners" ? ChcRevisit::Owners : ChcRevisit::Requery);
     const PyramidBuild build = p->option == "cpu"   ? PyramidBuild::Cpu
                                : p->option == "gpu" ? PyramidBuild::Gpu
                                                     : PyramidBuild::Auto;

@@ -72,6 +72,17 @@ public:
         seeded = counters.depthSeeded;
         return readPixels(width, height);
     }
+    // The occluder alone over `candidates`, which stand for a frustum culler's output (any set of
+    // leaves is a valid one); the leaves it keeps.
+    VisibleSet occludeOnly(const SceneHierarchy& h, const CameraPose& pose, Occluder& occluder,
+                           const VisibleSet& candidates) {
+        std::string error;
+        VisibleSet drawn;
+        EXPECT_TRUE(occluder.occlude({&h, pose, projection(kWidth, kHeight), kWidth, kHeight}, candidates, drawn,
+                                     nullptr, error))
+            << error;
+        return drawn;
+    }
     [[nodiscard]] std::vector<uint32_t> oracle(const SceneHierarchy& h, const CameraPose& pose, int width, int height) {
         std::string error;
         ItemIdFrame f;
@@ -282,6 +293,59 @@ TEST(Occluders, ChcQueriesTheHiddenBoxAway) {
         EXPECT_GE(stats.nodesOccluded, 1u) << "frame " << f;  // queried every frame: it stays hidden
     }
     EXPECT_GT(queries, settle);
+}
+
+// The hidden box just behind the front box's face: 2^-19 of window depth behind it (with its
+// growth for rounding), between hiz's margin and the larger one chc++ gives re-queries of leaves
+// it drew (kOcclusionOwnDepthMargin). Queries during chc++'s traversal judge nodes none of whose
+// fragments the depth holds yet, so they take hiz's margin and hide it; chc++:owners drops it the
+// frame after drawing it, since it owns no pixel (plain chc++'s re-query, within the larger
+// margin, would keep drawing it).
+TEST(Occluders, ChcQueriesHideWhatLiesBetweenTheTwoMarginsBehindAWall) {
+    // Window depth (GL's default range) of a point `distance` in front of the eye.
+    const Viewpoint vp = makeOccludedBoxesScene().viewpoints[0];
+    const double n = vp.nearDist, f = vp.farDist;
+    auto windowDepth = [&](double distance) { return f / (f - n) * (1.0 - n / distance); };
+    const double faceDistance = vp.pose.position.z - 1.0;  // the front box's face at z = 1
+    const double hiddenDepth = windowDepth(faceDistance) + std::ldexp(1.0, -19);
+    const double hiddenDistance = n / (1.0 - hiddenDepth * (f - n) / f);
+    // The unit box's face at the distance, less its growth for rounding (grownForRounding: 10^-4 of
+    // its size and 10^-5 of its largest coordinate, here below 1).
+    const auto hiddenCentreZ = static_cast<float>(vp.pose.position.z - hiddenDistance - 1.1e-4 - 0.5);
+    ASSERT_GT(hiddenDistance - faceDistance, 1e-4) << "the gap must be wider than float rounding of the box";
+    Rig rig(makeOccludedBoxesScene(hiddenCentreZ));
+    const SceneHierarchy& h = rig.scene.authored;
+    const uint32_t hidden = hiddenLeaf(h);
+    const CameraPose pose = rig.scene.viewpoints[0].pose;
+    VisibleSet front, both;
+    for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf) {
+        if (h.leafDrawItems[h.leafDrawBegin[leaf]] == OccludedBoxes::frontDrawItem) front.addLeaf(leaf);
+        if (h.leafDrawItems[h.leafDrawBegin[leaf]] != OccludedBoxes::offscreenDrawItem) both.addLeaf(leaf);
+    }
+    // The front box drawn on the first frame; the hidden one comes in next (as from outside the
+    // frustum), so it is queried against the front box's depth.
+    for (const char* spec : {"chc++", "chc++:owners"}) {
+        auto occluder = rig.occluder(spec);
+        EXPECT_TRUE(rig.occludeOnly(h, pose, *occluder, front) == front) << spec;
+        for (int frame = 1; frame < 4; ++frame)
+            EXPECT_FALSE(rig.occludeOnly(h, pose, *occluder, both).contains(hidden)) << spec << " frame " << frame;
+    }
+    // Both from the first frame on, where chc++ queries both against the empty depth and draws both.
+    auto owners = rig.occluder("chc++:owners");
+    EXPECT_TRUE(rig.occludeOnly(h, pose, *owners, both).contains(hidden)) << "queried against the empty depth";
+    for (int frame = 1; frame < 4; ++frame)
+        EXPECT_FALSE(rig.occludeOnly(h, pose, *owners, both).contains(hidden)) << "frame " << frame;
+    // And the frames are still none's.
+    auto none = rig.occluder("none");
+    auto all = culler("none", h);
+    VisibleSet drawn, frustum;
+    const Image reference = rig.frame(h, pose, kWidth, kHeight, *all, *none, drawn, frustum);
+    for (const std::string& spec : allOccluderSpecs()) {
+        auto occluder = rig.occluder(spec);
+        for (int frame = 0; frame < 4; ++frame)
+            EXPECT_TRUE(rig.frame(h, pose, kWidth, kHeight, *all, *occluder, drawn, frustum).rgba == reference.rgba)
+                << spec << " frame " << frame;
+    }
 }
 
 TEST(ChcMultiqueries, GrowWhileTheNodesAreLikelyToStayHidden) {

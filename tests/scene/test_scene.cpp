@@ -121,7 +121,7 @@ Scene makeOffCentrePartScene(float scale) {
     return s;
 }
 
-Scene makeOccludedBoxesScene() {
+Scene makeOccludedBoxesScene(float hiddenCentreZ) {
     Scene s;
     s.name = "occluded-boxes";
     s.source = "test:occluded-boxes";
@@ -130,7 +130,7 @@ Scene makeOccludedBoxesScene() {
     HierarchyBuilder b;
     const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
     // In draw-item order: hidden, front, off-screen (OccludedBoxes).
-    for (const auto& [at, size] : {std::pair{glm::vec3(0, 0, -4), 1.0f}, std::pair{glm::vec3(0, 0, 0), 2.0f},
+    for (const auto& [at, size] : {std::pair{glm::vec3(0, 0, hiddenCentreZ), 1.0f}, std::pair{glm::vec3(0, 0, 0), 2.0f},
                                    std::pair{glm::vec3(30, 0, 0), 1.0f}}) {
         const glm::mat4 m = glm::scale(glm::translate(glm::mat4(1.0f), at), glm::vec3(size));
         addCubeLeaf(s, b, root, m);

@@ -15,11 +15,13 @@ namespace vfc::test {
 [[nodiscard]] Scene makeOffCentrePartScene(float scale = 0.01f);
 
 // Three unit-material boxes seen from viewpoint 0 (at z = 5, looking down -z): a 2-unit box at the
-// origin, a small box straight behind it (fully hidden, and drawn first, so only the depth test
-// hides it) and one far to the side (off-screen); OccludedBoxes names their draw items.
+// origin, a unit box straight behind it, centred at z = `hiddenCentreZ` (fully hidden, and drawn
+// first, so only the depth test hides it; centred near 0.5 it lies inside the front box, its face
+// just behind the front box's) and one far to the side (off-screen); OccludedBoxes names their
+// draw items.
 struct OccludedBoxes {
     static constexpr uint32_t hiddenDrawItem = 0, frontDrawItem = 1, offscreenDrawItem = 2;
 };
-[[nodiscard]] Scene makeOccludedBoxesScene();
+[[nodiscard]] Scene makeOccludedBoxesScene(float hiddenCentreZ = -4.0f);
 
 }  // namespace vfc::test

@@ -35,7 +35,7 @@ struct BenchOptions {
     // along the committed paths in `pathsDir` unless --camera-path gives one.
     bool framesRendered = false;
     std::vector<std::string> cullers{"simd-aabb"};
-    std::vector<std::string> occluders{"none", "hiz", "chc++"};
+    std::vector<std::string> occluders{"none", "hiz", "chc++", "chc++:owners"};
     // Submissions compared (docs/drawing.md): each combination is drawn with each. One by default,
     // as the capture's: two double the run.
     std::vector<SubmitMode> submits{SubmitMode::Auto};
@@ -94,7 +94,7 @@ glFinish) per frustum culler x occluder, on an OSMesa/EGL context, with the item
 of truly visible leaves per frame; writes report.md, frames.csv, results.json and SVG plots.
   --frames-rendered   switch to this mode
   --cullers LIST      frustum cullers (default simd-aabb)
-  --occlusion LIST    occluders, see --list-occluders (default none,hiz,chc++)
+  --occlusion LIST    occluders, see --list-occluders (default none,hiz,chc++,chc++:owners)
   --submit LIST       submissions (auto, indirect, per-leaf, gpu), each culler x occluder drawn
                       with each (default auto, as the capture's --submit); per-leaf,indirect,gpu
                       compares them in the same rounds

@@ -16,11 +16,11 @@ d = pathlib.Path(sys.argv[1])
 report = (d / "report.md").read_text()
 assert "## factory, general" in report and "## Targets" in report, report
 submits = ("per-leaf", "indirect", "gpu")  # as asked
-assert all(f"`simd-aabb + {o}, {s}`" in report for o in ("none", "hiz", "chc++") for s in submits), report
+assert all(f"`simd-aabb + {o}, {s}`" in report for o in ("none", "hiz", "chc++", "chc++:owners") for s in submits), report
 assert "## Submission: per-leaf vs indirect" in report and "calls ≤ 32: met" in report, report
 rows = list(csv.DictReader(open(d / "frames.csv")))
 frames = 4  # --quick
-combos = ("none", "hiz", "chc++")  # the default occluders
+combos = ("none", "hiz", "chc++", "chc++:owners")  # the default occluders
 assert len(rows) == frames * len(combos) * len(submits), f"expected {frames} frames x {len(combos)} x {len(submits)}, got {len(rows)}"
 for r in rows:
     assert r["scene"] == "factory" and r["path"] == "general" and r["round"] == "0" and r["culler"] == "simd-aabb", r
@@ -32,7 +32,7 @@ for (o, f, s), r in by.items():
         # The same leaves and triangles (chc++ excepted: which query results are ready when it polls
         # depends on timing), in at most 32 calls and fewer commands than items.
         p = by[(o, f, "per-leaf")]
-        if o != "chc++":
+        if not o.startswith("chc++"):
             assert r["leaves_drawn"] == p["leaves_drawn"] and r["triangles_submitted"] == p["triangles_submitted"], (o, f)
             assert int(r["draw_commands"]) <= int(p["draw_calls"]), (o, f)
         assert 1 <= int(r["draw_calls"]) <= 32, (o, f, r["draw_calls"])
@@ -41,7 +41,7 @@ for (o, f, s), r in by.items():
         # per-leaf draws, and (checked below) never fewer than own pixels.
         p = by[(o, f, "per-leaf")]
         assert int(r["draw_commands"]) > 0 and 1 <= int(r["draw_calls"]) <= 32, (o, f, r["draw_calls"])
-        if o != "chc++":
+        if not o.startswith("chc++"):
             assert int(r["leaves_drawn"]) <= int(p["leaves_drawn"]), (o, f)
             assert int(r["triangles_submitted"]) <= int(p["triangles_submitted"]), (o, f)
         assert int(r["leaves_drawn"]) == int(r["visible_leaves"]) - int(r["occ_leaves_removed"]) - int(r["gpu_culled_leaves"])

@@ -8,7 +8,7 @@ vfc_expect_cli(version RC 0 STDERR "^$" STDOUT "^vfcview [0-9]+\\.[0-9]+\\.[0-9]
                ARGS --version)
 vfc_expect_cli(list_scenes RC 0 STDERR "^$" STDOUT "^factory\t[^\n]+\ncell\t[^\n]+\nshopfloor\t[^\n]+\ncity\t[^\n]+\n$"
                ARGS --list-scenes)
-vfc_expect_cli(list_occluders RC 0 STDERR "^$" STDOUT "^none\n    [^\n]+\nhiz \\[:cpu\\|gpu\\]\n    [^\n]+\nchc\\+\\+\n    [^\n]+\n$"
+vfc_expect_cli(list_occluders RC 0 STDERR "^$" STDOUT "^none\n    [^\n]+\nhiz \\[:cpu\\|gpu\\]\n    [^\n]+\nchc\\+\\+ \\[:owners\\]\n    [^\n]+\n$"
                ARGS --list-occluders)
 # Every valid --culler spec, one per line, registry order first; the image tests render each.
 vfc_expect_cli(list_culler_configs RC 0 STDERR "^$"

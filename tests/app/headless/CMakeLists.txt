@@ -67,27 +67,27 @@ vfc_cli_test(hud LABELS gl TIMEOUT 300
 # Image tests (tests/CMakeLists.txt, vfc_image_test). The paper's culler and two baselines on the
 # factory, with the timings and summary of the capture.
 vfc_image_test(NAME factory_cullers_agree SCENE factory CULLERS vfc-aabb:all clip-aabb vfc-sphere:all vfc-obb:pc,mask
-               OCCLUSION hiz:cpu chc++
+               OCCLUSION hiz:cpu chc++ chc++:owners
                FRAMES 6 SEED 3 RESOLUTION 320x180)
 # The same with the robots, forklifts and conveyor loads moving (--animate): every submission, the
 # cullers told what moved, the occluders behind them, all of them none's frames, which differ from
 # the scene's at rest.
 vfc_image_test(NAME factory_animated_agree SCENE factory
                CULLERS vfc-aabb:all simd-aabb frontier-aabb vfc-obb:pc,mask,tr wide8-aabb simd-aabb-mt
-               OCCLUSION hiz:cpu hiz:gpu chc++ FRAMES 6 SEED 3 RESOLUTION 320x180 ANIMATE)
+               OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners FRAMES 6 SEED 3 RESOLUTION 320x180 ANIMATE)
 vfc_image_test(NAME cell_animated_agree SCENE cell CULLERS vfc-aabb:all frontier-aabb vfc-sphere:all
-               OCCLUSION hiz:cpu chc++ FRAMES 6 SEED 3 RESOLUTION 320x180 ANIMATE)
+               OCCLUSION hiz:cpu chc++ chc++:owners FRAMES 6 SEED 3 RESOLUTION 320x180 ANIMATE)
 # Every culler configuration on every factory case, and the committed baseline frames. Slow under
 # the sanitizers and adds nothing there (the capture path is covered above): nosan.
 vfc_image_test(NAME factory_all_cullers_agree SCENE factory CULLERS all REFERENCE baselines/factory.png
-               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ LABELS nosan TIMEOUT 900)
+               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
 vfc_image_test(NAME cell_all_cullers_agree SCENE cell CULLERS all REFERENCE baselines/cell.png
-               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ LABELS nosan TIMEOUT 900)
+               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
 vfc_image_test(NAME shopfloor_all_cullers_agree SCENE shopfloor CULLERS all REFERENCE baselines/shopfloor.png
-               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ LABELS nosan TIMEOUT 900)
+               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
 # The million-node city the same way, on 2 frames: minutes on software GL, so a soak test.
 vfc_image_test(NAME city_all_cullers_agree SCENE city CULLERS all REFERENCE baselines/city.png
-               THRESHOLD 0.001 FRAMES 2 FRAME_TIMEOUT 1200 OCCLUSION hiz:cpu hiz:gpu chc++ LABELS nosan soak TIMEOUT 7200)
+               THRESHOLD 0.001 FRAMES 2 FRAME_TIMEOUT 1200 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan soak TIMEOUT 7200)
 # Occlusion on the city in the default run: three frames of a street walk behind two cullers.
 vfc_image_test(NAME city_occluders_agree SCENE city CULLERS simd-aabb vfc-aabb:all FRAMES 3 FRAME_TIMEOUT 600
-               OCCLUSION hiz hiz:cpu hiz:gpu chc++ LABELS nosan TIMEOUT 1200)
+               OCCLUSION hiz hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 1200)
