@@ -4,6 +4,9 @@
 // uniform (per-leaf submission) or, in the batched variant (VFC_INDIRECT, docs/drawing.md), read
 // through the instance's draw item as scene.vert.glsl reads it. It also hands the draw item's index
 // on, for the occluders' depth pass that records which item owns each pixel (depth_ids.frag.glsl).
+// The VFC_QUERY_MARGIN variant draws a leaf for an occlusion query (chc++): the same position,
+// then moved towards the viewer by uDepthMargin in window depth, so its fragments are the leaf's
+// own (the same pixels), each that much in front.
 layout(location = 0) in vec3 aPosition;
 
 uniform mat4 uViewProjection;
@@ -18,6 +21,9 @@ layout(std430, binding = 1) readonly buffer Transforms { TransformRecord transfo
 #else
 uniform mat4 uModel;       // local -> world
 uniform uint uDrawItem;    // the draw item's index in the scene
+#endif
+#ifdef VFC_QUERY_MARGIN
+uniform float uDepthMargin;
 #endif
 flat out uint vDrawItem;
 // Every pass that draws scene geometry (colour, item ids, occluder depth) declares this: the same
@@ -34,5 +40,11 @@ void main() {
     vDrawItem = uDrawItem;
 #endif
     vec4 world = model * vec4(aPosition, 1.0);
+#ifdef VFC_QUERY_MARGIN
+    vec4 clip = uViewProjection * world;
+    clip.z -= 2.0 * uDepthMargin * clip.w;  // window depth is z / w / 2 + 1 / 2: moved by m
+    gl_Position = clip;
+#else
     gl_Position = uViewProjection * world;
+#endif
 }

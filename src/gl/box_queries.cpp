@@ -32,14 +32,14 @@ bool BoxQueries::conservative() const {
 
 void BoxQueries::bindForQueries(const glm::mat4& viewProjection, float depthMargin) {
     program_.use();
-    glBindVertexArray(vao_);
+    glBindVertexArray(vao_);  // no attributes: the shader makes the corners
     glDepthMask(GL_FALSE);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);  // the target may record item ids (DepthPass)
     glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
     glUniform1f(uDepthMargin_, depthMargin);
 }
 
-uint32_t BoxQueries::issue(std::span<const Aabb> boxes) {
+uint32_t BoxQueries::begin() {
     if (free_.empty()) {
         GLuint q = 0;
         glGenQueries(1, &q);
@@ -49,13 +49,24 @@ uint32_t BoxQueries::issue(std::span<const Aabb> boxes) {
     const uint32_t q = free_.back();
     free_.pop_back();
     glBeginQuery(target_, q);
+    return q;
+}
+
+void BoxQueries::drawBoxes(std::span<const Aabb> boxes) {
     for (const Aabb& b : boxes) {
         glUniform3fv(uBoxMin_, 1, glm::value_ptr(b.min));
         const glm::vec3 size = b.max - b.min;
         glUniform3fv(uBoxSize_, 1, glm::value_ptr(size));
         glDrawArrays(GL_TRIANGLES, 0, 36);
     }
-    glEndQuery(target_);
+}
+
+void BoxQueries::end() { glEndQuery(target_); }
+
+uint32_t BoxQueries::issue(std::span<const Aabb> boxes) {
+    const uint32_t q = begin();
+    drawBoxes(boxes);
+    end();
     return q;
 }
 

@@ -32,7 +32,13 @@ public:
     // moved towards the viewer by `depthMargin` (window depth); the caller's framebuffer and depth
     // buffer are the ones queried.
     void bindForQueries(const glm::mat4& viewProjection, float depthMargin);
-    // Issues one query over `boxes`; returns its handle (valid until release()).
+    // Starts a query: what is drawn until end() counts (boxes by drawBoxes(), after
+    // bindForQueries(), or anything else drawn without depth writes); returns its handle (valid
+    // until release()). One query at a time.
+    uint32_t begin();
+    void drawBoxes(std::span<const Aabb> boxes);
+    void end();
+    // begin(), drawBoxes(boxes), end().
     uint32_t issue(std::span<const Aabb> boxes);
     [[nodiscard]] bool available(uint32_t query) const;
     // Whether any sample passed; waits when the result is not available yet.

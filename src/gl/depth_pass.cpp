@@ -111,11 +111,18 @@ bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error
     if (!depthProgram_.build("item_id.vert.glsl", itemIds_ ? "depth_ids.frag.glsl" : "depth_only.frag.glsl", error,
                              indirect_ ? kIndirectVertexVariant : ""))
         return false;
+    if (!queryProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error,
+                             indirect_ ? kIndirectQueryVertexVariant : kQueryVertexVariant))
+        return false;
     if (!reduceProgram_.build("depth_reduce.vert.glsl", "depth_reduce.frag.glsl", error)) return false;
-    uViewProjection_ = depthProgram_.uniform("uViewProjection");
-    uModel_ = depthProgram_.uniform("uModel");
-    uDrawItem_ = depthProgram_.uniform("uDrawItem");  // -1 when depth only: nothing reads it
-    if (itemIds_ && !indirect_ && uDrawItem_ < 0) {  // every pixel would name item 0: owners lost
+    auto leafUniforms = [](const ShaderProgram& p) {
+        // drawItem is -1 when nothing reads it (depth only, queries)
+        return LeafUniforms{p.uniform("uViewProjection"), p.uniform("uModel"), p.uniform("uDrawItem")};
+    };
+    depthUniforms_ = leafUniforms(depthProgram_);
+    queryUniforms_ = leafUniforms(queryProgram_);
+    uDepthMargin_ = queryProgram_.uniform("uDepthMargin");
+    if (itemIds_ && !indirect_ && depthUniforms_.drawItem < 0) {  // every pixel would name item 0: owners lost
         error = "item_id.vert.glsl: the depth pass's uDrawItem uniform is missing";
         return false;
     }
@@ -215,11 +222,23 @@ void DepthPass::bindTarget(const glm::mat4& viewProjection) {
 
 void DepthPass::bindForDrawing() {
     glDepthMask(GL_TRUE);
-    const GLboolean ids = itemIds_ ? GL_TRUE : GL_FALSE;  // box queries in between turn colour off
+    const GLboolean ids = itemIds_ ? GL_TRUE : GL_FALSE;  // queries in between turn colour off
     glColorMask(ids, ids, ids, ids);
-    depthProgram_.use();
+    bindLeafProgram(depthProgram_, depthUniforms_);
+}
+
+void DepthPass::bindForQueries(float depthMargin) {
+    glDepthMask(GL_FALSE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    bindLeafProgram(queryProgram_, queryUniforms_);
+    glUniform1f(uDepthMargin_, depthMargin);
+}
+
+void DepthPass::bindLeafProgram(const ShaderProgram& program, const LeafUniforms& uniforms) {
+    program.use();
     gpu_->bind();
-    glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection_));
+    bound_ = uniforms;
+    glUniformMatrix4fv(bound_.viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection_));
     lastTransform_ = std::numeric_limits<uint32_t>::max();
 }
 
@@ -237,10 +256,10 @@ void DepthPass::drawRanges(const SceneHierarchy& h, std::span<const LeafRange> r
     for (const LeafRange& r : ranges) {
         forEachLeafDrawItem(*scene_, h, r.begin, r.end, [&](uint32_t, const DrawItem& d) {
             if (d.transform != lastTransform_) {
-                glUniformMatrix4fv(uModel_, 1, GL_FALSE, glm::value_ptr(gpu_->transforms()[d.transform].model));
+                glUniformMatrix4fv(bound_.model, 1, GL_FALSE, glm::value_ptr(gpu_->transforms()[d.transform].model));
                 lastTransform_ = d.transform;
             }
-            if (uDrawItem_ >= 0) glUniform1ui(uDrawItem_, static_cast<GLuint>(&d - scene_->drawItems.data()));
+            if (bound_.drawItem >= 0) glUniform1ui(bound_.drawItem, static_cast<GLuint>(&d - scene_->drawItems.data()));
             gpu_->draw(d);
             ++counters.drawCalls;
             ++counters.commands;

@@ -63,6 +63,10 @@ public:
     void bindForDrawing();
     void drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end, DrawCounters& counters);
     void drawRanges(const SceneHierarchy& h, std::span<const LeafRange> ranges, DrawCounters& counters);
+    // Readies drawing leaves for an occlusion query instead (between begin() and end(), inside
+    // the caller's glBeginQuery): the same fragments as drawLeaves, moved `depthMargin` (window
+    // depth) towards the viewer, writing neither depth nor item ids. drawLeaves then draws them.
+    void bindForQueries(float depthMargin);
     void end();
     // The whole depth image, width x height window depths, row 0 at the bottom.
     void readDepth(std::vector<float>& out) const;
@@ -80,11 +84,16 @@ public:
     }
 
 private:
+    // The uniforms of a program that draws leaves (depthProgram_ or queryProgram_).
+    struct LeafUniforms {
+        int32_t viewProjection = -1, model = -1, drawItem = -1;
+    };
     class SavedTargetState;
     void destroyTargets();
     // glReadPixels of [x0, x1] x [y0, y1] of the pass's framebuffer into `out`, caller state kept.
     void readPixels(int x0, int y0, int x1, int y1, uint32_t format, uint32_t type, void* out) const;
     void bindTarget(const glm::mat4& viewProjection);  // begin() without the clear
+    void bindLeafProgram(const ShaderProgram& program, const LeafUniforms& uniforms);
     std::unique_ptr<SavedTargetState> saved_;  // between begin() and end()
     glm::mat4 viewProjection_{1.0f};
     uint32_t lastTransform_ = 0;
@@ -93,8 +102,9 @@ private:
     bool indirect_ = false;  // built for gpu_'s indirect records (and the VFC_INDIRECT program)
     bool itemIds_ = false;   // DepthAndItemIds: an R32UI colour attachment beside the depth
     IndirectSubmitter submitter_;
-    ShaderProgram depthProgram_, reduceProgram_;
-    int32_t uViewProjection_ = -1, uModel_ = -1, uDrawItem_ = -1, uSource_ = -1, uSourceSize_ = -1;
+    ShaderProgram depthProgram_, queryProgram_, reduceProgram_;
+    LeafUniforms depthUniforms_, queryUniforms_, bound_;  // bound_: the program drawing leaves now
+    int32_t uDepthMargin_ = -1, uSource_ = -1, uSourceSize_ = -1;
     uint32_t depthTexture_ = 0, idTexture_ = 0, depthFbo_ = 0, emptyVao_ = 0;
     struct Level {
         int width, height;

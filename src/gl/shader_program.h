@@ -12,6 +12,11 @@ namespace vfc {
 // The batched submission's variant of a geometry vertex shader (docs/drawing.md): GL 4.3 for
 // storage buffers, and VFC_INDIRECT to read the per-draw data from them instead of uniforms.
 inline constexpr std::string_view kIndirectVertexVariant = "#version 430 core\n#define VFC_INDIRECT 1\n#line 2";
+// item_id.vert.glsl drawing leaves for occlusion queries (DepthPass::bindForQueries), per-leaf and
+// batched.
+inline constexpr std::string_view kQueryVertexVariant = "#version 330 core\n#define VFC_QUERY_MARGIN 1\n#line 2";
+inline constexpr std::string_view kIndirectQueryVertexVariant =
+    "#version 430 core\n#define VFC_INDIRECT 1\n#define VFC_QUERY_MARGIN 1\n#line 2";
 
 class ShaderProgram {
 public:

@@ -90,7 +90,7 @@ public:
         stats_ = &stats;
         counters_ = &counters;
         s_.depth.begin(s_.viewProjection);
-        drawing_ = true;
+        bound_ = Bound::Drawing;
         if (s_.h.nodeCount() != 0 && hasCandidate(0)) push(0);
         size_t sincePoll = 0;
         while (!nearest_.empty() || !pending_.empty()) {
@@ -118,6 +118,8 @@ public:
     }
 
 private:
+    // What is bound: the depth pass for drawing, box queries, or the depth pass for leaf queries.
+    enum class Bound : uint8_t { Drawing, Boxes, Leaves };
     struct Pending {
         uint32_t query;
         std::vector<uint32_t> nodes;
@@ -144,7 +146,7 @@ private:
     [[nodiscard]] Judgement judge(uint32_t node) const {
         const ScreenBox b = projectBox(s_.h.aabb[node], projection_, s_.width, s_.height);  // grows it too
         if (b.noPixels) return Judgement::NoPixels;
-        return b.bounded && b.nearDepth > 2.0f * kOcclusionOwnDepthMargin ? Judgement::Queryable : Judgement::Open;
+        return b.bounded && b.nearDepth > 2.0f * kOcclusionDepthMargin ? Judgement::Queryable : Judgement::Open;
     }
     void pullUp(uint32_t node) {
         for (int32_t p = s_.h.parent[node]; p >= 0 && !s_.state[static_cast<uint32_t>(p)].visible;
@@ -152,9 +154,9 @@ private:
             s_.state[static_cast<uint32_t>(p)].visible = true;
     }
     void draw(uint32_t leafNode) {
-        if (!drawing_) {
+        if (bound_ != Bound::Drawing) {
             s_.depth.bindForDrawing();
-            drawing_ = true;
+            bound_ = Bound::Drawing;
         }
         const uint32_t leaf = s_.h.leafBegin[leafNode];
         s_.depth.drawLeaves(s_.sceneHierarchy, leaf, leaf + 1, *counters_);
@@ -198,32 +200,46 @@ private:
             visibleQueue_.push_back(node);
         traverse(node);
     }
-    // Queries during the traversal judge nodes none of whose leaves are drawn yet (a node is
-    // visited once, and its leaves only after it was found visible), so the depth holds none of
-    // their own fragments and the margin is hiz's; the re-queries of drawn leaves take the larger
-    // one (occluder.h, kOcclusionOwnDepthMargin).
-    void bindQueries(float depthMargin) {
-        if (drawing_ || depthMargin != boundMargin_) {
-            s_.queries.bindForQueries(s_.viewProjection, depthMargin);
-            drawing_ = false;
-            boundMargin_ = depthMargin;
-        }
+    void bind(Bound b) {
+        if (bound_ == b) return;
+        if (b == Bound::Boxes) s_.queries.bindForQueries(s_.viewProjection, kOcclusionDepthMargin);
+        if (b == Bound::Leaves) s_.depth.bindForQueries(kOcclusionDepthMargin);
+        bound_ = b;
     }
-    // The boxes a node is queried with: its leaves' when it has few, else its own.
-    void appendQueryBoxes(uint32_t node, std::vector<Aabb>& boxes) const {
+    // What a node is queried with: a leaf with its own triangles, an inner node with at most
+    // kTightBoundLeaves leaves with theirs, a larger one with its box.
+    void appendQueryShapes(uint32_t node) {
         const uint32_t begin = s_.h.leafBegin[node], end = s_.h.leafEnd[node];
-        if (!s_.h.isLeaf(node) && end - begin <= ChcOccluder::kTightBoundLeaves) {
-            for (uint32_t leaf = begin; leaf < end; ++leaf) boxes.push_back(queryBox(s_.h.aabb[s_.h.leafNode[leaf]]));
+        if (s_.h.isLeaf(node) || end - begin <= ChcOccluder::kTightBoundLeaves) {
+            for (uint32_t leaf = begin; leaf < end; ++leaf) queryLeaves_.push_back(leaf);
         } else {
-            boxes.push_back(queryBox(s_.h.aabb[node]));
+            boxes_.push_back(queryBox(s_.h.aabb[node]));
         }
     }
-    uint32_t issue(const std::vector<uint32_t>& nodes, float depthMargin = kOcclusionDepthMargin) {
-        bindQueries(depthMargin);
+    // One query over `nodes`. A leaf's triangles are drawn with the depth pass's own vertex
+    // transform, so the query covers exactly the pixels its fragments would and at their depths
+    // less the margin: it passes wherever the leaf would show, even where the depth holds the
+    // leaf's own fragments (a re-query of a drawn leaf). A box (grownForRounding) holds its
+    // leaves' fragments, but none of them is drawn yet when an inner node is queried (a node is
+    // visited once, its leaves only after it was found visible). So every query takes hiz's margin
+    // (docs/occlusion.md, "chc++").
+    uint32_t issue(const std::vector<uint32_t>& nodes) {
         boxes_.clear();
-        for (const uint32_t n : nodes) appendQueryBoxes(n, boxes_);
+        queryLeaves_.clear();
+        for (const uint32_t n : nodes) appendQueryShapes(n);
         ++stats_->queriesIssued;
-        return s_.queries.issue(boxes_);
+        const uint32_t q = s_.queries.begin();
+        if (!boxes_.empty()) {
+            bind(Bound::Boxes);
+            s_.queries.drawBoxes(boxes_);
+        }
+        if (!queryLeaves_.empty()) {
+            bind(Bound::Leaves);
+            DrawCounters notCounted;  // the depth pass's counters are what it drew into the depth
+            for (const uint32_t leaf : queryLeaves_) s_.depth.drawLeaves(s_.sceneHierarchy, leaf, leaf + 1, notCounted);
+        }
+        s_.queries.end();
+        return q;
     }
     // The queued previously hidden nodes, most likely to stay hidden first, as multiqueries.
     void issueHiddenQueries() {
@@ -268,7 +284,7 @@ private:
     // leaf is drawn next frame or queried as hidden.
     void issueVisibleQueries() {
         std::vector<std::pair<uint32_t, uint32_t>> issued;
-        for (const uint32_t n : visibleQueue_) issued.emplace_back(n, issue({n}, kOcclusionOwnDepthMargin));
+        for (const uint32_t n : visibleQueue_) issued.emplace_back(n, issue({n}));
         for (const auto& [n, q] : issued) {
             if (!s_.queries.available(q)) ++stats_->queriesWaited;
             const bool visible = s_.queries.anySamplesPassed(q);
@@ -286,13 +302,13 @@ private:
     glm::dmat4 projection_;
     OcclusionStats* stats_ = nullptr;
     DrawCounters* counters_ = nullptr;
-    bool drawing_ = false;
-    float boundMargin_ = 0.0f;  // the queries' margin since the last bindQueries
+    Bound bound_ = Bound::Drawing;
     using Entry = std::pair<float, uint32_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> nearest_;
     std::deque<Pending> pending_;
     std::vector<uint32_t> hidden_, visibleQueue_, drawn_;
     std::vector<Aabb> boxes_;
+    std::vector<uint32_t> queryLeaves_;
 };
 
 }  // namespace
@@ -332,11 +348,11 @@ bool ChcOccluder::occludeView(const OcclusionView& view, const VisibleSet& frust
                     view.width, view.height, frame_, revisit_ == ChcRevisit::Requery});
     DrawCounters counters;
     frame.run(out, stats, counters);
-    if (revisit_ == ChcRevisit::Owners) reviseByOwners(view, out, stats);
+    stats.testMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (revisit_ == ChcRevisit::Owners) reviseByOwners(view, out, stats);  // its time: pyramidMs
     stats.occluderLeaves = out.leafCount();
     stats.occluderDrawCalls = counters.drawCalls;
     stats.occluderTriangles = counters.triangles;
-    stats.testMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     offerDepthSeed(depthPass_);  // it holds the fragments of exactly the leaves drawn (queries write none)
     return true;
 }

@@ -29,14 +29,6 @@ namespace vfc {
 // depth is compressed: a larger margin would stop culling there (2^-16 kept four in five of the
 // city street's far leaves, 2^-18 three in eight).
 inline constexpr float kOcclusionDepthMargin = 1.0f / 1048576.0f;  // 2^-20
-// The margin of a query against depth that may hold the queried node's own fragments: a fragment
-// that a triangle's snapping puts on a pixel centre just off it takes a depth its plane
-// extrapolates, in front of the box's bound (1.1e-6 was seen, and a far part owning one pixel hid
-// itself behind its own depth with 2^-20). chc++ gives it to its re-queries of leaves it drew,
-// whose answers decide only the next frame; its queries during the traversal judge nodes none of
-// whose leaves are drawn yet and take kOcclusionDepthMargin. hiz needs none: its depth pass records
-// which leaves own its pixels and never judges those by it (pixel_owners.h).
-inline constexpr float kOcclusionOwnDepthMargin = 1.0f / 262144.0f;  // 2^-18
 
 // One view of a frame, as the renderer will draw it.
 struct OcclusionView {

@@ -295,13 +295,14 @@ TEST(Occluders, ChcQueriesTheHiddenBoxAway) {
     EXPECT_GT(queries, settle);
 }
 
-// The hidden box just behind the front box's face: 2^-19 of window depth behind it (with its
-// growth for rounding), between hiz's margin and the larger one chc++ gives re-queries of leaves
-// it drew (kOcclusionOwnDepthMargin). Queries during chc++'s traversal judge nodes none of whose
-// fragments the depth holds yet, so they take hiz's margin and hide it; chc++:owners drops it the
-// frame after drawing it, since it owns no pixel (plain chc++'s re-query, within the larger
-// margin, would keep drawing it).
-TEST(Occluders, ChcQueriesHideWhatLiesBetweenTheTwoMarginsBehindAWall) {
+// The hidden box just behind the front box's face: its box, grown for rounding, 2^-19 of window
+// depth behind it, twice the margin (kOcclusionDepthMargin), its triangles a little more. chc++
+// once queried with 2^-18, which kept it. Queried as it comes in behind the drawn front box, it
+// is hidden at once; drawn on the first frame (queried against the empty depth), chc++:owners
+// drops it the next frame, since it owns no pixel, and chc++ once its re-query comes due (leaves
+// are queried with their own triangles, so the depth's fragments of the leaf itself cannot hide
+// it, and the re-query takes the same margin).
+TEST(Occluders, ChcQueriesHideWhatLiesTwiceTheMarginBehindAWall) {
     // Window depth (GL's default range) of a point `distance` in front of the eye.
     const Viewpoint vp = makeOccludedBoxesScene().viewpoints[0];
     const double n = vp.nearDist, f = vp.farDist;
@@ -331,10 +332,15 @@ TEST(Occluders, ChcQueriesHideWhatLiesBetweenTheTwoMarginsBehindAWall) {
             EXPECT_FALSE(rig.occludeOnly(h, pose, *occluder, both).contains(hidden)) << spec << " frame " << frame;
     }
     // Both from the first frame on, where chc++ queries both against the empty depth and draws both.
-    auto owners = rig.occluder("chc++:owners");
-    EXPECT_TRUE(rig.occludeOnly(h, pose, *owners, both).contains(hidden)) << "queried against the empty depth";
-    for (int frame = 1; frame < 4; ++frame)
-        EXPECT_FALSE(rig.occludeOnly(h, pose, *owners, both).contains(hidden)) << "frame " << frame;
+    // A leaf that came into view is re-queried within kAssumedVisibleFrames frames.
+    for (const auto& [spec, settle] : {std::pair{"chc++:owners", 1u}, std::pair{"chc++", ChcOccluder::kAssumedVisibleFrames + 2}}) {
+        auto occluder = rig.occluder(spec);
+        EXPECT_TRUE(rig.occludeOnly(h, pose, *occluder, both).contains(hidden)) << spec << ": queried against the empty depth";
+        for (uint32_t frame = 1; frame < settle + 3; ++frame) {
+            const bool drawn = rig.occludeOnly(h, pose, *occluder, both).contains(hidden);
+            if (frame >= settle) EXPECT_FALSE(drawn) << spec << " frame " << frame;
+        }
+    }
     // And the frames are still none's.
     auto none = rig.occluder("none");
     auto all = culler("none", h);
