@@ -40,11 +40,9 @@ void main() {
     vDrawItem = uDrawItem;
 #endif
     vec4 world = model * vec4(aPosition, 1.0);
-#ifdef VFC_QUERY_MARGIN
-    vec4 clip = uViewProjection * world;
-    clip.z -= 2.0 * uDepthMargin * clip.w;  // window depth is z / w / 2 + 1 / 2: moved by m
-    gl_Position = clip;
-#else
     gl_Position = uViewProjection * world;
+#ifdef VFC_QUERY_MARGIN
+    // x, y and w as every pass computes them; window depth is z / w / 2 + 1 / 2: moved by m.
+    gl_Position.z -= 2.0 * uDepthMargin * gl_Position.w;
 #endif
 }

@@ -61,13 +61,8 @@ void BoxQueries::drawBoxes(std::span<const Aabb> boxes) {
     }
 }
 
-void BoxQueries::end() { glEndQuery(target_); }
-
-uint32_t BoxQueries::issue(std::span<const Aabb> boxes) {
-    const uint32_t q = begin();
-    drawBoxes(boxes);
-    end();
-    return q;
+void BoxQueries::end() {
+    glEndQuery(target_);
 }
 
 bool BoxQueries::available(uint32_t query) const {

@@ -1,9 +1,10 @@
 #pragma once
-// Hardware occlusion queries of bounding boxes against the depth buffer bound at the time: does
-// any sample of these boxes pass the depth test? One query may cover several boxes (a CHC++
-// multiquery). Boxes are drawn with depth and colour writes off, moved towards the viewer by a
-// depth margin, with GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context has it (GL 4.3) and
-// GL_ANY_SAMPLES_PASSED otherwise (GL 3.3).
+// Hardware occlusion queries against the depth buffer bound at the time: does any sample of what
+// is drawn between begin() and end() pass the depth test? One query may cover several shapes (a
+// CHC++ multiquery): bounding boxes drawn here, with depth and colour writes off and moved towards
+// the viewer by a depth margin, and whatever else the caller draws the same way (chc++ draws
+// leaves through DepthPass::bindForQueries). GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context
+// has it (GL 4.3), GL_ANY_SAMPLES_PASSED otherwise (GL 3.3).
 
 #include <cstdint>
 #include <glm/mat4x4.hpp>
@@ -38,8 +39,6 @@ public:
     uint32_t begin();
     void drawBoxes(std::span<const Aabb> boxes);
     void end();
-    // begin(), drawBoxes(boxes), end().
-    uint32_t issue(std::span<const Aabb> boxes);
     [[nodiscard]] bool available(uint32_t query) const;
     // Whether any sample passed; waits when the result is not available yet.
     [[nodiscard]] bool anySamplesPassed(uint32_t query) const;

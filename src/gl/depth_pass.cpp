@@ -111,17 +111,11 @@ bool DepthPass::init(const Scene& scene, const SceneGpu& gpu, std::string& error
     if (!depthProgram_.build("item_id.vert.glsl", itemIds_ ? "depth_ids.frag.glsl" : "depth_only.frag.glsl", error,
                              indirect_ ? kIndirectVertexVariant : ""))
         return false;
-    if (!queryProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error,
-                             indirect_ ? kIndirectQueryVertexVariant : kQueryVertexVariant))
-        return false;
     if (!reduceProgram_.build("depth_reduce.vert.glsl", "depth_reduce.frag.glsl", error)) return false;
-    auto leafUniforms = [](const ShaderProgram& p) {
-        // drawItem is -1 when nothing reads it (depth only, queries)
-        return LeafUniforms{p.uniform("uViewProjection"), p.uniform("uModel"), p.uniform("uDrawItem")};
-    };
-    depthUniforms_ = leafUniforms(depthProgram_);
-    queryUniforms_ = leafUniforms(queryProgram_);
-    uDepthMargin_ = queryProgram_.uniform("uDepthMargin");
+    // uDrawItem is -1 when nothing reads it (depth only)
+    depthUniforms_ = {depthProgram_.uniform("uViewProjection"), depthProgram_.uniform("uModel"),
+                      depthProgram_.uniform("uDrawItem")};
+    queryUniforms_ = {};  // enableQueries()
     if (itemIds_ && !indirect_ && depthUniforms_.drawItem < 0) {  // every pixel would name item 0: owners lost
         error = "item_id.vert.glsl: the depth pass's uDrawItem uniform is missing";
         return false;
@@ -227,6 +221,15 @@ void DepthPass::bindForDrawing() {
     bindLeafProgram(depthProgram_, depthUniforms_);
 }
 
+bool DepthPass::enableQueries(std::string& error) {
+    if (!queryProgram_.build("item_id.vert.glsl", "depth_only.frag.glsl", error,
+                             indirect_ ? kIndirectQueryVertexVariant : kQueryVertexVariant))
+        return false;
+    queryUniforms_ = {queryProgram_.uniform("uViewProjection"), queryProgram_.uniform("uModel"), -1};
+    uDepthMargin_ = queryProgram_.uniform("uDepthMargin");
+    return true;
+}
+
 void DepthPass::bindForQueries(float depthMargin) {
     glDepthMask(GL_FALSE);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -252,7 +255,8 @@ void DepthPass::drawRanges(const SceneHierarchy& h, std::span<const LeafRange> r
         submitter_.draw(*scene_, *gpu_, h, ranges, {}, counters);  // no texture sampled: one batch
         return;
     }
-    // Per-leaf: the vertex array bindForDrawing() bound (the submitter binds its own).
+    // Per-leaf: the vertex array bindForDrawing() or bindForQueries() bound (the submitter binds
+    // its own).
     for (const LeafRange& r : ranges) {
         forEachLeafDrawItem(*scene_, h, r.begin, r.end, [&](uint32_t, const DrawItem& d) {
             if (d.transform != lastTransform_) {

@@ -63,9 +63,13 @@ public:
     void bindForDrawing();
     void drawLeaves(const SceneHierarchy& h, uint32_t begin, uint32_t end, DrawCounters& counters);
     void drawRanges(const SceneHierarchy& h, std::span<const LeafRange> ranges, DrawCounters& counters);
+    // Builds the program bindForQueries() needs (after init; again after each init). False with a
+    // one-line `error`.
+    bool enableQueries(std::string& error);
     // Readies drawing leaves for an occlusion query instead (between begin() and end(), inside
-    // the caller's glBeginQuery): the same fragments as drawLeaves, moved `depthMargin` (window
-    // depth) towards the viewer, writing neither depth nor item ids. drawLeaves then draws them.
+    // the caller's glBeginQuery; after enableQueries()): the same fragments as drawLeaves, moved
+    // `depthMargin` (window depth) towards the viewer, writing neither depth nor item ids.
+    // drawLeaves then draws them.
     void bindForQueries(float depthMargin);
     void end();
     // The whole depth image, width x height window depths, row 0 at the bottom.

@@ -49,7 +49,7 @@ bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
     scene_ = &scene;
     const DepthPassOutput output =
         revisit_ == ChcRevisit::Owners ? DepthPassOutput::DepthAndItemIds : DepthPassOutput::DepthOnly;
-    if (!depthPass_.init(scene, gpu, error, output) || !queries_.init(error)) {
+    if (!depthPass_.init(scene, gpu, error, output) || !depthPass_.enableQueries(error) || !queries_.init(error)) {
         error = "occluder '" + spec() + "': " + error;
         return false;
     }
@@ -154,10 +154,7 @@ private:
             s_.state[static_cast<uint32_t>(p)].visible = true;
     }
     void draw(uint32_t leafNode) {
-        if (bound_ != Bound::Drawing) {
-            s_.depth.bindForDrawing();
-            bound_ = Bound::Drawing;
-        }
+        bind(Bound::Drawing);
         const uint32_t leaf = s_.h.leafBegin[leafNode];
         s_.depth.drawLeaves(s_.sceneHierarchy, leaf, leaf + 1, *counters_);
         drawn_.push_back(leaf);
@@ -202,8 +199,17 @@ private:
     }
     void bind(Bound b) {
         if (bound_ == b) return;
-        if (b == Bound::Boxes) s_.queries.bindForQueries(s_.viewProjection, kOcclusionDepthMargin);
-        if (b == Bound::Leaves) s_.depth.bindForQueries(kOcclusionDepthMargin);
+        switch (b) {
+            case Bound::Drawing:
+                s_.depth.bindForDrawing();
+                break;
+            case Bound::Boxes:
+                s_.queries.bindForQueries(s_.viewProjection, kOcclusionDepthMargin);
+                break;
+            case Bound::Leaves:
+                s_.depth.bindForQueries(kOcclusionDepthMargin);
+                break;
+        }
         bound_ = b;
     }
     // What a node is queried with: a leaf with its own triangles, an inner node with at most
@@ -324,8 +330,8 @@ void ChcOccluder::reviseByOwners(const OcclusionView& view, const VisibleSet& dr
     // where an earlier one passed), then mark the owners and theirs.
     const CullHierarchy& h = view.hierarchy->bvh;
     auto markUp = [&](uint32_t leaf, bool visible) {
-        for (int32_t n = static_cast<int32_t>(h.leafNode[leaf]); n >= 0 && state_[static_cast<uint32_t>(n)].visible != visible;
-             n = h.parent[static_cast<uint32_t>(n)])
+        for (int32_t n = static_cast<int32_t>(h.leafNode[leaf]);
+             n >= 0 && state_[static_cast<uint32_t>(n)].visible != visible; n = h.parent[static_cast<uint32_t>(n)])
             state_[static_cast<uint32_t>(n)].visible = visible;
     };
     for (const LeafRange& r : drawn.ranges())

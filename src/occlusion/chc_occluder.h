@@ -4,8 +4,9 @@
 // occluder's private depth buffer so the frame itself is still drawn in canonical leaf order.
 // The hierarchy is traversed front to back; nodes that were visible last frame are drawn (their
 // depth) without waiting, nodes that were not are queried, in batches, several previously hidden
-// nodes per multiquery, and only skipped once a query says that no sample of their box passes
-// against depth already drawn this frame. Visible leaves are re-queried only every few frames, at
+// nodes per multiquery, and only skipped once a query says that no sample of them (a leaf's own
+// triangles, a small subtree's leaves', a larger node's box) passes against depth already drawn
+// this frame. Visible leaves are re-queried only every few frames, at
 // randomized offsets, and their queries decide only the next frame; `chc++:owners` instead judges
 // every drawn leaf again each frame by whether it owns a pixel of the finished depth (an item-id
 // read-back, as hiz does). docs/occlusion.md has the details and why the result is exact.
@@ -46,7 +47,7 @@ public:
     // ChcRevisit::Requery: a visible leaf is assumed visible for this many frames (plus a random
     // offset below it) before it is queried again.
     static constexpr uint32_t kAssumedVisibleFrames = 8;
-    // Interior nodes with at most this many leaves are queried with their leaves' boxes, which
+    // Interior nodes with at most this many leaves are queried with their leaves' triangles, which
     // cover less of the screen than the node's own box.
     static constexpr uint32_t kTightBoundLeaves = 4;
 
@@ -71,7 +72,7 @@ private:
     std::vector<ChcNodeState> state_;
     uint32_t frame_ = 0;
     SplitMix64 rng_{0x6368632B2B};  // fixed seed: the same frames give the same re-query offsets
-    std::vector<uint32_t> ids_;      // the depth pass's item ids (Owners)
+    std::vector<uint32_t> ids_;     // the depth pass's item ids (Owners)
     PixelOwners pixelOwners_;
     VisibleSet owners_;
 };

@@ -16,6 +16,7 @@
 #include "gl/render_target.h"
 #include "gl/renderer.h"
 #include "occlusion/chc_occluder.h"
+#include "occlusion/occluder.h"
 #include "occlusion/occluder_registry.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf/bvh_builder.h"
@@ -75,11 +76,11 @@ public:
     // The occluder alone over `candidates`, which stand for a frustum culler's output (any set of
     // leaves is a valid one); the leaves it keeps.
     VisibleSet occludeOnly(const SceneHierarchy& h, const CameraPose& pose, Occluder& occluder,
-                           const VisibleSet& candidates) {
+                           const VisibleSet& candidates, OcclusionStats* stats = nullptr) {
         std::string error;
         VisibleSet drawn;
         EXPECT_TRUE(occluder.occlude({&h, pose, projection(kWidth, kHeight), kWidth, kHeight}, candidates, drawn,
-                                     nullptr, error))
+                                     stats, error))
             << error;
         return drawn;
     }
@@ -295,25 +296,46 @@ TEST(Occluders, ChcQueriesTheHiddenBoxAway) {
     EXPECT_GT(queries, settle);
 }
 
-// The hidden box just behind the front box's face: its box, grown for rounding, 2^-19 of window
-// depth behind it, twice the margin (kOcclusionDepthMargin), its triangles a little more. chc++
-// once queried with 2^-18, which kept it. Queried as it comes in behind the drawn front box, it
-// is hidden at once; drawn on the first frame (queried against the empty depth), chc++:owners
-// drops it the next frame, since it owns no pixel, and chc++ once its re-query comes due (leaves
-// are queried with their own triangles, so the depth's fragments of the leaf itself cannot hide
-// it, and the re-query takes the same margin).
-TEST(Occluders, ChcQueriesHideWhatLiesTwiceTheMarginBehindAWall) {
-    // Window depth (GL's default range) of a point `distance` in front of the eye.
+// The distance from the eye of viewpoint 0 of the occluded-boxes scenes at which window depth
+// (GL's default range) lies twice the occluders' margin (2^-19) behind that of the front box's face,
+// at z = 1.
+double twiceTheMarginBehindTheFrontFace() {
     const Viewpoint vp = makeOccludedBoxesScene().viewpoints[0];
     const double n = vp.nearDist, f = vp.farDist;
     auto windowDepth = [&](double distance) { return f / (f - n) * (1.0 - n / distance); };
-    const double faceDistance = vp.pose.position.z - 1.0;  // the front box's face at z = 1
-    const double hiddenDepth = windowDepth(faceDistance) + std::ldexp(1.0, -19);
-    const double hiddenDistance = n / (1.0 - hiddenDepth * (f - n) / f);
-    // The unit box's face at the distance, less its growth for rounding (grownForRounding: 10^-4 of
-    // its size and 10^-5 of its largest coordinate, here below 1).
-    const auto hiddenCentreZ = static_cast<float>(vp.pose.position.z - hiddenDistance - 1.1e-4 - 0.5);
-    ASSERT_GT(hiddenDistance - faceDistance, 1e-4) << "the gap must be wider than float rounding of the box";
+    const double faceDistance = vp.pose.position.z - 1.0;
+    const double depth = windowDepth(faceDistance) + 2.0 * kOcclusionDepthMargin;
+    const double distance = n / (1.0 - depth * (f - n) / f);
+    EXPECT_GT(distance - faceDistance, 1e-4) << "the gap must be wider than float rounding of the boxes";
+    return distance;
+}
+
+// Every occluder's frames at `pose` are none's.
+void expectFramesOfNone(Rig& rig, const SceneHierarchy& h, const CameraPose& pose) {
+    auto none = rig.occluder("none");
+    auto all = culler("none", h);
+    VisibleSet drawn, frustum;
+    const Image reference = rig.frame(h, pose, kWidth, kHeight, *all, *none, drawn, frustum);
+    for (const std::string& spec : allOccluderSpecs()) {
+        auto occluder = rig.occluder(spec);
+        for (int frame = 0; frame < 4; ++frame)
+            EXPECT_TRUE(rig.frame(h, pose, kWidth, kHeight, *all, *occluder, drawn, frustum).rgba == reference.rgba)
+                << spec << " frame " << frame;
+    }
+}
+
+// The hidden box just behind the front box's face, twice the margin (its box grown for rounding;
+// its triangles a little more). chc++ once queried with 2^-18, which kept it. A leaf is queried
+// with its own triangles: as it comes in behind the drawn front box, it is hidden at once; drawn
+// on the first frame (queried against the empty depth), chc++:owners drops it the next frame,
+// since it owns no pixel, and chc++ once its re-query comes due (against depth that holds its own
+// fragments, which its triangles, drawn the same way, cannot be hidden by).
+TEST(Occluders, ChcQueriesHideALeafTwiceTheMarginBehindAWall) {
+    const Viewpoint vp = makeOccludedBoxesScene().viewpoints[0];
+    // The unit box's face there, less its growth for rounding (grownForRounding: 10^-4 of its size
+    // and 10^-5 of its largest coordinate, here below 1).
+    const auto hiddenCentreZ =
+        static_cast<float>(vp.pose.position.z - twiceTheMarginBehindTheFrontFace() - 1.1e-4 - 0.5);
     Rig rig(makeOccludedBoxesScene(hiddenCentreZ));
     const SceneHierarchy& h = rig.scene.authored;
     const uint32_t hidden = hiddenLeaf(h);
@@ -333,25 +355,44 @@ TEST(Occluders, ChcQueriesHideWhatLiesTwiceTheMarginBehindAWall) {
     }
     // Both from the first frame on, where chc++ queries both against the empty depth and draws both.
     // A leaf that came into view is re-queried within kAssumedVisibleFrames frames.
-    for (const auto& [spec, settle] : {std::pair{"chc++:owners", 1u}, std::pair{"chc++", ChcOccluder::kAssumedVisibleFrames + 2}}) {
+    for (const auto& [spec, settle] :
+         {std::pair{"chc++:owners", 1u}, std::pair{"chc++", ChcOccluder::kAssumedVisibleFrames + 2}}) {
         auto occluder = rig.occluder(spec);
-        EXPECT_TRUE(rig.occludeOnly(h, pose, *occluder, both).contains(hidden)) << spec << ": queried against the empty depth";
+        EXPECT_TRUE(rig.occludeOnly(h, pose, *occluder, both).contains(hidden))
+            << spec << ": queried against the empty depth";
         for (uint32_t frame = 1; frame < settle + 3; ++frame) {
             const bool drawn = rig.occludeOnly(h, pose, *occluder, both).contains(hidden);
             if (frame >= settle) EXPECT_FALSE(drawn) << spec << " frame " << frame;
         }
     }
-    // And the frames are still none's.
-    auto none = rig.occluder("none");
-    auto all = culler("none", h);
-    VisibleSet drawn, frustum;
-    const Image reference = rig.frame(h, pose, kWidth, kHeight, *all, *none, drawn, frustum);
-    for (const std::string& spec : allOccluderSpecs()) {
+    expectFramesOfNone(rig, h, pose);
+}
+
+// The same depth behind the wall for an inner node of more than kTightBoundLeaves leaves, which
+// is queried with its box (grown for rounding): hidden as it comes into view, as one node.
+TEST(Occluders, ChcQueriesASubtreeAwayWithItsBoxTwiceTheMarginBehindAWall) {
+    constexpr int kLeaves = ChcOccluder::kTightBoundLeaves + 1;
+    const Viewpoint vp = makeOccludedBoxesScene().viewpoints[0];
+    // The group's box is 1 x 0.2 x 0.2 units: grownForRounding adds 0.2 * 10^-4 + 10^-5 in z.
+    const auto faceZ = static_cast<float>(vp.pose.position.z - twiceTheMarginBehindTheFrontFace() - 3e-5);
+    Rig rig(makeWallAndHiddenGroupScene(faceZ, kLeaves));
+    const SceneHierarchy& h = rig.scene.authored;
+    ASSERT_EQ(h.bvh.leafCount(), uint32_t{kLeaves} + 1);
+    const CameraPose pose = rig.scene.viewpoints[0].pose;
+    VisibleSet wall, all;
+    all.addRange(0, h.bvh.leafCount());
+    for (uint32_t leaf = 0; leaf < h.bvh.leafCount(); ++leaf)
+        if (h.leafDrawItems[h.leafDrawBegin[leaf]] == 0) wall.addLeaf(leaf);
+    for (const char* spec : {"chc++", "chc++:owners"}) {
         auto occluder = rig.occluder(spec);
-        for (int frame = 0; frame < 4; ++frame)
-            EXPECT_TRUE(rig.frame(h, pose, kWidth, kHeight, *all, *occluder, drawn, frustum).rgba == reference.rgba)
-                << spec << " frame " << frame;
+        EXPECT_TRUE(rig.occludeOnly(h, pose, *occluder, wall) == wall) << spec;
+        for (int frame = 1; frame < 4; ++frame) {
+            OcclusionStats stats;
+            EXPECT_TRUE(rig.occludeOnly(h, pose, *occluder, all, &stats) == wall) << spec << " frame " << frame;
+            EXPECT_EQ(stats.nodesOccluded, 1u) << spec << " frame " << frame << ": the group's box, not its leaves";
+        }
     }
+    expectFramesOfNone(rig, h, pose);
 }
 
 TEST(ChcMultiqueries, GrowWhileTheNodesAreLikelyToStayHidden) {

@@ -52,6 +52,17 @@ void setAuthoredHierarchy(Scene& s, HierarchyBuilder& b) {
     s.authored.leafDrawBegin.push_back(h.leafCount());
 }
 
+// Viewpoint 0 of the occluded-boxes scenes: at z = 5, looking down -z.
+Viewpoint frontViewpoint() {
+    Viewpoint vp;
+    vp.name = "front";
+    vp.pose.position = {0.0, 0.0, 5.0};  // identity orientation: looking down -z
+    vp.fovY = 0.8;
+    vp.nearDist = 0.1;
+    vp.farDist = 100.0;
+    return vp;
+}
+
 }  // namespace
 
 Scene makeCubeGridScene(int columns, int rows) {
@@ -138,13 +149,29 @@ Scene makeOccludedBoxesScene(float hiddenCentreZ) {
     setAuthoredHierarchy(s, b);
     s.triangleCount = 36;
 
-    Viewpoint vp;
-    vp.name = "front";
-    vp.pose.position = {0.0, 0.0, 5.0};  // identity orientation: looking down -z
-    vp.fovY = 0.8;
-    vp.nearDist = 0.1;
-    vp.farDist = 100.0;
-    s.viewpoints.push_back(vp);
+    s.viewpoints.push_back(frontViewpoint());
+    return s;
+}
+
+Scene makeWallAndHiddenGroupScene(float faceZ, int count) {
+    Scene s;
+    s.name = "wall-and-hidden-group";
+    s.source = "test:wall-and-hidden-group";
+    appendCube(s);
+    s.materials.push_back({"box", glm::vec4(0.8f, 0.5f, 0.3f, 1.0f), -1});
+    HierarchyBuilder b;
+    const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
+    addCubeLeaf(s, b, root, glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)));
+    const int32_t group = b.addGroup(root);
+    constexpr float kSize = 0.2f;
+    for (int k = 0; k < count; ++k) {
+        const float x = (static_cast<float>(k) - 0.5f * static_cast<float>(count - 1)) * kSize;
+        const glm::vec3 at(x, 0.0f, faceZ - 0.5f * kSize);
+        addCubeLeaf(s, b, group, glm::scale(glm::translate(glm::mat4(1.0f), at), glm::vec3(kSize)));
+    }
+    setAuthoredHierarchy(s, b);
+    s.triangleCount = 12 * (1 + count);
+    s.viewpoints.push_back(frontViewpoint());
     return s;
 }
 

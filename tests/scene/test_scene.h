@@ -24,4 +24,9 @@ struct OccludedBoxes {
 };
 [[nodiscard]] Scene makeOccludedBoxesScene(float hiddenCentreZ = -4.0f);
 
+// The same front box (draw item 0) and viewpoint, and behind its face an inner node of `count`
+// cubes of 0.2 units in a row along x (draw items 1 on), their faces towards the viewer at z =
+// `faceZ` (below 1: inside the front box, hidden).
+[[nodiscard]] Scene makeWallAndHiddenGroupScene(float faceZ, int count);
+
 }  // namespace vfc::test
