@@ -53,10 +53,11 @@ const std::vector<OccluderInfo>& occluderInfos() {
          {"cpu", "gpu"}},
         {"chc++",
          "coherent hierarchical culling (CHC++): front-to-back traversal with batched hardware occlusion "
-         "queries, multiqueries for hidden nodes, randomized re-queries of visible leaves, leaves and small "
-         "subtrees queried with their own triangles; GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context "
-         "has it; owners: the drawn leaves judged again every frame by the pixels they own in the finished "
-         "depth (an item-id read-back) instead of by randomized re-queries",
+         "queries, multiqueries for hidden nodes, randomized re-queries of visible leaves; a leaf, or a "
+         "subtree of up to 4 leaves, queried with its leaves' triangles, larger nodes with their boxes; "
+         "GL_ANY_SAMPLES_PASSED_CONSERVATIVE where the context has it; owners: the drawn leaves judged "
+         "again every frame by the pixels they own in the finished depth (an item-id read-back) instead "
+         "of by randomized re-queries",
          {"owners"}},
     };
     return infos;

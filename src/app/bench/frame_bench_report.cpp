@@ -1,5 +1,6 @@
 #include "app/bench/frame_bench_report.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <numeric>
 
@@ -69,9 +70,11 @@ ComboSummary summarize(const FrameBenchCell& cell, const FrameBenchCombo& c) {
         s.speedupVsNone = spreadOf(ratios);
         s.hasNone = true;
     }
+    // The counts over the same frames as the time: what a walkthrough draws once it has a history
+    // (the first frames' cost is in settlingMs).
     std::vector<double> drawn, triangles, calls, queries, occMs, sceneCalls, sceneCommands, submitMs;
     for (size_t r = 0; r < c.rounds.size(); ++r)
-        for (size_t f = 0; f < c.rounds[r].size(); ++f) {
+        for (size_t f = settle; f < c.rounds[r].size(); ++f) {
             const FrameRecord& rec = c.rounds[r][f];
             drawn.push_back(static_cast<double>(c.leavesDrawn[r][f]));
             triangles.push_back(static_cast<double>(rec.draw.triangles));
@@ -85,7 +88,9 @@ ComboSummary summarize(const FrameBenchCell& cell, const FrameBenchCombo& c) {
             occMs.push_back(rec.occlusion.cpuMs);
         }
     s.leavesDrawn = mean(drawn);
-    s.trulyVisible = mean(std::vector<double>(cell.trulyVisible.begin(), cell.trulyVisible.end()));
+    s.trulyVisible = mean(std::vector<double>(
+        cell.trulyVisible.begin() + static_cast<std::ptrdiff_t>(std::min(settle, cell.trulyVisible.size())),
+        cell.trulyVisible.end()));
     s.efficiency = s.trulyVisible > 0 ? s.leavesDrawn / s.trulyVisible : 0.0;
     s.triangles = mean(triangles);
     s.drawCalls = mean(calls);
@@ -231,8 +236,8 @@ std::string markdown(const FrameBenchContext& ctx, const std::vector<FrameBenchC
             "first-frames column shows it); × vs none: ",
             static_cast<int>(kFrameBenchSettlingFrames));
     s += ""
-         "the same culler without occlusion, same round, its time / this time; means per frame of "
-         "drawn leaves, truly "
+         "the same culler without occlusion, same round, its time / this time; means per frame, over the "
+         "same frames, of drawn leaves, truly "
          "visible leaves, triangles, draw calls (scene + occluder depth pass), the scene pass's own calls, "
          "commands and submit time, queries and occlusion-stage time.\n\n";
     for (const FrameBenchCell& cell : cells)
