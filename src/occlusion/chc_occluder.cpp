@@ -223,8 +223,8 @@ private:
         }
     }
     // One query over `nodes`. A leaf's triangles are drawn with the depth pass's own vertex
-    // transform, so the query covers exactly the pixels its fragments would and at their depths
-    // less the margin: it passes wherever the leaf would show, even where the depth holds the
+    // transform, so the query covers the pixels its fragments would (docs/occlusion.md says what
+    // that relies on), at their depths less the margin: it passes wherever the leaf would show, even where the depth holds the
     // leaf's own fragments (a re-query of a drawn leaf). A box (grownForRounding) holds its
     // leaves' fragments, but none of them is drawn yet when an inner node is queried (a node is
     // visited once, its leaves only after it was found visible). So every query takes hiz's margin
