@@ -5,6 +5,7 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <string>
 #include <utility>
 
 namespace vfc::test {
@@ -61,6 +62,17 @@ Viewpoint frontViewpoint() {
     vp.nearDist = 0.1;
     vp.farDist = 100.0;
     return vp;
+}
+
+// The occluded-boxes scenes before their leaves: the unit cube, one material, viewpoint 0.
+Scene boxesSeenFromTheFront(const std::string& name) {
+    Scene s;
+    s.name = name;
+    s.source = "test:" + name;
+    appendCube(s);
+    s.materials.push_back({"box", glm::vec4(0.8f, 0.5f, 0.3f, 1.0f), -1});
+    s.viewpoints.push_back(frontViewpoint());
+    return s;
 }
 
 }  // namespace
@@ -133,11 +145,7 @@ Scene makeOffCentrePartScene(float scale) {
 }
 
 Scene makeOccludedBoxesScene(float hiddenCentreZ) {
-    Scene s;
-    s.name = "occluded-boxes";
-    s.source = "test:occluded-boxes";
-    appendCube(s);
-    s.materials.push_back({"box", glm::vec4(0.8f, 0.5f, 0.3f, 1.0f), -1});
+    Scene s = boxesSeenFromTheFront("occluded-boxes");
     HierarchyBuilder b;
     const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
     // In draw-item order: hidden, front, off-screen (OccludedBoxes).
@@ -148,17 +156,11 @@ Scene makeOccludedBoxesScene(float hiddenCentreZ) {
     }
     setAuthoredHierarchy(s, b);
     s.triangleCount = 36;
-
-    s.viewpoints.push_back(frontViewpoint());
     return s;
 }
 
 Scene makeWallAndHiddenGroupScene(float faceZ, int count) {
-    Scene s;
-    s.name = "wall-and-hidden-group";
-    s.source = "test:wall-and-hidden-group";
-    appendCube(s);
-    s.materials.push_back({"box", glm::vec4(0.8f, 0.5f, 0.3f, 1.0f), -1});
+    Scene s = boxesSeenFromTheFront("wall-and-hidden-group");
     HierarchyBuilder b;
     const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
     addCubeLeaf(s, b, root, glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)));
@@ -171,7 +173,6 @@ Scene makeWallAndHiddenGroupScene(float faceZ, int count) {
     }
     setAuthoredHierarchy(s, b);
     s.triangleCount = 12 * (1 + count);
-    s.viewpoints.push_back(frontViewpoint());
     return s;
 }
 
