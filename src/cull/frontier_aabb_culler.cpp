@@ -177,8 +177,6 @@ private:
             fr.motion = motion_.update(f);
             cut_.clear();
         }
-        const CenterExtentTest boxTest(fr.lanes);
-        boxTest_ = &boxTest;
         if (stats) {
             if (verdicts_) verdicts_->assign(hierarchy_->nodeCount(), kNotVisited);
             run<true>(fr, out, stats);
@@ -199,7 +197,7 @@ private:
             // simd-aabb; the cut is built on the first frame of a coherent motion, from the root.
             if (walkFramesLeft_ > 0) --walkFramesLeft_;
             cut_.clear();
-            walk<kCount>(out);
+            walk<kCount>(fr, out);
             walkVisits_ = tests_;
         } else {
             if (cut_.empty()) cut_.assign(1, CutEntry{});  // the root, untrusted: refined from scratch
@@ -219,15 +217,23 @@ private:
         }
     }
 
+    // The walk and the update each make the frame's box test as a local whose address stays in
+    // the function (as simd-aabb's walk does): the compiler can then keep its lanes where it likes,
+    // while a test reached through a member or a reference may change with any store the loop
+    // makes, and is read again at every node (5-8 % of a factory frame, measured).
     template <bool kCount>
-    void walk(VisibleSet& out) {
+    void walk(const Frame& fr, VisibleSet& out) {
+        const CenterExtentTest boxTest(fr.lanes);
+        const CenterExtent* boxes = boxes_.box.data();
+        uint64_t visits = 0;
         auto test = [&](uint32_t i, uint8_t, uint8_t&) {
-            ++tests_;
-            const Classification c = boxTest_->classify(boxes_.box[i]);
+            ++visits;
+            const Classification c = boxTest.classify(boxes[i]);
             if constexpr (kCount) countTest(i, c);
             return c;
         };
         traverseHierarchy<false, false>(topology_, test, out, nullptr);
+        tests_ += visits;
     }
 
     // Goes through last frame's cut, keeping what the motion cannot have changed and retesting
@@ -237,6 +243,7 @@ private:
         next_.clear();
         ranges_.resize(hierarchy_->nodeCount() + 2);  // an entry per node at most
         RangeEmitter emitter{ranges_.data()};
+        const CenterExtentTest boxTest(fr.lanes);
         const bool rebuilding = cut_.size() == 1 && cut_[0].epoch == 0;
         pendingGroup_ = false;
         // Unchanged sibling groups are tried for coarsening every kCoarsenRetry frames: their
@@ -250,13 +257,13 @@ private:
                 emitter.emit(e.leafBegin, e.verdict == CutVerdict::Outside ? e.leafBegin : e.leafEnd);
                 if constexpr (kCount) record(e.node, toClassification(e.verdict));
                 if ((pendingGroup_ || retryGroups) && e.lastChild) {
-                    coarsen<kCount>(fr);
+                    coarsen<kCount>(fr, boxTest);
                     pendingGroup_ = false;
                 }
                 continue;
             }
             const size_t at = next_.size();
-            refine<kCount>(e.node, fr, emitter);
+            refine<kCount>(e.node, fr, boxTest, emitter);
             changed += !(next_.size() == at + 1 && next_[at].node == e.node && next_[at].verdict == e.verdict);
         }
         const auto [first, last] = emitter.finish();
@@ -364,9 +371,9 @@ private:
     }
 
     template <bool kCount>
-    Classification test(uint32_t i, NodeTest& t) {
+    Classification test(uint32_t i, const CenterExtentTest& boxTest, NodeTest& t) {
         int outside;
-        t.verdict = boxTest_->classify(boxes_.box[i], outside, t.lo, t.hi);
+        t.verdict = boxTest.classify(boxes_.box[i], outside, t.lo, t.hi);
         t.outsidePlane = outside ? std::countr_zero(static_cast<unsigned>(outside)) : -1;
         ++tests_;
         if constexpr (kCount) countTest(i, t.verdict);
@@ -381,13 +388,13 @@ private:
 
     // Tests `n` and, while it intersects, its subtree, appending the new cut entries.
     template <bool kCount>
-    void refine(uint32_t n, const Frame& fr, RangeEmitter& emitter) {
+    void refine(uint32_t n, const Frame& fr, const CenterExtentTest& boxTest, RangeEmitter& emitter) {
         const uint32_t end = topology_.nodes[n].subtreeEnd;
         uint32_t i = n;
         NodeTest t;
         while (i < end) {
             const NodeTopology& node = topology_.nodes[i];
-            const Classification c = test<kCount>(i, t);
+            const Classification c = test<kCount>(i, boxTest, t);
             if (c == Classification::Intersecting && node.subtreeEnd != i + 1) {
                 ++i;
                 continue;
@@ -398,7 +405,7 @@ private:
             // Only the retested entry itself can complete a sibling group that changed: inside
             // the subtree, the parent just intersected.
             if (i == n && next_.back().lastChild && (c != Classification::Intersecting || next_.back().empty))
-                coarsen<kCount>(fr);
+                coarsen<kCount>(fr, boxTest);
             i = node.subtreeEnd;
         }
     }
@@ -408,7 +415,7 @@ private:
     // agrees, replaces the children by it (and goes on upwards). Called for a group with an entry
     // decided this frame, and for every group every kCoarsenRetry frames (update()).
     template <bool kCount>
-    void coarsen(const Frame& fr) {
+    void coarsen(const Frame& fr, const CenterExtentTest& boxTest) {
         for (;;) {
             CutEntry& last = next_.back();
             if (!last.lastChild) return;
@@ -425,7 +432,7 @@ private:
             }
             if (v == CutVerdict::Drawn) return;  // only empty leaves: their parent is one too
             NodeTest t;
-            const Classification c = test<kCount>(p, t);
+            const Classification c = test<kCount>(p, boxTest, t);
             if (c != (v == CutVerdict::Outside ? Classification::Outside : Classification::Inside)) return;
             next_.resize(first);
             appendEntry(p, t, fr);
@@ -458,7 +465,6 @@ private:
     uint32_t frame_ = 0;
     std::vector<LeafRange> ranges_;  // RangeEmitter's buffer
     Counts counts_;
-    const CenterExtentTest* boxTest_ = nullptr;  // this frame's, set by cullView
     std::vector<uint8_t>* verdicts_ = nullptr;
 };
 
