@@ -19,6 +19,7 @@ add_library(vfc_camera STATIC
     path_osg.cpp
     path_recorder.cpp
     path_sampling.cpp
-    path_text.cpp)
+    path_text.cpp
+    whole_file.cpp)
 target_include_directories(vfc_camera PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vfc_camera PUBLIC vfc_math vfc_scene)

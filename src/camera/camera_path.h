@@ -27,12 +27,13 @@ struct CameraPath {
     friend bool operator==(const CameraPath&, const CameraPath&) = default;
 };
 
-// Why `k` cannot follow a keyframe at time `previousT` (or be the first one when previousT is
-// empty): non-finite values, a zero-length quaternion, a non-positive or non-finite fov, a time
-// that does not increase. Nothing when it is fine. The readers and the writer share these rules,
-// so that whatever is written can be read back.
-[[nodiscard]] std::optional<std::string> keyframeError(const Keyframe& k,
-                                                       std::optional<double> previousT);
+// Why `k` cannot follow a keyframe at time `previousT` in a path that starts at `firstT` (both
+// empty for the first keyframe): non-finite values, a zero-length quaternion, a non-positive or
+// non-finite fov, a time that does not increase, a time so far from the first that the path's
+// duration is not a finite number (the sampling divides by it). Nothing when it is fine. The
+// readers and the writer share these rules, so that whatever is written can be read back.
+[[nodiscard]] std::optional<std::string> keyframeError(const Keyframe& k, std::optional<double> previousT,
+                                                       std::optional<double> firstT = std::nullopt);
 
 // The first problem of the whole path ("keyframe 3: time does not increase"), including "no
 // keyframes"; nothing when the path is valid.
@@ -40,7 +41,8 @@ struct CameraPath {
 
 // Unit-length orientation. Quaternions already unit to within rounding are returned bit for bit,
 // so that reading a written path gives back the same bits and poses that were bit-identical stay
-// bit-identical (TR coherency relies on both); others are normalized.
+// bit-identical (TR coherency relies on both); others are normalized, however long (a quaternion
+// of 1e200 components is a direction like any other).
 [[nodiscard]] glm::dquat unitOrientation(const glm::dquat& q);
 
 }  // namespace vfc

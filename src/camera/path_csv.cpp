@@ -11,6 +11,8 @@
 namespace vfc {
 namespace {
 
+using path_text::formatNumber;
+
 constexpr std::array<std::string_view, 9> kColumns = {"t",  "px", "py", "pz",   "qx",
                                                       "qy", "qz", "qw", "fov_y"};
 constexpr size_t kPoseColumns = 8;
@@ -33,11 +35,6 @@ std::string headerText(size_t columns) {
     return s;
 }
 
-std::string formatNumber(double v, int precision = 17) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    return buf;
-}
 
 // fov_y is stored in radians and written in degrees. The written text is the shortest spelling
 // (60, not 59.999999999999993) that reads back to the same radians bit for bit when there is one

@@ -37,6 +37,12 @@ std::string_view navigationKindName(NavigationKind kind) {
 
 std::optional<std::string> pathRequestError(const PathRequest& r) {
     if (!finite(r.sceneMin) || !finite(r.sceneMax)) return "scene bounds are not finite";
+    // The routes scale with the box (its diagonal, steps along it): far beyond any scene, they
+    // would overflow to infinity.
+    constexpr double kLargest = 1e15;
+    for (int a = 0; a < 3; ++a)
+        if (std::fabs(r.sceneMin[a]) > kLargest || std::fabs(r.sceneMax[a]) > kLargest)
+            return "scene bounds reach beyond 1e15, too far for a camera path";
     if (!(r.sceneMin.x <= r.sceneMax.x && r.sceneMin.y <= r.sceneMax.y &&
           r.sceneMin.z <= r.sceneMax.z))
         return "scene bounds are empty (min > max)";

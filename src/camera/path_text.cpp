@@ -1,6 +1,7 @@
 #include "camera/path_text.h"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 
 namespace vfc::path_text {
@@ -32,6 +33,9 @@ std::string_view trim(std::string_view s) {
 
 std::vector<Line> contentLines(std::string_view text) {
     std::vector<Line> lines;
+    // A byte-order mark, as some editors and spreadsheets write UTF-8: not part of the first line
+    // (an error quoting the header would show it invisibly, identical to the expected one).
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
     int number = 0;
     while (!text.empty()) {
         const size_t end = text.find('\n');
@@ -80,12 +84,19 @@ std::optional<std::string> parseFinite(std::string_view field, double& out) {
     return std::nullopt;
 }
 
+std::string formatNumber(double v, int precision) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    return buf;
+}
+
 std::string located(std::string_view fileName, int line, std::string_view reason) {
     return std::string(fileName) + ":" + std::to_string(line) + ": " + std::string(reason);
 }
 
 std::optional<std::string> appendKeyframe(CameraPath& path, Keyframe k, std::string_view fileName, int line) {
-    if (auto e = keyframeError(k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t)))
+    if (auto e = keyframeError(k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t),
+                               path.keys.empty() ? std::nullopt : std::optional(path.keys.front().t)))
         return located(fileName, line, *e);
     k.pose.orientation = unitOrientation(k.pose.orientation);
     path.keys.push_back(k);

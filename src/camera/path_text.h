@@ -16,8 +16,8 @@ struct Line {
     std::string_view text;  // without the line ending, trimmed of spaces and tabs
 };
 
-// Splits `text` into lines (LF or CRLF), dropping blank lines and lines whose first non-blank
-// character is '#'.
+// Splits `text` into lines (LF or CRLF), dropping a UTF-8 byte-order mark, blank lines and lines
+// whose first non-blank character is '#'.
 [[nodiscard]] std::vector<Line> contentLines(std::string_view text);
 
 // Splits on `separator`, or on runs of spaces and tabs when it is ' '. Fields are trimmed.
@@ -27,6 +27,9 @@ struct Line {
 [[nodiscard]] std::optional<std::string> parseFinite(std::string_view field, double& out);
 
 [[nodiscard]] std::string located(std::string_view fileName, int line, std::string_view reason);
+
+// `v` as %.*g text; with the default 17 digits it reads back bit for bit.
+[[nodiscard]] std::string formatNumber(double v, int precision = 17);
 
 // Checks `k` against the keyframe before it (keyframeError), normalizes its orientation and
 // appends it; the error names the file and line.

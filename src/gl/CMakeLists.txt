@@ -85,7 +85,7 @@ target_include_directories(vfc_gl PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMA
 # comes from pkg-config.
 target_include_directories(vfc_gl PRIVATE ${OSMESA_INCLUDE_DIRS} ${OPENGL_EGL_INCLUDE_DIRS})
 target_link_libraries(vfc_gl
-    PUBLIC vfc_scene vfc_cull vfc_draw_core vfc_glad
+    PUBLIC vfc_scene vfc_draw_core vfc_glad
     # libEGL alone: OpenGL::EGL would also pull in glvnd's libOpenGL, which nothing here calls.
     PRIVATE ${OPENGL_egl_LIBRARY} glfw ${CMAKE_DL_LIBS}
     # stb_image / stb_image_write: their implementations live in vfc_tinygltf's one TU

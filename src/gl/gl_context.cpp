@@ -1,6 +1,16 @@
 #include "gl/gl_context.h"
 
+#include <sys/resource.h>
+
 namespace vfc {
+
+std::optional<std::string> dataLimitError() {
+    rlimit r{};
+    if (getrlimit(RLIMIT_DATA, &r) != 0 || r.rlim_cur == RLIM_INFINITY || r.rlim_cur >= kGlDriverDataBytes)
+        return std::nullopt;
+    return "the process may use " + std::to_string(r.rlim_cur >> 20) + " MiB of data (--max-memory or ulimit -d), less than the " +
+           std::to_string(kGlDriverDataBytes >> 20) + " MiB a GL driver needs to start";
+}
 
 std::optional<HeadlessBackend> parseHeadlessBackend(std::string_view name) {
     if (name == "auto") return HeadlessBackend::Auto;
@@ -10,6 +20,10 @@ std::optional<HeadlessBackend> parseHeadlessBackend(std::string_view name) {
 }
 
 std::unique_ptr<GlContext> createHeadlessContext(HeadlessBackend backend, std::string& error) {
+    if (auto limit = dataLimitError()) {
+        error = *limit;
+        return nullptr;
+    }
     switch (backend) {
         case HeadlessBackend::OsMesa: return createOsMesaContext(error);
         case HeadlessBackend::Egl: return createEglContext(false, error);

@@ -31,6 +31,13 @@ enum class HeadlessBackend { Auto, OsMesa, Egl };
 // returns null and sets `error` to one line naming the backend and the reason.
 [[nodiscard]] std::unique_ptr<GlContext> createHeadlessContext(HeadlessBackend backend, std::string& error);
 
+// Mesa's drivers do not survive a failed allocation while a context is made (llvmpipe's JIT and
+// the shader compiler crash instead of reporting it), so a process whose data size is limited
+// (RLIMIT_DATA: `--max-memory`, `ulimit -d`) below what a driver maps is refused before it tries:
+// one line saying so, or nothing when the limit leaves room. Every context factory checks it.
+inline constexpr unsigned long long kGlDriverDataBytes = 256ull << 20;
+[[nodiscard]] std::optional<std::string> dataLimitError();
+
 // Backend factories (egl_context.cpp, osmesa_context.cpp). `requireHardware` makes the EGL
 // factory accept only a non-software device.
 [[nodiscard]] std::unique_ptr<GlContext> createOsMesaContext(std::string& error);

@@ -13,6 +13,10 @@ GlProc glfwProc(const char* name) { return reinterpret_cast<GlProc>(glfwGetProcA
 
 std::unique_ptr<GlfwWindowContext> GlfwWindowContext::create(int width, int height, const std::string& title,
                                                              bool visible, std::string& error) {
+    if (auto limit = dataLimitError()) {
+        error = "cannot open a window: " + *limit;
+        return nullptr;
+    }
     if (!glfwInit()) {
         const char* why = nullptr;
         glfwGetError(&why);

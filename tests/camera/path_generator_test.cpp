@@ -67,6 +67,9 @@ TEST(PathGenerator, RequestValidation) {
     r = hall();
     r.sceneMax.y = INFINITY;
     EXPECT_TRUE(pathRequestError(r));
+    r = hall();
+    r.sceneMin.x = -1e308;  // finite, but the routes would overflow
+    EXPECT_EQ(pathRequestError(r).value_or(""), "scene bounds reach beyond 1e15, too far for a camera path");
 }
 
 TEST(PathGenerator, EveryKindIsValidEvenlyTimedAndDeterministic) {

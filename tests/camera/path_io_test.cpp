@@ -108,6 +108,9 @@ TEST(PathCsv, MalformedInputNamesFileLineAndReason) {
         {"t,px,py,pz,qx,qy,qz,qw\n2,0,0,0,0,0,0,1\n1,0,0,0,0,0,0,1\n", "p.csv:3:", "increase"},
         {"t,px,py,pz,qx,qy,qz,qw,fov_y\n0,0,0,0,0,0,0,1,200\n", "p.csv:2:", "fov_y"},
         {"t,px,py,pz,qx,qy,qz,qw,fov_y\n0,0,0,0,0,0,0,1,-5\n", "p.csv:2:", "fov_y"},
+        // Each time finite and increasing, but the duration overflows (the sampling divides by it).
+        {"t,px,py,pz,qx,qy,qz,qw\n-1e308,0,0,0,0,0,0,1\n0,0,0,0,0,0,0,1\n1e308,0,0,0,0,0,0,1\n", "p.csv:4:",
+         "duration is not finite"},
     };
     for (const Malformed& c : cases) {
         const auto e = parseError(c.text);
@@ -115,6 +118,20 @@ TEST(PathCsv, MalformedInputNamesFileLineAndReason) {
         EXPECT_EQ(e->rfind(c.expected, 0), 0u) << *e << "\nfor: " << c.text;
         EXPECT_NE(e->find(c.reason), std::string::npos) << *e;
     }
+}
+
+// A quaternion is a direction however long: one whose squared length overflows is normalized
+// like any other, not turned into zeros (below 1e-9 it is rounding noise, and refused).
+TEST(PathCsv, NormalizesQuaternionsOfAnyLength) {
+    CameraPath p;
+    ASSERT_EQ(parseCsvPath("t,px,py,pz,qx,qy,qz,qw\n0,0,0,0,1e200,1e200,1e200,1e200\n1,0,0,0,0,0,0,-1e300\n",
+                           "p.csv", p),
+              std::nullopt);
+    ASSERT_EQ(p.keys.size(), 2u);
+    for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(p.keys[0].pose.orientation[i], 0.5) << i;
+    EXPECT_DOUBLE_EQ(p.keys[1].pose.orientation.w, -1.0);
+    EXPECT_EQ(pathError(p), std::nullopt);
+    EXPECT_EQ(unitOrientation(glm::dquat(1e-300, 0, 0, 0)).w, 1.0) << "the generators' underflow case";
 }
 
 TEST(PathCsv, ColumnNameAppearsInNumberErrors) {
@@ -137,6 +154,23 @@ TEST(PathOsg, ParsesAnimationPathText) {
     EXPECT_NEAR(p.keys[1].pose.orientation.x, 0.0998334166468282, 1e-15);
     EXPECT_NEAR(p.keys[1].pose.orientation.w, 0.995004165278026, 1e-15);
     EXPECT_NEAR(glm::length(p.keys[1].pose.orientation), 1.0, 1e-15);
+}
+
+TEST(PathOsg, WritesWhatItReadsBackBitForBit) {
+    const CameraPath path = awkwardPath();
+    std::string text;
+    ASSERT_EQ(formatCameraPath("walk.PATH", path, text), std::nullopt);
+    EXPECT_EQ(text.find(','), std::string::npos) << "OSG text, not CSV: " << text;
+    CameraPath back;
+    ASSERT_EQ(parseOsgPath(text, "walk.PATH", back), std::nullopt);
+    ASSERT_EQ(back.keys.size(), path.keys.size());
+    for (size_t i = 0; i < path.keys.size(); ++i) expectBitEqual(back.keys[i], path.keys[i]);
+    ASSERT_EQ(formatCameraPath("walk.csv", path, text), std::nullopt);
+    EXPECT_EQ(text, formatCsvPath(path));
+    CameraPath withFov = path;
+    withFov.keys[1].fovY = 1.0;
+    EXPECT_EQ(formatCameraPath("walk.path", withFov, text).value_or(""),
+              "walk.path: an OSG .path has no field of view, and this path sets one: write it as .csv");
 }
 
 TEST(PathOsg, MalformedInputNamesLine) {

@@ -5,4 +5,7 @@ vfc_gtest(SOURCES cull_paths_test.cpp cull_random_pairs_test.cpp registry_test.c
                   vfc_frame_test.cpp dop_kinds_test.cpp
           LIBRARIES vfc_cull TIMEOUT 600)
 # Cullers on the factory with its objects moving (--animate): refit, volumesChanged, exactness.
-vfc_gtest(PART moving SOURCES moving_objects_test.cpp LIBRARIES vfc_cull vfc_builtin TIMEOUT 600)
+# It needs the built-in scenes, which a core-only build (-DVFC_CORE_ONLY=ON) does not have.
+if(NOT VFC_CORE_ONLY)
+    vfc_gtest(PART moving SOURCES moving_objects_test.cpp LIBRARIES vfc_cull vfc_builtin TIMEOUT 600)
+endif()

@@ -46,8 +46,8 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
              [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
                  scenesGiven = true;
                  o.scenes = cli::splitList(v);
-                 if (o.scenes.empty() || o.scenes[0].empty())
-                     return cli::badValue(option, "at least one scene", v);
+                 if (o.scenes.empty() || std::find(o.scenes.begin(), o.scenes.end(), "") != o.scenes.end())
+                     return cli::badValue(option, "a list of scenes, none of them empty", v);
                  return std::nullopt;
              });
     bool navGiven = false;
@@ -55,6 +55,8 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
              [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
                  navGiven = true;
                  o.navigation = cli::splitList(v);
+                 if (o.navigation.empty())
+                     return cli::badValue(option, "a list of " + std::string(kNavigationKindList), v);
                  for (const std::string& n : o.navigation)
                      if (!parseNavigationKind(n))
                          return cli::badValue(option,
@@ -89,11 +91,7 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         return resolution(option, v);
     });
     bool outputGiven = false, sizesGiven = false;
-    p.option("--output", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
-        outputGiven = true;
-        o.output = v;
-        return std::nullopt;
-    });
+    p.option("--output", cli::nonEmptyText(o.output, &outputGiven));
     p.flag("--scaling", o.scaling);
     p.flag("--animate", o.animate);
     p.option("--sizes", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
@@ -158,7 +156,8 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         if (o.submits.empty()) return cli::badValue(option, "a list of auto, indirect, per-leaf, gpu", v);
         return std::nullopt;
     });
-    p.option("--paths", o.pathsDir);
+    bool pathsGiven = false;
+    p.option("--paths", cli::nonEmptyText(o.pathsDir, &pathsGiven));
     const cli::ParseResult r = p.parse(args);
     o.help = r.help;
     if (r.error) return r.error;
@@ -167,8 +166,8 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     if ((sizesGiven || familiesGiven) && !o.scaling) return "--sizes and --families need --scaling";
     if (cullersGiven && !o.scaling && !o.framesRendered && !o.animate)
         return "--cullers needs --frames-rendered, --scaling or --animate";
-    if ((stagesGiven || o.spread || o.depthSeed != DepthSeedMode::Auto) && !o.framesRendered)
-        return "--occlusion, --submit, --spread and --[no-]depth-seed need --frames-rendered";
+    if ((stagesGiven || o.spread || o.depthSeed != DepthSeedMode::Auto || pathsGiven) && !o.framesRendered)
+        return "--occlusion, --submit, --spread, --paths and --[no-]depth-seed need --frames-rendered";
     if (o.scaling) {
         if (scenesGiven || navGiven || !o.cameraPath.empty() || hierarchyGiven || resolutionGiven || o.frameCounters)
             return "--scaling generates its scenes and walk: --scenes, --nav, --camera-path, --hierarchy, --resolution "
@@ -192,13 +191,19 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
     }
     if (o.framesRendered) {
         // Rendering costs about a thousand times culling: fewer frames and rounds by default, and
-        // the city, whose street walk is the case occlusion is for.
+        // the city, whose street walk is the case occlusion is for. A folder of its own, so that it
+        // does not overwrite the culling bench's report.
         if (!scenesGiven) o.scenes.push_back("city");
+        if (!outputGiven) o.output = "out/frames";
         if (!o.framesGiven) o.frames = o.quick ? kFrameBenchQuickFrames : kFrameBenchFrames;
         if (!repeatsGiven) o.repeats = o.quick ? 1 : kFrameBenchRepeats;
         if (!hierarchyGiven) o.hierarchy = HierarchyKind::Authored;
         return std::nullopt;
     }
+    // The culling bench's generated paths cull the rebuilt hierarchy with its own projection; a
+    // given path is culled as a capture of it would be.
+    if ((hierarchyGiven || resolutionGiven) && o.cameraPath.empty())
+        return "--hierarchy and --resolution need --camera-path (or --frames-rendered)";
     // --quick sets only the defaults: --frames and --repeats win wherever they stand.
     if (o.quick && !o.framesGiven) o.frames = 60;
     if (o.quick && !repeatsGiven) o.repeats = 3;

@@ -113,6 +113,7 @@ of truly visible leaves per frame; writes report.md, frames.csv, results.json an
                       start each frame's depth from the occluder's depth, or at the far plane
                       (default: as the capture, seeded on a hardware GPU only)
   --quick             4 frames, 1 round: checks the pipeline, not the speed
+  --output DIR        where the report goes (default out/frames)
 
 Scaling study (--scaling): generated scenes from a thousand to ten million leaves, one fixed walk
 (1 km along x through the centre, far plane 2 km), every culler interleaved; per size and culler

@@ -233,7 +233,10 @@ int runBench(std::span<const std::string_view> args) {
     BenchOptions o;
     const auto error = parseBenchOptions(args, o);
     if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
-    // Before minutes of measuring, not after them.
+    // Before minutes of measuring, not after them: every scene name, and the output folder.
+    if (!o.scaling)
+        for (const std::string& scene : o.scenes)
+            if (auto e = sceneNameError(scene)) return fail(*e);
     if (auto e = checkOutputFolder(o.output + "/report.md")) return fail(*e);
     if (o.framesRendered) return runFramesRendered(o);
     if (o.scaling) return runScaling(o);

@@ -1,5 +1,9 @@
 #include "app/cli/command_parser.h"
 
+#include <algorithm>
+
+#include "app/cli/option_values.h"
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <vector>
@@ -73,12 +77,11 @@ void CommandParser::option(const std::string& names, Setter set) {
         ->trigger_on_parse();
 }
 
+// The text options and arguments are file and folder names, and an empty one names nothing: it
+// would otherwise read as "not given" (a path silently not played, a file not written) or as the
+// current folder.
 void CommandParser::option(const std::string& names, std::string& target) {
-    option(names,
-           [&target](std::string_view, const std::string& value) -> std::optional<std::string> {
-               target = value;
-               return std::nullopt;
-           });
+    option(names, nonEmptyText(target));
 }
 
 void CommandParser::flag(const std::string& names, std::function<void()> set) {
@@ -94,18 +97,52 @@ void CommandParser::positional(const std::string& name, Setter set) {
 }
 
 void CommandParser::positional(const std::string& name, std::string& target) {
-    app_->add_option(name, target);
+    positional(name, nonEmptyText(target));
 }
 
 void CommandParser::allowOthers() {
     app_->allow_extras();
 }
 
+// Where CLI11 reads `--opt=VALUE` otherwise than `--opt VALUE`: it gives a flag the value (a
+// `--quiet=no` that quietens), and takes `--opt=` with nothing after the `=` as no value at all,
+// reading the next argument as the value instead (`--output= --quick` writes into a folder named
+// --quick). Here a flag with a value is an error (returned; the flag is passed without it, so that
+// an unknown option elsewhere still takes precedence), and `--opt=` passes the empty value.
+std::optional<std::string> normalizeAssignments(const CLI::App& app, std::span<const std::string_view> args,
+                                                std::vector<std::string>& out) {
+    std::optional<std::string> flagWithValue;
+    bool optionsEnded = false;
+    for (const std::string_view a : args) {
+        const size_t eq = a.find('=');
+        if (a == "--") optionsEnded = true;
+        if (optionsEnded || !a.starts_with("--") || eq == std::string_view::npos) {
+            out.emplace_back(a);
+            continue;
+        }
+        const std::string name(a.substr(0, eq));
+        const CLI::Option* option = app.get_option_no_throw(name);
+        if (option != nullptr && option->get_expected_max() == 0) {
+            if (!flagWithValue) flagWithValue = name + " takes no value";
+            out.push_back(name);
+        } else if (option != nullptr && eq + 1 == a.size()) {
+            out.push_back(name);
+            out.emplace_back();
+        } else {
+            out.emplace_back(a);
+        }
+    }
+    return flagWithValue;
+}
+
 ParseResult CommandParser::parse(std::span<const std::string_view> args) {
+    std::vector<std::string> normalized;
+    const std::optional<std::string> flagWithValue = normalizeAssignments(*app_, args, normalized);
     try {
-        app_->parse(
-            std::vector<std::string>(args.rbegin(), args.rend()));  // CLI11 takes them reversed
-        return {};
+        app_->parse(std::vector<std::string>(normalized.rbegin(), normalized.rend()));  // CLI11 takes them reversed
+        const CLI::Option* help = app_->get_help_ptr();
+        if (help != nullptr && help->count() > 0) return {.help = true, .error = std::nullopt};
+        return {.help = false, .error = flagWithValue};
     } catch (const CLI::ParseError& e) {
         // The order of precedence: help wherever it stands, then an unknown option (rather than
         // the value check or missing value it may have caused), then what CLI11 or a Setter said.
@@ -113,18 +150,57 @@ ParseResult CommandParser::parse(std::span<const std::string_view> args) {
         if (help != nullptr && help->count() > 0) return {.help = true, .error = std::nullopt};
         if (auto unexpected = unexpectedArgument(app_->remaining()))
             return {.help = false, .error = unexpected};
+        if (flagWithValue) return {.help = false, .error = flagWithValue};
         if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr)
             if (auto missing = missingValue(*app_, args)) return {.help = false, .error = missing};
         return {.help = false, .error = e.what()};
     }
 }
 
+namespace {
+
+// The length of the well-formed UTF-8 sequence at the start of `s` (2 to 4 bytes, shortest form,
+// no surrogates, at most U+10FFFF), or 0.
+size_t utf8Sequence(std::string_view s) {
+    const auto b = [&](size_t i) { return static_cast<unsigned char>(s[i]); };
+    const unsigned char lead = b(0);
+    const size_t n = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
+    if (n == 0 || lead > 0xF4 || s.size() < n) return 0;
+    for (size_t i = 1; i < n; ++i)
+        if ((b(i) & 0xC0) != 0x80) return 0;
+    if (n == 2 && lead < 0xC2) return 0;                       // overlong
+    if (n == 3 && lead == 0xE0 && b(1) < 0xA0) return 0;       // overlong
+    if (n == 3 && lead == 0xED && b(1) >= 0xA0) return 0;      // a surrogate
+    if (n == 4 && lead == 0xF0 && b(1) < 0x90) return 0;       // overlong
+    if (n == 4 && lead == 0xF4 && b(1) >= 0x90) return 0;      // beyond U+10FFFF
+    return n;
+}
+
+}  // namespace
+
 std::string oneLine(std::string_view message) {
     std::string out;
-    out.reserve(message.size());
-    for (const char c : message) {
+    out.reserve(std::min(message.size(), kMaxMessageBytes) + 40);
+    const auto escape = [&out](unsigned char u) {
+        static const char kHex[] = "0123456789abcdef";
+        ((out += "\\x") += kHex[u >> 4]) += kHex[u & 15];
+    };
+    for (size_t i = 0; i < message.size(); ++i) {
+        if (out.size() >= kMaxMessageBytes) {
+            out += "... (" + std::to_string(message.size() - i) + " more bytes)";
+            break;
+        }
+        const char c = message[i];
         const auto u = static_cast<unsigned char>(c);
-        if (u >= 0x20 && u != 0x7F) {
+        if (u >= 0x80) {
+            const size_t n = utf8Sequence(message.substr(i));
+            if (n == 0) {
+                escape(u);
+                continue;
+            }
+            out.append(message.substr(i, n));
+            i += n - 1;
+        } else if (u >= 0x20 && u != 0x7F) {
             out += c;
         } else if (c == '\n') {
             out += "\\n";
@@ -133,8 +209,7 @@ std::string oneLine(std::string_view message) {
         } else if (c == '\t') {
             out += "\\t";
         } else {
-            static const char kHex[] = "0123456789abcdef";
-            ((out += "\\x") += kHex[u >> 4]) += kHex[u & 15];
+            escape(u);
         }
     }
     return out;

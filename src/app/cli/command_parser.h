@@ -41,13 +41,13 @@ public:
     // `names`: "--frames" or "-o,--output". A repeated option calls `set` once per occurrence,
     // so the last one wins unless `set` collects them.
     void option(const std::string& names, Setter set);
-    void option(const std::string& names, std::string& target);  // any text
+    void option(const std::string& names, std::string& target);  // any text but the empty one
     // A flag takes no value; each occurrence calls `set`.
     void flag(const std::string& names, std::function<void()> set);
     void flag(const std::string& names, bool& target);  // sets true
     // The positional arguments, in order: each takes one value; a surplus one is an error.
     void positional(const std::string& name, Setter set);
-    void positional(const std::string& name, std::string& target);
+    void positional(const std::string& name, std::string& target);  // not empty
 
     // Arguments this parser does not know are left alone instead of being errors (the top level
     // picks a mode with the few flags it knows; the mode's parser then reads everything).
@@ -69,8 +69,11 @@ int fail(std::string_view command, std::string_view message);
 // Prints each of `warnings` as "COMMAND: warning: WARNING" on stderr, one line each (oneLine).
 void warn(std::string_view command, std::span<const std::string> warnings);
 // `message` as one line of text: control characters (a newline or a NUL in a file name, a URI or
-// an option's value that a message quotes) written as \n, \r, \t or \xNN. fail() and every
-// error or warning the commands print go through it, so that a message is always one line.
+// an option's value that a message quotes) and bytes that are not UTF-8 (a binary file's
+// header quoted) written as \n, \r, \t or \xNN, and a message longer than kMaxMessageBytes cut
+// there with a count of what was left out (a message quoting a 2 MB line). fail() and every error
+// or warning the commands print go through it, so that a message is always one readable line.
+inline constexpr size_t kMaxMessageBytes = 1000;
 [[nodiscard]] std::string oneLine(std::string_view message);
 // A usage error: "COMMAND: MESSAGE (try COMMAND --help)", returns 2.
 int usageError(std::string_view command, std::string_view message);

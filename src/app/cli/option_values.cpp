@@ -23,6 +23,15 @@ Setter realNumber(double& out, std::string expected, bool (*accept)(double)) {
     };
 }
 
+Setter nonEmptyText(std::string& out, bool* given) {
+    return [&out, given](std::string_view option, const std::string& value) -> std::optional<std::string> {
+        if (value.empty()) return std::string(option) + " needs a value, not an empty one";
+        out = value;
+        if (given) *given = true;
+        return std::nullopt;
+    };
+}
+
 Setter hierarchyKind(HierarchyKind& out) {
     return [&out](std::string_view option, const std::string& value) -> std::optional<std::string> {
         if (value != "authored" && value != "rebuilt")
@@ -66,10 +75,14 @@ Setter cullerSpec(std::string& out) {
 
 std::vector<std::string> splitList(std::string_view text) {
     std::vector<std::string> out;
-    while (!text.empty()) {
+    if (text.empty()) return out;
+    // Every comma separates two items, so "a," is "a" and an empty one (which each list rejects),
+    // not "a" alone.
+    while (true) {
         const size_t comma = text.find(',');
         out.emplace_back(text.substr(0, comma));
-        text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
+        if (comma == std::string_view::npos) break;
+        text = text.substr(comma + 1);
     }
     return out;
 }

@@ -54,6 +54,11 @@ template <std::integral T, class Target>
 // A finite number that `accept`s, e.g. "a fraction in [0, 1]".
 [[nodiscard]] Setter realNumber(double& out, std::string expected, bool (*accept)(double));
 
+// Text that names something (a file, a folder, a scene): any but the empty one, which would read
+// as "not given" or as the current folder. `given`, when not null, is set once a value is taken.
+// CommandParser::option(names, std::string&) uses it.
+[[nodiscard]] Setter nonEmptyText(std::string& out, bool* given = nullptr);
+
 // authored | rebuilt.
 [[nodiscard]] Setter hierarchyKind(HierarchyKind& out);
 // auto, indirect, per-leaf or gpu (docs/drawing.md).
@@ -66,7 +71,7 @@ template <std::integral T, class Target>
 [[nodiscard]] std::optional<std::string> cullerSpecError(std::string_view spec);
 [[nodiscard]] Setter cullerSpec(std::string& out);
 
-// "a,b,c" -> {"a", "b", "c"}; "" -> {}.
+// "a,b,c" -> {"a", "b", "c"}; "a," -> {"a", ""} (for the list to refuse); "" -> {}.
 [[nodiscard]] std::vector<std::string> splitList(std::string_view text);
 
 }  // namespace vfc::cli

@@ -1,8 +1,9 @@
-# What every command shares: atomic result files, CSV rows, --resolution, output name templates,
+# What every command shares: atomic result files, results that must not overwrite inputs, CSV rows, --resolution, output name templates,
 # JSON writing, hashing, a scene's memory, and loading a scene named on the command line. No GL.
 add_library(vfc_app_common STATIC
     atomic_file.cpp
     csv_rows.cpp
+    distinct_files.cpp
     json_writer.cpp
     output_template.cpp
     process_memory.cpp

@@ -1,6 +1,9 @@
 #pragma once
 // Writing result files so that none is ever left half-written looking complete: the bytes go to
-// a temporary file in the same folder, which is renamed over the target only once complete.
+// a temporary file in the same folder, which is renamed over the target only once complete. What
+// is not a plain file (a device such as /dev/null, a FIFO, a symbolic link such as /dev/stdout) is
+// written into in place instead, since a rename would replace it; a folder or a block device is
+// refused.
 
 #include <optional>
 #include <string>

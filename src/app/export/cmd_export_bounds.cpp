@@ -9,7 +9,7 @@ int runExportBounds(std::span<const std::string_view> args) {
         "Usage: vfcview export-bounds SCENE -o FILE.json [--seed N] [--hierarchy authored|rebuilt]\n"
         "Writes every node of SCENE's culling hierarchy with its world-space AABB, sphere and OBB\n"
         "and its triangle count, plus the totals, as JSON (see docs/formats.md, Bounds).\n";
-    return runExport("export-bounds", kUsage, args,
+    return runExport("export-bounds", kUsage, HierarchyOption::Accepted, args,
                      [](const Scene& scene, const ExportRequest& r) { return boundsJson(scene, r.hierarchy); });
 }
 

@@ -9,7 +9,8 @@ int runExportGltf(std::span<const std::string_view> args) {
         "Usage: vfcview export-gltf SCENE -o FILE.glb [--seed N]\n"
         "Writes SCENE as binary glTF 2.0: its authored hierarchy as nodes, one mesh per geometry\n"
         "and material, base-colour materials (see docs/formats.md, Binary glTF).\n";
-    return runExport("export-gltf", kUsage, args, [](const Scene& scene, const ExportRequest&) { return sceneToGlb(scene); });
+    return runExport("export-gltf", kUsage, HierarchyOption::Refused, args,
+                     [](const Scene& scene, const ExportRequest&) { return sceneToGlb(scene); });
 }
 
 }  // namespace vfc

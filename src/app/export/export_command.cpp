@@ -3,9 +3,11 @@
 #include "app/cli/command_parser.h"
 #include "app/cli/option_values.h"
 #include "app/common/atomic_file.h"
+#include "app/common/distinct_files.h"
 #include "scene/loader/scene_loader.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 
 namespace vfc {
@@ -23,12 +25,12 @@ std::optional<std::string> load(const std::string& command, const ExportRequest&
 }  // namespace
 
 cli::ParseResult parseExportRequest(std::span<const std::string_view> args, std::string_view usage,
-                                    ExportRequest& r) {
+                                    HierarchyOption hierarchy, ExportRequest& r) {
     cli::CommandParser p{std::string(usage)};
     p.positional("SCENE", r.scene);
     p.option("-o,--output", r.output);
     p.option("--seed", cli::wholeNumber<uint64_t>(r.seed));
-    p.option("--hierarchy", cli::hierarchyKind(r.hierarchy));
+    if (hierarchy == HierarchyOption::Accepted) p.option("--hierarchy", cli::hierarchyKind(r.hierarchy));
     cli::ParseResult result = p.parse(args);
     if (result.help || result.error) return result;
     if (r.scene.empty())
@@ -38,14 +40,18 @@ cli::ParseResult parseExportRequest(std::span<const std::string_view> args, std:
     return result;
 }
 
-int runExport(std::string_view subcommand, std::string_view usage,
+int runExport(std::string_view subcommand, std::string_view usage, HierarchyOption hierarchy,
               std::span<const std::string_view> args,
               const std::function<std::string(const Scene&, const ExportRequest&)>& encode) {
     const std::string command = cli::commandName(subcommand);
     ExportRequest r;
-    if (auto exit = cli::finishParse(parseExportRequest(args, usage, r), command, usage))
+    if (auto exit = cli::finishParse(parseExportRequest(args, usage, hierarchy, r), command, usage))
         return *exit;
     // Before a load that may take seconds, not after it; the folder is made only to write.
+    std::error_code ec;
+    const NamedFile input{"SCENE", std::filesystem::is_regular_file(r.scene, ec) ? r.scene : std::string()};
+    const NamedFile output{"-o", r.output};
+    if (auto error = collidingFiles({&input, 1}, {&output, 1})) return cli::fail(command, *error);
     if (auto error = checkOutputFolder(r.output)) return cli::fail(command, *error);
     Scene scene;
     if (auto error = load(command, r, scene)) return cli::fail(command, *error);

@@ -39,6 +39,8 @@ int runGenPath(std::span<const std::string_view> args) {
     if (auto exit = cli::finishParse(parseGenPathOptions(args, a), kCommand, genPathUsage()))
         return *exit;
 
+    // Before the scene is loaded: a run that cannot write fails first.
+    if (auto e = checkOutputFolder(a.output)) return cli::fail(kCommand, *e);
     PathRequest request;
     request.frames = a.frames;
     request.seed = a.seed;
@@ -54,7 +56,10 @@ int runGenPath(std::span<const std::string_view> args) {
     const CameraPath path = generatePath(a.kind, request);
     if (auto e = pathError(path))
         return cli::fail(kCommand, "internal error: generated path is invalid: " + *e);
-    if (auto e = writeFileAtomically(a.output, formatCsvPath(path))) return cli::fail(kCommand, *e);
+    std::string text;
+    if (auto e = formatCameraPath(a.output, path, text)) return cli::fail(kCommand, *e);
+    if (auto e = prepareOutputFolder(a.output)) return cli::fail(kCommand, *e);
+    if (auto e = writeFileAtomically(a.output, text)) return cli::fail(kCommand, *e);
     std::fprintf(stderr, "%s: wrote %d frames of %s navigation to %s\n", kCommand.c_str(), a.frames,
                  std::string(navigationKindName(a.kind)).c_str(), a.output.c_str());
     return 0;

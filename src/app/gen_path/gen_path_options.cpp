@@ -22,7 +22,7 @@ std::optional<std::string> parseBounds(std::string_view option, std::string_view
 std::string_view genPathUsage() {
     return "Usage: vfcview gen-path KIND [--scene SCENE | --bounds X0,Y0,Z0,X1,Y1,Z1] [--frames N] "
            "[--seed K]\n"
-           "                        -o FILE.csv\n"
+           "                        -o FILE.csv|FILE.path\n"
            "Writes a camera path (docs/formats.md, Camera paths) for one of the paper's navigation "
            "kinds:\n"
            "  general      a walk from one end of the scene to the other, translating and rotating "
@@ -37,7 +37,8 @@ std::string_view genPathUsage() {
            "first\n"
            "viewpoint; --bounds gives the world box directly instead. N frames (default 300, >= 2) "
            "at\n"
-           "30 per second; the same KIND, scene, N and K always give the same file.\n";
+           "30 per second; the same KIND, scene, N and K always give the same file: CSV, or an\n"
+           "OpenSceneGraph animation path for a .path name (docs/formats.md).\n";
 }
 
 cli::ParseResult parseGenPathOptions(std::span<const std::string_view> args, GenPathOptions& o) {
@@ -52,7 +53,8 @@ cli::ParseResult parseGenPathOptions(std::span<const std::string_view> args, Gen
         return std::nullopt;
     });
     p.option("-o,--output", o.output);
-    p.option("--scene", o.scene);
+    bool sceneGiven = false;
+    p.option("--scene", cli::nonEmptyText(o.scene, &sceneGiven));
     p.option("--bounds", [&](std::string_view option, const std::string& v) {
         return parseBounds(option, v, o.bounds.emplace());
     });
@@ -64,6 +66,8 @@ cli::ParseResult parseGenPathOptions(std::span<const std::string_view> args, Gen
         r.error = "missing KIND (one of " + std::string(kNavigationKindList) + ")";
     else if (o.output.empty())
         r.error = "missing -o FILE.csv";
+    else if (o.bounds && sceneGiven)
+        r.error = "--scene and --bounds both give the world box: choose one";
     return r;
 }
 

@@ -40,8 +40,12 @@ void FrameWatchdog::watch() {
         }
         const auto deadline = deadline_;
         if (wake_.wait_until(lock, deadline) == std::cv_status::timeout && armed_ && !stop_ && deadline_ == deadline) {
-            std::fprintf(stderr, "vfcview: frame %d took longer than %.3g s (--frame-timeout); giving up\n", frame_,
-                         limit_.count());
+            if (frame_ >= 0)
+                std::fprintf(stderr, "vfcview: frame %d took longer than %.3g s (--frame-timeout); giving up\n", frame_,
+                             limit_.count());
+            else  // arm(-1 - w): warm-up frame w
+                std::fprintf(stderr, "vfcview: warm-up frame %d took longer than %.3g s (--frame-timeout); giving up\n",
+                             -1 - frame_, limit_.count());
             std::fflush(stderr);
             std::_Exit(2);
         }

@@ -18,7 +18,7 @@ public:
     FrameWatchdog& operator=(const FrameWatchdog&) = delete;
     ~FrameWatchdog();
 
-    void arm(int frame);  // a frame starts
+    void arm(int frame);  // a frame starts (-1 - w: warm-up frame w)
     void disarm();        // it ended
 
 private:

@@ -5,6 +5,7 @@
 #include "app/common/process_memory.h"
 
 #include "app/common/atomic_file.h"
+#include "app/common/distinct_files.h"
 #include "app/headless/capture_run.h"
 #include "app/cli/command_parser.h"
 #include "app/common/fnv_hash.h"
@@ -17,6 +18,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 namespace vfc {
 namespace {
@@ -47,10 +49,18 @@ std::vector<CaptureView> captureViews(const HeadlessOptions& o, const std::optio
 // before any work is done.
 std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
     if (o.cullers.empty()) return "no culler given";
+    if (!o.reference.empty()) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(o.reference, ec))
+            return "--reference " + o.reference +
+                   (std::filesystem::exists(o.reference, ec) ? ": is not a folder" : ": no such folder");
+    }
+    std::string singleFrameFile;  // the frame's file when the template names one file
     if (!o.output.empty()) {
         std::string error;
         const auto t = parseOutputTemplate(o.output, error);
         if (!t) return error;
+        if (!t->hasFrame && !t->hasCuller && !t->hasOcclusion) singleFrameFile = o.output;
         if (frames > 1 && !t->hasFrame)
             return "--output '" + o.output + "' needs a {frame} placeholder for " + std::to_string(frames) + " frames";
         if (o.cullers.size() > 1 && !t->hasCuller)
@@ -62,6 +72,14 @@ std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
             for (const std::string& occluder : o.occluders)
                 if (auto e = prepareOutputFolder(expandOutputTemplate(*t, 0, culler, occluder))) return e;
     }
+    std::error_code ec;
+    const NamedFile inputs[] = {{"--camera-path", o.cameraPath},
+                                {"SCENE", std::filesystem::is_regular_file(o.scene, ec) ? o.scene : std::string()}};
+    const NamedFile outputs[] = {{"--timings", o.timings},
+                                 {"--summary", o.summary},
+                                 {"--dump-visible", o.dumpVisible},
+                                 {"--output", singleFrameFile}};
+    if (auto e = collidingFiles(inputs, outputs)) return e;
     for (const std::string* file : {&o.timings, &o.summary, &o.dumpVisible})
         if (!file->empty())
             if (auto e = prepareOutputFolder(*file)) return e;

@@ -97,8 +97,10 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
                                                       [](double t) { return t >= 0 && t <= 1; }));
     p.option("--reference-tolerance", cli::wholeNumber(o.referenceTolerance, 0, 255));
     p.option("--frame-timeout",
-             cli::realNumber(o.frameTimeoutSeconds, "a positive number of seconds",
-                             [](double t) { return t > 0; }));
+             // At most 1e6 s (11 days): the deadline is a steady_clock time point, which a longer
+             // span would overflow.
+             cli::realNumber(o.frameTimeoutSeconds, "a positive number of seconds, at most 1e6",
+                             [](double t) { return t > 0 && t <= 1e6; }));
     const cli::ParseResult r = p.parse(args);
     if (r.error) {
         error = *r.error;

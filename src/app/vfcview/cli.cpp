@@ -39,7 +39,9 @@ SCENE is a .gltf/.glb path or a built-in scene name (--list-scenes); `--` ends t
 `vfcview -- -x.glb` opens a file named -x.glb. Options take their value as --opt VALUE or
 --opt=VALUE.
 Culler options (vfc-* cullers): pc (plane coherency), oct (octant test), mask (masking),
-tr (TR coherency), np (precomputed n/p indices, vfc-aabb only), or all / none,
+tr (TR coherency), np (precomputed n/p indices, vfc-aabb only); the paper's section 5: nf
+(near and far as one parallel pair), ic (an intersecting plane cached), io (index plane order
+instead of Performer's), cone (the view cone as a pre-test); or all / none,
 e.g. --culler vfc-aabb:pc,oct,np
 
 --max-memory SIZE (any mode or subcommand, e.g. 4G): limits the process's data size, so that
@@ -96,7 +98,7 @@ constexpr InfoFlag kInfoFlags[] = {
     {"--help", "-h", "this text", printUsage},
     {"--version", "", "the version and the git revision it was built from", printVersion},
     {"--list-cullers", "", "one culler per line: name, then description", printCullers},
-    {"--list-culler-configs", "", "every valid --culler spec, one per line", printCullerConfigs},
+    {"--list-culler-configs", "", "the --culler specs the tests run through, one per line", printCullerConfigs},
     {"--list-occluders", "", "the occlusion stages for --occlusion: name, options, description", printOccluders},
     {"--list-scenes", "", "one built-in scene per line: name, then description", printScenes},
     {"--help-keys", "", "the viewer's key bindings (what F1 lists in the window)", printKeys},
@@ -147,6 +149,10 @@ int runCli(int argc, char** argv) {
     modes.flag("--headless", headless);
     if (const cli::ParseResult r = modes.parse(args); r.error)
         return cli::usageError(cli::commandName(), *r.error);
+    // --help wins wherever it stands (as in every subcommand); the listings answer only when asked
+    // alone, so that `--version --culler bogus` or `--list-cullers extra` is not taken as fine.
+    if (info != nullptr && info->print != printUsage && args.size() != 1)
+        return cli::usageError(cli::commandName(), std::string(info->name) + " takes no other arguments");
     if (info != nullptr) return info->print();
     if (headless) return runHeadlessCommand(args);
     // The viewer's options are checked before looking for a display.

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <new>
+#include <system_error>
 
 int main(int argc, char** argv) {
     // glibc raises its mmap threshold each time a large block is freed, after which blocks of that
@@ -31,6 +32,15 @@ int main(int argc, char** argv) {
                          static_cast<unsigned long long>(limit >> 20));
         else
             std::fputs("vfcview: out of memory\n", stderr);
+        return 2;
+    } catch (const std::system_error& e) {
+        // A thread that cannot start (the frame watchdog, the pool's worker): its stack is data,
+        // so a tight --max-memory ends here too.
+        if (const uint64_t limit = vfc::memoryLimit())
+            std::fprintf(stderr, "vfcview: %s (--max-memory %llu MiB)\n", e.what(),
+                         static_cast<unsigned long long>(limit >> 20));
+        else
+            std::fprintf(stderr, "vfcview: %s\n", e.what());
         return 2;
     }
 }

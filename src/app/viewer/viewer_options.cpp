@@ -1,9 +1,24 @@
 #include "app/viewer/viewer_options.h"
 
 #include "app/cli/option_values.h"
+#include "app/common/distinct_files.h"
 #include "occlusion/occluder_registry.h"
 
+#include <filesystem>
+
 namespace vfc {
+namespace {
+
+std::optional<std::string> viewerFileCollision(const ViewerOptions& o) {
+    std::error_code ec;
+    const NamedFile inputs[] = {{"--camera-path", o.cameraPath},
+                                {"--script", o.script},
+                                {"SCENE", std::filesystem::is_regular_file(o.scene, ec) ? o.scene : std::string()}};
+    const NamedFile outputs[] = {{"--timings", o.timings}, {"--screenshot", o.screenshot}};
+    return collidingFiles(inputs, outputs);
+}
+
+}  // namespace
 
 std::string_view viewerUsage() {
     return R"(Interactive viewer (needs a display; F1 in the window lists the keys):
@@ -76,6 +91,8 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
         error = "--screenshot needs --frames N (the frame to capture)";
     else if (o.stepPath && o.cameraPath.empty())
         error = "--step-path needs --camera-path FILE";
+    else if (auto collision = viewerFileCollision(o))
+        error = *collision;
     else
         return o;
     return std::nullopt;

@@ -4,12 +4,12 @@
 
 #include "app/headless/headless_options.h"
 #include "app/viewer/key_map.h"
+#include "camera/whole_file.h"
 #include "occlusion/occluder_registry.h"
 #include "vfc/cull/registry.h"
 #include "vfc/cull/vfc_options.h"
 
 #include <charconv>
-#include <fstream>
 #include <sstream>
 
 namespace vfc {
@@ -177,15 +177,19 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
 }
 
 std::optional<std::string> readScript(const std::string& path, std::vector<ScriptStep>& out) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return path + ": cannot open the script";
+    // A script is a few lines typed by hand or written by a test; 16 MiB is far beyond any.
+    constexpr size_t kMaxScriptBytes = size_t{16} << 20;
     std::string text;
+    if (auto error = readWholeFile(path, "script", kMaxScriptBytes, text)) return error;
+    std::string_view rest = text;
     int line = 0;
-    while (std::getline(in, text)) {
+    while (!rest.empty()) {
+        const size_t end = rest.find('\n');
         ++line;
-        if (auto e = parseScriptLine(text, line, out)) return path + ":" + std::to_string(line) + ": " + *e;
+        if (auto e = parseScriptLine(rest.substr(0, end), line, out))
+            return path + ":" + std::to_string(line) + ": " + *e;
+        rest = end == std::string_view::npos ? std::string_view{} : rest.substr(end + 1);
     }
-    if (in.bad()) return path + ": read error";
     return std::nullopt;
 }
 

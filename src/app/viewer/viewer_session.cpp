@@ -307,7 +307,9 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
             [&](const cmd::SavePath& c) -> std::optional<std::string> {
                 const CameraPath& path = recorder_.path();
                 if (auto e = pathError(path)) return "cannot save the camera path to " + c.file + ": " + *e;
-                if (auto e = writeFileAtomically(c.file, formatCsvPath(path))) return e;
+                std::string text;
+                if (auto e = formatCameraPath(c.file, path, text)) return e;
+                if (auto e = writeFileAtomically(c.file, text)) return e;
                 status_ = "saved " + std::to_string(path.keys.size()) + " keyframes to " + c.file;
                 return std::nullopt;
             },

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 
 namespace vfc {
 namespace {
@@ -16,6 +17,17 @@ bool hasGltfExtension(std::string_view path) {
 }
 
 }  // namespace
+
+std::optional<std::string> sceneNameError(std::string_view nameOrPath) {
+    const auto names = builtinSceneNames();
+    if (std::find(names.begin(), names.end(), nameOrPath) != names.end()) return std::nullopt;
+    const std::string file(nameOrPath);
+    if (!hasGltfExtension(file)) return file + ": not a built-in scene name or a .gltf/.glb file";
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec)) return file + ": is a folder, not a glTF file";
+    if (!std::filesystem::exists(file, ec)) return file + ": no such file";
+    return std::nullopt;
+}
 
 std::optional<std::string> loadScene(std::string_view nameOrPath, const SceneLoadOptions& options, Scene& out,
                                      std::vector<std::string>& warnings) {

@@ -20,4 +20,9 @@ struct SceneLoadOptions {
 [[nodiscard]] std::optional<std::string> loadScene(std::string_view nameOrPath, const SceneLoadOptions& options,
                                                    Scene& out, std::vector<std::string>& warnings);
 
+// What loadScene would refuse before reading anything: a name that is no built-in scene and no
+// .gltf/.glb file that exists. For a command that loads several scenes one after the other (the
+// bench): a typo in the last is reported before the first is measured.
+[[nodiscard]] std::optional<std::string> sceneNameError(std::string_view nameOrPath);
+
 }  // namespace vfc

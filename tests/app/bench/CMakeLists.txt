@@ -40,10 +40,13 @@ vfc_expect_cli(frames_rendered_unknown_occluder RC 2 STDERR "^vfcview bench: --o
 vfc_expect_cli(frames_rendered_unknown_culler RC 2 STDERR "^vfcview bench: --cullers: unknown culler 'nope'"
                ARGS bench --frames-rendered --cullers simd-aabb,nope)
 vfc_expect_cli(frames_rendered_unknown_scene RC 2
-               STDERR "^vfcview bench: .*no committed camera paths for scene 'x\\.glb'"
-               ARGS bench --frames-rendered --scenes x.glb)
+               STDERR "^vfcview bench: .*no committed camera paths for scene '.*small\\.gltf'"
+               ARGS bench --frames-rendered --scenes ${PROJECT_SOURCE_DIR}/scenes/small/small.gltf)
+# A scene that is not there is found before any other is measured.
+vfc_expect_cli(missing_scene RC 2 STDERR "^vfcview bench: x\\.glb: no such file$"
+               ARGS bench --quick --scenes cell,x.glb)
 vfc_expect_cli(stages_without_frames_rendered RC 2
-               STDERR "^vfcview bench: --occlusion, --submit, --spread and --\\[no-\\]depth-seed need --frames-rendered"
+               STDERR "^vfcview bench: --occlusion, --submit, --spread, --paths and --\\[no-\\]depth-seed need --frames-rendered"
                ARGS bench --occlusion hiz)
 vfc_expect_cli(frames_rendered_unknown_submit RC 2
                STDERR "^vfcview bench: --submit must be a list of auto, indirect, per-leaf, gpu, not 'per-leaf,batched'"

@@ -59,6 +59,12 @@ foreach(part paths small)
                  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_test.sh $<TARGET_FILE:vfcview> ${PROJECT_SOURCE_DIR} ${part})
 endforeach()
 
+# Inputs and outputs that are not plain files (FIFOs, devices, links), results that are inputs,
+# and command lines that only look fine: one line and exit 2, or a run that works; never a hang.
+vfc_cli_test(odd_files TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/odd_files_test.sh $<TARGET_FILE:vfcview>
+                     ${CMAKE_CURRENT_BINARY_DIR}/odd-files)
+
 # --max-memory: a large glTF stops with one line under a small limit and loads under a large one.
 # Not in the sanitizer tree: AddressSanitizer's shadow mappings count against RLIMIT_DATA.
 vfc_cli_test(max_memory LABELS nosan TIMEOUT 300

@@ -87,7 +87,9 @@ TEST(HeadlessOptions, BadInputIsOneLine) {
         {{"--headless", "--reference-threshold", "2"},
          "--reference-threshold must be a fraction in [0, 1], not '2'"},
         {{"--headless", "--frame-timeout", "0"},
-         "--frame-timeout must be a positive number of seconds, not '0'"},
+         "--frame-timeout must be a positive number of seconds, at most 1e6, not '0'"},
+        {{"--headless", "--frame-timeout", "1e7"},
+         "--frame-timeout must be a positive number of seconds, at most 1e6, not '1e7'"},
         {{"--headless", "--reference", "dir"},
          "--reference needs --output (the frames to compare)"},
         {{"a", "b", "--headless"}, "unexpected argument 'b'"},
@@ -167,8 +169,8 @@ TEST(BenchOptions, QuickSetsOnlyTheDefaults) {
 TEST(BenchOptions, ValuesAndChecks) {
     BenchOptions o;
     EXPECT_FALSE(
-        bench({"--scenes=cell,city", "--nav", "rotation", "--seed", "7", "--hierarchy", "authored",
-               "--resolution=640x480", "--output", "out/x", "--frame-counters"},
+        bench({"--scenes=cell,city", "--nav", "rotation", "--seed", "7", "--camera-path", "p.csv", "--hierarchy",
+               "authored", "--resolution=640x480", "--output", "out/x", "--frame-counters"},
               o));
     EXPECT_EQ(o.scenes, (std::vector<std::string>{"cell", "city"}));
     EXPECT_EQ(o.navigation, std::vector<std::string>{"rotation"});
@@ -182,11 +184,23 @@ TEST(BenchOptions, ValuesAndChecks) {
     EXPECT_EQ(bench({"--nav", "fly"}, b).value_or(""),
               "--nav must be a list of general, random, rotation, translation, not 'fly'");
     EXPECT_EQ(bench({"--scenes", ""}, b).value_or(""),
-              "--scenes must be at least one scene, not ''");
-    EXPECT_EQ(bench({"--scenes="}, b).value_or(""), "--scenes needs a value");
+              "--scenes must be a list of scenes, none of them empty, not ''");
+    EXPECT_EQ(bench({"--scenes="}, b).value_or(""), "--scenes must be a list of scenes, none of them empty, not ''")
+        << "--scenes= is the empty value, not the next argument's";
+    EXPECT_EQ(bench({"--scenes", "cell,"}, b).value_or(""),
+              "--scenes must be a list of scenes, none of them empty, not 'cell,'");
+    EXPECT_EQ(bench({"--nav="}, b).value_or(""),
+              "--nav must be a list of general, random, rotation, translation, not ''");
+    EXPECT_EQ(bench({"--output="}, b).value_or(""), "--output needs a value, not an empty one");
     EXPECT_EQ(bench({"--quick", "--bogus"}, b).value_or(""), "unknown option '--bogus'");
     EXPECT_EQ(bench({"--no-depth-seed"}, b).value_or(""),
-              "--occlusion, --submit, --spread and --[no-]depth-seed need --frames-rendered");
+              "--occlusion, --submit, --spread, --paths and --[no-]depth-seed need --frames-rendered");
+    BenchOptions fresh;
+    EXPECT_EQ(bench({"--paths", "p"}, fresh).value_or(""),
+              "--occlusion, --submit, --spread, --paths and --[no-]depth-seed need --frames-rendered");
+    BenchOptions generated;
+    EXPECT_EQ(bench({"--resolution", "64x64"}, generated).value_or(""),
+              "--hierarchy and --resolution need --camera-path (or --frames-rendered)");
     BenchOptions rendered;
     EXPECT_EQ(rendered.depthSeed, DepthSeedMode::Auto);
     EXPECT_FALSE(bench({"--frames-rendered", "--no-depth-seed"}, rendered));
@@ -222,6 +236,10 @@ TEST(GenPathOptions, ValuesAndChecks) {
          "--seed must be a whole number >= 0, not '-1'"},
         {{"general", "--bounds", "0,0,0,1,1", "-o", "p.csv"},
          "--bounds must be six finite numbers X0,Y0,Z0,X1,Y1,Z1, not '0,0,0,1,1'"},
+        {{"general", "--bounds", "0,0,0,1,1,1,", "-o", "p.csv"},
+         "--bounds must be six finite numbers X0,Y0,Z0,X1,Y1,Z1, not '0,0,0,1,1,1,'"},
+        {{"general", "--bounds", "0,0,0,1,1,1", "--scene", "cell", "-o", "p.csv"},
+         "--scene and --bounds both give the world box: choose one"},
         {{"general", "--fly", "-o", "p.csv"}, "unknown option '--fly'"},
         {{"general", "translation", "-o", "p.csv"}, "unexpected argument 'translation'"},
     };
@@ -236,7 +254,7 @@ TEST(GenPathOptions, ValuesAndChecks) {
 TEST(ExportRequest, ValuesAndChecks) {
     ExportRequest r;
     const Args good{"--seed=3", "cell", "--output", "c.glb", "--hierarchy", "rebuilt"};
-    EXPECT_FALSE(parseExportRequest(good, "usage", r).error);
+    EXPECT_FALSE(parseExportRequest(good, "usage", HierarchyOption::Accepted, r).error);
     EXPECT_EQ(r.scene, "cell");
     EXPECT_EQ(r.output, "c.glb");
     EXPECT_EQ(r.seed, 3u);
@@ -250,11 +268,17 @@ TEST(ExportRequest, ValuesAndChecks) {
     };
     for (const auto& [args, expected] : bad) {
         ExportRequest e;
-        EXPECT_EQ(parseExportRequest(args, "usage", e).error.value_or(""), expected);
+        EXPECT_EQ(parseExportRequest(args, "usage", HierarchyOption::Accepted, e).error.value_or(""), expected);
     }
     ExportRequest dash;
-    EXPECT_FALSE(parseExportRequest(Args{"-o", "x.glb", "--", "-cell"}, "usage", dash).error);
+    EXPECT_FALSE(parseExportRequest(Args{"-o", "x.glb", "--", "-cell"}, "usage", HierarchyOption::Accepted, dash).error);
     EXPECT_EQ(dash.scene, "-cell");
+    // export-gltf writes the authored nodes whatever --hierarchy says: there it is refused.
+    ExportRequest glb;
+    EXPECT_EQ(parseExportRequest(Args{"cell", "-o", "c.glb", "--hierarchy", "rebuilt"}, "usage",
+                                 HierarchyOption::Refused, glb)
+                  .error.value_or(""),
+              "unknown option '--hierarchy'");
 }
 
 }  // namespace

@@ -47,6 +47,19 @@ TEST(OneLine, WritesControlCharactersAsEscapes) {
     EXPECT_EQ(oneLine("unknown culler 'a\nb'"), "unknown culler 'a\\nb'");
     EXPECT_EQ(oneLine(std::string("x\0y\r\t\x7f\x1b", 7)), "x\\x00y\\r\\t\\x7f\\x1b");
     EXPECT_EQ(oneLine("caf\xc3\xa9"), "caf\xc3\xa9") << "UTF-8 stays as it is";
+    EXPECT_EQ(oneLine("\xf0\x9f\x99\x82 \xe2\x82\xac"), "\xf0\x9f\x99\x82 \xe2\x82\xac");
+}
+
+// A binary file's header or a 2 MB line quoted in an error stays a readable line.
+TEST(OneLine, EscapesWhatIsNotUtf8AndCutsLongMessages) {
+    EXPECT_EQ(oneLine("\x7f" "ELF\x02\x01"), "\\x7fELF\\x02\\x01");
+    EXPECT_EQ(oneLine("a\xff\xc3"), "a\\xff\\xc3") << "a lone byte and a truncated sequence";
+    EXPECT_EQ(oneLine("\xc0\xaf \xed\xa0\x80"), "\\xc0\\xaf \\xed\\xa0\\x80") << "overlong, surrogate";
+    const std::string huge(5000, 'x');
+    const std::string cut = oneLine("got '" + huge + "'");
+    EXPECT_EQ(cut.size(), kMaxMessageBytes + std::string("... (4006 more bytes)").size());
+    EXPECT_TRUE(cut.ends_with("... (4006 more bytes)")) << cut.substr(cut.size() - 40);
+    EXPECT_EQ(oneLine(std::string(kMaxMessageBytes, 'y')), std::string(kMaxMessageBytes, 'y')) << "not cut at the limit";
 }
 
 TEST(CommandParser, TakesValuesAfterASpaceOrAnEqualsSign) {
@@ -91,6 +104,26 @@ TEST(CommandParser, UnknownOptionIsReportedAsUnknownWhereverItStands) {
 TEST(CommandParser, MissingValueNeedsAValue) {
     EXPECT_EQ(errorOf({"hall", "--frames"}), "--frames needs a value");
     EXPECT_EQ(errorOf({"hall", "-n"}), "-n needs a value");
+}
+
+// Text values are file names: an empty one names nothing. `--opt=` is the empty value, never a
+// way to take the next argument as the value.
+TEST(CommandParser, AnEmptyTextIsNoValue) {
+    EXPECT_EQ(errorOf({"hall", "--name="}), "--name needs a value, not an empty one");
+    EXPECT_EQ(errorOf({"hall", "--name", ""}), "--name needs a value, not an empty one");
+    EXPECT_EQ(errorOf({"hall", "--name=", "--quiet"}), "--name needs a value, not an empty one");
+    EXPECT_FALSE(parse({"hall", "--name=", "--quiet"}).quiet) << "--quiet was no value of --name";
+    EXPECT_EQ(errorOf({"hall", "--frames="}), "--frames must be a whole number >= 1, not ''");
+    EXPECT_EQ(errorOf({""}), "SCENE needs a value, not an empty one");
+    EXPECT_EQ(errorOf({"--", ""}), "SCENE needs a value, not an empty one");
+}
+
+TEST(CommandParser, AFlagTakesNoValue) {
+    EXPECT_EQ(errorOf({"hall", "--quiet=no"}), "--quiet takes no value");
+    EXPECT_EQ(errorOf({"hall", "--quiet="}), "--quiet takes no value");
+    EXPECT_EQ(errorOf({"--quiet=1", "--bogus"}), "unknown option '--bogus'") << "an unknown option first";
+    EXPECT_TRUE(parse({"--quiet=1", "--help"}).result.help) << "help first";
+    EXPECT_FALSE(parse({"--", "--quiet=no"}).result.error) << "after --, a positional";
 }
 
 TEST(CommandParser, BadValueNamesTheOptionWhatItNeedsAndWhatItGot) {
@@ -182,6 +215,8 @@ TEST(OptionValues, SharedKinds) {
     EXPECT_TRUE(cullerSpec(spec)("--culler", "nope"));
     EXPECT_EQ(splitList("a,b,,c"), (std::vector<std::string>{"a", "b", "", "c"}));
     EXPECT_TRUE(splitList("").empty());
+    EXPECT_EQ(splitList("a,"), (std::vector<std::string>{"a", ""})) << "a trailing comma leaves an empty item";
+    EXPECT_EQ(splitList(","), (std::vector<std::string>{"", ""}));
 }
 
 }  // namespace

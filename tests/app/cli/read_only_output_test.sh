@@ -51,7 +51,7 @@ expect export_bounds "^vfcview export-bounds: cannot write to the output folder 
     "$vfcview" export-bounds factory -o ro/bounds.json
 expect export_subfolder "^vfcview export-gltf: cannot create the output folder ro/sub: $denied$" \
     "$vfcview" export-gltf factory -o ro/sub/factory.glb
-expect gen_path "^vfcview gen-path: cannot write ro/p.csv: $denied$" \
+expect gen_path "^vfcview gen-path: cannot write to the output folder ro: $denied$" \
     "$vfcview" gen-path general --scene factory --frames 10 -o ro/p.csv
 # One line: it stopped before its first progress line.
 expect bench "^vfcview bench: cannot create the output folder ro/bench: $denied$" \

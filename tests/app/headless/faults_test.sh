@@ -36,7 +36,7 @@ pid=$!
 wait_frames killed "$kill_after"
 kill -9 $pid
 if wait $pid 2> /dev/null; then echo "the capture was not killed" >&2; exit 1; fi
-python3 - killed <<'EOF'
+/usr/bin/python3 - killed <<'EOF'
 import json, os, struct, sys, zlib
 folder = sys.argv[1]
 def complete_png(path):
@@ -92,7 +92,7 @@ cat vanishing.err
 [ "$(wc -l < vanishing.err)" -eq 1 ] || { echo "not one line on stderr" >&2; exit 1; }
 grep -q "vanishing/f" vanishing.err || { echo "the message does not name the frame file" >&2; exit 1; }
 grep -q "timings.csv" vanishing.err || { echo "the message does not say where the timings are" >&2; exit 1; }
-python3 - timings.csv <<'EOF'
+/usr/bin/python3 - timings.csv <<'EOF'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 frames = [int(r["frame"]) for r in rows]

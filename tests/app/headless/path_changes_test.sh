@@ -29,7 +29,7 @@ mkfifo pipe.csv
 cat again.csv > pipe.csv &
 timeout 120 "$vfcview" factory --headless --backend osmesa --camera-path pipe.csv --resolution 64x36 --quiet \
     --summary pipe.json || fail "the capture from a pipe failed or hung"
-python3 - file.json pipe.json <<'EOF2'
+/usr/bin/python3 - file.json pipe.json <<'EOF2'
 import json, sys
 hashes = [json.load(open(f))["context"]["camera_path"]["hash_fnv1a64"] for f in sys.argv[1:]]
 assert hashes[0] == hashes[1], f"the pipe's fingerprint {hashes[1]} is not the file's {hashes[0]}"

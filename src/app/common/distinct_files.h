@@ -1,0 +1,24 @@
+#pragma once
+// Catches a command line whose result file is one of its inputs or another of its results
+// (`--camera-path p.csv --timings p.csv` would replace the path with the timings; `--timings x
+// --summary x` keeps only the last). Paths are compared after resolving `.`, `..` and symbolic
+// links; what is written in place (a device, a FIFO: /dev/null for two results) is not a file
+// that could be lost, and is never a collision.
+
+#include <optional>
+#include <span>
+#include <string>
+
+namespace vfc {
+
+struct NamedFile {
+    std::string option;  // as the command line names it: "--timings", "SCENE"
+    std::string path;    // empty: not given
+};
+
+// The first collision, as one line ("--timings p.csv is also the --camera-path"); nothing when
+// every result is a file of its own.
+[[nodiscard]] std::optional<std::string> collidingFiles(std::span<const NamedFile> inputs,
+                                                        std::span<const NamedFile> outputs);
+
+}  // namespace vfc

@@ -1,0 +1,80 @@
+#!/bin/sh
+# Files that are not what a command expects, end to end: every one a single line on stderr and
+# exit 2 (or, where it is fine, a run that works), never a hang or a replaced file.
+#   - inputs: a FIFO that nothing writes to, a device, a folder; a FIFO that something writes to
+#     is read (as a pipe from `<(vfcview gen-path ...)` is);
+#   - outputs: a FIFO with a reader is written into and stays a FIFO, a symbolic link stays a link;
+#     a result that is one of the inputs, or another result, is refused before anything is written;
+#   - gen-path writes OSG text for a .path name (read back by the capture) and makes its folder;
+#   - a bench with a bad scene last fails before it measures the first;
+#   - a listing with other arguments, and a flag given a value, are usage errors.
+# Usage: odd_files_test.sh VFCVIEW WORKDIR
+set -u
+vfcview=$1 work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# expect RC PATTERN CMD...: exit RC, stderr exactly one line matching PATTERN, within 60 s.
+expect() {
+    want=$1 pattern=$2
+    shift 2
+    timeout 60 "$@" > out.txt 2> err.txt
+    rc=$?
+    [ $rc -ne 124 ] || fail "hung: $*"
+    [ $rc -eq "$want" ] || { cat err.txt >&2; fail "exit $rc, expected $want: $*"; }
+    [ "$(wc -l < err.txt)" -eq 1 ] || { cat err.txt >&2; fail "not one line on stderr: $*"; }
+    grep -q -- "$pattern" err.txt || { cat err.txt >&2; fail "stderr does not say '$pattern': $*"; }
+}
+
+"$vfcview" gen-path general --scene cell --frames 3 -o walk.csv 2> /dev/null || fail "gen-path"
+mkfifo lonely.fifo fed.fifo out.fifo || fail "mkfifo"
+
+expect 2 "lonely.fifo: empty camera path" "$vfcview" bench --quick --scenes cell --camera-path lonely.fifo
+expect 2 "/dev/zero: is a device, not a camera path" "$vfcview" bench --quick --scenes cell --camera-path /dev/zero
+expect 2 "\\.: is a folder, not a camera path" "$vfcview" bench --quick --scenes cell --camera-path .
+expect 2 "lonely.fifo: empty camera path" "$vfcview" cell --headless --frames 1 --camera-path lonely.fifo
+
+# A FIFO with a writer is read to its end, as a pipe.
+cat walk.csv > fed.fifo &
+expect 0 "cell/fed.fifo .* done" "$vfcview" bench --quick --scenes cell --frames 3 --camera-path fed.fifo --output fed
+wait
+
+# Results into a FIFO (read by cat) and through a symbolic link.
+cat out.fifo > from-fifo.csv &
+expect 0 "wrote 3 frames" "$vfcview" gen-path general --scene cell --frames 3 -o out.fifo
+wait
+cmp -s from-fifo.csv walk.csv || fail "the FIFO did not carry the path"
+[ -p out.fifo ] || fail "the FIFO was replaced"
+expect 2 "out.fifo: no process reads it" "$vfcview" gen-path general --scene cell --frames 3 -o out.fifo
+ln -s target.csv link.csv
+expect 0 "wrote 3 frames" "$vfcview" gen-path general --scene cell --frames 3 -o link.csv
+[ -L link.csv ] && cmp -s target.csv walk.csv || fail "the link was replaced or the target not written"
+
+# A result that is an input, or another result: refused, the input untouched.
+cp walk.csv keep.csv
+expect 2 "--timings keep.csv is also the --camera-path it reads" \
+    "$vfcview" cell --headless --camera-path keep.csv --timings keep.csv
+expect 2 "--summary ./t.csv is also where --timings writes" \
+    "$vfcview" cell --headless --frames 1 --timings t.csv --summary ./t.csv
+cmp -s keep.csv walk.csv || fail "the camera path was overwritten"
+"$vfcview" export-gltf cell -o cell.glb 2> /dev/null || fail "export-gltf"
+cp cell.glb cell-copy.glb
+expect 2 "-o cell.glb is also the SCENE it reads" "$vfcview" export-gltf cell.glb -o cell.glb
+cmp -s cell.glb cell-copy.glb || fail "the scene was overwritten"
+
+# gen-path: OSG text for .path, read back as it was written; a missing folder is made.
+expect 0 "wrote 3 frames" "$vfcview" gen-path general --scene cell --frames 3 -o new/dir/walk.path
+grep -q "," new/dir/walk.path && fail "walk.path is not OSG text"
+"$vfcview" bench --quick --scenes cell --camera-path new/dir/walk.path --output osg 2> err.txt ||
+    { cat err.txt >&2; fail "the written .path does not read back"; }
+
+# The bench checks every scene before measuring the first.
+expect 2 "bogus: not a built-in scene name" "$vfcview" bench --quick --scenes cell,bogus --output never
+[ ! -e never/report.md ] || fail "the bench measured before refusing"
+
+expect 2 "--version takes no other arguments" "$vfcview" --version extra
+expect 2 "--list-cullers takes no other arguments" "$vfcview" --list-cullers --culler bogus
+expect 2 "--quiet takes no value" "$vfcview" cell --headless --quiet=no
+expect 2 "--output needs a value, not an empty one" "$vfcview" bench --output= --quick
+[ ! -e ./--quick ] || fail "--output= took --quick as its value"
+echo "ok: odd inputs and outputs refused or handled, nothing replaced or hung"

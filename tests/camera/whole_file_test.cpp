@@ -1,0 +1,96 @@
+// Input files (camera paths, scripts) are read whole without ever hanging or filling memory.
+#include "camera/whole_file.h"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <string>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace vfc {
+namespace {
+namespace fs = std::filesystem;
+
+class WholeFile : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("vfc_whole_file_" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string path(const char* name) const { return (dir_ / name).string(); }
+    fs::path dir_;
+};
+
+TEST_F(WholeFile, ReadsAPlainFile) {
+    std::ofstream(path("p.csv")) << "t,px\n1,2\n";
+    std::string text;
+    ASSERT_FALSE(readWholeFile(path("p.csv"), "camera path", 1024, text));
+    EXPECT_EQ(text, "t,px\n1,2\n");
+}
+
+TEST_F(WholeFile, RefusesFoldersDevicesAndWhatIsTooLarge) {
+    std::string text;
+    EXPECT_EQ(readWholeFile(dir_.string(), "script", 1024, text).value_or(""),
+              dir_.string() + ": is a folder, not a script");
+    EXPECT_EQ(readWholeFile("/dev/zero", "camera path", 1024, text).value_or(""),
+              "/dev/zero: is a device, not a camera path");
+    std::ofstream(path("big.csv")) << std::string(2048, 'x');
+    EXPECT_EQ(readWholeFile(path("big.csv"), "camera path", 1024, text).value_or(""),
+              path("big.csv") + ": is larger than 1024 bytes, too large for a camera path");
+    EXPECT_EQ(readWholeFile(path("missing.csv"), "camera path", 1024, text).value_or(""),
+              path("missing.csv") + ": cannot open the camera path (No such file or directory)");
+}
+
+// A FIFO that no process writes to would block the open until one does; it reads as empty.
+TEST_F(WholeFile, AFifoWithoutAWriterReadsAsEmpty) {
+    ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
+    std::string text = "stale";
+    ASSERT_FALSE(readWholeFile(path("fifo"), "camera path", 1024, text));
+    EXPECT_EQ(text, "");
+}
+
+TEST_F(WholeFile, APipeIsReadToItsEndAndCapped) {
+    std::signal(SIGPIPE, SIG_IGN);  // the capped read closes the pipe on the writer
+    ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
+    const auto writeInto = [this](std::string bytes) {
+        return std::async(std::launch::async, [this, bytes] {
+            const int fd = ::open(path("fifo").c_str(), O_WRONLY);  // blocks until the reader opens
+            size_t done = 0;
+            while (fd >= 0 && done < bytes.size()) {
+                const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+                if (n <= 0) break;
+                done += static_cast<size_t>(n);
+            }
+            if (fd >= 0) ::close(fd);
+        });
+    };
+    // The writer must hold the FIFO open before the read starts, or the read sees no writer.
+    auto writer = writeInto("a,b\n");
+    std::string text;
+    for (int i = 0; i < 500 && text.empty(); ++i) {
+        ASSERT_FALSE(readWholeFile(path("fifo"), "camera path", 1024, text));
+        if (text.empty()) ::usleep(10'000);
+    }
+    writer.get();
+    EXPECT_EQ(text, "a,b\n");
+
+    auto flood = writeInto(std::string(4096, 'x'));
+    std::optional<std::string> error;
+    for (int i = 0; i < 500 && !error; ++i) {
+        error = readWholeFile(path("fifo"), "camera path", 1024, text);
+        if (!error) ::usleep(10'000);
+    }
+    EXPECT_EQ(error.value_or(""), path("fifo") + ": more than 1024 bytes, too large for a camera path");
+    flood.get();
+}
+
+}  // namespace
+}  // namespace vfc
