@@ -41,7 +41,9 @@ public:
     [[nodiscard]] bool finished() const {
         return next_ >= steps_.size() && wait_ == 0 && !waitingForLoad_;
     }
-    [[nodiscard]] bool active() const { return !steps_.empty(); }
+    // Whether a script (`name`, even an empty one, which ends at once) or steps drive the viewer,
+    // which then exits when they are finished.
+    [[nodiscard]] bool active() const { return !name_.empty() || !steps_.empty(); }
     // "FILE:LINE: " for messages about a step's command (empty name: the command line).
     [[nodiscard]] std::string where(const ScriptStep& s) const;
 
