@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -30,51 +31,69 @@ std::string sizeText(size_t bytes) {
     return bytes >= (size_t{1} << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
 }
 
+// Closes the descriptor on every way out.
+struct Descriptor {
+    int fd;
+    ~Descriptor() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
 }  // namespace
 
 std::optional<std::string> readWholeFile(const std::string& fileName, std::string_view what, size_t maxBytes,
-                                         std::string& text) {
+                                         std::string& text, int fifoWaitMs) {
     const std::string kind(what);
-    // O_NONBLOCK: opening a FIFO that no process writes to would block until one does (forever,
-    // for a FIFO left over). Opened this way it reads as empty; one with a writer is read as a
-    // pipe, blocking again, to its end.
-    const int fd = ::open(fileName.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-    if (fd < 0) return fileName + ": cannot open the " + kind + " (" + std::strerror(errno) + ")";
-    struct stat st {};
-    if (::fstat(fd, &st) != 0) {
+    // O_NONBLOCK: opening a FIFO that no process writes to would block until one does, forever
+    // for a FIFO left over; opened this way it is waited on below, for a bounded time.
+    const Descriptor d{::open(fileName.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
+    if (d.fd < 0) {
         const int e = errno;
-        ::close(fd);
         return fileName + ": cannot open the " + kind + " (" + std::strerror(e) + ")";
     }
-    if (S_ISDIR(st.st_mode) || !(S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode))) {
-        ::close(fd);
-        return fileName + (S_ISDIR(st.st_mode) ? ": is a folder, not a " : ": is a device, not a ") + kind;
+    struct stat st {};
+    if (::fstat(d.fd, &st) != 0) {
+        const int e = errno;
+        return fileName + ": cannot open the " + kind + " (" + std::strerror(e) + ")";
     }
-    if (S_ISFIFO(st.st_mode)) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-    const std::optional<FileVersion> before = versionOf(fd);
-    if (before && static_cast<size_t>(before->size) > maxBytes) {
-        ::close(fd);
+    if (S_ISDIR(st.st_mode)) return fileName + ": is a folder, not a " + kind;
+    if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) return fileName + ": is a device, not a " + kind;
+    if (S_ISFIFO(st.st_mode)) {
+        // A FIFO by its own name (mkfifo) may have no writer yet, and poll waits until one has
+        // written or come and gone: for a while. A pipe reached through /dev/stdin or /dev/fd/N
+        // (`<(vfcview gen-path ...)`) has its writer, which may take its time: as long as it does.
+        struct stat link {};
+        const bool named = ::lstat(fileName.c_str(), &link) == 0 && S_ISFIFO(link.st_mode);
+        pollfd p{d.fd, POLLIN, 0};
+        int ready = 0;
+        do {
+            ready = ::poll(&p, 1, named ? fifoWaitMs : -1);
+        } while (ready < 0 && errno == EINTR);
+        if (ready == 0)
+            return fileName + ": no process wrote to the FIFO within " +
+                   (fifoWaitMs % 1000 == 0 ? std::to_string(fifoWaitMs / 1000) + " s" : std::to_string(fifoWaitMs) + " ms");
+        const int fl = ::fcntl(d.fd, F_GETFL);
+        if (fl >= 0) ::fcntl(d.fd, F_SETFL, fl & ~O_NONBLOCK);
+    }
+    const std::optional<FileVersion> before = versionOf(d.fd);
+    if (before && static_cast<size_t>(before->size) > maxBytes)
         return fileName + ": is larger than " + sizeText(maxBytes) + ", too large for a " + kind;
-    }
     text.clear();
     char buffer[1 << 16];
     ssize_t n = 0;
     while (true) {
-        n = ::read(fd, buffer, sizeof buffer);
+        n = ::read(d.fd, buffer, sizeof buffer);
         if (n > 0) {
-            if (text.size() + static_cast<size_t>(n) > maxBytes) {
-                ::close(fd);
+            if (text.size() + static_cast<size_t>(n) > maxBytes)
                 return fileName + ": more than " + sizeText(maxBytes) + ", too large for a " + kind;
-            }
             text.append(buffer, static_cast<size_t>(n));
         } else if (!(n < 0 && errno == EINTR)) {
             break;
         }
     }
     const int readErrno = errno;
-    const std::optional<FileVersion> after = versionOf(fd);
+    const std::optional<FileVersion> after = versionOf(d.fd);
     const int statErrno = errno;
-    ::close(fd);
     if (n < 0) return fileName + ": read error (" + std::strerror(readErrno) + ")";
     if (before && !after)
         return fileName + ": cannot check the " + kind + " after reading it (" + std::strerror(statErrno) + ")";

@@ -34,7 +34,8 @@ enum class HeadlessBackend { Auto, OsMesa, Egl };
 // Mesa's drivers do not survive a failed allocation while a context is made (llvmpipe's JIT and
 // the shader compiler crash instead of reporting it), so a process whose data size is limited
 // (RLIMIT_DATA: `--max-memory`, `ulimit -d`) below what a driver maps is refused before it tries:
-// one line saying so, or nothing when the limit leaves room. Every context factory checks it.
+// one line saying so, or nothing when the limit leaves room. createHeadlessContext and the
+// viewer's window (GlfwWindowContext::create) check it; the backend factories below do not.
 inline constexpr unsigned long long kGlDriverDataBytes = 256ull << 20;
 [[nodiscard]] std::optional<std::string> dataLimitError();
 

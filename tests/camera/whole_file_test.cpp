@@ -49,20 +49,24 @@ TEST_F(WholeFile, RefusesFoldersDevicesAndWhatIsTooLarge) {
               path("missing.csv") + ": cannot open the camera path (No such file or directory)");
 }
 
-// A FIFO that no process writes to would block the open until one does; it reads as empty.
-TEST_F(WholeFile, AFifoWithoutAWriterReadsAsEmpty) {
+// A FIFO that no process writes to would block the open until one does: it is waited on for a
+// bounded time, then refused.
+TEST_F(WholeFile, AFifoWithoutAWriterIsRefusedAfterAWait) {
     ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
-    std::string text = "stale";
-    ASSERT_FALSE(readWholeFile(path("fifo"), "camera path", 1024, text));
-    EXPECT_EQ(text, "");
+    std::string text;
+    EXPECT_EQ(readWholeFile(path("fifo"), "camera path", 1024, text, 200).value_or(""),
+              path("fifo") + ": no process wrote to the FIFO within 200 ms");
 }
 
-TEST_F(WholeFile, APipeIsReadToItsEndAndCapped) {
-    std::signal(SIGPIPE, SIG_IGN);  // the capped read closes the pipe on the writer
+// The writer opens the FIFO when it likes (its open blocks until the reader has opened); the read
+// waits for it, so the order of the two opens does not matter.
+TEST_F(WholeFile, AFifoIsReadToItsEndAndCapped) {
+    std::signal(SIGPIPE, SIG_IGN);  // the capped read closes the FIFO on its writer
     ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
-    const auto writeInto = [this](std::string bytes) {
-        return std::async(std::launch::async, [this, bytes] {
-            const int fd = ::open(path("fifo").c_str(), O_WRONLY);  // blocks until the reader opens
+    const auto writeInto = [this](std::string bytes, int delayMs) {
+        return std::async(std::launch::async, [this, bytes, delayMs] {
+            ::usleep(static_cast<useconds_t>(delayMs) * 1000);
+            const int fd = ::open(path("fifo").c_str(), O_WRONLY);
             size_t done = 0;
             while (fd >= 0 && done < bytes.size()) {
                 const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -72,23 +76,17 @@ TEST_F(WholeFile, APipeIsReadToItsEndAndCapped) {
             if (fd >= 0) ::close(fd);
         });
     };
-    // The writer must hold the FIFO open before the read starts, or the read sees no writer.
-    auto writer = writeInto("a,b\n");
+    for (const int delayMs : {0, 100}) {  // the writer before the reader, and after it
+        auto writer = writeInto("a,b\n", delayMs);
+        std::string text;
+        ASSERT_FALSE(readWholeFile(path("fifo"), "camera path", 1024, text, 10'000));
+        writer.get();
+        EXPECT_EQ(text, "a,b\n") << delayMs;
+    }
+    auto flood = writeInto(std::string(4096, 'x'), 0);
     std::string text;
-    for (int i = 0; i < 500 && text.empty(); ++i) {
-        ASSERT_FALSE(readWholeFile(path("fifo"), "camera path", 1024, text));
-        if (text.empty()) ::usleep(10'000);
-    }
-    writer.get();
-    EXPECT_EQ(text, "a,b\n");
-
-    auto flood = writeInto(std::string(4096, 'x'));
-    std::optional<std::string> error;
-    for (int i = 0; i < 500 && !error; ++i) {
-        error = readWholeFile(path("fifo"), "camera path", 1024, text);
-        if (!error) ::usleep(10'000);
-    }
-    EXPECT_EQ(error.value_or(""), path("fifo") + ": more than 1024 bytes, too large for a camera path");
+    EXPECT_EQ(readWholeFile(path("fifo"), "camera path", 1024, text, 10'000).value_or(""),
+              path("fifo") + ": more than 1024 bytes, too large for a camera path");
     flood.get();
 }
 

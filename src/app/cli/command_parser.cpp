@@ -104,6 +104,8 @@ void CommandParser::allowOthers() {
     app_->allow_extras();
 }
 
+namespace {
+
 // Where CLI11 reads `--opt=VALUE` otherwise than `--opt VALUE`: it gives a flag the value (a
 // `--quiet=no` that quietens), and takes `--opt=` with nothing after the `=` as no value at all,
 // reading the next argument as the value instead (`--output= --quick` writes into a folder named
@@ -134,6 +136,8 @@ std::optional<std::string> normalizeAssignments(const CLI::App& app, std::span<c
     }
     return flagWithValue;
 }
+
+}  // namespace
 
 ParseResult CommandParser::parse(std::span<const std::string_view> args) {
     std::vector<std::string> normalized;
@@ -176,18 +180,30 @@ size_t utf8Sequence(std::string_view s) {
     return n;
 }
 
+// Characters that are well-formed UTF-8 but act on the terminal or the line: the C1 controls
+// (U+0080-U+009F, among them CSI and NEL), the line and paragraph separators (U+2028, U+2029)
+// and the bidirectional overrides and isolates (U+202A-U+202E, U+2066-U+2069), which can make a
+// file name read as another.
+bool isInvisibleControl(std::string_view seq) {
+    const auto b = [&](size_t i) { return static_cast<unsigned char>(seq[i]); };
+    if (seq.size() == 2) return b(0) == 0xC2 && b(1) < 0xA0;
+    if (seq.size() != 3 || b(0) != 0xE2) return false;
+    return (b(1) == 0x80 && b(2) >= 0xA8 && b(2) <= 0xAE) || (b(1) == 0x81 && b(2) >= 0xA6 && b(2) <= 0xA9);
+}
+
 }  // namespace
 
-std::string oneLine(std::string_view message) {
+std::string oneLine(std::string_view message, size_t maxBytes) {
     std::string out;
-    out.reserve(std::min(message.size(), kMaxMessageBytes) + 40);
+    out.reserve(std::min(message.size(), maxBytes) + 40);
     const auto escape = [&out](unsigned char u) {
         static const char kHex[] = "0123456789abcdef";
         ((out += "\\x") += kHex[u >> 4]) += kHex[u & 15];
     };
     for (size_t i = 0; i < message.size(); ++i) {
-        if (out.size() >= kMaxMessageBytes) {
-            out += "... (" + std::to_string(message.size() - i) + " more bytes)";
+        if (out.size() >= maxBytes) {
+            const size_t left = message.size() - i;
+            out += "... (" + std::to_string(left) + (left == 1 ? " more byte)" : " more bytes)");
             break;
         }
         const char c = message[i];
@@ -198,7 +214,11 @@ std::string oneLine(std::string_view message) {
                 escape(u);
                 continue;
             }
-            out.append(message.substr(i, n));
+            if (isInvisibleControl(message.substr(i, n))) {
+                for (size_t k = 0; k < n; ++k) escape(static_cast<unsigned char>(message[i + k]));
+            } else {
+                out.append(message.substr(i, n));
+            }
             i += n - 1;
         } else if (u >= 0x20 && u != 0x7F) {
             out += c;
@@ -216,7 +236,7 @@ std::string oneLine(std::string_view message) {
 }
 
 int fail(std::string_view command, std::string_view message) {
-    const std::string line = oneLine(message);
+    const std::string line = oneLine(message, kMaxMessageBytes + 100);  // room for usageError's hint
     std::fprintf(stderr, "%.*s: %s\n", static_cast<int>(command.size()), command.data(), line.c_str());
     return 2;
 }
@@ -227,7 +247,8 @@ void warn(std::string_view command, std::span<const std::string> warnings) {
 }
 
 int usageError(std::string_view command, std::string_view message) {
-    return fail(command, std::string(message) + " (try " + std::string(command) + " --help)");
+    // The hint after the message made one line, so that a long message does not cut it off.
+    return fail(command, oneLine(message) + " (try " + std::string(command) + " --help)");
 }
 
 std::string commandName(std::string_view subcommand) {

@@ -69,12 +69,13 @@ int fail(std::string_view command, std::string_view message);
 // Prints each of `warnings` as "COMMAND: warning: WARNING" on stderr, one line each (oneLine).
 void warn(std::string_view command, std::span<const std::string> warnings);
 // `message` as one line of text: control characters (a newline or a NUL in a file name, a URI or
-// an option's value that a message quotes) and bytes that are not UTF-8 (a binary file's
-// header quoted) written as \n, \r, \t or \xNN, and a message longer than kMaxMessageBytes cut
+// an option's value that a message quotes), bytes that are not UTF-8 (a binary file's header
+// quoted) and the Unicode controls a terminal acts on (C1, line separators, bidirectional
+// overrides) written as \n, \r, \t or \xNN per byte, and a message longer than `maxBytes` cut
 // there with a count of what was left out (a message quoting a 2 MB line). fail() and every error
 // or warning the commands print go through it, so that a message is always one readable line.
 inline constexpr size_t kMaxMessageBytes = 1000;
-[[nodiscard]] std::string oneLine(std::string_view message);
+[[nodiscard]] std::string oneLine(std::string_view message, size_t maxBytes = kMaxMessageBytes);
 // A usage error: "COMMAND: MESSAGE (try COMMAND --help)", returns 2.
 int usageError(std::string_view command, std::string_view message);
 // "vfcview" for the top level (empty subcommand), else "vfcview SUBCOMMAND".

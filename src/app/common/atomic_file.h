@@ -1,9 +1,11 @@
 #pragma once
 // Writing result files so that none is ever left half-written looking complete: the bytes go to
-// a temporary file in the same folder, which is renamed over the target only once complete. What
-// is not a plain file (a device such as /dev/null, a FIFO, a symbolic link such as /dev/stdout) is
-// written into in place instead, since a rename would replace it; a folder or a block device is
-// refused.
+// a temporary file in the same folder, which is renamed over the target only once complete (over
+// a symbolic link's target, for a link to a plain file, so the link stays). What a rename would
+// replace is written into instead: this process's stdout or stderr however named (/dev/stdout),
+// at its offset and never truncated; a device such as /dev/null; a FIFO, once a process opens it
+// to read (within 10 s, else an error); a link to nothing yet. A folder or a block device is
+// refused. A reader that closes part-way is an error line (SIGPIPE is ignored: main.cpp).
 
 #include <optional>
 #include <string>

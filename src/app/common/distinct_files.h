@@ -16,9 +16,14 @@ struct NamedFile {
     std::string path;    // empty: not given
 };
 
-// The first collision, as one line ("--timings p.csv is also the --camera-path"); nothing when
-// every result is a file of its own.
+// The first collision, as one line ("--timings p.csv is also the --camera-path it reads");
+// nothing when every result is a file of its own. Files that exist are the same when they are
+// one file (device and inode: hard links, `./x` and `x`); new ones when their resolved paths are.
 [[nodiscard]] std::optional<std::string> collidingFiles(std::span<const NamedFile> inputs,
                                                         std::span<const NamedFile> outputs);
+
+// `nameOrPath` when it is a file that exists, else empty: a scene argument may be a built-in
+// name, which is no file an output could meet.
+[[nodiscard]] std::string existingFile(const std::string& nameOrPath);
 
 }  // namespace vfc

@@ -7,7 +7,6 @@
 #include "scene/loader/scene_loader.h"
 
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 
 namespace vfc {
@@ -48,8 +47,7 @@ int runExport(std::string_view subcommand, std::string_view usage, HierarchyOpti
     if (auto exit = cli::finishParse(parseExportRequest(args, usage, hierarchy, r), command, usage))
         return *exit;
     // Before a load that may take seconds, not after it; the folder is made only to write.
-    std::error_code ec;
-    const NamedFile input{"SCENE", std::filesystem::is_regular_file(r.scene, ec) ? r.scene : std::string()};
+    const NamedFile input{"SCENE", existingFile(r.scene)};
     const NamedFile output{"-o", r.output};
     if (auto error = collidingFiles({&input, 1}, {&output, 1})) return cli::fail(command, *error);
     if (auto error = checkOutputFolder(r.output)) return cli::fail(command, *error);

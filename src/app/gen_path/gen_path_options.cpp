@@ -65,7 +65,7 @@ cli::ParseResult parseGenPathOptions(std::span<const std::string_view> args, Gen
     if (!kindGiven)
         r.error = "missing KIND (one of " + std::string(kNavigationKindList) + ")";
     else if (o.output.empty())
-        r.error = "missing -o FILE.csv";
+        r.error = "missing -o FILE.csv (or FILE.path)";
     else if (o.bounds && sceneGiven)
         r.error = "--scene and --bounds both give the world box: choose one";
     return r;

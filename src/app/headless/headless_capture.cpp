@@ -45,6 +45,20 @@ std::vector<CaptureView> captureViews(const HeadlessOptions& o, const std::optio
     return views;
 }
 
+// Whether a result would overwrite an input or another result; before anything is read or made.
+std::optional<std::string> checkDistinctFiles(const HeadlessOptions& o) {
+    std::string singleFrameFile;  // the frame's file, when the template names just one
+    std::string error;
+    if (const auto t = parseOutputTemplate(o.output, error); t && !t->hasFrame && !t->hasCuller && !t->hasOcclusion)
+        singleFrameFile = o.output;
+    const NamedFile inputs[] = {{"--camera-path", o.cameraPath}, {"SCENE", existingFile(o.scene)}};
+    const NamedFile outputs[] = {{"--timings", o.timings},
+                                 {"--summary", o.summary},
+                                 {"--dump-visible", o.dumpVisible},
+                                 {"--output", singleFrameFile}};
+    return collidingFiles(inputs, outputs);
+}
+
 // Checks the output template against the run's shape and that every result folder is writable,
 // before any work is done.
 std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
@@ -55,12 +69,10 @@ std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
             return "--reference " + o.reference +
                    (std::filesystem::exists(o.reference, ec) ? ": is not a folder" : ": no such folder");
     }
-    std::string singleFrameFile;  // the frame's file when the template names one file
     if (!o.output.empty()) {
         std::string error;
         const auto t = parseOutputTemplate(o.output, error);
         if (!t) return error;
-        if (!t->hasFrame && !t->hasCuller && !t->hasOcclusion) singleFrameFile = o.output;
         if (frames > 1 && !t->hasFrame)
             return "--output '" + o.output + "' needs a {frame} placeholder for " + std::to_string(frames) + " frames";
         if (o.cullers.size() > 1 && !t->hasCuller)
@@ -72,14 +84,6 @@ std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
             for (const std::string& occluder : o.occluders)
                 if (auto e = prepareOutputFolder(expandOutputTemplate(*t, 0, culler, occluder))) return e;
     }
-    std::error_code ec;
-    const NamedFile inputs[] = {{"--camera-path", o.cameraPath},
-                                {"SCENE", std::filesystem::is_regular_file(o.scene, ec) ? o.scene : std::string()}};
-    const NamedFile outputs[] = {{"--timings", o.timings},
-                                 {"--summary", o.summary},
-                                 {"--dump-visible", o.dumpVisible},
-                                 {"--output", singleFrameFile}};
-    if (auto e = collidingFiles(inputs, outputs)) return e;
     for (const std::string* file : {&o.timings, &o.summary, &o.dumpVisible})
         if (!file->empty())
             if (auto e = prepareOutputFolder(*file)) return e;
@@ -92,6 +96,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     const auto start = std::chrono::steady_clock::now();
     std::optional<CameraPath> path;
     CaptureContext ctx;
+    if (auto e = checkDistinctFiles(o)) return inputError(*e);
     if (!o.cameraPath.empty()) {
         path.emplace();
         // The fingerprint of the text that was parsed: read once (a pipe cannot be read again,

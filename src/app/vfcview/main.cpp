@@ -1,14 +1,20 @@
 // vfcview entry point: parses the command line and hands over to the chosen mode.
 #include "app/vfcview/cli.h"
 #include "app/vfcview/memory_limit.h"
+#include "app/cli/command_parser.h"
 
 #include <malloc.h>
 
+#include <csignal>
 #include <cstdio>
 #include <new>
 #include <system_error>
 
 int main(int argc, char** argv) {
+    // A reader that goes away part-way (`-o /dev/stdout | head`, a FIFO's reader) makes a write
+    // fail with EPIPE, which the writer reports in one line, instead of killing the process
+    // silently with SIGPIPE before its other results are written.
+    std::signal(SIGPIPE, SIG_IGN);
     // glibc raises its mmap threshold each time a large block is freed, after which blocks of that
     // size come from the heap, where the freed ones stay resident: over a long walk the resident set
     // then climbs to the largest frame's transient buffers (visible sets, occluder lists of a
@@ -34,13 +40,15 @@ int main(int argc, char** argv) {
             std::fputs("vfcview: out of memory\n", stderr);
         return 2;
     } catch (const std::system_error& e) {
-        // A thread that cannot start (the frame watchdog, the pool's worker): its stack is data,
-        // so a tight --max-memory ends here too.
-        if (const uint64_t limit = vfc::memoryLimit())
-            std::fprintf(stderr, "vfcview: %s (--max-memory %llu MiB)\n", e.what(),
+        // A thread that cannot start (the frame watchdog, the pool's worker: EAGAIN), whose stack
+        // is data, so that a tight --max-memory ends here too; or another call the system refused.
+        const std::string what = vfc::cli::oneLine(e.what());
+        const uint64_t limit = vfc::memoryLimit();
+        if (limit && e.code() == std::errc::resource_unavailable_try_again)
+            std::fprintf(stderr, "vfcview: %s (--max-memory %llu MiB)\n", what.c_str(),
                          static_cast<unsigned long long>(limit >> 20));
         else
-            std::fprintf(stderr, "vfcview: %s\n", e.what());
+            std::fprintf(stderr, "vfcview: %s\n", what.c_str());
         return 2;
     }
 }

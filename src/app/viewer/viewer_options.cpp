@@ -4,16 +4,13 @@
 #include "app/common/distinct_files.h"
 #include "occlusion/occluder_registry.h"
 
-#include <filesystem>
-
 namespace vfc {
 namespace {
 
 std::optional<std::string> viewerFileCollision(const ViewerOptions& o) {
-    std::error_code ec;
     const NamedFile inputs[] = {{"--camera-path", o.cameraPath},
                                 {"--script", o.script},
-                                {"SCENE", std::filesystem::is_regular_file(o.scene, ec) ? o.scene : std::string()}};
+                                {"SCENE", existingFile(o.scene)}};
     const NamedFile outputs[] = {{"--timings", o.timings}, {"--screenshot", o.screenshot}};
     return collidingFiles(inputs, outputs);
 }

@@ -228,7 +228,7 @@ TEST(GenPathOptions, ValuesAndChecks) {
     const std::pair<Args, std::string> bad[] = {
         {{"bogus", "-o", "p.csv"},
          "unknown KIND 'bogus' (one of general, random, rotation, translation)"},
-        {{"general"}, "missing -o FILE.csv"},
+        {{"general"}, "missing -o FILE.csv (or FILE.path)"},
         {{"-o", "p.csv"}, "missing KIND (one of general, random, rotation, translation)"},
         {{"general", "--frames", "1", "-o", "p.csv"},
          "--frames must be a whole number from 2 to 10000000, not '1'"},

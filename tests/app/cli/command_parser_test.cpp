@@ -60,6 +60,11 @@ TEST(OneLine, EscapesWhatIsNotUtf8AndCutsLongMessages) {
     EXPECT_EQ(cut.size(), kMaxMessageBytes + std::string("... (4006 more bytes)").size());
     EXPECT_TRUE(cut.ends_with("... (4006 more bytes)")) << cut.substr(cut.size() - 40);
     EXPECT_EQ(oneLine(std::string(kMaxMessageBytes, 'y')), std::string(kMaxMessageBytes, 'y')) << "not cut at the limit";
+    EXPECT_EQ(oneLine(std::string(kMaxMessageBytes + 1, 'y')), std::string(kMaxMessageBytes, 'y') + "... (1 more byte)");
+    // Well-formed UTF-8 that a terminal acts on: CSI (U+009B), a line separator, a right-to-left
+    // override. Each byte escaped; a letter beside them kept.
+    EXPECT_EQ(oneLine("a\xc2\x9b" "31m \xe2\x80\xa8 \xe2\x80\xae" "fdp.exe \xc2\xa0"),
+              "a\\xc2\\x9b31m \\xe2\\x80\\xa8 \\xe2\\x80\\xaefdp.exe \xc2\xa0");
 }
 
 TEST(CommandParser, TakesValuesAfterASpaceOrAnEqualsSign) {

@@ -1,9 +1,10 @@
 #!/bin/sh
 # Files that are not what a command expects, end to end: every one a single line on stderr and
 # exit 2 (or, where it is fine, a run that works), never a hang or a replaced file.
-#   - inputs: a FIFO that nothing writes to, a device, a folder; a FIFO that something writes to
-#     is read (as a pipe from `<(vfcview gen-path ...)` is);
-#   - outputs: a FIFO with a reader is written into and stays a FIFO, a symbolic link stays a link;
+#   - inputs: a FIFO that nothing writes to (refused after a wait), a device, a folder; a FIFO
+#     whose writer opens it before or after the read starts is read (as a pipe is);
+#   - outputs: a FIFO is written into once its reader opens it and stays a FIFO, a symbolic link
+#     stays a link;
 #     a result that is one of the inputs, or another result, is refused before anything is written;
 #   - gen-path writes OSG text for a .path name (read back by the capture) and makes its folder;
 #   - a bench with a bad scene last fails before it measures the first;
@@ -29,23 +30,29 @@ expect() {
 "$vfcview" gen-path general --scene cell --frames 3 -o walk.csv 2> /dev/null || fail "gen-path"
 mkfifo lonely.fifo fed.fifo out.fifo || fail "mkfifo"
 
-expect 2 "lonely.fifo: empty camera path" "$vfcview" bench --quick --scenes cell --camera-path lonely.fifo
+# A FIFO that no process writes to is waited on for 10 s, then refused (one case: each takes 10 s).
+expect 2 "lonely.fifo: no process wrote to the FIFO within 10 s" \
+    "$vfcview" cell --headless --frames 1 --camera-path lonely.fifo
 expect 2 "/dev/zero: is a device, not a camera path" "$vfcview" bench --quick --scenes cell --camera-path /dev/zero
 expect 2 "\\.: is a folder, not a camera path" "$vfcview" bench --quick --scenes cell --camera-path .
-expect 2 "lonely.fifo: empty camera path" "$vfcview" cell --headless --frames 1 --camera-path lonely.fifo
 
-# A FIFO with a writer is read to its end, as a pipe.
+# A FIFO whose writer comes before or after the reader is read to its end.
 cat walk.csv > fed.fifo &
 expect 0 "cell/fed.fifo .* done" "$vfcview" bench --quick --scenes cell --frames 3 --camera-path fed.fifo --output fed
 wait
-
-# Results into a FIFO (read by cat) and through a symbolic link.
-cat out.fifo > from-fifo.csv &
-expect 0 "wrote 3 frames" "$vfcview" gen-path general --scene cell --frames 3 -o out.fifo
+(sleep 1; cat walk.csv > fed.fifo) &
+expect 0 "cell/fed.fifo .* done" "$vfcview" bench --quick --scenes cell --frames 3 --camera-path fed.fifo --output fed
 wait
-cmp -s from-fifo.csv walk.csv || fail "the FIFO did not carry the path"
+
+# Results into a FIFO (read by cat, which opens it before or after the writer) and through a
+# symbolic link.
+for delay in 0 1; do
+    (sleep $delay; cat out.fifo > from-fifo.csv) &
+    expect 0 "wrote 3 frames" "$vfcview" gen-path general --scene cell --frames 3 -o out.fifo
+    wait
+    cmp -s from-fifo.csv walk.csv || fail "the FIFO did not carry the path (reader after $delay s)"
+done
 [ -p out.fifo ] || fail "the FIFO was replaced"
-expect 2 "out.fifo: no process reads it" "$vfcview" gen-path general --scene cell --frames 3 -o out.fifo
 ln -s target.csv link.csv
 expect 0 "wrote 3 frames" "$vfcview" gen-path general --scene cell --frames 3 -o link.csv
 [ -L link.csv ] && cmp -s target.csv walk.csv || fail "the link was replaced or the target not written"
@@ -68,9 +75,8 @@ grep -q "," new/dir/walk.path && fail "walk.path is not OSG text"
 "$vfcview" bench --quick --scenes cell --camera-path new/dir/walk.path --output osg 2> err.txt ||
     { cat err.txt >&2; fail "the written .path does not read back"; }
 
-# The bench checks every scene before measuring the first.
+# The bench checks every scene before measuring the first (expect's one line: no progress line).
 expect 2 "bogus: not a built-in scene name" "$vfcview" bench --quick --scenes cell,bogus --output never
-[ ! -e never/report.md ] || fail "the bench measured before refusing"
 
 expect 2 "--version takes no other arguments" "$vfcview" --version extra
 expect 2 "--list-cullers takes no other arguments" "$vfcview" --list-cullers --culler bogus

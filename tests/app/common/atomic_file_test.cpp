@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <iterator>
 #include <string>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -41,38 +43,71 @@ TEST_F(AtomicFile, WritesAndReplacesAPlainFileLeavingNoTemporary) {
     EXPECT_EQ(entries(), 1u);
 }
 
+// A link to a plain file: its target replaced whole (renamed into place), the link kept; a link to
+// nothing yet: its target created.
 TEST_F(AtomicFile, WritesThroughASymbolicLinkAndKeepsTheLink) {
     ASSERT_FALSE(writeFileAtomically(path("target.csv"), "old"));
     fs::create_symlink("target.csv", path("link.csv"));
+    struct stat before {}, after {};
+    ASSERT_EQ(::stat(path("target.csv").c_str(), &before), 0);
     ASSERT_FALSE(writeFileAtomically(path("link.csv"), "new"));
+    ASSERT_EQ(::stat(path("target.csv").c_str(), &after), 0);
+    EXPECT_NE(before.st_ino, after.st_ino) << "renamed into place, not rewritten where it was";
     EXPECT_TRUE(fs::is_symlink(path("link.csv")));
     EXPECT_EQ(contents(path("target.csv")), "new");
     EXPECT_EQ(entries(), 2u);
+    fs::create_symlink("new.csv", path("dangling.csv"));
+    ASSERT_FALSE(writeFileAtomically(path("dangling.csv"), "made"));
+    EXPECT_TRUE(fs::is_symlink(path("dangling.csv")));
+    EXPECT_EQ(contents(path("new.csv")), "made");
+    fs::remove(path("dangling.csv"));
+    fs::remove(path("new.csv"));
     EXPECT_FALSE(prepareOutputFolder(path("link.csv")));
     EXPECT_FALSE(checkOutputFolder(path("link.csv")));
 }
 
+// The write waits for the reader's open, so the order of the two does not matter.
 TEST_F(AtomicFile, WritesIntoAFifoAndKeepsIt) {
     ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
-    auto reader = std::async(std::launch::async, [&] { return contents(path("fifo")); });
-    // The reader's open may come after the write's: retry until it has the FIFO open.
-    std::optional<std::string> error;
-    for (int i = 0; i < 500; ++i) {
-        error = writeFileAtomically(path("fifo"), "through the pipe");
-        if (!error) break;
-        ::usleep(10'000);
+    for (const int delayMs : {0, 200}) {  // the reader before the writer, and after it
+        auto reader = std::async(std::launch::async, [&] {
+            ::usleep(static_cast<useconds_t>(delayMs) * 1000);
+            return contents(path("fifo"));
+        });
+        const auto error = writeFileAtomically(path("fifo"), "through the pipe");
+        // A failed write would leave the reader blocked in its open: give it a writer to end.
+        if (error) ::close(::open(path("fifo").c_str(), O_WRONLY));
+        ASSERT_FALSE(error) << *error;
+        EXPECT_EQ(reader.get(), "through the pipe") << delayMs;
     }
-    ASSERT_FALSE(error) << *error;
-    EXPECT_EQ(reader.get(), "through the pipe");
     EXPECT_TRUE(fs::is_fifo(path("fifo")));
 }
 
-TEST_F(AtomicFile, AFifoThatNothingReadsIsRefusedWithoutBlocking) {
+TEST_F(AtomicFile, AFifoThatNothingReadsIsRefusedAfterAWait) {
     ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
     const auto error = writeFileAtomically(path("fifo"), "nobody listens");
     ASSERT_TRUE(error);
-    EXPECT_EQ(*error, "cannot write " + path("fifo") + ": no process reads it");
+    EXPECT_EQ(*error, "cannot write " + path("fifo") + ": no process opened the FIFO to read within 10 s");
     EXPECT_TRUE(fs::is_fifo(path("fifo")));
+}
+
+// This process's own stdout, under whatever name: written at its offset, never truncated (a
+// shell's `>> log` keeps what it held).
+TEST_F(AtomicFile, WritesToItsOwnStdoutWithoutTruncatingIt) {
+    const std::string log = path("log.txt");
+    { std::ofstream(log) << "kept\n"; }
+    std::fflush(stdout);  // what gtest has buffered goes to the real stdout
+    const int saved = ::dup(STDOUT_FILENO);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_APPEND);
+    ASSERT_GE(fd, 0);
+    ::dup2(fd, STDOUT_FILENO);
+    ::close(fd);
+    const auto error = writeFileAtomically("/dev/stdout", "appended\n");
+    ::dup2(saved, STDOUT_FILENO);
+    ::close(saved);
+    ASSERT_FALSE(error) << *error;
+    EXPECT_EQ(contents(log), "kept\nappended\n");
+    EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
 }
 
 TEST_F(AtomicFile, AFolderIsRefused) {

@@ -62,16 +62,13 @@ bad_script_line)
         [ "$(wc -l < err.txt)" -eq 1 ] || fail "${bad%%:*}: not one line: $(cat err.txt)"
         grep -qF "$bad" err.txt || fail "error does not name the line and reason ($bad): $(cat err.txt)"
     done
-    # A script with no commands (only a comment, or a FIFO that nothing writes to) ends at once.
+    # A script with no commands (only a comment) ends the viewer at once.
     printf '# nothing to do\n' > comment_only.vfcs
-    rm -f lonely.fifo && mkfifo lonely.fifo
-    for script in comment_only.vfcs lonely.fifo; do
-        set +e
-        timeout 60 xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$vfcview" --resolution $size --script "$script"
-        rc=$?
-        set -e
-        [ $rc -eq 0 ] || fail "$script: exit code $rc, expected 0 (124: the viewer did not end with the script)"
-    done
+    set +e
+    timeout 60 xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$vfcview" --resolution $size --script comment_only.vfcs
+    rc=$?
+    set -e
+    [ $rc -eq 0 ] || fail "comment_only.vfcs: exit code $rc, expected 0 (124: the viewer did not end with the script)"
     ;;
 no_display)
     set +e
