@@ -36,12 +36,21 @@ std::optional<std::string> keyframeError(const Keyframe& k, std::optional<double
     return std::nullopt;
 }
 
+std::optional<std::string> stepError(const Keyframe& previous, const Keyframe& k) {
+    const glm::dvec3 d = k.pose.position - previous.pose.position;
+    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z))
+        return "position is too far from the previous keyframe's (the step is not finite)";
+    return std::nullopt;
+}
+
 std::optional<std::string> pathError(const CameraPath& path) {
     if (path.keys.empty()) return "no keyframes";
     std::optional<double> previousT;
     for (size_t i = 0; i < path.keys.size(); ++i) {
         if (auto e = keyframeError(path.keys[i], previousT, i == 0 ? std::nullopt : std::optional(path.keys[0].t)))
             return "keyframe " + std::to_string(i) + ": " + *e;
+        if (i > 0)
+            if (auto e = stepError(path.keys[i - 1], path.keys[i])) return "keyframe " + std::to_string(i) + ": " + *e;
         previousT = path.keys[i].t;
     }
     return std::nullopt;

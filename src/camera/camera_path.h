@@ -35,6 +35,10 @@ struct CameraPath {
 [[nodiscard]] std::optional<std::string> keyframeError(const Keyframe& k, std::optional<double> previousT,
                                                        std::optional<double> firstT = std::nullopt);
 
+// Why `k` cannot follow `previous`: a step between their positions too long to be a finite number
+// (1e308 to -1e308), which the sampling between them would turn into infinities.
+[[nodiscard]] std::optional<std::string> stepError(const Keyframe& previous, const Keyframe& k);
+
 // The first problem of the whole path ("keyframe 3: time does not increase"), including "no
 // keyframes"; nothing when the path is valid.
 [[nodiscard]] std::optional<std::string> pathError(const CameraPath& path);

@@ -19,13 +19,16 @@ bool hasOsgExtension(const std::string& fileName) {
 
 }  // namespace
 
-std::optional<std::string> formatCameraPath(const std::string& fileName, const CameraPath& path, std::string& out) {
-    if (!hasOsgExtension(fileName)) {
-        out = formatCsvPath(path);
-        return std::nullopt;
-    }
-    if (auto e = formatOsgPath(path, out)) return fileName + ": " + *e;
-    return std::nullopt;
+std::string formatCameraPath(const std::string& fileName, const CameraPath& path) {
+    return hasOsgExtension(fileName) ? formatOsgPath(path) : formatCsvPath(path);
+}
+
+bool isOsgPathName(const std::string& fileName) { return hasOsgExtension(fileName); }
+
+bool hasFieldOfView(const CameraPath& path) {
+    for (const Keyframe& k : path.keys)
+        if (k.fovY) return true;
+    return false;
 }
 
 std::optional<std::string> readCameraPath(const std::string& fileName, CameraPath& out, std::string* bytes) {

@@ -33,14 +33,19 @@ namespace vfc {
 // read back. (Files are written by the app with writeFileAtomically, app/common/atomic_file.h.)
 [[nodiscard]] std::string formatCsvPath(const CameraPath& path);
 
-// The OSG text of `path` (%.17g, read back bit for bit by parseOsgPath); an error when a keyframe
-// sets a field of view, which the format cannot hold.
-[[nodiscard]] std::optional<std::string> formatOsgPath(const CameraPath& path, std::string& out);
+// The OSG text of `path` (%.17g, poses read back bit for bit by parseOsgPath). OSG has no field
+// of view: the keyframes' fov_y is left out (see hasFieldOfView).
+[[nodiscard]] std::string formatOsgPath(const CameraPath& path);
 
 // The text of `path` in the format readCameraPath takes for `fileName`: OSG for `.path` (any case),
-// CSV otherwise, so that a written path reads back as it was. Check pathError first.
-[[nodiscard]] std::optional<std::string> formatCameraPath(const std::string& fileName, const CameraPath& path,
-                                                          std::string& out);
+// CSV otherwise, so that a written path reads back as it was (but for the field of view, in OSG).
+// Check pathError first.
+[[nodiscard]] std::string formatCameraPath(const std::string& fileName, const CameraPath& path);
+
+// Whether `fileName` is written as OSG (`.path`), and whether `path` sets a field of view, which
+// that format drops: for a writer to say so.
+[[nodiscard]] bool isOsgPathName(const std::string& fileName);
+[[nodiscard]] bool hasFieldOfView(const CameraPath& path);
 
 // Reads a file: `.path` (any case) as OSG, everything else as CSV. A regular file that changes
 // while it is read is refused. `bytes`, when given, receives the text that was parsed (for a

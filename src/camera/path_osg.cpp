@@ -38,10 +38,8 @@ std::optional<std::string> parseOsgPath(std::string_view text, std::string_view 
     return std::nullopt;
 }
 
-std::optional<std::string> formatOsgPath(const CameraPath& path, std::string& out) {
-    for (const Keyframe& k : path.keys)
-        if (k.fovY) return std::string("an OSG .path has no field of view, and this path sets one: write it as .csv");
-    out.clear();
+std::string formatOsgPath(const CameraPath& path) {
+    std::string out;
     out.reserve(path.keys.size() * 200);
     for (const Keyframe& k : path.keys) {
         const glm::dvec3& p = k.pose.position;
@@ -50,7 +48,7 @@ std::optional<std::string> formatOsgPath(const CameraPath& path, std::string& ou
         for (int i = 0; i < 8; ++i) (out += i ? " " : "") += path_text::formatNumber(v[i]);
         out += '\n';
     }
-    return std::nullopt;
+    return out;
 }
 
 }  // namespace vfc

@@ -98,6 +98,8 @@ std::optional<std::string> appendKeyframe(CameraPath& path, Keyframe k, std::str
     if (auto e = keyframeError(k, path.keys.empty() ? std::nullopt : std::optional(path.keys.back().t),
                                path.keys.empty() ? std::nullopt : std::optional(path.keys.front().t)))
         return located(fileName, line, *e);
+    if (!path.keys.empty())
+        if (auto e = stepError(path.keys.back(), k)) return located(fileName, line, *e);
     k.pose.orientation = unitOrientation(k.pose.orientation);
     path.keys.push_back(k);
     return std::nullopt;

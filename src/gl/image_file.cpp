@@ -1,5 +1,9 @@
 #include "gl/image_file.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -32,6 +36,18 @@ std::vector<uint8_t> encodePng(const Image& img) {
 }
 
 std::optional<Image> readPng(const std::string& path, std::string& error) {
+    // stb opens with fopen, which waits without end on a FIFO that nothing writes to, and reads a
+    // device as long as it gives bytes: only a plain file is an image.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) {
+        const int e = errno;
+        error = path + ": cannot open the image (" + std::strerror(e) + ")";
+        return std::nullopt;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        error = path + ": is not a file";
+        return std::nullopt;
+    }
     int w = 0, h = 0, channels = 0;
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
     if (!data) {

@@ -111,6 +111,8 @@ TEST(PathCsv, MalformedInputNamesFileLineAndReason) {
         // Each time finite and increasing, but the duration overflows (the sampling divides by it).
         {"t,px,py,pz,qx,qy,qz,qw\n-1e308,0,0,0,0,0,0,1\n0,0,0,0,0,0,0,1\n1e308,0,0,0,0,0,0,1\n", "p.csv:4:",
          "duration is not finite"},
+        // Each position finite, the step between two not (the sampling between them overflows).
+        {"t,px,py,pz,qx,qy,qz,qw\n0,1e308,0,0,0,0,0,1\n1,-1e308,0,0,0,0,0,1\n", "p.csv:3:", "step is not finite"},
     };
     for (const Malformed& c : cases) {
         const auto e = parseError(c.text);
@@ -158,19 +160,20 @@ TEST(PathOsg, ParsesAnimationPathText) {
 
 TEST(PathOsg, WritesWhatItReadsBackBitForBit) {
     const CameraPath path = awkwardPath();
-    std::string text;
-    ASSERT_EQ(formatCameraPath("walk.PATH", path, text), std::nullopt);
+    std::string text = formatCameraPath("walk.PATH", path);
+    EXPECT_TRUE(isOsgPathName("walk.PATH"));
     EXPECT_EQ(text.find(','), std::string::npos) << "OSG text, not CSV: " << text;
     CameraPath back;
     ASSERT_EQ(parseOsgPath(text, "walk.PATH", back), std::nullopt);
     ASSERT_EQ(back.keys.size(), path.keys.size());
     for (size_t i = 0; i < path.keys.size(); ++i) expectBitEqual(back.keys[i], path.keys[i]);
-    ASSERT_EQ(formatCameraPath("walk.csv", path, text), std::nullopt);
-    EXPECT_EQ(text, formatCsvPath(path));
+    EXPECT_EQ(formatCameraPath("walk.csv", path), formatCsvPath(path));
+    // OSG has no field of view: the poses are written, the fov_y left out (the viewer says so).
     CameraPath withFov = path;
     withFov.keys[1].fovY = 1.0;
-    EXPECT_EQ(formatCameraPath("walk.path", withFov, text).value_or(""),
-              "walk.path: an OSG .path has no field of view, and this path sets one: write it as .csv");
+    EXPECT_FALSE(hasFieldOfView(path));
+    EXPECT_TRUE(hasFieldOfView(withFov));
+    EXPECT_EQ(formatCameraPath("walk.path", withFov), formatCameraPath("walk.path", path));
 }
 
 TEST(PathOsg, MalformedInputNamesLine) {

@@ -12,6 +12,7 @@
 #include "app/bench/scaling_report.h"
 #include "app/cli/command_parser.h"
 #include "app/common/atomic_file.h"
+#include "app/common/distinct_files.h"
 #include "app/common/scene_source.h"
 #include "camera/default_viewpoint.h"
 #include "camera/path_generator.h"
@@ -227,6 +228,20 @@ int runAnimation(const BenchOptions& o) {
     return 0;
 }
 
+// A given path kept in the output folder under a name a report has (report.md, results.csv, a
+// plot) would be replaced by the report: refused before the run.
+std::optional<std::string> cameraPathInOutput(const BenchOptions& o) {
+    if (o.cameraPath.empty()) return std::nullopt;
+    const NamedFile input{"--camera-path", o.cameraPath};
+    if (std::filesystem::path(o.cameraPath).extension() == ".svg")
+        if (auto e = writesIntoFolder({&input, 1}, NamedFile{"--output", o.output})) return e;
+    for (const char* name : {"report.md", "results.csv", "results.json", "frame_counters.csv", "frames.csv"}) {
+        const NamedFile result{"--output", o.output + "/" + name};
+        if (auto e = collidingFiles({&input, 1}, {&result, 1})) return e;
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 int runBench(std::span<const std::string_view> args) {
@@ -237,6 +252,7 @@ int runBench(std::span<const std::string_view> args) {
     if (!o.scaling)
         for (const std::string& scene : o.scenes)
             if (auto e = sceneNameError(scene)) return fail(*e);
+    if (auto e = cameraPathInOutput(o)) return fail(*e);
     if (auto e = checkOutputFolder(o.output + "/report.md")) return fail(*e);
     if (o.framesRendered) return runFramesRendered(o);
     if (o.scaling) return runScaling(o);

@@ -1,7 +1,8 @@
 #include "app/common/distinct_files.h"
 
 #include <filesystem>
-#include <vector>
+#include <map>
+#include <tuple>
 
 #include <sys/stat.h>
 
@@ -15,8 +16,8 @@ namespace fs = std::filesystem;
 struct Identity {
     dev_t device = 0;
     ino_t inode = 0;
-    fs::path path;  // for a file that does not exist yet
-    bool operator==(const Identity&) const = default;
+    std::string path;  // for a file that does not exist yet
+    bool operator<(const Identity& o) const { return std::tie(device, inode, path) < std::tie(o.device, o.inode, o.path); }
 };
 
 std::optional<Identity> identityOf(const std::string& path) {
@@ -30,7 +31,7 @@ std::optional<Identity> identityOf(const std::string& path) {
     if (ec) return std::nullopt;
     const fs::path resolved = fs::weakly_canonical(absolute, ec);
     if (ec) return std::nullopt;
-    return Identity{0, 0, resolved};
+    return Identity{0, 0, resolved.string()};
 }
 
 }  // namespace
@@ -38,29 +39,45 @@ std::optional<Identity> identityOf(const std::string& path) {
 std::optional<std::string> collidingFiles(std::span<const NamedFile> inputs, std::span<const NamedFile> outputs) {
     struct Seen {
         const NamedFile* file;
-        Identity identity;
         bool output;
     };
-    std::vector<Seen> seen;
-    const auto add = [&seen](const NamedFile& f, bool output) -> std::optional<std::string> {
-        if (f.path.empty()) return std::nullopt;
+    std::map<Identity, Seen> seen;
+    // Two inputs may well be one file; only an output may not meet another file.
+    for (const NamedFile& f : inputs)
+        if (!f.path.empty())
+            if (const auto id = identityOf(f.path)) seen.emplace(*id, Seen{&f, false});
+    for (const NamedFile& f : outputs) {
+        if (f.path.empty()) continue;
         const auto id = identityOf(f.path);
-        if (!id) return std::nullopt;
-        for (const Seen& s : seen)
-            if (s.identity == *id)
-                return f.option + " " + f.path + (s.output ? " is also where " + s.file->option + " writes"
-                                                           : " is also the " + s.file->option + " it reads");
-        seen.push_back({&f, *id, output});
-        return std::nullopt;
-    };
-    for (const NamedFile& f : inputs) {
-        // Two inputs may well be one file; only an output may not meet another file.
-        const auto id = f.path.empty() ? std::nullopt : identityOf(f.path);
-        if (id) seen.push_back({&f, *id, false});
+        if (!id) continue;
+        const auto [it, added] = seen.emplace(*id, Seen{&f, true});
+        if (added) continue;
+        const Seen& s = it->second;
+        return f.option + " " + f.path +
+               (s.output ? " is also where " + s.file->option + " writes" : " is also the " + s.file->option + " it reads");
     }
-    for (const NamedFile& f : outputs)
-        if (auto e = add(f, true)) return e;
     return std::nullopt;
+}
+
+std::optional<std::string> writesIntoFolder(std::span<const NamedFile> outputs, const NamedFile& folder) {
+    struct stat dir {};
+    if (folder.path.empty() || ::stat(folder.path.c_str(), &dir) != 0 || !S_ISDIR(dir.st_mode)) return std::nullopt;
+    for (const NamedFile& f : outputs) {
+        if (f.path.empty()) continue;
+        fs::path parent = fs::path(f.path).parent_path();
+        if (parent.empty()) parent = ".";
+        struct stat st {};
+        if (::stat(parent.c_str(), &st) == 0 && st.st_dev == dir.st_dev && st.st_ino == dir.st_ino)
+            return f.option + " " + f.path + " is in the " + folder.option + " folder " + folder.path +
+                   ", whose files it would replace";
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> KnownFiles::collision(const std::string& option, const std::string& path) const {
+    std::vector<NamedFile> outputs = outputs_;
+    outputs.push_back({option, path});
+    return collidingFiles(inputs_, outputs);
 }
 
 std::string existingFile(const std::string& nameOrPath) {

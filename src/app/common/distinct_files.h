@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace vfc {
 
@@ -21,6 +22,24 @@ struct NamedFile {
 // one file (device and inode: hard links, `./x` and `x`); new ones when their resolved paths are.
 [[nodiscard]] std::optional<std::string> collidingFiles(std::span<const NamedFile> inputs,
                                                         std::span<const NamedFile> outputs);
+
+// Whether one of `outputs` would land in `folder` (a folder the run reads, such as the reference
+// frames): one line naming it, or nothing (also when the folder does not exist).
+[[nodiscard]] std::optional<std::string> writesIntoFolder(std::span<const NamedFile> outputs, const NamedFile& folder);
+
+// The files a long run (the viewer) reads and keeps writing, against which each file a command
+// writes later is checked: a screenshot or a saved path must not replace the script, the scene,
+// a played path or the timings.
+class KnownFiles {
+public:
+    void addInput(std::string option, std::string path) { inputs_.push_back({std::move(option), std::move(path)}); }
+    void addOutput(std::string option, std::string path) { outputs_.push_back({std::move(option), std::move(path)}); }
+    // Whether `path`, written for `option` ("screenshot"), would replace one of them.
+    [[nodiscard]] std::optional<std::string> collision(const std::string& option, const std::string& path) const;
+
+private:
+    std::vector<NamedFile> inputs_, outputs_;
+};
 
 // `nameOrPath` when it is a file that exists, else empty: a scene argument may be a built-in
 // name, which is no file an output could meet.

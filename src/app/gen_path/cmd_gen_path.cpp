@@ -7,6 +7,7 @@
 
 #include "app/cli/command_parser.h"
 #include "app/common/atomic_file.h"
+#include "app/common/distinct_files.h"
 #include "app/gen_path/gen_path_options.h"
 #include "app/common/scene_source.h"
 #include "camera/path_io.h"
@@ -39,7 +40,10 @@ int runGenPath(std::span<const std::string_view> args) {
     if (auto exit = cli::finishParse(parseGenPathOptions(args, a), kCommand, genPathUsage()))
         return *exit;
 
-    // Before the scene is loaded: a run that cannot write fails first.
+    // Before the scene is loaded: a run that cannot write, or would write over its scene, fails first.
+    const NamedFile input{"--scene", a.bounds ? std::string() : existingFile(a.scene)};
+    const NamedFile output{"-o", a.output};
+    if (auto e = collidingFiles({&input, 1}, {&output, 1})) return cli::fail(kCommand, *e);
     if (auto e = checkOutputFolder(a.output)) return cli::fail(kCommand, *e);
     PathRequest request;
     request.frames = a.frames;
@@ -56,10 +60,8 @@ int runGenPath(std::span<const std::string_view> args) {
     const CameraPath path = generatePath(a.kind, request);
     if (auto e = pathError(path))
         return cli::fail(kCommand, "internal error: generated path is invalid: " + *e);
-    std::string text;
-    if (auto e = formatCameraPath(a.output, path, text)) return cli::fail(kCommand, *e);
     if (auto e = prepareOutputFolder(a.output)) return cli::fail(kCommand, *e);
-    if (auto e = writeFileAtomically(a.output, text)) return cli::fail(kCommand, *e);
+    if (auto e = writeFileAtomically(a.output, formatCameraPath(a.output, path))) return cli::fail(kCommand, *e);
     std::fprintf(stderr, "%s: wrote %d frames of %s navigation to %s\n", kCommand.c_str(), a.frames,
                  std::string(navigationKindName(a.kind)).c_str(), a.output.c_str());
     return 0;

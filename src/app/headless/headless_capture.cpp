@@ -45,22 +45,29 @@ std::vector<CaptureView> captureViews(const HeadlessOptions& o, const std::optio
     return views;
 }
 
-// Whether a result would overwrite an input or another result; before anything is read or made.
+// Whether a result file would overwrite an input or another result; before anything is read or
+// made (the frames' files, which depend on the path's length, are checked once it is read).
 std::optional<std::string> checkDistinctFiles(const HeadlessOptions& o) {
-    std::string singleFrameFile;  // the frame's file, when the template names just one
-    std::string error;
-    if (const auto t = parseOutputTemplate(o.output, error); t && !t->hasFrame && !t->hasCuller && !t->hasOcclusion)
-        singleFrameFile = o.output;
     const NamedFile inputs[] = {{"--camera-path", o.cameraPath}, {"SCENE", existingFile(o.scene)}};
-    const NamedFile outputs[] = {{"--timings", o.timings},
-                                 {"--summary", o.summary},
-                                 {"--dump-visible", o.dumpVisible},
-                                 {"--output", singleFrameFile}};
+    const NamedFile outputs[] = {{"--timings", o.timings}, {"--summary", o.summary}, {"--dump-visible", o.dumpVisible}};
     return collidingFiles(inputs, outputs);
 }
 
 // Checks the output template against the run's shape and that every result folder is writable,
 // before any work is done.
+// The frames' files, every one the template names for the run, against the inputs, the other
+// results and the reference folder.
+std::optional<std::string> checkFrameFiles(const HeadlessOptions& o, const OutputTemplate& t, int frames) {
+    std::vector<NamedFile> outputs = {{"--timings", o.timings}, {"--summary", o.summary}, {"--dump-visible", o.dumpVisible}};
+    for (int frame = 0; frame < (t.hasFrame ? frames : 1); ++frame)
+        for (const std::string& culler : o.cullers)
+            for (const std::string& occluder : o.occluders)
+                outputs.push_back({"--output", expandOutputTemplate(t, frame, culler, occluder)});
+    const NamedFile inputs[] = {{"--camera-path", o.cameraPath}, {"SCENE", existingFile(o.scene)}};
+    if (auto e = collidingFiles(inputs, outputs)) return e;
+    return writesIntoFolder(std::span(outputs).subspan(3), NamedFile{"--reference", o.reference});
+}
+
 std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
     if (o.cullers.empty()) return "no culler given";
     if (!o.reference.empty()) {
@@ -79,6 +86,7 @@ std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
             return "--output '" + o.output + "' needs a {culler} placeholder for several cullers";
         if (o.occluders.size() > 1 && !t->hasOcclusion)
             return "--output '" + o.output + "' needs an {occlusion} placeholder for several occluders";
+        if (auto e = checkFrameFiles(o, *t, frames)) return e;
         // Every culler and occluder may write into its own folder (a placeholder in a directory).
         for (const std::string& culler : o.cullers)
             for (const std::string& occluder : o.occluders)

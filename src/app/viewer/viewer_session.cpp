@@ -56,6 +56,10 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std
     bindings_ = keyBindingHelp();
     occluderChoices_ = occluderChoices();
     goToDefaultView(aspect);
+    files_.addInput("--script", o.script);
+    files_.addInput("SCENE", existingFile(o.scene));
+    files_.addInput("--camera-path", o.cameraPath);
+    files_.addOutput("--timings", o.timings);
     if (!o.cameraPath.empty()) {
         CameraPath path;
         if (auto e = readCameraPath(o.cameraPath, path)) {
@@ -307,16 +311,18 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
             [&](const cmd::SavePath& c) -> std::optional<std::string> {
                 const CameraPath& path = recorder_.path();
                 if (auto e = pathError(path)) return "cannot save the camera path to " + c.file + ": " + *e;
-                std::string text;
-                if (auto e = formatCameraPath(c.file, path, text)) return e;
-                if (auto e = writeFileAtomically(c.file, text)) return e;
-                status_ = "saved " + std::to_string(path.keys.size()) + " keyframes to " + c.file;
+                if (auto e = files_.collision("save-path", c.file)) return e;
+                if (auto e = prepareOutputFolder(c.file)) return e;
+                if (auto e = writeFileAtomically(c.file, formatCameraPath(c.file, path))) return e;
+                status_ = "saved " + std::to_string(path.keys.size()) + " keyframes to " + c.file +
+                          (isOsgPathName(c.file) && hasFieldOfView(path) ? " (OSG: without the field of view)" : "");
                 return std::nullopt;
             },
             [&](const cmd::Play& c) -> std::optional<std::string> {
                 CameraPath path = recorder_.path();
                 if (!c.file.empty()) {
                     if (auto e = readCameraPath(c.file, path)) return e;
+                    files_.addInput("play", c.file);
                 }
                 if (path.empty()) return std::string("no camera path to play (record one with R)");
                 recording_ = false;
@@ -344,10 +350,12 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
                 return std::nullopt;
             },
             [&](const cmd::Screenshot& c) -> std::optional<std::string> {
+                if (auto e = files_.collision("screenshot", c.file)) return e;
                 effects.screenshots.push_back(c);
                 return std::nullopt;
             },
             [&](const cmd::LayoutDump& c) -> std::optional<std::string> {
+                if (auto e = files_.collision("ui-layout", c.file)) return e;
                 effects.layoutDumps.push_back(c.file);
                 return std::nullopt;
             },
@@ -387,6 +395,7 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
                 if (!loadJob_.start(c.file))
                     return "cannot open " + c.file + ": still loading " + loadJob_.file() + " (one file at a time)";
                 loadError_.clear();
+                files_.addInput("open", c.file);
                 status_ = "loading " + c.file;
                 return std::nullopt;
             },

@@ -5,6 +5,7 @@
 // own (only its occluder draws, into its own buffers): the loop in viewer_app.cpp feeds it input
 // and commands, asks it to cull and occlude, and draws what it says.
 
+#include "app/common/distinct_files.h"
 #include "camera/camera_rig.h"
 #include "app/viewer/scene_load_job.h"
 #include "camera/path_recorder.h"
@@ -196,6 +197,7 @@ private:
     std::string loadError_;  // the last failed open, shown for a while (loadErrorAt_, seconds)
     double loadErrorAt_ = 0.0;
     std::vector<KeyBindingInfo> bindings_;
+    KnownFiles files_;  // what the run reads and writes, which no command's file may replace
 };
 
 }  // namespace vfc

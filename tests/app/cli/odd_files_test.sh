@@ -63,11 +63,35 @@ expect 2 "--timings keep.csv is also the --camera-path it reads" \
     "$vfcview" cell --headless --camera-path keep.csv --timings keep.csv
 expect 2 "--summary ./t.csv is also where --timings writes" \
     "$vfcview" cell --headless --frames 1 --timings t.csv --summary ./t.csv
+# Names a template makes count too, and frames may not go into the folder of their references.
+cp walk.csv walk0.csv
+expect 2 "--output walk0.csv is also the --camera-path it reads" \
+    "$vfcview" cell --headless --camera-path walk0.csv --output 'walk{frame}.csv'
+cmp -s walk0.csv walk.csv || fail "the camera path was overwritten by a frame"
+expect 2 "--output 0.png is also where --timings writes" \
+    "$vfcview" cell --headless --frames 2 --output '{frame}.png' --timings 0.png
+mkdir -p refs
+expect 2 "--output refs/00000.png is in the --reference folder refs, whose files it would replace" \
+    "$vfcview" cell --headless --frames 1 --output 'refs/{frame:05}.png' --reference refs
+# A reference that is a FIFO is no image (it used to hang the comparison): a mismatch, exit 1.
+mkfifo refs/00000.png
+timeout 60 "$vfcview" cell --headless --frames 1 --resolution 64x64 --quiet --output 'frames/{frame:05}.png' \
+    --reference refs 2> err.txt
+rc=$?
+[ $rc -eq 1 ] || { cat err.txt >&2; fail "a FIFO as reference: exit $rc, expected 1"; }
+grep -q "refs/00000.png: is not a file" err.txt || { cat err.txt >&2; fail "a FIFO as reference: not said"; }
+# The bench's report does not replace a given path kept in its output folder.
+mkdir -p kept && cp walk.csv kept/results.csv
+expect 2 "--output kept/results.csv is also the --camera-path it reads" \
+    "$vfcview" bench --quick --scenes cell --camera-path kept/results.csv --output kept
+cmp -s kept/results.csv walk.csv || fail "the bench replaced its camera path"
 cmp -s keep.csv walk.csv || fail "the camera path was overwritten"
 "$vfcview" export-gltf cell -o cell.glb 2> /dev/null || fail "export-gltf"
 cp cell.glb cell-copy.glb
 expect 2 "-o cell.glb is also the SCENE it reads" "$vfcview" export-gltf cell.glb -o cell.glb
 cmp -s cell.glb cell-copy.glb || fail "the scene was overwritten"
+expect 2 "-o cell.glb is also the --scene it reads" "$vfcview" gen-path general --scene cell.glb -o cell.glb
+cmp -s cell.glb cell-copy.glb || fail "gen-path overwrote its scene"
 
 # gen-path: OSG text for .path, read back as it was written; a missing folder is made.
 expect 0 "wrote 3 frames" "$vfcview" gen-path general --scene cell --frames 3 -o new/dir/walk.path

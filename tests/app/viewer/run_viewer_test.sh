@@ -62,6 +62,21 @@ bad_script_line)
         [ "$(wc -l < err.txt)" -eq 1 ] || fail "${bad%%:*}: not one line: $(cat err.txt)"
         grep -qF "$bad" err.txt || fail "error does not name the line and reason ($bad): $(cat err.txt)"
     done
+    # A script's output may not replace the script, nor the timings; a recording saved as .path
+    # goes into a folder made for it, as OSG text.
+    printf 'frames 1\nscreenshot over_script.vfcs\n' > over_script.vfcs
+    cp over_script.vfcs over_script.keep
+    set +e
+    xrun "$vfcview" --resolution $size --script over_script.vfcs 2> err.txt
+    rc=$?
+    set -e
+    [ $rc -eq 2 ] || fail "a screenshot over its script: exit code $rc, expected 2"
+    grep -qF "over_script.vfcs:2: screenshot over_script.vfcs is also the --script it reads" err.txt ||
+        fail "a screenshot over its script: $(cat err.txt)"
+    cmp -s over_script.vfcs over_script.keep || fail "the script was overwritten"
+    printf 'record start\nframes 3\nrecord stop rec/new/walk.path\n' > record_osg.vfcs
+    xrun "$vfcview" --resolution $size --script record_osg.vfcs || fail "record stop into a new folder as .path failed"
+    grep -q "," rec/new/walk.path && fail "rec/new/walk.path is not OSG text"
     # A script with no commands (only a comment) ends the viewer at once.
     printf '# nothing to do\n' > comment_only.vfcs
     set +e
