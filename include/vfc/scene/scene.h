@@ -63,6 +63,9 @@ enum class HierarchyKind : uint8_t { Authored, Rebuilt };
 struct Scene {
     std::string name;    // built-in name or file name
     std::string source;  // "builtin:factory" or the file path
+    // The other files the scene was read from (a .gltf's external buffers and images), which no
+    // result may replace.
+    std::vector<std::string> sideFiles;
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;
     std::vector<glm::mat4> transforms;

@@ -53,6 +53,9 @@ int runExport(std::string_view subcommand, std::string_view usage, HierarchyOpti
     if (auto error = checkOutputFolder(r.output)) return cli::fail(command, *error);
     Scene scene;
     if (auto error = load(command, r, scene)) return cli::fail(command, *error);
+    std::vector<NamedFile> sceneFiles;
+    for (const std::string& f : scene.sideFiles) sceneFiles.push_back({"SCENE's buffer or image", f});
+    if (auto error = collidingFiles(sceneFiles, {&output, 1})) return cli::fail(command, *error);
     if (auto error = prepareOutputFolder(r.output)) return cli::fail(command, *error);
     if (auto error = writeFileAtomically(r.output, encode(scene, r)))
         return cli::fail(command, *error);

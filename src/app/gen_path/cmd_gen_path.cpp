@@ -19,11 +19,15 @@ const std::string kCommand = cli::commandName("gen-path");
 
 // The generator's view of a scene: its world bounds (the root of the authored hierarchy) and its
 // first viewpoint.
-std::optional<std::string> sceneBoundsFor(const std::string& scene, PathRequest& r) {
+std::optional<std::string> sceneBoundsFor(const std::string& scene, const std::string& output, PathRequest& r) {
     Scene s;
     std::vector<std::string> warnings;
     if (auto e = loadCliScene(scene, s, warnings)) return e;
     cli::warn(kCommand, warnings);
+    std::vector<NamedFile> sceneFiles;
+    for (const std::string& f : s.sideFiles) sceneFiles.push_back({"--scene's buffer or image", f});
+    const NamedFile out{"-o", output};
+    if (auto e = collidingFiles(sceneFiles, {&out, 1})) return e;
     const CullHierarchy& h = s.hierarchy(HierarchyKind::Authored).bvh;
     if (h.nodeCount() == 0 || h.aabb[0].empty())
         return scene + ": scene has no geometry to walk through";
@@ -52,7 +56,7 @@ int runGenPath(std::span<const std::string_view> args) {
         const auto& b = *a.bounds;
         request.sceneMin = {b[0], b[1], b[2]};
         request.sceneMax = {b[3], b[4], b[5]};
-    } else if (auto e = sceneBoundsFor(a.scene, request)) {
+    } else if (auto e = sceneBoundsFor(a.scene, a.output, request)) {
         return cli::fail(kCommand, *e);
     }
     if (auto e = pathRequestError(request)) return cli::fail(kCommand, *e);

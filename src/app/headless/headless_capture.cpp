@@ -55,17 +55,33 @@ std::optional<std::string> checkDistinctFiles(const HeadlessOptions& o) {
 
 // Checks the output template against the run's shape and that every result folder is writable,
 // before any work is done.
-// The frames' files, every one the template names for the run, against the inputs, the other
-// results and the reference folder.
-std::optional<std::string> checkFrameFiles(const HeadlessOptions& o, const OutputTemplate& t, int frames) {
+// Every result file of the run: the timings, summary and visible sets, then each frame's file the
+// template names (its first three entries are the former).
+std::vector<NamedFile> resultFiles(const HeadlessOptions& o, int frames) {
     std::vector<NamedFile> outputs = {{"--timings", o.timings}, {"--summary", o.summary}, {"--dump-visible", o.dumpVisible}};
-    for (int frame = 0; frame < (t.hasFrame ? frames : 1); ++frame)
+    std::string error;
+    const auto t = parseOutputTemplate(o.output, error);
+    if (!t || o.output.empty()) return outputs;
+    for (int frame = 0; frame < (t->hasFrame ? frames : 1); ++frame)
         for (const std::string& culler : o.cullers)
             for (const std::string& occluder : o.occluders)
-                outputs.push_back({"--output", expandOutputTemplate(t, frame, culler, occluder)});
+                outputs.push_back({"--output", expandOutputTemplate(*t, frame, culler, occluder)});
+    return outputs;
+}
+
+// The frames' files against the inputs, the other results and the reference folder.
+std::optional<std::string> checkFrameFiles(const HeadlessOptions& o, int frames) {
+    const std::vector<NamedFile> outputs = resultFiles(o, frames);
     const NamedFile inputs[] = {{"--camera-path", o.cameraPath}, {"SCENE", existingFile(o.scene)}};
     if (auto e = collidingFiles(inputs, outputs)) return e;
     return writesIntoFolder(std::span(outputs).subspan(3), NamedFile{"--reference", o.reference});
+}
+
+// Once the scene is read: its other files (a .gltf's buffers and images) against the results.
+std::optional<std::string> checkSceneFiles(const HeadlessOptions& o, const Scene& scene, int frames) {
+    std::vector<NamedFile> inputs;
+    for (const std::string& f : scene.sideFiles) inputs.push_back({"SCENE's buffer or image", f});
+    return inputs.empty() ? std::nullopt : collidingFiles(inputs, resultFiles(o, frames));
 }
 
 std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
@@ -86,7 +102,7 @@ std::optional<std::string> checkOutputs(const HeadlessOptions& o, int frames) {
             return "--output '" + o.output + "' needs a {culler} placeholder for several cullers";
         if (o.occluders.size() > 1 && !t->hasOcclusion)
             return "--output '" + o.output + "' needs an {occlusion} placeholder for several occluders";
-        if (auto e = checkFrameFiles(o, *t, frames)) return e;
+        if (auto e = checkFrameFiles(o, frames)) return e;
         // Every culler and occluder may write into its own folder (a placeholder in a directory).
         for (const std::string& culler : o.cullers)
             for (const std::string& occluder : o.occluders)
@@ -125,6 +141,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
         cli::warn("vfcview", warnings);
     }
     const Scene& scene = givenScene ? *givenScene : loaded;
+    if (auto e = checkSceneFiles(o, scene, frames)) return inputError(*e);
     if (o.animate && scene.animation.empty())
         return inputError(scene.source + ": nothing in it moves (--animate moves the robots, forklifts and conveyor "
                                          "loads of the built-in factory, cell and shopfloor)");

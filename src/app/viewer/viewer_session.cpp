@@ -58,7 +58,12 @@ bool ViewerSession::init(Scene scene, const ViewerOptions& o, double aspect, std
     goToDefaultView(aspect);
     files_.addInput("--script", o.script);
     files_.addInput("SCENE", existingFile(o.scene));
+    for (const std::string& f : scene_.sideFiles) files_.addInput("SCENE's buffer or image", f);
     files_.addInput("--camera-path", o.cameraPath);
+    if (auto e = files_.collision("--timings", o.timings)) {
+        error = *e;
+        return false;
+    }
     files_.addOutput("--timings", o.timings);
     if (!o.cameraPath.empty()) {
         CameraPath path;

@@ -95,6 +95,7 @@ bool ConfinedFileSystem::readWholeFile(std::vector<unsigned char>* out, std::str
         if (err) *err += why;
         return false;
     }
+    me->read_.push_back(path);
     return true;
 }
 

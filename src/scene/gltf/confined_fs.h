@@ -26,6 +26,8 @@ public:
     [[nodiscard]] const std::string& baseDir() const { return base_; }
     // One line per refused or unreadable URI, in the order tinygltf asked for them.
     [[nodiscard]] const std::vector<std::string>& refusals() const { return refusals_; }
+    // The files read (a .gltf's buffers and images), in the order tinygltf asked for them.
+    [[nodiscard]] const std::vector<std::string>& filesRead() const { return read_; }
 
 private:
     static bool fileExists(const std::string& path, void* self);
@@ -42,6 +44,7 @@ private:
     std::filesystem::path root_;  // canonical
     std::string base_;
     std::vector<std::string> refusals_;
+    std::vector<std::string> read_;
 };
 
 }  // namespace vfc

@@ -143,6 +143,7 @@ std::optional<std::string> importBytes(const fs::path& file, std::vector<uint8_t
     }
     out.name = file.filename().string();
     out.source = file.string();
+    out.sideFiles = files.filesRead();
     const uint32_t defaultMaterial = importMaterials(model, out, warnings);
     // Meshes and images are decoded: the file's buffers are no longer needed.
     for (auto& buffer : model.buffers) std::vector<unsigned char>().swap(buffer.data);

@@ -92,6 +92,22 @@ expect 2 "-o cell.glb is also the SCENE it reads" "$vfcview" export-gltf cell.gl
 cmp -s cell.glb cell-copy.glb || fail "the scene was overwritten"
 expect 2 "-o cell.glb is also the --scene it reads" "$vfcview" gen-path general --scene cell.glb -o cell.glb
 cmp -s cell.glb cell-copy.glb || fail "gen-path overwrote its scene"
+# A .gltf's external buffer is an input as much as the .gltf.
+/usr/bin/python3 - <<'PY' || fail "writing tri.gltf"
+import json, struct
+open("tri.bin", "wb").write(struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0))
+json.dump({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+           "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                          "min": [0, 0, 0], "max": [1, 1, 0]}],
+           "bufferViews": [{"buffer": 0, "byteLength": 36}], "buffers": [{"uri": "tri.bin", "byteLength": 36}]},
+          open("tri.gltf", "w"))
+PY
+cp tri.bin tri-copy.bin
+expect 2 "-o tri.bin is also the SCENE's buffer or image it reads" "$vfcview" export-gltf tri.gltf -o tri.bin
+expect 2 "--timings ./tri.bin is also the SCENE's buffer or image it reads" \
+    "$vfcview" tri.gltf --headless --frames 1 --timings ./tri.bin
+cmp -s tri.bin tri-copy.bin || fail "the scene's buffer was overwritten"
 
 # gen-path: OSG text for .path, read back as it was written; a missing folder is made.
 expect 0 "wrote 3 frames" "$vfcview" gen-path general --scene cell --frames 3 -o new/dir/walk.path
