@@ -35,7 +35,7 @@ std::string_view headlessUsage() {
                    differs by more than --reference-tolerance (default 2); a frame mismatches
                    when more than --reference-threshold (default 0) of its pixels differ.
   --warmup         frames rendered (from the first pose) before timing (default 2)
-  --frame-timeout  a frame that takes longer is an error, exit 2 (default 60)
+  --frame-timeout  a frame that takes longer is an error, exit 2 (default 60, at most 1e6)
   --animate        the scene's robots, forklifts and conveyor loads move (built-in factory, cell,
                    shopfloor): each frame is posed at its path time (without a path, frame k at
                    k/30 s) and every culler and occluder sees the refit hierarchy
