@@ -182,6 +182,7 @@ void ViewerSession::rebind() {
 Scene ViewerSession::replaceScene(Scene scene, double aspect) {
     motion_.reset();  // it points into the scene being replaced
     std::swap(scene_, scene);
+    for (const std::string& f : scene_.sideFiles) files_.addInput("opened scene's buffer or image", f);
     // The path, recording and frozen view were in the old scene's coordinates.
     player_.reset();
     playedPose_.reset();
