@@ -61,7 +61,8 @@ endforeach()
 
 # Inputs and outputs that are not plain files (FIFOs, devices, links), results that are inputs,
 # and command lines that only look fine: one line and exit 2, or a run that works; never a hang.
-vfc_cli_test(odd_files TIMEOUT 300
+# Label gl: some cases render (OSMesa), whose own leaks the sanitizer tree suppresses for gl tests.
+vfc_cli_test(odd_files LABELS gl TIMEOUT 300
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/odd_files_test.sh $<TARGET_FILE:vfcview>
                      ${CMAKE_CURRENT_BINARY_DIR}/odd-files)
 
