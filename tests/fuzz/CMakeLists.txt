@@ -50,7 +50,8 @@ vfc_fuzz_target(camera_path camera_path_fuzz.cpp LIBRARIES vfc_camera)
 vfc_fuzz_target(culler_spec culler_spec_fuzz.cpp LIBRARIES vfc_cull)
 vfc_fuzz_target(command_line command_line_fuzz.cpp LIBRARIES vfc_cli vfc_scene vfc_draw_core)
 # The script parser is part of the viewer; its two files are compiled in rather than the whole
-# viewer library (the GL occluders come only for their spec check).
+# viewer library (the GL occluders come only for their spec check, the camera library for the
+# whole-file reader a script is read with).
 vfc_fuzz_target(viewer_script viewer_script_fuzz.cpp
                 SOURCES ${PROJECT_SOURCE_DIR}/src/app/viewer/viewer_script.cpp ${PROJECT_SOURCE_DIR}/src/app/viewer/key_map.cpp
-                LIBRARIES vfc_occlusion vfc_app_common vfc_draw_core vfc_cull)
+                LIBRARIES vfc_occlusion vfc_app_common vfc_draw_core vfc_cull vfc_camera)
