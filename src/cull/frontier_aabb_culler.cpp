@@ -12,12 +12,15 @@
 // culler walks the hierarchy like simd-aabb without building a cut.
 #include "cull/baseline_cullers.h"
 #include "cull/center_extent.h"
+#include "cull/center_extent_walk.h"
 #include "cull/temporal_coherence.h"
 #include "cull/traversal.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -36,6 +39,30 @@ constexpr uint8_t kCoarsenRetry = 8;
 // scene and motion that did not pay are unlikely to start paying.
 constexpr uint64_t kVisitCost = 2, kKeptCost = 5, kTestCost = 6;
 constexpr uint32_t kFirstWalkFrames = 64, kMaxWalkFrames = 4096;
+
+// The last frame's view, to recognise a frame that repeats it: the float planes and slack are all
+// a frame's tests read. `result` holds the visible set of a repeated view (from its second frame).
+struct RepeatedView {
+    std::array<Plane, kPlaneCount> planes{};
+    float slack = 0.0f;
+    bool haveView = false, haveResult = false;
+    VisibleSet result;
+
+    // Whether `f` repeats the last view; remembers `f` as the last view. A changed view drops the
+    // result.
+    bool sameView(const Frustum& f) {
+        const bool same = haveView && slack == f.slack &&
+                          std::memcmp(planes.data(), f.planes.data(), sizeof(planes)) == 0;
+        if (!same) {
+            planes = f.planes;
+            slack = f.slack;
+            haveView = true;
+            haveResult = false;
+        }
+        return same;
+    }
+    void forget() { haveView = haveResult = false; }
+};
 
 struct CutEntry {
     uint32_t node;
@@ -129,6 +156,7 @@ public:
         invalidate();
     }
     void invalidate() override {
+        repeat_.forget();
         motion_.invalidate();
         cut_.clear();
         walkFramesLeft_ = 0;
@@ -139,6 +167,7 @@ public:
     // for a moved leaf below it is always among the moved.
     void volumesChanged(const CullHierarchy& h, std::span<const uint32_t> changed) override {
         boxes_.update(h, changed);
+        repeat_.forget();
         for (const uint32_t i : changed) {
             moved_[i] = 1;
             emptyLeaf_[i] = h.isLeaf(i) && h.aabb[i].empty();
@@ -171,40 +200,53 @@ private:
             if (stats && verdicts_) verdicts_->clear();
             return;
         }
-        Frame fr{planeLanes(f), motion_.update(f), f.pose.position, {}};
-        if (fr.motion.epoch >= (1u << 30)) {  // wrapped epochs would let stale entries match
-            motion_ = TemporalCoherence{};
-            fr.motion = motion_.update(f);
-            cut_.clear();
-        }
-        if (stats) {
-            if (verdicts_) verdicts_->assign(hierarchy_->nodeCount(), kNotVisited);
-            run<true>(fr, out, stats);
-            countVisible(*hierarchy_, out, *stats);
+        if (stats && verdicts_) verdicts_->assign(hierarchy_->nodeCount(), kNotVisited);
+        // A view whose planes are bit for bit last frame's (a camera at rest: a pause, a viewer
+        // waiting for input) has last frame's visible set, as long as no volume moved since. Its
+        // second such frame onwards copies it instead of culling (stats: nothing tested).
+        const bool repeated = repeat_.sameView(f);
+        if (repeated && repeat_.haveResult) {
+            out = repeat_.result;
+        } else if (stats) {
+            run<true>(f, out, stats);
         } else {
-            run<false>(fr, out, nullptr);
+            run<false>(f, out, nullptr);
         }
+        if (repeated && !repeat_.haveResult) {
+            repeat_.result = out;
+            repeat_.haveResult = true;
+        }
+        if (stats) countVisible(*hierarchy_, out, *stats);
     }
 
     template <bool kCount>
-    void run(Frame& fr, VisibleSet& out, CullStats* stats) {
+    void run(const Frustum& f, VisibleSet& out, CullStats* stats) {
         counts_ = {};
         tests_ = 0;
         uint64_t kept = 0;
-        if (fr.motion.mode == MotionMode::Fresh || walkFramesLeft_ > 0) {
-            // A new epoch: nothing cached can be trusted, and whether the next frame continues
-            // this one's motion is unknown. Or the cut lately cost more than walking. Walk like
-            // simd-aabb; the cut is built on the first frame of a coherent motion, from the root.
-            if (walkFramesLeft_ > 0) --walkFramesLeft_;
+        if (walkFramesLeft_ > 0) {
+            // The cut lately cost more than walking: walk like simd-aabb for a while. The motion is
+            // not classified meanwhile (a rotation step's classification costs about a tenth of
+            // a factory frame); the next try starts from a fresh epoch, so it trusts nothing
+            // cached before it.
+            --walkFramesLeft_;
+            motion_.invalidate();
             cut_.clear();
-            walk<kCount>(fr, out);
-            walkVisits_ = tests_;
+            walk<kCount>(planeLanes(f), out);
+        } else if (const MotionFrame& motion = classifyMotion(f); motion.mode == MotionMode::Fresh) {
+            // A new epoch: nothing cached can be trusted, and whether the next frame continues
+            // this one's motion is unknown. Walk like simd-aabb; the cut is built on the first
+            // frame of a coherent motion, from the root. (The motion frame is not copied here: in
+            // general navigation every frame takes this path, and the copy read back what the
+            // new epoch had just written.)
+            cut_.clear();
+            walk<kCount>(planeLanes(f), out);
         } else {
             if (cut_.empty()) cut_.assign(1, CutEntry{});  // the root, untrusted: refined from scratch
-            const MotionFrame& m = fr.motion;
+            Frame fr{planeLanes(f), motion, f.pose.position, {}};
             for (int p = 0; p < kPlaneCount; ++p)
-                fr.bound[p] = roundedUp(double(m.translationThreshold[p]) - double(m.deltaD[p]));
-            fr.bound[kPlaneCount] = roundedUp(m.travelled + double(m.insideThreshold));
+                fr.bound[p] = roundedUp(double(motion.translationThreshold[p]) - double(motion.deltaD[p]));
+            fr.bound[kPlaneCount] = roundedUp(motion.travelled + double(motion.insideThreshold));
             kept = update<kCount>(fr, out);
         }
         if constexpr (kCount) {
@@ -217,23 +259,33 @@ private:
         }
     }
 
+    const MotionFrame& classifyMotion(const Frustum& f) {
+        if (motion_.update(f).epoch >= (1u << 30)) {  // wrapped epochs would let stale entries match
+            motion_ = TemporalCoherence{};
+            motion_.update(f);
+            cut_.clear();
+        }
+        return motion_.current();
+    }
+
+    // The walk is simd-aabb's own compiled loop (center_extent_walk.h) and counts in a copy of it.
     // The walk and the update each make the frame's box test as a local whose address stays in
-    // the function (as simd-aabb's walk does): the compiler can then keep its lanes where it likes,
-    // while a test reached through a member or a reference may change with any store the loop
-    // makes, and is read again at every node (5-8 % of a factory frame, measured).
+    // the function: a test reached through a member or a reference may change with any store the
+    // loop makes, and is read again at every node (5-8 % of a factory frame, measured).
     template <bool kCount>
-    void walk(const Frame& fr, VisibleSet& out) {
-        const CenterExtentTest boxTest(fr.lanes);
-        const CenterExtent* boxes = boxes_.box.data();
-        uint64_t visits = 0;
-        auto test = [&](uint32_t i, uint8_t, uint8_t&) {
-            ++visits;
-            const Classification c = boxTest.classify(boxes[i]);
-            if constexpr (kCount) countTest(i, c);
-            return c;
-        };
-        traverseHierarchy<false, false>(topology_, test, out, nullptr);
-        tests_ += visits;
+    void walk(const PlaneLanes& lanes, VisibleSet& out) {
+        if constexpr (!kCount) {
+            walkCenterExtent(topology_, boxes_, lanes, out);
+        } else {
+            const CenterExtentTest boxTest(lanes);
+            const CenterExtent* boxes = boxes_.box.data();
+            auto test = [&](uint32_t i, uint8_t, uint8_t&) {
+                const Classification c = boxTest.classify(boxes[i]);
+                countTest(i, c);
+                return c;
+            };
+            traverseHierarchy<false, false>(topology_, test, out, nullptr);
+        }
     }
 
     // Goes through last frame's cut, keeping what the motion cannot have changed and retesting
@@ -273,7 +325,10 @@ private:
         // When most of the cut changed, walking it cost more than a fresh walk would have; a cut
         // grown far past a fresh one's size (coarsening is local) is rebuilt too.
         if (rebuilding) {
+            // Building the cut from the root tested what a walk visits (and a few parents
+            // coarsening tried): the cost the kept cuts that follow are held against.
             freshSize_ = cut_.size();
+            walkVisits_ = tests_;
         } else if (2 * changed > before || cut_.size() > 2 * freshSize_ + 64) {
             cut_.assign(1, CutEntry{});
         } else if (adaptive_ && walkVisits_ > 0 && kKeptCost * kept + kTestCost * tests_ > kVisitCost * walkVisits_) {
@@ -456,6 +511,7 @@ private:
     std::vector<uint8_t> lastChild_, emptyLeaf_;
     std::vector<uint8_t> moved_;  // volumesChanged()'s marks, all 0 between calls
     TemporalCoherence motion_;
+    RepeatedView repeat_;
     std::vector<CutEntry> cut_, next_;
     size_t freshSize_ = 0;
     bool pendingGroup_ = false;  // an entry was decided since the last group was tried

@@ -3,10 +3,19 @@
 // INSIDE / recurse). Masking and plane-coherency have nothing left to save here: every plane costs
 // the same lane. Same traversal skeleton and hot box layout as every other culler.
 #include "cull/baseline_cullers.h"
-#include "cull/center_extent.h"
+#include "cull/center_extent_walk.h"
 #include "cull/stateless_culler.h"
 
 namespace vfc {
+
+void walkCenterExtent(HotTopology& topology, const CenterExtentData& data, const PlaneLanes& lanes,
+                      VisibleSet& out) {
+    const CenterExtentTest boxTest(lanes);
+    const CenterExtent* boxes = data.box.data();
+    auto test = [&](uint32_t i, uint8_t, uint8_t&) { return boxTest.classify(boxes[i]); };
+    traverseHierarchy<false, false>(topology, test, out, nullptr);
+}
+
 namespace {
 
 class SimdAabbCuller final : public StatelessCuller<CenterExtentData> {
@@ -18,16 +27,19 @@ private:
 
     template <bool kCount>
     void runImpl(const Frustum& f, VisibleSet& out, CullStats* stats) {
-        const PlaneLanes l = planeLanes(f);
-        const CenterExtentTest boxTest(l);
-        const CenterExtent* boxes = data_.box.data();
-        uint64_t visited = 0;
-        auto test = [&](uint32_t i, uint8_t, uint8_t&) -> Classification {
-            if constexpr (kCount) ++visited;
-            return boxTest.classify(boxes[i]);
-        };
-        traverseHierarchy<false, kCount>(topology_, test, out, stats);
-        if constexpr (kCount) stats->planeTests += visited * kPlaneCount;
+        if constexpr (!kCount) {
+            walkCenterExtent(topology_, data_, planeLanes(f), out);
+        } else {
+            const CenterExtentTest boxTest(planeLanes(f));
+            const CenterExtent* boxes = data_.box.data();
+            uint64_t visited = 0;
+            auto test = [&](uint32_t i, uint8_t, uint8_t&) -> Classification {
+                ++visited;
+                return boxTest.classify(boxes[i]);
+            };
+            traverseHierarchy<false, true>(topology_, test, out, stats);
+            stats->planeTests += visited * kPlaneCount;
+        }
     }
 };
 

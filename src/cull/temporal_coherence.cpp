@@ -31,7 +31,7 @@ void TemporalCoherence::startEpoch(const Frustum& f) {
     accumulatedAngle_ = accumulatedOffAxis_ = accumulatedTurn_ = travelled_ = 0.0;
 }
 
-MotionFrame TemporalCoherence::update(const Frustum& f) {
+const MotionFrame& TemporalCoherence::update(const Frustum& f) {
     const CameraPose& cur = f.pose;
     const bool fresh = !havePrevious_ || !(f.projection == previousProjection_);
     havePrevious_ = true;

@@ -61,8 +61,9 @@ struct RotationBounds {
 
 class TemporalCoherence {
 public:
-    // Classifies the step from the previous frame to `f` and returns what the culler may trust.
-    MotionFrame update(const Frustum& f);
+    // Classifies the step from the previous frame to `f` and returns what the culler may trust
+    // (current(), valid until the next update).
+    const MotionFrame& update(const Frustum& f);
     // Starts a new epoch on the next update (scene change, moved objects, culler switch).
     void invalidate() { havePrevious_ = false; }
     [[nodiscard]] const MotionFrame& current() const { return frame_; }

@@ -155,5 +155,65 @@ TEST(FrontierCuller, RebindAndInvalidateDropTheCut) {
     }
 }
 
+// A view repeated bit for bit (a camera at rest) is answered from the last frame from its second
+// frame on: nothing tested, simd-aabb's set, whatever the caller's set held. A volume that moves
+// while the camera rests, or an invalidate(), ends that: the next frame is culled again.
+TEST(FrontierCuller, RepeatedViewReusesTheLastSetUntilAVolumeMoves) {
+    Rng rng(47);
+    CullHierarchy h = randomTree(rng, 800);
+    CameraPose pose;
+    pose.position = glm::dvec3(0, 0, 80);
+    const Projection proj = Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, 300);
+    const Frustum f = mustMakeFrustum(pose, proj, h.coordinateBound);
+    auto frontier = mustCreate("frontier-aabb");
+    auto simd = mustCreate("simd-aabb");
+    frontier->bind(h);
+    simd->bind(h);
+    VisibleSet reference;
+    simd->cull(f, reference, nullptr);
+    ASSERT_GT(reference.leafCount(), 10u);
+    std::vector<uint64_t> tested;
+    for (int frame = 0; frame < 4; ++frame) {
+        VisibleSet out;
+        out.addRange(0, h.leafCount());  // stale content the culler must replace
+        CullStats stats;
+        frontier->cull(f, out, &stats);
+        ASSERT_EQ(out, reference) << "frame " << frame;
+        EXPECT_EQ(stats.visibleLeaves, reference.leafCount());
+        tested.push_back(stats.nodesVisited);
+    }
+    EXPECT_GT(tested[0], 0u);
+    EXPECT_GT(tested[1], 0u) << "the first repeat is culled (and kept)";
+    EXPECT_EQ(tested[2], 0u) << "later repeats reuse it";
+    EXPECT_EQ(tested[3], 0u);
+
+    // Move a visible leaf behind the eye while the camera rests, and refit its ancestors.
+    const uint32_t leaf = reference.ranges().front().begin;
+    std::vector<uint32_t> changed{static_cast<uint32_t>(h.leafNode[leaf])};
+    h.aabb[changed[0]] = Aabb{glm::vec3(-0.5f, -0.5f, 81.0f), glm::vec3(0.5f, 0.5f, 82.0f)};
+    for (int32_t n = h.parent[changed[0]]; n >= 0; n = h.parent[n]) {
+        Aabb box;
+        for (auto c = static_cast<uint32_t>(n) + 1; c < h.subtreeEnd[n]; ++c)
+            if (h.parent[c] == n) box.expand(h.aabb[c]);
+        h.aabb[n] = box;
+        changed.push_back(static_cast<uint32_t>(n));
+    }
+    frontier->volumesChanged(h, changed);
+    simd->volumesChanged(h, changed);
+    simd->cull(f, reference, nullptr);
+    ASSERT_FALSE(reference.contains(leaf));
+    VisibleSet out;
+    CullStats stats;
+    frontier->cull(f, out, &stats);
+    EXPECT_EQ(out, reference) << "a moved volume ends the reuse";
+    EXPECT_GT(stats.nodesVisited, 0u);
+    frontier->cull(f, out, nullptr);
+    frontier->invalidate();
+    CullStats afterInvalidate;
+    frontier->cull(f, out, &afterInvalidate);
+    EXPECT_EQ(out, reference);
+    EXPECT_GT(afterInvalidate.nodesVisited, 0u) << "invalidate() ends the reuse";
+}
+
 }  // namespace
 }  // namespace vfc::test
