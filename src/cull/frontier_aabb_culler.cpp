@@ -9,18 +9,18 @@
 // when it now intersects, refined into its subtree's cut. Siblings that all reach one OUTSIDE or
 // INSIDE verdict are coarsened into their parent when it agrees. Where the motion is not
 // coherent (a new epoch every frame: general or random navigation) nothing can be kept, and the
-// culler walks the hierarchy like simd-aabb without building a cut.
+// culler walks the hierarchy with simd-aabb's own walk, without building a cut. A view that
+// repeats the last one bit for bit (a camera at rest) gets the last visible set.
 #include "cull/baseline_cullers.h"
 #include "cull/center_extent.h"
 #include "cull/center_extent_walk.h"
+#include "cull/repeated_view.h"
 #include "cull/temporal_coherence.h"
 #include "cull/traversal.h"
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -39,30 +39,6 @@ constexpr uint8_t kCoarsenRetry = 8;
 // scene and motion that did not pay are unlikely to start paying.
 constexpr uint64_t kVisitCost = 2, kKeptCost = 5, kTestCost = 6;
 constexpr uint32_t kFirstWalkFrames = 64, kMaxWalkFrames = 4096;
-
-// The last frame's view, to recognise a frame that repeats it: the float planes and slack are all
-// a frame's tests read. `result` holds the visible set of a repeated view (from its second frame).
-struct RepeatedView {
-    std::array<Plane, kPlaneCount> planes{};
-    float slack = 0.0f;
-    bool haveView = false, haveResult = false;
-    VisibleSet result;
-
-    // Whether `f` repeats the last view; remembers `f` as the last view. A changed view drops the
-    // result.
-    bool sameView(const Frustum& f) {
-        const bool same = haveView && slack == f.slack &&
-                          std::memcmp(planes.data(), f.planes.data(), sizeof(planes)) == 0;
-        if (!same) {
-            planes = f.planes;
-            slack = f.slack;
-            haveView = true;
-            haveResult = false;
-        }
-        return same;
-    }
-    void forget() { haveView = haveResult = false; }
-};
 
 struct CutEntry {
     uint32_t node;
