@@ -2,6 +2,9 @@
 
 #include <sys/resource.h>
 
+#include <cerrno>
+#include <cstdlib>
+
 namespace vfc {
 
 std::optional<std::string> dataLimitError() {
@@ -12,6 +15,24 @@ std::optional<std::string> dataLimitError() {
            std::to_string(kGlDriverDataBytes >> 20) + " MiB a GL driver needs to start";
 }
 
+std::optional<std::string> mesaOverrideError() {
+    const char* text = std::getenv("MESA_GLSL_VERSION_OVERRIDE");
+    if (!text) return std::nullopt;
+    // Read as Mesa reads it: leading digits count, whatever follows ("120abc" is 120); text
+    // without digits is ignored by Mesa with a warning of its own.
+    char* end = nullptr;
+    errno = 0;
+    const long version = std::strtol(text, &end, 10);
+    if (end == text || errno != 0 || version < 0 || version >= kShaderGlslVersion) return std::nullopt;
+    return "MESA_GLSL_VERSION_OVERRIDE=" + std::to_string(version) + " caps GLSL below " +
+           std::to_string(kShaderGlslVersion) + ", the least vfcview's shaders need (Mesa crashes making a core context with it): unset it";
+}
+
+std::optional<std::string> contextPreconditionError() {
+    if (auto limit = dataLimitError()) return limit;
+    return mesaOverrideError();
+}
+
 std::optional<HeadlessBackend> parseHeadlessBackend(std::string_view name) {
     if (name == "auto") return HeadlessBackend::Auto;
     if (name == "osmesa") return HeadlessBackend::OsMesa;
@@ -20,8 +41,8 @@ std::optional<HeadlessBackend> parseHeadlessBackend(std::string_view name) {
 }
 
 std::unique_ptr<GlContext> createHeadlessContext(HeadlessBackend backend, std::string& error) {
-    if (auto limit = dataLimitError()) {
-        error = *limit;
+    if (auto why = contextPreconditionError()) {
+        error = *why;
         return nullptr;
     }
     switch (backend) {

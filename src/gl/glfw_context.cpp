@@ -13,8 +13,8 @@ GlProc glfwProc(const char* name) { return reinterpret_cast<GlProc>(glfwGetProcA
 
 std::unique_ptr<GlfwWindowContext> GlfwWindowContext::create(int width, int height, const std::string& title,
                                                              bool visible, std::string& error) {
-    if (auto limit = dataLimitError()) {
-        error = "cannot open a window: " + *limit;
+    if (auto why = contextPreconditionError()) {
+        error = "cannot open a window: " + *why;
         return nullptr;
     }
     if (!glfwInit()) {

@@ -40,9 +40,18 @@ vfc_expect_cli(gl33_refuses_indirect RC 2 LABELS gl ENV ${gl33}
                ARGS factory --headless --backend osmesa --submit indirect)
 vfc_expect_cli(gl33_refuses_gpu_culling RC 2 LABELS gl ENV ${gl33}
                STDERR "^vfcview: --submit gpu: needs GL 4.3" ARGS factory --headless --backend osmesa --submit gpu)
-vfc_expect_cli(gl31_refused RC 2 LABELS gl ENV MESA_GL_VERSION_OVERRIDE=3.1 MESA_GLSL_VERSION_OVERRIDE=140
+vfc_expect_cli(gl31_refused RC 2 LABELS gl ENV MESA_GL_VERSION_OVERRIDE=3.1
                STDERR "^vfcview: osmesa: OSMesaCreateContextAttribs refused every core context from 4\\.6 down to 3\\.3$"
                ARGS factory --headless --backend osmesa)
+# A GLSL override below 3.30 crashes OSMesa while it makes a context: refused by name before.
+# Mesa reads the leading digits ("120abc" is 120).
+foreach(backend osmesa egl auto)
+    vfc_expect_cli(glsl_override_refused_${backend} RC 2 LABELS gl ENV MESA_GLSL_VERSION_OVERRIDE=120abc
+                   STDERR "^vfcview: MESA_GLSL_VERSION_OVERRIDE=120 caps GLSL below 330, the least vfcview's shaders need .*: unset it$"
+                   ARGS cell --headless --backend ${backend} --frames 1)
+endforeach()
+vfc_expect_cli(glsl_override_330_runs RC 0 LABELS gl ENV MESA_GLSL_VERSION_OVERRIDE=330
+               ARGS cell --headless --frames 1 --quiet)
 
 # Faults part-way through a capture: SIGKILL leaves only complete files under final names; a
 # vanished output folder stops it with one line and keeps the timings of the frames rendered.

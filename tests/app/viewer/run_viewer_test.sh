@@ -93,6 +93,15 @@ no_display)
     [ $rc -eq 2 ] || fail "exit code $rc, expected 2"
     [ "$(cat err.txt)" = "vfcview: no display (DISPLAY is not set); use --headless" ] || fail "stderr: $(cat err.txt)"
     [ ! -e x.png ] || fail "x.png written without a display"
+    # A GLSL override below 3.30 (Mesa crashes making the window's context with it): one line.
+    set +e
+    MESA_GLSL_VERSION_OVERRIDE=120 xrun "$vfcview" factory --frames 5 --screenshot y.png 2> err.txt
+    rc=$?
+    set -e
+    [ $rc -eq 2 ] || fail "GLSL override: exit code $rc, expected 2"
+    grep -qx "vfcview: cannot open a window: MESA_GLSL_VERSION_OVERRIDE=120 caps GLSL below 330, .*: unset it" err.txt ||
+        fail "GLSL override: stderr: $(cat err.txt)"
+    [ ! -e y.png ] || fail "y.png written under a GLSL override the shaders cannot run on"
     ;;
 culling_identical)
     # The same poses with no culling and with the most aggressive culler: identical pixels.
