@@ -176,21 +176,20 @@ private:
             if (stats && verdicts_) verdicts_->clear();
             return;
         }
-        if (stats && verdicts_) verdicts_->assign(hierarchy_->nodeCount(), kNotVisited);
         // A view whose planes are bit for bit last frame's (a camera at rest: a pause, a viewer
         // waiting for input) has last frame's visible set, as long as no volume moved since. Its
-        // second such frame onwards copies it instead of culling (stats: nothing tested).
+        // second such frame onwards copies it instead of culling (stats: nothing tested; the
+        // verdicts shown are the ones that set was made with, like a kept cut entry's).
+        const bool recording = stats && verdicts_;
         const bool repeated = repeat_.sameView(f);
-        if (repeated && repeat_.haveResult) {
+        if (repeated && repeat_.haveResult && (!recording || repeat_.haveVerdicts)) {
             out = repeat_.result;
-        } else if (stats) {
-            run<true>(f, out, stats);
+            if (recording) *verdicts_ = repeat_.verdicts;
         } else {
-            run<false>(f, out, nullptr);
-        }
-        if (repeated && !repeat_.haveResult) {
-            repeat_.result = out;
-            repeat_.haveResult = true;
+            if (recording) verdicts_->assign(hierarchy_->nodeCount(), kNotVisited);
+            if (stats) run<true>(f, out, stats);
+            else run<false>(f, out, nullptr);
+            if (repeated) repeat_.keep(out, recording ? verdicts_ : nullptr);
         }
         if (stats) countVisible(*hierarchy_, out, *stats);
     }

@@ -8,15 +8,18 @@
 #include "vfc/scene/visible_set.h"
 
 #include <array>
+#include <cstdint>
 #include <cstring>
+#include <vector>
 
 namespace vfc {
 
 struct RepeatedView {
     std::array<Plane, kPlaneCount> planes{};
     float slack = 0.0f;
-    bool haveView = false, haveResult = false;
-    VisibleSet result;  // the repeated view's visible set, kept from its second frame
+    bool haveView = false, haveResult = false, haveVerdicts = false;
+    VisibleSet result;              // the repeated view's visible set, kept from its second frame
+    std::vector<uint8_t> verdicts;  // and the node verdicts it was made with, when recorded
 
     // Whether `f` repeats the last view; remembers `f` as the last view. A changed view drops the
     // result.
@@ -27,12 +30,18 @@ struct RepeatedView {
             planes = f.planes;
             slack = f.slack;
             haveView = true;
-            haveResult = false;
+            haveResult = haveVerdicts = false;
         }
         return same;
     }
+    void keep(const VisibleSet& visible, const std::vector<uint8_t>* nodeVerdicts) {
+        result = visible;
+        haveResult = true;
+        haveVerdicts = nodeVerdicts != nullptr;
+        if (nodeVerdicts) verdicts = *nodeVerdicts;
+    }
     // Volumes moved, or the culler was invalidated: the next frame is culled whatever its view.
-    void forget() { haveView = haveResult = false; }
+    void forget() { haveView = haveResult = haveVerdicts = false; }
 };
 
 }  // namespace vfc

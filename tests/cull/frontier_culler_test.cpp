@@ -173,15 +173,23 @@ TEST(FrontierCuller, RepeatedViewReusesTheLastSetUntilAVolumeMoves) {
     simd->cull(f, reference, nullptr);
     ASSERT_GT(reference.leafCount(), 10u);
     std::vector<uint64_t> tested;
+    std::vector<uint8_t> verdicts, culledVerdicts;
+    frontier->recordVerdicts(&verdicts);
     for (int frame = 0; frame < 4; ++frame) {
         VisibleSet out;
         out.addRange(0, h.leafCount());  // stale content the culler must replace
+        verdicts.assign(3, 0);           // likewise
         CullStats stats;
         frontier->cull(f, out, &stats);
         ASSERT_EQ(out, reference) << "frame " << frame;
         EXPECT_EQ(stats.visibleLeaves, reference.leafCount());
         tested.push_back(stats.nodesVisited);
+        // The bounds view shows the verdicts the reused set was made with.
+        if (frame == 1) culledVerdicts = verdicts;
+        if (frame > 1) EXPECT_EQ(verdicts, culledVerdicts) << "frame " << frame;
     }
+    ASSERT_EQ(culledVerdicts.size(), h.nodeCount());
+    frontier->recordVerdicts(nullptr);
     EXPECT_GT(tested[0], 0u);
     EXPECT_GT(tested[1], 0u) << "the first repeat is culled (and kept)";
     EXPECT_EQ(tested[2], 0u) << "later repeats reuse it";
