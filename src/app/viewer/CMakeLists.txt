@@ -12,6 +12,7 @@ add_library(vfc_viewer STATIC
     viewer_options.cpp
     viewer_script.cpp
     viewer_session.cpp
+    viewer_session_commands.cpp
     window_input.cpp)
 target_include_directories(vfc_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(glfw3 3.3 CONFIG REQUIRED)
