@@ -176,8 +176,8 @@ private:
             if (stats && verdicts_) verdicts_->clear();
             return;
         }
-        // A view whose planes are bit for bit last frame's (a camera at rest: a pause, a viewer
-        // waiting for input) has last frame's visible set, as long as no volume moved since. Its
+        // A view that is bit for bit last frame's (a camera at rest: a pause, a viewer waiting
+        // for input; repeated_view.h says what is compared) has last frame's visible set, as long as no volume moved since. Its
         // second such frame onwards copies it instead of culling (stats: nothing tested; the
         // verdicts shown are the ones that set was made with, like a kept cut entry's).
         const bool recording = stats && verdicts_;

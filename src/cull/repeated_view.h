@@ -1,8 +1,10 @@
 #pragma once
 // Recognises a frame whose view repeats the last one bit for bit (a camera at rest), so that a
 // culler can hand out the last visible set instead of culling again (frontier-aabb;
-// docs/culling.md "The temporal frontier"). The float planes and the slack are all that a frame's
-// tests read, so equal ones give equal verdicts on unchanged volumes.
+// docs/culling.md "The temporal frontier"). The view is the pose, the projection and the
+// coordinate bound makeFrustum made the frustum from, and the float planes and slack the tests
+// read: equal ones are the same frustum, exact planes and corners included, so every verdict a
+// culler would reach on unchanged volumes, trusted or tested, is the one it reached before.
 
 #include "vfc/math/frustum.h"
 #include "vfc/scene/visible_set.h"
@@ -15,20 +17,26 @@
 namespace vfc {
 
 struct RepeatedView {
+    CameraPose pose;
+    Projection projection;
     std::array<Plane, kPlaneCount> planes{};
-    float slack = 0.0f;
+    float slack = 0.0f, coordinateBound = 0.0f;
     bool haveView = false, haveResult = false, haveVerdicts = false;
     VisibleSet result;              // the repeated view's visible set, kept from its second frame
     std::vector<uint8_t> verdicts;  // and the node verdicts it was made with, when recorded
 
     // Whether `f` repeats the last view; remembers `f` as the last view. A changed view drops the
-    // result.
+    // result. The pose comes first: it differs whenever the camera moved.
     bool sameView(const Frustum& f) {
-        const bool same = haveView && slack == f.slack &&
-                          std::memcmp(planes.data(), f.planes.data(), sizeof(planes)) == 0;
+        const bool same = haveView && sameBits(f.pose, pose) && sameBits(f.projection, projection) &&
+                          sameBits(f.planes, planes) && sameBits(f.slack, slack) &&
+                          sameBits(f.coordinateBound, coordinateBound);
         if (!same) {
+            pose = f.pose;
+            projection = f.projection;
             planes = f.planes;
             slack = f.slack;
+            coordinateBound = f.coordinateBound;
             haveView = true;
             haveResult = haveVerdicts = false;
         }
@@ -42,6 +50,18 @@ struct RepeatedView {
     }
     // Volumes moved, or the culler was invalidated: the next frame is culled whatever its view.
     void forget() { haveView = haveResult = haveVerdicts = false; }
+
+private:
+    // Bit for bit (+0 and -0 differ, a NaN equals itself): what the arithmetic sees. The types
+    // compared are made of floats and doubles without padding.
+    template <class T>
+    static bool sameBits(const T& a, const T& b) {
+        return std::memcmp(&a, &b, sizeof(T)) == 0;
+    }
 };
+
+static_assert(sizeof(CameraPose) == 7 * sizeof(double) && sizeof(Projection) == 6 * sizeof(double) &&
+                  sizeof(Plane) == 4 * sizeof(float),
+              "RepeatedView compares these bit for bit: they must have no padding");
 
 }  // namespace vfc

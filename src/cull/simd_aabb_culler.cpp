@@ -30,7 +30,8 @@ private:
         if constexpr (!kCount) {
             walkCenterExtent(topology_, data_, planeLanes(f), out);
         } else {
-            const CenterExtentTest boxTest(planeLanes(f));
+            const PlaneLanes lanes = planeLanes(f);  // the test keeps a reference to it
+            const CenterExtentTest boxTest(lanes);
             const CenterExtent* boxes = data_.box.data();
             uint64_t visited = 0;
             auto test = [&](uint32_t i, uint8_t, uint8_t&) -> Classification {

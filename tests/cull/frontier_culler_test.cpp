@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 
 namespace vfc::test {
 namespace {
@@ -190,6 +192,21 @@ TEST(FrontierCuller, RepeatedViewReusesTheLastSetUntilAVolumeMoves) {
     }
     ASSERT_EQ(culledVerdicts.size(), h.nodeCount());
     frontier->recordVerdicts(nullptr);
+
+    // A camera that drifted by less than the float planes resolve is another view: its exact
+    // frustum differs, and so may what a kept verdict proves about it.
+    CameraPose drifted = pose;
+    drifted.position.x = std::nextafter(pose.position.x, 1e9);
+    const Frustum g = mustMakeFrustum(drifted, proj, h.coordinateBound);
+    ASSERT_EQ(std::memcmp(g.planes.data(), f.planes.data(), sizeof(f.planes)), 0) << "the drift must not reach the float planes";
+    {
+        VisibleSet out;
+        CullStats stats;
+        frontier->cull(g, out, &stats);
+        EXPECT_EQ(out, reference);
+        EXPECT_GT(stats.nodesVisited, 0u) << "a drifted pose is not a repeated view";
+        frontier->cull(f, out, nullptr);  // back to the view at rest
+    }
     EXPECT_GT(tested[0], 0u);
     EXPECT_GT(tested[1], 0u) << "the first repeat is culled (and kept)";
     EXPECT_EQ(tested[2], 0u) << "later repeats reuse it";

@@ -39,7 +39,9 @@ public:
     // "vfc-aabb:pc,oct" style: the registry name plus the enabled options.
     [[nodiscard]] virtual std::string spec() const = 0;
     // When `verdicts` is set, every cull with stats writes each visited node's Classification
-    // (as uint8_t) into it, kNotVisited (0xff) elsewhere. Null turns recording off.
+    // (as uint8_t) into it, kNotVisited (0xff) elsewhere. Null turns recording off. A temporal
+    // culler also writes the verdicts it kept from earlier frames (frontier-aabb's kept cut
+    // entries, and a repeated view's whole map), which this frame's nodesVisited does not count.
     virtual void recordVerdicts(std::vector<uint8_t>* verdicts) = 0;
 
 protected:

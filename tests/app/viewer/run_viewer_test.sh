@@ -101,6 +101,7 @@ no_display)
     [ $rc -eq 2 ] || fail "GLSL override: exit code $rc, expected 2"
     grep -qx "vfcview: cannot open a window: MESA_GLSL_VERSION_OVERRIDE=120 caps GLSL below 330, .*: unset it" err.txt ||
         fail "GLSL override: stderr: $(cat err.txt)"
+    [ "$(wc -l < err.txt)" -eq 1 ] || fail "GLSL override: not one line on stderr: $(cat err.txt)"
     [ ! -e y.png ] || fail "y.png written under a GLSL override the shaders cannot run on"
     ;;
 culling_identical)
