@@ -87,13 +87,15 @@ vfc_image_test(NAME factory_animated_agree SCENE factory
 vfc_image_test(NAME cell_animated_agree SCENE cell CULLERS vfc-aabb:all frontier-aabb vfc-sphere:all
                OCCLUSION hiz:cpu chc++ chc++:owners FRAMES 6 SEED 3 RESOLUTION 320x180 ANIMATE)
 # Every culler configuration on every factory case, and the committed baseline frames. Slow under
-# the sanitizers and adds nothing there (the capture path is covered above): nosan.
+# the sanitizers and adds nothing there (the capture path is covered above): nosan. A frame renders
+# every configuration (about 25 s on 2 idle cores): its timeout, a guard against a hang, leaves room
+# for a busy machine.
 vfc_image_test(NAME factory_all_cullers_agree SCENE factory CULLERS all REFERENCE baselines/factory.png
-               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
+               THRESHOLD 0.001 FRAME_TIMEOUT 300 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
 vfc_image_test(NAME cell_all_cullers_agree SCENE cell CULLERS all REFERENCE baselines/cell.png
-               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
+               THRESHOLD 0.001 FRAME_TIMEOUT 300 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
 vfc_image_test(NAME shopfloor_all_cullers_agree SCENE shopfloor CULLERS all REFERENCE baselines/shopfloor.png
-               THRESHOLD 0.001 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
+               THRESHOLD 0.001 FRAME_TIMEOUT 300 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan TIMEOUT 900)
 # The million-node city the same way, on 2 frames: minutes on software GL, so a soak test.
 vfc_image_test(NAME city_all_cullers_agree SCENE city CULLERS all REFERENCE baselines/city.png
                THRESHOLD 0.001 FRAMES 2 FRAME_TIMEOUT 1200 OCCLUSION hiz:cpu hiz:gpu chc++ chc++:owners LABELS nosan soak TIMEOUT 7200)
