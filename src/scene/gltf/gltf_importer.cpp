@@ -57,6 +57,12 @@ bool aboutFiles(const std::string& line) {
            line.find("Failed to load external") != std::string::npos;
 }
 
+// tinygltf's remark on a GLB chunk that does not end on a 4-byte boundary: checkGlbContainer has
+// already warned about it, in words that name the chunk's length.
+bool repeatsContainerCheck(const std::string& line) {
+    return line.find("Chunk end does not aligned to a 4-byte boundary") != std::string::npos;
+}
+
 std::optional<std::string> parse(std::span<const uint8_t> bytes, bool binary, ConfinedFileSystem& files,
                                  tinygltf::Model& model, std::vector<std::string>& warnings) {
     tinygltf::TinyGLTF loader;
@@ -86,7 +92,8 @@ std::optional<std::string> parse(std::span<const uint8_t> bytes, bool binary, Co
         if (!errLines.empty()) return "invalid glTF: " + errLines.front();
         return std::string("invalid glTF (tinygltf gave no reason)");
     }
-    for (const auto& line : errLines) warnings.push_back(line);  // non-fatal remarks on success
+    for (const auto& line : errLines)  // non-fatal remarks on success
+        if (!repeatsContainerCheck(line)) warnings.push_back(line);
     for (const auto& r : files.refusals()) warnings.push_back(r);
     return std::nullopt;
 }

@@ -48,6 +48,25 @@ TEST(GeneratedCorpus, NamesAreUniqueAndEveryClassIsThere) {
     EXPECT_EQ(folders, classes);
 }
 
+// A GLB chunk that does not end on a 4-byte boundary is reported once, in our words (tinygltf
+// remarks on it too).
+TEST(GeneratedCorpus, AnUnalignedChunkIsReportedOnce) {
+    for (const auto& c : test::generatedCorpus()) {
+        if (c.name != "glb/unaligned_chunk.glb") continue;
+        test::TempDir dir;
+        const auto file = dir.write("unaligned_chunk.glb", c.bytes);
+        Scene scene;
+        std::vector<std::string> warnings;
+        ASSERT_FALSE(importGltf(file, scene, warnings));
+        int about = 0;
+        for (const auto& w : warnings)
+            about += w.find("multiple of 4") != std::string::npos || w.find("4-byte") != std::string::npos;
+        EXPECT_EQ(about, 1) << testing::PrintToString(warnings);
+        return;
+    }
+    FAIL() << "the generated corpus has no glb/unaligned_chunk.glb";
+}
+
 // The textured model with a real image: the texture is decoded and its material uses it.
 TEST(GeneratedCorpus, AnImageThatIsThereIsDecoded) {
     test::TempDir dir;
