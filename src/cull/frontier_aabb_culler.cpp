@@ -177,9 +177,10 @@ private:
             return;
         }
         // A view that is bit for bit last frame's (a camera at rest: a pause, a viewer waiting
-        // for input; repeated_view.h says what is compared) has last frame's visible set, as long as no volume moved since. Its
-        // second such frame onwards copies it instead of culling (stats: nothing tested; the
-        // verdicts shown are the ones that set was made with, like a kept cut entry's).
+        // for input; repeated_view.h says what is compared) has last frame's visible set, as long
+        // as no volume moved since. From the fourth frame at rest on, that set is copied instead
+        // of culled (stats: nothing tested; the verdicts shown are the ones the set was made
+        // with, like a kept cut entry's).
         const bool recording = stats && verdicts_;
         const bool repeated = repeat_.sameView(f);
         if (repeated && repeat_.haveResult && (!recording || repeat_.haveVerdicts)) {

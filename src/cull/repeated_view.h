@@ -21,23 +21,30 @@ struct RepeatedView {
     Projection projection;
     std::array<Plane, kPlaneCount> planes{};
     float slack = 0.0f, coordinateBound = 0.0f;
-    bool haveView = false, haveResult = false, haveVerdicts = false;
-    VisibleSet result;              // the repeated view's visible set, kept from its second frame
+    bool havePose = false, haveRest = false;  // `pose` is the last view's; the rest too
+    bool haveResult = false, haveVerdicts = false;
+    VisibleSet result;              // the repeated view's visible set, kept on its second repeat
     std::vector<uint8_t> verdicts;  // and the node verdicts it was made with, when recorded
 
     // Whether `f` repeats the last view; remembers `f` as the last view. A changed view drops the
-    // result. The pose comes first: it differs whenever the camera moved.
+    // result. Only the pose is kept while it changes (every frame of a moving camera, so that
+    // costs one early-out compare and a 56-byte copy); the rest once it stays, so a pause is
+    // recognised from its third frame.
     bool sameView(const Frustum& f) {
-        const bool same = haveView && sameBits(f.pose, pose) && sameBits(f.projection, projection) &&
-                          sameBits(f.planes, planes) && sameBits(f.slack, slack) &&
-                          sameBits(f.coordinateBound, coordinateBound);
-        if (!same) {
+        if (!havePose || !sameBits(f.pose, pose)) {
             pose = f.pose;
+            havePose = true;
+            haveRest = haveResult = haveVerdicts = false;
+            return false;
+        }
+        const bool same = haveRest && sameBits(f.projection, projection) && sameBits(f.planes, planes) &&
+                          sameBits(f.slack, slack) && sameBits(f.coordinateBound, coordinateBound);
+        if (!same) {
             projection = f.projection;
             planes = f.planes;
             slack = f.slack;
             coordinateBound = f.coordinateBound;
-            haveView = true;
+            haveRest = true;
             haveResult = haveVerdicts = false;
         }
         return same;
@@ -49,7 +56,7 @@ struct RepeatedView {
         if (nodeVerdicts) verdicts = *nodeVerdicts;
     }
     // Volumes moved, or the culler was invalidated: the next frame is culled whatever its view.
-    void forget() { haveView = haveResult = haveVerdicts = false; }
+    void forget() { havePose = haveRest = haveResult = haveVerdicts = false; }
 
 private:
     // Bit for bit (+0 and -0 differ, a NaN equals itself): what the arithmetic sees. The types

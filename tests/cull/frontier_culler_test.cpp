@@ -157,8 +157,8 @@ TEST(FrontierCuller, RebindAndInvalidateDropTheCut) {
     }
 }
 
-// A view repeated bit for bit (a camera at rest) is answered from the last frame from its second
-// frame on: nothing tested, simd-aabb's set, whatever the caller's set held. A volume that moves
+// A view repeated bit for bit (a camera at rest) is answered from the last frame from its third
+// repeat on (repeated_view.h): nothing tested, simd-aabb's set, whatever the caller's set held. A volume that moves
 // while the camera rests, or an invalidate(), ends that: the next frame is culled again.
 TEST(FrontierCuller, RepeatedViewReusesTheLastSetUntilAVolumeMoves) {
     Rng rng(47);
@@ -177,7 +177,7 @@ TEST(FrontierCuller, RepeatedViewReusesTheLastSetUntilAVolumeMoves) {
     std::vector<uint64_t> tested;
     std::vector<uint8_t> verdicts, culledVerdicts;
     frontier->recordVerdicts(&verdicts);
-    for (int frame = 0; frame < 4; ++frame) {
+    for (int frame = 0; frame < 5; ++frame) {
         VisibleSet out;
         out.addRange(0, h.leafCount());  // stale content the culler must replace
         verdicts.assign(3, 0);           // likewise
@@ -187,8 +187,8 @@ TEST(FrontierCuller, RepeatedViewReusesTheLastSetUntilAVolumeMoves) {
         EXPECT_EQ(stats.visibleLeaves, reference.leafCount());
         tested.push_back(stats.nodesVisited);
         // The bounds view shows the verdicts the reused set was made with.
-        if (frame == 1) culledVerdicts = verdicts;
-        if (frame > 1) EXPECT_EQ(verdicts, culledVerdicts) << "frame " << frame;
+        if (frame == 2) culledVerdicts = verdicts;
+        if (frame > 2) EXPECT_EQ(verdicts, culledVerdicts) << "frame " << frame;
     }
     ASSERT_EQ(culledVerdicts.size(), h.nodeCount());
     frontier->recordVerdicts(nullptr);
@@ -208,9 +208,10 @@ TEST(FrontierCuller, RepeatedViewReusesTheLastSetUntilAVolumeMoves) {
         frontier->cull(f, out, nullptr);  // back to the view at rest
     }
     EXPECT_GT(tested[0], 0u);
-    EXPECT_GT(tested[1], 0u) << "the first repeat is culled (and kept)";
-    EXPECT_EQ(tested[2], 0u) << "later repeats reuse it";
-    EXPECT_EQ(tested[3], 0u);
+    EXPECT_GT(tested[1], 0u) << "the first repeat is culled (the pose only was kept)";
+    EXPECT_GT(tested[2], 0u) << "the second repeat is culled (and its set kept)";
+    EXPECT_EQ(tested[3], 0u) << "later repeats reuse it";
+    EXPECT_EQ(tested[4], 0u);
 
     // Move a visible leaf behind the eye while the camera rests, and refit its ancestors.
     const uint32_t leaf = reference.ranges().front().begin;
