@@ -60,7 +60,8 @@ const std::vector<CullerInfo>& cullerRegistry() {
          V::Aabb, kOther, 0, [](uint32_t) { return makeWideAabbCuller(8); }},
         {"flat-aabb", "beyond the paper: no hierarchy, every leaf box in one SIMD batch, a bit per leaf", V::Aabb,
          kOther, 0, [](uint32_t) { return makeFlatAabbCuller(); }},
-        {"frontier-aabb", "beyond the paper: last frame's cut kept and updated from the motion; walks when that costs more",
+        {"frontier-aabb", "beyond the paper: last frame's cut kept and updated from the motion; walks when that costs more; "
+         "a view at rest reuses the last set",
          V::Aabb, kOther, 0, [](uint32_t) { return makeFrontierAabbCuller(FrontierPolicy::Adaptive); }},
         {"simd-aabb-mt", "beyond the paper: simd-aabb with subtrees walked on all cores, merged in leaf order",
          V::Aabb, kOther, 0, [](uint32_t) { return makeParallelSimdAabbCuller(); }},
