@@ -34,11 +34,13 @@ constexpr uint8_t kCoarsenRetry = 8;
 // What a frame costs, in relative units measured with vfc_walkthrough_microbench on factory
 // (docs/culling.md "The temporal frontier"): a node visit of the walk 2, a kept cut entry 5 (it
 // is read, checked, copied and emitted), a test of the update 6 (with its new entry). When an
-// update costs more than the last walk did, the culler walks before it builds a cut again: 64
+// update costs more than the last walk did, the culler walks before it builds a cut again: 256
 // frames after the first such update, twice as long after each next one (up to 4096), since a
-// scene and motion that did not pay are unlikely to start paying.
+// scene and motion that did not pay are unlikely to start paying. (A try costs a cut built from
+// the root and an update: with 64 frames first, the tries alone left it 5-8 % behind simd-aabb
+// in rotation and translation on factory; with 256, 1-3 %.)
 constexpr uint64_t kVisitCost = 2, kKeptCost = 5, kTestCost = 6;
-constexpr uint32_t kFirstWalkFrames = 64, kMaxWalkFrames = 4096;
+constexpr uint32_t kFirstWalkFrames = 256, kMaxWalkFrames = 4096;
 
 struct CutEntry {
     uint32_t node;
@@ -202,9 +204,9 @@ private:
         uint64_t kept = 0;
         if (walkFramesLeft_ > 0) {
             // The cut lately cost more than walking: walk like simd-aabb for a while. The motion is
-            // not classified meanwhile (a rotation step's classification costs about a tenth of
-            // a factory frame); the next try starts from a fresh epoch, so it trusts nothing
-            // cached before it.
+            // not classified meanwhile (a rotation step's classification takes arc tangents and
+            // square roots); the next try starts from a fresh epoch, so it trusts nothing cached
+            // before it.
             --walkFramesLeft_;
             motion_.invalidate();
             cut_.clear();
