@@ -203,13 +203,8 @@ private:
         tests_ = 0;
         uint64_t kept = 0;
         if (walkFramesLeft_ > 0) {
-            // The cut lately cost more than walking: walk like simd-aabb for a while. The motion is
-            // not classified meanwhile (a rotation step's classification takes arc tangents and
-            // square roots); the next try starts from a fresh epoch, so it trusts nothing cached
-            // before it.
+            // The cut lately cost more than walking (update() backed off): walk like simd-aabb.
             --walkFramesLeft_;
-            motion_.invalidate();
-            cut_.clear();
             walk<kCount>(planeLanes(f), out);
         } else if (const MotionFrame& motion = classifyMotion(f); motion.mode == MotionMode::Fresh) {
             // A new epoch: nothing cached can be trusted, and whether the next frame continues
@@ -311,9 +306,13 @@ private:
             cut_.assign(1, CutEntry{});
         } else if (adaptive_ && walkVisits_ > 0 && kKeptCost * kept + kTestCost * tests_ > kVisitCost * walkVisits_) {
             // Keeping this cut cost more than walking would have: walk for a while, then try a
-            // new cut (the motion may have slowed down).
+            // new cut (the motion may have slowed down). The motion is not classified meanwhile (a
+            // rotation step's classification takes arc tangents and square roots), so the next
+            // try starts from a fresh epoch and trusts nothing cached before it.
             walkFramesLeft_ = walkPeriod_;
             walkPeriod_ = std::min(2 * walkPeriod_, kMaxWalkFrames);
+            motion_.invalidate();
+            cut_.clear();
         }
         return kept;
     }

@@ -6,6 +6,10 @@
 #include <cstdlib>
 
 namespace vfc {
+namespace {
+
+constexpr unsigned long long kGlDriverDataBytes = 256ull << 20;  // what a Mesa driver maps
+constexpr long kShaderGlslVersion = 330;  // #version 330 core (the compute passes need 430)
 
 std::optional<std::string> dataLimitError() {
     rlimit r{};
@@ -27,6 +31,8 @@ std::optional<std::string> mesaOverrideError() {
     return "MESA_GLSL_VERSION_OVERRIDE=" + std::to_string(version) + " caps GLSL below " +
            std::to_string(kShaderGlslVersion) + ", the least vfcview's shaders need (Mesa crashes making a core context with it): unset it";
 }
+
+}  // namespace
 
 std::optional<std::string> contextPreconditionError() {
     if (auto limit = dataLimitError()) return limit;

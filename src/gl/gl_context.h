@@ -31,22 +31,12 @@ enum class HeadlessBackend { Auto, OsMesa, Egl };
 // returns null and sets `error` to one line naming the backend and the reason.
 [[nodiscard]] std::unique_ptr<GlContext> createHeadlessContext(HeadlessBackend backend, std::string& error);
 
-// Mesa's drivers do not survive a failed allocation while a context is made (llvmpipe's JIT and
-// the shader compiler crash instead of reporting it), so a process whose data size is limited
-// (RLIMIT_DATA: `--max-memory`, `ulimit -d`) below what a driver maps is refused before it tries:
-// one line saying so, or nothing when the limit leaves room.
-inline constexpr unsigned long long kGlDriverDataBytes = 256ull << 20;
-[[nodiscard]] std::optional<std::string> dataLimitError();
-
-// The least GLSL version vfcview's shaders need (#version 330 core; the compute passes 430).
-inline constexpr long kShaderGlslVersion = 330;
-// Mesa's MESA_GLSL_VERSION_OVERRIDE below that version makes OSMesa (Mesa 22) crash while it
-// creates a core context, and EGL refuse every one; such a setting is refused by name, in one
-// line, before a context is tried. Nothing when it is unset, unreadable to Mesa, or high enough.
-[[nodiscard]] std::optional<std::string> mesaOverrideError();
-
-// Both checks above, the first that fails. createHeadlessContext and the viewer's window
-// (GlfwWindowContext::create) check them; the backend factories below do not.
+// What refuses a context before one is tried, in one line, or nothing. Mesa crashes instead of
+// failing in two cases: an allocation that fails while a context is made (llvmpipe's JIT and the
+// shader compiler), so a data size limited below 256 MiB (RLIMIT_DATA: `--max-memory`,
+// `ulimit -d`) is refused; and a MESA_GLSL_VERSION_OVERRIDE below the 330 our shaders need
+// (OSMesa in Mesa 22; EGL refuses every context). createHeadlessContext and the viewer's window
+// (GlfwWindowContext::create) check it; the backend factories below do not.
 [[nodiscard]] std::optional<std::string> contextPreconditionError();
 
 // Backend factories (egl_context.cpp, osmesa_context.cpp). `requireHardware` makes the EGL
