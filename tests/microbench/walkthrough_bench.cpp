@@ -4,6 +4,8 @@
 // same work for quick comparisons.
 #include "bench_support.h"
 
+#include "cull/baseline_cullers.h"
+
 #include "camera/path_generator.h"
 #include "scene/builtin_scenes.h"
 
@@ -37,17 +39,25 @@ const Walkthrough& walkthrough(const std::string& sceneName, NavigationKind kind
     return cache.emplace(key, std::move(w)).first->second;
 }
 
+// The temporal frontier without its fallback to walking (how its cut alone performs).
+const std::string kFrontierKeepingItsCut = "frontier-aabb(always-keeps-cut)";
+
 void cullPath(benchmark::State& state, const std::string& sceneName, NavigationKind kind, const std::string& spec) {
     const Walkthrough& w = walkthrough(sceneName, kind);
-    auto culler = createOrThrow(spec);
+    auto culler = spec == kFrontierKeepingItsCut ? makeFrontierAabbCuller(FrontierPolicy::AlwaysKeepCut)
+                                                 : createOrThrow(spec);
     culler->bind(w.scene.authored.bvh);
     VisibleSet visible;
+    uint64_t ranges = 0, frames = 0;
     for (auto _ : state) {
         for (const Frustum& f : w.frames) {
             culler->cull(f, visible, nullptr);
             benchmark::DoNotOptimize(visible.ranges().data());
+            ranges += visible.ranges().size();
         }
+        frames += w.frames.size();
     }
+    state.counters["ranges"] = double(ranges) / double(std::max<uint64_t>(frames, 1));
     state.counters["us_per_frame"] = benchmark::Counter(double(w.frames.size()) * 1e-6,
                                                         benchmark::Counter::kIsIterationInvariantRate |
                                                             benchmark::Counter::kInvert);
@@ -58,7 +68,8 @@ const int kRegistered = [] {
     const char* specs[] = {"none", "clip-aabb", "vfc-aabb", "vfc-aabb:np", "vfc-aabb:pc,np", "vfc-aabb:pc,oct,np",
                            "vfc-aabb:pc,tr,np", "vfc-aabb:pc,mask,np", "vfc-aabb:all", "simd-aabb", "vfc-obb:pc",
                            "exact-sphere", "vfc-sphere:pc", "simple-sphere", "simple-sphere-nonsym",
-                           "wide4-aabb", "wide8-aabb", "flat-aabb", "frontier-aabb"};
+                           "wide4-aabb", "wide8-aabb", "flat-aabb", "frontier-aabb",
+                           kFrontierKeepingItsCut.c_str()};
     for (const char* scene : {"factory", "cell", "shopfloor"})
         for (NavigationKind kind : {NavigationKind::General, NavigationKind::Translation, NavigationKind::Rotation})
             for (const char* spec : specs)
