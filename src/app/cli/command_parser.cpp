@@ -109,16 +109,19 @@ namespace {
 // Where CLI11 reads `--opt=VALUE` otherwise than `--opt VALUE`: it gives a flag the value (a
 // `--quiet=no` that quietens), and takes `--opt=` with nothing after the `=` as no value at all,
 // reading the next argument as the value instead (`--output= --quick` writes into a folder named
-// --quick). Here a flag with a value is an error (returned; the flag is passed without it, so that
-// an unknown option elsewhere still takes precedence), and `--opt=` passes the empty value.
+// --quick). A short option's `-o=FILE` it reads as the value "=FILE" (`-o=` wrote a file named
+// "="). Here a flag with a value is an error (returned; the flag is passed without it, so that
+// an unknown option elsewhere still takes precedence), `--opt=` passes the empty value, and
+// `-o=VALUE` is `-o VALUE`, as the usage promises for every option.
 std::optional<std::string> normalizeAssignments(const CLI::App& app, std::span<const std::string_view> args,
                                                 std::vector<std::string>& out) {
     std::optional<std::string> flagWithValue;
     bool optionsEnded = false;
     for (const std::string_view a : args) {
-        const size_t eq = a.find('=');
         if (a == "--") optionsEnded = true;
-        if (optionsEnded || !a.starts_with("--") || eq == std::string_view::npos) {
+        const bool longForm = a.starts_with("--");
+        const size_t eq = longForm ? a.find('=') : (a.size() > 2 && a[0] == '-' && a[2] == '=' ? 2 : a.npos);
+        if (optionsEnded || eq == std::string_view::npos) {
             out.emplace_back(a);
             continue;
         }
@@ -127,9 +130,9 @@ std::optional<std::string> normalizeAssignments(const CLI::App& app, std::span<c
         if (option != nullptr && option->get_expected_max() == 0) {
             if (!flagWithValue) flagWithValue = name + " takes no value";
             out.push_back(name);
-        } else if (option != nullptr && eq + 1 == a.size()) {
+        } else if (option != nullptr && (eq + 1 == a.size() || !longForm)) {
             out.push_back(name);
-            out.emplace_back();
+            out.emplace_back(a.substr(eq + 1));
         } else {
             out.emplace_back(a);
         }

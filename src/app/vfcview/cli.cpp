@@ -37,7 +37,7 @@ Usage:
 constexpr const char* kSceneAndCullers = R"(
 SCENE is a .gltf/.glb path or a built-in scene name (--list-scenes); `--` ends the options, so
 `vfcview -- -x.glb` opens a file named -x.glb. Options take their value as --opt VALUE or
---opt=VALUE.
+--opt=VALUE (a short one as -o VALUE, -o=VALUE or -oVALUE).
 Culler options (vfc-* cullers): pc (plane coherency), oct (octant test), mask (masking),
 tr (TR coherency), np (precomputed n/p indices, vfc-aabb only); the paper's section 5: nf
 (near and far as one parallel pair), ic (an intersecting plane cached), io (index plane order

@@ -123,6 +123,17 @@ TEST(CommandParser, AnEmptyTextIsNoValue) {
     EXPECT_EQ(errorOf({"--", ""}), "SCENE needs a value, not an empty one");
 }
 
+// `-n=VALUE` is `-n VALUE`, as `--name=VALUE` is `--name VALUE` (CLI11 alone read "=VALUE": `-o=`
+// wrote a file named "=").
+TEST(CommandParser, AShortOptionTakesItsValueAfterAnEqualsSign) {
+    EXPECT_EQ(parse({"hall", "-n=lobby"}).name, "lobby");
+    EXPECT_EQ(parse({"hall", "-nlobby"}).name, "lobby") << "attached, as POSIX reads it";
+    EXPECT_EQ(parse({"hall", "-n", "=lobby"}).name, "=lobby") << "a separate value is taken as it is";
+    EXPECT_EQ(errorOf({"hall", "-n="}), "--name needs a value, not an empty one");
+    EXPECT_EQ(errorOf({"hall", "-z=1"}), "unknown option '-z'");
+    EXPECT_EQ(parse({"--", "-n=x"}).scene, "-n=x") << "after --, a positional";
+}
+
 TEST(CommandParser, AFlagTakesNoValue) {
     EXPECT_EQ(errorOf({"hall", "--quiet=no"}), "--quiet takes no value");
     EXPECT_EQ(errorOf({"hall", "--quiet="}), "--quiet takes no value");

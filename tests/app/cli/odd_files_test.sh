@@ -8,7 +8,8 @@
 #     a result that is one of the inputs, or another result, is refused before anything is written;
 #   - gen-path writes OSG text for a .path name (read back by the capture) and makes its folder;
 #   - a bench with a bad scene last fails before it measures the first;
-#   - a listing with other arguments, and a flag given a value, are usage errors.
+#   - a listing with other arguments, and a flag given a value, are usage errors; `-o=FILE` is
+#     `-o FILE`.
 # Usage: odd_files_test.sh VFCVIEW WORKDIR
 set -u
 vfcview=$1 work=$2
@@ -123,4 +124,9 @@ expect 2 "--list-cullers takes no other arguments" "$vfcview" --list-cullers --c
 expect 2 "--quiet takes no value" "$vfcview" cell --headless --quiet=no
 expect 2 "--output needs a value, not an empty one" "$vfcview" bench --output= --quick
 [ ! -e ./--quick ] || fail "--output= took --quick as its value"
+# A short option's `-o=FILE` is `-o FILE` (it once wrote a file named "=FILE").
+expect 2 "--output needs a value, not an empty one" "$vfcview" export-gltf cell -o=
+[ ! -e ./= ] || fail "-o= wrote a file named ="
+"$vfcview" export-gltf cell -o=cell-eq.glb 2> /dev/null && [ -s cell-eq.glb ] && [ ! -e ./=cell-eq.glb ] ||
+    fail "-o=cell-eq.glb did not write cell-eq.glb"
 echo "ok: odd inputs and outputs refused or handled, nothing replaced or hung"
