@@ -74,7 +74,8 @@ Reproduces the paper's Tables 1-9: culls fixed-step camera paths through the bui
 every row's culler and its baseline, interleaved over repeats, and writes report.md, results.csv,
 results.json and SVG plots.
 
-  --scenes LIST       built-in scenes or .gltf/.glb files (default factory,cell,shopfloor)
+  --scenes LIST       built-in scenes or .gltf/.glb files (default factory,cell,shopfloor);
+                      every file is read before the first scene is measured
   --nav LIST          general,random,rotation,translation (default: all four)
   --frames N          frames per path (default 600)
   --repeats R         timed rounds per variant (default 15)

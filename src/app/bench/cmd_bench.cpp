@@ -19,6 +19,7 @@
 #include "camera/path_io.h"
 #include "camera/path_sampling.h"
 #include "gl/gl_loader.h"
+#include "scene/builtin_scenes.h"
 #include "scene/loader/scene_loader.h"
 
 #include <algorithm>
@@ -242,18 +243,34 @@ std::optional<std::string> cameraPathInOutput(const BenchOptions& o) {
     return std::nullopt;
 }
 
+// A malformed file among several scenes is found before the first one is measured, not minutes
+// later: each file after the first is loaded once here, and dropped (a built-in scene is
+// generated and cannot be malformed; the first scene is loaded at once anyway).
+std::optional<std::string> loadLaterSceneFiles(const std::vector<std::string>& scenes) {
+    const auto builtins = builtinSceneNames();
+    for (size_t i = 1; i < scenes.size(); ++i) {
+        if (std::find(builtins.begin(), builtins.end(), scenes[i]) != builtins.end()) continue;
+        Scene scene;
+        std::vector<std::string> warnings;  // printed when the scene is loaded to be measured
+        if (auto e = loadCliScene(scenes[i], scene, warnings)) return e;
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 int runBench(std::span<const std::string_view> args) {
     BenchOptions o;
     const auto error = parseBenchOptions(args, o);
     if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
-    // Before minutes of measuring, not after them: every scene name, and the output folder.
+    // Before minutes of measuring, not after them: every scene name and file, and the output folder.
     if (!o.scaling)
         for (const std::string& scene : o.scenes)
             if (auto e = sceneNameError(scene)) return fail(*e);
     if (auto e = cameraPathInOutput(o)) return fail(*e);
     if (auto e = checkOutputFolder(o.output + "/report.md")) return fail(*e);
+    if (!o.scaling)
+        if (auto e = loadLaterSceneFiles(o.scenes)) return fail(*e);
     if (o.framesRendered) return runFramesRendered(o);
     if (o.scaling) return runScaling(o);
     if (o.animate) return runAnimation(o);

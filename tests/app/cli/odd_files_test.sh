@@ -7,7 +7,7 @@
 #     stays a link;
 #     a result that is one of the inputs, or another result, is refused before anything is written;
 #   - gen-path writes OSG text for a .path name (read back by the capture) and makes its folder;
-#   - a bench with a bad scene last fails before it measures the first;
+#   - a bench with a bad scene name or a malformed file last fails before it measures the first;
 #   - a listing with other arguments, and a flag given a value, are usage errors; `-o=FILE` is
 #     `-o FILE`.
 # Usage: odd_files_test.sh VFCVIEW WORKDIR
@@ -118,6 +118,11 @@ grep -q "," new/dir/walk.path && fail "walk.path is not OSG text"
 
 # The bench checks every scene before measuring the first (expect's one line: no progress line).
 expect 2 "bogus: not a built-in scene name" "$vfcview" bench --quick --scenes cell,bogus --output never
+# A malformed file last is loaded, and refused, before the first scene is measured.
+printf 'glTF\002\000\000\000' > short.glb
+expect 2 "short.glb: unexpected end of GLB header" "$vfcview" bench --quick --scenes cell,short.glb --output never
+expect 2 "short.glb: unexpected end of GLB header" "$vfcview" bench --quick --animate --scenes factory,short.glb --output never
+[ ! -e never ] || fail "a refused bench wrote its output folder"
 
 expect 2 "--version takes no other arguments" "$vfcview" --version extra
 expect 2 "--list-cullers takes no other arguments" "$vfcview" --list-cullers --culler bogus
