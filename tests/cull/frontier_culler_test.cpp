@@ -122,6 +122,34 @@ TEST(FrontierCuller, PureRotationKeepsTheCutAndStaysExact) {
                 double(t.frontierTests) / t.frames, double(t.simdVisits) / t.frames, double(t.kept) / t.frames);
 }
 
+// A translation so fast that most of the cut changes at every update (the camera jumps 120 units
+// to and fro across a scene 200 across, a pure translation each frame): keeping the cut means
+// building it again from the root every other frame and refining most entries in between, which
+// tests more nodes than walking (1.8x here). The adaptive culler must walk instead (it once
+// alternated rebuilds and updates on the city's translation, 1.3x simd-aabb's time); with the cut
+// always kept it does alternate, which shows the path is one.
+TEST(FrontierCuller, AdaptiveWalksWhenMostOfTheCutChangesAtEveryUpdate) {
+    Rng rng(43);
+    const CullHierarchy h = randomTree(rng, 2000);
+    std::vector<PathStep> path;
+    CameraPose pose;
+    pose.position = glm::dvec3(0, 0, 60);
+    const Projection proj = Projection::perspective(glm::radians(60.0), 16.0 / 9.0, 0.1, 300);
+    for (int frame = 0; frame < 600; ++frame) {
+        pose.position.x = frame % 2 ? 60.0 : -60.0;
+        path.push_back({pose, proj});
+    }
+    const Totals kept = compareAlong(h, path, FrontierPolicy::AlwaysKeepCut);
+    const Totals adaptive = compareAlong(h, path, FrontierPolicy::Adaptive);
+    ASSERT_EQ(kept.frames, path.size());
+    ASSERT_EQ(adaptive.frames, path.size());
+    EXPECT_GT(kept.frontierTests, kept.simdVisits + kept.simdVisits / 4)
+        << "keeping this cut does not cost more tests than walking: the path proves nothing";
+    EXPECT_LE(adaptive.frontierTests, adaptive.simdVisits + adaptive.simdVisits / 50)
+        << "the adaptive culler kept trying its cut (" << double(adaptive.frontierTests) / path.size()
+        << " tests a frame against simd-aabb's " << double(adaptive.simdVisits) / path.size() << " visits)";
+}
+
 TEST(FrontierCuller, MixedMotionStaysASubsetOfSimdAabb) {
     Rng rng(41);
     const CullHierarchy h = randomTree(rng, 600);
