@@ -295,29 +295,26 @@ private:
         out.assignSortedRanges(first, last);
         const size_t before = cut_.size();
         std::swap(cut_, next_);
-        // When most of the cut changed, walking it cost more than a fresh walk would have.
-        const bool mostChanged = 2 * changed > before;
         if (rebuilding) {
             // Building the cut from the root tested what a walk visits (and a few parents
             // coarsening tried): the cost the kept cuts that follow are held against.
             freshSize_ = cut_.size();
             walkVisits_ = tests_;
-        } else if (adaptive_ && walkVisits_ > 0 &&
-                   (mostChanged || kKeptCost * kept + kTestCost * tests_ > kVisitCost * walkVisits_)) {
+        } else if (adaptive_ && walkVisits_ > 0 && kKeptCost * kept + kTestCost * tests_ > kVisitCost * walkVisits_) {
             // Keeping this cut cost more than walking would have: walk for a while, then try a
-            // new cut (the motion may have slowed down). A cut most of which changed counts so
-            // too: built again from the root it would cost a walk and more, and the next update
-            // the same again (the city's translation alternated the two, 1.33x simd-aabb's time).
-            // The motion is not classified meanwhile (a rotation step's classification takes arc
-            // tangents and square roots), so the next try starts from a fresh epoch and trusts
-            // nothing cached before it.
+            // new cut (the motion may have slowed down). This comes before the rebuild below: an
+            // update most of whose cut changed and that cost more than a walk, rebuilt from the
+            // root instead, is followed by the same again (the city's translation alternated the
+            // two, 1.28-1.40x simd-aabb's time). The motion is not classified meanwhile (a
+            // rotation step's classification takes arc tangents and square roots), so the next
+            // try starts from a fresh epoch and trusts nothing cached before it.
             walkFramesLeft_ = walkPeriod_;
             walkPeriod_ = std::min(2 * walkPeriod_, kMaxWalkFrames);
             motion_.invalidate();
             cut_.clear();
-        } else if (mostChanged || cut_.size() > 2 * freshSize_ + 64) {
-            // Rebuilt from the root on the next frame (always, when the cut is always kept); a
-            // cut grown far past a fresh one's size (coarsening is local) too.
+        } else if (2 * changed > before || cut_.size() > 2 * freshSize_ + 64) {
+            // Most of the cut changed (walking it cost more than a fresh walk would have), or it
+            // grew far past a fresh one's size (coarsening is local): rebuilt on the next frame.
             cut_.assign(1, CutEntry{});
         }
         return kept;

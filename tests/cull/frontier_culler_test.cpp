@@ -126,7 +126,7 @@ TEST(FrontierCuller, PureRotationKeepsTheCutAndStaysExact) {
 // to and fro across a scene 200 across, a pure translation each frame): keeping the cut means
 // building it again from the root every other frame and refining most entries in between, which
 // tests more nodes than walking (1.8x here). The adaptive culler must walk instead (it once
-// alternated rebuilds and updates on the city's translation, 1.3x simd-aabb's time); with the cut
+// alternated rebuilds and updates on the city's translation, 1.28-1.40x simd-aabb's time); with the cut
 // always kept it does alternate, which shows the path is one.
 TEST(FrontierCuller, AdaptiveWalksWhenMostOfTheCutChangesAtEveryUpdate) {
     Rng rng(43);
