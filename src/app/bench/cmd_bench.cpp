@@ -28,6 +28,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #ifndef VFC_BUILD_TYPE
@@ -97,6 +98,34 @@ BenchContext machineContext(const BenchOptions& o) {
     return ctx;
 }
 
+// Why a loaded scene cannot be measured by this mode (nullopt: it can).
+using SceneCheck = std::function<std::optional<std::string>(const std::string& name, const Scene&)>;
+
+// A file among several scenes that fails to load, or that the mode cannot measure, is found
+// before the first scene is measured, not minutes later: after the mode's own checks, each file
+// after the first is loaded once here, checked and dropped (a built-in scene is generated and
+// cannot be malformed; the first scene is loaded at once anyway). Load warnings are not reported
+// here or when measuring: the bench reports none.
+std::optional<std::string> loadLaterSceneFiles(const std::vector<std::string>& scenes, const SceneCheck& check) {
+    const auto builtins = builtinSceneNames();
+    for (size_t i = 1; i < scenes.size(); ++i) {
+        if (std::find(builtins.begin(), builtins.end(), scenes[i]) != builtins.end()) continue;
+        Scene scene;
+        std::vector<std::string> warnings;
+        if (auto e = loadCliScene(scenes[i], scene, warnings)) return e;
+        if (check)
+            if (auto e = check(scenes[i], scene)) return e;
+    }
+    return std::nullopt;
+}
+
+// --animate measures scenes with moving parts only.
+std::optional<std::string> nothingMoves(const std::string& name, const Scene& scene) {
+    if (!scene.animation.empty()) return std::nullopt;
+    return name + ": nothing in it moves (--animate moves the robots, forklifts and conveyor loads of the built-in "
+                  "factory, cell and shopfloor)";
+}
+
 // --frames-rendered: every scene and path rendered with every culler x occluder (frame_bench_*.h).
 int runFramesRendered(const BenchOptions& o) {
     const auto start = std::chrono::steady_clock::now();
@@ -112,6 +141,7 @@ int runFramesRendered(const BenchOptions& o) {
     std::vector<std::vector<FrameBenchPath>> paths(o.scenes.size());
     for (size_t i = 0; i < o.scenes.size(); ++i)
         if (auto e = frameBenchPaths(o, o.scenes[i], paths[i])) return fail(*e);
+    if (auto e = loadLaterSceneFiles(o.scenes, nullptr)) return fail(*e);
     std::string error;
     FrameBench bench;
     if (!bench.init(error)) return fail(error);
@@ -189,6 +219,7 @@ std::optional<std::string> generatedPath(const BenchOptions& o, const Scene& sce
 int runAnimation(const BenchOptions& o) {
     std::vector<AnimatedVariant> variants;
     if (auto e = animatedVariants(o.cullers, variants)) return fail(*e);
+    if (auto e = loadLaterSceneFiles(o.scenes, nothingMoves)) return fail(*e);
     BenchContext ctx = machineContext(o);
     ctx.pinning = pinCurrentThread();
     ctx.seed = o.seed;
@@ -199,9 +230,7 @@ int runAnimation(const BenchOptions& o) {
         Scene scene;
         std::vector<std::string> warnings;
         if (auto e = loadScene(sceneName, SceneLoadOptions{}, scene, warnings)) return fail(*e);
-        if (scene.animation.empty())
-            return fail(sceneName + ": nothing in it moves (--animate moves the robots, forklifts and conveyor loads "
-                                    "of the built-in factory, cell and shopfloor)");
+        if (auto e = nothingMoves(sceneName, scene)) return fail(*e);
         const SceneHierarchy& sh = scene.authored;
         const Projection proj = benchProjection(sh.bvh.aabb[0]);
         const float bound = animatedCoordinateBound(scene, sh, o.frames);
@@ -243,34 +272,19 @@ std::optional<std::string> cameraPathInOutput(const BenchOptions& o) {
     return std::nullopt;
 }
 
-// A malformed file among several scenes is found before the first one is measured, not minutes
-// later: each file after the first is loaded once here, and dropped (a built-in scene is
-// generated and cannot be malformed; the first scene is loaded at once anyway).
-std::optional<std::string> loadLaterSceneFiles(const std::vector<std::string>& scenes) {
-    const auto builtins = builtinSceneNames();
-    for (size_t i = 1; i < scenes.size(); ++i) {
-        if (std::find(builtins.begin(), builtins.end(), scenes[i]) != builtins.end()) continue;
-        Scene scene;
-        std::vector<std::string> warnings;  // printed when the scene is loaded to be measured
-        if (auto e = loadCliScene(scenes[i], scene, warnings)) return e;
-    }
-    return std::nullopt;
-}
-
 }  // namespace
 
 int runBench(std::span<const std::string_view> args) {
     BenchOptions o;
     const auto error = parseBenchOptions(args, o);
     if (auto exit = cli::finishParse({.help = o.help, .error = error}, kCommand, kBenchUsage)) return *exit;
-    // Before minutes of measuring, not after them: every scene name and file, and the output folder.
+    // Before minutes of measuring, not after them: every scene name, and the output folder (each
+    // mode then loads its later scene files before it measures: loadLaterSceneFiles).
     if (!o.scaling)
         for (const std::string& scene : o.scenes)
             if (auto e = sceneNameError(scene)) return fail(*e);
     if (auto e = cameraPathInOutput(o)) return fail(*e);
     if (auto e = checkOutputFolder(o.output + "/report.md")) return fail(*e);
-    if (!o.scaling)
-        if (auto e = loadLaterSceneFiles(o.scenes)) return fail(*e);
     if (o.framesRendered) return runFramesRendered(o);
     if (o.scaling) return runScaling(o);
     if (o.animate) return runAnimation(o);
@@ -281,6 +295,12 @@ int runBench(std::span<const std::string_view> args) {
         // --frames says how many.
         givenPath = samplePath(givenPath, o.framesGiven ? o.frames : static_cast<int>(givenPath.keys.size()));
     }
+    const HierarchyKind kind = o.cameraPath.empty() ? HierarchyKind::Rebuilt : o.hierarchy;
+    const SceneCheck hasNodes = [kind](const std::string& name, const Scene& scene) -> std::optional<std::string> {
+        if (scene.hierarchy(kind).bvh.nodeCount() == 0) return name + ": scene has no nodes to cull";
+        return std::nullopt;
+    };
+    if (auto e = loadLaterSceneFiles(o.scenes, hasNodes)) return fail(*e);
     BenchContext ctx = machineContext(o);
     ctx.pinning = pinCurrentThread();
     ctx.frames = o.cameraPath.empty() ? o.frames : static_cast<int>(givenPath.keys.size());
@@ -296,8 +316,8 @@ int runBench(std::span<const std::string_view> args) {
         Scene scene;
         std::vector<std::string> warnings;
         if (auto e = loadScene(sceneName, SceneLoadOptions{}, scene, warnings)) return fail(*e);
-        const CullHierarchy& h = scene.hierarchy(o.cameraPath.empty() ? HierarchyKind::Rebuilt : o.hierarchy).bvh;
-        if (h.nodeCount() == 0) return fail(sceneName + ": scene has no nodes to cull");
+        if (auto e = hasNodes(sceneName, scene)) return fail(*e);
+        const CullHierarchy& h = scene.hierarchy(kind).bvh;
         const double aspect = o.cameraPath.empty() ? 16.0 / 9.0 : static_cast<double>(o.width) / o.height;
         const Projection proj = o.cameraPath.empty() ? benchProjection(h.aabb[0]) : captureProjection(scene, o.hierarchy, aspect);
         std::vector<std::pair<std::string, CameraPath>> paths;

@@ -128,7 +128,9 @@ std::optional<std::string> normalizeAssignments(const CLI::App& app, std::span<c
         const std::string name(a.substr(0, eq));
         const CLI::Option* option = app.get_option_no_throw(name);
         if (option != nullptr && option->get_expected_max() == 0) {
-            if (!flagWithValue) flagWithValue = name + " takes no value";
+            // Named as the other messages name an option: by its long name where it has one.
+            const auto& longNames = option->get_lnames();
+            if (!flagWithValue) flagWithValue = (longNames.empty() ? name : "--" + longNames.front()) + " takes no value";
             out.push_back(name);
         } else if (option != nullptr && (eq + 1 == a.size() || !longForm)) {
             out.push_back(name);

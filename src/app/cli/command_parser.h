@@ -1,6 +1,7 @@
 #pragma once
 // The one command-line parser of every vfcview command (CLI11 underneath), so that all of them
-// read arguments the same way: `--opt value` and `--opt=value`, `--` ends the options, an unknown
+// read arguments the same way: `--opt value` and `--opt=value` (`-o value`, `-o=value` and
+// `-ovalue` for a short one), `--` ends the options, an unknown
 // option is "unknown option '--x'" wherever it stands, a missing value is "--x needs a value",
 // and a bad value is checked as soon as it is read, in command-line order, with one line naming
 // the option. Errors go to stderr as "vfcview: ..." or "vfcview SUBCOMMAND: ...", exit code 2.

@@ -12,7 +12,7 @@
 namespace vfc::cli {
 namespace {
 
-// A small command: SCENE, --frames N (>= 1), --name TEXT, --tag (repeatable, collected), --quiet.
+// A small command: SCENE, --frames N (>= 1), -n/--name TEXT, --tag (repeatable, collected), -q/--quiet.
 struct Parsed {
     std::string scene, name;
     int frames = 0;
@@ -32,7 +32,7 @@ Parsed parse(std::vector<std::string_view> args) {
                       p.tags.push_back(v);
                       return std::nullopt;
                   });
-    parser.flag("--quiet", p.quiet);
+    parser.flag("-q,--quiet", p.quiet);
     p.result = parser.parse(args);
     return p;
 }
@@ -131,6 +131,7 @@ TEST(CommandParser, AShortOptionTakesItsValueAfterAnEqualsSign) {
     EXPECT_EQ(parse({"hall", "-n", "=lobby"}).name, "=lobby") << "a separate value is taken as it is";
     EXPECT_EQ(errorOf({"hall", "-n="}), "--name needs a value, not an empty one");
     EXPECT_EQ(errorOf({"hall", "-z=1"}), "unknown option '-z'");
+    EXPECT_EQ(errorOf({"hall", "-q=1"}), "--quiet takes no value") << "named by its long name";
     EXPECT_EQ(parse({"--", "-n=x"}).scene, "-n=x") << "after --, a positional";
 }
 

@@ -118,10 +118,11 @@ grep -q "," new/dir/walk.path && fail "walk.path is not OSG text"
 
 # The bench checks every scene before measuring the first (expect's one line: no progress line).
 expect 2 "bogus: not a built-in scene name" "$vfcview" bench --quick --scenes cell,bogus --output never
-# A malformed file last is loaded, and refused, before the first scene is measured.
+# A malformed file last, or one the mode cannot measure, is refused before the first scene is measured.
 printf 'glTF\002\000\000\000' > short.glb
 expect 2 "short.glb: unexpected end of GLB header" "$vfcview" bench --quick --scenes cell,short.glb --output never
 expect 2 "short.glb: unexpected end of GLB header" "$vfcview" bench --quick --animate --scenes factory,short.glb --output never
+expect 2 "cell.glb: nothing in it moves" "$vfcview" bench --quick --animate --scenes factory,cell.glb --output never
 [ ! -e never ] || fail "a refused bench wrote its output folder"
 
 expect 2 "--version takes no other arguments" "$vfcview" --version extra
