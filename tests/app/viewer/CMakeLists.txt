@@ -1,13 +1,13 @@
-# The interactive viewer under Xvfb (run_viewer_test.sh starts it with xvfb-run). Small windows,
+# The interactive viewer under Xvfb (each script starts one server, x_server.sh). Small windows,
 # few frames. vfc_image_compare and vfc_ui_check are the scripts' helper tools.
 vfc_gtest(SOURCES debug_lines_test.cpp LIBRARIES vfc_viewer vfc_test_scene)
 add_executable(vfc_image_compare image_compare_tool.cpp)
 target_link_libraries(vfc_image_compare PRIVATE vfc_headless vfc_gl)
 add_executable(vfc_ui_check ui_check_tool.cpp)
 target_link_libraries(vfc_ui_check PRIVATE vfc_headless vfc_gl vfc_ui)
-find_program(VFC_XVFB_RUN xvfb-run)
-if(NOT VFC_XVFB_RUN)
-    message(STATUS "xvfb-run not found: the viewer tests are skipped (third_party/install-deps.sh installs xvfb)")
+find_program(VFC_XVFB Xvfb)
+if(NOT VFC_XVFB)
+    message(STATUS "Xvfb not found: the viewer tests are skipped (third_party/install-deps.sh installs xvfb)")
     return()
 endif()
 foreach(case frames script baseline bad_script_line no_display culling_identical occlusion_identical submit_identical

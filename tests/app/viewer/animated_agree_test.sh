@@ -12,7 +12,8 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work"
 cullers=("vfc-aabb:pc,mask,tr" "frontier-aabb")
 occlusion="hiz:cpu"
 frames=20
-xrun() { xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$@"; }
+. "$(dirname "$0")/x_server.sh"
+start_x_server
 
 "$vfcview" gen-path translation --scene factory --frames $frames --seed 3 -o path.csv
 culler_args=()

@@ -14,7 +14,8 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work"
 cullers=("vfc-aabb:pc,mask,tr" "simd-aabb" "vfc-sphere:pc,oct,mask,tr")
 compare="clip-aabb"
 frames=24
-xrun() { xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$@"; }
+. "$(dirname "$0")/x_server.sh"
+start_x_server
 
 "$vfcview" gen-path general --scene factory --frames $frames --seed 7 -o evenly.csv
 # Keyframes unevenly spaced in time, as a path recorded in the viewer has them: every tool must

@@ -1,12 +1,15 @@
 #!/bin/sh
-# Viewer tests under a virtual X server (xvfb-run -a picks a free display; CI has no display).
+# Viewer tests under a virtual X server (x_server.sh: one per case, on a free display; CI has no
+# display).
 # usage: run_viewer_test.sh CASE VFCVIEW COMPARE_TOOL SOURCE_DIR WORK_DIR UI_CHECK_TOOL
 set -eu
 case_name=$1 vfcview=$2 compare=$3 src=$4 work=$5 check=$6
 mkdir -p "$work/$case_name"
 cd "$work/$case_name"
 rm -f ./*.png ./*.csv ./*.vfcs ./*.txt
-xrun() { xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$@"; }
+. "$src/x_server.sh"
+# The plots need a window taller than the default screen.
+if [ "$case_name" = plots ]; then start_x_server 1280x1200x24; else start_x_server; fi
 fail() { echo "FAIL: $*" >&2; exit 1; }
 size=640x360
 # The poses of poses.vfcs.in, prefixed PREFIX: culler CULLER, occlusion OCC then OCC2 (live).
@@ -80,7 +83,7 @@ bad_script_line)
     # A script with no commands (only a comment) ends the viewer at once.
     printf '# nothing to do\n' > comment_only.vfcs
     set +e
-    timeout 60 xvfb-run -a -s "-screen 0 1280x720x24 -nolisten tcp" "$vfcview" --resolution $size --script comment_only.vfcs
+    xrun timeout 60 "$vfcview" --resolution $size --script comment_only.vfcs
     rc=$?
     set -e
     [ $rc -eq 0 ] || fail "comment_only.vfcs: exit code $rc, expected 0 (124: the viewer did not end with the script)"
@@ -151,8 +154,7 @@ cutaway)
     ;;
 plots)
     # The Stats and Compare plots show their curves (a window tall enough for all panels).
-    xvfb-run -a -s "-screen 0 1280x1200x24 -nolisten tcp" \
-        "$vfcview" factory --resolution 800x1100 --script "$src/plots.vfcs" --no-vsync
+    xrun "$vfcview" factory --resolution 800x1100 --script "$src/plots.vfcs" --no-vsync
     "$check" plots plots.png plots.txt
     for p in frame_ms cull_us frame_stages compare_cull_us; do
         grep -q "^plot\.$p " plots.txt || fail "plot $p missing from the layout"
