@@ -130,7 +130,8 @@ std::optional<std::string> normalizeAssignments(const CLI::App& app, std::span<c
         if (option != nullptr && option->get_expected_max() == 0) {
             // Named as the other messages name an option: by its long name where it has one.
             const auto& longNames = option->get_lnames();
-            if (!flagWithValue) flagWithValue = (longNames.empty() ? name : "--" + longNames.front()) + " takes no value";
+            const std::string shown = longNames.empty() ? name : "--" + longNames.front();
+            if (!flagWithValue) flagWithValue = shown + " takes no value";
             out.push_back(name);
         } else if (option != nullptr && (eq + 1 == a.size() || !longForm)) {
             out.push_back(name);
