@@ -19,8 +19,3 @@ add_library(vfc_bench_cmd STATIC
     svg_plot.cpp)
 target_include_directories(vfc_bench_cmd PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vfc_bench_cmd PUBLIC vfc_cull vfc_camera vfc_scene_loader vfc_app_common vfc_headless vfc_gl vfc_occlusion PRIVATE vfc_cli nlohmann_json::nlohmann_json)
-string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
-target_compile_definitions(vfc_bench_cmd PRIVATE
-    VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-    VFC_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}"
-    VFC_GIT_REVISION="${VFC_GIT_REVISION}")

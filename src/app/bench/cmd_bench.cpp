@@ -12,6 +12,7 @@
 #include "app/bench/scaling_report.h"
 #include "app/cli/command_parser.h"
 #include "app/common/atomic_file.h"
+#include "app/common/build_info.h"
 #include "app/common/distinct_files.h"
 #include "app/common/scene_source.h"
 #include "camera/default_viewpoint.h"
@@ -31,15 +32,6 @@
 #include <functional>
 #include <thread>
 
-#ifndef VFC_BUILD_TYPE
-#define VFC_BUILD_TYPE "unknown"
-#endif
-#ifndef VFC_CXX_FLAGS
-#define VFC_CXX_FLAGS "unknown"
-#endif
-#ifndef VFC_GIT_REVISION
-#define VFC_GIT_REVISION "unknown"
-#endif
 
 namespace vfc {
 namespace {
@@ -88,9 +80,9 @@ BenchContext machineContext(const BenchOptions& o) {
     ctx.cpu = cpuModel();
     ctx.cores = static_cast<int>(std::thread::hardware_concurrency());
     ctx.compiler = std::string("g++ ") + __VERSION__;
-    ctx.buildType = VFC_BUILD_TYPE;
-    ctx.flags = VFC_CXX_FLAGS;
-    ctx.gitRevision = VFC_GIT_REVISION;
+    ctx.buildType = buildInfo().buildType;
+    ctx.flags = buildInfo().cxxFlags;
+    ctx.gitRevision = buildInfo().gitRevision;
     ctx.date = now();
     ctx.frames = o.frames;
     ctx.repeats = o.repeats;

@@ -1,7 +1,8 @@
-# What every command shares: atomic result files, results that must not overwrite inputs, CSV rows, --resolution, output name templates,
+# What every command shares: what the binary was built from, atomic result files, results that must not overwrite inputs, CSV rows, --resolution, output name templates,
 # JSON writing, hashing, a scene's memory, and loading a scene named on the command line. No GL.
 add_library(vfc_app_common STATIC
     atomic_file.cpp
+    build_info.cpp
     csv_rows.cpp
     distinct_files.cpp
     json_writer.cpp
@@ -11,4 +12,8 @@ add_library(vfc_app_common STATIC
     scene_memory.cpp
     scene_source.cpp)
 target_include_directories(vfc_app_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# Configure-time facts (src/app/CMakeLists.txt finds the revision), seen by build_info.cpp alone.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+    "VFC_VERSION=\"${PROJECT_VERSION}\";VFC_GIT_REVISION=\"${VFC_GIT_REVISION}\";VFC_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";VFC_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}\"")
 target_link_libraries(vfc_app_common PUBLIC vfc_cull vfc_math vfc_scene PRIVATE vfc_scene_loader)

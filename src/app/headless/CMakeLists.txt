@@ -12,5 +12,3 @@ add_library(vfc_headless STATIC
 target_include_directories(vfc_headless PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vfc_headless PUBLIC vfc_gl vfc_cull vfc_occlusion vfc_camera vfc_app_common
                                    PRIVATE vfc_cli vfc_ui vfc_scene_loader nlohmann_json::nlohmann_json)
-target_compile_definitions(vfc_headless PRIVATE
-    VFC_VERSION="${PROJECT_VERSION}" VFC_BUILD_TYPE="${CMAKE_BUILD_TYPE}" VFC_GIT_REVISION="${VFC_GIT_REVISION}")

@@ -1,5 +1,6 @@
 #include "app/headless/capture_report.h"
 
+#include "app/common/build_info.h"
 #include "app/common/csv_rows.h"
 
 #include <nlohmann/json.hpp>
@@ -9,15 +10,6 @@
 #include <cmath>
 #include <cstdio>
 
-#ifndef VFC_BUILD_TYPE
-#define VFC_BUILD_TYPE "unknown"
-#endif
-#ifndef VFC_GIT_REVISION
-#define VFC_GIT_REVISION "unknown"
-#endif
-#ifndef VFC_VERSION
-#define VFC_VERSION "0.0.0"
-#endif
 
 namespace vfc {
 namespace {
@@ -74,9 +66,9 @@ std::string timingsCsv(const CaptureContext& ctx, const std::vector<FrameRecord>
 std::string summaryJson(const CaptureContext& ctx, const std::vector<FrameRecord>& records) {
     using nlohmann::json;
     json context = {
-        {"vfcview_version", VFC_VERSION},
-        {"build_type", VFC_BUILD_TYPE},
-        {"git_revision", VFC_GIT_REVISION},
+        {"vfcview_version", buildInfo().version},
+        {"build_type", buildInfo().buildType},
+        {"git_revision", buildInfo().gitRevision},
         {"gl_vendor", ctx.glVendor},
         {"gl_renderer", ctx.glRenderer},
         {"gl_version", ctx.glVersion},

@@ -8,5 +8,4 @@ add_executable(vfcview
 set_target_properties(vfcview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(vfcview PRIVATE vfc_cli vfc_headless vfc_viewer vfc_cull vfc_export vfc_camera vfc_bench_cmd
                                       vfc_gen_path vfc_builtin vfc_occlusion)
-target_compile_definitions(vfcview PRIVATE VFC_VERSION="${PROJECT_VERSION}" VFC_GIT_REVISION="${VFC_GIT_REVISION}")
 install(TARGETS vfcview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli/command_parser.h"
+#include "app/common/build_info.h"
 #include "app/headless/headless_capture.h"
 #include "app/headless/headless_options.h"
 #include "app/vfcview/memory_limit.h"
@@ -18,12 +19,6 @@
 #include "vfc/cull/registry.h"
 #include "scene/builtin_scenes.h"
 
-#ifndef VFC_VERSION
-#define VFC_VERSION "0.0.0"
-#endif
-#ifndef VFC_GIT_REVISION
-#define VFC_GIT_REVISION "unknown"
-#endif
 
 namespace vfc {
 namespace {
@@ -53,7 +48,7 @@ Exit codes: 0 ok, 1 a check failed, 2 bad input or usage.
 int printUsage();
 
 int printVersion() {
-    std::printf("vfcview %s (git %s)\n", VFC_VERSION, VFC_GIT_REVISION);
+    std::printf("vfcview %s (git %s)\n", buildInfo().version, buildInfo().gitRevision);
     return 0;
 }
 
