@@ -14,7 +14,9 @@ out vec4 fragColor;
 
 void main() {
     vec4 base = vBaseColor;
+#ifndef VFC_NO_TEXTURES  // the variant for scenes without a textured material (Renderer::init)
     if (vHasTexture != 0) base *= texture(uTexture, vUv);
+#endif
     // Two-sided: imported and generated meshes do not agree on winding.
     vec3 n = normalize(gl_FrontFacing ? vNormal : -vNormal);
     float diffuse = max(dot(n, uLightDir), 0.0);

@@ -8,6 +8,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -17,7 +18,10 @@ bool Renderer::init(const Scene& scene, SubmitMode mode, std::string& error) {
     const std::optional<SubmitMode> resolved = resolveSubmitMode(mode, currentIndirectSupport(), scene, error);
     if (!resolved) return false;
     const bool indirect = *resolved != SubmitMode::PerLeaf;
-    if (!program_.build("scene.vert.glsl", "scene.frag.glsl", error, indirect ? kIndirectVertexVariant : ""))
+    const bool textured = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                      [](const Material& m) { return m.texture >= 0; });
+    if (!program_.build("scene.vert.glsl", "scene.frag.glsl", error, indirect ? kIndirectVertexVariant : "",
+                        textured ? "" : kNoTexturesFragmentVariant))
         return false;
     if (!seedPass_.init(error)) return false;
     if (!gpu_.upload(scene, *resolved, error)) return false;

@@ -56,10 +56,10 @@ ShaderProgram::~ShaderProgram() {
 }
 
 bool ShaderProgram::build(std::string_view vertexFile, std::string_view fragmentFile, std::string& error,
-                          std::string_view vertexVersionLine) {
+                          std::string_view vertexVersionLine, std::string_view fragmentVersionLine) {
     const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, vertexVersionLine, error);
     if (!vs) return false;
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragmentFile, {}, error);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragmentFile, fragmentVersionLine, error);
     if (!fs) {
         glDeleteShader(vs);
         return false;

@@ -17,6 +17,10 @@ inline constexpr std::string_view kIndirectVertexVariant = "#version 430 core\n#
 inline constexpr std::string_view kQueryVertexVariant = "#version 330 core\n#define VFC_QUERY_MARGIN 1\n#line 2";
 inline constexpr std::string_view kIndirectQueryVertexVariant =
     "#version 430 core\n#define VFC_INDIRECT 1\n#define VFC_QUERY_MARGIN 1\n#line 2";
+// scene.frag.glsl for a scene without a textured material: no texture lookup at all. A software
+// rasterizer runs both sides of a per-pixel branch, so the lookup costs every pixel even where no
+// material has a texture (docs/drawing.md); the pixels are the same.
+inline constexpr std::string_view kNoTexturesFragmentVariant = "#version 330 core\n#define VFC_NO_TEXTURES 1\n#line 2";
 
 class ShaderProgram {
 public:
@@ -27,9 +31,10 @@ public:
 
     // Compiles and links shaders/`vertexFile` and shaders/`fragmentFile`. False with `error`
     // holding the file name and the driver's log. A non-empty `vertexVersionLine` replaces the vertex
-    // shader's first line (its #version): one source, several variants, e.g. kIndirectVertexVariant.
+    // shader's first line (its #version): one source, several variants, e.g. kIndirectVertexVariant;
+    // `fragmentVersionLine` does the same for the fragment shader (kNoTexturesFragmentVariant).
     bool build(std::string_view vertexFile, std::string_view fragmentFile, std::string& error,
-               std::string_view vertexVersionLine = {});
+               std::string_view vertexVersionLine = {}, std::string_view fragmentVersionLine = {});
     // Compiles and links the compute shader shaders/`computeFile` alone; the same errors.
     bool buildCompute(std::string_view computeFile, std::string& error);
     void use() const;

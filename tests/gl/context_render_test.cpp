@@ -1,6 +1,7 @@
 // The headless contexts render, and render the same pixels; culling never changes a pixel.
 #include "gl/gl_context.h"
 #include "render_helpers.h"
+#include "scene/builtin_scenes.h"
 #include "test_scene.h"
 
 #include <gtest/gtest.h>
@@ -55,6 +56,28 @@ TEST(HeadlessContext, AutoStartsSomeBackend) {
     auto ctx = createHeadlessContext(HeadlessBackend::Auto, error);
     ASSERT_TRUE(ctx) << error;
     EXPECT_FALSE(ctx->backendName().empty());
+}
+
+// A scene without a textured material is drawn by a fragment shader without the texture lookup
+// (kNoTexturesFragmentVariant: on software GL the lookup cost every pixel). Its pixels are those of
+// the full shader, which the same scene gets once a material, used by no draw item, has a texture.
+TEST(Culling, AnUntexturedSceneDrawsTheFullShadersPixels) {
+    std::string error;
+    auto ctx = createHeadlessContext(HeadlessBackend::OsMesa, error);
+    ASSERT_TRUE(ctx) << error;
+    Scene untextured;
+    ASSERT_TRUE(makeBuiltinScene("factory", kDefaultSceneSeed, untextured));
+    Scene withATexture = untextured;
+    withATexture.textures.push_back(Texture{"unused", 1, 1, {255, 0, 0, 255}});
+    withATexture.materials.push_back(Material{"unused", glm::vec4(1.0f), 0});
+    for (const SubmitMode submit : {SubmitMode::PerLeaf, SubmitMode::Indirect})
+        for (size_t v = 0; v < std::min<size_t>(untextured.viewpoints.size(), 2); ++v) {
+            const Viewpoint& vp = untextured.viewpoints[v];
+            const RenderedFrame a = renderFrame(untextured, vp.pose, vp.fovY, kWidth, kHeight, "none", submit);
+            const RenderedFrame b = renderFrame(withATexture, vp.pose, vp.fovY, kWidth, kHeight, "none", submit);
+            EXPECT_GT(distinctColours(a.image), 50u);
+            EXPECT_TRUE(a.image.rgba == b.image.rgba) << "viewpoint " << vp.name << ", submit " << submitModeName(submit);
+        }
 }
 
 TEST(Culling, NeverChangesAPixel) {
