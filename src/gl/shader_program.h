@@ -17,9 +17,9 @@ inline constexpr std::string_view kIndirectVertexVariant = "#version 430 core\n#
 inline constexpr std::string_view kQueryVertexVariant = "#version 330 core\n#define VFC_QUERY_MARGIN 1\n#line 2";
 inline constexpr std::string_view kIndirectQueryVertexVariant =
     "#version 430 core\n#define VFC_INDIRECT 1\n#define VFC_QUERY_MARGIN 1\n#line 2";
-// scene.frag.glsl for a scene without a textured material: no texture lookup at all. A software
-// rasterizer runs both sides of a per-pixel branch, so the lookup costs every pixel even where no
-// material has a texture (docs/drawing.md); the pixels are the same.
+// scene.frag.glsl for a scene without a textured material: no texture lookup, so the texture
+// coordinates leave the program too. The same pixels, less shader work per triangle on software GL
+// (docs/drawing.md, "Scenes without textures").
 inline constexpr std::string_view kNoTexturesFragmentVariant = "#version 330 core\n#define VFC_NO_TEXTURES 1\n#line 2";
 
 class ShaderProgram {
