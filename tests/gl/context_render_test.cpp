@@ -59,8 +59,8 @@ TEST(HeadlessContext, AutoStartsSomeBackend) {
 }
 
 // A scene without a textured material is drawn by a fragment shader without the texture lookup
-// (kNoTexturesFragmentVariant: on software GL the lookup cost every pixel). Its pixels are those of
-// the full shader, which the same scene gets once a material, used by no draw item, has a texture.
+// (kNoTexturesFragmentVariant, docs/drawing.md). Its pixels are those of the full shader, which the
+// same scene gets once a material, used by no draw item, has a texture.
 TEST(Culling, AnUntexturedSceneDrawsTheFullShadersPixels) {
     std::string error;
     auto ctx = createHeadlessContext(HeadlessBackend::OsMesa, error);
