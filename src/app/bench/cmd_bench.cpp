@@ -32,7 +32,6 @@
 #include <functional>
 #include <thread>
 
-
 namespace vfc {
 namespace {
 

@@ -1,5 +1,6 @@
-# What every command shares: what the binary was built from, atomic result files, results that must not overwrite inputs, CSV rows, --resolution, output name templates,
-# JSON writing, hashing, a scene's memory, and loading a scene named on the command line. No GL.
+# What every command shares: what the binary was built from, atomic result files, results that
+# must not overwrite inputs, CSV rows, --resolution, output name templates, JSON writing, hashing,
+# a scene's memory, and loading a scene named on the command line. No GL.
 add_library(vfc_app_common STATIC
     atomic_file.cpp
     build_info.cpp

@@ -19,7 +19,6 @@
 #include "vfc/cull/registry.h"
 #include "scene/builtin_scenes.h"
 
-
 namespace vfc {
 namespace {
 
