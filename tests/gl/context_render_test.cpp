@@ -1,4 +1,5 @@
-// The headless contexts render, and render the same pixels; culling never changes a pixel.
+// The headless contexts render, and render the same pixels; culling never changes a pixel, nor does
+// the scene shader's variant for untextured scenes.
 #include "gl/gl_context.h"
 #include "render_helpers.h"
 #include "scene/builtin_scenes.h"
@@ -61,7 +62,7 @@ TEST(HeadlessContext, AutoStartsSomeBackend) {
 // A scene without a textured material is drawn by a fragment shader without the texture lookup
 // (kNoTexturesFragmentVariant, docs/drawing.md). Its pixels are those of the full shader, which the
 // same scene gets once a material, used by no draw item, has a texture.
-TEST(Culling, AnUntexturedSceneDrawsTheFullShadersPixels) {
+TEST(SceneShader, AnUntexturedSceneDrawsTheFullShadersPixels) {
     std::string error;
     auto ctx = createHeadlessContext(HeadlessBackend::OsMesa, error);
     ASSERT_TRUE(ctx) << error;
