@@ -8,9 +8,6 @@
 namespace vfc {
 namespace {
 
-// Two million keyframes of CSV are about 150 MB; a larger file is not a path.
-constexpr size_t kMaxCameraPathBytes = size_t{512} << 20;
-
 bool hasOsgExtension(const std::string& fileName) {
     std::string ext = std::filesystem::path(fileName).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -13,6 +13,7 @@
 // camera convention as ours; world coordinates are taken as given (an OSG model is usually
 // Z-up, so the path fits the model it was recorded on, in whatever up axis that model uses).
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,6 +21,14 @@
 #include "camera/camera_path.h"
 
 namespace vfc {
+
+// The largest camera path file readCameraPath takes: a larger one is not a path but a mistake.
+inline constexpr size_t kMaxCameraPathBytes = size_t{512} << 20;
+// The longest line either writer gives a keyframe: nine numbers (t, the position, the quaternion,
+// fov_y) of at most 24 characters each in %.17g ("-1.2345678901234567e-308"), their separators
+// and the newline. A writer of N keyframes stays within N times this (held by a test), so a
+// generator can cap N at what the reader takes.
+inline constexpr size_t kMaxWrittenKeyframeBytes = 9 * 24 + 8 + 1;
 
 // Parse the text of a file; `fileName` only appears in error messages.
 [[nodiscard]] std::optional<std::string> parseCsvPath(std::string_view text,

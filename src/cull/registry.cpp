@@ -114,6 +114,11 @@ std::unique_ptr<Culler> createCuller(std::string_view spec, std::string& error) 
     }
     uint32_t bits = 0;
     if (colon != std::string_view::npos) {
+        // "vfc-aabb:" would otherwise run as vfc-aabb under a name of its own.
+        if (colon + 1 == spec.size()) {
+            error = "culler '" + std::string(name) + "': nothing after ':' (give options, or leave out the ':')";
+            return nullptr;
+        }
         std::string why;
         const auto parsed = parseVfcOptions(spec.substr(colon + 1), info->options, why);
         if (!parsed) {

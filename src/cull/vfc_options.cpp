@@ -13,7 +13,10 @@ std::optional<uint32_t> parseVfcOptions(std::string_view text, uint32_t allowed,
         for (const auto& o : kVfcOptionInfo)
             if (o.key == key) info = &o;
         if (!info) {
-            error = "unknown option '" + std::string(key) + "'";
+            // all and none are whole lists, not items of one.
+            error = key == "all" || key == "none" ? "'" + std::string(key) + "' stands alone, not in a list"
+                    : key.empty()                 ? std::string("an empty option in the list")
+                                                  : "unknown option '" + std::string(key) + "'";
             return std::nullopt;
         }
         if (!(allowed & info->bit)) {

@@ -50,6 +50,25 @@ TEST(PathCsv, RoundTripIsBitExact) {
     EXPECT_EQ(formatCsvPath(back), formatCsvPath(path));
 }
 
+// The longest keyframe either writer can give: every number negative, with 17 digits and a
+// three-digit exponent, the field of view included. Generators cap their frames by this bound
+// (kMaxGenPathFrames), so a path they write is one the reader takes.
+TEST(PathWriters, NoKeyframeIsLongerThanTheBound) {
+    const double x = -1.2345678901234567e-300;
+    const CameraPose pose{{x, x, x}, glm::dquat(x, x, x, x)};
+    CameraPath path;
+    path.keys.push_back({-3.3333333333333333e-301, pose, std::nextafter(0.5, 1.0)});
+    path.keys.push_back({-2.2222222222222222e-301, pose, 1.2345678901234567});
+    const std::string csv = formatCsvPath(path);
+    ASSERT_TRUE(csv.starts_with("t,px,py,pz,qx,qy,qz,qw,fov_y\n")) << csv;
+    for (const std::string& keyframes : {csv.substr(csv.find('\n') + 1), formatOsgPath(path)}) {
+        int lines = 0;
+        for (size_t start = 0, end; (end = keyframes.find('\n', start)) != std::string::npos; start = end + 1, ++lines)
+            EXPECT_LE(end + 1 - start, kMaxWrittenKeyframeBytes) << keyframes.substr(start, end - start);
+        EXPECT_EQ(lines, 2) << keyframes;
+    }
+}
+
 TEST(PathCsv, FovColumnIsDegreesAndRoundTrips) {
     CameraPath path = awkwardPath();
     path.keys[0].fovY = 60.0 * std::numbers::pi / 180.0;

@@ -74,7 +74,12 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         return repeats(option, v);
     });
     p.option("--camera-path", o.cameraPath);
-    p.option("--seed", cli::wholeNumber<uint64_t>(o.seed));
+    bool seedGiven = false;
+    const cli::Setter seed = cli::wholeNumber<uint64_t>(o.seed);
+    p.option("--seed", [&](std::string_view option, const std::string& v) {
+        seedGiven = true;
+        return seed(option, v);
+    });
     bool hierarchyGiven = false;
     const cli::Setter hierarchy = cli::hierarchyKind(o.hierarchy);
     p.option("--hierarchy", [&](std::string_view option, const std::string& v) {
@@ -82,8 +87,8 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         return hierarchy(option, v);
     });
     p.flag("--spread", o.spread);
-    p.flag("--depth-seed", [&] { o.depthSeed = DepthSeedMode::On; });
-    p.flag("--no-depth-seed", [&] { o.depthSeed = DepthSeedMode::Off; });
+    p.flagPair("--depth-seed", "--no-depth-seed",
+               [&](bool on) { o.depthSeed = on ? DepthSeedMode::On : DepthSeedMode::Off; });
     bool resolutionGiven = false;
     const cli::Setter resolution = cli::resolution(o.width, o.height);
     p.option("--resolution", [&](std::string_view option, const std::string& v) {
@@ -190,6 +195,10 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         return std::nullopt;
     }
     if (o.framesRendered) {
+        // It renders the committed walks (or --camera-path) and writes its counters into frames.csv.
+        if (seedGiven || o.frameCounters)
+            return "--frames-rendered renders the committed paths and writes every frame's counters to frames.csv: "
+                   "--seed and --frame-counters do not apply";
         // Rendering costs about a thousand times culling: fewer frames and rounds by default, and
         // the city, whose street walk is the case occlusion is for. A folder of its own, so that it
         // does not overwrite the culling bench's report.

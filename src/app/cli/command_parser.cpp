@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 namespace vfc::cli {
@@ -65,16 +66,32 @@ CommandParser::CommandParser(std::string usage)
     // Help is ours (the hand-written usage), and only where the command has a usage to show.
     app_->set_help_flag(usage_.empty() ? "" : "-h,--help");
     app_->formatter_fn([this](const CLI::App*, std::string, CLI::AppFormatMode) { return usage_; });
-    // A repeated option replaces the earlier value (each occurrence reaches its Setter).
+    // Every occurrence reaches its Setter (trigger_on_parse); addOption refuses the second one of
+    // an option that takes one value.
     app_->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 CommandParser::~CommandParser() = default;
 
-void CommandParser::option(const std::string& names, Setter set) {
+void CommandParser::addOption(const std::string& names, Setter set, bool repeatable) {
+    if (!repeatable) {
+        set = [this, set = std::move(set)](std::string_view option, const std::string& value) -> std::optional<std::string> {
+            if (++occurrences_[std::string(option)] > 1)
+                return std::string(option) + " is given twice; it takes one value";
+            return set(option, value);
+        };
+    }
     // Checked as soon as it is read: the first bad value in command-line order is the one reported.
     app_->add_option_function<std::string>(names, throwing(names, std::move(set)))
         ->trigger_on_parse();
+}
+
+void CommandParser::option(const std::string& names, Setter set) {
+    addOption(names, std::move(set), false);
+}
+
+void CommandParser::repeatableOption(const std::string& names, Setter set) {
+    addOption(names, std::move(set), true);
 }
 
 // The text options and arguments are file and folder names, and an empty one names nothing: it
@@ -90,6 +107,33 @@ void CommandParser::flag(const std::string& names, std::function<void()> set) {
 
 void CommandParser::flag(const std::string& names, bool& target) {
     flag(names, [&target] { target = true; });
+}
+
+void CommandParser::flagPair(const std::string& on, const std::string& off, std::function<void(bool)> set) {
+    // Shared by both callbacks: the first one given (0 none yet, 1 on, 2 off).
+    auto first = std::make_shared<int>(0);
+    flagPairStates_.push_back(first);
+    const auto given = [on, off, first, set](bool value) {
+        const int which = value ? 1 : 2;
+        if (*first != 0 && *first != which)
+            throw CLI::ValidationError(displayName(on) + " and " + displayName(off) + " are given together");
+        *first = which;
+        set(value);
+    };
+    app_->add_flag_callback(on, [given] { given(true); })->trigger_on_parse();
+    app_->add_flag_callback(off, [given] { given(false); })->trigger_on_parse();
+}
+
+void CommandParser::otherModes(std::initializer_list<const char*> flags, std::initializer_list<const char*> options,
+                               const std::string& where) {
+    for (const char* name : flags)
+        app_->add_flag_callback(name, [message = std::string(name) + " " + where] {
+            throw CLI::ValidationError(message);
+        })->trigger_on_parse();
+    for (const char* name : options)
+        option(name, [where](std::string_view option, const std::string&) -> std::optional<std::string> {
+            return std::string(option) + " " + where;
+        });
 }
 
 void CommandParser::positional(const std::string& name, Setter set) {
@@ -146,6 +190,8 @@ std::optional<std::string> normalizeAssignments(const CLI::App& app, std::span<c
 }  // namespace
 
 ParseResult CommandParser::parse(std::span<const std::string_view> args) {
+    occurrences_.clear();
+    for (const auto& state : flagPairStates_) *state = 0;
     std::vector<std::string> normalized;
     const std::optional<std::string> flagWithValue = normalizeAssignments(*app_, args, normalized);
     try {

@@ -7,11 +7,14 @@
 // the option. Errors go to stderr as "vfcview: ..." or "vfcview SUBCOMMAND: ...", exit code 2.
 
 #include <functional>
+#include <initializer_list>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -39,13 +42,24 @@ public:
     CommandParser(const CommandParser&) = delete;
     CommandParser& operator=(const CommandParser&) = delete;
 
-    // `names`: "--frames" or "-o,--output". A repeated option calls `set` once per occurrence,
-    // so the last one wins unless `set` collects them.
+    // `names`: "--frames" or "-o,--output". An option takes one value: given twice, it is a usage
+    // error ("--output is given twice; it takes one value"), not a silent choice of one of them.
     void option(const std::string& names, Setter set);
     void option(const std::string& names, std::string& target);  // any text but the empty one
+    // An option that may be given more than once: `set` is called once per occurrence, in order,
+    // and collects the values (the capture's --culler and --occlusion).
+    void repeatableOption(const std::string& names, Setter set);
     // A flag takes no value; each occurrence calls `set`.
     void flag(const std::string& names, std::function<void()> set);
     void flag(const std::string& names, bool& target);  // sets true
+    // A flag and its opposite (--depth-seed, --no-depth-seed): `set(true)` or `set(false)`;
+    // giving both is a usage error, not a silent win of the last one.
+    void flagPair(const std::string& on, const std::string& off, std::function<void(bool)> set);
+    // Options of another mode of the same command (the capture's --output given to the viewer):
+    // each is refused with "NAME WHERE" (e.g. "--output is the headless capture's (add
+    // --headless)") rather than as unknown. `flags` take no value, `options` one.
+    void otherModes(std::initializer_list<const char*> flags, std::initializer_list<const char*> options,
+                    const std::string& where);
     // The positional arguments, in order: each takes one value; a surplus one is an error.
     void positional(const std::string& name, Setter set);
     void positional(const std::string& name, std::string& target);  // not empty
@@ -60,8 +74,13 @@ public:
     [[nodiscard]] const std::string& usage() const { return usage_; }
 
 private:
+    void addOption(const std::string& names, Setter set, bool repeatable);
+
     std::unique_ptr<CLI::App> app_;
     std::string usage_;
+    // Per single-value option (by the name messages use), how often this parse has read it.
+    std::map<std::string, int> occurrences_;
+    std::vector<std::shared_ptr<int>> flagPairStates_;  // per flagPair, the one given first
 };
 
 // Prints "COMMAND: MESSAGE" on stderr and returns 2 (bad input). COMMAND: "vfcview" or

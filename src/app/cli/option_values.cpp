@@ -1,5 +1,7 @@
 #include "app/cli/option_values.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "app/common/resolution.h"
@@ -10,6 +12,13 @@ namespace vfc::cli {
 std::string badValue(std::string_view option, std::string_view expected, std::string_view value) {
     return std::string(option) + " must be " + std::string(expected) + ", not '" +
            std::string(value) + "'";
+}
+
+bool isLargeWholeNumber(std::string_view text) {
+    if (text.starts_with('+')) text.remove_prefix(1);
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string_view::npos) return false;
+    int64_t n = 0;
+    return !parseNumber(text, n) || n > std::numeric_limits<int32_t>::max();
 }
 
 Setter realNumber(double& out, std::string expected, bool (*accept)(double)) {
@@ -71,6 +80,14 @@ Setter cullerSpec(std::string& out) {
         out = value;
         return std::nullopt;
     };
+}
+
+bool endsWithIgnoringCase(std::string_view name, std::string_view suffix) {
+    if (name.size() < suffix.size()) return false;
+    const std::string_view tail = name.substr(name.size() - suffix.size());
+    return std::equal(tail.begin(), tail.end(), suffix.begin(), [](char a, char b) {
+        return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    });
 }
 
 std::vector<std::string> splitList(std::string_view text) {

@@ -24,6 +24,10 @@ template <class T>
     return !text.empty() && ec == std::errc() && end == text.data() + text.size();
 }
 
+// Whether `text` is a whole number (digits, an optional leading +) too large for a 64-bit signed
+// integer or above 2^31 - 1: one that an option may refuse for its size alone.
+[[nodiscard]] bool isLargeWholeNumber(std::string_view text);
+
 // "OPTION must be EXPECTED, not 'VALUE'": the one form of a bad-value message.
 [[nodiscard]] std::string badValue(std::string_view option, std::string_view expected,
                                    std::string_view value);
@@ -38,7 +42,8 @@ template <std::integral T, class Target>
         T n{};
         if (!parseNumber(value, n) || n < min || n > max) {
             const bool lowest = min == std::numeric_limits<T>::lowest();
-            const bool highest = max == std::numeric_limits<T>::max();
+            // A number too large for the type is told the type's limit, not only its lower bound.
+            const bool highest = max == std::numeric_limits<T>::max() && !isLargeWholeNumber(value);
             return badValue(option,
                             lowest && highest && std::is_signed_v<T> ? "a whole number"
                             : highest ? "a whole number >= " + std::to_string(min)
@@ -70,6 +75,10 @@ template <std::integral T, class Target>
 // A culler spec NAME[:OPTIONS] the registry can build; its error names the culler.
 [[nodiscard]] std::optional<std::string> cullerSpecError(std::string_view spec);
 [[nodiscard]] Setter cullerSpec(std::string& out);
+
+// Whether `name` ends in `suffix`, ASCII letters compared without case ("Frame.PNG", ".png"): an
+// output's extension, where the command writes one format only.
+[[nodiscard]] bool endsWithIgnoringCase(std::string_view name, std::string_view suffix);
 
 // "a,b,c" -> {"a", "b", "c"}; "a," -> {"a", ""} (for the list to refuse); "" -> {}.
 [[nodiscard]] std::vector<std::string> splitList(std::string_view text);

@@ -1,10 +1,9 @@
 #include "app/common/build_info.h"
 
+#include "git_revision.h"  // generated at build time (write_git_revision.cmake)
+
 #ifndef VFC_VERSION
 #define VFC_VERSION "0.0.0"
-#endif
-#ifndef VFC_GIT_REVISION
-#define VFC_GIT_REVISION "unknown"
 #endif
 #ifndef VFC_BUILD_TYPE
 #define VFC_BUILD_TYPE "unknown"

@@ -4,7 +4,10 @@
 #include "app/cli/option_values.h"
 #include "app/common/atomic_file.h"
 #include "app/common/distinct_files.h"
+#include "scene/builtin_scenes.h"
 #include "scene/loader/scene_loader.h"
+
+#include <algorithm>
 
 #include <cstdio>
 #include <optional>
@@ -24,27 +27,39 @@ std::optional<std::string> load(const std::string& command, const ExportRequest&
 }  // namespace
 
 cli::ParseResult parseExportRequest(std::span<const std::string_view> args, std::string_view usage,
-                                    HierarchyOption hierarchy, ExportRequest& r) {
+                                    HierarchyOption hierarchy, ExportRequest& r, std::string_view extension) {
     cli::CommandParser p{std::string(usage)};
     p.positional("SCENE", r.scene);
     p.option("-o,--output", r.output);
-    p.option("--seed", cli::wholeNumber<uint64_t>(r.seed));
+    bool seedGiven = false;
+    const cli::Setter seed = cli::wholeNumber<uint64_t>(r.seed);
+    p.option("--seed", [&](std::string_view option, const std::string& v) {
+        seedGiven = true;
+        return seed(option, v);
+    });
     if (hierarchy == HierarchyOption::Accepted) p.option("--hierarchy", cli::hierarchyKind(r.hierarchy));
     cli::ParseResult result = p.parse(args);
     if (result.help || result.error) return result;
+    const auto builtins = builtinSceneNames();
     if (r.scene.empty())
         result.error = "missing SCENE (a built-in name or a .gltf/.glb file)";
     else if (r.output.empty())
         result.error = "missing -o FILE";
+    else if (!extension.empty() && !cli::endsWithIgnoringCase(r.output, extension))
+        result.error = "-o " + r.output + ": this writes a " + std::string(extension) + " file; the name must end in " +
+                       std::string(extension);
+    else if (seedGiven && std::find(builtins.begin(), builtins.end(), r.scene) == builtins.end())
+        result.error = "--seed generates a built-in scene; " + r.scene + " is a file";
     return result;
 }
 
 int runExport(std::string_view subcommand, std::string_view usage, HierarchyOption hierarchy,
               std::span<const std::string_view> args,
-              const std::function<std::string(const Scene&, const ExportRequest&)>& encode) {
+              const std::function<std::string(const Scene&, const ExportRequest&)>& encode,
+              std::string_view extension) {
     const std::string command = cli::commandName(subcommand);
     ExportRequest r;
-    if (auto exit = cli::finishParse(parseExportRequest(args, usage, hierarchy, r), command, usage))
+    if (auto exit = cli::finishParse(parseExportRequest(args, usage, hierarchy, r, extension), command, usage))
         return *exit;
     // Before a load that may take seconds, not after it; the folder is made only to write.
     const NamedFile input{"SCENE", existingFile(r.scene)};

@@ -35,10 +35,10 @@ std::string_view genPathUsage() {
            "  translation  sliding through the scene, the orientation never changing\n"
            "The route follows SCENE's bounds (default: the built-in factory) and starts at its "
            "first\n"
-           "viewpoint; --bounds gives the world box directly instead. N frames (default 300, >= 2) "
-           "at\n"
-           "30 per second; the same KIND, scene, N and K always give the same file: CSV, or an\n"
-           "OpenSceneGraph animation path for a .path name (docs/formats.md).\n";
+           "viewpoint; --bounds gives the world box directly instead. N frames (default 300; 2 to\n"
+           "2000000, what a camera path file may hold) at 30 per second; the same KIND, scene, N and\n"
+           "K always give the same file: CSV, or an OpenSceneGraph animation path for a .path name\n"
+           "(docs/formats.md). -o is also --output.\n";
 }
 
 cli::ParseResult parseGenPathOptions(std::span<const std::string_view> args, GenPathOptions& o) {

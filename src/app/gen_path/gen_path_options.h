@@ -10,12 +10,15 @@
 
 #include "app/cli/command_parser.h"
 #include "camera/path_generator.h"
+#include "camera/path_io.h"
 #include "scene/builtin_scenes.h"
 
 namespace vfc {
 
-inline constexpr int kMaxGenPathFrames =
-    10'000'000;  // 720 MB of keyframes: beyond that it is a typo
+// At most what the camera path reader takes back (about 320 MB of CSV, and never more than its
+// 512 MiB): a written path that vfcview refused to read would be a trap.
+inline constexpr int kMaxGenPathFrames = 2'000'000;
+static_assert(kMaxGenPathFrames * kMaxWrittenKeyframeBytes <= kMaxCameraPathBytes);
 
 struct GenPathOptions {
     NavigationKind kind = NavigationKind::General;

@@ -3,6 +3,8 @@
 #include "app/cli/option_values.h"
 #include "occlusion/occluder_registry.h"
 
+#include <algorithm>
+
 namespace vfc {
 
 std::string_view headlessUsage() {
@@ -18,9 +20,11 @@ std::string_view headlessUsage() {
   --camera-path    CSV (t,px,py,pz,qx,qy,qz,qw[,fov_y]) or OSG .path; sampled at --frames
                    evenly spaced times (default: one frame per keyframe). Without a path the
                    scene's first viewpoint is rendered --frames times (default 1).
-  --culler         may be repeated: every frame is culled and rendered with each culler
+  --culler         the frustum culler (default none: every leaf drawn); may be repeated: every
+                   frame is culled and rendered with each culler
   --occlusion      the occlusion stage behind the culler (--list-occluders; default none); may
                    be repeated: every frame is rendered with each culler and each occluder
+  --hierarchy      the culling hierarchy: the scene's own nodes (authored, default) or rebuilt
   --submit         how the visible set is drawn: indirect (a few multi-draw-indirect calls,
                    GL 4.3), per-leaf (a draw call per draw item), gpu (compute passes cull the
                    culler's leaves against the frustum and write the draws; with --culler none
@@ -45,6 +49,7 @@ std::string_view headlessUsage() {
                    costs about what it saves
   --hud            draw the stats overlay (times, counters, culler) into the captured frames;
                    without it frames show the scene only
+  --quiet          no progress lines on stderr (errors and warnings still go there)
 )";
 }
 
@@ -58,8 +63,8 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
     p.flag("--quiet", o.quiet);
     p.flag("--hud", o.hud);
     p.flag("--animate", o.animate);
-    p.flag("--depth-seed", [&] { o.depthSeed = DepthSeedMode::On; });
-    p.flag("--no-depth-seed", [&] { o.depthSeed = DepthSeedMode::Off; });
+    p.flagPair("--depth-seed", "--no-depth-seed",
+               [&](bool on) { o.depthSeed = on ? DepthSeedMode::On : DepthSeedMode::Off; });
     p.option("--backend",
              [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
                  const auto b = parseHeadlessBackend(v);
@@ -69,17 +74,22 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
              });
     p.option("--camera-path", o.cameraPath);
     // Repeatable: every frame is rendered with each culler given (the first replaces the default).
-    p.option("--culler", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
+    p.repeatableOption("--culler", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
         if (auto e = cli::cullerSpecError(v)) return e;
         if (!cullerGiven) o.cullers.clear();
         cullerGiven = true;
+        // Twice the same culler would write two runs under one name (the summary keeps one).
+        if (std::find(o.cullers.begin(), o.cullers.end(), v) != o.cullers.end())
+            return std::string(option) + " " + v + " is given twice";
         o.cullers.push_back(v);
         return std::nullopt;
     });
-    p.option("--occlusion", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
+    p.repeatableOption("--occlusion", [&](std::string_view option, const std::string& v) -> std::optional<std::string> {
         if (auto e = occluderSpecError(v)) return e;
         if (!occluderGiven) o.occluders.clear();
         occluderGiven = true;
+        if (std::find(o.occluders.begin(), o.occluders.end(), v) != o.occluders.end())
+            return std::string(option) + " " + v + " is given twice";
         o.occluders.push_back(v);
         return std::nullopt;
     });
@@ -93,17 +103,36 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
     p.option("--frames", cli::wholeNumber(o.frames, 1));
     p.option("--warmup", cli::wholeNumber(o.warmup, 0));
     p.option("--reference", o.reference);
-    p.option("--reference-threshold", cli::realNumber(o.referenceThreshold, "a fraction in [0, 1]",
-                                                      [](double t) { return t >= 0 && t <= 1; }));
-    p.option("--reference-tolerance", cli::wholeNumber(o.referenceTolerance, 0, 255));
+    bool comparisonGiven = false;
+    const cli::Setter threshold = cli::realNumber(o.referenceThreshold, "a fraction in [0, 1]",
+                                                  [](double t) { return t >= 0 && t <= 1; });
+    p.option("--reference-threshold", [&](std::string_view option, const std::string& v) {
+        comparisonGiven = true;
+        return threshold(option, v);
+    });
+    const cli::Setter tolerance = cli::wholeNumber(o.referenceTolerance, 0, 255);
+    p.option("--reference-tolerance", [&](std::string_view option, const std::string& v) {
+        comparisonGiven = true;
+        return tolerance(option, v);
+    });
     p.option("--frame-timeout",
              // At most 1e6 s (11 days): the deadline is a steady_clock time point, which a longer
              // span would overflow.
              cli::realNumber(o.frameTimeoutSeconds, "a positive number of seconds, at most 1e6",
                              [](double t) { return t > 0 && t <= 1e6; }));
+    p.otherModes({"--no-vsync", "--step-path", "--hidden"}, {"--screenshot", "--script"},
+                 "is the viewer's (the capture has no window; leave out --headless)");
     const cli::ParseResult r = p.parse(args);
     if (r.error) {
         error = *r.error;
+        return std::nullopt;
+    }
+    if (comparisonGiven && o.reference.empty()) {
+        error = "--reference-threshold and --reference-tolerance need --reference (the frames to compare with)";
+        return std::nullopt;
+    }
+    if (!o.output.empty() && !cli::endsWithIgnoringCase(o.output, ".png")) {
+        error = "--output " + o.output + ": frames are written as PNG; the name must end in .png";
         return std::nullopt;
     }
     if (!o.reference.empty() && o.output.empty()) {

@@ -31,15 +31,17 @@ Usage:
 constexpr const char* kSceneAndCullers = R"(
 SCENE is a .gltf/.glb path or a built-in scene name (--list-scenes); `--` ends the options, so
 `vfcview -- -x.glb` opens a file named -x.glb. Options take their value as --opt VALUE or
---opt=VALUE (a short one as -o VALUE, -o=VALUE or -oVALUE).
+--opt=VALUE (a short one as -o VALUE, -o=VALUE or -oVALUE); an option that takes one value
+is given once (the capture's --culler and --occlusion may be repeated). -h is --help.
 Culler options (vfc-* cullers): pc (plane coherency), oct (octant test), mask (masking),
 tr (TR coherency), np (precomputed n/p indices, vfc-aabb only); the paper's section 5: nf
 (near and far as one parallel pair), ic (an intersecting plane cached), io (index plane order
 instead of Performer's), cone (the view cone as a pre-test); or all / none,
 e.g. --culler vfc-aabb:pc,oct,np
 
---max-memory SIZE (any mode or subcommand, e.g. 4G): limits the process's data size, so that
-a scene or file that would exceed it stops with "out of memory" (exit 2) instead of swapping.
+--max-memory SIZE (any mode or subcommand; bytes, or with K, M, G or T in either case, a
+fraction allowed: 4G, 1.5g, 512M): limits the process's data size, so that a scene or file
+that would exceed it stops with "out of memory" (exit 2) instead of swapping.
 
 Exit codes: 0 ok, 1 a check failed, 2 bad input or usage.
 )";

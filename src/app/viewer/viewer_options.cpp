@@ -64,8 +64,8 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
     p.flag("--no-vsync", [&] { o.vsync = false; });
     p.flag("--step-path", o.stepPath);
     p.flag("--animate", o.animate);
-    p.flag("--depth-seed", [&] { o.depthSeed = DepthSeedMode::On; });
-    p.flag("--no-depth-seed", [&] { o.depthSeed = DepthSeedMode::Off; });
+    p.flagPair("--depth-seed", "--no-depth-seed",
+               [&](bool on) { o.depthSeed = on ? DepthSeedMode::On : DepthSeedMode::Off; });
     p.flag("--hidden", o.hidden);
     p.option("--culler", cli::cullerSpec(o.culler));
     p.option("--occlusion", [&](std::string_view, const std::string& v) -> std::optional<std::string> {
@@ -81,9 +81,15 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
     p.option("--script", o.script);
     p.option("--camera-path", o.cameraPath);
     p.option("--timings", o.timings);
+    p.otherModes({"--hud", "--quiet"},
+                 {"--backend", "--output", "--summary", "--dump-visible", "--warmup", "--reference",
+                  "--reference-threshold", "--reference-tolerance", "--frame-timeout"},
+                 "is the headless capture's (add --headless)");
     const cli::ParseResult r = p.parse(args);
     if (r.error)
         error = *r.error;
+    else if (!o.screenshot.empty() && !cli::endsWithIgnoringCase(o.screenshot, ".png"))
+        error = "--screenshot " + o.screenshot + ": it is written as PNG; the name must end in .png";
     else if (!o.screenshot.empty() && !o.frames)
         error = "--screenshot needs --frames N (the frame to capture)";
     else if (o.stepPath && o.cameraPath.empty())

@@ -4,7 +4,7 @@ vfc_gtest(SOURCES command_parser_test.cpp command_options_test.cpp
           LIBRARIES vfc_cli vfc_headless vfc_viewer vfc_bench_cmd vfc_gen_path vfc_export)
 
 # The same end to end. The top-level flags print without a display.
-vfc_expect_cli(version RC 0 STDERR "^$" STDOUT "^vfcview [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ([0-9a-f]+|unknown)\\)\n$"
+vfc_expect_cli(version RC 0 STDERR "^$" STDOUT "^vfcview [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ([0-9a-f]+(-dirty)?|unknown)\\)\n$"
                ARGS --version)
 vfc_expect_cli(list_scenes RC 0 STDERR "^$" STDOUT "^factory\t[^\n]+\ncell\t[^\n]+\nshopfloor\t[^\n]+\ncity\t[^\n]+\n$"
                ARGS --list-scenes)

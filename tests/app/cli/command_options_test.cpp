@@ -93,6 +93,23 @@ TEST(HeadlessOptions, BadInputIsOneLine) {
         {{"--headless", "--reference", "dir"},
          "--reference needs --output (the frames to compare)"},
         {{"a", "b", "--headless"}, "unexpected argument 'b'"},
+        {{"--headless", "--frames", "2147483648"},
+         "--frames must be a whole number from 1 to 2147483647, not '2147483648'"},
+        // Half-honoured requests: refused, not settled silently.
+        {{"--headless", "--output", "a.png", "--output=b.png"}, "--output is given twice; it takes one value"},
+        {{"--headless", "--depth-seed", "--no-depth-seed"}, "--depth-seed and --no-depth-seed are given together"},
+        {{"--headless", "--culler", "none", "--culler=none"}, "--culler none is given twice"},
+        {{"--headless", "--occlusion", "hiz", "--occlusion", "hiz"}, "--occlusion hiz is given twice"},
+        {{"--headless", "--output", "f.jpg"}, "--output f.jpg: frames are written as PNG; the name must end in .png"},
+        {{"--headless", "--reference-tolerance", "3"},
+         "--reference-threshold and --reference-tolerance need --reference (the frames to compare with)"},
+        {{"--headless", "--screenshot", "s.png"},
+         "--screenshot is the viewer's (the capture has no window; leave out --headless)"},
+        {{"--headless", "--hidden"}, "--hidden is the viewer's (the capture has no window; leave out --headless)"},
+        {{"--headless", "--culler", "vfc-aabb:"},
+         "culler 'vfc-aabb': nothing after ':' (give options, or leave out the ':')"},
+        {{"--headless", "--culler", "vfc-aabb:pc,all"}, "culler 'vfc-aabb': 'all' stands alone, not in a list"},
+        {{"--headless", "--culler", "vfc-aabb:pc,,mask"}, "culler 'vfc-aabb': an empty option in the list"},
     };
     for (const auto& [args, expected] : cases) {
         std::string error;
@@ -116,11 +133,11 @@ TEST(ViewerOptions, DefaultsValuesAndChecks) {
     EXPECT_TRUE(d->vsync);
     EXPECT_EQ(d->depthSeed, DepthSeedMode::Auto);
     const auto o =
-        viewer({"--culler=none", "--culler", "clip-aabb", "--frames=4", "--screenshot", "s.png",
+        viewer({"--culler", "clip-aabb", "--frames=4", "--screenshot", "s.png",
                 "--camera-path", "p.csv", "--step-path", "--no-vsync", "--no-depth-seed", "--hidden", "--", "-x.glb"},
                error);
     ASSERT_TRUE(o) << error;
-    EXPECT_EQ(o->culler, "clip-aabb") << "the viewer starts with one culler: the last one given";
+    EXPECT_EQ(o->culler, "clip-aabb");
     EXPECT_EQ(o->frames, 4);
     EXPECT_EQ(o->scene, "-x.glb");
     EXPECT_TRUE(o->stepPath && o->hidden && !o->vsync);
@@ -134,6 +151,14 @@ TEST(ViewerOptions, DefaultsValuesAndChecks) {
     EXPECT_EQ(error, "unknown option '--bogus'");
     EXPECT_FALSE(viewer({"factory", "--script"}, error));
     EXPECT_EQ(error, "--script needs a value");
+    EXPECT_FALSE(viewer({"--culler=none", "--culler", "clip-aabb"}, error));
+    EXPECT_EQ(error, "--culler is given twice; it takes one value") << "the viewer starts with one culler";
+    EXPECT_FALSE(viewer({"--frames", "1", "--screenshot", "s.jpg"}, error));
+    EXPECT_EQ(error, "--screenshot s.jpg: it is written as PNG; the name must end in .png");
+    EXPECT_FALSE(viewer({"--output", "f.png"}, error));
+    EXPECT_EQ(error, "--output is the headless capture's (add --headless)");
+    EXPECT_FALSE(viewer({"--quiet"}, error));
+    EXPECT_EQ(error, "--quiet is the headless capture's (add --headless)");
 }
 
 TEST(ViewerOptions, OcclusionStageIsCheckedBeforeAnyWindow) {
@@ -207,6 +232,14 @@ TEST(BenchOptions, ValuesAndChecks) {
     EXPECT_EQ(rendered.depthSeed, DepthSeedMode::Off);
     EXPECT_FALSE(bench({"--frames-rendered", "--depth-seed"}, rendered));
     EXPECT_EQ(rendered.depthSeed, DepthSeedMode::On);
+    BenchOptions seeded, counted;
+    EXPECT_EQ(bench({"--frames-rendered", "--seed", "3"}, seeded).value_or(""),
+              "--frames-rendered renders the committed paths and writes every frame's counters to frames.csv: "
+              "--seed and --frame-counters do not apply");
+    EXPECT_TRUE(bench({"--frames-rendered", "--frame-counters"}, counted));
+    BenchOptions both;
+    EXPECT_EQ(bench({"--frames-rendered", "--depth-seed", "--no-depth-seed"}, both).value_or(""),
+              "--depth-seed and --no-depth-seed are given together");
     BenchOptions help;
     EXPECT_FALSE(bench({"--frames", "7", "-h"}, help));
     EXPECT_TRUE(help.help);
@@ -231,7 +264,7 @@ TEST(GenPathOptions, ValuesAndChecks) {
         {{"general"}, "missing -o FILE.csv (or FILE.path)"},
         {{"-o", "p.csv"}, "missing KIND (one of general, random, rotation, translation)"},
         {{"general", "--frames", "1", "-o", "p.csv"},
-         "--frames must be a whole number from 2 to 10000000, not '1'"},
+         "--frames must be a whole number from 2 to 2000000, not '1'"},
         {{"general", "--seed", "-1", "-o", "p.csv"},
          "--seed must be a whole number >= 0, not '-1'"},
         {{"general", "--bounds", "0,0,0,1,1", "-o", "p.csv"},
@@ -265,6 +298,8 @@ TEST(ExportRequest, ValuesAndChecks) {
         {{"cell", "-o"}, "-o needs a value"},
         {{"cell", "-o", "c.glb", "--seed", "x1"}, "--seed must be a whole number >= 0, not 'x1'"},
         {{"cell", "-o", "c.glb", "--bogus"}, "unknown option '--bogus'"},
+        {{"cell", "-o", "a.glb", "--output", "b.glb"}, "--output is given twice; it takes one value"},
+        {{"m.gltf", "-o", "c.glb", "--seed", "3"}, "--seed generates a built-in scene; m.gltf is a file"},
     };
     for (const auto& [args, expected] : bad) {
         ExportRequest e;
@@ -273,6 +308,12 @@ TEST(ExportRequest, ValuesAndChecks) {
     ExportRequest dash;
     EXPECT_FALSE(parseExportRequest(Args{"-o", "x.glb", "--", "-cell"}, "usage", HierarchyOption::Accepted, dash).error);
     EXPECT_EQ(dash.scene, "-cell");
+    // export-gltf writes binary glTF only: a name that says otherwise is refused, any case allowed.
+    ExportRequest named;
+    EXPECT_EQ(parseExportRequest(Args{"cell", "-o", "c.gltf"}, "usage", HierarchyOption::Refused, named, ".glb")
+                  .error.value_or(""),
+              "-o c.gltf: this writes a .glb file; the name must end in .glb");
+    EXPECT_FALSE(parseExportRequest(Args{"cell", "-o", "C.GLB"}, "usage", HierarchyOption::Refused, named, ".glb").error);
     // export-gltf writes the authored nodes whatever --hierarchy says: there it is refused.
     ExportRequest glb;
     EXPECT_EQ(parseExportRequest(Args{"cell", "-o", "c.glb", "--hierarchy", "rebuilt"}, "usage",

@@ -27,11 +27,11 @@ Parsed parse(std::vector<std::string_view> args) {
     parser.positional("SCENE", p.scene);
     parser.option("--frames", wholeNumber(p.frames, 1));
     parser.option("-n,--name", p.name);
-    parser.option("--tag",
-                  [&p](std::string_view, const std::string& v) -> std::optional<std::string> {
-                      p.tags.push_back(v);
-                      return std::nullopt;
-                  });
+    parser.repeatableOption("--tag",
+                            [&p](std::string_view, const std::string& v) -> std::optional<std::string> {
+                                p.tags.push_back(v);
+                                return std::nullopt;
+                            });
     parser.flag("-q,--quiet", p.quiet);
     p.result = parser.parse(args);
     return p;
@@ -162,12 +162,41 @@ TEST(CommandParser, ValuesMayLookLikeNumbersOrOptions) {
     EXPECT_EQ(parse({"-5"}).scene, "-5");
 }
 
-TEST(CommandParser, RepeatedOptionsReachTheirSetterEachTime) {
-    const Parsed p =
-        parse({"--frames", "2", "--frames", "3", "--tag", "a", "--tag=b", "--quiet", "--quiet"});
+TEST(CommandParser, AnOptionOfOneValueIsGivenOnce) {
+    const Parsed p = parse({"--tag", "a", "--tag=b", "--quiet", "--quiet", "--frames", "3"});
     EXPECT_FALSE(p.result.error) << *p.result.error;
-    EXPECT_EQ(p.frames, 3) << "the last one wins";
-    EXPECT_EQ(p.tags, (std::vector<std::string>{"a", "b"}));
+    EXPECT_EQ(p.tags, (std::vector<std::string>{"a", "b"})) << "a repeatable option sees each value in order";
+    EXPECT_EQ(p.frames, 3);
+    EXPECT_TRUE(p.quiet) << "a flag given twice is the flag";
+    EXPECT_EQ(errorOf({"--frames", "2", "--frames", "3"}), "--frames is given twice; it takes one value");
+    EXPECT_EQ(errorOf({"-n", "a", "--name=b"}), "--name is given twice; it takes one value")
+        << "the short and the long name are one option";
+    EXPECT_EQ(errorOf({"--frames", "0", "--frames", "3"}), "--frames must be a whole number >= 1, not '0'")
+        << "the first problem in command-line order";
+}
+
+TEST(CommandParser, AFlagAndItsOppositeAreNotGivenTogether) {
+    for (const bool onFirst : {true, false}) {
+        std::optional<bool> seen;
+        CommandParser parser;
+        parser.flagPair("--seed", "--no-seed", [&](bool on) { seen = on; });
+        const std::vector<std::string_view> one{onFirst ? "--seed" : "--no-seed"};
+        EXPECT_FALSE(parser.parse(one).error);
+        EXPECT_EQ(seen, onFirst);
+        const std::vector<std::string_view> same{"--no-seed", "--no-seed"};
+        EXPECT_FALSE(parser.parse(same).error) << "a parse starts afresh; the same flag twice is that flag";
+        const std::vector<std::string_view> both{onFirst ? "--seed" : "--no-seed", onFirst ? "--no-seed" : "--seed"};
+        EXPECT_EQ(parser.parse(both).error.value_or(""), "--seed and --no-seed are given together");
+    }
+}
+
+TEST(CommandParser, AnotherModesOptionIsNamedAsTheirs) {
+    CommandParser parser;
+    parser.otherModes({"--hud"}, {"--output"}, "is the capture's");
+    const std::vector<std::string_view> option{"--output", "x.png"}, flag{"--hud"}, bare{"--output"};
+    EXPECT_EQ(parser.parse(option).error.value_or(""), "--output is the capture's");
+    EXPECT_EQ(parser.parse(flag).error.value_or(""), "--hud is the capture's");
+    EXPECT_EQ(parser.parse(bare).error.value_or(""), "--output needs a value");
 }
 
 TEST(CommandParser, HelpWinsWhereverItStands) {

@@ -65,10 +65,14 @@ expect 2 "--timings keep.csv is also the --camera-path it reads" \
 expect 2 "--summary ./t.csv is also where --timings writes" \
     "$vfcview" cell --headless --frames 1 --timings t.csv --summary ./t.csv
 # Names a template makes count too, and frames may not go into the folder of their references.
-cp walk.csv walk0.csv
-expect 2 "--output walk0.csv is also the --camera-path it reads" \
-    "$vfcview" cell --headless --camera-path walk0.csv --output 'walk{frame}.csv'
-cmp -s walk0.csv walk.csv || fail "the camera path was overwritten by a frame"
+# (A camera path is CSV whatever its name, so one may be named like a frame; an --output that
+# does not end in .png is refused on its own.)
+cp walk.csv walk0.png
+expect 2 "--output walk0.png is also the --camera-path it reads" \
+    "$vfcview" cell --headless --camera-path walk0.png --output 'walk{frame}.png'
+cmp -s walk0.png walk.csv || fail "the camera path was overwritten by a frame"
+expect 2 "--output walk{frame}.csv: frames are written as PNG; the name must end in .png" \
+    "$vfcview" cell --headless --camera-path walk.csv --output 'walk{frame}.csv'
 expect 2 "--output 0.png is also where --timings writes" \
     "$vfcview" cell --headless --frames 2 --output '{frame}.png' --timings 0.png
 mkdir -p refs
@@ -105,7 +109,8 @@ json.dump({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], 
           open("tri.gltf", "w"))
 PY
 cp tri.bin tri-copy.bin
-expect 2 "-o tri.bin is also the SCENE's buffer or image it reads" "$vfcview" export-gltf tri.gltf -o tri.bin
+expect 2 "-o tri.bin is also the SCENE's buffer or image it reads" "$vfcview" export-bounds tri.gltf -o tri.bin
+expect 2 "-o tri.bin: this writes a .glb file; the name must end in .glb" "$vfcview" export-gltf tri.gltf -o tri.bin
 expect 2 "--timings ./tri.bin is also the SCENE's buffer or image it reads" \
     "$vfcview" tri.gltf --headless --frames 1 --timings ./tri.bin
 cmp -s tri.bin tri-copy.bin || fail "the scene's buffer was overwritten"

@@ -16,8 +16,9 @@ TEST(BuildInfo, NamesTheConfiguredBuild) {
     const BuildInfo& b = buildInfo();
     EXPECT_TRUE(std::regex_match(std::string(b.version), std::regex("[0-9]+\\.[0-9]+\\.[0-9]+"))) << b.version;
     EXPECT_STRNE(b.version, "0.0.0") << "the project version did not reach build_info.cpp";
-    // A checkout configures its revision; a tarball without git says so.
-    EXPECT_TRUE(std::regex_match(std::string(b.gitRevision), std::regex("[0-9a-f]{40}|unknown"))) << b.gitRevision;
+    // A checkout's build names its commit (and whether tracked files differed); a tarball says so.
+    EXPECT_TRUE(std::regex_match(std::string(b.gitRevision), std::regex("[0-9a-f]{40}(-dirty)?|unknown")))
+        << b.gitRevision;
 #ifdef VFC_TEST_BUILD_TYPE
     EXPECT_STREQ(b.buildType, VFC_TEST_BUILD_TYPE);
 #endif
