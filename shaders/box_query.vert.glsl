@@ -8,6 +8,7 @@ uniform vec3 uBoxMin;
 uniform vec3 uBoxSize;
 uniform float uDepthMargin;
 
+// Every triangle winds clockwise seen from outside the box: BoxQueries culls the faces turned away.
 const int kCorners[36] = int[36](0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
                                  2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3);
 

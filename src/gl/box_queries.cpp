@@ -11,7 +11,8 @@ BoxQueries::~BoxQueries() {
     if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
-bool BoxQueries::init(std::string& error) {
+bool BoxQueries::init(double sampleSpread, std::string& error) {
+    slopeFactor_ = static_cast<float>(-4.0 * sampleSpread);
     if (!GLAD_GL_VERSION_3_3) {
         error = "the context has no GL_ANY_SAMPLES_PASSED occlusion queries (needs OpenGL 3.3)";
         return false;
@@ -30,13 +31,12 @@ bool BoxQueries::conservative() const {
     return target_ == GL_ANY_SAMPLES_PASSED_CONSERVATIVE;
 }
 
-void BoxQueries::bindForQueries(const glm::mat4& viewProjection, float depthMargin) {
+void BoxQueries::bindForQueries(const glm::mat4& viewProjection) {
     program_.use();
     glBindVertexArray(vao_);  // no attributes: the shader makes the corners
     glDepthMask(GL_FALSE);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);  // the target may record item ids (DepthPass)
     glUniformMatrix4fv(uViewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniform1f(uDepthMargin_, depthMargin);
 }
 
 uint32_t BoxQueries::begin() {
@@ -52,13 +52,23 @@ uint32_t BoxQueries::begin() {
     return q;
 }
 
-void BoxQueries::drawBoxes(std::span<const Aabb> boxes) {
-    for (const Aabb& b : boxes) {
-        glUniform3fv(uBoxMin_, 1, glm::value_ptr(b.min));
-        const glm::vec3 size = b.max - b.min;
+void BoxQueries::drawBoxes(std::span<const Box> boxes) {
+    // box_query.vert.glsl's triangles wind clockwise seen from outside the box.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CW);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(slopeFactor_, 0.0f);
+    for (const Box& b : boxes) {
+        glUniform3fv(uBoxMin_, 1, glm::value_ptr(b.box.min));
+        const glm::vec3 size = b.box.max - b.box.min;
         glUniform3fv(uBoxSize_, 1, glm::value_ptr(size));
+        glUniform1f(uDepthMargin_, b.depthMargin);
         glDrawArrays(GL_TRIANGLES, 0, 36);
     }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glFrontFace(GL_CCW);
+    glDisable(GL_CULL_FACE);
 }
 
 void BoxQueries::end() {

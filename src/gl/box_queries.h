@@ -24,20 +24,31 @@ public:
     BoxQueries& operator=(const BoxQueries&) = delete;
     ~BoxQueries();
 
-    // False with a one-line `error` when the context has no occlusion queries.
-    bool init(std::string& error);
+    // False with a one-line `error` when the context has no occlusion queries. `sampleSpread`: how
+    // far (pixels) a fragment's sample may lie from its exact position (occlusion/screen_box.h).
+    bool init(double sampleSpread, std::string& error);
     // Whether the queries are GL_ANY_SAMPLES_PASSED_CONSERVATIVE.
     [[nodiscard]] bool conservative() const;
 
-    // Readies box drawing (program, no depth writes) for the frame's view-projection, the boxes
-    // moved towards the viewer by `depthMargin` (window depth); the caller's framebuffer and depth
-    // buffer are the ones queried.
-    void bindForQueries(const glm::mat4& viewProjection, float depthMargin);
+    // A box to query, and how far (window depth) to move it towards the viewer.
+    struct Box {
+        Aabb box;
+        float depthMargin = 0.0f;
+    };
+
+    // Readies box drawing (program, no depth writes) for the frame's view-projection; the caller's
+    // framebuffer and depth buffer are the ones queried.
+    void bindForQueries(const glm::mat4& viewProjection);
     // Starts a query: what is drawn until end() counts (boxes by drawBoxes(), after
     // bindForQueries(), or anything else drawn without depth writes); returns its handle (valid
     // until release()). One query at a time.
     uint32_t begin();
-    void drawBoxes(std::span<const Aabb> boxes);
+    // Each box's faces that face the viewer, moved towards it by the box's margin and further by
+    // four sample spreads of their depth slope (polygon offset): a fragment of geometry inside the
+    // box samples the depth of a point up to the spread from its pixel, and the box's own fragment
+    // another, and the slope's largest component is at least 1/sqrt(2) of the gradient
+    // (docs/occlusion.md, "chc++"). The faces turned away would only add fragments behind them.
+    void drawBoxes(std::span<const Box> boxes);
     void end();
     [[nodiscard]] bool available(uint32_t query) const;
     // Whether any sample passed; waits when the result is not available yet.
@@ -49,6 +60,7 @@ private:
     int32_t uViewProjection_ = -1, uBoxMin_ = -1, uBoxSize_ = -1, uDepthMargin_ = -1;
     uint32_t vao_ = 0;
     uint32_t target_ = 0;
+    float slopeFactor_ = 0.0f;  // glPolygonOffset's factor, negative: towards the viewer
     std::vector<uint32_t> free_, all_;
 };
 

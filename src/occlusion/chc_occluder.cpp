@@ -13,8 +13,14 @@ namespace {
 
 // The box a query draws: grown (grownForRounding) so that geometry touching the node's box (they
 // are tight) still lies strictly inside the drawn one, whatever float rounding and the
-// rasterizer's fill rule do on the silhouette's edges.
-Aabb queryBox(const Aabb& b) { return grownForRounding(b); }
+// rasterizer's fill rule do on the silhouette's edges; moved towards the viewer by hiz's margin
+// and twice the depth rounding of the box (clipDepthRounding): its own fragments' and those of the
+// geometry inside it, each of which may be that far nearer or farther than exact.
+BoxQueries::Box queryBox(const Aabb& b, const glm::dmat4& viewProjection) {
+    const Aabb grown = grownForRounding(b);
+    const double margin = kOcclusionDepthMargin + 2.0 * clipDepthRounding(grown, viewProjection);
+    return {grown, static_cast<float>(std::min(margin, 1.0))};
+}
 
 float squaredDistance(const Aabb& b, const glm::vec3& p) {
     const glm::vec3 d = glm::max(glm::max(b.min - p, p - b.max), glm::vec3(0.0f));
@@ -49,7 +55,7 @@ bool ChcOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
     scene_ = &scene;
     const DepthPassOutput output =
         revisit_ == ChcRevisit::Owners ? DepthPassOutput::DepthAndItemIds : DepthPassOutput::DepthOnly;
-    if (!depthPass_.init(scene, gpu, error, output) || !depthPass_.enableQueries(error) || !queries_.init(error)) {
+    if (!depthPass_.init(scene, gpu, error, output) || !depthPass_.enableQueries(error) || !queries_.init(currentSampleSpread(), error)) {
         error = "occluder '" + spec() + "': " + error;
         return false;
     }
@@ -146,7 +152,9 @@ private:
     [[nodiscard]] Judgement judge(uint32_t node) const {
         const ScreenBox b = projectBox(s_.h.aabb[node], projection_, s_.width, s_.height);  // grows it too
         if (b.noPixels) return Judgement::NoPixels;
-        return b.bounded && b.nearDepth > 2.0f * kOcclusionDepthMargin ? Judgement::Queryable : Judgement::Open;
+        // Its query box moves by the margin queryBox gives it; twice that keeps it clear of the near plane.
+        const double shift = kOcclusionDepthMargin + 2.0 * b.depthRounding;
+        return b.bounded && b.nearDepth > 2.0 * shift ? Judgement::Queryable : Judgement::Open;
     }
     void pullUp(uint32_t node) {
         for (int32_t p = s_.h.parent[node]; p >= 0 && !s_.state[static_cast<uint32_t>(p)].visible;
@@ -204,7 +212,7 @@ private:
                 s_.depth.bindForDrawing();
                 break;
             case Bound::Boxes:
-                s_.queries.bindForQueries(s_.viewProjection, kOcclusionDepthMargin);
+                s_.queries.bindForQueries(s_.viewProjection);
                 break;
             case Bound::Leaves:
                 s_.depth.bindForQueries(kOcclusionDepthMargin);
@@ -219,7 +227,7 @@ private:
         if (s_.h.isLeaf(node) || end - begin <= ChcOccluder::kTightBoundLeaves) {
             for (uint32_t leaf = begin; leaf < end; ++leaf) queryLeaves_.push_back(leaf);
         } else {
-            boxes_.push_back(queryBox(s_.h.aabb[node]));
+            boxes_.push_back(queryBox(s_.h.aabb[node], projection_));
         }
     }
     // One query over `nodes`. A leaf's triangles are drawn with the depth pass's own vertex
@@ -313,7 +321,7 @@ private:
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> nearest_;
     std::deque<Pending> pending_;
     std::vector<uint32_t> hidden_, visibleQueue_, drawn_;
-    std::vector<Aabb> boxes_;
+    std::vector<BoxQueries::Box> boxes_;
     std::vector<uint32_t> queryLeaves_;
 };
 

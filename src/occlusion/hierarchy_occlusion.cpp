@@ -33,7 +33,7 @@ bool hiddenTexelByTexel(const ScreenBox& s, const SilhouetteTest& silhouette, co
         s.x0, s.y0, s.x1, s.y1, kStartSpan, margin,
         [&](int x0, int y0, int x1, int y1) {
             ++texelsTested;
-            const double d = std::clamp(bound.lowerBound(x0, y0, x1, y1), 0.0, 1.0);
+            const double d = std::clamp(bound.lowerBound(x0, y0, x1, y1) - s.depthRounding, 0.0, 1.0);
             return std::max(s.nearDepth, std::nextafter(static_cast<float>(d), 0.0f));  // rounded down
         },
         [&](int x0, int y0, int x1, int y1) { return silhouette.touches(x0, y0, x1, y1); }, kBudget);

@@ -22,9 +22,7 @@ bool HizOccluder::init(const Scene& scene, const SceneGpu& gpu, std::string& err
     invalidate();
     if (build_ == PyramidBuild::Auto)
         build_ = currentGlInfo().softwareRenderer() ? PyramidBuild::Cpu : PyramidBuild::Gpu;
-    GLint subpixelBits = 4;
-    glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
-    sampleSpread_ = sampleSpreadFor(subpixelBits);
+    sampleSpread_ = currentSampleSpread();
     pixelOwners_.forget();
     scene_ = &scene;
     if (!depthPass_.init(scene, gpu, error, DepthPassOutput::DepthAndItemIds)) {

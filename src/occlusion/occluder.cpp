@@ -2,7 +2,16 @@
 
 #include <chrono>
 
+#include "gl/gl_loader.h"
+#include "occlusion/screen_box.h"
+
 namespace vfc {
+
+double currentSampleSpread() {
+    GLint subpixelBits = 4;
+    glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
+    return sampleSpreadFor(subpixelBits);
+}
 
 bool Occluder::occlude(const OcclusionView& view, const VisibleSet& frustumVisible, VisibleSet& out,
                        OcclusionStats* stats, std::string& error) {

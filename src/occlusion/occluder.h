@@ -30,6 +30,9 @@ namespace vfc {
 // city street's far leaves, 2^-18 three in eight).
 inline constexpr float kOcclusionDepthMargin = 1.0f / 1048576.0f;  // 2^-20
 
+// The sample spread (screen_box.h) of the current context, from its GL_SUBPIXEL_BITS.
+[[nodiscard]] double currentSampleSpread();
+
 // One view of a frame, as the renderer will draw it.
 struct OcclusionView {
     const SceneHierarchy* hierarchy = nullptr;  // one of the scene's hierarchies

@@ -13,6 +13,32 @@ Aabb grownForRounding(const Aabb& b) {
     return {b.min - grow, b.max + grow};
 }
 
+double clipDepthRounding(const Aabb& grown, const glm::dmat4& viewProjection) {
+    // A float dot product of four terms, summed in any order, with or without fused multiply-adds,
+    // rounds to within 4 units of 2^-24 of the sum of the terms' absolute values; one more for the
+    // rest (the divide and the viewport transform are within the depth margin). The matrix is the
+    // one the GPU has, already rounded to float.
+    constexpr double kUlps = 5.0 * 0x1p-24;
+    const glm::dmat4& m = viewProjection;  // column-major: m[column][row]
+    double magnitude = 0.0, nearestW = INFINITY;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 p{corner & 1 ? grown.max.x : grown.min.x, corner & 2 ? grown.max.y : grown.min.y,
+                           corner & 4 ? grown.max.z : grown.min.z};
+        double z = std::abs(m[3][2]), w = std::abs(m[3][3]);
+        for (int i = 0; i < 3; ++i) {
+            z += std::abs(m[i][2] * p[i]);
+            w += std::abs(m[i][3] * p[i]);
+        }
+        // Each term's magnitude is a convex function of the point, so the corners bound the box's.
+        magnitude = std::max(magnitude, z + w);
+        nearestW = std::min(nearestW, m[0][3] * p.x + m[1][3] * p.y + m[2][3] * p.z + m[3][3]);
+    }
+    if (!(nearestW > 0.0)) return INFINITY;
+    // NDC z = z / w: an error e_z in z and e_w in w move it by at most (e_z + |z / w| e_w) / w,
+    // |z / w| <= 1 in front of the near plane; window depth is half of NDC.
+    return 0.5 * kUlps * magnitude / nearestW;
+}
+
 double sampleSpreadFor(int subpixelBits) { return std::ldexp(1.0, 1 - std::clamp(subpixelBits, 4, 8)); }
 
 ScreenBox projectBox(const Aabb& unrounded, const glm::dmat4& viewProjection, int width, int height,
@@ -71,8 +97,10 @@ ScreenBox projectGrownBox(const Aabb& box, const glm::dmat4& viewProjection, int
     s.x1 = static_cast<int>(std::min(px1, width - 1.0));
     s.y1 = static_cast<int>(std::min(py1, height - 1.0));
     // The depth of a point depends only on its eye-space z, monotonically, so the nearest corner
-    // bounds every point of the box from in front. Rounded down to a float.
-    const double depth = std::clamp(minZ * 0.5 + 0.5, 0.0, 1.0);
+    // bounds every point of the box from in front; the GPU's rounding of it may be nearer still.
+    // Rounded down to a float.
+    s.depthRounding = clipDepthRounding(box, viewProjection);
+    const double depth = std::clamp(minZ * 0.5 + 0.5 - s.depthRounding, 0.0, 1.0);
     s.nearDepth = std::nextafter(static_cast<float>(depth), 0.0f);
     s.bounded = true;
     return s;

@@ -29,7 +29,10 @@ struct ScreenBox {
     bool bounded = false;   // the rectangle and depth below hold (in front of the near plane, on the image)
     bool noPixels = false;  // wholly off the image or clipped away: nothing inside can cover a pixel
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive pixel rectangle, window coordinates, clamped
-    float nearDepth = 0.0f;              // window depth in [0, 1] (glDepthRange 0..1), a lower bound
+    // Window depth in [0, 1] (glDepthRange 0..1), a lower bound of every fragment of the box's
+    // geometry: the nearest corner's depth less depthRounding.
+    float nearDepth = 0.0f;
+    double depthRounding = 0.0;  // clipDepthRounding of the box: what any depth bound of it must allow
     // When bounded: the projected corners in window pixels (x right, y up), whose convex hull holds
     // the box's silhouette.
     std::array<glm::dvec2, 8> corners{};
@@ -41,6 +44,17 @@ struct ScreenBox {
 // the eye it is larger than a pixel or the depth margin), so geometry inside `box` lies strictly
 // inside the grown box wherever the GPU rasterizes it.
 [[nodiscard]] Aabb grownForRounding(const Aabb& box);
+
+// How far (window depth) the GPU's window depth of a point of `grown` (a box in front of the eye,
+// already grown) may lie from its exact value, from the vertex shader's single-precision clip
+// transform: clip z and w are each rounded to within a few float ulps of the magnitudes summed,
+// |row . world| with the coordinates' absolute values, and z / w inherits both errors over w. No
+// growth of the box covers this: moving a point changes z and w together, while their rounding
+// errors are independent. It is what makes depth far from the world's origin coarse (a model 6 km
+// out shows surfaces 20 cm apart z-fighting at 100 m), so a bound that left it out would hide a
+// leaf that shows there. Infinite when a corner lies on or behind the eye's plane (w <= 0).
+// docs/occlusion.md, "Why it is exact".
+[[nodiscard]] double clipDepthRounding(const Aabb& grown, const glm::dmat4& viewProjection);
 
 // `viewProjection` maps world to clip space exactly as the vertex shader does; the viewport is
 // width x height pixels at the origin. The box is grown (grownForRounding) before it is

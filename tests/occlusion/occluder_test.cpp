@@ -10,104 +10,20 @@
 #include <memory>
 
 #include "camera/path_generator.h"
-#include "gl/gl_context.h"
-#include "gl/item_id_render.h"
-#include "gl/readback.h"
-#include "gl/render_target.h"
-#include "gl/renderer.h"
 #include "occlusion/chc_occluder.h"
 #include "occlusion/occluder.h"
 #include "occlusion/occluder_registry.h"
+#include "occlusion/screen_box.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf/bvh_builder.h"
 #include "scene/test_scene.h"
+#include "occlusion_rig.h"
 #include "vfc/cull/registry.h"
 #include "vfc/math/frustum.h"
 #include "vfc/scene/scene_motion.h"
 
 namespace vfc::test {
 namespace {
-
-constexpr int kWidth = 320, kHeight = 180;
-
-// One GL context, one scene on the GPU, and what a frame needs around it.
-class Rig {
-public:
-    explicit Rig(Scene s) : scene(std::move(s)) {
-        std::string error;
-        context_ = createHeadlessContext(HeadlessBackend::OsMesa, error);
-        EXPECT_TRUE(context_) << error;
-        EXPECT_TRUE(renderer.init(scene, SubmitMode::Auto, error)) << error;
-        EXPECT_TRUE(ids.init(scene, error)) << error;
-    }
-    [[nodiscard]] std::unique_ptr<Occluder> occluder(const std::string& spec) {
-        std::string error;
-        auto o = createOccluder(spec, error);
-        EXPECT_TRUE(o) << error;
-        if (o) {
-            EXPECT_TRUE(o->init(scene, renderer.gpu(), error)) << error;
-        }
-        return o;
-    }
-    [[nodiscard]] Projection projection(int width, int height) const {
-        const Viewpoint& vp = scene.viewpoints[0];
-        return Projection::perspective(vp.fovY, double(width) / height, vp.nearDist, vp.farDist);
-    }
-    // Culls with `culler`, occludes with `occluder`, draws what is left over the occluder's depth
-    // seed, as the capture and the viewer do; the frame and the leaves. `seeded` says whether the
-    // seed was used.
-    Image frame(const SceneHierarchy& h, const CameraPose& pose, int width, int height, Culler& culler,
-                Occluder& occluder, VisibleSet& drawn, VisibleSet& frustumVisible, OcclusionStats* stats = nullptr) {
-        std::string error;
-        if (target_.width() != width || target_.height() != height) {
-            EXPECT_TRUE(target_.create(width, height, error)) << error;
-        }
-        const Projection p = projection(width, height);
-        Frustum frustum;
-        EXPECT_FALSE(makeFrustum(pose, p, h.bvh.coordinateBound, frustum));
-        culler.cull(frustum, frustumVisible, nullptr);
-        target_.bind();
-        EXPECT_TRUE(occluder.occlude({&h, pose, p, width, height}, frustumVisible, drawn, stats, error)) << error;
-        DrawCounters counters;
-        renderer.draw(h, drawn, pose, p, counters, occluder.depthSeed());
-        seeded = counters.depthSeeded;
-        return readPixels(width, height);
-    }
-    // The occluder alone over `candidates`, which stand for a frustum culler's output (any set of
-    // leaves is a valid one); the leaves it keeps.
-    VisibleSet occludeOnly(const SceneHierarchy& h, const CameraPose& pose, Occluder& occluder,
-                           const VisibleSet& candidates, OcclusionStats* stats = nullptr) {
-        std::string error;
-        VisibleSet drawn;
-        EXPECT_TRUE(occluder.occlude({&h, pose, projection(kWidth, kHeight), kWidth, kHeight}, candidates, drawn,
-                                     stats, error))
-            << error;
-        return drawn;
-    }
-    [[nodiscard]] std::vector<uint32_t> oracle(const SceneHierarchy& h, const CameraPose& pose, int width, int height) {
-        std::string error;
-        ItemIdFrame f;
-        EXPECT_TRUE(ids.render(h, pose, projection(width, height), width, height, f, error)) << error;
-        return f.visibleLeaves;
-    }
-
-    Scene scene;
-    Renderer renderer;
-    ItemIdRenderer ids;
-    bool seeded = false;  // the latest frame()'s depth started from the occluder's seed
-
-private:
-    std::unique_ptr<GlContext> context_;
-    RenderTarget target_;
-};
-
-std::unique_ptr<Culler> culler(const std::string& spec, const SceneHierarchy& h) {
-    std::string error;
-    auto c = createCuller(spec, error);
-    EXPECT_TRUE(c) << error;
-    if (c) c->bind(h.bvh);
-    return c;
-}
 
 Scene factory() {
     Scene s;
@@ -297,18 +213,21 @@ TEST(Occluders, ChcQueriesTheHiddenBoxAway) {
 }
 
 // The distance from the eye of viewpoint 0 of the occluded-boxes scenes at which window depth
-// (GL's default range) lies twice the occluders' margin (2^-19) behind that of the front box's face,
-// at z = 1.
-double twiceTheMarginBehindTheFrontFace() {
+// (GL's default range) lies `gap` behind that of the front box's face, at z = 1.
+double behindTheFrontFace(double gap) {
     const Viewpoint vp = makeOccludedBoxesScene().viewpoints[0];
     const double n = vp.nearDist, f = vp.farDist;
     auto windowDepth = [&](double distance) { return f / (f - n) * (1.0 - n / distance); };
     const double faceDistance = vp.pose.position.z - 1.0;
-    const double depth = windowDepth(faceDistance) + 2.0 * kOcclusionDepthMargin;
+    const double depth = windowDepth(faceDistance) + gap;
     const double distance = n / (1.0 - depth * (f - n) / f);
     EXPECT_GT(distance - faceDistance, 1e-4) << "the gap must be wider than float rounding of the boxes";
     return distance;
 }
+
+// Twice the occluders' margin (2^-19): what a leaf's query, which repeats the leaf's own
+// arithmetic, needs behind the wall.
+double twiceTheMarginBehindTheFrontFace() { return behindTheFrontFace(2.0 * kOcclusionDepthMargin); }
 
 // Every occluder's frames at `pose` are none's.
 void expectFramesOfNone(Rig& rig, const SceneHierarchy& h, const CameraPose& pose) {
@@ -373,8 +292,19 @@ TEST(Occluders, ChcQueriesHideALeafTwiceTheMarginBehindAWall) {
 TEST(Occluders, ChcQueriesASubtreeAwayWithItsBoxTwiceTheMarginBehindAWall) {
     constexpr int kLeaves = ChcOccluder::kTightBoundLeaves + 1;
     const Viewpoint vp = makeOccludedBoxesScene().viewpoints[0];
-    // The group's box is 1 x 0.2 x 0.2 units: grownForRounding adds 0.2 * 10^-4 + 10^-5 in z.
-    const auto faceZ = static_cast<float>(vp.pose.position.z - twiceTheMarginBehindTheFrontFace() - 3e-5);
+    // A box query moves the box by the margin and twice the box's depth rounding (queryBox in
+    // chc_occluder.cpp); the group lies twice that behind the wall. Its box is 1 x 0.2 x 0.2
+    // units: grownForRounding adds 0.2 * 10^-4 + 10^-5 in z.
+    const auto groupFaceAt = [&](double gap) {
+        return static_cast<float>(vp.pose.position.z - behindTheFrontFace(gap) - 3e-5);
+    };
+    const float near = groupFaceAt(2.0 * kOcclusionDepthMargin);
+    const Aabb groupBox{{-0.5f, -0.1f, near - 0.2f}, {0.5f, 0.1f, near}};
+    const Projection projection = Projection::perspective(vp.fovY, double(kWidth) / kHeight, vp.nearDist, vp.farDist);
+    const glm::dmat4 viewProjection(glm::mat4(projection.matrix() * vp.pose.viewMatrix()));  // as the GPU has it
+    const double shift = kOcclusionDepthMargin + 2.0 * clipDepthRounding(grownForRounding(groupBox), viewProjection);
+    EXPECT_GT(shift, 1.5 * kOcclusionDepthMargin) << "the box's rounding is not negligible against the margin";
+    const float faceZ = groupFaceAt(2.0 * shift);
     Rig rig(makeWallAndHiddenGroupScene(faceZ, kLeaves));
     const SceneHierarchy& h = rig.scene.authored;
     ASSERT_EQ(h.bvh.leafCount(), uint32_t{kLeaves} + 1);

@@ -34,11 +34,11 @@ std::vector<glm::vec3> cubeCorners(const glm::mat4& m) {
     return points;
 }
 
-// One more leaf under `parent`: the shared unit cube (appendCube) placed by `m`, with material 0.
-void addCubeLeaf(Scene& s, HierarchyBuilder& b, int32_t parent, const glm::mat4& m) {
+// One more leaf under `parent`: the shared unit cube (appendCube) placed by `m`, with `material`.
+void addCubeLeaf(Scene& s, HierarchyBuilder& b, int32_t parent, const glm::mat4& m, uint32_t material = 0) {
     s.transforms.push_back(m);
     const auto item = static_cast<uint32_t>(s.drawItems.size());
-    s.drawItems.push_back({0, 36, 0, 0, static_cast<uint32_t>(s.transforms.size() - 1)});
+    s.drawItems.push_back({0, 36, 0, material, static_cast<uint32_t>(s.transforms.size() - 1)});
     b.addLeaf(parent, cubeCorners(m), 12, item);
 }
 
@@ -173,6 +173,41 @@ Scene makeWallAndHiddenGroupScene(float faceZ, int count) {
     }
     setAuthoredHierarchy(s, b);
     s.triangleCount = 12 * (1 + count);
+    return s;
+}
+
+Scene makeFarOutWallScene(float x0, int boxesPerGroup) {
+    Scene s;
+    s.name = "far-out-wall";
+    s.source = "test:far-out-wall";
+    appendCube(s);
+    s.materials.push_back({"wall", glm::vec4(0.5f, 0.5f, 0.5f, 1.0f), -1});
+    s.materials.push_back({"box", glm::vec4(1.0f, 0.0f, 0.0f, 1.0f), -1});
+    const float wallX = x0 + kFarOutWallDistance;
+    HierarchyBuilder b;
+    const int32_t root = b.addGroup(HierarchyBuilder::kNoParent);
+    const auto placed = [](glm::vec3 min, glm::vec3 size) {
+        return glm::scale(glm::translate(glm::mat4(1.0f), min + 0.5f * size), size);
+    };
+    addCubeLeaf(s, b, root, placed({wallX, -150.0f, -150.0f}, {0.01f, 300.0f, 300.0f}), 0);
+    int32_t group = root;
+    for (int k = 0; k < kFarOutWallBoxes; ++k) {
+        if (k % boxesPerGroup == 0) group = boxesPerGroup > 1 ? b.addGroup(root) : root;
+        // A grid of 11 x 6 boxes 3 m apart, each a centimetre further behind than the last.
+        const float gap = 0.05f + 0.01f * static_cast<float>(k);
+        const float y = 3.0f * static_cast<float>(k % 11 - 5), z = 3.0f * static_cast<float>(k / 11 - 3);
+        addCubeLeaf(s, b, group, placed({wallX + 0.01f + gap, y - 1.2f, z - 1.2f}, {1.0f, 2.4f, 2.4f}), 1);
+    }
+    setAuthoredHierarchy(s, b);
+    s.triangleCount = 12ull * s.drawItems.size();
+    Viewpoint vp;
+    vp.name = "facing the wall";
+    vp.pose.position = {x0, 0.0, 0.0};
+    vp.pose.orientation = glm::angleAxis(-glm::half_pi<double>(), glm::dvec3(0, 1, 0));  // -z turned to +x
+    vp.fovY = 1.0;
+    vp.nearDist = 0.1;
+    vp.farDist = 2000.0;
+    s.viewpoints.push_back(vp);
     return s;
 }
 

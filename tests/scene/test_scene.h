@@ -29,4 +29,13 @@ struct OccludedBoxes {
 // `faceZ` (below 1: inside the front box, hidden).
 [[nodiscard]] Scene makeWallAndHiddenGroupScene(float faceZ, int count);
 
+// A wall far from the origin: viewpoint 0 at (x0, 0, 0) looks along +x at a thin wall (draw item
+// 0) kFarOutWallDistance away, and behind it kFarOutWallBoxes red boxes of 1 x 2.4 x 2.4 on a grid,
+// the first 5 cm behind the wall, each next one a centimetre further, in inner nodes of
+// `boxesPerGroup` (1: under the root). 6 km out, the GPU's window depth at the wall is coarser
+// than those gaps: boxes show through the wall in some pixels of the frames of `none`.
+inline constexpr float kFarOutWallDistance = 100.0f;
+inline constexpr int kFarOutWallBoxes = 56;
+[[nodiscard]] Scene makeFarOutWallScene(float x0, int boxesPerGroup);
+
 }  // namespace vfc::test
