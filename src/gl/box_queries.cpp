@@ -66,6 +66,8 @@ void BoxQueries::drawBoxes(std::span<const Box> boxes) {
         glUniform1f(uDepthMargin_, b.depthMargin);
         glDrawArrays(GL_TRIANGLES, 0, 36);
     }
+    // Back to the GL's defaults, which every other pass draws with (none sets these).
+    glPolygonOffset(0.0f, 0.0f);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);

@@ -47,7 +47,8 @@ public:
     // four sample spreads of their depth slope (polygon offset): a fragment of geometry inside the
     // box samples the depth of a point up to the spread from its pixel, and the box's own fragment
     // another, and the slope's largest component is at least 1/sqrt(2) of the gradient
-    // (docs/occlusion.md, "chc++"). The faces turned away would only add fragments behind them.
+    // (docs/occlusion.md, "chc++"). The faces turned away are culled: behind the front ones, but
+    // moved by their own steep slope they could come in front of them.
     void drawBoxes(std::span<const Box> boxes);
     void end();
     [[nodiscard]] bool available(uint32_t query) const;

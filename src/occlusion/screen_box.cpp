@@ -16,8 +16,10 @@ Aabb grownForRounding(const Aabb& b) {
 double clipDepthRounding(const Aabb& grown, const glm::dmat4& viewProjection) {
     // A float dot product of four terms, summed in any order, with or without fused multiply-adds,
     // rounds to within 4 units of 2^-24 of the sum of the terms' absolute values; one more for the
-    // rest (the divide and the viewport transform are within the depth margin). The matrix is the
-    // one the GPU has, already rounded to float.
+    // rest (a box query's own shift of z, box_query.vert.glsl; the divide and the viewport
+    // transform are within the depth margin). The matrix is the one the GPU has, already rounded
+    // to float. This takes float + and * as correctly rounded, which GLSL 4.x promises and every
+    // driver vfcview runs on does.
     constexpr double kUlps = 5.0 * 0x1p-24;
     const glm::dmat4& m = viewProjection;  // column-major: m[column][row]
     double magnitude = 0.0, nearestW = INFINITY;

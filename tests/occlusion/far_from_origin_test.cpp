@@ -17,8 +17,9 @@
 namespace vfc::test {
 namespace {
 
-// Viewpoint 0 turned away (nothing of the wall on screen: the occluders start from an empty
-// history), then frames facing the wall, each moved by up to 2 m and turned by up to 3 degrees.
+// Viewpoint 0 turned away by 85 degrees (a strip of the wall at the edge of the image, none of
+// the boxes: the occluders start from a history without them), then frames facing the wall, each
+// moved by up to 2 m and turned by up to 3 degrees.
 std::vector<CameraPose> jitteredPoses(const CameraPose& facing, int frames) {
     SplitMix64 rng(6400);
     std::vector<CameraPose> poses;

@@ -287,9 +287,9 @@ TEST(Occluders, ChcQueriesHideALeafTwiceTheMarginBehindAWall) {
     expectFramesOfNone(rig, h, pose);
 }
 
-// The same depth behind the wall for an inner node of more than kTightBoundLeaves leaves, which
-// is queried with its box (grown for rounding): hidden as it comes into view, as one node.
-TEST(Occluders, ChcQueriesASubtreeAwayWithItsBoxTwiceTheMarginBehindAWall) {
+// An inner node of more than kTightBoundLeaves leaves, which is queried with its box (grown for
+// rounding), twice its query's shift behind the wall: hidden as it comes into view, as one node.
+TEST(Occluders, ChcQueriesASubtreeAwayWithItsBoxTwiceItsShiftBehindAWall) {
     constexpr int kLeaves = ChcOccluder::kTightBoundLeaves + 1;
     const Viewpoint vp = makeOccludedBoxesScene().viewpoints[0];
     // A box query moves the box by the margin and twice the box's depth rounding (queryBox in

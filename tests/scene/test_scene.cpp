@@ -193,7 +193,7 @@ Scene makeFarOutWallScene(float x0, int boxesPerGroup) {
     int32_t group = root;
     for (int k = 0; k < kFarOutWallBoxes; ++k) {
         if (k % boxesPerGroup == 0) group = boxesPerGroup > 1 ? b.addGroup(root) : root;
-        // A grid of 11 x 6 boxes 3 m apart, each a centimetre further behind than the last.
+        // Rows of 11 boxes 3 m apart, each box a centimetre further behind than the last.
         const float gap = 0.05f + 0.01f * static_cast<float>(k);
         const float y = 3.0f * static_cast<float>(k % 11 - 5), z = 3.0f * static_cast<float>(k / 11 - 3);
         addCubeLeaf(s, b, group, placed({wallX + 0.01f + gap, y - 1.2f, z - 1.2f}, {1.0f, 2.4f, 2.4f}), 1);

@@ -140,6 +140,12 @@ std::optional<std::optional<std::string>> notRenamedCheck(const std::string& pat
 
 }  // namespace
 
+bool writtenInPlace(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return false;  // a new name, or a link to nothing yet: a file
+    return targetOf(path).how == How::Descriptor || S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode);
+}
+
 std::optional<std::string> writeFileAtomically(const std::string& path, std::string_view bytes) {
     const Target target = targetOf(path);
     if (auto refused = refusal(path, target.how)) return refused;

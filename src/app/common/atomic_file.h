@@ -17,6 +17,11 @@ namespace vfc {
 // leaves no temporary behind).
 [[nodiscard]] std::optional<std::string> writeFileAtomically(const std::string& path, std::string_view bytes);
 
+// Whether `path` is written into rather than replaced: this process's stdout or stderr however
+// named, a character device or a FIFO (a pipe's reader). Its name says nothing of the format, so
+// a command that checks an output's extension does not check such a one.
+[[nodiscard]] bool writtenInPlace(const std::string& path);
+
 // Creates the folder that will hold `path` (with its parents) and checks that a file can be
 // created there, so that a run fails before its first frame rather than after its last.
 [[nodiscard]] std::optional<std::string> prepareOutputFolder(const std::string& path);

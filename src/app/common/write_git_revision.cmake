@@ -8,7 +8,8 @@ if(GIT_EXECUTABLE)
                     OUTPUT_VARIABLE head OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
     if(rc EQUAL 0 AND NOT head STREQUAL "")
         set(revision "${head}")
-        execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no
+        # --no-optional-locks: a build must not take the index lock from a git command run meanwhile.
+        execute_process(COMMAND ${GIT_EXECUTABLE} --no-optional-locks status --porcelain --untracked-files=no
                         WORKING_DIRECTORY ${SOURCE_DIR}
                         OUTPUT_VARIABLE changes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
         if(rc EQUAL 0 AND NOT changes STREQUAL "")

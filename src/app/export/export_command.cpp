@@ -45,11 +45,12 @@ cli::ParseResult parseExportRequest(std::span<const std::string_view> args, std:
         result.error = "missing SCENE (a built-in name or a .gltf/.glb file)";
     else if (r.output.empty())
         result.error = "missing -o FILE";
-    else if (!extension.empty() && !cli::endsWithIgnoringCase(r.output, extension))
+    else if (!extension.empty() && !cli::endsWithIgnoringCase(r.output, extension) && !writtenInPlace(r.output))
         result.error = "-o " + r.output + ": this writes a " + std::string(extension) + " file; the name must end in " +
                        std::string(extension);
     else if (seedGiven && std::find(builtins.begin(), builtins.end(), r.scene) == builtins.end())
-        result.error = "--seed generates a built-in scene; " + r.scene + " is a file";
+        // A misspelt built-in name is said as such, not as a file.
+        result.error = sceneNameError(r.scene).value_or("--seed generates a built-in scene; " + r.scene + " is a file");
     return result;
 }
 

@@ -1,6 +1,7 @@
 #include "app/headless/headless_options.h"
 
 #include "app/cli/option_values.h"
+#include "app/common/atomic_file.h"
 #include "occlusion/occluder_registry.h"
 
 #include <algorithm>
@@ -131,7 +132,7 @@ std::optional<HeadlessOptions> parseHeadlessOptions(std::span<const std::string_
         error = "--reference-threshold and --reference-tolerance need --reference (the frames to compare with)";
         return std::nullopt;
     }
-    if (!o.output.empty() && !cli::endsWithIgnoringCase(o.output, ".png")) {
+    if (!o.output.empty() && !cli::endsWithIgnoringCase(o.output, ".png") && !writtenInPlace(o.output)) {
         error = "--output " + o.output + ": frames are written as PNG; the name must end in .png";
         return std::nullopt;
     }

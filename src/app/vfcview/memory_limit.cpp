@@ -57,6 +57,8 @@ std::optional<std::string> takeMemoryLimit(std::vector<std::string_view>& args) 
             rest.push_back(a);
             continue;
         }
+        // Given once, as every option that takes one value (command_parser.h).
+        if (limit) return std::string(kOption) + " is given twice; it takes one value";
         limit = parseByteSize(value);
         if (!limit) return badSize(value);
     }

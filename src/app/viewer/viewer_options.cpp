@@ -1,6 +1,7 @@
 #include "app/viewer/viewer_options.h"
 
 #include "app/cli/option_values.h"
+#include "app/common/atomic_file.h"
 #include "app/common/distinct_files.h"
 #include "occlusion/occluder_registry.h"
 
@@ -88,7 +89,7 @@ std::optional<ViewerOptions> parseViewerOptions(std::span<const std::string_view
     const cli::ParseResult r = p.parse(args);
     if (r.error)
         error = *r.error;
-    else if (!o.screenshot.empty() && !cli::endsWithIgnoringCase(o.screenshot, ".png"))
+    else if (!o.screenshot.empty() && !cli::endsWithIgnoringCase(o.screenshot, ".png") && !writtenInPlace(o.screenshot))
         error = "--screenshot " + o.screenshot + ": it is written as PNG; the name must end in .png";
     else if (!o.screenshot.empty() && !o.frames)
         error = "--screenshot needs --frames N (the frame to capture)";

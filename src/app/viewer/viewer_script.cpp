@@ -1,4 +1,6 @@
 #include "app/viewer/viewer_script.h"
+#include "app/cli/option_values.h"
+#include "app/common/atomic_file.h"
 
 #include "draw/submit_mode.h"
 
@@ -134,6 +136,8 @@ std::optional<std::string> parseScriptLine(std::string_view text, int line, std:
         if (name == "far") step.command = cmd::Far{v[0]};
     } else if (name == "screenshot") {
         if (n < 1 || n > 2 || (n == 2 && w[2] != "nohud")) return usage("screenshot FILE.png [nohud]");
+        if (!cli::endsWithIgnoringCase(w[1], ".png") && !writtenInPlace(std::string(w[1])))
+            return "screenshot " + std::string(w[1]) + ": it is written as PNG; the name must end in .png";
         step.command = cmd::Screenshot{std::string(w[1]), n == 1};
         step.waitFrames = 1;
     } else if (name == "ui-layout") {

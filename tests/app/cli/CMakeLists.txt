@@ -33,6 +33,14 @@ vfc_expect_cli(headless_missing_value RC 2 STDERR "^vfcview: --frames needs a va
                ARGS factory --headless --frames)
 vfc_expect_cli(headless_equals_value RC 2 STDERR "^vfcview: --warmup must be a whole number >= 0, not '-1' "
                ARGS factory --headless --warmup=-1)
+# An option given once; --max-memory is read before any parser (app/vfcview/memory_limit.cpp).
+vfc_expect_cli(max_memory_twice RC 2 STDERR "^vfcview: --max-memory is given twice. it takes one value"
+               ARGS --max-memory 4G --max-memory 8G --version)
+# An output's extension is checked, but not that of a device or a pipe written into.
+vfc_expect_cli(export_gltf_to_a_device RC 0 STDERR "^$" ARGS export-gltf cell -o /dev/null)
+vfc_expect_cli(export_gltf_wrong_extension RC 2
+               STDERR "^vfcview export-gltf: -o x.gltf: this writes a .glb file. the name must end in .glb "
+               ARGS export-gltf cell -o x.gltf)
 vfc_expect_cli(bench_unknown_option RC 2
                STDERR "^vfcview bench: unknown option '--bogus' \\(try vfcview bench --help\\)$"
                ARGS bench --quick --bogus)

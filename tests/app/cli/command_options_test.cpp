@@ -2,6 +2,8 @@
 // rules that are the command's own (repeatable --culler, --quick as a default, ...).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -299,11 +301,22 @@ TEST(ExportRequest, ValuesAndChecks) {
         {{"cell", "-o", "c.glb", "--seed", "x1"}, "--seed must be a whole number >= 0, not 'x1'"},
         {{"cell", "-o", "c.glb", "--bogus"}, "unknown option '--bogus'"},
         {{"cell", "-o", "a.glb", "--output", "b.glb"}, "--output is given twice; it takes one value"},
-        {{"m.gltf", "-o", "c.glb", "--seed", "3"}, "--seed generates a built-in scene; m.gltf is a file"},
+        {{"factroy", "-o", "c.glb", "--seed", "3"}, "factroy: not a built-in scene name or a .gltf/.glb file"},
+        {{"m.gltf", "-o", "c.glb", "--seed", "3"}, "m.gltf: no such file"},
     };
     for (const auto& [args, expected] : bad) {
         ExportRequest e;
         EXPECT_EQ(parseExportRequest(args, "usage", HierarchyOption::Accepted, e).error.value_or(""), expected);
+    }
+    {
+        // --seed with a scene file: nothing would use it.
+        std::ofstream("seeded-file.gltf") << "{}";
+        ExportRequest file;
+        EXPECT_EQ(parseExportRequest(Args{"seeded-file.gltf", "-o", "c.glb", "--seed", "3"}, "usage",
+                                     HierarchyOption::Accepted, file)
+                      .error.value_or(""),
+                  "--seed generates a built-in scene; seeded-file.gltf is a file");
+        std::remove("seeded-file.gltf");
     }
     ExportRequest dash;
     EXPECT_FALSE(parseExportRequest(Args{"-o", "x.glb", "--", "-cell"}, "usage", HierarchyOption::Accepted, dash).error);

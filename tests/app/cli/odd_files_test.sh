@@ -73,6 +73,10 @@ expect 2 "--output walk0.png is also the --camera-path it reads" \
 cmp -s walk0.png walk.csv || fail "the camera path was overwritten by a frame"
 expect 2 "--output walk{frame}.csv: frames are written as PNG; the name must end in .png" \
     "$vfcview" cell --headless --camera-path walk.csv --output 'walk{frame}.csv'
+# A device or this process's stdout has no extension to check: a frame can go there.
+"$vfcview" cell --headless --quiet --resolution 32x18 --output /dev/null || fail "a frame to /dev/null"
+"$vfcview" cell --headless --quiet --resolution 32x18 --output /dev/stdout > piped.png || fail "a frame to stdout"
+head -c 8 piped.png | od -An -c | grep -q "P   N   G" || fail "the frame on stdout is no PNG"
 expect 2 "--output 0.png is also where --timings writes" \
     "$vfcview" cell --headless --frames 2 --output '{frame}.png' --timings 0.png
 mkdir -p refs

@@ -67,16 +67,26 @@ bad_script_line)
     done
     # A script's output may not replace the script, nor the timings; a recording saved as .path
     # goes into a folder made for it, as OSG text.
-    printf 'frames 1\nscreenshot over_script.vfcs\n' > over_script.vfcs
-    cp over_script.vfcs over_script.keep
+    # (A script may have any name, so this one is named as a screenshot must be.)
+    printf 'frames 1\nscreenshot over_script.png\n' > over_script.png
+    cp over_script.png over_script.keep
     set +e
-    xrun "$vfcview" --resolution $size --script over_script.vfcs 2> err.txt
+    xrun "$vfcview" --resolution $size --script over_script.png 2> err.txt
     rc=$?
     set -e
     [ $rc -eq 2 ] || fail "a screenshot over its script: exit code $rc, expected 2"
-    grep -qF "over_script.vfcs:2: screenshot over_script.vfcs is also the --script it reads" err.txt ||
+    grep -qF "over_script.png:2: screenshot over_script.png is also the --script it reads" err.txt ||
         fail "a screenshot over its script: $(cat err.txt)"
-    cmp -s over_script.vfcs over_script.keep || fail "the script was overwritten"
+    cmp -s over_script.png over_script.keep || fail "the script was overwritten"
+    # A screenshot is PNG: a name that says otherwise is a bad line, before anything runs.
+    printf 'frames 1\nscreenshot shot.jpg\n' > jpg_shot.vfcs
+    set +e
+    xrun "$vfcview" --resolution $size --script jpg_shot.vfcs 2> err.txt
+    rc=$?
+    set -e
+    [ $rc -eq 2 ] || fail "screenshot shot.jpg: exit code $rc, expected 2"
+    grep -qF "jpg_shot.vfcs:2: screenshot shot.jpg: it is written as PNG; the name must end in .png" err.txt ||
+        fail "screenshot shot.jpg: $(cat err.txt)"
     printf 'record start\nframes 3\nrecord stop rec/new/walk.path\n' > record_osg.vfcs
     xrun "$vfcview" --resolution $size --script record_osg.vfcs || fail "record stop into a new folder as .path failed"
     grep -q "," rec/new/walk.path && fail "rec/new/walk.path is not OSG text"
