@@ -21,6 +21,17 @@ poses() {
     xrun "$vfcview" factory --resolution $size --script "$p.vfcs" --no-vsync "$@"
 }
 
+# Fails unless the script $1 is refused: exit 2 and one line on stderr that says $2.
+refused_script() {
+    set +e
+    xrun "$vfcview" --resolution $size --script "$1" 2> err.txt
+    rc=$?
+    set -e
+    [ $rc -eq 2 ] || fail "$1: exit code $rc, expected 2"
+    [ "$(wc -l < err.txt)" -eq 1 ] || fail "$1: not one line: $(cat err.txt)"
+    grep -qF "$2" err.txt || fail "$1: the error does not say '$2': $(cat err.txt)"
+}
+
 # Fails unless poses 0-3 with prefix $1 are those with prefix $2, pixel for pixel; $3 names the change.
 same_poses() {
     for i in 0 1 2 3; do
@@ -57,36 +68,18 @@ baseline)
 bad_script_line)
     # Each a one-line error naming the line and the reason, exit 2.
     for bad in "bad_line.vfcs:3: unknown option 'bogus'" "bad_occlusion.vfcs:3: unknown occluder 'nope'"; do
-        set +e
-        xrun "$vfcview" --resolution $size --script "$src/${bad%%:*}" 2> err.txt
-        rc=$?
-        set -e
-        [ $rc -eq 2 ] || fail "${bad%%:*}: exit code $rc, expected 2"
-        [ "$(wc -l < err.txt)" -eq 1 ] || fail "${bad%%:*}: not one line: $(cat err.txt)"
-        grep -qF "$bad" err.txt || fail "error does not name the line and reason ($bad): $(cat err.txt)"
+        refused_script "$src/${bad%%:*}" "$bad"
     done
     # A script's output may not replace the script, nor the timings; a recording saved as .path
     # goes into a folder made for it, as OSG text.
     # (A script may have any name, so this one is named as a screenshot must be.)
     printf 'frames 1\nscreenshot over_script.png\n' > over_script.png
     cp over_script.png over_script.keep
-    set +e
-    xrun "$vfcview" --resolution $size --script over_script.png 2> err.txt
-    rc=$?
-    set -e
-    [ $rc -eq 2 ] || fail "a screenshot over its script: exit code $rc, expected 2"
-    grep -qF "over_script.png:2: screenshot over_script.png is also the --script it reads" err.txt ||
-        fail "a screenshot over its script: $(cat err.txt)"
+    refused_script over_script.png "over_script.png:2: screenshot over_script.png is also the --script it reads"
     cmp -s over_script.png over_script.keep || fail "the script was overwritten"
     # A screenshot is PNG: a name that says otherwise is a bad line, before anything runs.
     printf 'frames 1\nscreenshot shot.jpg\n' > jpg_shot.vfcs
-    set +e
-    xrun "$vfcview" --resolution $size --script jpg_shot.vfcs 2> err.txt
-    rc=$?
-    set -e
-    [ $rc -eq 2 ] || fail "screenshot shot.jpg: exit code $rc, expected 2"
-    grep -qF "jpg_shot.vfcs:2: screenshot shot.jpg: it is written as PNG; the name must end in .png" err.txt ||
-        fail "screenshot shot.jpg: $(cat err.txt)"
+    refused_script jpg_shot.vfcs "jpg_shot.vfcs:2: screenshot shot.jpg: it is written as PNG; the name must end in .png"
     printf 'record start\nframes 3\nrecord stop rec/new/walk.path\n' > record_osg.vfcs
     xrun "$vfcview" --resolution $size --script record_osg.vfcs || fail "record stop into a new folder as .path failed"
     grep -q "," rec/new/walk.path && fail "rec/new/walk.path is not OSG text"
