@@ -51,7 +51,7 @@ vfc_fuzz_target(culler_spec culler_spec_fuzz.cpp LIBRARIES vfc_cull)
 vfc_fuzz_target(command_line command_line_fuzz.cpp LIBRARIES vfc_cli vfc_scene vfc_draw_core)
 # The script parser is part of the viewer; its two files are compiled in rather than the whole
 # viewer library (the GL occluders come only for their spec check, the camera library for the
-# whole-file reader a script is read with).
+# whole-file reader a script is read with, the command-line library for the name checks).
 vfc_fuzz_target(viewer_script viewer_script_fuzz.cpp
                 SOURCES ${PROJECT_SOURCE_DIR}/src/app/viewer/viewer_script.cpp ${PROJECT_SOURCE_DIR}/src/app/viewer/key_map.cpp
-                LIBRARIES vfc_occlusion vfc_app_common vfc_draw_core vfc_cull vfc_camera)
+                LIBRARIES vfc_cli vfc_occlusion vfc_app_common vfc_draw_core vfc_cull vfc_camera)
