@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <span>
 #include <vector>
@@ -30,6 +31,20 @@ inline std::vector<glm::vec4> buildHotSpheres(const CullHierarchy& h) {
     return out;
 }
 
+// Per-node records filled the same way for every kind that keeps one record per node: all of
+// them at bind time, only the refitted ones after a refit. Self gives resize(n) and set(h, i).
+template <class Self>
+struct PerNodeRecords {
+    void build(const CullHierarchy& h) {
+        Self& self = static_cast<Self&>(*this);
+        self.resize(h.nodeCount());
+        for (uint32_t i = 0; i < h.nodeCount(); ++i) self.set(h, i);
+    }
+    void update(const CullHierarchy& h, std::span<const uint32_t> changed) {
+        for (const uint32_t i : changed) static_cast<Self&>(*this).set(h, i);
+    }
+};
+
 // The octant test needs a sphere around the volume actually tested (the node's own sphere need
 // not contain its box): each box kind keeps the circumscribed sphere of each node's box.
 
@@ -48,16 +63,12 @@ inline void basicBoxRange(const float* b, const glm::vec3& n, float& lo, float& 
 struct AabbKind {
     static constexpr const char* kName = "vfc-aabb";
     static constexpr bool kOctantNeedsRadiusCheck = true;
-    struct Data {
+    struct Data : PerNodeRecords<Data> {
         std::vector<std::array<float, 6>> box;  // min.xyz, max.xyz
         std::vector<glm::vec4> sphere;
-        void build(const CullHierarchy& h) {
-            box.resize(h.nodeCount());
-            sphere.resize(h.nodeCount());
-            for (uint32_t i = 0; i < h.nodeCount(); ++i) set(h, i);
-        }
-        void update(const CullHierarchy& h, std::span<const uint32_t> changed) {
-            for (const uint32_t i : changed) set(h, i);
+        void resize(size_t n) {
+            box.resize(n);
+            sphere.resize(n);
         }
         void set(const CullHierarchy& h, uint32_t i) {
             const Aabb& b = h.aabb[i];
@@ -89,16 +100,12 @@ struct ObbKind {
         glm::vec3 center;
         glm::vec3 axis[3];  // scaled by the half lengths
     };
-    struct Data {
+    struct Data : PerNodeRecords<Data> {
         std::vector<Box> box;
         std::vector<glm::vec4> sphere;
-        void build(const CullHierarchy& h) {
-            box.resize(h.nodeCount());
-            sphere.resize(h.nodeCount());
-            for (uint32_t i = 0; i < h.nodeCount(); ++i) set(h, i);
-        }
-        void update(const CullHierarchy& h, std::span<const uint32_t> changed) {
-            for (const uint32_t i : changed) set(h, i);
+        void resize(size_t n) {
+            box.resize(n);
+            sphere.resize(n);
         }
         void set(const CullHierarchy& h, uint32_t i) {
             const Obb& b = h.obb[i];

@@ -22,15 +22,9 @@ struct alignas(32) CenterExtent {
     float e[4];
 };
 
-struct CenterExtentData {
+struct CenterExtentData : PerNodeRecords<CenterExtentData> {
     std::vector<CenterExtent> box;
-    void build(const CullHierarchy& h) {
-        box.resize(h.nodeCount());
-        for (uint32_t i = 0; i < h.nodeCount(); ++i) set(h, i);
-    }
-    void update(const CullHierarchy& h, std::span<const uint32_t> changed) {
-        for (const uint32_t i : changed) set(h, i);
-    }
+    void resize(size_t n) { box.resize(n); }
     void set(const CullHierarchy& h, uint32_t i) {
         const Aabb& b = h.aabb[i];
         const bool bad = b.empty() || !isFinite(b);
