@@ -38,14 +38,25 @@ std::optional<std::string> makeFrustum(const CameraPose& poseIn, const Projectio
         f.exactCorners[i] = glm::dvec3(viewToWorld * glm::dvec4(x * k, y * k, -n * k, 1.0));
     }
     const auto& c = f.exactCorners;
-    glm::dvec3 inside{0.0};
-    for (const auto& p : c) inside += p * 0.125;
     const glm::dvec3 eye = pose.position;
-    // Side planes pass through the eye (exactly, in real arithmetic) and two near corners.
-    f.exactPlanes[kLeft] = planeThrough(eye, c[0], c[2], inside);
-    f.exactPlanes[kRight] = planeThrough(eye, c[1], c[3], inside);
-    f.exactPlanes[kBottom] = planeThrough(eye, c[0], c[1], inside);
-    f.exactPlanes[kTop] = planeThrough(eye, c[2], c[3], inside);
+    // Side planes pass through the eye and two near corners. Their normals come from view space,
+    // where the eye is the origin and the corners are (l|r, b|t, -n), then rotate to world: from
+    // world-space corners, whose differences from an eye 10^7 m out keep few of a near corner's
+    // 10^-4 m of digits, a normal was off by 10^-5 and its plane by hundreds of metres at the far
+    // end, more than the slack (docs/culling.md, "What every culler guarantees").
+    const glm::dmat3 viewToWorldRotation(viewToWorld);
+    auto sidePlane = [&](int a, int b) {
+        const glm::dvec3 pa((a & 1) ? proj.right : proj.left, (a & 2) ? proj.top : proj.bottom, -n);
+        const glm::dvec3 pb((b & 1) ? proj.right : proj.left, (b & 2) ? proj.top : proj.bottom, -n);
+        const glm::dvec3 insideView(0.5 * (proj.left + proj.right), 0.5 * (proj.bottom + proj.top), -n);
+        const glm::dvec4 v = planeThrough(glm::dvec3(0.0), pa, pb, insideView);
+        const glm::dvec3 normal = glm::normalize(viewToWorldRotation * glm::dvec3(v));
+        return glm::dvec4(normal, -glm::dot(normal, eye));
+    };
+    f.exactPlanes[kLeft] = sidePlane(0, 2);
+    f.exactPlanes[kRight] = sidePlane(1, 3);
+    f.exactPlanes[kBottom] = sidePlane(0, 1);
+    f.exactPlanes[kTop] = sidePlane(2, 3);
     const glm::dvec3 fwd = pose.forward();
     f.exactPlanes[kNear] = glm::dvec4(-fwd, glm::dot(fwd, c[0]));
     f.exactPlanes[kFar] = glm::dvec4(fwd, -glm::dot(fwd, c[4]));

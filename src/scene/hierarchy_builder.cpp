@@ -195,7 +195,7 @@ CullHierarchy HierarchyBuilder::build() const {
         stack.pop_back();
         const Node& node = nodes_[static_cast<size_t>(handle)];
         h.parent[pos] = parentPos;
-        h.depth[pos] = parentPos < 0 ? 0 : static_cast<uint16_t>(h.depth[parentPos] + 1);
+        h.depth[pos] = parentPos < 0 ? 0 : static_cast<uint32_t>(h.depth[parentPos] + 1);
         h.nodePayload[pos] = node.payload;
         h.aabb[pos] = node.aabb;
         h.obb[pos] = node.obb;
@@ -245,10 +245,10 @@ void DepthFirstHierarchyBuilder::appendSubtree(int32_t parent, DepthFirstHierarc
     const auto depthOffset = h_.depth[static_cast<size_t>(root)];
     for (size_t i = 1; i < sub.parent.size(); ++i) {
         h_.parent.push_back(sub.parent[i] + offset);
-        h_.depth.push_back(static_cast<uint16_t>(sub.depth[i] + depthOffset));
+        h_.depth.push_back(static_cast<uint32_t>(sub.depth[i] + depthOffset));
     }
     std::vector<int32_t>().swap(sub.parent);
-    std::vector<uint16_t>().swap(sub.depth);
+    std::vector<uint32_t>().swap(sub.depth);
     // One array at a time, each freed once copied: the copy costs one array's memory at most.
     auto append = [](auto& to, auto& from) {
         to.insert(to.end(), from.begin() + 1, from.end());
@@ -282,7 +282,7 @@ int32_t DepthFirstHierarchyBuilder::push(int32_t parent, uint32_t triangles, uin
     }
     const auto i = static_cast<int32_t>(h_.parent.size());
     h_.parent.push_back(parent);
-    h_.depth.push_back(parent < 0 ? 0 : static_cast<uint16_t>(h_.depth[static_cast<size_t>(parent)] + 1));
+    h_.depth.push_back(parent < 0 ? 0 : static_cast<uint32_t>(h_.depth[static_cast<size_t>(parent)] + 1));
     h_.nodePayload.push_back(payload);
     triangles_.push_back(triangles);
     openPath_.push_back(i);

@@ -1,8 +1,13 @@
 #include "math/frustum_test_support.h"
 #include "vfc/math/exact_classify.h"
 #include "vfc/math/frustum.h"
+#include "math/splitmix64.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace vfc {
 namespace {
@@ -33,6 +38,44 @@ TEST(Frustum, CornersLieOnTheirPlanes) {
     const Frustum f = mustMakeFrustum({}, Projection::perspective(1.0, 2.0, 0.5, 80));
     for (const auto& c : f.exactCorners)
         for (const auto& p : f.exactPlanes) EXPECT_LE(glm::dot(glm::dvec3(p), c) + p.w, 1e-9);
+}
+
+// The side planes are exact far below the slack even where the eye is 10^7 m out and the near
+// rectangle 10^-4 m across: points on the true planes (the pose's own rotation, the
+// projection's own extents) at the far end lie within a sixteenth of the slack of them. From
+// world-space corners they were off by up to 118 times the slack.
+TEST(Frustum, SidePlanesStayFarWithinTheSlackFarFromTheOrigin) {
+    SplitMix64 rng(20261225);
+    double worst = 0.0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        CameraPose pose;
+        const double out = std::pow(10.0, rng.uniform(5.0, 7.0));
+        pose.position = glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * out;
+        pose.orientation = glm::normalize(glm::dquat(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1),
+                                                     rng.uniform(-1, 1)));
+        const double nearDist = std::pow(10.0, rng.uniform(-5.0, -2.0));
+        const double farDist = std::pow(10.0, rng.uniform(6.0, 9.0));
+        Projection p = Projection::perspective(glm::radians(rng.uniform(0.5, 170.0)), std::pow(10.0, rng.uniform(-2.0, 2.0)),
+                                               nearDist, farDist);
+        if (trial % 3 == 0) p.left += 0.3 * (p.right - p.left), p.bottom -= 0.2 * (p.top - p.bottom);
+        const Frustum f = mustMakeFrustum(pose, p, static_cast<float>(2.0 * out));
+        const glm::dmat3 rotation = glm::mat3_cast(pose.orientation);
+        const double k = farDist / nearDist;
+        // Each side plane's two far corners (the frustum's corner order: bit 0 right, bit 1 top).
+        const int ends[4][2] = {{0, 2}, {1, 3}, {0, 1}, {2, 3}};
+        for (int plane = 0; plane < 4; ++plane)
+            for (double t : {0.0, 0.5, 1.0}) {
+                auto corner = [&](int c) {
+                    return glm::dvec3((c & 1) ? p.right : p.left, (c & 2) ? p.top : p.bottom, -nearDist) * k;
+                };
+                const glm::dvec3 onPlane = (1.0 - t) * corner(ends[plane][0]) + t * corner(ends[plane][1]);
+                const glm::dvec3 world = pose.position + rotation * onPlane;
+                const double d = glm::dot(glm::dvec3(f.exactPlanes[plane]), world) + f.exactPlanes[plane].w;
+                worst = std::max(worst, std::fabs(d) / f.slack);
+                ASSERT_LE(std::fabs(d), f.slack / 16.0) << "trial " << trial << " plane " << plane << " t " << t;
+            }
+    }
+    std::printf("largest side-plane error at the far end: %.2g of the slack\n", worst);
 }
 
 TEST(Frustum, DegenerateProjectionsAreClearErrors) {

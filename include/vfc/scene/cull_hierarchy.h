@@ -20,7 +20,7 @@ namespace vfc {
 struct CullHierarchy {
     std::vector<uint32_t> subtreeEnd;
     std::vector<int32_t> parent;  // -1 for the root
-    std::vector<uint16_t> depth;  // root = 0
+    std::vector<uint32_t> depth;  // root = 0
     std::vector<Aabb> aabb;       // world space, per node
     std::vector<Obb> obb;
     std::vector<Sphere> sphere;
@@ -30,7 +30,7 @@ struct CullHierarchy {
     std::vector<uint64_t> leafTrianglePrefix;  // size leafCount + 1, prefix sums of leafTriangles
     std::vector<uint32_t> nodePayload;         // per node, owner-defined (e.g. a draw-item index)
     float coordinateBound = 0.0f;              // max |coordinate| over every node volume
-    uint16_t maxDepth = 0;
+    uint32_t maxDepth = 0;
 
     [[nodiscard]] uint32_t nodeCount() const { return static_cast<uint32_t>(subtreeEnd.size()); }
     [[nodiscard]] uint32_t leafCount() const { return static_cast<uint32_t>(leafNode.size()); }

@@ -83,8 +83,12 @@ struct Scene {
     // above hold the scene at rest; an animated run poses and refits copies of them.
     SceneAnimation animation;
 
+    [[nodiscard]] bool hasRebuilt() const { return rebuilt.bvh.nodeCount() > 0; }
+    // Rebuilt is the authored tree where the scene has no rebuilt one: what the bench's sweep
+    // over several scenes wants. A request for the rebuilt tree of one scene is checked first
+    // (vfcview refuses it by name rather than cull another tree than the one asked for).
     [[nodiscard]] const SceneHierarchy& hierarchy(HierarchyKind k) const {
-        return (k == HierarchyKind::Rebuilt && rebuilt.bvh.nodeCount() > 0) ? rebuilt : authored;
+        return (k == HierarchyKind::Rebuilt && hasRebuilt()) ? rebuilt : authored;
     }
 };
 

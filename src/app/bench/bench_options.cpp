@@ -206,11 +206,10 @@ std::optional<std::string> parseBenchOptions(std::span<const std::string_view> a
         if (!outputGiven) o.output = "out/frames";
         if (!o.framesGiven) o.frames = o.quick ? kFrameBenchQuickFrames : kFrameBenchFrames;
         if (!repeatsGiven) o.repeats = o.quick ? 1 : kFrameBenchRepeats;
-        if (!hierarchyGiven) o.hierarchy = HierarchyKind::Authored;
         return std::nullopt;
     }
-    // The culling bench's generated paths cull the rebuilt hierarchy with its own projection; a
-    // given path is culled as a capture of it would be.
+    // The culling bench's generated paths cull the rebuilt hierarchy where a scene has one, with
+    // the bench's own projection; a given path is culled as a capture of it would be.
     if ((hierarchyGiven || resolutionGiven) && o.cameraPath.empty())
         return "--hierarchy and --resolution need --camera-path (or --frames-rendered)";
     // --quick sets only the defaults: --frames and --repeats win wherever they stand.

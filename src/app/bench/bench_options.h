@@ -22,9 +22,10 @@ struct BenchOptions {
     int repeats = 15;
     std::string cameraPath;  // benchmark this path instead of the generated ones
     bool framesGiven = false;  // --frames on the command line (a given path is then resampled)
-    // With a camera path the frusta are the capture's: this hierarchy, this aspect, the scene's
-    // default viewpoint's fov and near/far.
-    HierarchyKind hierarchy = HierarchyKind::Rebuilt;
+    // With a camera path the frusta are the capture's: this hierarchy (the capture's default),
+    // this aspect, the scene's default viewpoint's fov and near/far. The generated paths cull
+    // each scene's rebuilt hierarchy where it has one (a glTF file), else its authored one.
+    HierarchyKind hierarchy = HierarchyKind::Authored;
     int width = 1280, height = 720;
     bool frameCounters = false;  // write frame_counters.csv (every frame's counters)
     std::string output = "out/bench";
@@ -82,7 +83,7 @@ results.json and SVG plots.
   --camera-path FILE  benchmark this path (CSV or OSG .path) instead of the generated ones: one
                       frame per keyframe (resampled to N frames when --frames is given), culled
                       as a headless capture of --resolution with --hierarchy renders it
-  --hierarchy H       with --camera-path: authored or rebuilt (default rebuilt)
+  --hierarchy H       with --camera-path: authored or rebuilt (default authored, as the capture)
   --resolution WxH    with --camera-path: the aspect of the frusta (default 1280x720)
   --frame-counters    also write frame_counters.csv: each variant's counters frame by frame, with
                       the same column names as the --timings files of the capture and viewer

@@ -132,7 +132,8 @@ int runFramesRendered(const BenchOptions& o) {
     std::vector<std::vector<FrameBenchPath>> paths(o.scenes.size());
     for (size_t i = 0; i < o.scenes.size(); ++i)
         if (auto e = frameBenchPaths(o, o.scenes[i], paths[i])) return fail(*e);
-    if (auto e = loadLaterSceneFiles(o.scenes, nullptr)) return fail(*e);
+    const SceneCheck hasHierarchy = [&o](const std::string&, const Scene& scene) { return missingHierarchy(scene, o.hierarchy); };
+    if (auto e = loadLaterSceneFiles(o.scenes, hasHierarchy)) return fail(*e);
     std::string error;
     FrameBench bench;
     if (!bench.init(error)) return fail(error);
@@ -147,6 +148,7 @@ int runFramesRendered(const BenchOptions& o) {
         Scene scene;
         std::vector<std::string> warnings;
         if (auto e = loadCliScene(o.scenes[i], scene, warnings)) return fail(*e);
+        if (auto e = hasHierarchy(o.scenes[i], scene)) return fail(*e);
         for (const FrameBenchPath& path : paths[i]) {
             std::vector<CaptureView> views;
             if (auto e = frameBenchViews(o, scene, path.file, views)) return fail(*e);
@@ -286,8 +288,12 @@ int runBench(std::span<const std::string_view> args) {
         // --frames says how many.
         givenPath = samplePath(givenPath, o.framesGiven ? o.frames : static_cast<int>(givenPath.keys.size()));
     }
-    const HierarchyKind kind = o.cameraPath.empty() ? HierarchyKind::Rebuilt : o.hierarchy;
-    const SceneCheck hasNodes = [kind](const std::string& name, const Scene& scene) -> std::optional<std::string> {
+    // The generated paths take the rebuilt tree where a scene has one; a given path the one asked for.
+    const bool givenPathHierarchy = !o.cameraPath.empty();
+    const HierarchyKind kind = givenPathHierarchy ? o.hierarchy : HierarchyKind::Rebuilt;
+    const SceneCheck hasNodes = [kind, givenPathHierarchy](const std::string& name, const Scene& scene) -> std::optional<std::string> {
+        if (givenPathHierarchy)
+            if (auto e = missingHierarchy(scene, kind)) return e;
         if (scene.hierarchy(kind).bvh.nodeCount() == 0) return name + ": scene has no nodes to cull";
         return std::nullopt;
     };

@@ -9,6 +9,12 @@ std::optional<std::string> loadCliScene(std::string_view nameOrPath, Scene& out,
     return loadScene(nameOrPath, SceneLoadOptions{}, out, warnings);
 }
 
+std::optional<std::string> missingHierarchy(const Scene& scene, HierarchyKind kind) {
+    if (kind != HierarchyKind::Rebuilt || scene.hasRebuilt()) return std::nullopt;
+    return scene.source + ": no rebuilt hierarchy to cull (the built-in scenes have only their authored one; a glTF "
+                          "file has both)";
+}
+
 uint64_t sceneGeometryHash(const Scene& scene) {
     const auto* v = reinterpret_cast<const unsigned char*>(scene.vertices.data());
     const auto* i = reinterpret_cast<const unsigned char*>(scene.indices.data());

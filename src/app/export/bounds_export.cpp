@@ -10,7 +10,7 @@ void vec3(JsonWriter& w, const glm::vec3& v) { w.floats(&v.x, 3); }
 void node(JsonWriter& w, const CullHierarchy& h, uint32_t i) {
     const bool leaf = h.isLeaf(i);
     w.newline().beginObject();
-    w.key("id").value(i).key("parent").value(h.parent[i]).key("depth").value(static_cast<uint32_t>(h.depth[i]));
+    w.key("id").value(i).key("parent").value(h.parent[i]).key("depth").value(h.depth[i]);
     w.key("leaf").value(leaf).key("triangles").value(h.trianglesInLeafRange(h.leafBegin[i], h.leafEnd[i]));
     const Aabb& a = h.aabb[i];
     w.key("aabb").beginObject().key("min");
@@ -48,7 +48,7 @@ std::string boundsJson(const Scene& scene, HierarchyKind kind) {
     w.key("nodes").value(h.nodeCount()).key("leaves").value(h.leafCount());
     w.key("triangles").value(h.leafCount() > 0 ? h.leafTrianglePrefix.back() : uint64_t{0});
     w.key("sceneTriangles").value(scene.triangleCount);
-    w.key("depth").value(static_cast<uint32_t>(h.maxDepth)).endObject();
+    w.key("depth").value(h.maxDepth).endObject();
     w.newline().key("nodes").beginArray();
     for (uint32_t i = 0; i < h.nodeCount(); ++i) node(w, h, i);
     w.newline().endArray().endObject();

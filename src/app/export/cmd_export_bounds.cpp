@@ -11,7 +11,8 @@ int runExportBounds(std::span<const std::string_view> args) {
         "and its triangle count, plus the totals, as JSON (see docs/formats.md, Bounds).\n"
         "  -o, --output FILE  the file to write\n"
         "  --seed N           the seed a built-in SCENE is generated from (default 1)\n"
-        "  --hierarchy H      the scene's own nodes (authored, default) or the rebuilt BVH\n";
+        "  --hierarchy H      the scene's own nodes (authored, default) or the rebuilt BVH (glTF\n"
+        "                     files only: a built-in scene has none)\n";
     return runExport("export-bounds", kUsage, HierarchyOption::Accepted, args,
                      [](const Scene& scene, const ExportRequest& r) { return boundsJson(scene, r.hierarchy); });
 }

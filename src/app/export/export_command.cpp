@@ -4,6 +4,7 @@
 #include "app/cli/option_values.h"
 #include "app/common/atomic_file.h"
 #include "app/common/distinct_files.h"
+#include "app/common/scene_source.h"
 #include "scene/builtin_scenes.h"
 #include "scene/loader/scene_loader.h"
 
@@ -21,7 +22,7 @@ std::optional<std::string> load(const std::string& command, const ExportRequest&
     options.seed = r.seed;
     if (auto error = loadScene(r.scene, options, scene, warnings)) return error;
     cli::warn(command, warnings);
-    return std::nullopt;
+    return missingHierarchy(scene, r.hierarchy);
 }
 
 }  // namespace

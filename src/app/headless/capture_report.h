@@ -48,7 +48,7 @@ struct CaptureContext {
     std::string glVendor, glRenderer, glVersion, backend, gpuTimer;
     std::string submit;  // the submission the renderer ran: indirect, per-leaf or gpu
     // Memory (docs/drawing.md): the scene's CPU arrays; what the renderer uploaded (geometry,
-    // textures, per-draw records); its stream buffers at their largest (indirect only).
+    // textures, per-draw records); its stream buffers at their largest (indirect; gpu: the culling buffers).
     uint64_t sceneCpuBytes = 0, gpuSceneBytes = 0, gpuStreamBytes = 0;
     int width = 0, height = 0;
     Projection projection;  // of the first frame

@@ -142,6 +142,7 @@ int runHeadlessCapture(const HeadlessOptions& o, const Scene* givenScene) {
     }
     const Scene& scene = givenScene ? *givenScene : loaded;
     if (auto e = checkSceneFiles(o, scene, frames)) return inputError(*e);
+    if (auto e = missingHierarchy(scene, o.hierarchy)) return inputError(*e);
     if (o.animate && scene.animation.empty())
         return inputError(scene.source + ": nothing in it moves (--animate moves the robots, forklifts and conveyor "
                                          "loads of the built-in factory, cell and shopfloor)");

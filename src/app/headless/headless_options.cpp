@@ -26,6 +26,7 @@ std::string_view headlessUsage() {
   --occlusion      the occlusion stage behind the culler (--list-occluders; default none); may
                    be repeated: every frame is rendered with each culler and each occluder
   --hierarchy      the culling hierarchy: the scene's own nodes (authored, default) or rebuilt
+                   (the BVH a glTF file gets; a built-in scene has none)
   --submit         how the visible set is drawn: indirect (a few multi-draw-indirect calls,
                    GL 4.3), per-leaf (a draw call per draw item), gpu (compute passes cull the
                    culler's leaves against the frustum and write the draws; with --culler none
@@ -34,7 +35,7 @@ std::string_view headlessUsage() {
   --output         frame file template: {frame}, {frame:05}, {culler}, {occlusion}
   --timings        CSV, one row per frame, culler and occluder: pose, times, counters
   --summary        JSON: GL context, resolution, projection, hashes, per-culler statistics
-  --dump-visible   CSV, per frame and culler: the node ids of the visible leaves
+  --dump-visible   CSV, per frame and culler: the node ids of the leaves drawn (after occlusion)
   --reference      compare each frame with DIR/<its file name>; exit 1 on a mismatch and
                    write <frame>.diff.png next to the frame. A pixel differs when a channel
                    differs by more than --reference-tolerance (default 2); a frame mismatches

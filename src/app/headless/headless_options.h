@@ -1,5 +1,5 @@
 #pragma once
-// The options of `vfcview SCENE --headless ...` (docs/viewer.md "Command line"), parsed and checked
+// The options of `vfcview SCENE --headless ...` (docs/headless.md), parsed and checked
 // before anything is rendered, so that a bad input fails at once with one line.
 
 #include "gl/depth_seed.h"

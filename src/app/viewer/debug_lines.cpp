@@ -27,7 +27,7 @@ void appendAabbEdges(const Aabb& b, const glm::vec4& color, std::vector<LineVert
 
 }  // namespace
 
-void appendVerdictBoxes(const CullHierarchy& h, const std::vector<uint8_t>& verdicts, uint16_t maxDepth,
+void appendVerdictBoxes(const CullHierarchy& h, const std::vector<uint8_t>& verdicts, uint32_t maxDepth,
                         std::vector<LineVertex>& out) {
     const glm::vec4 outside(0.95f, 0.2f, 0.15f, 1.0f), inside(0.2f, 0.9f, 0.3f, 1.0f),
         intersecting(1.0f, 0.85f, 0.1f, 1.0f);

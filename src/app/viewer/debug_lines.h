@@ -20,7 +20,7 @@ struct LineVertex {
 // Appends the 12 edges of each visited node's AABB: red outside, green inside, yellow
 // intersecting. `verdicts` is what Culler::recordVerdicts wrote (kNotVisited: skipped). Only
 // nodes up to `maxDepth` are drawn, so a deep tree stays readable.
-void appendVerdictBoxes(const CullHierarchy& h, const std::vector<uint8_t>& verdicts, uint16_t maxDepth,
+void appendVerdictBoxes(const CullHierarchy& h, const std::vector<uint8_t>& verdicts, uint32_t maxDepth,
                         std::vector<LineVertex>& out);
 
 // Appends the edges of the AABB of each leaf of `frustumVisible` that is not in `drawn`, blue: the

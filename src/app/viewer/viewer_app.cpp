@@ -120,6 +120,7 @@ int runViewer(const ViewerOptions& o) {
     std::vector<std::string> warnings;
     const std::string sceneName = o.scene.empty() ? std::string(kDefaultSceneName) : o.scene;
     if (auto e = loadCliScene(sceneName, scene, warnings)) return fail(*e);
+    if (auto e = missingHierarchy(scene, o.hierarchy)) return fail(*e);
     cli::warn("vfcview", warnings);
 
     std::string error;

@@ -191,10 +191,14 @@ Scene ViewerSession::replaceScene(Scene scene, double aspect) {
     stageHistory_.clear();
     const bool stopped = animate_ && scene_.animation.empty();
     if (stopped) animate_ = false;
+    // A scene without a rebuilt tree is culled in its authored one, and the panel says so.
+    const bool authoredOnly = hierarchyKind_ == HierarchyKind::Rebuilt && !scene_.hasRebuilt();
+    if (authoredOnly) hierarchyKind_ = HierarchyKind::Authored;
     restartMotion();
     goToDefaultView(aspect);
     loadError_.clear();
-    status_ = "opened " + scene_.source + (stopped ? " (nothing in it moves: animation off)" : "");
+    status_ = "opened " + scene_.source + (stopped ? " (nothing in it moves: animation off)" : "") +
+              (authoredOnly ? " (it has no rebuilt hierarchy: the authored one is culled)" : "");
     return scene;
 }
 

@@ -3,6 +3,7 @@
 #include "app/viewer/viewer_session.h"
 
 #include "app/common/atomic_file.h"
+#include "app/common/scene_source.h"
 #include "app/viewer/key_map.h"
 #include "camera/orientation.h"
 #include "camera/path_io.h"
@@ -93,6 +94,7 @@ std::optional<std::string> ViewerSession::apply(const ViewerCommand& command) {
                 return setCuller(formatCullerSpec(paper->name, options_ & paper->options));
             },
             [&](const cmd::Hierarchy& c) -> std::optional<std::string> {
+                if (auto e = missingHierarchy(scene_, c.kind)) return e;
                 hierarchyKind_ = c.kind;
                 restartMotion();
                 return std::nullopt;

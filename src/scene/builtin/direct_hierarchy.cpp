@@ -82,7 +82,7 @@ uint32_t DirectHierarchyWriter::push(int32_t parent) {
     const uint32_t i = hh.nodeCount();
     hh.subtreeEnd.push_back(i + 1);
     hh.parent.push_back(parent);
-    hh.depth.push_back(parent < 0 ? 0 : static_cast<uint16_t>(hh.depth[parent] + 1));
+    hh.depth.push_back(parent < 0 ? 0 : static_cast<uint32_t>(hh.depth[parent] + 1));
     hh.aabb.emplace_back();
     hh.obb.emplace_back();
     hh.sphere.emplace_back();

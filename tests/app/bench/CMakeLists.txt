@@ -27,6 +27,12 @@ vfc_expect_cli(animate_static_scene RC 2 STDERR "^vfcview bench: city: nothing i
                ARGS bench --animate --quick --scenes city)
 vfc_expect_cli(animate_no_volume RC 2 STDERR "^vfcview bench: --animate: none reads no volume"
                ARGS bench --animate --cullers simd-aabb,none)
+vfc_expect_cli(camera_path_rebuilt_of_builtin RC 2 STDERR "^vfcview bench: builtin:cell: no rebuilt hierarchy to cull"
+               ARGS bench --scenes cell --camera-path ${PROJECT_SOURCE_DIR}/scenes/paths/cell-general.csv --hierarchy rebuilt
+                    --output rebuilt)
+vfc_expect_cli(frames_rendered_rebuilt_of_builtin RC 2 LABELS gl STDERR "^vfcview bench: builtin:cell: no rebuilt hierarchy to cull"
+               ARGS bench --frames-rendered --scenes cell --paths ${PROJECT_SOURCE_DIR}/scenes/paths --hierarchy rebuilt
+                    --output rebuilt-frames)
 vfc_expect_cli(animate_camera_path RC 2 STDERR "^vfcview bench: --animate culls the generated paths"
                ARGS bench --animate --camera-path x.csv)
 # --frames-rendered: headless rendered frames per culler x occluder, on a 160x90 viewport (a GL

@@ -50,6 +50,10 @@ vfc_expect_cli(export_missing_value RC 2 STDERR "^vfcview export-gltf: -o needs 
                ARGS export-gltf cell -o)
 vfc_expect_cli(export_unknown_option RC 2 STDERR "^vfcview export-bounds: unknown option '--bogus' "
                ARGS export-bounds --bogus cell)
+# A built-in scene has only its authored hierarchy: asking for the rebuilt one is refused by name
+# rather than answered with the authored tree (export, capture, viewer script, bench).
+vfc_expect_cli(export_rebuilt_of_builtin RC 2 STDERR "^vfcview export-bounds: builtin:cell: no rebuilt hierarchy to cull"
+               ARGS export-bounds cell -o rebuilt.json --hierarchy rebuilt)
 vfc_expect_cli(gen_path_unknown_option RC 2 STDERR "^vfcview gen-path: unknown option '--fly' "
                ARGS gen-path general --fly -o p.csv)
 # After `--`, an argument is the scene even when it looks like an option.

@@ -25,6 +25,7 @@ vfc_bad_input(occluders_share_output "^vfcview: --output .* needs an \\{occlusio
 vfc_bad_input(unknown_submit "^vfcview: --submit must be auto, indirect, per-leaf or gpu, not 'batched'"
               --submit batched)
 vfc_bad_input(unknown_backend "^vfcview: --backend must be auto, osmesa or egl, not 'vulkan'" --backend vulkan)
+vfc_bad_input(rebuilt_of_builtin "^vfcview: builtin:factory: no rebuilt hierarchy to cull" --hierarchy rebuilt)
 vfc_bad_input(missing_path "^vfcview: .*no-such-path\\.csv" --camera-path no-such-path.csv)
 vfc_bad_input(malformed_path "^vfcview: .*malformed\\.csv:2" --camera-path malformed.csv)
 vfc_bad_input(unwritable_output "^vfcview: cannot .*not-a-folder" --output not-a-folder/{frame}.png)

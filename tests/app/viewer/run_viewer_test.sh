@@ -67,7 +67,8 @@ baseline)
     ;;
 bad_script_line)
     # Each a one-line error naming the line and the reason, exit 2.
-    for bad in "bad_line.vfcs:3: unknown option 'bogus'" "bad_occlusion.vfcs:3: unknown occluder 'nope'"; do
+    for bad in "bad_line.vfcs:3: unknown option 'bogus'" "bad_occlusion.vfcs:3: unknown occluder 'nope'" \
+               "bad_hierarchy.vfcs:3: builtin:factory: no rebuilt hierarchy"; do
         refused_script "$src/${bad%%:*}" "$bad"
     done
     # A script's output may not replace the script, nor the timings; a recording saved as .path
