@@ -121,5 +121,21 @@ TEST(ExactClassify, KnownCases) {
     EXPECT_EQ(classifyExact(f, Sphere{glm::vec3(NAN), 1}), Classification::Intersecting);
 }
 
+// A needle frustum 1.7·10^6 m out: its near corners, 2.5·10^-10 m apart, round to one point in
+// double. A sphere behind the eye, within its radius of the near plane but farther than that
+// from the apex, is outside; the collapsed near face used to count as a face whose inside held
+// the sphere's projection.
+TEST(ExactClassify, ANeedleFrustumsCollapsedNearFaceIsItsApex) {
+    CameraPose pose;
+    pose.position = {1.7e6, 6.4e5, 2.6e5};
+    const Frustum f = mustMakeFrustum(pose, Projection::perspective(glm::radians(0.0028), 0.0096, 1.05e-5, 5.8e6), 2e6f);
+    ASSERT_LT(glm::length(f.exactCorners[3] - f.exactCorners[0]), 1e-9) << "the near face is meant to collapse";
+    const glm::dvec3 center = pose.position + glm::dvec3(23000, 28000, 17571);  // behind the eye (it looks down -z)
+    const double apexDistance = glm::length(center - pose.position);
+    EXPECT_NEAR(distanceToFrustum(f, center), apexDistance, 1e-6 * apexDistance);
+    EXPECT_EQ(classifyExact(f, Sphere{glm::vec3(center), 35000.0f}), Classification::Outside);
+    EXPECT_EQ(classifyExact(f, Sphere{glm::vec3(center), 41000.0f}), Classification::Intersecting);
+}
+
 }  // namespace
 }  // namespace vfc
