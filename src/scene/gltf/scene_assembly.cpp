@@ -70,6 +70,7 @@ public:
         if (out_.triangleCount == 0) warnings_.push_back("the shown scene has no triangles to draw");
         stats_.instancedTriangles = out_.triangleCount;
         buildHierarchies();
+        coverTransformTerms();
         return std::nullopt;
     }
 
@@ -230,8 +231,13 @@ private:
                 d.transform = transform;
                 // Volumes from the transformed corners, in float like the renderer.
                 chunkPoints.clear();
-                for (uint32_t i = d.firstIndex; i < d.firstIndex + d.indexCount; ++i)
-                    chunkPoints.push_back(glm::vec3(m * glm::vec4(out_.vertices[d.baseVertex + out_.indices[i]].position, 1.0f)));
+                for (uint32_t i = d.firstIndex; i < d.firstIndex + d.indexCount; ++i) {
+                    const glm::vec3& local = out_.vertices[d.baseVertex + out_.indices[i]].position;
+                    chunkPoints.push_back(glm::vec3(m * glm::vec4(local, 1.0f)));
+                    for (int r = 0; r < 3; ++r)
+                        termMagnitude_ = std::max(termMagnitude_, std::abs(m[0][r] * local.x) + std::abs(m[1][r] * local.y) +
+                                                                      std::abs(m[2][r] * local.z) + std::abs(m[3][r]));
+                }
                 if (!std::all_of(chunkPoints.begin(), chunkPoints.end(), [](const glm::vec3& p) {
                         return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
                     }))
@@ -292,12 +298,23 @@ private:
 
     void finishRebuilt() { out_.rebuilt = buildItemBvh(std::move(chunkItems_)); }
 
+    // The GPU places a vertex with its own float sum of m * p, fused or in another order, within a
+    // few units of 2^-24 of the terms' magnitude, not of the result's: a file whose vertices sit
+    // 10^6 m out and whose node matrix brings them back to the origin is drawn up to metres from
+    // the volumes computed here. The cullers' rounding slack scales with coordinateBound, so it
+    // covers the terms too (docs/culling.md, "What every culler guarantees").
+    void coverTransformTerms() {
+        for (SceneHierarchy* h : {&out_.authored, &out_.rebuilt})
+            h->bvh.coordinateBound = std::max(h->bvh.coordinateBound, termMagnitude_);
+    }
+
     const tinygltf::Model& model_;
     GltfNodes& nodes_;
     std::vector<DecodedMesh>& meshes_;
     uint32_t defaultMaterial_;
     Scene& out_;
     std::vector<std::string>& warnings_;
+    float termMagnitude_ = 0.0f;  // the largest |m_r0 x| + |m_r1 y| + |m_r2 z| + |m_r3| of any vertex
     GltfImportStats& stats_;
     std::vector<std::vector<UploadedPrimitive>> uploaded_;
     std::vector<bool> isUploaded_;

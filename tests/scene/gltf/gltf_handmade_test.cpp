@@ -68,6 +68,31 @@ TEST(HandmadeGltf, EmbeddedBufferGivesExactWorldPositions) {
     expectHandmadeGeometry(scene, warnings);
 }
 
+// Vertices 5·10^6 m out, brought back to the origin by the node's translation: the world
+// volumes are near the origin, but the GPU's sum of m * p rounds at the scale of its terms, so
+// the hierarchies' coordinateBound (which sizes the cullers' rounding slack) covers the terms.
+TEST(HandmadeGltf, CoordinateBoundCoversTheTermsOfTheVertexTransform) {
+    std::vector<uint8_t> buffer;
+    test::put<float>(buffer, {5e6f, 0, 0, 5e6f + 1, 0, 0, 5e6f, 1, 0});
+    const std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+"nodes":[{"translation":[-5000000,0,0],"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+"buffers":[{"uri":"data:application/octet-stream;base64,)" + test::base64(buffer) + R"(","byteLength":36}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[5000000,0,0],"max":[5000001,1,0]}]})";
+    TempDir dir;
+    Scene scene;
+    std::vector<std::string> warnings;
+    const auto err = importGltf(dir.write("far.gltf", json), scene, warnings);
+    ASSERT_FALSE(err.has_value()) << *err;
+    for (const SceneHierarchy* h : {&scene.authored, &scene.rebuilt}) {
+        ASSERT_GT(h->bvh.nodeCount(), 0u);
+        EXPECT_LE(h->bvh.aabb[0].max.x, 1.0f) << "the triangle is drawn at the origin";
+        EXPECT_GE(h->bvh.coordinateBound, 5e6f);
+        EXPECT_EQ(h->bvh.validate(), std::nullopt);
+    }
+}
+
 TEST(HandmadeGltf, GlbGivesTheSameScene) {
     TempDir dir;
     const auto bytes = glbBytes();
