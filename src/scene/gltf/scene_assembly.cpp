@@ -21,6 +21,43 @@ namespace {
 
 using std::to_string;
 
+// The largest |m_r0 x| + |m_r1 y| + |m_r2 z| + |m_r3| over the rows r = 0..2: the scale at which a
+// float evaluation of m * (x, y, z, 1) rounds, whatever the size of the result.
+float transformTerms(const glm::mat4& m, const glm::vec3& p) {
+    float most = 0.0f;
+    for (int r = 0; r < 3; ++r)
+        most = std::max(most, std::abs(m[0][r] * p.x) + std::abs(m[1][r] * p.y) + std::abs(m[2][r] * p.z) + std::abs(m[3][r]));
+    return most;
+}
+
+struct LeafVolumes {
+    Aabb aabb;
+    Obb obb;
+    Sphere sphere;
+};
+
+// The volumes of points transformed here, grown to hold them where a GPU draws them. The CPU and
+// the vertex shader both evaluate m * p in float, each within 4 units of 2^-24 of the terms'
+// magnitude of the exact value (in any order, fused or not), so they differ by at most 8; 10 leaves
+// room for rounding the growth. Where nothing cancels that is 10 ulps of the coordinates; for
+// vertices 10^6 m out that the node matrix brings back to the origin (georeferenced files), metres.
+// docs/culling.md, "What every culler guarantees".
+LeafVolumes volumesWhereTheGpuDraws(std::span<const glm::vec3> points, float terms) {
+    LeafVolumes v{aabbFromPoints(points), obbFromPoints(points), sphereFromPoints(points)};
+    const float e = 10.0f * 0x1p-24f * terms;
+    if (!(e > 0.0f)) return v;
+    if (!v.aabb.empty()) v.aabb = Aabb{v.aabb.min - e, v.aabb.max + e};
+    // A point moved by at most e along each world axis moves by at most e (|a.x| + |a.y| + |a.z|)
+    // along a unit axis a, and by at most sqrt(3) e in all.
+    if (!v.obb.empty())
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3 a = glm::abs(v.obb.axes[k]);
+            v.obb.half[k] += e * (a.x + a.y + a.z);
+        }
+    if (!v.sphere.empty()) v.sphere.radius += 1.7320508f * e;
+    return v;
+}
+
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 constexpr size_t kMaxNodeDepth = 10000;  // CullHierarchy depths are 16-bit; real files are < 100
 
@@ -70,7 +107,6 @@ public:
         if (out_.triangleCount == 0) warnings_.push_back("the shown scene has no triangles to draw");
         stats_.instancedTriangles = out_.triangleCount;
         buildHierarchies();
-        coverTransformTerms();
         return std::nullopt;
     }
 
@@ -222,6 +258,7 @@ private:
             leaf.primitive = true;
             leaf.drawBegin = static_cast<uint32_t>(out_.drawItems.size());
             primitivePoints.clear();
+            float primitiveTerms = 0.0f;
             for (size_t c = 0; c + 1 < u.chunks.size(); ++c) {
                 DrawItem d;
                 d.firstIndex = u.firstIndex + 3 * u.chunks[c];
@@ -231,19 +268,19 @@ private:
                 d.transform = transform;
                 // Volumes from the transformed corners, in float like the renderer.
                 chunkPoints.clear();
+                float terms = 0.0f;
                 for (uint32_t i = d.firstIndex; i < d.firstIndex + d.indexCount; ++i) {
                     const glm::vec3& local = out_.vertices[d.baseVertex + out_.indices[i]].position;
                     chunkPoints.push_back(glm::vec3(m * glm::vec4(local, 1.0f)));
-                    for (int r = 0; r < 3; ++r)
-                        termMagnitude_ = std::max(termMagnitude_, std::abs(m[0][r] * local.x) + std::abs(m[1][r] * local.y) +
-                                                                      std::abs(m[2][r] * local.z) + std::abs(m[3][r]));
+                    terms = std::max(terms, transformTerms(m, local));
                 }
+                primitiveTerms = std::max(primitiveTerms, terms);
                 if (!std::all_of(chunkPoints.begin(), chunkPoints.end(), [](const glm::vec3& p) {
                         return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
                     }))
                     return std::string("transformed positions overflow the float range");
-                BvhItem item{aabbFromPoints(chunkPoints), obbFromPoints(chunkPoints), sphereFromPoints(chunkPoints),
-                             d.indexCount / 3, static_cast<uint32_t>(out_.drawItems.size())};
+                const LeafVolumes v = volumesWhereTheGpuDraws(chunkPoints, terms);
+                BvhItem item{v.aabb, v.obb, v.sphere, d.indexCount / 3, static_cast<uint32_t>(out_.drawItems.size())};
                 chunkItems_.push_back(item);
                 primitivePoints.insert(primitivePoints.end(), chunkPoints.begin(), chunkPoints.end());
                 out_.drawItems.push_back(d);
@@ -256,7 +293,8 @@ private:
                 const BvhItem& only = chunkItems_.back();
                 authored_.addLeafVolumes(parent, only.aabb, only.obb, only.sphere, triangles, handle);
             } else {
-                authored_.addLeaf(parent, primitivePoints, triangles, handle);
+                const LeafVolumes v = volumesWhereTheGpuDraws(primitivePoints, primitiveTerms);
+                authored_.addLeafVolumes(parent, v.aabb, v.obb, v.sphere, triangles, handle);
             }
         }
         return std::nullopt;
@@ -298,23 +336,12 @@ private:
 
     void finishRebuilt() { out_.rebuilt = buildItemBvh(std::move(chunkItems_)); }
 
-    // The GPU places a vertex with its own float sum of m * p, fused or in another order, within a
-    // few units of 2^-24 of the terms' magnitude, not of the result's: a file whose vertices sit
-    // 10^6 m out and whose node matrix brings them back to the origin is drawn up to metres from
-    // the volumes computed here. The cullers' rounding slack scales with coordinateBound, so it
-    // covers the terms too (docs/culling.md, "What every culler guarantees").
-    void coverTransformTerms() {
-        for (SceneHierarchy* h : {&out_.authored, &out_.rebuilt})
-            h->bvh.coordinateBound = std::max(h->bvh.coordinateBound, termMagnitude_);
-    }
-
     const tinygltf::Model& model_;
     GltfNodes& nodes_;
     std::vector<DecodedMesh>& meshes_;
     uint32_t defaultMaterial_;
     Scene& out_;
     std::vector<std::string>& warnings_;
-    float termMagnitude_ = 0.0f;  // the largest |m_r0 x| + |m_r1 y| + |m_r2 z| + |m_r3| of any vertex
     GltfImportStats& stats_;
     std::vector<std::vector<UploadedPrimitive>> uploaded_;
     std::vector<bool> isUploaded_;

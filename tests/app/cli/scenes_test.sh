@@ -64,7 +64,11 @@ nodes = authored["nodes"]
 assert [n["parent"] for n in nodes] == [-1, 0, 0, 2, 2, 0, 0, 0, 0], [n["parent"] for n in nodes]
 assert [n["triangles"] for n in nodes] == [66, 12, 24, 12, 12, 12, 6, 12, 0], [n["triangles"] for n in nodes]
 root = nodes[0]["aabb"]
-assert root["min"] == [-5, -0.1, -3] and root["max"] == [5, 4, 3], root
+# The scene's extent, grown by the import's allowance for a GPU's own rounding of its transforms
+# (10 units of 2^-24 of the coordinates here: docs/culling.md).
+for got, exact, outward in [(root["min"], [-5, -0.1, -3], -1), (root["max"], [5, 4, 3], 1)]:
+    for g, e in zip(got, exact):
+        assert 0 <= (g - e) * outward <= 1e-5, root
 rebuilt = json.load(open(f"{d}/small-rebuilt.json"))["totals"]
 assert rebuilt["triangles"] == 66, rebuilt
 print("scenes/small/small.gltf:", t)

@@ -68,10 +68,10 @@ TEST(HandmadeGltf, EmbeddedBufferGivesExactWorldPositions) {
     expectHandmadeGeometry(scene, warnings);
 }
 
-// Vertices 5·10^6 m out, brought back to the origin by the node's translation: the world
-// volumes are near the origin, but the GPU's sum of m * p rounds at the scale of its terms, so
-// the hierarchies' coordinateBound (which sizes the cullers' rounding slack) covers the terms.
-TEST(HandmadeGltf, CoordinateBoundCoversTheTermsOfTheVertexTransform) {
+// Vertices 5·10^6 m out, brought back to the origin by the node's translation: the triangle is
+// drawn at the origin, but a GPU's sum of m * p rounds at the scale of its terms (a ulp of 5·10^6
+// is 0.5 m), so every volume holds the triangle with that much to spare on every side.
+TEST(HandmadeGltf, VolumesHoldWhereAGpuMayPlaceFarOutVertices) {
     std::vector<uint8_t> buffer;
     test::put<float>(buffer, {5e6f, 0, 0, 5e6f + 1, 0, 0, 5e6f, 1, 0});
     const std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
@@ -85,10 +85,25 @@ TEST(HandmadeGltf, CoordinateBoundCoversTheTermsOfTheVertexTransform) {
     std::vector<std::string> warnings;
     const auto err = importGltf(dir.write("far.gltf", json), scene, warnings);
     ASSERT_FALSE(err.has_value()) << *err;
+    // 8 units of 2^-24 of 5·10^6 m: how far apart two float evaluations of m * p may fall.
+    const float spread = 8.0f * 0x1p-24f * 5e6f;
     for (const SceneHierarchy* h : {&scene.authored, &scene.rebuilt}) {
         ASSERT_GT(h->bvh.nodeCount(), 0u);
-        EXPECT_LE(h->bvh.aabb[0].max.x, 1.0f) << "the triangle is drawn at the origin";
-        EXPECT_GE(h->bvh.coordinateBound, 5e6f);
+        const uint32_t leaf = h->bvh.leafNode[0];
+        const Aabb& box = h->bvh.aabb[leaf];
+        EXPECT_LE(box.min.x, -spread);
+        EXPECT_GE(box.max.x, 1.0f + spread);
+        EXPECT_LE(box.min.z, -spread);
+        EXPECT_GE(box.max.z, spread);
+        EXPECT_LT(box.max.x, 10.0f) << "grown by metres, not more";
+        const Obb& obb = h->bvh.obb[leaf];
+        for (const glm::vec3 p : {glm::vec3(-spread, -spread, -spread), glm::vec3(1 + spread, spread, spread),
+                                  glm::vec3(spread, 1 + spread, -spread)}) {
+            const glm::vec3 local = glm::transpose(obb.axes) * (p - obb.center);
+            for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(local[k]), obb.half[k] * 1.0001f) << "OBB axis " << k;
+        }
+        const Sphere& sphere = h->bvh.sphere[leaf];
+        EXPECT_LE(glm::length(glm::vec3(1 + spread, spread, spread) - sphere.center), sphere.radius);
         EXPECT_EQ(h->bvh.validate(), std::nullopt);
     }
 }
