@@ -112,19 +112,24 @@ double distanceToFrustum(const Frustum& f, const glm::dvec3& p) {
         const double dist = planeDistance(pl, p);
         const glm::dvec3 q = p - n * dist;  // projection onto the face plane
         bool within = true;
+        int sides = 0;
         for (int e = 0; e < 4; ++e) {
             const glm::dvec3& a = c[kFaces[face][e]];
             const glm::dvec3& b = c[kFaces[face][(e + 1) % 4]];
+            // An edge within rounding of its corners' coordinates (a needle frustum's near edges far
+            // from the origin, 10^-10 m long at 10^6 m) has no direction to judge a side by: it is
+            // left out, and a side face of the needle is the triangle of its other three edges. A
+            // face with fewer than three such edges (the needle's near face) has no inside: its
+            // edges, below, are all of it.
+            const double scale = std::max(glm::length(a), glm::length(b));
+            if (!(glm::length(b - a) > 64.0 * DBL_EPSILON * scale)) continue;
+            ++sides;
             // Inside the polygon means on the same side of every edge as the polygon's centroid.
             const glm::dvec3 mid = (c[kFaces[face][0]] + c[kFaces[face][1]] + c[kFaces[face][2]] + c[kFaces[face][3]]) * 0.25;
             const glm::dvec3 edgeNormal = glm::cross(b - a, n);
-            // An edge within rounding of its corners' coordinates (a needle frustum's near face far
-            // from the origin, 10^-10 m across at 10^6 m) has no direction to judge a side by; such
-            // a face is as good as its edges, below, which are then all of it.
-            const double scale = std::max(glm::length(a), glm::length(b));
-            if (!(glm::length(b - a) > 64.0 * DBL_EPSILON * scale)) within = false;
             if (glm::dot(edgeNormal, q - a) * glm::dot(edgeNormal, mid - a) < 0) within = false;
         }
+        if (sides < 3) within = false;
         if (within) {
             best = std::min(best, std::fabs(dist));
         } else {

@@ -1,4 +1,4 @@
-// A hierarchy deeper than 65,535 levels (a glTF file may nest its nodes that deep): depths used to
+// A hierarchy deeper than 65,535 levels, as an engine may build through the API: depths used to
 // be 16-bit, and past that the masking stack, indexed by depth, let a deep node overwrite the
 // root's mask, so a box wholly outside the frustum came out INSIDE.
 #include "cull_test_support.h"

@@ -135,6 +135,12 @@ TEST(ExactClassify, ANeedleFrustumsCollapsedNearFaceIsItsApex) {
     EXPECT_NEAR(distanceToFrustum(f, center), apexDistance, 1e-6 * apexDistance);
     EXPECT_EQ(classifyExact(f, Sphere{glm::vec3(center), 35000.0f}), Classification::Outside);
     EXPECT_EQ(classifyExact(f, Sphere{glm::vec3(center), 41000.0f}), Classification::Intersecting);
+    // The side faces keep their inside: a point 1 m outside the middle of the left face, far out
+    // along the needle, is 1 m from the frustum, not as far as the face's edges.
+    const glm::dvec3 onLeftFace = 0.5 * (0.5 * (f.exactCorners[0] + f.exactCorners[4]) + 0.5 * (f.exactCorners[2] + f.exactCorners[6]));
+    const glm::dvec3 outside = onLeftFace + glm::dvec3(f.exactPlanes[kLeft]);
+    EXPECT_NEAR(distanceToFrustum(f, outside), 1.0, 1e-3);
+    EXPECT_EQ(classifyExact(f, Sphere{glm::vec3(outside), 5.0f}), Classification::Intersecting);
 }
 
 }  // namespace

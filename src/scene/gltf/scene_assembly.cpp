@@ -39,7 +39,7 @@ struct LeafVolumes {
 // The volumes of points transformed here, grown to hold them where a GPU draws them. The CPU and
 // the vertex shader both evaluate m * p in float, each within 4 units of 2^-24 of the terms'
 // magnitude of the exact value (in any order, fused or not), so they differ by at most 8; 10 leaves
-// room for rounding the growth. Where nothing cancels that is 10 ulps of the coordinates; for
+// room for rounding the growth. Where nothing cancels that is 5 to 10 ulps of the coordinates; for
 // vertices 10^6 m out that the node matrix brings back to the origin (georeferenced files), metres.
 // docs/culling.md, "What every culler guarantees".
 LeafVolumes volumesWhereTheGpuDraws(std::span<const glm::vec3> points, float terms) {
@@ -59,7 +59,7 @@ LeafVolumes volumesWhereTheGpuDraws(std::span<const glm::vec3> points, float ter
 }
 
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-constexpr size_t kMaxNodeDepth = 10000;  // CullHierarchy depths are 16-bit; real files are < 100
+constexpr size_t kMaxNodeDepth = 10000;  // real files are < 100; deeper ones are refused as malformed
 
 struct UploadedPrimitive {
     uint32_t baseVertex = 0, firstIndex = 0;

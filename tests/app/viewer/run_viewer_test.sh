@@ -58,6 +58,13 @@ script)
     grep -q '^[0-9]*,none,' timings.csv || fail "key 1 did not switch to the culler 'none'"
     # The HUD screenshot differs from the one without it (panels are in it).
     ! "$compare" scripted.png scripted_nohud.png >/dev/null 2>&1 || fail "panels missing from scripted.png"
+    # A glTF scene has both hierarchies: the script switches to the rebuilt one and back, and the
+    # frames' nodes visited follow the tree culled (the two differ in size): authored, rebuilt, authored.
+    xrun "$vfcview" "$src/../../../scenes/small/small.gltf" --resolution $size --script "$src/hierarchies.vfcs" \
+        --timings hierarchies.csv --no-vsync
+    runs=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "nodes_visited") c = i; next } { print $c }' \
+        hierarchies.csv | uniq | wc -l)
+    [ "$runs" -eq 3 ] || fail "nodes visited per frame do not follow the hierarchy switches: $(cat hierarchies.csv)"
     ;;
 baseline)
     # Scene and panels against a committed baseline. The stats text and plots change from run to
