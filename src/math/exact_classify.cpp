@@ -111,6 +111,8 @@ double distanceToFrustum(const Frustum& f, const glm::dvec3& p) {
         const glm::dvec3 n{pl};
         const double dist = planeDistance(pl, p);
         const glm::dvec3 q = p - n * dist;  // projection onto the face plane
+        // Inside the polygon means on the same side of every edge as the polygon's centroid.
+        const glm::dvec3 mid = (c[kFaces[face][0]] + c[kFaces[face][1]] + c[kFaces[face][2]] + c[kFaces[face][3]]) * 0.25;
         bool within = true;
         int sides = 0;
         for (int e = 0; e < 4; ++e) {
@@ -124,8 +126,6 @@ double distanceToFrustum(const Frustum& f, const glm::dvec3& p) {
             const double scale = std::max(glm::length(a), glm::length(b));
             if (!(glm::length(b - a) > 64.0 * DBL_EPSILON * scale)) continue;
             ++sides;
-            // Inside the polygon means on the same side of every edge as the polygon's centroid.
-            const glm::dvec3 mid = (c[kFaces[face][0]] + c[kFaces[face][1]] + c[kFaces[face][2]] + c[kFaces[face][3]]) * 0.25;
             const glm::dvec3 edgeNormal = glm::cross(b - a, n);
             if (glm::dot(edgeNormal, q - a) * glm::dot(edgeNormal, mid - a) < 0) within = false;
         }
