@@ -17,6 +17,8 @@ vfc_core_library(cull
         simple_sphere_culler.cpp
         sphere_baseline_cullers.cpp
         temporal_coherence.cpp
+        sweep_schedule.cpp
+        translation_sweep.cpp
         traversal.cpp
         vfc_culler_aabb.cpp
         vfc_culler_dop14.cpp

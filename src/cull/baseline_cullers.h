@@ -31,9 +31,12 @@ std::unique_ptr<Culler> makeWideAabbCuller(int width);
 // Beyond the paper: no hierarchy, every leaf's AABB in one SIMD batch, one bit per leaf.
 std::unique_ptr<Culler> makeFlatAabbCuller();
 // Beyond the paper: last frame's cut through the hierarchy, updated from the camera's motion.
-// Adaptive (the registry's): walks like simd-aabb while keeping the cut costs more than walking.
-// AlwaysKeepCut: keeps the cut whenever the motion allows (for tests and measurements).
-enum class FrontierPolicy { Adaptive, AlwaysKeepCut };
+// Adaptive (the registry's): walks like simd-aabb while keeping the cut costs more than walking,
+// and sweeps sorted lists of the leaves once a translation has lasted long enough to pay for them.
+// AlwaysKeepCut: keeps the cut whenever the motion allows, never sweeps (for tests and
+// measurements). SweepsAtOnce: the registry's, but with the sweep built on the first frame of a
+// translation (for tests and measurements).
+enum class FrontierPolicy { Adaptive, AlwaysKeepCut, SweepsAtOnce };
 std::unique_ptr<Culler> makeFrontierAabbCuller(FrontierPolicy policy);
 // Beyond the paper: simd-aabb's traversal with subtrees walked in parallel on `pool` (null: the
 // process's shared pool, else one that outlives the culler). One thread below 40,000 nodes (an

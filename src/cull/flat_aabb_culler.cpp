@@ -2,11 +2,10 @@
 // one batch (eight boxes per AVX2 instruction), results as one bit per leaf, turned into leaf
 // ranges. It classifies OUTSIDE or not: a leaf is never reported INSIDE.
 #include "cull/baseline_cullers.h"
+#include "cull/bit_runs.h"
 #include "cull/flat_boxes.h"
 #include "cull/traversal.h"
 #include "vfc/cull/simd_level.h"
-
-#include <bit>
 
 namespace vfc {
 namespace {
@@ -20,22 +19,6 @@ FlatCullFn flatCullFor(SimdLevel level) {
         case SimdLevel::Scalar: break;
     }
     return &flatCullScalar;
-}
-
-// Appends the runs of set bits of `words` (bit i = leaf i, leaves below `count`) as ranges.
-void appendBitRuns(const std::vector<uint64_t>& words, uint32_t count, VisibleSet& out) {
-    for (uint32_t w = 0; w < words.size(); ++w) {
-        uint64_t bits = words[w];
-        const uint32_t base = w * 64;
-        if (count - base < 64) bits &= (uint64_t{1} << (count - base)) - 1;
-        while (bits) {
-            const int start = std::countr_zero(bits);
-            const int run = std::countr_one(bits >> start);
-            out.addRange(base + start, base + start + run);
-            if (start + run == 64) break;
-            bits &= ~uint64_t{0} << (start + run);
-        }
-    }
 }
 
 class FlatAabbCuller final : public Culler {

@@ -16,6 +16,8 @@
 #include "cull/center_extent_walk.h"
 #include "cull/repeated_view.h"
 #include "cull/temporal_coherence.h"
+#include "cull/sweep_schedule.h"
+#include "cull/translation_sweep.h"
 #include "cull/traversal.h"
 
 #include <algorithm>
@@ -116,7 +118,8 @@ inline float roundedUp(double x) {
 
 class FrontierAabbCuller final : public Culler {
 public:
-    explicit FrontierAabbCuller(FrontierPolicy policy) : adaptive_(policy == FrontierPolicy::Adaptive) {}
+    explicit FrontierAabbCuller(FrontierPolicy policy)
+        : adaptive_(policy != FrontierPolicy::AlwaysKeepCut), schedule_(policy == FrontierPolicy::SweepsAtOnce) {}
     void bind(const CullHierarchy& h) override {
         hierarchy_ = &h;
         topology_.build(h);
@@ -137,6 +140,7 @@ public:
         repeat_.forget();
         motion_.invalidate();
         cut_.clear();
+        forgetSweep();
         walkFramesLeft_ = 0;
         walkPeriod_ = kFirstWalkFrames;
     }
@@ -146,6 +150,7 @@ public:
     void volumesChanged(const CullHierarchy& h, std::span<const uint32_t> changed) override {
         boxes_.update(h, changed);
         repeat_.forget();
+        forgetSweep();  // its lists hold the old volumes' distances; rebuilt once it pays again
         for (const uint32_t i : changed) {
             moved_[i] = 1;
             emptyLeaf_[i] = h.isLeaf(i) && h.aabb[i].empty();
@@ -199,6 +204,7 @@ private:
 
     template <bool kCount>
     void run(const Frustum& f, VisibleSet& out, CullStats* stats) {
+        if (adaptive_ && sweepFrame<kCount>(f, out, stats)) return;
         counts_ = {};
         tests_ = 0;
         uint64_t kept = 0;
@@ -230,6 +236,51 @@ private:
             stats->intersecting += counts_.tested - counts_.outside - counts_.inside;
             stats->trEarlyOuts += kept;
         }
+    }
+
+    // The translation sweep (translation_sweep.h): while the plane normals stay what they were,
+    // the leaves' verdicts follow from six thresholds moving through bucketed lists, with no walk
+    // and no cut. When to build, keep and drop it is the schedule's (sweep_schedule.h); it is
+    // dropped at once when the normals change. Returns whether the sweep culled the frame.
+    template <bool kCount>
+    bool sweepFrame(const Frustum& f, VisibleSet& out, CullStats* stats) {
+        const uint64_t walkCost = kVisitCost * walkVisits_;
+        SweepCounts c;
+        bool keep = true;
+        if (sweep_.built() && !sweep_.follows(f)) sweep_.clear();
+        if (sweep_.built()) {
+            c = sweep_.advance(f);
+            keep = schedule_.keep(*hierarchy_, c.compared, walkCost);
+        } else if (schedule_.shouldBuild(*hierarchy_, f, walkCost)) {
+            sweep_.build(*hierarchy_, f);
+            motion_.invalidate();  // the cut and the epoch start afresh when the sweep ends
+            cut_.clear();
+            c.compared = uint64_t{hierarchy_->leafCount()} * kPlaneCount;
+        } else {
+            return false;
+        }
+        const std::vector<LeafRange>& ranges = sweep_.visibleRanges();
+        out.assignSortedRanges(ranges.data(), ranges.data() + ranges.size());
+        if constexpr (kCount) {
+            // Keys compared count as nodes visited and plane tests; a crossing out of (back into)
+            // a plane as an OUTSIDE (intersecting) verdict; the other outside leaves as kept
+            // verdicts. The map shows every leaf's verdict, as flat-aabb's does.
+            stats->nodesVisited += c.compared;
+            stats->planeTests += c.compared;
+            stats->outside += c.crossedOut;
+            stats->intersecting += c.crossedIn;
+            stats->trEarlyOuts += sweep_.outsideLeaves() - std::min(sweep_.outsideLeaves(), c.crossedOut);
+            if (verdicts_)
+                for (uint32_t leaf = 0; leaf < hierarchy_->leafCount(); ++leaf)
+                    record(hierarchy_->leafNode[leaf],
+                           sweep_.outside(leaf) ? Classification::Outside : Classification::Intersecting);
+        }
+        if (!keep) sweep_.clear();  // this frame's verdicts are right; the next frame walks
+        return true;
+    }
+    void forgetSweep() {
+        sweep_.clear();
+        schedule_.forget();
     }
 
     const MotionFrame& classifyMotion(const Frustum& f) {
@@ -492,6 +543,8 @@ private:
     std::vector<uint8_t> moved_;  // volumesChanged()'s marks, all 0 between calls
     TemporalCoherence motion_;
     RepeatedView repeat_;
+    TranslationSweep sweep_;
+    SweepSchedule schedule_;
     std::vector<CutEntry> cut_, next_;
     size_t freshSize_ = 0;
     bool pendingGroup_ = false;  // an entry was decided since the last group was tried

@@ -1,6 +1,6 @@
 // frontier-aabb beyond the sweeps every culler gets (no false negative and INSIDE exact on random
 // pairs and on the 10^4-frame mixed path). With the cut always kept (the registry's culler walks
-// instead while keeping it costs more), it returns a subset of simd-aabb's visible set (it runs
+// instead while keeping it costs more, and sweeps sorted lists in long translations), it returns a subset of simd-aabb's visible set (it runs
 // simd-aabb's test, and a kept verdict may prove OUTSIDE what a fresh test only calls
 // intersecting) and never less than the exact set, on pure translations and rotations where its
 // cut is kept, and its kept entries really save tests there. The adaptive one stays exact when it
@@ -150,11 +150,27 @@ TEST(FrontierCuller, AdaptiveWalksWhenMostOfTheCutChangesAtEveryUpdate) {
         << " tests a frame against simd-aabb's " << double(adaptive.simdVisits) / path.size() << " visits)";
 }
 
+// A long pure translation: the registry's culler builds its translation sweep once walking has
+// cost what building it costs, and from then on compares a few list entries a frame instead of
+// walking; built at once, the same. Both stay within simd-aabb's set and never below the exact one.
+TEST(FrontierCuller, LongTranslationsAreSwept) {
+    Rng rng(61);
+    const CullHierarchy h = randomTree(rng, 2000);
+    const std::vector<PathStep> path = pureMotion(rng, 3000, false);
+    for (FrontierPolicy policy : {FrontierPolicy::Adaptive, FrontierPolicy::SweepsAtOnce}) {
+        const Totals t = compareAlong(h, path, policy);
+        ASSERT_EQ(t.frames, path.size());
+        EXPECT_LT(t.frontierTests * 4, t.simdVisits)
+            << "sweeping: " << double(t.frontierTests) / t.frames << " entries a frame against simd-aabb's "
+            << double(t.simdVisits) / t.frames << " visits";
+    }
+}
+
 TEST(FrontierCuller, MixedMotionStaysASubsetOfSimdAabb) {
     Rng rng(41);
     const CullHierarchy h = randomTree(rng, 600);
     const std::vector<PathStep> path = mixedPath(rng, 5000);
-    for (FrontierPolicy policy : {FrontierPolicy::AlwaysKeepCut, FrontierPolicy::Adaptive}) {
+    for (FrontierPolicy policy : {FrontierPolicy::AlwaysKeepCut, FrontierPolicy::Adaptive, FrontierPolicy::SweepsAtOnce}) {
         const Totals t = compareAlong(h, path, policy);
         EXPECT_EQ(t.frames, 5000u);
         EXPECT_GT(t.kept, 0u);

@@ -41,15 +41,22 @@ const Walkthrough& walkthrough(const std::string& sceneName, NavigationKind kind
 
 // The temporal frontier without its fallback to walking (how its cut alone performs).
 const std::string kFrontierKeepingItsCut = "frontier-aabb(always-keeps-cut)";
+// The temporal frontier with its translation sweep built at once (what the sweep alone costs).
+const std::string kFrontierSweepingAtOnce = "frontier-aabb(sweeps-at-once)";
 
 void cullPath(benchmark::State& state, const std::string& sceneName, NavigationKind kind, const std::string& spec) {
     const Walkthrough& w = walkthrough(sceneName, kind);
-    auto culler = spec == kFrontierKeepingItsCut ? makeFrontierAabbCuller(FrontierPolicy::AlwaysKeepCut)
-                                                 : createOrThrow(spec);
+    auto culler = spec == kFrontierKeepingItsCut    ? makeFrontierAabbCuller(FrontierPolicy::AlwaysKeepCut)
+                  : spec == kFrontierSweepingAtOnce ? makeFrontierAabbCuller(FrontierPolicy::SweepsAtOnce)
+                                                    : createOrThrow(spec);
     culler->bind(w.scene.authored.bvh);
     VisibleSet visible;
     uint64_t ranges = 0, frames = 0;
     for (auto _ : state) {
+        // Each pass starts from cold temporal caches, as each of `vfcview bench`'s rounds does:
+        // otherwise a temporal culler's caches (the frontier's translation sweep) would be built
+        // once and serve every later pass, the jump back to the path's start included.
+        culler->invalidate();
         for (const Frustum& f : w.frames) {
             culler->cull(f, visible, nullptr);
             benchmark::DoNotOptimize(visible.ranges().data());
@@ -69,7 +76,7 @@ const int kRegistered = [] {
                            "vfc-aabb:pc,tr,np", "vfc-aabb:pc,mask,np", "vfc-aabb:all", "simd-aabb", "vfc-obb:pc",
                            "exact-sphere", "vfc-sphere:pc", "simple-sphere", "simple-sphere-nonsym",
                            "wide4-aabb", "wide8-aabb", "flat-aabb", "frontier-aabb",
-                           kFrontierKeepingItsCut.c_str()};
+                           kFrontierKeepingItsCut.c_str(), kFrontierSweepingAtOnce.c_str()};
     for (const char* scene : {"factory", "cell", "shopfloor"})
         for (NavigationKind kind : {NavigationKind::General, NavigationKind::Translation, NavigationKind::Rotation})
             for (const char* spec : specs)
