@@ -122,6 +122,7 @@ public:
         : adaptive_(policy != FrontierPolicy::AlwaysKeepCut), schedule_(policy == FrontierPolicy::SweepsAtOnce) {}
     void bind(const CullHierarchy& h) override {
         hierarchy_ = &h;
+        sweep_.forgetVolumes();
         topology_.build(h);
         boxes_.build(h);
         childCount_.assign(h.nodeCount(), 0);
@@ -151,6 +152,7 @@ public:
         boxes_.update(h, changed);
         repeat_.forget();
         forgetSweep();  // its lists hold the old volumes' distances; rebuilt once it pays again
+        sweep_.forgetVolumes();
         for (const uint32_t i : changed) {
             moved_[i] = 1;
             emptyLeaf_[i] = h.isLeaf(i) && h.aabb[i].empty();

@@ -11,8 +11,9 @@ namespace {
 // Measured on factory with vfc_walkthrough_microbench (docs/culling.md "The translation sweep"),
 // in units where a node visit of the walk costs 2: an entry compared (and marked when it
 // crossed) 1, a sweep frame's fixed part (its checks, the visible ranges, the copy out) 64,
-// building the sweep 12 per leaf (six keys, six counting sorts).
-constexpr uint64_t kEntryCost = 1, kFrameCost = 64, kBuildCostPerLeaf = 12;
+// building the sweep 8 per leaf (six keys, six counting sorts: about 60 walk frames of 220 visits
+// each for 3,258 leaves, SweepBuild/factory against Walkthrough/factory/translation/simd-aabb).
+constexpr uint64_t kEntryCost = 1, kFrameCost = 64, kBuildCostPerLeaf = 8;
 constexpr uint32_t kMaxWaitFrames = 4096;
 
 }  // namespace
@@ -35,19 +36,20 @@ uint64_t SweepSchedule::forecastCompared(const CullHierarchy& h, const Frustum& 
 }
 
 bool SweepSchedule::shouldBuild(const CullHierarchy& h, const Frustum& f, uint64_t walkCost) {
-    const bool steady = have_ && f.pose.orientation == orientation_ && f.projection == projection_;
-    const double step = glm::length(f.pose.position - position_);
-    have_ = true;
-    orientation_ = f.pose.orientation;
-    projection_ = f.projection;
-    position_ = f.pose.position;
-    if (!steady) spent_ = 0;
-    if (waitFrames_ > 0) {
-        --waitFrames_;
+    if (waitFrames_ > 0) --waitFrames_;
+    // In general navigation every frame turns: one compare, and the frame is remembered.
+    if (!have_ || !(f.pose.orientation == orientation_) || !(f.projection == projection_)) {
+        have_ = true;
+        orientation_ = f.pose.orientation;
+        projection_ = f.projection;
+        position_ = f.pose.position;
+        spent_ = 0;
         return false;
     }
+    const double step = glm::length(f.pose.position - position_);
+    position_ = f.pose.position;
     // A camera at rest is answered by the repeated view: only frames that moved count.
-    if (!steady || step == 0.0 || walkCost == 0) return false;
+    if (waitFrames_ > 0 || step == 0.0 || walkCost == 0 || !TranslationSweep::sweepable(h)) return false;
     spent_ += walkCost;
     if (2 * frameCost(forecastCompared(h, f, step)) > walkCost) return false;
     if (!buildAtOnce_ && spent_ < buildCost(h)) return false;

@@ -3,13 +3,14 @@
 // side planes' normals come from the near corners, so another near distance is another frustum
 // to the sweep), every leaf's verdict is the exact one up to the rounding margin: never OUTSIDE when the
 // exact reference says otherwise, and OUTSIDE whenever the box is outside a plane by more than
-// 1e-9. Its ranges are the leaves it calls visible; empty and non-finite leaves are never culled;
+// its key's rounding to float. Its ranges are the leaves it calls visible; empty and non-finite leaves are never culled;
 // a frame with other plane normals is not one it follows.
 #include "cull/translation_sweep.h"
 #include "cull_test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <limits>
 
@@ -38,9 +39,12 @@ void expectExact(const CullHierarchy& h, TranslationSweep& sweep, const Frustum&
             ASSERT_EQ(exactFor(0, f, h, node), Classification::Outside)
                 << "frame " << frame << ": leaf " << leaf << " culled, exactly not outside";
         } else {
-            double worst = -INFINITY;
-            for (int p = 0; p < kPlaneCount; ++p) worst = std::max(worst, leastDistance(b, f.exactPlanes[p]));
-            ASSERT_LE(worst, 1e-9) << "frame " << frame << ": leaf " << leaf << " drawn, outside a plane by " << worst;
+            for (int p = 0; p < kPlaneCount; ++p) {
+                // The key is kept in float, rounded down: a few ulps of the distances involved.
+                const double rounding = 4.0 * FLT_EPSILON * (4.0 * h.coordinateBound + std::fabs(f.exactPlanes[p].w));
+                ASSERT_LE(leastDistance(b, f.exactPlanes[p]), rounding)
+                    << "frame " << frame << ": leaf " << leaf << " drawn, outside plane " << p;
+            }
         }
     }
     VisibleSet ranges;
