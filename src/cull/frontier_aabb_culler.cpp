@@ -252,7 +252,7 @@ private:
         if (sweep_.built() && !sweep_.follows(f)) sweep_.clear();
         if (sweep_.built()) {
             c = sweep_.advance(f);
-            keep = schedule_.keep(*hierarchy_, c.compared, walkCost);
+            keep = schedule_.keep(*hierarchy_, c, walkCost);
         } else if (schedule_.shouldBuild(*hierarchy_, f, walkCost)) {
             sweep_.build(*hierarchy_, f);
             motion_.invalidate();  // the cut and the epoch start afresh when the sweep ends

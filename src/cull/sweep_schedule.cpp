@@ -8,31 +8,38 @@
 namespace vfc {
 namespace {
 
-// Measured on factory with vfc_walkthrough_microbench (docs/culling.md "The translation sweep"),
-// in units where a node visit of the walk costs 2: an entry compared (and marked when it
-// crossed) 1, a sweep frame's fixed part (its checks, the visible ranges, the copy out) 64,
+// Measured with vfc_walkthrough_microbench's BenchPath and SweepBuild (docs/culling.md "The
+// translation sweep"), in units where a node visit of the walk costs 2 (about 4.4 ns hot): an
+// entry compared 1, and 3 more where it crossed its plane (a leaf's mask, its bit, the ranges);
+// a sweep frame's fixed part (its checks, the visible ranges, the copy out) 40,
 // building the sweep 8 per leaf (six keys, six counting sorts: about 60 walk frames of 220 visits
 // each for 3,258 leaves, SweepBuild/factory against Walkthrough/factory/translation/simd-aabb).
-constexpr uint64_t kEntryCost = 1, kFrameCost = 64, kBuildCostPerLeaf = 8;
+constexpr uint64_t kEntryCost = 1, kCrossingCost = 3, kFrameCost = 40, kBuildCostPerLeaf = 8;
 constexpr uint32_t kMaxWaitFrames = 4096;
 
 }  // namespace
 
-uint64_t SweepSchedule::frameCost(uint64_t compared) { return kFrameCost + kEntryCost * compared; }
+uint64_t SweepSchedule::frameCost(uint64_t compared, uint64_t crossed) {
+    return kFrameCost + kEntryCost * compared + kCrossingCost * crossed;
+}
 
 uint64_t SweepSchedule::buildCost(const CullHierarchy& h) { return kBuildCostPerLeaf * uint64_t{h.leafCount()}; }
 
-uint64_t SweepSchedule::forecastCompared(const CullHierarchy& h, const Frustum& f, double step) {
-    if (h.nodeCount() == 0) return 0;
+std::array<double, kPlaneCount> SweepSchedule::spans(const CullHierarchy& h, const Frustum& f) {
+    std::array<double, kPlaneCount> out{};
+    if (h.nodeCount() == 0) return out;
     const Aabb& root = h.aabb[0];
     const glm::dvec3 extent = (glm::dvec3(root.max) - glm::dvec3(root.min)) * 0.5;
+    for (int p = 0; p < kPlaneCount; ++p) out[p] = 2.0 * glm::dot(glm::abs(glm::dvec3(f.exactPlanes[p])), extent);
+    return out;
+}
+
+uint64_t SweepSchedule::forecastCrossed(const CullHierarchy& h, const std::array<double, kPlaneCount>& span,
+                                        double step) {
     const double leaves = h.leafCount();
-    double compared = 0.0;
-    for (int p = 0; p < kPlaneCount; ++p) {
-        const double span = 2.0 * glm::dot(glm::abs(glm::dvec3(f.exactPlanes[p])), extent);
-        compared += TranslationSweep::kBucketLeaves + (span > 0.0 ? std::min(1.0, step / span) * leaves : leaves);
-    }
-    return static_cast<uint64_t>(std::ceil(compared));
+    double crossed = 0.0;
+    for (int p = 0; p < kPlaneCount; ++p) crossed += span[p] > 0.0 ? std::min(1.0, step / span[p]) * leaves : leaves;
+    return static_cast<uint64_t>(std::ceil(crossed));
 }
 
 bool SweepSchedule::shouldBuild(const CullHierarchy& h, const Frustum& f, uint64_t walkCost) {
@@ -44,6 +51,7 @@ bool SweepSchedule::shouldBuild(const CullHierarchy& h, const Frustum& f, uint64
         projection_ = f.projection;
         position_ = f.pose.position;
         spent_ = 0;
+        haveSpans_ = false;
         return false;
     }
     const double step = glm::length(f.pose.position - position_);
@@ -51,14 +59,21 @@ bool SweepSchedule::shouldBuild(const CullHierarchy& h, const Frustum& f, uint64
     // A camera at rest is answered by the repeated view: only frames that moved count.
     if (waitFrames_ > 0 || step == 0.0 || walkCost == 0 || !TranslationSweep::sweepable(h)) return false;
     spent_ += walkCost;
-    if (2 * frameCost(forecastCompared(h, f, step)) > walkCost) return false;
+    if (!haveSpans_) {  // the normals are the run's: computed once for it
+        span_ = spans(h, f);
+        haveSpans_ = true;
+    }
+    // Each plane compares the bucket its threshold stops in, and moves what it passed over.
+    const uint64_t crossed = forecastCrossed(h, span_, step);
+    if (frameCost(kPlaneCount * TranslationSweep::kBucketLeaves + crossed, crossed) >= walkCost) return false;
     if (!buildAtOnce_ && spent_ < buildCost(h)) return false;
     excess_ = 0;
     return true;
 }
 
-bool SweepSchedule::keep(const CullHierarchy& h, uint64_t compared, uint64_t walkCost) {
-    excess_ = std::max<int64_t>(0, excess_ + int64_t(frameCost(compared)) - int64_t(walkCost));
+bool SweepSchedule::keep(const CullHierarchy& h, const SweepCounts& counts, uint64_t walkCost) {
+    const uint64_t cost = frameCost(counts.compared, counts.crossedOut + counts.crossedIn);
+    excess_ = std::max<int64_t>(0, excess_ + int64_t(cost) - int64_t(walkCost));
     if (excess_ <= int64_t(buildCost(h))) return true;
     waitFrames_ = waitPeriod_;
     waitPeriod_ = std::min(2 * waitPeriod_, kMaxWaitFrames);

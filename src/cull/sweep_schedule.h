@@ -6,9 +6,11 @@
 // vfc_walkthrough_microbench on factory): walking costs what the last walk from the root visited,
 // a sweep frame the entries it compares plus a fixed part, building the sweep a cost per leaf.
 
+#include "cull/translation_sweep.h"
 #include "vfc/math/frustum.h"
 #include "vfc/scene/cull_hierarchy.h"
 
+#include <array>
 #include <cstdint>
 
 namespace vfc {
@@ -19,23 +21,26 @@ public:
 
     // Called on a frame without a sweep. Whether to build one for `f`: the camera has translated
     // with one orientation and projection since the last frames, walking them cost what building
-    // costs (or buildAtOnce), and the frame's step forecasts sweep frames that cost less than
-    // half a walk. `walkCost` is what a walk costs now (0: not known yet, then never).
+    // costs (or buildAtOnce), and the frame's step forecasts sweep frames that cost less than a
+    // walk. `walkCost` is what a walk costs now (0: not known yet, then never).
     bool shouldBuild(const CullHierarchy& h, const Frustum& f, uint64_t walkCost);
     // Called after each sweep frame. Whether to keep the sweep: not once its frames have cost
     // more than walking would have, by as much as building it cost. Then the schedule does not
     // build another for a while (256 frames, twice as long after each next such drop).
-    bool keep(const CullHierarchy& h, uint64_t compared, uint64_t walkCost);
+    bool keep(const CullHierarchy& h, const SweepCounts& counts, uint64_t walkCost);
     // Starts over (a rebind, an invalidate, volumes moved): the next steady run counts from zero.
     void forget();
 
-    // What one sweep frame comparing `compared` entries costs, and building one for `h`.
-    static uint64_t frameCost(uint64_t compared);
+    // What one sweep frame costs that compared `compared` entries, `crossed` of which changed
+    // side, and what building one for `h` costs.
+    static uint64_t frameCost(uint64_t compared, uint64_t crossed);
     static uint64_t buildCost(const CullHierarchy& h);
-    // The entries a frame whose eye moved by `step` may compare: per plane the bucket its threshold
-    // is in, and the leaves' share of the root's span along the plane's normal that the plane
-    // moved across (as if the leaves were spread evenly over it).
-    static uint64_t forecastCompared(const CullHierarchy& h, const Frustum& f, double step);
+    // The entries a frame whose eye moved by `step` may move to the other side of their planes:
+    // per plane, the leaves' share of the root's span along its normal (spans()) that the plane
+    // moved across, as if the leaves were spread evenly over it. (It also compares the bucket
+    // each threshold stops in.)
+    static std::array<double, kPlaneCount> spans(const CullHierarchy& h, const Frustum& f);
+    static uint64_t forecastCrossed(const CullHierarchy& h, const std::array<double, kPlaneCount>& span, double step);
 
 private:
     const bool buildAtOnce_;
@@ -43,6 +48,8 @@ private:
     glm::dquat orientation_{};
     Projection projection_{};
     glm::dvec3 position_{0.0};
+    std::array<double, kPlaneCount> span_{};  // spans() for the steady run's normals
+    bool haveSpans_ = false;
     uint64_t spent_ = 0;     // what walking the steady run's frames cost
     int64_t excess_ = 0;     // what the sweep's frames cost over walking, since it was built
     uint32_t waitFrames_ = 0, waitPeriod_ = 256;

@@ -111,11 +111,13 @@ const int kRegistered = [] {
             benchmark::RegisterBenchmark(
                 ("Walkthrough/city/" + std::string(navigationKindName(kind)) + "/" + spec).c_str(), cullPath,
                 std::string("city"), kind, std::string(spec), false);
-    // vfcview bench's own factory paths (its tables' culls, without its interleaving).
-    for (NavigationKind kind : {NavigationKind::Translation, NavigationKind::Rotation})
-        for (const char* spec : {"clip-aabb", "simd-aabb", "frontier-aabb"})
-            benchmark::RegisterBenchmark(("BenchPath/factory/" + std::string(navigationKindName(kind)) + "/" + spec).c_str(),
-                                         cullPath, std::string("factory"), kind, std::string(spec), true);
+    // vfcview bench's own paths (its tables' culls, without its interleaving).
+    for (const char* scene : {"factory", "cell", "shopfloor"})
+        for (NavigationKind kind : {NavigationKind::Translation, NavigationKind::Rotation})
+            for (const char* spec : {"clip-aabb", "simd-aabb", "frontier-aabb", kFrontierSweepingAtOnce.c_str()})
+                benchmark::RegisterBenchmark(("BenchPath/" + std::string(scene) + "/" + std::string(navigationKindName(kind)) +
+                                              "/" + spec).c_str(),
+                                             cullPath, std::string(scene), kind, std::string(spec), true);
     for (const char* scene : {"factory", "city"})
         benchmark::RegisterBenchmark(("SweepBuild/" + std::string(scene)).c_str(), buildSweep, std::string(scene));
     return 0;
