@@ -61,7 +61,7 @@ const std::vector<CullerInfo>& cullerRegistry() {
         {"flat-aabb", "beyond the paper: no hierarchy, every leaf box in one SIMD batch, a bit per leaf", V::Aabb,
          kOther, 0, [](uint32_t) { return makeFlatAabbCuller(); }},
         {"frontier-aabb", "beyond the paper: last frame's cut kept and updated from the motion; walks when that costs more; "
-         "a view at rest reuses the last set",
+         "in a long translation, the leaves' distances to each plane in buckets, swept; a view at rest reuses the last set",
          V::Aabb, kOther, 0, [](uint32_t) { return makeFrontierAabbCuller(FrontierPolicy::Adaptive); }},
         {"simd-aabb-mt", "beyond the paper: simd-aabb with subtrees walked on all cores, merged in leaf order",
          V::Aabb, kOther, 0, [](uint32_t) { return makeParallelSimdAabbCuller(); }},

@@ -11,10 +11,13 @@ namespace {
 // Measured with vfc_walkthrough_microbench's BenchPath and SweepBuild (docs/culling.md "The
 // translation sweep"), in units where a node visit of the walk costs 2 (about 4.4 ns hot): an
 // entry compared 1, and 3 more where it crossed its plane (a leaf's mask, its bit, the ranges);
-// a sweep frame's fixed part (its checks, the visible ranges, the copy out) 40,
-// building the sweep 8 per leaf (six keys, six counting sorts: about 60 walk frames of 220 visits
-// each for 3,258 leaves, SweepBuild/factory against Walkthrough/factory/translation/simd-aabb).
-constexpr uint64_t kEntryCost = 1, kCrossingCost = 3, kFrameCost = 40, kBuildCostPerLeaf = 8;
+// a sweep frame's fixed part (its checks, the visible ranges, the copy out) 40. Building costs 8
+// a leaf with hot caches (58 us on factory, about 60 walks) and two to four times that from cold
+// memory (vfcview bench's rounds; a viewer renders between two culls): 12 a leaf, measured as the
+// balance between factory's long translations and random navigation's short ones, which a
+// cheaper estimate built sweeps for and then lost (the sweep 0.68-0.72 of simd-aabb's time in
+// translation, 0.89-0.90 in random navigation, against 0.64-0.68 and 1.04-1.09 with 8).
+constexpr uint64_t kEntryCost = 1, kCrossingCost = 3, kFrameCost = 40, kBuildCostPerLeaf = 12;
 constexpr uint32_t kMaxWaitFrames = 4096;
 
 }  // namespace

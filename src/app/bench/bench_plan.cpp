@@ -32,7 +32,7 @@ const std::vector<BenchRow>& benchRows() {
         {G::Aabb, "4-wide tree, a node's children in SIMD lanes, masking", "wide4-aabb", false},
         {G::Aabb, "8-wide tree, a node's children in SIMD lanes, masking", "wide8-aabb", false},
         {G::Aabb, "Flat batch: every leaf in SIMD lanes, no hierarchy", "flat-aabb", false},
-        {G::Aabb, "Temporal frontier: last frame's cut updated from the motion", "frontier-aabb", false},
+        {G::Aabb, "Temporal frontier: last frame's cut updated from the motion, translations swept", "frontier-aabb", false},
         {G::Aabb, "SIMD centre/extent test, subtrees on all cores", "simd-aabb-mt", false},
         // Section 5's future work, and Performer's plane order (2.1.2) against the index order.
         {G::Aabb, "Plane-coherency test, planes in index order instead of Performer's", "vfc-aabb:pc,io", false},
