@@ -15,8 +15,8 @@
 #include "cull/center_extent.h"
 #include "cull/center_extent_walk.h"
 #include "cull/repeated_view.h"
-#include "cull/temporal_coherence.h"
 #include "cull/sweep_schedule.h"
+#include "cull/temporal_coherence.h"
 #include "cull/translation_sweep.h"
 #include "cull/traversal.h"
 
@@ -254,10 +254,9 @@ private:
             c = sweep_.advance(f);
             keep = schedule_.keep(*hierarchy_, c, walkCost);
         } else if (schedule_.shouldBuild(*hierarchy_, f, walkCost)) {
-            sweep_.build(*hierarchy_, f);
+            c = sweep_.build(*hierarchy_, f);
             motion_.invalidate();  // the cut and the epoch start afresh when the sweep ends
             cut_.clear();
-            c.compared = uint64_t{hierarchy_->leafCount()} * kPlaneCount;
         } else {
             return false;
         }

@@ -52,7 +52,7 @@ void TranslationSweep::forgetVolumes() {
     boxesOf_ = nullptr;
 }
 
-void TranslationSweep::build(const CullHierarchy& h, const Frustum& f) {
+SweepCounts TranslationSweep::build(const CullHierarchy& h, const Frustum& f) {
     leafCount_ = h.leafCount();
     coordinateBound_ = h.coordinateBound;
     outsideMask_.assign(leafCount_, 0);
@@ -126,10 +126,12 @@ void TranslationSweep::build(const CullHierarchy& h, const Frustum& f) {
     built_ = true;
     // Every entry starts inside its plane with its threshold in bucket 0: moving the thresholds
     // to the frame marks what is outside.
-    SweepCounts ignored;
+    SweepCounts counts;
     flipped_.clear();
-    for (int p = 0; p < kPlaneCount; ++p) moveThreshold(p, threshold(p, f), ignored);
+    for (int p = 0; p < kPlaneCount; ++p) moveThreshold(p, threshold(p, f), counts);
     rebuildRanges();
+    counts.compared = uint64_t{n} * kPlaneCount;
+    return counts;
 }
 
 bool TranslationSweep::follows(const Frustum& f) const {

@@ -42,7 +42,8 @@ public:
 
     // Builds the six lists for `f`'s plane normals over `h`'s leaves and classifies them for `f`.
     // An empty or non-finite leaf is never outside (every culler draws one tested on its own).
-    void build(const CullHierarchy& h, const Frustum& f);
+    // The counts: every listed leaf's six keys compared, and the entries found outside.
+    SweepCounts build(const CullHierarchy& h, const Frustum& f);
     void clear() { built_ = false; }  // the memory is kept for the next build
     // Volumes of the hierarchy moved: the leaves' boxes, kept from one build to the next (for one
     // hierarchy: a build for another reads its own), are read again at the next build, and the
