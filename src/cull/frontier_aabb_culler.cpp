@@ -123,6 +123,7 @@ public:
     void bind(const CullHierarchy& h) override {
         hierarchy_ = &h;
         sweep_.forgetVolumes();
+        walkVisits_ = 0;  // another hierarchy's walk says nothing of this one's
         topology_.build(h);
         boxes_.build(h);
         childCount_.assign(h.nodeCount(), 0);
@@ -149,6 +150,9 @@ public:
     // rest of the cut stays trusted. A moved leaf's ancestors moved too, so an entry that stands
     // for a moved leaf below it is always among the moved.
     void volumesChanged(const CullHierarchy& h, std::span<const uint32_t> changed) override {
+        // The viewer reports every frame of a scene that can animate, moved or not: nothing
+        // moved, nothing to forget (the sweep in particular would never be built again).
+        if (changed.empty()) return;
         boxes_.update(h, changed);
         repeat_.forget();
         forgetSweep();  // its lists hold the old volumes' distances; rebuilt once it pays again
@@ -270,7 +274,7 @@ private:
             stats->planeTests += c.compared;
             stats->outside += c.crossedOut;
             stats->intersecting += c.crossedIn;
-            stats->trEarlyOuts += sweep_.outsideLeaves() - std::min(sweep_.outsideLeaves(), c.crossedOut);
+            stats->trEarlyOuts += sweep_.outsideLeaves() - c.leavesCulled;
             if (verdicts_)
                 for (uint32_t leaf = 0; leaf < hierarchy_->leafCount(); ++leaf)
                     record(hierarchy_->leafNode[leaf],

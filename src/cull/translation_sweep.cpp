@@ -1,6 +1,7 @@
 #include "cull/translation_sweep.h"
 
 #include "cull/bit_runs.h"
+#include "vfc/math/bounds.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -14,9 +15,10 @@ namespace {
 constexpr size_t kMaxPatchedLeaves = 4;
 
 // A float no larger than `x` and at most two of its ulps below: x less one float ulp of |x| (and the
-// least denormal, for x near zero) rounded to nearest. Branch-free, so the key loop vectorizes.
+// least denormal, for x near zero) rounded to nearest, and no more than FLT_MAX (a distance past it
+// would round up to infinity). Branch-free, so the key loop vectorizes.
 float floatBelow(double x) {
-    return static_cast<float>(x - (std::fabs(x) * double(FLT_EPSILON) + double(FLT_TRUE_MIN)));
+    return static_cast<float>(std::min(x - (std::fabs(x) * double(FLT_EPSILON) + double(FLT_TRUE_MIN)), double(FLT_MAX)));
 }
 
 }  // namespace
@@ -36,7 +38,7 @@ void TranslationSweep::keepBoxes(const CullHierarchy& h) {
     for (auto& v : box_) v.clear();
     for (uint32_t l = 0; l < h.leafCount(); ++l) {
         const Aabb& b = h.aabb[h.leafNode[l]];
-        if (b.empty() || !std::isfinite(b.min.x + b.min.y + b.min.z + b.max.x + b.max.y + b.max.z)) continue;
+        if (b.empty() || !isFinite(b)) continue;
         // Centre and extent in double: exact sums of the float bounds, or within an ulp of them.
         const glm::dvec3 lo(b.min), hi(b.max);
         const glm::dvec3 c = (lo + hi) * 0.5, e = (hi - lo) * 0.5;
@@ -118,10 +120,10 @@ SweepCounts TranslationSweep::build(const CullHierarchy& h, const Frustum& f) {
         Entry* entries = list.entries.data();
         const uint32_t* leaves = listed_.data();
         for (uint32_t i = 0; i < halfway; ++i) {
-            entries[offsetA_[bucketOfEntry[i]]++] = {keys[i], leaves[i]};
-            entries[offsetB_[bucketOfEntry[halfway + i]]++] = {keys[halfway + i], leaves[halfway + i]};
+            entries[offsetA_[bucketOfEntry[i]]++] = {keys[i], leaves[i] << 1};
+            entries[offsetB_[bucketOfEntry[halfway + i]]++] = {keys[halfway + i], leaves[halfway + i] << 1};
         }
-        for (uint32_t i = 2 * halfway; i < n; ++i) entries[offsetB_[bucketOfEntry[i]]++] = {keys[i], leaves[i]};
+        for (uint32_t i = 2 * halfway; i < n; ++i) entries[offsetB_[bucketOfEntry[i]]++] = {keys[i], leaves[i] << 1};
     }
     built_ = true;
     // Every entry starts inside its plane with its threshold in bucket 0: moving the thresholds
@@ -145,8 +147,9 @@ double TranslationSweep::threshold(int p, const Frustum& f) const {
     // The least distance now is key + (d_now - d_start), the key taken before its rounding down
     // (which only makes the float key smaller, so never wrongly above the threshold). The double
     // rounding of the centre and extent, three products and sums each, the offsets and their
-    // difference stays within a few units of DBL_EPSILON of 4 * bound + 2 |d_start| + |d_now|
-    // (|c| and |e| are at most sqrt(3) * bound); the margin is 32 such units.
+    // difference, and the exact reference's own rounding of the same distance stay within about
+    // 9 units of DBL_EPSILON of bound and 3 of |d_start| and of |d_now| (|c| and |e| are at most
+    // sqrt(3) * bound); the margin is 32 units of 4 * bound + 2 |d_start| + |d_now|.
     const double start = planes_[p].startOffset, now = f.exactPlanes[p].w;
     const double margin = 32.0 * DBL_EPSILON * (4.0 * coordinateBound_ + 2.0 * std::fabs(start) + std::fabs(now));
     return margin + (start - now);
@@ -193,9 +196,9 @@ void TranslationSweep::moveThreshold(int p, double t, SweepCounts& counts) {
 }
 
 void TranslationSweep::setSide(Entry& e, bool outside, uint8_t bit, SweepCounts& counts) {
-    if (((e.leafAndOutside & kOutsideFlag) != 0) == outside) return;
-    e.leafAndOutside ^= kOutsideFlag;
-    const uint32_t leaf = e.leafAndOutside & ~kOutsideFlag;
+    if ((e.leafAndOutside & 1u) == uint32_t(outside)) return;
+    e.leafAndOutside ^= 1u;
+    const uint32_t leaf = e.leafAndOutside >> 1;
     uint8_t& mask = outsideMask_[leaf];
     const bool wasVisible = mask == 0;
     if (outside) {
@@ -207,6 +210,7 @@ void TranslationSweep::setSide(Entry& e, bool outside, uint8_t bit, SweepCounts&
     }
     if (wasVisible == (mask == 0)) return;
     outsideLeaves_ += wasVisible ? 1 : -1;
+    counts.leavesCulled += wasVisible;
     visibleBits_[leaf / 64] ^= uint64_t{1} << (leaf % 64);
     flipped_.push_back(leaf);
 }

@@ -28,6 +28,7 @@ struct SweepCounts {
     uint64_t compared = 0;    // list entries whose key was compared with a threshold
     uint64_t crossedOut = 0;  // (leaf, plane) pairs that went outside their plane
     uint64_t crossedIn = 0;   // and that came back inside it
+    uint64_t leavesCulled = 0;  // leaves that were visible and are outside now
 };
 
 class TranslationSweep {
@@ -35,14 +36,15 @@ public:
     // About this many leaves per bucket: a frame compares every entry of the bucket its
     // threshold is in.
     static constexpr uint32_t kBucketLeaves = 4;
-    // Leaf ordinals share their entry's word with a flag, so a hierarchy of more leaves than
-    // this cannot be swept (sweepable()).
+    // Leaf ordinals share their entry's word with a flag, so a hierarchy of this many leaves or
+    // more cannot be swept (sweepable()).
     static constexpr uint32_t kMaxLeaves = 1u << 31;
     [[nodiscard]] static bool sweepable(const CullHierarchy& h) { return h.leafCount() < kMaxLeaves; }
 
     // Builds the six lists for `f`'s plane normals over `h`'s leaves and classifies them for `f`.
     // An empty or non-finite leaf is never outside (every culler draws one tested on its own).
-    // The counts: every listed leaf's six keys compared, and the entries found outside.
+    // The counts: every listed leaf's six keys compared, and the entries found outside. `h` must
+    // have a node (a root).
     SweepCounts build(const CullHierarchy& h, const Frustum& f);
     void clear() { built_ = false; }  // the memory is kept for the next build
     // Volumes of the hierarchy moved: the leaves' boxes, kept from one build to the next (for one
@@ -64,11 +66,12 @@ public:
 private:
     // A leaf in one plane's list: its key, and whether it is outside that plane now (so that a
     // frame reads the leaf's mask only when the entry changes side).
+    // The flag is the low bit, not the sign bit: g++ 12.2 at -O1 and above drops a sign-bit test
+    // compared with another bit test (`((v >> 31) != 0) != ((m >> p) & 1)`: docs/toolchain.md).
     struct Entry {
         float key;
-        uint32_t leafAndOutside;  // leaf ordinal, kOutsideFlag when outside the plane
+        uint32_t leafAndOutside;  // leaf ordinal << 1, | 1 when outside the plane
     };
-    static constexpr uint32_t kOutsideFlag = 1u << 31;
     // One plane's entries in buckets of descending key, about kBucketLeaves each, in no order
     // within a bucket: every key of a bucket exceeds every key of the buckets after it.
     struct PlaneList {

@@ -24,7 +24,9 @@ double leastDistance(const Aabb& b, const glm::dvec4& plane) {
     return glm::dot(n, c) - glm::dot(glm::abs(n), e) + plane.w;
 }
 
-void expectExact(const CullHierarchy& h, TranslationSweep& sweep, const Frustum& f, size_t frame) {
+// `built` is the frame the sweep was built on: a key's float rounding scales with the distances
+// of that frame and of this one.
+void expectExact(const CullHierarchy& h, TranslationSweep& sweep, const Frustum& built, const Frustum& f, size_t frame) {
     VisibleSet fromFlags;
     for (uint32_t leaf = 0; leaf < h.leafCount(); ++leaf) {
         const uint32_t node = h.leafNode[leaf];
@@ -41,7 +43,8 @@ void expectExact(const CullHierarchy& h, TranslationSweep& sweep, const Frustum&
         } else {
             for (int p = 0; p < kPlaneCount; ++p) {
                 // The key is kept in float, rounded down: a few ulps of the distances involved.
-                const double rounding = 4.0 * FLT_EPSILON * (4.0 * h.coordinateBound + std::fabs(f.exactPlanes[p].w));
+                const double rounding = 4.0 * FLT_EPSILON *
+                                        (4.0 * h.coordinateBound + std::fabs(built.exactPlanes[p].w) + std::fabs(f.exactPlanes[p].w));
                 ASSERT_LE(leastDistance(b, f.exactPlanes[p]), rounding)
                     << "frame " << frame << ": leaf " << leaf << " drawn, outside plane " << p;
             }
@@ -63,6 +66,7 @@ TEST(TranslationSweep, EveryVerdictIsExactAlongPureTranslations) {
     pose.position = glm::dvec3(0, 0, 80);
     pose.orientation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1, 2, 3)));
     TranslationSweep sweep;
+    Frustum built;
     uint64_t crossings = 0, frames = 0;
     for (int segment = 0; segment < 40; ++segment) {
         // Steps from sub-millimetre to jumps across the whole scene, and other far distances
@@ -75,16 +79,38 @@ TEST(TranslationSweep, EveryVerdictIsExactAlongPureTranslations) {
             const Frustum f = mustMakeFrustum(pose, proj, h.coordinateBound);
             if (!sweep.built()) {
                 sweep.build(h, f);
+                built = f;
             } else {
                 ASSERT_TRUE(sweep.follows(f)) << "a pure translation changed the normals";
                 const SweepCounts c = sweep.advance(f);
                 crossings += c.crossedOut + c.crossedIn;
             }
-            expectExact(h, sweep, f, frames);
+            expectExact(h, sweep, built, f, frames);
         }
     }
     EXPECT_GT(crossings, frames) << "the path must move leaves across the planes";
     EXPECT_GT(sweep.outsideLeaves(), 0u);
+}
+
+// A key past the float range (a box 1e39 behind the eye) is kept as FLT_MAX, not rounded up to
+// infinity: infinity stayed above every threshold, and the box stayed culled once the eye had come
+// back in front of it (a review found it).
+TEST(TranslationSweep, DistancesPastTheFloatRangeAreNotCulledForGood) {
+    HierarchyBuilder b;
+    b.addLeafBox(b.addGroup(HierarchyBuilder::kNoParent), Aabb{glm::vec3(-1), glm::vec3(1)}, 12);
+    const CullHierarchy h = b.build();
+    const Projection proj = Projection::perspective(1.0, 1.0, 0.1, 1000);
+    CameraPose pose;
+    pose.position = glm::dvec3(0, 0, -1e39);  // looking down -z: the box is 1e39 behind the eye
+    TranslationSweep sweep;
+    sweep.build(h, mustMakeFrustum(pose, proj, h.coordinateBound));
+    EXPECT_TRUE(sweep.outside(0));
+    pose.position = glm::dvec3(0, 0, 10);  // the box 10 in front of it
+    const Frustum f = mustMakeFrustum(pose, proj, h.coordinateBound);
+    ASSERT_TRUE(sweep.follows(f));
+    sweep.advance(f);
+    EXPECT_EQ(exactFor(0, f, h, h.leafNode[0]), Classification::Inside);
+    EXPECT_FALSE(sweep.outside(0));
 }
 
 // Another orientation, however slightly turned, is a frame the lists were not built for.
