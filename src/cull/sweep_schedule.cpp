@@ -11,7 +11,8 @@ namespace {
 // Measured with vfc_walkthrough_microbench's BenchPath and SweepBuild (docs/culling.md "The
 // translation sweep"), in units where a node visit of the walk costs 2 (about 4.4 ns hot): an
 // entry compared 1, and 3 more where it crossed its plane (a leaf's mask, its bit, the ranges);
-// a sweep frame's fixed part (its checks, the visible ranges, the copy out) 40. Building costs 8
+// a sweep frame's fixed part (its checks, the visible ranges, the copy out) 40, and 1 for each
+// word of visibility bits read when more than a few leaves changed and the ranges are made again. Building costs 8
 // a leaf with hot caches (58 us on factory, about 60 walks) and two to four times that from cold
 // memory (vfcview bench's rounds; a viewer renders between two culls): 12 a leaf, measured as the
 // balance between factory's long translations and random navigation's short ones, which a
@@ -22,8 +23,8 @@ constexpr uint32_t kMaxWaitFrames = 4096;
 
 }  // namespace
 
-uint64_t SweepSchedule::frameCost(uint64_t compared, uint64_t crossed) {
-    return kFrameCost + kEntryCost * compared + kCrossingCost * crossed;
+uint64_t SweepSchedule::frameCost(uint64_t compared, uint64_t crossed, uint64_t rangeWords) {
+    return kFrameCost + kEntryCost * compared + kCrossingCost * crossed + rangeWords;
 }
 
 uint64_t SweepSchedule::buildCost(const CullHierarchy& h) { return kBuildCostPerLeaf * uint64_t{h.leafCount()}; }
@@ -68,14 +69,15 @@ bool SweepSchedule::shouldBuild(const CullHierarchy& h, const Frustum& f, uint64
     }
     // Each plane compares the bucket its threshold stops in, and moves what it passed over.
     const uint64_t crossed = forecastCrossed(h, span_, step);
-    if (frameCost(kPlaneCount * TranslationSweep::kBucketLeaves + crossed, crossed) >= walkCost) return false;
+    const uint64_t rangeWords = crossed > TranslationSweep::kMaxPatchedLeaves ? (uint64_t{h.leafCount()} + 63) / 64 : 0;
+    if (frameCost(kPlaneCount * TranslationSweep::kBucketLeaves + crossed, crossed, rangeWords) >= walkCost) return false;
     if (!buildAtOnce_ && spent_ < buildCost(h)) return false;
     excess_ = 0;
     return true;
 }
 
 bool SweepSchedule::keep(const CullHierarchy& h, const SweepCounts& counts, uint64_t walkCost) {
-    const uint64_t cost = frameCost(counts.compared, counts.crossedOut + counts.crossedIn);
+    const uint64_t cost = frameCost(counts.compared, counts.crossedOut + counts.crossedIn, counts.rangeWords);
     excess_ = std::max<int64_t>(0, excess_ + int64_t(cost) - int64_t(walkCost));
     if (excess_ <= int64_t(buildCost(h))) return true;
     waitFrames_ = waitPeriod_;

@@ -32,8 +32,9 @@ public:
     void forget();
 
     // What one sweep frame costs that compared `compared` entries, `crossed` of which changed
-    // side, and what building one for `h` costs.
-    static uint64_t frameCost(uint64_t compared, uint64_t crossed);
+    // side, and read `rangeWords` visibility words to make its ranges; and what building one for
+    // `h` costs.
+    static uint64_t frameCost(uint64_t compared, uint64_t crossed, uint64_t rangeWords);
     static uint64_t buildCost(const CullHierarchy& h);
     // The entries a frame whose eye moved by `step` may move to the other side of their planes:
     // per plane, the leaves' share of the root's span along its normal (spans()) that the plane

@@ -10,10 +10,6 @@
 namespace vfc {
 namespace {
 
-// Up to this many leaves changed in a frame, the visible ranges are patched (a binary search and
-// a move of the ranges after it, each); past it, made again from the visibility bits.
-constexpr size_t kMaxPatchedLeaves = 4;
-
 // A float no larger than `x` and at most two of its ulps below: x less one float ulp of |x| (and the
 // least denormal, for x near zero) rounded to nearest, and no more than FLT_MAX (a distance past it
 // would round up to infinity). Branch-free, so the key loop vectorizes.
@@ -163,6 +159,7 @@ SweepCounts TranslationSweep::advance(const Frustum& f) {
     // each). Many (a jump): they are made again from the visibility bits, in one pass.
     if (flipped_.size() > kMaxPatchedLeaves) {
         rebuildRanges();
+        counts.rangeWords = visibleBits_.size();
     } else {
         for (const uint32_t leaf : flipped_) {
             if (outsideMask_[leaf] != 0) removeFromRanges(leaf);

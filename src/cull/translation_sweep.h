@@ -29,6 +29,7 @@ struct SweepCounts {
     uint64_t crossedOut = 0;  // (leaf, plane) pairs that went outside their plane
     uint64_t crossedIn = 0;   // and that came back inside it
     uint64_t leavesCulled = 0;  // leaves that were visible and are outside now
+    uint64_t rangeWords = 0;    // visibility words read to make the visible ranges again
 };
 
 class TranslationSweep {
@@ -36,6 +37,9 @@ public:
     // About this many leaves per bucket: a frame compares every entry of the bucket its
     // threshold is in.
     static constexpr uint32_t kBucketLeaves = 4;
+    // Up to this many leaves changed in a frame, the visible ranges are patched (a binary search
+    // and a move of the ranges after it, each); past it, made again from a bit per leaf.
+    static constexpr size_t kMaxPatchedLeaves = 4;
     // Leaf ordinals share their entry's word with a flag, so a hierarchy of this many leaves or
     // more cannot be swept (sweepable()).
     static constexpr uint32_t kMaxLeaves = 1u << 31;
