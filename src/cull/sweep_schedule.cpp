@@ -32,9 +32,7 @@ uint64_t SweepSchedule::buildCost(const CullHierarchy& h) { return kBuildCostPer
 std::array<double, kPlaneCount> SweepSchedule::spans(const CullHierarchy& h, const Frustum& f) {
     std::array<double, kPlaneCount> out{};
     if (h.nodeCount() == 0) return out;
-    const Aabb& root = h.aabb[0];
-    const glm::dvec3 extent = (glm::dvec3(root.max) - glm::dvec3(root.min)) * 0.5;
-    for (int p = 0; p < kPlaneCount; ++p) out[p] = 2.0 * glm::dot(glm::abs(glm::dvec3(f.exactPlanes[p])), extent);
+    for (int p = 0; p < kPlaneCount; ++p) out[p] = 2.0 * TranslationSweep::rootHalfSpan(h, glm::dvec3(f.exactPlanes[p]));
     return out;
 }
 

@@ -28,6 +28,11 @@ uint32_t TranslationSweep::PlaneList::bucketOf(double k) const {
     return static_cast<uint32_t>(x);
 }
 
+double TranslationSweep::rootHalfSpan(const CullHierarchy& h, const glm::dvec3& normal) {
+    const Aabb& root = h.aabb[0];
+    return glm::dot(glm::abs(normal), (glm::dvec3(root.max) - glm::dvec3(root.min)) * 0.5);
+}
+
 void TranslationSweep::keepBoxes(const CullHierarchy& h) {
     // An empty or non-finite leaf is left out of the lists, and so is never outside.
     listed_.clear();
@@ -63,7 +68,6 @@ SweepCounts TranslationSweep::build(const CullHierarchy& h, const Frustum& f) {
     // which holds every leaf: the buckets split that span (keys rounded past it are clamped).
     const Aabb& root = h.aabb[0];
     const glm::dvec3 rootCentre = (glm::dvec3(root.min) + glm::dvec3(root.max)) * 0.5;
-    const glm::dvec3 rootExtent = (glm::dvec3(root.max) - glm::dvec3(root.min)) * 0.5;
     keys_.resize(n);
     bucketOfEntry_.resize(n);
     for (int p = 0; p < kPlaneCount; ++p) {
@@ -73,7 +77,7 @@ SweepCounts TranslationSweep::build(const CullHierarchy& h, const Frustum& f) {
         list.normal = nn;
         list.startOffset = w;
         const double mid = glm::dot(nn, rootCentre) + w;
-        const double half = glm::dot(glm::abs(nn), rootExtent);
+        const double half = rootHalfSpan(h, nn);
         list.top = mid + half;
         list.invWidth = half > 0.0 && std::isfinite(half) ? double(buckets) / (2.0 * half) : 0.0;
         list.lastBucket = buckets - 1;

@@ -44,6 +44,9 @@ public:
     // more cannot be swept (sweepable()).
     static constexpr uint32_t kMaxLeaves = 1u << 31;
     [[nodiscard]] static bool sweepable(const CullHierarchy& h) { return h.leafCount() < kMaxLeaves; }
+    // Half the span of the root box's signed distances along `normal`: every leaf's key lies
+    // within it of the root centre's distance. `h` must have a node.
+    [[nodiscard]] static double rootHalfSpan(const CullHierarchy& h, const glm::dvec3& normal);
 
     // Builds the six lists for `f`'s plane normals over `h`'s leaves and classifies them for `f`.
     // An empty or non-finite leaf is never outside (every culler draws one tested on its own).
